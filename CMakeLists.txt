@@ -1,0 +1,44 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+cmake_minimum_required(VERSION 3.25)
+project(StrategistCoach
+    VERSION 0.1.0
+    DESCRIPTION "Draw robot-soccer plays on a tactics board; let the Coach pick and learn them"
+    HOMEPAGE_URL "https://example.invalid/strategist-coach"
+    LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SC_BUILD_GUI "Build the Strategist (Qt Widgets)" ON)
+include(CTest)
+
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui)
+if(SC_BUILD_GUI)
+    find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGLWidgets OpenGL)
+endif()
+if(BUILD_TESTING)
+    find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
+endif()
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+qt_standard_project_setup()
+
+# Warnings per target, never through CMAKE_CXX_FLAGS.
+add_library(sc_warnings INTERFACE)
+target_compile_options(sc_warnings INTERFACE -Wall -Wextra -Wpedantic)
+add_library(sc::warnings ALIAS sc_warnings)
+
+include(GNUInstallDirs)
+
+add_subdirectory(engine)
+add_subdirectory(ui)
+add_subdirectory(app)
+if(BUILD_TESTING)
+    add_subdirectory(tests)
+endif()
+
+install(DIRECTORY planbases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/strategist-coach/planbases)
