@@ -2,6 +2,7 @@
 # The Coach engine and the planbase model: Qt6::Core and Eigen only.
 add_library(sc_engine STATIC
     action.cpp action.h
+    binding.h
     condition.cpp condition.h
     diagnostic.cpp diagnostic.h
     field.cpp field.h
