@@ -2,14 +2,22 @@
 # The Coach engine and the planbase model: Qt6::Core and Eigen only.
 add_library(sc_engine STATIC
     action.cpp action.h
+    beta22.cpp beta22.h
     binding.h
+    coach.cpp coach.h
+    compiledplan.cpp compiledplan.h
+    consistency.cpp consistency.h
     condition.cpp condition.h
     diagnostic.cpp diagnostic.h
+    expert.cpp expert.h
     field.cpp field.h
     memory.cpp memory.h
+    outcome.cpp outcome.h
     planbase.cpp planbase.h
     regionset.cpp regionset.h
+    rng.cpp rng.h
     situation.cpp situation.h
+    world.cpp world.h
 )
 add_library(sc::engine ALIAS sc_engine)
 target_include_directories(sc_engine PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "engine/coach.h"
+
+namespace sc {
+
+Coach::Coach(Planbase planbase, CheckOptions options)
+    : mPlanbase(std::move(planbase)), mExperts(makeStandardExperts()), mChecker(options)
+{
+    mCompiled.reserve(mPlanbase.plans.size());
+    for (int p = 0; p < int(mPlanbase.plans.size()); ++p) {
+        mCompiled.push_back(CompiledPlan::compile(mPlanbase.plans[p]));
+        for (int r : mCompiled.back().ballCarrierRegions.toList())
+            mPlansByRegion[r].push_back(p);
+    }
+}
+
+const std::vector<int> &Coach::possiblyApplicable(const World &world) const
+{
+    return mPlansByRegion[world.ballCarrierRegion()];
+}
+
+bool Coach::variantConsistent(int plan, int variant, const World &world, std::vector<int> &robotOfRole,
+                              CheckStats *stats) const
+{
+    const CompiledPlan &cp = mCompiled[plan];
+    robotOfRole.assign(cp.roles.size(), -1);
+    return mChecker.check(cp.variants[variant], world, robotOfRole, stats);
+}
+
+void Coach::applicable(const World &world, std::vector<ApplicablePlan> &out, CheckStats *stats) const
+{
+    std::size_t n = 0;
+    for (int p : possiblyApplicable(world)) {
+        if (out.size() <= n)
+            out.emplace_back();
+        ApplicablePlan &a = out[n];
+        for (int v = 0; v < int(mCompiled[p].variants.size()); ++v) {
+            if (variantConsistent(p, v, world, a.robotOfRole, stats)) {
+                a.plan = p;
+                a.variant = v;
+                ++n;
+                break;
+            }
+        }
+    }
+    out.resize(n);
+}
+
+std::vector<ApplicablePlan> Coach::applicable(const World &world, CheckStats *stats) const
+{
+    std::vector<ApplicablePlan> out;
+    applicable(world, out, stats);
+    return out;
+}
+
+void Coach::assess(const std::vector<ApplicablePlan> &plans, std::vector<PlanAssessment> &out) const
+{
+    out.resize(plans.size());
+    double total = 0;
+    for (std::size_t i = 0; i < plans.size(); ++i) {
+        PlanAssessment &a = out[i];
+        a.applicable = plans[i];
+        a.experts.resize(mExperts.size());
+        const Plan &plan = mPlanbase.plans[plans[i].plan];
+        const CompiledPlan &cp = mCompiled[plans[i].plan];
+        a.score = 1;
+        for (std::size_t e = 0; e < mExperts.size(); ++e) {
+            a.experts[e] = mExperts[e]->assess(plan, cp, mMemory, mFactors);
+            a.score *= a.experts[e];
+        }
+        total += a.score;
+    }
+    for (PlanAssessment &a : out)
+        a.probability = total > 0 ? a.score / total : 1.0 / double(out.size());
+}
+
+std::vector<PlanAssessment> Coach::assess(const std::vector<ApplicablePlan> &plans) const
+{
+    std::vector<PlanAssessment> out;
+    assess(plans, out);
+    return out;
+}
+
+int Coach::draw(const std::vector<PlanAssessment> &assessments, Rng &rng)
+{
+    if (assessments.empty())
+        return -1;
+    const double u = rng.uniform();
+    double cumulative = 0;
+    for (int i = 0; i < int(assessments.size()); ++i) {
+        cumulative += assessments[i].probability;
+        if (u < cumulative)
+            return i;
+    }
+    return int(assessments.size()) - 1; // rounding left u just above the sum
+}
+
+Binding Coach::bindingOf(const ApplicablePlan &plan, const World &world) const
+{
+    Binding b;
+    const CompiledPlan &cp = mCompiled[plan.plan];
+    for (int r = 0; r < int(cp.roles.size()) && r < int(plan.robotOfRole.size()); ++r)
+        if (plan.robotOfRole[r] >= 0)
+            b.insert(cp.roles[r], world.ownIds[plan.robotOfRole[r]]);
+    return b;
+}
+
+void Coach::learn(int plan, const Outcome &outcome)
+{
+    learnOutcome(mExperts, mPlanbase.plans[plan], outcome, mMemory);
+}
+
+} // namespace sc

@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "engine/binding.h"
+#include "engine/compiledplan.h"
+#include "engine/consistency.h"
+#include "engine/expert.h"
+#include "engine/memory.h"
+#include "engine/planbase.h"
+#include "engine/rng.h"
+#include "engine/world.h"
+
+#include <array>
+#include <memory>
+#include <vector>
+
+namespace sc {
+
+/// A plan with a consistent variant in the current world.
+struct ApplicablePlan
+{
+    int plan = -1;    ///< index into the planbase
+    int variant = -1; ///< 0-based index of the first consistent variant
+    std::vector<int> robotOfRole; ///< robot index per plan role, -1 when unbound
+};
+
+/// An applicable plan as the experts see it.
+struct PlanAssessment
+{
+    ApplicablePlan applicable;
+    std::vector<double> experts; ///< one value per Coach::experts(), same order
+    double score = 0;            ///< product of the expert values
+    double probability = 0;      ///< score normalised over all applicable plans
+};
+
+/// The Coach (paper §4): finds the possibly applicable plans by the ball
+/// carrier's region, proves the applicable ones, assesses them with experts,
+/// draws one and learns from how it went.
+class Coach
+{
+public:
+    /// @p planbase must be valid (validatePlanbase() found nothing).
+    explicit Coach(Planbase planbase, CheckOptions options = {});
+
+    const Planbase &planbase() const { return mPlanbase; }
+    const CompiledPlan &compiled(int plan) const { return mCompiled[plan]; }
+    const std::vector<std::unique_ptr<Expert>> &experts() const { return mExperts; }
+
+    const CoachMemory &memory() const { return mMemory; }
+    CoachMemory &memory() { return mMemory; }
+    void setMemory(CoachMemory memory) { mMemory = std::move(memory); }
+    Factors factors() const { return mFactors; }
+    void setFactors(Factors factors) { mFactors = factors; }
+
+    World prepare(const Situation &situation) const
+    {
+        return World::fromSituation(situation, mPlanbase.effectiveField());
+    }
+
+    /// Plans with a variant whose ball carrier may stand where the ball
+    /// carrier is: a table lookup built when the planbase loads.
+    const std::vector<int> &possiblyApplicable(const World &world) const;
+    /// The possibly applicable plans that have a consistent variant, in
+    /// planbase order. @p out is reused to spare allocations.
+    void applicable(const World &world, std::vector<ApplicablePlan> &out, CheckStats *stats = nullptr) const;
+    std::vector<ApplicablePlan> applicable(const World &world, CheckStats *stats = nullptr) const;
+    /// Proves one variant; fills @p robotOfRole on success.
+    bool variantConsistent(int plan, int variant, const World &world, std::vector<int> &robotOfRole,
+                           CheckStats *stats = nullptr) const;
+
+    /// Expert values, scores and probabilities. Scores sum to zero only
+    /// for an empty list; probabilities then are all zero.
+    void assess(const std::vector<ApplicablePlan> &plans, std::vector<PlanAssessment> &out) const;
+    std::vector<PlanAssessment> assess(const std::vector<ApplicablePlan> &plans) const;
+
+    /// Draws one assessment in proportion to its probability; -1 if empty.
+    static int draw(const std::vector<PlanAssessment> &assessments, Rng &rng);
+
+    /// Role names to robot ids, for reports.
+    Binding bindingOf(const ApplicablePlan &plan, const World &world) const;
+
+    /// Counts an execution outcome into the memory through every expert.
+    void learn(int plan, const Outcome &outcome);
+
+private:
+    Planbase mPlanbase;
+    std::vector<CompiledPlan> mCompiled;
+    std::array<std::vector<int>, kRegionCount + 1> mPlansByRegion; ///< [0] stays empty: no ball carrier
+    std::vector<std::unique_ptr<Expert>> mExperts;
+    ConsistencyChecker mChecker;
+    CoachMemory mMemory;
+    Factors mFactors;
+};
+
+} // namespace sc

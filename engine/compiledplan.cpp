@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "engine/compiledplan.h"
+
+#include <algorithm>
+
+namespace sc {
+
+namespace {
+
+int internRole(std::vector<QString> &roles, const QString &role)
+{
+    const auto it = std::find(roles.begin(), roles.end(), role);
+    if (it != roles.end())
+        return int(it - roles.begin());
+    roles.push_back(role);
+    return int(roles.size()) - 1;
+}
+
+CompiledCondition compileCondition(const Condition &c, std::vector<QString> &roles)
+{
+    using K = CompiledCondition::Kind;
+    CompiledCondition out;
+    if (const auto *b = std::get_if<BallCarrierCondition>(&c)) {
+        out.kind = K::BallCarrier;
+        out.roleA = internRole(roles, b->role);
+        out.regions = b->regions;
+    } else if (const auto *p = std::get_if<PlayerCondition>(&c)) {
+        out.kind = K::Player;
+        out.roleA = internRole(roles, p->role);
+        out.regions = p->regions;
+    } else if (const auto *l = std::get_if<PassLineFreeCondition>(&c)) {
+        out.kind = K::PassLineFree;
+        out.roleA = internRole(roles, l->from);
+        out.roleB = internRole(roles, l->to);
+        out.distance2 = l->clearance * l->clearance;
+    } else if (const auto *f = std::get_if<FreeCondition>(&c)) {
+        out.kind = K::Free;
+        out.roleA = internRole(roles, f->role);
+        out.distance2 = f->radius * f->radius;
+    } else {
+        const bool opponents = std::holds_alternative<OpponentsCondition>(c);
+        const CountCondition &n = opponents ? static_cast<const CountCondition &>(std::get<OpponentsCondition>(c))
+                                            : static_cast<const CountCondition &>(std::get<TeammatesCondition>(c));
+        out.kind = opponents ? K::Opponents : K::Teammates;
+        out.regions = n.regions;
+        out.min = n.min;
+        out.max = n.max;
+    }
+    return out;
+}
+
+ConditionSet compileSet(const std::vector<Condition> &conditions, std::vector<QString> &roles,
+                        bool ballCarrierOnly = false)
+{
+    ConditionSet set;
+    // Intern Assignment roles first so that a role's index follows the
+    // order in which the plan binds it.
+    for (int i = 0; i < int(conditions.size()); ++i) {
+        if (conditionClass(conditions[i]) != ConditionClass::Assignment)
+            continue;
+        if (ballCarrierOnly && !std::holds_alternative<BallCarrierCondition>(conditions[i]))
+            continue;
+        CompiledCondition cc = compileCondition(conditions[i], roles);
+        cc.source = i;
+        set.conditions.push_back(cc);
+    }
+    set.assignmentEnd = int(set.conditions.size());
+    if (!ballCarrierOnly) {
+        for (ConditionClass cls : {ConditionClass::Dependent, ConditionClass::Independent}) {
+            for (int i = 0; i < int(conditions.size()); ++i) {
+                if (conditionClass(conditions[i]) != cls)
+                    continue;
+                CompiledCondition cc = compileCondition(conditions[i], roles);
+                cc.source = i;
+                set.conditions.push_back(cc);
+            }
+            if (cls == ConditionClass::Dependent)
+                set.dependentEnd = int(set.conditions.size());
+        }
+    } else {
+        set.dependentEnd = set.assignmentEnd;
+    }
+    return set;
+}
+
+} // namespace
+
+int CompiledPlan::roleIndex(QStringView role) const
+{
+    for (int i = 0; i < int(roles.size()); ++i)
+        if (roles[i] == role)
+            return i;
+    return -1;
+}
+
+CompiledPlan CompiledPlan::compile(const Plan &plan)
+{
+    CompiledPlan out;
+    for (const Variant &v : plan.variants) {
+        out.variants.push_back(compileSet(v.conditions, out.roles));
+        for (const Condition &c : v.conditions)
+            if (const auto *b = std::get_if<BallCarrierCondition>(&c))
+                out.ballCarrierRegions |= b->regions;
+    }
+    for (const Step &s : plan.steps) {
+        out.steps.push_back(compileSet(s.conditions, out.roles));
+        out.stepBallCarrierParts.push_back(compileSet(s.conditions, out.roles, true));
+        for (const Action &a : s.actions) {
+            const ActionKind k = actionKind(a);
+            if (k != ActionKind::Move)
+                ++out.actionCounts[int(k)];
+            for (const QString &role : actionRoles(a))
+                internRole(out.roles, role);
+        }
+    }
+    return out;
+}
+
+} // namespace sc

@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "engine/planbase.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace sc {
+
+/// A condition with its roles resolved to indices into the plan's role table.
+struct CompiledCondition
+{
+    enum class Kind : std::uint8_t { BallCarrier, Player, PassLineFree, Free, Opponents, Teammates };
+
+    Kind kind = Kind::Player;
+    int roleA = -1; ///< role, or `from`
+    int roleB = -1; ///< `to` of passlinefree
+    RegionSet regions;
+    double distance2 = 0; ///< squared clearance or radius, mm²
+    int min = 0;
+    int max = -1; ///< -1: unbounded
+    int source = -1; ///< index of the condition in its document list
+
+    ConditionClass conditionClass() const
+    {
+        switch (kind) {
+        case Kind::BallCarrier:
+        case Kind::Player:
+            return ConditionClass::Assignment;
+        case Kind::PassLineFree:
+        case Kind::Free:
+            return ConditionClass::Dependent;
+        default:
+            return ConditionClass::Independent;
+        }
+    }
+};
+
+/// A variant's or step's conditions, ordered by class when the planbase
+/// loads (Assignment, then Dependent, then Independent; document order
+/// within a class), as the paper prescribes.
+struct ConditionSet
+{
+    std::vector<CompiledCondition> conditions;
+    int assignmentEnd = 0; ///< conditions[0, assignmentEnd) are Assignment
+    int dependentEnd = 0;  ///< conditions[assignmentEnd, dependentEnd) are Dependent
+
+    bool isEmpty() const { return conditions.empty(); }
+};
+
+/// A plan prepared for the Coach: role table, ordered condition sets and
+/// the per-kind action counts the experts need.
+struct CompiledPlan
+{
+    std::vector<QString> roles;
+    std::vector<ConditionSet> variants;
+    std::vector<ConditionSet> steps; ///< steps[0] is empty: step 1 has no conditions
+    /// The `ballcarrier` conditions of each step alone: what decides when
+    /// the executor moves on (paper §4.3).
+    std::vector<ConditionSet> stepBallCarrierParts;
+    std::array<int, 3> actionCounts{}; ///< dribble, pass, goalshot
+    RegionSet ballCarrierRegions;      ///< union over the variants
+
+    int roleIndex(QStringView role) const;
+
+    /// @p plan must be valid (validatePlanbase() found nothing).
+    static CompiledPlan compile(const Plan &plan);
+};
+
+} // namespace sc

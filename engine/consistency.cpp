@@ -1,0 +1,384 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "engine/consistency.h"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+
+namespace sc {
+
+namespace {
+
+using Mask = std::uint64_t;
+using Kind = CompiledCondition::Kind;
+
+Mask bit(int i)
+{
+    return Mask(1) << i;
+}
+
+/// A role the set binds: a variable of the search.
+struct Var
+{
+    int role = -1;
+    Mask domain = 0;
+    int degree = 0; ///< binary constraints it takes part in
+};
+
+/// A pass line between two roles that both get bound here: for every robot
+/// of one side, the robots of the other side it has a free line to.
+struct Binary
+{
+    int a = -1;
+    int b = -1;
+    std::array<Mask, World::kMaxOwnRobots> fromA{}; ///< fromA[i]: allowed b robots when a = i
+    std::array<Mask, World::kMaxOwnRobots> fromB{};
+};
+
+/// Reused between calls so that the hot path does not allocate.
+struct Scratch
+{
+    std::vector<Var> vars;
+    std::vector<Binary> binaries;
+    std::vector<int> varOfRole;
+    std::vector<Mask> levels; ///< candidate sets per search depth, vars.size() each
+    std::vector<int> assigned;
+    std::vector<std::vector<int>> attached; ///< plain search: Dependent conditions per depth
+};
+
+thread_local Scratch tScratch;
+
+Mask robotsIn(const World &w, const RegionSet &regions)
+{
+    Mask m = 0;
+    for (int i = 0; i < int(w.ownRegions.size()); ++i)
+        if (regions.contains(w.ownRegions[i]))
+            m |= bit(i);
+    return m;
+}
+
+Mask assignmentMask(const CompiledCondition &c, const World &w)
+{
+    if (c.kind == Kind::BallCarrier) {
+        if (w.ballCarrier < 0 || !c.regions.contains(w.ownRegions[w.ballCarrier]))
+            return 0;
+        return bit(w.ballCarrier);
+    }
+    return robotsIn(w, c.regions);
+}
+
+bool dependentHolds(const CompiledCondition &c, const World &w, int robotA, int robotB, CheckStats *stats)
+{
+    if (stats)
+        ++stats->checks;
+    if (c.kind == Kind::Free)
+        return ConsistencyChecker::robotFree(w, robotA, c.distance2);
+    return ConsistencyChecker::passLineFree(w, robotA, robotB, c.distance2);
+}
+
+class Search
+{
+public:
+    Search(const ConditionSet &set, const World &w, std::vector<int> &robotOfRole, CheckStats *stats)
+        : mSet(set), mWorld(w), mRobotOfRole(robotOfRole), mStats(stats), mS(tScratch)
+    {
+    }
+
+    bool run(bool prune)
+    {
+        if (prune && !independentsHold())
+            return false;
+        if (!collectVars())
+            return false;
+        if (prune) {
+            if (!foldDependents() || !arcConsistency())
+                return false;
+            if (!searchPruned(0))
+                return false;
+        } else {
+            if (!attachDependents())
+                return false;
+            if (!searchPlain(0))
+                return false;
+        }
+        for (std::size_t v = 0; v < mS.vars.size(); ++v)
+            mRobotOfRole[mS.vars[v].role] = mS.assigned[v];
+        return true;
+    }
+
+private:
+    bool independentsHold() const
+    {
+        for (int i = mSet.dependentEnd; i < int(mSet.conditions.size()); ++i)
+            if (!ConsistencyChecker::countHolds(mSet.conditions[i], mWorld))
+                return false;
+        return true;
+    }
+
+    int robotOf(int role) const
+    {
+        if (mRobotOfRole[role] >= 0)
+            return mRobotOfRole[role];
+        const int v = mS.varOfRole[role];
+        return v >= 0 ? mS.assigned[v] : -1;
+    }
+
+    /// One variable per role the set binds; a role already bound is re-checked.
+    bool collectVars()
+    {
+        mS.vars.clear();
+        mS.binaries.clear();
+        mS.varOfRole.assign(mRobotOfRole.size(), -1);
+        Mask used = 0;
+        for (int r : mRobotOfRole)
+            if (r >= 0)
+                used |= bit(r);
+        const Mask all = mWorld.allOwn();
+        for (int i = 0; i < mSet.assignmentEnd; ++i) {
+            const CompiledCondition &c = mSet.conditions[i];
+            const Mask m = assignmentMask(c, mWorld);
+            if (mRobotOfRole[c.roleA] >= 0) {
+                if (!(m & bit(mRobotOfRole[c.roleA])))
+                    return false;
+                continue;
+            }
+            int &v = mS.varOfRole[c.roleA];
+            if (v < 0) {
+                v = int(mS.vars.size());
+                mS.vars.push_back({c.roleA, all & ~used, 0});
+            }
+            mS.vars[v].domain &= m;
+        }
+        mS.assigned.assign(mS.vars.size(), -1);
+        return true;
+    }
+
+    /// Pruned search: Dependent conditions become candidate filters (one new
+    /// role) or pass-line tables (two new roles) before the search starts.
+    bool foldDependents()
+    {
+        for (int i = mSet.assignmentEnd; i < mSet.dependentEnd; ++i) {
+            const CompiledCondition &c = mSet.conditions[i];
+            const int roleB = c.kind == Kind::Free ? c.roleA : c.roleB;
+            const int va = mS.varOfRole[c.roleA];
+            const int vb = mS.varOfRole[roleB];
+            const int ra = mRobotOfRole[c.roleA];
+            const int rb = mRobotOfRole[roleB];
+            if ((va < 0 && ra < 0) || (vb < 0 && rb < 0))
+                return false; // names a role nothing binds: can never hold
+            if (va < 0 && vb < 0) {
+                if (!dependentHolds(c, mWorld, ra, rb, mStats))
+                    return false;
+            } else if (va == vb || va < 0 || vb < 0) {
+                // One role to choose: keep the robots for which it holds.
+                const int v = va >= 0 ? va : vb;
+                const int fixed = va >= 0 ? rb : ra;
+                Mask keep = 0;
+                for (Mask d = mS.vars[v].domain; d; d &= d - 1) {
+                    const int r = std::countr_zero(d);
+                    const int other = fixed >= 0 ? fixed : r;
+                    if (dependentHolds(c, mWorld, r, other, mStats))
+                        keep |= bit(r);
+                }
+                mS.vars[v].domain &= keep;
+            } else {
+                Binary &b = mS.binaries.emplace_back();
+                b.a = va;
+                b.b = vb;
+                ++mS.vars[va].degree;
+                ++mS.vars[vb].degree;
+                for (Mask da = mS.vars[va].domain; da; da &= da - 1) {
+                    const int i = std::countr_zero(da);
+                    for (Mask db = mS.vars[vb].domain & ~bit(i); db; db &= db - 1) {
+                        const int j = std::countr_zero(db);
+                        if (dependentHolds(c, mWorld, i, j, mStats)) {
+                            b.fromA[i] |= bit(j);
+                            b.fromB[j] |= bit(i);
+                        }
+                    }
+                }
+            }
+        }
+        for (const Var &v : mS.vars)
+            if (!v.domain)
+                return false;
+        return true;
+    }
+
+    /// AC-3 over the pass-line tables: drop robots that have no partner.
+    bool arcConsistency()
+    {
+        bool changed = !mS.binaries.empty();
+        while (changed) {
+            changed = false;
+            for (const Binary &b : mS.binaries) {
+                Mask &da = mS.vars[b.a].domain;
+                Mask &db = mS.vars[b.b].domain;
+                for (Mask d = da; d; d &= d - 1) {
+                    const int i = std::countr_zero(d);
+                    if (!(b.fromA[i] & db & ~bit(i))) {
+                        da &= ~bit(i);
+                        changed = true;
+                    }
+                }
+                for (Mask d = db; d; d &= d - 1) {
+                    const int j = std::countr_zero(d);
+                    if (!(b.fromB[j] & da & ~bit(j))) {
+                        db &= ~bit(j);
+                        changed = true;
+                    }
+                }
+                if (!da || !db)
+                    return false;
+            }
+        }
+        const std::size_t n = mS.vars.size();
+        mS.levels.resize(n * (n + 1));
+        for (std::size_t v = 0; v < n; ++v)
+            mS.levels[v] = mS.vars[v].domain;
+        return true;
+    }
+
+    /// Most-constrained role first, forward checking over all-different and
+    /// the pass-line tables.
+    bool searchPruned(int depth)
+    {
+        const std::size_t n = mS.vars.size();
+        if (depth == int(n))
+            return true;
+        const Mask *cur = &mS.levels[depth * n];
+        Mask *next = &mS.levels[(depth + 1) * n];
+        int best = -1;
+        for (std::size_t v = 0; v < n; ++v) {
+            if (mS.assigned[v] >= 0)
+                continue;
+            if (best < 0)
+                best = int(v);
+            const int pv = std::popcount(cur[v]);
+            const int pb = std::popcount(cur[best]);
+            if (pv < pb || (pv == pb && mS.vars[v].degree > mS.vars[best].degree))
+                best = int(v);
+        }
+        for (Mask d = cur[best]; d; d &= d - 1) {
+            const int r = std::countr_zero(d);
+            if (mStats)
+                ++mStats->nodes;
+            mS.assigned[best] = r;
+            bool ok = true;
+            for (std::size_t u = 0; u < n; ++u)
+                next[u] = mS.assigned[u] >= 0 ? cur[u] : cur[u] & ~bit(r);
+            for (const Binary &b : mS.binaries) {
+                if (b.a == best && mS.assigned[b.b] < 0)
+                    next[b.b] &= b.fromA[r];
+                else if (b.b == best && mS.assigned[b.a] < 0)
+                    next[b.a] &= b.fromB[r];
+            }
+            for (std::size_t u = 0; u < n && ok; ++u)
+                ok = mS.assigned[u] >= 0 || next[u];
+            if (ok && searchPruned(depth + 1))
+                return true;
+            mS.assigned[best] = -1;
+        }
+        return false;
+    }
+
+    /// Plain search: each Dependent condition waits for the depth at which
+    /// its last role is bound; those on roles bound earlier are checked now.
+    bool attachDependents()
+    {
+        const std::size_t n = mS.vars.size();
+        if (mS.attached.size() < n + 1)
+            mS.attached.resize(n + 1);
+        for (std::size_t d = 0; d <= n; ++d)
+            mS.attached[d].clear();
+        for (int i = mSet.assignmentEnd; i < mSet.dependentEnd; ++i) {
+            const CompiledCondition &c = mSet.conditions[i];
+            const int roleB = c.kind == Kind::Free ? c.roleA : c.roleB;
+            const int va = mS.varOfRole[c.roleA];
+            const int vb = mS.varOfRole[roleB];
+            if ((va < 0 && mRobotOfRole[c.roleA] < 0) || (vb < 0 && mRobotOfRole[roleB] < 0))
+                return false;
+            const int depth = std::max(va, vb); // vars are bound in their order
+            if (depth < 0) {
+                if (!dependentHolds(c, mWorld, mRobotOfRole[c.roleA], mRobotOfRole[roleB], mStats))
+                    return false;
+            } else {
+                mS.attached[depth].push_back(i);
+            }
+        }
+        return true;
+    }
+
+    bool searchPlain(int depth)
+    {
+        const int n = int(mS.vars.size());
+        if (depth == n)
+            return independentsHold();
+        Mask used = 0;
+        for (int v = 0; v < depth; ++v)
+            used |= bit(mS.assigned[v]);
+        for (Mask d = mS.vars[depth].domain & ~used; d; d &= d - 1) {
+            const int r = std::countr_zero(d);
+            if (mStats)
+                ++mStats->nodes;
+            mS.assigned[depth] = r;
+            bool ok = true;
+            for (int i : mS.attached[depth]) {
+                const CompiledCondition &c = mSet.conditions[i];
+                const int roleB = c.kind == Kind::Free ? c.roleA : c.roleB;
+                if (!dependentHolds(c, mWorld, robotOf(c.roleA), robotOf(roleB), mStats)) {
+                    ok = false;
+                    break;
+                }
+            }
+            if (ok && searchPlain(depth + 1))
+                return true;
+        }
+        mS.assigned[depth] = -1;
+        return false;
+    }
+
+    const ConditionSet &mSet;
+    const World &mWorld;
+    std::vector<int> &mRobotOfRole;
+    CheckStats *mStats;
+    Scratch &mS;
+};
+
+} // namespace
+
+bool ConsistencyChecker::check(const ConditionSet &set, const World &world, std::vector<int> &robotOfRole,
+                               CheckStats *stats) const
+{
+    return Search(set, world, robotOfRole, stats).run(mOptions.prune);
+}
+
+bool ConsistencyChecker::passLineFree(const World &w, int a, int b, double clearance2)
+{
+    const Vec2 &pa = w.ownPositions[a];
+    const Vec2 &pb = w.ownPositions[b];
+    for (const Vec2 &o : w.opponentPositions)
+        if (squaredDistanceToSegment(o, pa, pb) <= clearance2)
+            return false;
+    return true;
+}
+
+bool ConsistencyChecker::robotFree(const World &w, int robot, double radius2)
+{
+    const Vec2 &p = w.ownPositions[robot];
+    for (const Vec2 &o : w.opponentPositions)
+        if ((o - p).squaredNorm() <= radius2)
+            return false;
+    return true;
+}
+
+bool ConsistencyChecker::countHolds(const CompiledCondition &c, const World &w)
+{
+    const std::vector<int> &regions = c.kind == Kind::Opponents ? w.opponentRegions : w.ownRegions;
+    int n = 0;
+    for (int r : regions)
+        n += c.regions.contains(r);
+    return n >= c.min && (c.max < 0 || n <= c.max);
+}
+
+} // namespace sc

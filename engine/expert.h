@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "engine/action.h"
+#include "engine/beta22.h"
+#include "engine/outcome.h"
+
+#include <QString>
+
+#include <memory>
+#include <vector>
+
+namespace sc {
+
+struct Plan;
+struct CompiledPlan;
+class CoachMemory;
+
+/// One use of an expert record by a plan: which record, how often (the
+/// expert's value is the product of `uses` estimates).
+struct RecordUse
+{
+    QString key;
+    int uses = 0;
+};
+
+/// An expert assesses one aspect of a plan from the outcomes it has seen
+/// (paper §4.2) and learns from new outcomes. Its table lives in the coach
+/// memory under name().
+class Expert
+{
+public:
+    virtual ~Expert() = default;
+
+    virtual QString name() const = 0;
+    /// The records the expert reads for @p plan.
+    virtual std::vector<RecordUse> recordsFor(const Plan &plan, const CompiledPlan &compiled) const = 0;
+    /// The product of the Beta 2-2 modes of recordsFor(); 1 when there are none.
+    double assess(const Plan &plan, const CompiledPlan &compiled, const CoachMemory &memory, Factors factors) const;
+    /// Counts the outcome into the expert's table.
+    virtual void learn(const Plan &plan, const Outcome &outcome, CoachMemory &memory) const = 0;
+};
+
+/// Dribble, Pass and Goalshot: every action of the kind shares one record,
+/// keyed by the kind's name (contract §5, version 1).
+class ActionExpert final : public Expert
+{
+public:
+    explicit ActionExpert(ActionKind kind) : mKind(kind) {}
+
+    QString name() const override { return actionKindName(mKind); }
+    ActionKind kind() const { return mKind; }
+    std::vector<RecordUse> recordsFor(const Plan &plan, const CompiledPlan &compiled) const override;
+    void learn(const Plan &plan, const Outcome &outcome, CoachMemory &memory) const override;
+
+private:
+    ActionKind mKind;
+};
+
+/// The Standard expert rates the plan as a whole, keyed by its name.
+class StandardExpert final : public Expert
+{
+public:
+    QString name() const override { return QStringLiteral("standard"); }
+    std::vector<RecordUse> recordsFor(const Plan &plan, const CompiledPlan &compiled) const override;
+    void learn(const Plan &plan, const Outcome &outcome, CoachMemory &memory) const override;
+};
+
+/// The four experts of the paper, in the order the reports list them:
+/// dribble, pass, goalshot, standard.
+std::vector<std::unique_ptr<Expert>> makeStandardExperts();
+
+/// Applies @p outcome to @p memory through every expert: what `coach learn`
+/// and the executor both do.
+void learnOutcome(const std::vector<std::unique_ptr<Expert>> &experts, const Plan &plan, const Outcome &outcome,
+                  CoachMemory &memory);
+
+} // namespace sc
