@@ -1,1 +1,4 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
+if(SC_BUILD_GUI)
+    add_subdirectory(strategist)
+endif()

@@ -13,3 +13,8 @@ function(sc_add_test name)
 endfunction()
 
 sc_add_test(tst_regions SOURCES tst_regions.cpp LIBS sc::engine)
+if(SC_BUILD_GUI AND TARGET sc::editor)
+    sc_add_test(tst_editor_browser SOURCES tst_editor_browser.cpp LIBS sc::editor)
+endif()
+sc_add_test(tst_consistency SOURCES tst_consistency.cpp testplans.h LIBS sc::engine)
+sc_add_test(tst_coach SOURCES tst_coach.cpp testplans.h LIBS sc::engine)

@@ -1,0 +1,10 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+qt_add_executable(strategist WIN32 MACOSX_BUNDLE main.cpp)
+target_link_libraries(strategist PRIVATE sc::editor sc::warnings)
+target_compile_definitions(strategist PRIVATE SC_VERSION="${PROJECT_VERSION}")
+
+install(TARGETS strategist
+    BUNDLE DESTINATION .
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/resources/strategist.desktop
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)

@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The Strategist: draw offensive plays on the 8x10 board.
+#include "ui/editor/mainwindow.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QTimer>
+
+int main(int argc, char *argv[])
+{
+    QApplication app(argc, argv);
+    QApplication::setApplicationName(QStringLiteral("strategist"));
+    QApplication::setApplicationDisplayName(QStringLiteral("Strategist"));
+    QApplication::setOrganizationName(QStringLiteral("strategist-coach"));
+    QApplication::setApplicationVersion(QStringLiteral(SC_VERSION));
+    QApplication::setDesktopFileName(QStringLiteral("strategist"));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(
+        QApplication::translate("main", "Draw robot-soccer plays on a tactics board."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument(QStringLiteral("planbase"),
+                                 QApplication::translate("main", "Planbases to open."),
+                                 QStringLiteral("[planbase...]"));
+    parser.process(app);
+
+    sc::MainWindow window;
+    window.show();
+    window.openFiles(parser.positionalArguments());
+    return app.exec();
+}

@@ -1,0 +1,20 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "engine/action.h"
+#include "engine/condition.h"
+
+#include <QString>
+
+namespace sc {
+
+/// One-line, coach-readable descriptions of plan elements, used by the tree,
+/// the element lists and the undo history ("ballcarrier A in 23 24 33").
+QString describeCondition(const Condition &condition);
+QString describeAction(const Action &action);
+
+/// Human name of a condition or action kind ("pass line free", "goal shot").
+QString conditionTitle(const Condition &condition);
+QString actionTitle(ActionKind kind);
+
+} // namespace sc

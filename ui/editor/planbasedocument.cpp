@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/editor/planbasedocument.h"
+
+#include <QFileInfo>
+#include <QUndoStack>
+
+// The readers and writers arrive from a parallel work stream; until they do
+// the editor is a browser of planbases built in code.
+#if __has_include("engine/planbasereader.h")
+#include "engine/planbasereader.h"
+#define SC_HAVE_READER 1
+#endif
+#if __has_include("engine/planbasewriter.h") && __has_include("engine/savefile.h")
+#include "engine/planbasewriter.h"
+#include "engine/savefile.h"
+#define SC_HAVE_WRITER 1
+#endif
+
+namespace sc {
+
+PlanbaseDocument::PlanbaseDocument(Planbase planbase, const QString &fileName, QObject *parent)
+    : QObject(parent), mPlanbase(std::move(planbase)), mFileName(fileName),
+      mUndoStack(new QUndoStack(this))
+{
+    connect(mUndoStack, &QUndoStack::cleanChanged, this,
+            [this](bool clean) { emit modifiedChanged(!clean); });
+}
+
+PlanbaseDocument::~PlanbaseDocument() = default;
+
+std::unique_ptr<PlanbaseDocument> PlanbaseDocument::load(const QString &fileName,
+                                                         Diagnostics *diagnostics)
+{
+#ifdef SC_HAVE_READER
+    PlanbaseReadResult result = readPlanbaseFile(fileName);
+    if (diagnostics)
+        *diagnostics = result.diagnostics;
+    if (!result.planbase)
+        return nullptr;
+    return std::make_unique<PlanbaseDocument>(std::move(*result.planbase), fileName);
+#else
+    if (diagnostics)
+        *diagnostics = {Diagnostic{fileName, 0, 0, tr("this build has no planbase reader")}};
+    return nullptr;
+#endif
+}
+
+void PlanbaseDocument::setFileName(const QString &fileName)
+{
+    if (fileName == mFileName)
+        return;
+    mFileName = fileName;
+    emit fileNameChanged(fileName);
+}
+
+QString PlanbaseDocument::displayName() const
+{
+    if (!mPlanbase.name.isEmpty())
+        return mPlanbase.name;
+    if (!mFileName.isEmpty())
+        return QFileInfo(mFileName).fileName();
+    return tr("Untitled");
+}
+
+bool PlanbaseDocument::isModified() const
+{
+    return !mUndoStack->isClean();
+}
+
+QByteArray PlanbaseDocument::toXml() const
+{
+#ifdef SC_HAVE_WRITER
+    return writePlanbase(mPlanbase);
+#else
+    return {};
+#endif
+}
+
+bool PlanbaseDocument::save(const QString &fileName, QString *error)
+{
+#ifdef SC_HAVE_WRITER
+    if (!writeFileAtomically(fileName, toXml(), error))
+        return false;
+    setFileName(fileName);
+    mUndoStack->setClean();
+    return true;
+#else
+    Q_UNUSED(fileName);
+    if (error)
+        *error = tr("this build has no planbase writer");
+    return false;
+#endif
+}
+
+void PlanbaseDocument::insertPlan(int index, Plan plan)
+{
+    mPlanbase.plans.insert(mPlanbase.plans.begin() + index, std::move(plan));
+    emit planAdded(index);
+    emit changed();
+}
+
+Plan PlanbaseDocument::takePlan(int index)
+{
+    Plan plan = std::move(mPlanbase.plans.at(index));
+    mPlanbase.plans.erase(mPlanbase.plans.begin() + index);
+    emit planRemoved(index);
+    emit changed();
+    return plan;
+}
+
+void PlanbaseDocument::setPlan(int index, Plan plan)
+{
+    mPlanbase.plans.at(index) = std::move(plan);
+    emit planChanged(index);
+    emit changed();
+}
+
+void PlanbaseDocument::movePlan(int from, int to)
+{
+    if (from == to)
+        return;
+    Plan plan = std::move(mPlanbase.plans.at(from));
+    mPlanbase.plans.erase(mPlanbase.plans.begin() + from);
+    mPlanbase.plans.insert(mPlanbase.plans.begin() + to, std::move(plan));
+    emit planMoved(from, to);
+    emit changed();
+}
+
+void PlanbaseDocument::setCondition(const ElementPath &path, Condition condition)
+{
+    Plan &plan = mPlanbase.plans.at(path.plan);
+    auto &list = path.variant >= 0 ? plan.variants.at(path.variant).conditions
+                                   : plan.steps.at(path.step).conditions;
+    list.at(path.condition) = std::move(condition);
+    emit elementChanged(path);
+    emit changed();
+}
+
+void PlanbaseDocument::setAction(const ElementPath &path, Action action)
+{
+    mPlanbase.plans.at(path.plan).steps.at(path.step).actions.at(path.action) = std::move(action);
+    emit elementChanged(path);
+    emit changed();
+}
+
+void PlanbaseDocument::setProperties(const QString &name, const QString &description)
+{
+    mPlanbase.name = name;
+    mPlanbase.description = description;
+    emit propertiesChanged();
+    emit changed();
+}
+
+} // namespace sc

@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/editor/planbasetree.h"
+
+#include "ui/editor/documentmanager.h"
+#include "ui/editor/planbasedocument.h"
+
+#include <QHeaderView>
+
+namespace sc {
+
+namespace {
+
+QTreeWidgetItem *makeItem(PlanbaseTree::Kind kind, const QString &text, const ElementPath &path)
+{
+    auto *item = new QTreeWidgetItem({text});
+    item->setData(0, PlanbaseTree::KindRole, kind);
+    item->setData(0, PlanbaseTree::PlanRole, path.plan);
+    item->setData(0, PlanbaseTree::VariantRole, path.variant);
+    item->setData(0, PlanbaseTree::StepRole, path.step);
+    return item;
+}
+
+} // namespace
+
+PlanbaseTree::PlanbaseTree(DocumentManager *manager, QWidget *parent)
+    : QTreeWidget(parent), mManager(manager)
+{
+    setObjectName(QStringLiteral("planbaseTree"));
+    setHeaderHidden(true);
+    setSelectionMode(QAbstractItemView::SingleSelection);
+    setUniformRowHeights(true);
+    for (int i = 0; i < manager->documentCount(); ++i)
+        addDocument(manager->document(i));
+    connect(manager, &DocumentManager::documentAdded, this, &PlanbaseTree::addDocument);
+    connect(manager, &DocumentManager::documentAboutToClose, this, &PlanbaseTree::removeDocument);
+    connect(manager, &DocumentManager::currentChanged, this, &PlanbaseTree::followCurrent);
+    connect(this, &QTreeWidget::itemSelectionChanged, this, &PlanbaseTree::selectionToCurrent);
+}
+
+QTreeWidgetItem *PlanbaseTree::itemFor(const PlanbaseDocument *document,
+                                       const ElementPath &path) const
+{
+    QTreeWidgetItem *item = topLevelItem(mManager->indexOf(document));
+    if (!item || path.plan < 0)
+        return item;
+    QTreeWidgetItem *planItem = item->child(path.plan);
+    if (!planItem || (path.variant < 0 && path.step < 0))
+        return planItem;
+    for (int i = 0; i < planItem->childCount(); ++i) {
+        const ElementPath childPath = pathOf(planItem->child(i));
+        if (childPath.variant == path.variant && childPath.step == path.step)
+            return planItem->child(i);
+    }
+    return planItem;
+}
+
+PlanbaseDocument *PlanbaseTree::documentOf(const QTreeWidgetItem *item) const
+{
+    while (item && item->parent())
+        item = item->parent();
+    const int index = item ? indexOfTopLevelItem(const_cast<QTreeWidgetItem *>(item)) : -1;
+    return index >= 0 && index < mManager->documentCount() ? mManager->document(index) : nullptr;
+}
+
+ElementPath PlanbaseTree::pathOf(const QTreeWidgetItem *item)
+{
+    if (!item)
+        return {};
+    ElementPath path;
+    path.plan = item->data(0, PlanRole).toInt();
+    path.variant = item->data(0, VariantRole).toInt();
+    path.step = item->data(0, StepRole).toInt();
+    return path;
+}
+
+void PlanbaseTree::addDocument(PlanbaseDocument *document)
+{
+    auto *item = makeItem(DocumentItem, document->displayName(), {});
+    item->setToolTip(0, document->fileName());
+    // Documents are added at the end, matching the manager's order.
+    addTopLevelItem(item);
+    rebuild(document);
+    auto rebuildThis = [this, document] { rebuild(document); };
+    connect(document, &PlanbaseDocument::planAdded, this, rebuildThis);
+    connect(document, &PlanbaseDocument::planRemoved, this, rebuildThis);
+    connect(document, &PlanbaseDocument::planMoved, this, rebuildThis);
+    connect(document, &PlanbaseDocument::planChanged, this, rebuildThis);
+    connect(document, &PlanbaseDocument::propertiesChanged, this, rebuildThis);
+    connect(document, &PlanbaseDocument::fileNameChanged, this, rebuildThis);
+    connect(document, &PlanbaseDocument::modifiedChanged, this, rebuildThis);
+}
+
+void PlanbaseTree::removeDocument(PlanbaseDocument *document)
+{
+    disconnect(document, nullptr, this, nullptr);
+    delete topLevelItem(mManager->indexOf(document));
+}
+
+void PlanbaseTree::rebuild(PlanbaseDocument *document)
+{
+    QTreeWidgetItem *docItem = topLevelItem(mManager->indexOf(document));
+    if (!docItem)
+        return;
+    mSyncing = true;
+    QList<bool> expanded;
+    for (int i = 0; i < docItem->childCount(); ++i)
+        expanded.append(docItem->child(i)->isExpanded());
+    qDeleteAll(docItem->takeChildren());
+    docItem->setText(0, document->displayName() +
+                            (document->isModified() ? QStringLiteral(" *") : QString()));
+    docItem->setToolTip(0, document->fileName());
+    for (int p = 0; p < document->planCount(); ++p) {
+        const Plan &plan = document->plan(p);
+        auto *planItem = makeItem(PlanItem, plan.name, ElementPath::ofPlan(p));
+        planItem->setToolTip(0, plan.description);
+        docItem->addChild(planItem);
+        fillPlan(planItem, plan, p);
+        planItem->setExpanded(p < expanded.size() ? expanded[p] : true);
+    }
+    docItem->setExpanded(true);
+    mSyncing = false;
+    if (document == mManager->currentDocument())
+        followCurrent();
+}
+
+void PlanbaseTree::fillPlan(QTreeWidgetItem *planItem, const Plan &plan, int planIndex)
+{
+    for (int v = 0; v < int(plan.variants.size()); ++v)
+        planItem->addChild(makeItem(VariantItem, tr("Variant %1").arg(v + 1),
+                                    ElementPath::ofVariant(planIndex, v)));
+    for (int s = 0; s < int(plan.steps.size()); ++s)
+        planItem->addChild(
+            makeItem(StepItem, tr("Step %1").arg(s + 1), ElementPath::ofStep(planIndex, s)));
+}
+
+void PlanbaseTree::followCurrent()
+{
+    PlanbaseDocument *document = mManager->currentDocument();
+    ElementPath path = mManager->currentPath();
+    // Conditions and actions live in the element list; the tree shows their owner.
+    path.condition = -1;
+    path.action = -1;
+    QTreeWidgetItem *item = document ? itemFor(document, path) : nullptr;
+    if (item == currentItem() && (!item || item->isSelected()))
+        return;
+    mSyncing = true;
+    setCurrentItem(item);
+    if (item)
+        scrollToItem(item);
+    mSyncing = false;
+}
+
+void PlanbaseTree::selectionToCurrent()
+{
+    if (mSyncing)
+        return;
+    const QList<QTreeWidgetItem *> selected = selectedItems();
+    if (selected.isEmpty())
+        return;
+    QTreeWidgetItem *item = selected.first();
+    PlanbaseDocument *document = documentOf(item);
+    const ElementPath path = pathOf(item);
+    const ElementPath current = mManager->currentPath();
+    // Keep a selected condition or action if the coach re-clicks its owner.
+    if (document == mManager->currentDocument() && current.plan == path.plan &&
+        current.variant == path.variant && current.step == path.step)
+        return;
+    mManager->setCurrent(document, path);
+}
+
+} // namespace sc

@@ -1,0 +1,146 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/editor/problemspanel.h"
+
+#include "ui/editor/documentmanager.h"
+#include "ui/editor/elementpathdata.h"
+#include "ui/editor/planbasedocument.h"
+
+#include <QFileInfo>
+#include <QTimer>
+
+#if __has_include("engine/planbasevalidator.h")
+#include "engine/planbasevalidator.h"
+#define SC_HAVE_VALIDATOR 1
+#endif
+
+namespace sc {
+
+namespace {
+
+enum Role
+{
+    DocumentRole = Qt::UserRole + 1,
+    PathRole
+};
+
+} // namespace
+
+ProblemsPanel::ProblemsPanel(DocumentManager *manager, QWidget *parent)
+    : QTreeWidget(parent), mManager(manager)
+{
+    setObjectName(QStringLiteral("problemsPanel"));
+    setHeaderHidden(true);
+    setRootIsDecorated(true);
+    setWordWrap(true);
+    for (int i = 0; i < manager->documentCount(); ++i)
+        watch(manager->document(i));
+    connect(manager, &DocumentManager::documentAdded, this, &ProblemsPanel::watch);
+    connect(manager, &DocumentManager::documentAboutToClose, this, &ProblemsPanel::forget);
+    connect(this, &QTreeWidget::itemActivated, this, &ProblemsPanel::activate);
+    connect(this, &QTreeWidget::itemClicked, this, &ProblemsPanel::activate);
+}
+
+void ProblemsPanel::addLoadDiagnostics(const QString &fileName, const Diagnostics &diagnostics)
+{
+    if (!mLoadRoot) {
+        mLoadRoot = new QTreeWidgetItem(this, {tr("Files that could not be opened")});
+        mLoadRoot->setIcon(0, style()->standardIcon(QStyle::SP_MessageBoxCritical));
+    }
+    auto *fileItem = new QTreeWidgetItem(mLoadRoot, {QFileInfo(fileName).fileName()});
+    fileItem->setToolTip(0, fileName);
+    for (const Diagnostic &d : diagnostics) {
+        auto *item = new QTreeWidgetItem(fileItem, {d.toString()});
+        item->setToolTip(0, d.toString());
+    }
+    expandAll();
+    emitCount();
+}
+
+void ProblemsPanel::clearLoadDiagnostics()
+{
+    delete mLoadRoot;
+    mLoadRoot = nullptr;
+    emitCount();
+}
+
+int ProblemsPanel::problemCount() const
+{
+    int count = 0;
+    for (int i = 0; i < topLevelItemCount(); ++i) {
+        QTreeWidgetItem *group = topLevelItem(i);
+        if (group == mLoadRoot) {
+            for (int f = 0; f < group->childCount(); ++f)
+                count += group->child(f)->childCount();
+        } else {
+            count += group->childCount();
+        }
+    }
+    return count;
+}
+
+void ProblemsPanel::watch(PlanbaseDocument *document)
+{
+    auto *group = new QTreeWidgetItem(this, {document->displayName()});
+    group->setData(0, DocumentRole, QVariant::fromValue<QObject *>(document));
+    group->setHidden(true);
+    // Validation runs after the edit settles, not inside every drag event.
+    auto *timer = new QTimer(group->treeWidget());
+    timer->setSingleShot(true);
+    timer->setInterval(150);
+    timer->setObjectName(QStringLiteral("validationTimer"));
+    connect(timer, &QTimer::timeout, this, [this, document] { validate(document); });
+    connect(document, &PlanbaseDocument::changed, timer, qOverload<>(&QTimer::start));
+    connect(document, &QObject::destroyed, timer, &QObject::deleteLater);
+    validate(document);
+}
+
+void ProblemsPanel::forget(PlanbaseDocument *document)
+{
+    for (int i = 0; i < topLevelItemCount(); ++i)
+        if (topLevelItem(i)->data(0, DocumentRole).value<QObject *>() == document)
+            delete topLevelItem(i);
+    disconnect(document, nullptr, this, nullptr);
+    emitCount();
+}
+
+void ProblemsPanel::validate(PlanbaseDocument *document)
+{
+    QTreeWidgetItem *group = nullptr;
+    for (int i = 0; i < topLevelItemCount(); ++i)
+        if (topLevelItem(i)->data(0, DocumentRole).value<QObject *>() == document)
+            group = topLevelItem(i);
+    if (!group)
+        return;
+    qDeleteAll(group->takeChildren());
+#ifdef SC_HAVE_VALIDATOR
+    for (const ValidationIssue &issue : validatePlanbase(document->planbase())) {
+        auto *item = new QTreeWidgetItem(group, {issue.message});
+        item->setIcon(0, style()->standardIcon(QStyle::SP_MessageBoxWarning));
+        item->setData(0, DocumentRole, QVariant::fromValue<QObject *>(document));
+        item->setData(0, PathRole, elementPathToVariant(issue.path));
+        item->setToolTip(0, tr("Click to select the element at fault"));
+    }
+#endif
+    group->setText(
+        0,
+        tr("%1 \u2014 %n problem(s)", nullptr, group->childCount()).arg(document->displayName()));
+    group->setHidden(group->childCount() == 0);
+    group->setExpanded(true);
+    emitCount();
+}
+
+void ProblemsPanel::activate(QTreeWidgetItem *item)
+{
+    auto *document =
+        qobject_cast<PlanbaseDocument *>(item->data(0, DocumentRole).value<QObject *>());
+    if (!document || !item->parent())
+        return;
+    mManager->setCurrent(document, elementPathFromVariant(item->data(0, PathRole)));
+}
+
+void ProblemsPanel::emitCount()
+{
+    emit problemCountChanged(problemCount());
+}
+
+} // namespace sc
