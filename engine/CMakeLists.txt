@@ -9,6 +9,7 @@ add_library(sc_engine STATIC
     consistency.cpp consistency.h
     condition.cpp condition.h
     diagnostic.cpp diagnostic.h
+    executor.cpp executor.h
     expert.cpp expert.h
     field.cpp field.h
     memory.cpp memory.h

@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "engine/executor.h"
+
+namespace sc {
+
+bool GoalOpportunityRule::holds(const World &world) const
+{
+    if (!enabled || world.ballCarrier < 0)
+        return false;
+    const Vec2 &shooter = world.ownPositions[world.ballCarrier];
+    const Vec2 goal = world.field.opponentGoal();
+    if ((shooter - goal).squaredNorm() > range * range)
+        return false;
+    const double half = world.field.goalWidth / 2 * 0.9; // aim inside the posts
+    const double clearance2 = clearance * clearance;
+    for (int i = 0; i < lanes; ++i) {
+        const double t = lanes > 1 ? double(i) / (lanes - 1) : 0.5;
+        const Vec2 target(goal.x(), -half + 2 * half * t);
+        bool free = true;
+        for (const Vec2 &o : world.opponentPositions) {
+            if (squaredDistanceToSegment(o, shooter, target) <= clearance2) {
+                free = false;
+                break;
+            }
+        }
+        if (free)
+            return true;
+    }
+    return false;
+}
+
+Executor::Executor(Coach &coach, ApplicablePlan selected, GoalOpportunityRule rule)
+    : mCoach(coach), mSelected(std::move(selected)), mRule(rule)
+{
+    mSelected.robotOfRole.resize(mCoach.compiled(mSelected.plan).roles.size(), -1);
+}
+
+int Executor::stepCount() const
+{
+    return int(mCoach.planbase().plans[mSelected.plan].steps.size());
+}
+
+bool Executor::currentStepShoots() const
+{
+    for (const Action &a : mCoach.planbase().plans[mSelected.plan].steps[mStep - 1].actions)
+        if (actionKind(a) == ActionKind::Goalshot)
+            return true;
+    return false;
+}
+
+Executor::Event Executor::feed(const Situation &situation)
+{
+    return feed(mCoach.prepare(situation));
+}
+
+Executor::Event Executor::feed(const World &world)
+{
+    if (isFinished())
+        return Event::None;
+    if (!currentStepShoots() && mRule.holds(world))
+        return finish(Outcome::goalOpportunity(mStep), Event::GoalOpportunity);
+    if (mStep >= stepCount())
+        return Event::None; // the last step runs until completed() or a failure
+    const CompiledPlan &cp = mCoach.compiled(mSelected.plan);
+    const ConditionSet &ballPart = cp.stepBallCarrierParts[mStep];
+    mScratch = mSelected.robotOfRole;
+    if (!ballPart.isEmpty() && !mChecker.check(ballPart, world, mScratch))
+        return Event::None; // the ball carrier is not there yet
+    mScratch = mSelected.robotOfRole;
+    if (mChecker.check(cp.steps[mStep], world, mScratch)) {
+        mSelected.robotOfRole = mScratch;
+        ++mStep;
+        return Event::Advanced;
+    }
+    if (ballPart.isEmpty())
+        return Event::None;
+    return finish(Outcome::aborted(mStep), Event::Aborted);
+}
+
+Executor::Event Executor::actionFailed(int action)
+{
+    if (isFinished())
+        return Event::None;
+    return finish(Outcome::failed(mStep, action), Event::Failed);
+}
+
+Executor::Event Executor::completed()
+{
+    if (isFinished() || mStep < stepCount())
+        return Event::None;
+    return finish(Outcome::success(), Event::Succeeded);
+}
+
+Executor::Event Executor::abort()
+{
+    if (isFinished())
+        return Event::None;
+    // The current step was under way but not complete.
+    return finish(Outcome::aborted(mStep - 1), Event::Aborted);
+}
+
+Executor::Event Executor::finish(Outcome outcome, Event event)
+{
+    mOutcome = outcome;
+    mCoach.learn(mSelected.plan, outcome);
+    return event;
+}
+
+} // namespace sc

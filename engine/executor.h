@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "engine/coach.h"
+#include "engine/outcome.h"
+
+#include <optional>
+
+namespace sc {
+
+/// When a chance to score has arisen: the ball carrier is within `range`
+/// of the opponent goal centre and at least one of `lanes` shooting lanes,
+/// from the ball carrier to points spread across the goal mouth, has no
+/// opponent centre within `clearance` of it.
+struct GoalOpportunityRule
+{
+    bool enabled = true;
+    double range = 3000;    ///< mm
+    double clearance = 150; ///< mm: robot radius (90) plus ball radius (21) plus margin
+    int lanes = 7;
+
+    bool holds(const World &world) const;
+};
+
+/// Executes a selected plan step by step (paper §4.3), fed with successive
+/// situations by the agent software, and reports how it ended to the
+/// experts exactly as `coach learn` does.
+///
+/// - It moves to step k+1 when step k+1's ball-carrier conditions hold and
+///   so do its other conditions (binding any roles the step introduces).
+/// - It aborts when step k+1's ball-carrier conditions hold but its other
+///   conditions do not: the ball carrier does not wait for the others.
+///   A step with no `ballcarrier` condition is entered once all its
+///   conditions hold and never aborts the plan.
+/// - It stops with a goal opportunity when GoalOpportunityRule holds while
+///   the current step has no goalshot of its own.
+/// - The agent reports a failed action (actionFailed) and the completion of
+///   the last step (completed()).
+class Executor
+{
+public:
+    enum class Event { None, Advanced, Aborted, GoalOpportunity, Failed, Succeeded };
+
+    /// Starts at step 1. @p coach learns the outcome when the plan ends and
+    /// must outlive the executor.
+    Executor(Coach &coach, ApplicablePlan selected, GoalOpportunityRule rule = {});
+
+    Event feed(const Situation &situation);
+    Event feed(const World &world);
+    /// Action @p action (1-based) of the current step failed.
+    Event actionFailed(int action);
+    /// The actions of the current step are done; ends the plan with success
+    /// when it is the last step, otherwise changes nothing.
+    Event completed();
+    /// Ends the plan now as aborted after the last completed step (for
+    /// time-outs and interruptions decided by the agent).
+    Event abort();
+
+    int plan() const { return mSelected.plan; }
+    int currentStep() const { return mStep; } ///< 1-based
+    int stepCount() const;
+    bool isFinished() const { return mOutcome.has_value(); }
+    const std::optional<Outcome> &outcome() const { return mOutcome; }
+    const std::vector<int> &robotOfRole() const { return mSelected.robotOfRole; }
+    Binding binding(const World &world) const { return mCoach.bindingOf(mSelected, world); }
+
+private:
+    Event finish(Outcome outcome, Event event);
+    bool currentStepShoots() const;
+
+    Coach &mCoach;
+    ApplicablePlan mSelected;
+    GoalOpportunityRule mRule;
+    ConsistencyChecker mChecker;
+    int mStep = 1;
+    std::optional<Outcome> mOutcome;
+    std::vector<int> mScratch;
+};
+
+} // namespace sc
