@@ -57,24 +57,27 @@ Executor::Event Executor::feed(const World &world)
 {
     if (isFinished())
         return Event::None;
+    // Moving on comes first: the step the ball carrier has reached decides
+    // whether a chance to score is the plan's own goalshot or an opportunity.
+    if (mStep < stepCount()) {
+        const CompiledPlan &cp = mCoach.compiled(mSelected.plan);
+        const ConditionSet &ballPart = cp.stepBallCarrierParts[mStep];
+        mScratch = mSelected.robotOfRole;
+        const bool ballThere = ballPart.isEmpty() || mChecker.check(ballPart, world, mScratch);
+        if (ballThere) {
+            mScratch = mSelected.robotOfRole;
+            if (mChecker.check(cp.steps[mStep], world, mScratch)) {
+                mSelected.robotOfRole = mScratch;
+                ++mStep;
+                return Event::Advanced;
+            }
+            if (!ballPart.isEmpty())
+                return finish(Outcome::aborted(mStep), Event::Aborted);
+        }
+    }
     if (!currentStepShoots() && mRule.holds(world))
         return finish(Outcome::goalOpportunity(mStep), Event::GoalOpportunity);
-    if (mStep >= stepCount())
-        return Event::None; // the last step runs until completed() or a failure
-    const CompiledPlan &cp = mCoach.compiled(mSelected.plan);
-    const ConditionSet &ballPart = cp.stepBallCarrierParts[mStep];
-    mScratch = mSelected.robotOfRole;
-    if (!ballPart.isEmpty() && !mChecker.check(ballPart, world, mScratch))
-        return Event::None; // the ball carrier is not there yet
-    mScratch = mSelected.robotOfRole;
-    if (mChecker.check(cp.steps[mStep], world, mScratch)) {
-        mSelected.robotOfRole = mScratch;
-        ++mStep;
-        return Event::Advanced;
-    }
-    if (ballPart.isEmpty())
-        return Event::None;
-    return finish(Outcome::aborted(mStep), Event::Aborted);
+    return Event::None;
 }
 
 Executor::Event Executor::actionFailed(int action)

@@ -18,3 +18,13 @@ if(SC_BUILD_GUI AND TARGET sc::editor)
 endif()
 sc_add_test(tst_consistency SOURCES tst_consistency.cpp testplans.h LIBS sc::engine)
 sc_add_test(tst_coach SOURCES tst_coach.cpp testplans.h LIBS sc::engine)
+sc_add_test(tst_executor SOURCES tst_executor.cpp testplans.h LIBS sc::engine)
+
+# Synthetic planbases for benchmarks (scripts/bench.sh) and tests.
+qt_add_executable(sc-planbasegen bench/planbasegen.cpp)
+set_target_properties(sc-planbasegen PROPERTIES MACOSX_BUNDLE OFF)
+target_link_libraries(sc-planbasegen PRIVATE sc::engine sc::warnings)
+
+sc_add_test(tst_cli SOURCES tst_cli.cpp)
+target_compile_definitions(tst_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
+add_dependencies(tst_cli coach)
