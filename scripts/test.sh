@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Build everything with tests (Release) and run the whole suite through
+# ctest under the offscreen platform:  scripts/test.sh [CTEST_ARGS...]
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
+
+sc_install_dependencies
+build="$SC_ROOT/build/test"
+sc_configure "$build" -DBUILD_TESTING=ON
+cmake --build "$build"
+export QT_QPA_PLATFORM=offscreen
+ctest --test-dir "$build" --output-on-failure "$@"
