@@ -12,13 +12,25 @@ add_library(sc_engine STATIC
     executor.cpp executor.h
     expert.cpp expert.h
     field.cpp field.h
+    fieldio.cpp fieldio.h
     memory.cpp memory.h
+    memoryio.cpp memoryio.h
+    messagetext.cpp messagetext.h
+    opponentprofile.cpp opponentprofile.h
     outcome.cpp outcome.h
     planbase.cpp planbase.h
+    planbasereader.cpp planbasereader.h
+    planbasevalidator.cpp planbasevalidator.h
+    planbasewriter.cpp planbasewriter.h
     regionset.cpp regionset.h
     rng.cpp rng.h
+    savefile.cpp savefile.h
     situation.cpp situation.h
+    situationio.cpp situationio.h
     world.cpp world.h
+    xmldocumentreader.cpp xmldocumentreader.h
+    xmldocumentwriter.cpp xmldocumentwriter.h
+    xmlsource.cpp xmlsource.h
 )
 add_library(sc::engine ALIAS sc_engine)
 target_include_directories(sc_engine PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "engine/fieldio.h"
+
+#include "engine/messagetext.h"
+#include "engine/xmldocumentreader.h"
+#include "engine/xmldocumentwriter.h"
+
+namespace sc {
+
+namespace {
+
+struct FieldAttribute
+{
+    QStringView name;
+    double Field::*member;
+    bool required;
+};
+
+// In the order they are written.
+constexpr FieldAttribute kAttributes[] = {
+    {u"length", &Field::length, true},
+    {u"width", &Field::width, true},
+    {u"goal-width", &Field::goalWidth, false},
+    {u"goal-depth", &Field::goalDepth, false},
+    {u"defense-depth", &Field::defenseDepth, false},
+    {u"defense-width", &Field::defenseWidth, false},
+    {u"center-radius", &Field::centerRadius, false},
+};
+
+} // namespace
+
+Field readFieldElement(XmlDocumentReader &reader)
+{
+    using Presence = XmlDocumentReader::Presence;
+    reader.checkAttributes({u"length", u"width", u"goal-width", u"goal-depth", u"defense-depth",
+                            u"defense-width", u"center-radius"});
+    Field field;
+    for (const FieldAttribute &a : kAttributes) {
+        double value = 0;
+        if (!reader.readNumber(a.name, &value,
+                               a.required ? Presence::Required : Presence::Optional))
+            continue;
+        if (value <= 0) {
+            reader.error(QStringLiteral("attribute %1 on <field>: expected a size > 0, got %2")
+                             .arg(quoted(a.name), XmlDocumentWriter::formatNumber(value)));
+            continue;
+        }
+        field.*a.member = value;
+    }
+    reader.readEmptyElement();
+    return field;
+}
+
+void writeFieldElement(XmlDocumentWriter &writer, const Field &field)
+{
+    static const Field kDefault;
+    writer.emptyElement(QStringLiteral("field"));
+    for (const FieldAttribute &a : kAttributes) {
+        if (a.required || field.*a.member != kDefault.*a.member)
+            writer.attribute(a.name.toString(), field.*a.member);
+    }
+}
+
+} // namespace sc

@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "engine/diagnostic.h"
+#include "engine/memory.h"
+
+#include <QByteArray>
+#include <QString>
+
+#include <optional>
+
+namespace sc {
+
+/// A coach memory, or (with any error) none and the diagnostics that say why.
+struct MemoryReadResult
+{
+    std::optional<CoachMemory> memory;
+    Diagnostics diagnostics;
+};
+
+/// Reads a `*.memory.xml` file (contract section 4). A file that does not
+/// exist is an empty memory, not an error; one that exists but cannot be
+/// read, or is corrupt, is an error. Diagnostics name @p path.
+MemoryReadResult readMemoryFile(const QString &path);
+/// Reads coach memory XML: `<coachmemory format="1">`, experts with unique
+/// names, records with unique keys and whole counts >= 0.
+MemoryReadResult readMemory(const QByteArray &data, const QString &fileName);
+/// The memory as canonical XML, experts and records sorted by name and key.
+QByteArray writeMemory(const CoachMemory &memory);
+
+} // namespace sc

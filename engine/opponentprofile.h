@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "engine/action.h"
+#include "engine/diagnostic.h"
+#include "engine/regionset.h"
+
+#include <QByteArray>
+#include <QString>
+
+#include <optional>
+#include <vector>
+
+namespace sc {
+
+/// A simulated opponent (contract section 7): how likely each kind of
+/// action is to succeed against it, by target region.
+struct OpponentProfile
+{
+    struct Rule
+    {
+        ActionKind kind = ActionKind::Pass;
+        std::optional<RegionSet> regions; ///< nullopt: every region
+        double success = 0.5;
+        bool operator==(const Rule &) const = default;
+    };
+
+    static constexpr double kDefaultSuccess = 0.5;
+
+    QString name;
+    std::vector<Rule> rules; ///< in document order
+
+    /// The success of the first rule, in document order, whose kind is
+    /// @p kind and whose regions (if any) contain @p targetRegion; 0.5 when
+    /// none matches. A move always succeeds (1).
+    double successFor(ActionKind kind, int targetRegion) const;
+    bool operator==(const OpponentProfile &) const = default;
+};
+
+/// A profile, or (with any error) none and the diagnostics that say why.
+struct OpponentReadResult
+{
+    std::optional<OpponentProfile> profile;
+    Diagnostics diagnostics;
+};
+
+/// Reads a `*.opponent.xml` file; diagnostics name @p path.
+OpponentReadResult readOpponentFile(const QString &path);
+/// Reads opponent XML: `<opponent [name]>` with `<rule kind [regions]
+/// success/>`, kind one of dribble, pass, goalshot and success in [0, 1].
+OpponentReadResult readOpponent(const QByteArray &data, const QString &fileName);
+/// The profile as canonical XML, rules in their order.
+QByteArray writeOpponent(const OpponentProfile &profile);
+
+} // namespace sc

@@ -1,0 +1,338 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "engine/planbasereader.h"
+
+#include "engine/fieldio.h"
+#include "engine/planbasevalidator.h"
+#include "engine/xmldocumentreader.h"
+
+#include <algorithm>
+
+namespace sc {
+
+namespace {
+
+using Presence = XmlDocumentReader::Presence;
+constexpr Presence kRequired = Presence::Required;
+constexpr Presence kOptional = Presence::Optional;
+
+using Location = XmlDocumentReader::Location;
+
+/// Where every element of the planbase is, in document order. Looked up
+/// (after one sort) only when the validator has found something.
+class SourceMap
+{
+public:
+    void add(const ElementPath &path, Location location) { mEntries.push_back({path, location}); }
+    void setRoot(Location location) { mRoot = location; }
+
+    /// The element at @p path, or the nearest enclosing one.
+    Location find(ElementPath path)
+    {
+        if (!mSorted) {
+            std::sort(mEntries.begin(), mEntries.end());
+            mSorted = true;
+        }
+        for (;;) {
+            const auto it = std::lower_bound(mEntries.begin(), mEntries.end(), Entry{path, {}});
+            if (it != mEntries.end() && it->path == path)
+                return it->location;
+            if (path.action >= 0 || path.condition >= 0)
+                path.action = path.condition = -1;
+            else if (path.step >= 0 || path.variant >= 0)
+                path.step = path.variant = -1;
+            else
+                return mRoot;
+        }
+    }
+
+private:
+    struct Entry
+    {
+        ElementPath path;
+        Location location;
+        bool operator<(const Entry &o) const { return path < o.path; }
+    };
+    std::vector<Entry> mEntries;
+    Location mRoot = 0;
+    bool mSorted = false;
+};
+
+/// Reading problems inside a plan would make the validator repeat them in
+/// other words (a role whose element was misspelt is "unbound"), so a plan
+/// with reading problems is not validated, and its name only if its start
+/// tag was fine.
+struct PlanHealth
+{
+    bool tagBad = false;
+    bool bad = false;
+};
+
+class PlanbaseParser
+{
+public:
+    explicit PlanbaseParser(XmlDocumentReader &reader) : r(reader) {}
+
+    void read();
+    void validate();
+    Planbase planbase;
+
+private:
+    void readPlan();
+    void readVariant(Plan &plan, int p);
+    void readStep(Plan &plan, int p);
+    std::optional<Condition> readCondition();
+    std::optional<Action> readAction();
+    void readDescription(QString *out, bool *seen);
+
+    XmlDocumentReader &r;
+    SourceMap mMap;
+    std::vector<PlanHealth> mHealth;
+};
+
+constexpr QStringView kConditionElements = u"ballcarrier, player, passlinefree, free, opponents, "
+                                           u"teammates";
+constexpr QStringView kActionElements = u"dribble, pass, goalshot, move";
+
+void PlanbaseParser::read()
+{
+    if (!r.readRootElement(u"planbase"))
+        return;
+    mMap.setRoot(r.location());
+    r.checkAttributes({u"name", u"format"});
+    r.readString(u"name", &planbase.name, kOptional);
+    r.checkFormat(Planbase::kFormat, kOptional);
+    bool description = false;
+    while (r.readNextChild()) {
+        const QStringView name = r.name();
+        if (name == u"plan") {
+            readPlan();
+        } else if (name == u"description") {
+            readDescription(&planbase.description, &description);
+        } else if (name == u"field") {
+            if (planbase.field)
+                r.repeatedElement();
+            else
+                planbase.field = readFieldElement(r);
+        } else {
+            r.unknownElement(u"description, field, plan");
+        }
+    }
+    r.finish();
+}
+
+void PlanbaseParser::readDescription(QString *out, bool *seen)
+{
+    if (*seen) {
+        r.repeatedElement();
+        return;
+    }
+    *seen = true;
+    r.checkAttributes({});
+    *out = r.readText();
+}
+
+void PlanbaseParser::readPlan()
+{
+    const int p = int(planbase.plans.size());
+    Plan &plan = planbase.plans.emplace_back();
+    PlanHealth &health = mHealth.emplace_back();
+    mMap.add(ElementPath::ofPlan(p), r.location());
+    const int errorsBefore = r.errorCount();
+    r.checkAttributes({u"name"});
+    r.readString(u"name", &plan.name, kRequired);
+    health.tagBad = r.errorCount() > errorsBefore;
+    bool description = false;
+    while (r.readNextChild()) {
+        const QStringView name = r.name();
+        if (name == u"variant")
+            readVariant(plan, p);
+        else if (name == u"step")
+            readStep(plan, p);
+        else if (name == u"description")
+            readDescription(&plan.description, &description);
+        else
+            r.unknownElement(u"description, variant, step");
+    }
+    health.bad = r.errorCount() > errorsBefore;
+}
+
+void PlanbaseParser::readVariant(Plan &plan, int p)
+{
+    const int v = int(plan.variants.size());
+    Variant &variant = plan.variants.emplace_back();
+    mMap.add(ElementPath::ofVariant(p, v), r.location());
+    r.checkAttributes({});
+    while (r.readNextChild()) {
+        const Location at = r.location();
+        if (auto c = readCondition()) {
+            mMap.add(ElementPath::ofVariantCondition(p, v, int(variant.conditions.size())), at);
+            variant.conditions.push_back(std::move(*c));
+        }
+    }
+}
+
+void PlanbaseParser::readStep(Plan &plan, int p)
+{
+    const int s = int(plan.steps.size());
+    Step &step = plan.steps.emplace_back();
+    mMap.add(ElementPath::ofStep(p, s), r.location());
+    r.checkAttributes({});
+    bool conditions = false;
+    bool actions = false;
+    while (r.readNextChild()) {
+        const QStringView name = r.name();
+        if (name == u"conditions" && !conditions) {
+            conditions = true;
+            r.checkAttributes({});
+            while (r.readNextChild()) {
+                const Location at = r.location();
+                if (auto c = readCondition()) {
+                    mMap.add(ElementPath::ofStepCondition(p, s, int(step.conditions.size())), at);
+                    step.conditions.push_back(std::move(*c));
+                }
+            }
+        } else if (name == u"actions" && !actions) {
+            actions = true;
+            r.checkAttributes({});
+            while (r.readNextChild()) {
+                const Location at = r.location();
+                if (auto a = readAction()) {
+                    mMap.add(ElementPath::ofAction(p, s, int(step.actions.size())), at);
+                    step.actions.push_back(std::move(*a));
+                }
+            }
+        } else if (name == u"conditions" || name == u"actions") {
+            r.repeatedElement();
+        } else {
+            r.unknownElement(u"conditions, actions");
+        }
+    }
+}
+
+std::optional<Condition> PlanbaseParser::readCondition()
+{
+    // Elements with bad attributes are kept (with defaults), so that the
+    // plan's shape stays what the file says.
+    const QStringView name = r.name();
+    std::optional<Condition> condition;
+    if (name == u"ballcarrier" || name == u"player") {
+        r.checkAttributes({u"role", u"regions"});
+        QString role;
+        RegionSet regions;
+        r.readString(u"role", &role, kRequired);
+        r.readRegions(u"regions", &regions, kRequired);
+        if (name == u"ballcarrier")
+            condition = BallCarrierCondition{role, regions};
+        else
+            condition = PlayerCondition{role, regions};
+    } else if (name == u"passlinefree") {
+        r.checkAttributes({u"from", u"to", u"clearance"});
+        PassLineFreeCondition c;
+        r.readString(u"from", &c.from, kRequired);
+        r.readString(u"to", &c.to, kRequired);
+        r.readNumber(u"clearance", &c.clearance, kOptional);
+        condition = c;
+    } else if (name == u"free") {
+        r.checkAttributes({u"role", u"radius"});
+        FreeCondition c;
+        r.readString(u"role", &c.role, kRequired);
+        r.readNumber(u"radius", &c.radius, kOptional);
+        condition = c;
+    } else if (name == u"opponents" || name == u"teammates") {
+        r.checkAttributes({u"regions", u"min", u"max"});
+        CountCondition c;
+        r.readRegions(u"regions", &c.regions, kRequired);
+        // Never negative in a document: -1 is how the model says "unbounded".
+        r.readInteger(u"min", &c.min, kOptional, 0);
+        r.readInteger(u"max", &c.max, kOptional, 0);
+        if (name == u"opponents")
+            condition = OpponentsCondition{c};
+        else
+            condition = TeammatesCondition{c};
+    } else {
+        r.unknownElement(kConditionElements);
+        return std::nullopt;
+    }
+    r.readEmptyElement();
+    return condition;
+}
+
+std::optional<Action> PlanbaseParser::readAction()
+{
+    const QStringView name = r.name();
+    std::optional<Action> action;
+    if (name == u"dribble" || name == u"move") {
+        r.checkAttributes({u"role", u"to"});
+        QString role;
+        int to = 0;
+        r.readString(u"role", &role, kRequired);
+        r.readInteger(u"to", &to, kRequired);
+        if (name == u"dribble")
+            action = DribbleAction{role, to};
+        else
+            action = MoveAction{role, to};
+    } else if (name == u"pass") {
+        r.checkAttributes({u"from", u"to"});
+        PassAction a;
+        r.readString(u"from", &a.from, kRequired);
+        r.readString(u"to", &a.to, kRequired);
+        action = a;
+    } else if (name == u"goalshot") {
+        r.checkAttributes({u"role"});
+        GoalshotAction a;
+        r.readString(u"role", &a.role, kRequired);
+        action = a;
+    } else {
+        r.unknownElement(kActionElements);
+        return std::nullopt;
+    }
+    r.readEmptyElement();
+    return action;
+}
+
+void PlanbaseParser::validate()
+{
+    std::vector<ValidationIssue> issues;
+    for (ValidationIssue &issue : validatePlanNames(planbase))
+        if (!mHealth[issue.path.plan].tagBad)
+            issues.push_back(std::move(issue));
+    for (int p = 0; p < int(planbase.plans.size()); ++p) {
+        if (mHealth[p].bad)
+            continue;
+        std::vector<ValidationIssue> plan = validatePlan(planbase, p);
+        std::move(plan.begin(), plan.end(), std::back_inserter(issues));
+    }
+    if (issues.empty())
+        return;
+    // Positions are cheapest to find in document order.
+    std::vector<std::pair<Location, const ValidationIssue *>> located;
+    located.reserve(issues.size());
+    for (const ValidationIssue &issue : issues)
+        located.emplace_back(mMap.find(issue.path), &issue);
+    std::stable_sort(located.begin(), located.end(),
+                     [](const auto &a, const auto &b) { return a.first < b.first; });
+    for (const auto &[location, issue] : located)
+        r.error(r.positionOf(location), issue->message);
+}
+
+} // namespace
+
+PlanbaseReadResult readPlanbase(const QByteArray &data, const QString &fileName)
+{
+    auto [planbase, diagnostics] =
+        readXmlDocument<Planbase>(data, fileName, [](XmlDocumentReader &reader) {
+            PlanbaseParser parser(reader);
+            parser.read();
+            if (!reader.hasStopped()) // else the model is incomplete
+                parser.validate();
+            return std::move(parser.planbase);
+        });
+    return {std::move(planbase), std::move(diagnostics)};
+}
+
+PlanbaseReadResult readPlanbaseFile(const QString &path)
+{
+    return readXmlFile<PlanbaseReadResult>(path, readPlanbase);
+}
+
+} // namespace sc

@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "engine/diagnostic.h"
+#include "engine/planbase.h"
+
+#include <QByteArray>
+#include <QString>
+
+#include <optional>
+
+namespace sc {
+
+/// A planbase, or why there is none: with any error, `planbase` is empty
+/// (nothing is half loaded) and `diagnostics` says, one line per problem,
+/// what is wrong where. Sorted by position; at most 100 plus a last
+/// "too many errors" line.
+struct PlanbaseReadResult
+{
+    std::optional<Planbase> planbase;
+    Diagnostics diagnostics;
+};
+
+/// Reads and validates a `*.planbase.xml` file; diagnostics name @p path.
+PlanbaseReadResult readPlanbaseFile(const QString &path);
+/// Reads and validates planbase XML; @p fileName is used in diagnostics.
+/// Checks everything the format says (contract section 2): well-formed
+/// UTF-8 or UTF-16 XML without a DTD, at most 32 MiB, only known elements
+/// and attributes with good values, then every rule of validatePlanbase().
+PlanbaseReadResult readPlanbase(const QByteArray &data, const QString &fileName);
+
+} // namespace sc

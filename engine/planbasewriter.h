@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "engine/planbase.h"
+
+#include <QByteArray>
+
+namespace sc {
+
+/// The planbase as canonical UTF-8 XML (contract section 2): elements and
+/// attributes in the contract's order, two-space indentation, defaults
+/// left out (clearance 200, radius 500, min 0, max unbounded, field sizes
+/// of the default field), regions in RegionSet's canonical text, numbers
+/// without trailing zeros. The same model always gives the same bytes, and
+/// readPlanbase() gives back an equal model.
+QByteArray writePlanbase(const Planbase &planbase);
+
+} // namespace sc
