@@ -25,6 +25,7 @@ add_library(sc_engine STATIC
     regionset.cpp regionset.h
     rng.cpp rng.h
     savefile.cpp savefile.h
+    simulator.cpp simulator.h
     situation.cpp situation.h
     situationio.cpp situationio.h
     world.cpp world.h

@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "commands.h"
+#include "inputs.h"
+#include "session.h"
+
+#include <QJsonArray>
+
+namespace sc::cli {
+
+namespace {
+
+int run(const Command &self, const QStringList &args, Io &io)
+{
+    QCommandLineParser parser;
+    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print the result as JSON."));
+    parser.addOption(json);
+    MemoryOptions memory;
+    memory.addTo(parser, true);
+    parser.addPositionalArgument(QStringLiteral("PLANBASE"), QStringLiteral("The planbase."));
+    parser.addPositionalArgument(QStringLiteral("SITUATION"), QStringLiteral("The situation."));
+    if (const int code = parseArguments(parser, self, args, io, 2, 2); code >= 0)
+        return code;
+    QString error;
+    const std::optional<Factors> factors = memory.factors(parser, &error);
+    if (!factors)
+        return usageError(self, error, io);
+    const QStringList pos = parser.positionalArguments();
+    const auto session = Session::open(pos[0], pos[1], parser.value(memory.memory), io);
+    if (!session)
+        return InvalidInput;
+    Coach &coach = *session->coach;
+    coach.setFactors(*factors);
+
+    const auto assessed = coach.assess(coach.applicable(session->world));
+    if (parser.isSet(json)) {
+        QJsonArray list;
+        for (const PlanAssessment &a : assessed) {
+            QJsonObject o = session->applicableJson(a.applicable);
+            QJsonObject experts;
+            for (std::size_t e = 0; e < coach.experts().size(); ++e)
+                experts.insert(coach.experts()[e]->name(), a.experts[e]);
+            o.insert(QStringLiteral("experts"), experts);
+            o.insert(QStringLiteral("score"), a.score);
+            o.insert(QStringLiteral("probability"), a.probability);
+            list.append(o);
+        }
+        printJson({{QStringLiteral("plans"), list}}, io);
+        return Done;
+    }
+    if (assessed.empty()) {
+        io.out << "no applicable plan\n";
+        return Done;
+    }
+    int width = 4;
+    for (const PlanAssessment &a : assessed)
+        width = std::max(width, int(session->planName(a.applicable).size()));
+    io.out << QStringLiteral("plan").leftJustified(width) << "  var";
+    for (const auto &e : coach.experts())
+        io.out << "  " << e->name().rightJustified(8);
+    io.out << "     score  probability  binding\n";
+    for (const PlanAssessment &a : assessed) {
+        io.out << session->planName(a.applicable).leftJustified(width) << "  " << QString::number(a.applicable.variant + 1).rightJustified(3);
+        for (double v : a.experts)
+            io.out << "  " << QString::number(v, 'f', 4).rightJustified(8);
+        io.out << "  " << QString::number(a.score, 'g', 4).rightJustified(8) << "  "
+               << QString::number(a.probability, 'f', 4).rightJustified(11) << "  "
+               << bindingText(coach.bindingOf(a.applicable, session->world)) << '\n';
+    }
+    return Done;
+}
+
+} // namespace
+
+Command assessCommand()
+{
+    Command c{QStringLiteral("assess"),
+              QStringLiteral("PLANBASE SITUATION [--memory M] [--success-factor F] [--failure-factor F] [--json]"),
+              QStringLiteral("Show the experts' values, scores and probabilities of the applicable plans."), {}};
+    c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
+    return c;
+}
+
+} // namespace sc::cli

@@ -1,0 +1,131 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "commands.h"
+#include "inputs.h"
+#include "session.h"
+
+#include <QFile>
+
+#include <algorithm>
+#include <chrono>
+#include <numeric>
+
+namespace sc::cli {
+
+namespace {
+
+/// Peak resident set size of this process in MiB, from /proc (0 elsewhere).
+double peakResidentMiB()
+{
+    QFile status(QStringLiteral("/proc/self/status"));
+    if (!status.open(QIODevice::ReadOnly))
+        return 0;
+    for (const QByteArray &line : status.readAll().split('\n'))
+        if (line.startsWith("VmHWM:"))
+            return line.mid(6).trimmed().split(' ').constFirst().toDouble() / 1024.0;
+    return 0;
+}
+
+double percentile(const std::vector<double> &sorted, double p)
+{
+    const std::size_t i = std::min(sorted.size() - 1, std::size_t(p * double(sorted.size() - 1) + 0.5));
+    return sorted[i];
+}
+
+int run(const Command &self, const QStringList &args, Io &io)
+{
+    QCommandLineParser parser;
+    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print the figures as JSON."));
+    const QCommandLineOption iterationsOption(QStringLiteral("iterations"),
+                                              QStringLiteral("Selection cycles to time (default 10000)."),
+                                              QStringLiteral("N"));
+    parser.addOption(json);
+    parser.addOption(iterationsOption);
+    MemoryOptions memory;
+    memory.addTo(parser, false);
+    parser.addPositionalArgument(QStringLiteral("PLANBASE"), QStringLiteral("The planbase."));
+    parser.addPositionalArgument(QStringLiteral("SITUATION"), QStringLiteral("The situation."));
+    if (const int code = parseArguments(parser, self, args, io, 2, 2); code >= 0)
+        return code;
+    qint64 iterations = 10000;
+    if (parser.isSet(iterationsOption)) {
+        QString error;
+        const auto n = parseCount(parser.value(iterationsOption), QStringLiteral("iterations"), 1, &error);
+        if (!n)
+            return usageError(self, error, io);
+        iterations = *n;
+    }
+    const QStringList pos = parser.positionalArguments();
+    const auto session = Session::open(pos[0], pos[1], parser.value(memory.memory), io);
+    if (!session)
+        return InvalidInput;
+    const Coach &coach = *session->coach;
+
+    // One cycle outside the clock, to count what it does.
+    CheckStats stats;
+    const World first = coach.prepare(session->situation);
+    const std::size_t possible = coach.possiblyApplicable(first).size();
+    const std::size_t applicable = coach.applicable(first, &stats).size();
+
+    std::vector<ApplicablePlan> plans;
+    std::vector<PlanAssessment> assessed;
+    std::vector<double> times;
+    times.reserve(std::size_t(std::min<qint64>(iterations, 100'000'000)));
+    Rng rng(1);
+    int picks = 0;
+    using Clock = std::chrono::steady_clock;
+    for (qint64 i = 0; i < iterations; ++i) {
+        const auto t0 = Clock::now();
+        const World world = coach.prepare(session->situation);
+        coach.applicable(world, plans);
+        coach.assess(plans, assessed);
+        picks += Coach::draw(assessed, rng) >= 0;
+        const auto t1 = Clock::now();
+        times.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    }
+    std::sort(times.begin(), times.end());
+    const double mean = std::accumulate(times.begin(), times.end(), 0.0) / double(times.size());
+    const double median = percentile(times, 0.5);
+    const double p99 = percentile(times, 0.99);
+    const double loadMs = double(session->loadMicroseconds) / 1000.0;
+    const double rss = peakResidentMiB();
+    const int planCount = int(coach.planbase().plans.size());
+
+    if (parser.isSet(json)) {
+        printJson({{QStringLiteral("iterations"), iterations},
+                   {QStringLiteral("plans"), planCount},
+                   {QStringLiteral("possibly_applicable"), qint64(possible)},
+                   {QStringLiteral("applicable"), qint64(applicable)},
+                   {QStringLiteral("median_us"), median},
+                   {QStringLiteral("mean_us"), mean},
+                   {QStringLiteral("p99_us"), p99},
+                   {QStringLiteral("min_us"), times.front()},
+                   {QStringLiteral("max_us"), times.back()},
+                   {QStringLiteral("check_nodes"), qint64(stats.nodes)},
+                   {QStringLiteral("check_evaluations"), qint64(stats.checks)},
+                   {QStringLiteral("load_ms"), loadMs},
+                   {QStringLiteral("peak_rss_mib"), rss},
+                   {QStringLiteral("picks"), picks}},
+                  io);
+        return Done;
+    }
+    io.out << "plans: " << planCount << ", possibly applicable: " << possible << ", applicable: " << applicable
+           << " (" << stats.nodes << " search nodes, " << stats.checks << " geometric checks per cycle)\n"
+           << "selection cycle over " << iterations << " iterations: median " << QString::number(median, 'f', 2)
+           << " us, mean " << QString::number(mean, 'f', 2) << " us, p99 " << QString::number(p99, 'f', 2)
+           << " us, max " << QString::number(times.back(), 'f', 2) << " us\n"
+           << "planbase load: " << QString::number(loadMs, 'f', 1) << " ms, peak resident: "
+           << QString::number(rss, 'f', 1) << " MiB\n";
+    return Done;
+}
+
+} // namespace
+
+Command benchCommand()
+{
+    Command c{QStringLiteral("bench"), QStringLiteral("PLANBASE SITUATION [--memory M] [--iterations N] [--json]"),
+              QStringLiteral("Time whole selection cycles (possibly applicable, applicable, assessment, pick)."), {}};
+    c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
+    return c;
+}
+
+} // namespace sc::cli

@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "command.h"
+
+namespace sc::cli {
+
+Command validateCommand();
+Command applicableCommand();
+Command assessCommand();
+Command pickCommand();
+Command learnCommand();
+Command benchCommand();
+Command simulateCommand();
+
+} // namespace sc::cli

@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "inputs.h"
+
+#include "engine/memoryio.h"
+#include "engine/planbasereader.h"
+#include "engine/situationio.h"
+#include "engine/world.h"
+
+#include <QJsonDocument>
+
+#include <cmath>
+
+namespace sc::cli {
+
+namespace {
+
+void printDiagnostics(const Diagnostics &diagnostics, Io &io)
+{
+    for (const Diagnostic &d : diagnostics)
+        io.err << d.toString() << '\n';
+}
+
+} // namespace
+
+std::optional<Planbase> loadPlanbase(const QString &path, Io &io)
+{
+    PlanbaseReadResult result = readPlanbaseFile(path);
+    printDiagnostics(result.diagnostics, io);
+    return std::move(result.planbase);
+}
+
+std::optional<Situation> loadSituation(const QString &path, Io &io)
+{
+    SituationReadResult result = readSituationFile(path);
+    printDiagnostics(result.diagnostics, io);
+    if (result.situation && World::tooManyOwnRobots(*result.situation)) {
+        io.err << path << ":0:0: error: the Coach handles at most " << World::kMaxOwnRobots
+               << " own robots; this situation has " << result.situation->own.size() << '\n';
+        return std::nullopt;
+    }
+    return std::move(result.situation);
+}
+
+std::optional<CoachMemory> loadMemory(const QString &path, Io &io)
+{
+    MemoryReadResult result = readMemoryFile(path);
+    printDiagnostics(result.diagnostics, io);
+    return std::move(result.memory);
+}
+
+std::optional<double> parseFactor(const QString &text, const QString &option, QString *error)
+{
+    bool ok = false;
+    const double value = text.toDouble(&ok);
+    if (!ok || !std::isfinite(value) || value < 0) {
+        *error = QStringLiteral("--%1 takes a non-negative number, not '%2'").arg(option, text);
+        return std::nullopt;
+    }
+    return value;
+}
+
+std::optional<qint64> parseCount(const QString &text, const QString &option, qint64 min, QString *error)
+{
+    bool ok = false;
+    const qint64 value = text.toLongLong(&ok);
+    if (!ok || value < min) {
+        *error = QStringLiteral("--%1 takes a whole number of at least %2, not '%3'").arg(option).arg(min).arg(text);
+        return std::nullopt;
+    }
+    return value;
+}
+
+QJsonObject bindingJson(const Binding &binding)
+{
+    QJsonObject o;
+    for (auto it = binding.begin(); it != binding.end(); ++it)
+        o.insert(it.key(), it.value());
+    return o;
+}
+
+QString bindingText(const Binding &binding)
+{
+    QStringList parts;
+    for (auto it = binding.begin(); it != binding.end(); ++it)
+        parts << QStringLiteral("%1=%2").arg(it.key()).arg(it.value());
+    return parts.join(u' ');
+}
+
+QJsonValue ballCarrierJson(const World &world)
+{
+    if (world.ballCarrier < 0)
+        return QJsonValue::Null;
+    return QJsonObject{{QStringLiteral("id"), world.ownIds[world.ballCarrier]},
+                       {QStringLiteral("region"), world.ownRegions[world.ballCarrier]}};
+}
+
+void printJson(const QJsonObject &object, Io &io)
+{
+    io.out << QJsonDocument(object).toJson(QJsonDocument::Indented);
+}
+
+} // namespace sc::cli

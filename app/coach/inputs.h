@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "command.h"
+
+#include "engine/binding.h"
+#include "engine/memory.h"
+#include "engine/planbase.h"
+#include "engine/situation.h"
+
+#include <QJsonObject>
+
+#include <optional>
+
+namespace sc {
+struct World;
+}
+
+namespace sc::cli {
+
+/// Reads and validates; on failure prints every diagnostic to stderr.
+std::optional<Planbase> loadPlanbase(const QString &path, Io &io);
+std::optional<Situation> loadSituation(const QString &path, Io &io);
+/// A missing file is an empty memory; a corrupt one is an error.
+std::optional<CoachMemory> loadMemory(const QString &path, Io &io);
+
+/// A non-negative finite number given to option @p option.
+std::optional<double> parseFactor(const QString &text, const QString &option, QString *error);
+/// A whole number >= @p min given to option @p option.
+std::optional<qint64> parseCount(const QString &text, const QString &option, qint64 min, QString *error);
+
+QJsonObject bindingJson(const Binding &binding);
+/// "A=3 B=5"
+QString bindingText(const Binding &binding);
+/// {"id": 3, "region": 34} or null when no own robot holds the ball.
+QJsonValue ballCarrierJson(const World &world);
+
+/// Writes a JSON document followed by a newline.
+void printJson(const QJsonObject &object, Io &io);
+
+} // namespace sc::cli

@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// coach: the Coach engine on the command line (contract §6).
+#include "command.h"
+
+#include <QCoreApplication>
+
+#include <cstdio>
+
+using namespace sc::cli;
+
+namespace {
+
+void printOverview(QTextStream &out)
+{
+    out << "Usage: coach COMMAND [ARGS...]\n\n"
+           "The Coach of Strategist & Coach: find, assess, pick and learn robot-soccer plans.\n\n"
+           "Commands:\n";
+    for (const Command &c : commands())
+        out << "  " << c.name.leftJustified(11) << c.summary << '\n';
+    out << "\nRun 'coach COMMAND --help' for a command's arguments.\n"
+           "Exit status: 0 done, 1 invalid input, 2 usage error.\n";
+}
+
+} // namespace
+
+int main(int argc, char *argv[])
+{
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("coach"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(SC_VERSION));
+    QTextStream out(stdout);
+    QTextStream err(stderr);
+    Io io{out, err};
+
+    QStringList args = QCoreApplication::arguments().mid(1);
+    if (args.isEmpty()) {
+        printOverview(err);
+        return UsageError;
+    }
+    const QString name = args.takeFirst();
+    if (name == u"--help" || name == u"-h" || name == u"help") {
+        printOverview(out);
+        return Done;
+    }
+    if (name == u"--version") {
+        out << "coach " << QCoreApplication::applicationVersion() << '\n';
+        return Done;
+    }
+    for (const Command &c : commands()) {
+        if (c.name == name) {
+            const int code = c.run(args, io);
+            out.flush();
+            err.flush();
+            return code;
+        }
+    }
+    err << "coach: unknown command '" << name << "'\n\n";
+    printOverview(err);
+    return UsageError;
+}
