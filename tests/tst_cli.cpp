@@ -23,6 +23,7 @@ private slots:
     void learnLeavesMemoryOnError();
     void corruptMemoryIsAnError();
     void bench();
+    void simulate();
 
 private:
     struct Run
@@ -286,6 +287,32 @@ void TestCli::bench()
     for (const char *key : {"median_us", "mean_us", "p99_us"})
         QVERIFY2(o.value(QLatin1String(key)).toDouble() > 0, key);
     QCOMPARE(coach({QStringLiteral("bench"), fig6(), fig6Situation(), QStringLiteral("--iterations"), QStringLiteral("0")}).code, 2);
+}
+
+void TestCli::simulate()
+{
+    const QString pb = source(QStringLiteral("planbases/ssl-offense.planbase.xml"));
+    const QString situation = source(QStringLiteral("planbases/situations/left-wing-attack.situation.xml"));
+    const QString opponent = source(QStringLiteral("planbases/opponents/weak-keeper.opponent.xml"));
+    auto simulate = [&](const QString &policy) {
+        return coach({QStringLiteral("simulate"), pb, situation, QStringLiteral("--opponent"), opponent, QStringLiteral("--policy"),
+                      policy, QStringLiteral("--episodes"), QStringLiteral("1000"), QStringLiteral("--seed"), QStringLiteral("4"),
+                      QStringLiteral("--json")});
+    };
+    const Run oracle = simulate(QStringLiteral("oracle"));
+    QCOMPARE(oracle.code, 0);
+    const QJsonObject o = oracle.json();
+    QCOMPARE(o.value(QStringLiteral("episodes")).toInt(), 1000);
+    QCOMPARE(o.value(QStringLiteral("policy")).toString(), QStringLiteral("oracle"));
+    QCOMPARE(o.value(QStringLiteral("windows")).toArray().size(), 5);
+    const double best = o.value(QStringLiteral("oracle_rate")).toDouble();
+    QVERIFY(best > 0 && best <= 1);
+    QVERIFY(qAbs(o.value(QStringLiteral("success_rate")).toDouble() - best) < 0.05);
+    const Run uniform = simulate(QStringLiteral("uniform"));
+    QVERIFY(uniform.json().value(QStringLiteral("success_rate")).toDouble() < best);
+    QCOMPARE(simulate(QStringLiteral("coach")).out, simulate(QStringLiteral("coach")).out); // seeded
+    QCOMPARE(simulate(QStringLiteral("greedy")).code, 2);
+    QCOMPARE(coach({QStringLiteral("simulate"), pb, situation}).code, 2); // --opponent is required
 }
 
 QTEST_GUILESS_MAIN(TestCli)

@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "engine/simulator.h"
+#include "testplans.h"
+
+#include <QTest>
+
+using namespace sc;
+using namespace sc::test;
+
+class TestSimulator : public QObject
+{
+    Q_OBJECT
+private slots:
+    void ruleMatching();
+    void trueProbabilities();
+    void positionsFollowTheActions();
+    void policies();
+    void seededRunsRepeat();
+    void noApplicablePlan();
+};
+
+namespace {
+
+OpponentProfile profile()
+{
+    OpponentProfile p;
+    p.name = QStringLiteral("test");
+    p.rules = {{ActionKind::Pass, RegionSet::parse(u"37-39"), 0.2},
+               {ActionKind::Pass, std::nullopt, 0.9},
+               {ActionKind::Dribble, std::nullopt, 0.8}};
+    // No goalshot rule: 0.5.
+    return p;
+}
+
+Situation fig5Situation()
+{
+    Situation s;
+    s.own = {robotIn(1, 35), robotIn(2, 38), robotIn(3, 61)};
+    s.ballCarrierId = 1;
+    return s;
+}
+
+} // namespace
+
+void TestSimulator::ruleMatching()
+{
+    const OpponentProfile p = profile();
+    QCOMPARE(p.successFor(ActionKind::Pass, 38), 0.2); // first matching rule wins
+    QCOMPARE(p.successFor(ActionKind::Pass, 12), 0.9);
+    QCOMPARE(p.successFor(ActionKind::Goalshot, 38), 0.5); // no rule
+    QCOMPARE(p.successFor(ActionKind::Move, 38), 1.0);
+}
+
+void TestSimulator::trueProbabilities()
+{
+    Coach coach(paperFig5());
+    const Simulator sim(coach, fig5Situation(), profile());
+    QCOMPARE(sim.applicable().size(), std::size_t(2));
+    // A: dribble 0.8, pass to B standing in 38 -> 0.2, goalshot 0.5.
+    QCOMPARE(sim.trueProbability(0), 0.8 * 0.2 * 0.5);
+    // B: pass 0.2, goalshot 0.5.
+    QCOMPARE(sim.trueProbability(1), 0.2 * 0.5);
+}
+
+void TestSimulator::positionsFollowTheActions()
+{
+    // B moves out of the marked zone to 47 before the pass: the pass is then
+    // played into 47 (0.9), and the shot comes from there.
+    Planbase pb;
+    pb.plans.push_back({QStringLiteral("move-then-pass"), {}, {Variant{{ballcarrier("A", "35"), player("B", "38")}}},
+                        {Step{{}, {move("B", 47), pass("A", "B")}}, Step{{ballcarrier("B", "47")}, {goalshot("B")}}}});
+    Coach coach(pb);
+    OpponentProfile p = profile();
+    p.rules.push_back({ActionKind::Goalshot, RegionSet::parse(u"47"), 0.7});
+    const Simulator sim(coach, fig5Situation(), p);
+    QCOMPARE(sim.trueProbability(0), 0.9 * 0.7);
+}
+
+void TestSimulator::policies()
+{
+    for (SimulationPolicy policy : {SimulationPolicy::Coach, SimulationPolicy::Uniform, SimulationPolicy::Weights,
+                                    SimulationPolicy::Oracle}) {
+        Coach coach(paperFig5());
+        Simulator sim(coach, fig5Situation(), profile());
+        const SimulationReport r = sim.run(policy, 4000, 11);
+        QCOMPARE(r.episodes, 4000);
+        QCOMPARE(r.windows.size(), std::size_t(5));
+        QCOMPARE(r.oracleRate, 0.1);
+        QCOMPARE(r.plans[0].chosen + r.plans[1].chosen, 4000);
+        if (policy == SimulationPolicy::Oracle) {
+            QCOMPARE(r.plans[1].chosen, 4000); // B is the better plan
+            QVERIFY(qAbs(r.successRate() - 0.1) < 0.02);
+        }
+        if (policy == SimulationPolicy::Uniform)
+            QVERIFY(qAbs(r.plans[0].chosen - 2000) < 200);
+        // Only the coach policy learns, and it learns into the coach memory.
+        QCOMPARE(!coach.memory().isEmpty(), policy == SimulationPolicy::Coach);
+        if (policy == SimulationPolicy::Coach) {
+            const Record standardB = coach.memory().record(QStringLiteral("standard"), QStringLiteral("B"));
+            QCOMPARE(standardB.success + standardB.failure, qint64(r.plans[1].chosen));
+            QCOMPARE(standardB.success, qint64(r.plans[1].successes));
+        }
+    }
+}
+
+void TestSimulator::seededRunsRepeat()
+{
+    auto once = [](std::uint64_t seed) {
+        Coach coach(paperFig5());
+        Simulator sim(coach, fig5Situation(), profile());
+        return sim.run(SimulationPolicy::Coach, 300, seed).successes;
+    };
+    QCOMPARE(once(5), once(5));
+}
+
+void TestSimulator::noApplicablePlan()
+{
+    Coach coach(paperFig5());
+    Situation s = fig5Situation();
+    s.ballCarrierId.reset();
+    Simulator sim(coach, s, profile());
+    const SimulationReport r = sim.run(SimulationPolicy::Coach, 10, 1);
+    QVERIFY(r.plans.empty());
+    QCOMPARE(r.successes, 0);
+}
+
+QTEST_GUILESS_MAIN(TestSimulator)
+#include "tst_simulator.moc"
