@@ -38,8 +38,12 @@ int run(const Command &self, const QStringList &args, Io &io)
     const QCommandLineOption iterationsOption(QStringLiteral("iterations"),
                                               QStringLiteral("Selection cycles to time (default 10000)."),
                                               QStringLiteral("N"));
+    const QCommandLineOption plainOption(QStringLiteral("plain"),
+                                         QStringLiteral("Check consistency with the paper's plain backtracking, "
+                                                        "without pruning (for comparison)."));
     parser.addOption(json);
     parser.addOption(iterationsOption);
+    parser.addOption(plainOption);
     MemoryOptions memory;
     memory.addTo(parser, false);
     parser.addPositionalArgument(QStringLiteral("PLANBASE"), QStringLiteral("The planbase."));
@@ -55,7 +59,7 @@ int run(const Command &self, const QStringList &args, Io &io)
         iterations = *n;
     }
     const QStringList pos = parser.positionalArguments();
-    const auto session = Session::open(pos[0], pos[1], parser.value(memory.memory), io);
+    const auto session = Session::open(pos[0], pos[1], parser.value(memory.memory), io, {!parser.isSet(plainOption)});
     if (!session)
         return InvalidInput;
     const Coach &coach = *session->coach;
@@ -100,6 +104,7 @@ int run(const Command &self, const QStringList &args, Io &io)
                    {QStringLiteral("p99_us"), p99},
                    {QStringLiteral("min_us"), times.front()},
                    {QStringLiteral("max_us"), times.back()},
+                   {QStringLiteral("check"), parser.isSet(plainOption) ? QStringLiteral("plain") : QStringLiteral("pruned")},
                    {QStringLiteral("check_nodes"), qint64(stats.nodes)},
                    {QStringLiteral("check_evaluations"), qint64(stats.checks)},
                    {QStringLiteral("load_ms"), loadMs},
@@ -122,7 +127,7 @@ int run(const Command &self, const QStringList &args, Io &io)
 
 Command benchCommand()
 {
-    Command c{QStringLiteral("bench"), QStringLiteral("PLANBASE SITUATION [--memory M] [--iterations N] [--json]"),
+    Command c{QStringLiteral("bench"), QStringLiteral("PLANBASE SITUATION [--memory M] [--iterations N] [--plain] [--json]"),
               QStringLiteral("Time whole selection cycles (possibly applicable, applicable, assessment, pick)."), {}};
     c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
     return c;

@@ -7,7 +7,7 @@
 namespace sc::cli {
 
 std::unique_ptr<Session> Session::open(const QString &planbasePath, const QString &situationPath,
-                                       const QString &memoryPath, Io &io)
+                                       const QString &memoryPath, Io &io, CheckOptions options)
 {
     QElapsedTimer timer;
     timer.start();
@@ -17,7 +17,7 @@ std::unique_ptr<Session> Session::open(const QString &planbasePath, const QStrin
     if (!planbase || !situation || !memory)
         return nullptr;
     auto s = std::make_unique<Session>();
-    s->coach = std::make_unique<Coach>(std::move(*planbase));
+    s->coach = std::make_unique<Coach>(std::move(*planbase), options);
     s->loadMicroseconds = timer.nsecsElapsed() / 1000;
     s->coach->setMemory(std::move(*memory));
     s->situation = std::move(*situation);

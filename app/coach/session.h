@@ -22,7 +22,7 @@ struct Session
 
     /// Prints diagnostics and returns null when an input is invalid.
     static std::unique_ptr<Session> open(const QString &planbasePath, const QString &situationPath,
-                                         const QString &memoryPath, Io &io);
+                                         const QString &memoryPath, Io &io, CheckOptions options = {});
 
     /// {"plan", "variant" (1-based), "binding"} of an applicable plan.
     QJsonObject applicableJson(const ApplicablePlan &plan) const;
