@@ -5,6 +5,8 @@
 #include "engine/planbasevalidator.h"
 #include "engine/xmldocumentreader.h"
 
+#include <QVarLengthArray>
+
 #include <algorithm>
 
 namespace sc {
@@ -70,10 +72,25 @@ struct PlanHealth
 class PlanbaseParser
 {
 public:
-    explicit PlanbaseParser(XmlDocumentReader &reader) : r(reader) {}
+    /// Whether to note where each element is, for locate().
+    enum class Locations
+    {
+        Skip,
+        Record
+    };
+
+    PlanbaseParser(XmlDocumentReader &reader, Locations locations)
+        : r(reader), mRecord(locations == Locations::Record)
+    {
+    }
 
     void read();
-    void validate();
+    /// The semantic issues, of the plans that read cleanly.
+    std::vector<ValidationIssue> issues() const;
+    /// Where each of @p issues is, in document order; needs Locations::Record.
+    std::vector<std::pair<SourcePosition, QString>>
+    locate(const std::vector<ValidationIssue> &issues);
+
     Planbase planbase;
 
 private:
@@ -83,8 +100,11 @@ private:
     std::optional<Condition> readCondition();
     std::optional<Action> readAction();
     void readDescription(QString *out, bool *seen);
+    bool readRole(QStringView attribute, QString *out);
 
     XmlDocumentReader &r;
+    const bool mRecord;
+    QVarLengthArray<QString, 16> mRoles; ///< of the current plan, shared by its elements
     SourceMap mMap;
     std::vector<PlanHealth> mHealth;
 };
@@ -97,7 +117,8 @@ void PlanbaseParser::read()
 {
     if (!r.readRootElement(u"planbase"))
         return;
-    mMap.setRoot(r.location());
+    if (mRecord)
+        mMap.setRoot(r.location());
     r.checkAttributes({u"name", u"format"});
     r.readString(u"name", &planbase.name, kOptional);
     r.checkFormat(Planbase::kFormat, kOptional);
@@ -136,7 +157,9 @@ void PlanbaseParser::readPlan()
     const int p = int(planbase.plans.size());
     Plan &plan = planbase.plans.emplace_back();
     PlanHealth &health = mHealth.emplace_back();
-    mMap.add(ElementPath::ofPlan(p), r.location());
+    mRoles.clear();
+    if (mRecord)
+        mMap.add(ElementPath::ofPlan(p), r.location());
     const int errorsBefore = r.errorCount();
     r.checkAttributes({u"name"});
     r.readString(u"name", &plan.name, kRequired);
@@ -160,12 +183,14 @@ void PlanbaseParser::readVariant(Plan &plan, int p)
 {
     const int v = int(plan.variants.size());
     Variant &variant = plan.variants.emplace_back();
-    mMap.add(ElementPath::ofVariant(p, v), r.location());
+    if (mRecord)
+        mMap.add(ElementPath::ofVariant(p, v), r.location());
     r.checkAttributes({});
     while (r.readNextChild()) {
         const Location at = r.location();
         if (auto c = readCondition()) {
-            mMap.add(ElementPath::ofVariantCondition(p, v, int(variant.conditions.size())), at);
+            if (mRecord)
+                mMap.add(ElementPath::ofVariantCondition(p, v, int(variant.conditions.size())), at);
             variant.conditions.push_back(std::move(*c));
         }
     }
@@ -175,7 +200,8 @@ void PlanbaseParser::readStep(Plan &plan, int p)
 {
     const int s = int(plan.steps.size());
     Step &step = plan.steps.emplace_back();
-    mMap.add(ElementPath::ofStep(p, s), r.location());
+    if (mRecord)
+        mMap.add(ElementPath::ofStep(p, s), r.location());
     r.checkAttributes({});
     bool conditions = false;
     bool actions = false;
@@ -187,7 +213,9 @@ void PlanbaseParser::readStep(Plan &plan, int p)
             while (r.readNextChild()) {
                 const Location at = r.location();
                 if (auto c = readCondition()) {
-                    mMap.add(ElementPath::ofStepCondition(p, s, int(step.conditions.size())), at);
+                    if (mRecord)
+                        mMap.add(ElementPath::ofStepCondition(p, s, int(step.conditions.size())),
+                                 at);
                     step.conditions.push_back(std::move(*c));
                 }
             }
@@ -197,7 +225,8 @@ void PlanbaseParser::readStep(Plan &plan, int p)
             while (r.readNextChild()) {
                 const Location at = r.location();
                 if (auto a = readAction()) {
-                    mMap.add(ElementPath::ofAction(p, s, int(step.actions.size())), at);
+                    if (mRecord)
+                        mMap.add(ElementPath::ofAction(p, s, int(step.actions.size())), at);
                     step.actions.push_back(std::move(*a));
                 }
             }
@@ -207,6 +236,23 @@ void PlanbaseParser::readStep(Plan &plan, int p)
             r.unknownElement(u"conditions, actions");
         }
     }
+}
+
+bool PlanbaseParser::readRole(QStringView attribute, QString *out)
+{
+    // A plan names its few roles over and over: share one string per role.
+    const auto value = r.attributeValue(attribute, kRequired);
+    if (!value)
+        return false;
+    const auto known = std::find(mRoles.begin(), mRoles.end(), *value);
+    if (known != mRoles.end()) {
+        *out = *known;
+    } else {
+        *out = value->toString();
+        if (mRoles.size() < 16) // bounded: a hostile plan may have thousands
+            mRoles.push_back(*out);
+    }
+    return true;
 }
 
 std::optional<Condition> PlanbaseParser::readCondition()
@@ -219,7 +265,7 @@ std::optional<Condition> PlanbaseParser::readCondition()
         r.checkAttributes({u"role", u"regions"});
         QString role;
         RegionSet regions;
-        r.readString(u"role", &role, kRequired);
+        readRole(u"role", &role);
         r.readRegions(u"regions", &regions, kRequired);
         if (name == u"ballcarrier")
             condition = BallCarrierCondition{role, regions};
@@ -228,14 +274,14 @@ std::optional<Condition> PlanbaseParser::readCondition()
     } else if (name == u"passlinefree") {
         r.checkAttributes({u"from", u"to", u"clearance"});
         PassLineFreeCondition c;
-        r.readString(u"from", &c.from, kRequired);
-        r.readString(u"to", &c.to, kRequired);
+        readRole(u"from", &c.from);
+        readRole(u"to", &c.to);
         r.readNumber(u"clearance", &c.clearance, kOptional);
         condition = c;
     } else if (name == u"free") {
         r.checkAttributes({u"role", u"radius"});
         FreeCondition c;
-        r.readString(u"role", &c.role, kRequired);
+        readRole(u"role", &c.role);
         r.readNumber(u"radius", &c.radius, kOptional);
         condition = c;
     } else if (name == u"opponents" || name == u"teammates") {
@@ -265,7 +311,7 @@ std::optional<Action> PlanbaseParser::readAction()
         r.checkAttributes({u"role", u"to"});
         QString role;
         int to = 0;
-        r.readString(u"role", &role, kRequired);
+        readRole(u"role", &role);
         r.readInteger(u"to", &to, kRequired);
         if (name == u"dribble")
             action = DribbleAction{role, to};
@@ -274,13 +320,13 @@ std::optional<Action> PlanbaseParser::readAction()
     } else if (name == u"pass") {
         r.checkAttributes({u"from", u"to"});
         PassAction a;
-        r.readString(u"from", &a.from, kRequired);
-        r.readString(u"to", &a.to, kRequired);
+        readRole(u"from", &a.from);
+        readRole(u"to", &a.to);
         action = a;
     } else if (name == u"goalshot") {
         r.checkAttributes({u"role"});
         GoalshotAction a;
-        r.readString(u"role", &a.role, kRequired);
+        readRole(u"role", &a.role);
         action = a;
     } else {
         r.unknownElement(kActionElements);
@@ -290,7 +336,7 @@ std::optional<Action> PlanbaseParser::readAction()
     return action;
 }
 
-void PlanbaseParser::validate()
+std::vector<ValidationIssue> PlanbaseParser::issues() const
 {
     std::vector<ValidationIssue> issues;
     for (ValidationIssue &issue : validatePlanNames(planbase))
@@ -302,8 +348,12 @@ void PlanbaseParser::validate()
         std::vector<ValidationIssue> plan = validatePlan(planbase, p);
         std::move(plan.begin(), plan.end(), std::back_inserter(issues));
     }
-    if (issues.empty())
-        return;
+    return issues;
+}
+
+std::vector<std::pair<SourcePosition, QString>>
+PlanbaseParser::locate(const std::vector<ValidationIssue> &issues)
+{
     // Positions are cheapest to find in document order.
     std::vector<std::pair<Location, const ValidationIssue *>> located;
     located.reserve(issues.size());
@@ -311,8 +361,14 @@ void PlanbaseParser::validate()
         located.emplace_back(mMap.find(issue.path), &issue);
     std::stable_sort(located.begin(), located.end(),
                      [](const auto &a, const auto &b) { return a.first < b.first; });
-    for (const auto &[location, issue] : located)
-        r.error(r.positionOf(location), issue->message);
+    std::vector<std::pair<SourcePosition, QString>> out;
+    out.reserve(std::min<size_t>(located.size(), XmlDocumentReader::kMaxDiagnostics + 1));
+    for (const auto &[location, issue] : located) {
+        if (out.size() > size_t(XmlDocumentReader::kMaxDiagnostics))
+            break; // too many errors anyway
+        out.emplace_back(r.positionOf(location), issue->message);
+    }
+    return out;
 }
 
 } // namespace
@@ -320,11 +376,21 @@ void PlanbaseParser::validate()
 PlanbaseReadResult readPlanbase(const QByteArray &data, const QString &fileName)
 {
     auto [planbase, diagnostics] =
-        readXmlDocument<Planbase>(data, fileName, [](XmlDocumentReader &reader) {
-            PlanbaseParser parser(reader);
+        readXmlDocument<Planbase>(data, fileName, [&](XmlDocumentReader &reader) {
+            PlanbaseParser parser(reader, PlanbaseParser::Locations::Skip);
             parser.read();
-            if (!reader.hasStopped()) // else the model is incomplete
-                parser.validate();
+            if (reader.hasStopped()) // the model is incomplete
+                return std::move(parser.planbase);
+            const std::vector<ValidationIssue> issues = parser.issues();
+            if (!issues.empty()) {
+                // Only now read again, noting where every element is: a valid
+                // planbase needs no such table, and a big one costs time and memory.
+                XmlDocumentReader again(data, fileName);
+                PlanbaseParser located(again, PlanbaseParser::Locations::Record);
+                located.read();
+                for (const auto &[position, message] : located.locate(issues))
+                    reader.error(position, message);
+            }
             return std::move(parser.planbase);
         });
     return {std::move(planbase), std::move(diagnostics)};

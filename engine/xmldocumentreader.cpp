@@ -229,7 +229,7 @@ void XmlDocumentReader::skipElement()
     while (next()) {
         switch (mXml.tokenType()) {
         case QXmlStreamReader::StartElement:
-            if (mDepth + ++depth > kMaxDepth) {
+            if (mDepth + ++depth - 1 > kMaxDepth) { // the skipped element is in both
                 stop(mSource.tagStart(mXml.characterOffset()),
                      QStringLiteral("elements nest more than %1 levels deep").arg(kMaxDepth));
                 return;

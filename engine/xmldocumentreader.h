@@ -95,6 +95,9 @@ public:
     /// kMaxAttributeLength (those then count as absent for the readers below).
     void checkAttributes(std::initializer_list<QStringView> allowed);
     bool hasAttribute(QStringView name) const;
+    /// The raw value, valid until the next element; nullopt when absent
+    /// (reported if Required) or too long.
+    std::optional<QStringView> attributeValue(QStringView name, Presence presence);
     /// The typed readers leave @p out alone when the attribute is absent (and
     /// Optional) or bad, and return whether it was present and good.
     bool readString(QStringView name, QString *out, Presence presence);
@@ -124,7 +127,6 @@ private:
     void leaveElement();
     void stop(SourcePosition where, const QString &message);
     void skipElement();
-    std::optional<QStringView> attributeValue(QStringView name, Presence presence);
     QString attributeLabel(QStringView name) const;
 
     QString mFileName;

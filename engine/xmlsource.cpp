@@ -250,6 +250,10 @@ void XmlSource::checkBytes()
         return end;
     };
     const qsizetype begin = mIsUtf8 ? mStart : 0;
+    if (begin == end) { // a byte order mark and nothing else
+        fail(begin, QStringLiteral("the file is empty"));
+        return;
+    }
     qsizetype i = begin;
     while (i < end && isXmlSpace(unit(i)))
         ++i;

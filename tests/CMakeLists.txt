@@ -29,3 +29,8 @@ target_link_libraries(sc-planbasegen PRIVATE sc::engine sc::warnings)
 sc_add_test(tst_cli SOURCES tst_cli.cpp)
 target_compile_definitions(tst_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
 add_dependencies(tst_cli coach)
+
+# The engine's documents: readers, writers, validator, hostile input.
+sc_add_test(tst_planbaseio SOURCES tst_planbaseio.cpp LIBS sc::engine)
+sc_add_test(tst_validation SOURCES tst_validation.cpp LIBS sc::engine)
+sc_add_test(tst_hostile SOURCES tst_hostile.cpp LIBS sc::engine)
