@@ -1,0 +1,26 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<planbase name="Tests" format="1">
+  <plan name="wing-pass">
+    <variant>
+      <ballcarrier role="A" regions="23 24 33"/>
+      <player role="B" regions="36 37 46 47"/>
+      <passlinefree from="A" to="B" clearance="-50"/>
+      <free role="B" radius="-1"/>
+    </variant>
+    <step>
+      <actions>
+        <dribble role="A" to="34"/>
+      </actions>
+    </step>
+    <step>
+      <conditions>
+        <ballcarrier role="A" regions="34"/>
+      </conditions>
+      <actions>
+        <pass from="A" to="B"/>
+      </actions>
+    </step>
+  </plan>
+</planbase>
+<!-- expect: 7:7: plan 'wing-pass', variant 1: passlinefree clearance -50 is negative -->
+<!-- expect: 8:7: plan 'wing-pass', variant 1: free radius -1 is negative -->

@@ -1,0 +1,25 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<planbase name="Tests" format="1">
+  <plan name="wing-pass">
+    <description>first</description>
+    <description>second</description>
+    <variant>
+      <ballcarrier role="A" regions="23 24 33"/>
+      <player role="B" regions="36 37 46 47"/>
+    </variant>
+    <step>
+      <actions>
+        <dribble role="A" to="34"/>
+      </actions>
+    </step>
+    <step>
+      <conditions>
+        <ballcarrier role="A" regions="34"/>
+      </conditions>
+      <actions>
+        <pass from="A" to="B"/>
+      </actions>
+    </step>
+  </plan>
+</planbase>
+<!-- expect: 5:5: a second <description> in <plan>; it may appear only once -->

@@ -1,0 +1,21 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<planbase name="Tests" format="1">
+  <plan name="wing-pass">
+    <variant>
+      <ballcarrier role="A" regions="23 24 33"/>
+      <player role="B" regions="36 37 46 47"/>
+    </variant>
+    <step>
+      <actions>
+        <dribble role="A" to="34"/>
+      </actions>
+    </step>
+    <step>
+      <conditions>
+        <ballcarrier role="A" regions="34"/>
+      </conditions>
+      <actions/>
+    </step>
+  </plan>
+</planbase>
+<!-- expect: 13:5: plan 'wing-pass', step 2 has no actions (every step needs at least one) -->

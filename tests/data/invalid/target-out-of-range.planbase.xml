@@ -1,0 +1,25 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<planbase name="Tests" format="1">
+  <plan name="wing-pass">
+    <variant>
+      <ballcarrier role="A" regions="23 24 33"/>
+      <player role="B" regions="36 37 46 47"/>
+    </variant>
+    <step>
+      <actions>
+        <dribble role="A" to="81"/>
+        <move role="B" to="0"/>
+      </actions>
+    </step>
+    <step>
+      <conditions>
+        <ballcarrier role="A" regions="34"/>
+      </conditions>
+      <actions>
+        <pass from="A" to="B"/>
+      </actions>
+    </step>
+  </plan>
+</planbase>
+<!-- expect: 10:9: plan 'wing-pass', step 1: dribble to region 81, which is outside 1-80 -->
+<!-- expect: 11:9: plan 'wing-pass', step 1: move to region 0, which is outside 1-80 -->
