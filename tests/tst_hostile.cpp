@@ -76,6 +76,7 @@ private slots:
     void emptyFile();
     void hugeAttribute();
     void hugeText();
+    void charactersAcrossPieces();
     void thousandsOfErrors();
 };
 
@@ -286,6 +287,30 @@ void TestHostile::hugeText()
     QVERIFY2(read.planbase, qPrintable(diagnosticsText(read.diagnostics)));
     QCOMPARE(read.planbase->description.size(), 20 * 1024 * 1024 + 16);
     QVERIFY(timer.elapsed() < 5000);
+}
+
+void TestHostile::charactersAcrossPieces()
+{
+    // UTF-8 reaches the parser in 64 KiB pieces; a character split between
+    // two pieces must come through whole, and positions must stay right.
+    constexpr qsizetype kPiece = 64 * 1024;
+    const QByteArray head = "<planbase>\n<description>";
+    const QByteArray character = "\xf0\x9d\x84\x9e"; // U+1D11E, four bytes, two UTF-16 units
+    for (qsizetype shift = 0; shift < 4; ++shift) {
+        const qsizetype fill = kPiece - head.size() - shift;
+        const QByteArray data = head + QByteArray(fill, 'x') + character +
+                                "\u00e9</description>\n"
+                                "<bogus/></planbase>\n";
+        const PlanbaseReadResult read = readPlanbase(data, QStringLiteral("p.xml"));
+        QCOMPARE(diagnosticsText(read.diagnostics),
+                 QStringLiteral("p.xml:3:1: error: unknown element <bogus> in <planbase> (allowed: "
+                                "description, field, plan)"));
+        const QByteArray fixed = QByteArray(data).replace("<bogus/>", "");
+        const PlanbaseReadResult good = readPlanbase(fixed, QStringLiteral("p.xml"));
+        QVERIFY2(good.planbase, qPrintable(diagnosticsText(good.diagnostics)));
+        QCOMPARE(good.planbase->description,
+                 QString(fill, u'x') + QString::fromUtf8(character) + QStringLiteral("\u00e9"));
+    }
 }
 
 void TestHostile::thousandsOfErrors()
