@@ -52,7 +52,8 @@ std::optional<QByteArray> XmlDocumentReader::readFile(const QString &path, Diagn
     // read no further than one byte past the limit.
     if (file.size() > XmlSource::kMaxSize)
         return fail(XmlSource::tooLargeMessage(file.size()));
-    QByteArray data = file.read(XmlSource::kMaxSize + 1);
+    const qint64 wanted = file.isSequential() ? XmlSource::kMaxSize : file.size();
+    QByteArray data = file.read(wanted + 1);
     if (file.error() != QFileDevice::NoError)
         return fail(QStringLiteral("cannot read the file: %1").arg(file.errorString()));
     if (data.size() > XmlSource::kMaxSize)

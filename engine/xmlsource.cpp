@@ -213,8 +213,7 @@ void XmlSource::checkBytes()
             const QByteArray name = encoding.toByteArray();
             const auto known = QStringConverter::encodingForName(name.constData());
             const QString shown = quoted(QString::fromLatin1(name));
-            if (known && *known != QStringConverter::Utf8 && *known >= QStringConverter::Utf16 &&
-                *known <= QStringConverter::Utf32BE) {
+            if (known && *known >= QStringConverter::Utf16 && *known <= QStringConverter::Utf32BE) {
                 fail(mStart + at, QStringLiteral("the file declares encoding %1 but is not UTF-16 "
                                                  "or UTF-32 encoded (it has no byte order mark)")
                                       .arg(shown));
@@ -231,8 +230,12 @@ void XmlSource::checkBytes()
             return;
         }
     }
+    checkProlog();
+}
 
-    // The prolog: white space, the XML declaration, comments and processing
+void XmlSource::checkProlog()
+{
+    // White space, the XML declaration, comments and processing
     // instructions may come before the root element; a DOCTYPE may not.
     const qsizetype end = size();
     const auto startsWith = [&](qsizetype at, QLatin1StringView what) {

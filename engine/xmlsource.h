@@ -61,6 +61,7 @@ private:
     };
 
     void checkBytes();
+    void checkProlog();
     void fail(qsizetype index, const QString &message);
     SourcePosition positionOfIndex(qsizetype index);
     qsizetype size() const;
