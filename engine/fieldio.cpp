@@ -29,7 +29,7 @@ constexpr FieldAttribute kAttributes[] = {
 
 } // namespace
 
-Field readFieldElement(XmlDocumentReader &reader)
+std::optional<Field> readFieldElement(XmlDocumentReader &reader)
 {
     using Presence = XmlDocumentReader::Presence;
     reader.checkAttributes({u"length", u"width", u"goal-width", u"goal-depth", u"defense-depth",
@@ -48,16 +48,20 @@ Field readFieldElement(XmlDocumentReader &reader)
         field.*a.member = value;
     }
     reader.readEmptyElement();
+    if (field == Field{})
+        return std::nullopt;
     return field;
 }
 
-void writeFieldElement(XmlDocumentWriter &writer, const Field &field)
+void writeFieldElement(XmlDocumentWriter &writer, const std::optional<Field> &field)
 {
     static const Field kDefault;
+    if (!field || *field == kDefault)
+        return;
     writer.emptyElement(QStringLiteral("field"));
     for (const FieldAttribute &a : kAttributes) {
-        if (a.required || field.*a.member != kDefault.*a.member)
-            writer.attribute(a.name.toString(), field.*a.member);
+        if (a.required || (*field).*a.member != kDefault.*a.member)
+            writer.attribute(a.name.toString(), (*field).*a.member);
     }
 }
 

@@ -8,6 +8,7 @@
 #include <QVarLengthArray>
 
 #include <algorithm>
+#include <utility>
 
 namespace sc {
 
@@ -123,6 +124,7 @@ void PlanbaseParser::read()
     r.readString(u"name", &planbase.name, kOptional);
     r.checkFormat(Planbase::kFormat, kOptional);
     bool description = false;
+    bool field = false;
     while (r.readNextChild()) {
         const QStringView name = r.name();
         if (name == u"plan") {
@@ -130,7 +132,7 @@ void PlanbaseParser::read()
         } else if (name == u"description") {
             readDescription(&planbase.description, &description);
         } else if (name == u"field") {
-            if (planbase.field)
+            if (std::exchange(field, true))
                 r.repeatedElement();
             else
                 planbase.field = readFieldElement(r);

@@ -122,8 +122,7 @@ QByteArray writePlanbase(const Planbase &planbase)
     w.attribute(QStringLiteral("format"), Planbase::kFormat);
     if (!planbase.description.isEmpty())
         w.textElement(QStringLiteral("description"), planbase.description);
-    if (planbase.field)
-        writeFieldElement(w, *planbase.field);
+    writeFieldElement(w, planbase.field);
     for (const Plan &plan : planbase.plans)
         writePlan(w, plan);
     return w.finish();

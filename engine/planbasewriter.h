@@ -9,10 +9,11 @@ namespace sc {
 
 /// The planbase as canonical UTF-8 XML (contract section 2): elements and
 /// attributes in the contract's order, two-space indentation, defaults
-/// left out (clearance 200, radius 500, min 0, max unbounded, field sizes
-/// of the default field), regions in RegionSet's canonical text, numbers
-/// without trailing zeros. The same model always gives the same bytes, and
-/// readPlanbase() gives back an equal model.
+/// left out (clearance 200, radius 500, min 0, max unbounded, the default
+/// field, each field size that is the default), regions in RegionSet's
+/// canonical text, numbers without trailing zeros. The same model always
+/// gives the same bytes, and readPlanbase() gives back an equal model (the
+/// reader, too, says nullopt for a field that is the default).
 QByteArray writePlanbase(const Planbase &planbase);
 
 } // namespace sc

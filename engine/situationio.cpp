@@ -38,7 +38,7 @@ void SituationParser::read()
     if (!r.readRootElement(u"situation"))
         return;
     r.checkAttributes({});
-    bool ball = false, own = false, opponent = false, ballCarrier = false;
+    bool field = false, ball = false, own = false, opponent = false, ballCarrier = false;
     const auto once = [&](bool &seen) {
         if (seen)
             r.repeatedElement();
@@ -47,9 +47,7 @@ void SituationParser::read()
     while (r.readNextChild()) {
         const QStringView name = r.name();
         if (name == u"field") {
-            if (situation.field)
-                r.repeatedElement();
-            else
+            if (once(field))
                 situation.field = readFieldElement(r);
         } else if (name == u"ball") {
             if (!once(ball))
@@ -87,11 +85,11 @@ void SituationParser::read()
                                     .arg(*situation.ballCarrierId));
     // Robots given by region stand at its centre on this situation's field,
     // which may be declared after them.
-    const Field field = situation.field.value_or(Field{});
+    const Field onField = situation.field.value_or(Field{});
     for (std::vector<Robot> *team : {&situation.own, &situation.opponents})
         for (Robot &robot : *team)
             if (robot.givenRegion)
-                robot.position = field.regionCenter(robot.givenRegion);
+                robot.position = onField.regionCenter(robot.givenRegion);
 }
 
 void SituationParser::readTeam(std::vector<Robot> &team, QStringView teamName)
@@ -178,8 +176,7 @@ QByteArray writeSituation(const Situation &situation)
 {
     XmlDocumentWriter w;
     w.startElement(QStringLiteral("situation"));
-    if (situation.field)
-        writeFieldElement(w, *situation.field);
+    writeFieldElement(w, situation.field);
     if (situation.ball) {
         w.emptyElement(QStringLiteral("ball"));
         w.attribute(QStringLiteral("x"), situation.ball->x());

@@ -67,8 +67,7 @@ Planbase contractExample()
     Planbase pb;
     pb.name = QStringLiteral("Offense");
     pb.description = QStringLiteral("optional text");
-    pb.field = Field{};
-    pb.plans = {wingPass()};
+    pb.plans = {wingPass()}; // its <field> is the default: nullopt
     return pb;
 }
 
@@ -172,6 +171,7 @@ private slots:
     void roundTrip_data();
     void roundTrip();
     void canonicalText();
+    void defaultFieldIsLeftOut();
     void readsTheContractExample();
     void bundledPlanbases_data();
     void bundledPlanbases();
@@ -198,10 +198,10 @@ void TestPlanbaseIo::roundTrip_data()
     QTest::newRow("every element, no defaults") << everyElement();
     QTest::newRow("awkward text") << awkwardText();
     QTest::newRow("empty planbase") << Planbase{};
-    Planbase defaultField = contractExample();
-    defaultField.field = Field{}; // present, though equal to the default
-    defaultField.description.clear();
-    QTest::newRow("explicit default field") << defaultField;
+    Planbase narrow = contractExample();
+    narrow.field = Field{};
+    narrow.field->width = 5000;
+    QTest::newRow("field of another width") << narrow;
 }
 
 void TestPlanbaseIo::roundTrip()
@@ -272,6 +272,24 @@ void TestPlanbaseIo::canonicalText()
 </planbase>
 )";
     QCOMPARE(writePlanbase(pb), expected);
+}
+
+void TestPlanbaseIo::defaultFieldIsLeftOut()
+{
+    Planbase pb = contractExample();
+    pb.field = Field{};
+    const QByteArray written = writePlanbase(pb);
+    QVERIFY(!written.contains("<field"));
+    pb.field->centerRadius = 600;
+    QVERIFY(
+        writePlanbase(pb).contains(R"(<field length="9000" width="6000" center-radius="600"/>)"));
+
+    Situation s;
+    s.field = Field{};
+    QVERIFY(!writeSituation(s).contains("<field"));
+    const SituationReadResult read = readSituation(
+        "<situation><field length=\"9000\" width=\"6000\"/></situation>", QStringLiteral("s"));
+    QVERIFY(read.situation && !read.situation->field);
 }
 
 void TestPlanbaseIo::readsTheContractExample()
