@@ -85,7 +85,8 @@ public:
     {
     }
 
-    void read();
+    /// Reads the document; with @p lastPlan >= 0, only up to that plan.
+    void read(int lastPlan = -1);
     /// The semantic issues, of the plans that read cleanly.
     std::vector<ValidationIssue> issues() const;
     /// Where each of @p issues is, in document order; needs Locations::Record.
@@ -114,7 +115,7 @@ constexpr QStringView kConditionElements = u"ballcarrier, player, passlinefree, 
                                            u"teammates";
 constexpr QStringView kActionElements = u"dribble, pass, goalshot, move";
 
-void PlanbaseParser::read()
+void PlanbaseParser::read(int lastPlan)
 {
     if (!r.readRootElement(u"planbase"))
         return;
@@ -128,6 +129,8 @@ void PlanbaseParser::read()
     while (r.readNextChild()) {
         const QStringView name = r.name();
         if (name == u"plan") {
+            if (lastPlan >= 0 && int(planbase.plans.size()) > lastPlan)
+                return; // locating issues: the rest does not matter
             readPlan();
         } else if (name == u"description") {
             readDescription(&planbase.description, &description);
@@ -387,9 +390,12 @@ PlanbaseReadResult readPlanbase(const QByteArray &data, const QString &fileName)
             if (!issues.empty()) {
                 // Only now read again, noting where every element is: a valid
                 // planbase needs no such table, and a big one costs time and memory.
+                const auto byPlan = [](const ValidationIssue &a, const ValidationIssue &b) {
+                    return a.path.plan < b.path.plan;
+                };
                 XmlDocumentReader again(data, fileName);
                 PlanbaseParser located(again, PlanbaseParser::Locations::Record);
-                located.read();
+                located.read(std::max_element(issues.begin(), issues.end(), byPlan)->path.plan);
                 for (const auto &[position, message] : located.locate(issues))
                     reader.error(position, message);
             }
