@@ -111,15 +111,15 @@ void TestEditorBrowser::selectingAStepListsItsElements()
     QCOMPARE(list->topLevelItemCount(), 2);
     QCOMPARE(list->topLevelItem(0)->text(0), QStringLiteral("Step 2 \u2014 conditions"));
     QCOMPARE(childTexts(list->topLevelItem(0)),
-             QStringList{QStringLiteral("ball carrier A in 45")});
+             QStringList{QStringLiteral("A has the ball in 45")});
     QCOMPARE(list->topLevelItem(1)->text(0), QStringLiteral("Step 2 \u2014 actions"));
     QCOMPARE(childTexts(list->topLevelItem(1)), QStringList{QStringLiteral("A passes to B")});
 
     tree->setCurrentItem(tree->topLevelItem(0)->child(1)->child(0));
     QCOMPARE(window.documentManager()->currentPath(), ElementPath::ofVariant(1, 0));
     QCOMPARE(list->topLevelItemCount(), 1);
-    QCOMPARE(childTexts(list->topLevelItem(0)), (QStringList{QStringLiteral("ball carrier A in 44"),
-                                                             QStringLiteral("player B in 47 57")}));
+    QCOMPARE(childTexts(list->topLevelItem(0)), (QStringList{QStringLiteral("A has the ball in 44"),
+                                                             QStringLiteral("B stands in 47 57")}));
 }
 
 void TestEditorBrowser::selectingAnElementMakesItCurrent()
@@ -131,7 +131,7 @@ void TestEditorBrowser::selectingAnElementMakesItCurrent()
     QCOMPARE(list->topLevelItemCount(),
              1 + 3 + 2); // variant; step 1 actions; steps 2, 3 both groups
     QTreeWidgetItem *goalshot = list->topLevelItem(5)->child(0);
-    QCOMPARE(goalshot->text(0), QStringLiteral("B shoots at goal"));
+    QCOMPARE(goalshot->text(0), QStringLiteral("B shoots at the goal"));
     list->setCurrentItem(goalshot);
     QCOMPARE(window.documentManager()->currentPath(), ElementPath::ofAction(0, 2, 0));
     // The plan stays listed; the tree follows to the action's step.
@@ -142,11 +142,6 @@ void TestEditorBrowser::selectingAnElementMakesItCurrent()
 void TestEditorBrowser::openPaperFile()
 {
     const QString fileName = QStringLiteral(SC_SOURCE_DIR "/planbases/paper-fig6.planbase.xml");
-    if (!QFile::exists(fileName))
-        QSKIP("planbases/paper-fig6.planbase.xml is not in the tree yet");
-#if !__has_include("engine/planbasereader.h")
-    QSKIP("the engine's planbase reader is not in the tree yet");
-#endif
     MainWindow window;
     QCOMPARE(window.openFiles({fileName}), 1);
     const QStringList texts = allTexts(window.planbaseTree());

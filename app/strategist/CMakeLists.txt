@@ -1,4 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
+if(NOT TARGET sc::editor)
+    return()
+endif()
 qt_add_executable(strategist WIN32 MACOSX_BUNDLE main.cpp)
 target_link_libraries(strategist PRIVATE sc::editor sc::warnings)
 target_compile_definitions(strategist PRIVATE SC_VERSION="${PROJECT_VERSION}")

@@ -1,16 +1,40 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The Strategist's editor: documents, undo commands, tools and panels.
+# It draws through the canvas; a tree without one builds no editor.
+if(NOT TARGET sc::canvas)
+    message(STATUS "Strategist editor skipped: no sc::canvas target")
+    return()
+endif()
 add_library(sc_editor STATIC
+    abstracttool.cpp abstracttool.h
+    arrowtool.cpp arrowtool.h
+    boardcontroller.cpp boardcontroller.h
+    deletetool.cpp deletetool.h
+    documentcommands.cpp documentcommands.h
     documentmanager.cpp documentmanager.h
     elementlist.cpp elementlist.h
     elementpathdata.h
     elementtext.cpp elementtext.h
+    filecontroller.cpp filecontroller.h
+    inspector.cpp inspector.h
     mainwindow.cpp mainwindow.h
+    painttool.cpp painttool.h
+    palette.cpp palette.h
+    placeroletool.cpp placeroletool.h
+    planactions.cpp planactions.h
     planbasedocument.cpp planbasedocument.h
     planbasetree.cpp planbasetree.h
+    plancommands.cpp plancommands.h
+    planedit.cpp planedit.h
     problemspanel.cpp problemspanel.h
+    recoverymanager.cpp recoverymanager.h
+    selecttool.cpp selecttool.h
+    stepstrip.cpp stepstrip.h
+    thumbnailrenderer.cpp thumbnailrenderer.h
+    toolmanager.cpp toolmanager.h
+    zonetool.cpp zonetool.h
 )
 add_library(sc::editor ALIAS sc_editor)
 target_link_libraries(sc_editor
-    PUBLIC sc::engine Qt6::Widgets
+    PUBLIC sc::engine sc::render sc::canvas Qt6::Widgets
     PRIVATE sc::warnings)

@@ -8,8 +8,9 @@
 
 namespace sc {
 
-/// One-line, coach-readable descriptions of plan elements, used by the tree,
-/// the element lists and the undo history ("ballcarrier A in 23 24 33").
+/// One-line, coach-readable descriptions of plan elements, used by the
+/// element lists and the undo history; the renderer's wording, so that the
+/// board's legend and the panels say the same ("A has the ball in 23 24 33").
 QString describeCondition(const Condition &condition);
 QString describeAction(const Action &action);
 

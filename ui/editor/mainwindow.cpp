@@ -1,78 +1,165 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/editor/mainwindow.h"
 
+#include "ui/canvas/fieldcanvas.h"
+#include "ui/editor/abstracttool.h"
+#include "ui/editor/boardcontroller.h"
 #include "ui/editor/documentmanager.h"
 #include "ui/editor/elementlist.h"
+#include "ui/editor/filecontroller.h"
+#include "ui/editor/inspector.h"
+#include "ui/editor/palette.h"
+#include "ui/editor/planactions.h"
 #include "ui/editor/planbasedocument.h"
 #include "ui/editor/planbasetree.h"
 #include "ui/editor/problemspanel.h"
+#include "ui/editor/recoverymanager.h"
+#include "ui/editor/stepstrip.h"
+#include "ui/editor/thumbnailrenderer.h"
+#include "ui/editor/toolmanager.h"
 
-#include <QApplication>
+#include <QAction>
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
 #include <QStatusBar>
+#include <QToolBar>
+#include <QUndoGroup>
+#include <QUndoStack>
+#include <QUndoView>
 
 namespace sc {
 
-MainWindow::MainWindow(QWidget *parent)
-    : QMainWindow(parent), mManager(new DocumentManager(this)), mTree(new PlanbaseTree(mManager)),
-      mElements(new ElementList(mManager)), mProblems(new ProblemsPanel(mManager))
+MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
+    : QMainWindow(parent), mManager(new DocumentManager(this)),
+      mFiles(new FileController(mManager, this, this)),
+      mRecovery(new RecoveryManager(mManager, this, recoveryDirectory)), mCanvas(new FieldCanvas),
+      mBoard(new BoardController(mManager, mCanvas, this)), mTools(new ToolManager(mBoard, this)),
+      mTree(new PlanbaseTree(mManager)), mPlanActions(new PlanActions(mManager, mTree, this)),
+      mElements(new ElementList(mManager)), mInspector(new Inspector(mManager)),
+      mSteps(new StepStrip(mManager)), mProblems(new ProblemsPanel(mManager)),
+      mPalette(new Palette(mTools, mBoard))
 {
     setObjectName(QStringLiteral("strategistMainWindow"));
-    auto *placeholder = new QLabel(tr("The field canvas will be drawn here."));
-    placeholder->setAlignment(Qt::AlignCenter);
-    placeholder->setMinimumSize(480, 320);
-    setCentralWidget(placeholder);
+    mCanvas->setObjectName(QStringLiteral("fieldCanvas"));
+    mCanvas->setMinimumSize(480, 320);
+    setCentralWidget(mCanvas);
+    mPalette->acceptDropsOn(mCanvas);
+    mThumbnails = std::make_unique<ThumbnailRenderer>();
+    mSteps->setThumbnailRenderer([this](const Planbase &planbase, int plan, int step, QSize size) {
+        return mThumbnails->render(planbase, plan, step, size);
+    });
 
-    createMenus();
+    createFileMenu();
+    createEditMenu();
+    QMenu *plan = menuBar()->addMenu(tr("&Plan"));
+    mPlanActions->populate(plan);
+    plan->addSeparator();
+    QAction *addStep = plan->addAction(tr("Add &step"), mSteps, &StepStrip::addStep);
+    addStep->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
+    plan->addAction(tr("Delete st&ep"), mSteps, &StepStrip::removeStep);
+    QMenu *toolsMenu = menuBar()->addMenu(tr("&Tools"));
+    toolsMenu->addActions(mTools->actions());
+    createViewMenu();
+    createToolBars();
+    createStepShortcuts();
+
     addPanel(tr("Planbases"), QStringLiteral("planbasesDock"), mTree, Qt::LeftDockWidgetArea);
+    addPanel(tr("Palette"), QStringLiteral("paletteDock"), mPalette, Qt::LeftDockWidgetArea);
+    addPanel(tr("Inspector"), QStringLiteral("inspectorDock"), mInspector, Qt::RightDockWidgetArea);
     addPanel(tr("Conditions and actions"), QStringLiteral("elementsDock"), mElements,
              Qt::RightDockWidgetArea);
+    auto *history = new QUndoView(mManager->undoGroup());
+    history->setObjectName(QStringLiteral("undoHistory"));
+    history->setEmptyLabel(tr("<opened>"));
+    QDockWidget *historyDock =
+        addPanel(tr("History"), QStringLiteral("historyDock"), history, Qt::RightDockWidgetArea);
+    addPanel(tr("Steps"), QStringLiteral("stepsDock"), mSteps, Qt::BottomDockWidgetArea);
     mProblemsDock = addPanel(tr("Problems"), QStringLiteral("problemsDock"), mProblems,
                              Qt::BottomDockWidgetArea);
+    tabifyDockWidget(findChild<QDockWidget *>(QStringLiteral("elementsDock")), historyDock);
+    findChild<QDockWidget *>(QStringLiteral("elementsDock"))->raise();
+    resizeDocks({findChild<QDockWidget *>(QStringLiteral("planbasesDock"))}, {240}, Qt::Horizontal);
 
+    mToolStatus = new QLabel;
+    mToolStatus->setObjectName(QStringLiteral("toolStatus"));
+    statusBar()->addWidget(mToolStatus, 1);
+    connect(mBoard, &BoardController::statusTextChanged, mToolStatus, &QLabel::setText);
+    if (mBoard->tool())
+        mToolStatus->setText(mBoard->tool()->statusText());
+    connect(mFiles, &FileController::message, this,
+            [this](const QString &text) { statusBar()->showMessage(text, 4000); });
+    connect(mFiles, &FileController::loadFailed, this,
+            [this](const QString &fileName, const Diagnostics &d) {
+                mProblems->addLoadDiagnostics(fileName, d);
+                mProblemsDock->show();
+                mProblemsDock->raise();
+            });
+    connect(mFiles, &FileController::saveFailed, this,
+            [this](const QString &fileName, const QString &error) {
+                QMessageBox::warning(this, tr("Could not save"),
+                                     tr("%1 could not be saved:\n%2").arg(fileName, error));
+            });
+    connect(mFiles, &FileController::recentFilesChanged, this, &MainWindow::updateRecentMenu);
     connect(mManager, &DocumentManager::currentChanged, this, &MainWindow::updateTitle);
+    connect(mManager, &DocumentManager::documentAdded, this, [this](PlanbaseDocument *document) {
+        connect(document, &PlanbaseDocument::modifiedChanged, this, &MainWindow::updateTitle);
+        connect(document, &PlanbaseDocument::fileNameChanged, this, &MainWindow::updateTitle);
+        connect(document, &PlanbaseDocument::propertiesChanged, this, &MainWindow::updateTitle);
+    });
     connect(mProblems, &ProblemsPanel::problemCountChanged, this, [this](int count) {
         mProblemsDock->setWindowTitle(count ? tr("Problems (%1)").arg(count) : tr("Problems"));
     });
-    statusBar()->showMessage(tr("Open a planbase to browse its plans."));
 
+    resize(1400, 900);
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray());
     restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray());
+    updateRecentMenu();
     updateTitle();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    // The board talks to the canvas and the strip to the renderer; take them down first.
+    mSteps->setThumbnailRenderer({});
+    delete mBoard;
+    mBoard = nullptr;
+}
 
 int MainWindow::openFiles(const QStringList &fileNames)
 {
-    int opened = 0;
-    for (const QString &fileName : fileNames) {
-        if (PlanbaseDocument *open = mManager->findByFileName(fileName)) {
-            mManager->setCurrent(open, mManager->currentPath());
-            ++opened;
-            continue;
-        }
-        Diagnostics diagnostics;
-        std::unique_ptr<PlanbaseDocument> document = PlanbaseDocument::load(fileName, &diagnostics);
-        if (!document) {
-            mProblems->addLoadDiagnostics(fileName, diagnostics);
-            mProblemsDock->show();
-            mProblemsDock->raise();
-            continue;
-        }
-        mManager->addDocument(std::move(document));
-        ++opened;
+    return mFiles->open(fileNames);
+}
+
+bool MainWindow::offerRecovery()
+{
+    const auto pending = mRecovery->pendingRecoveries();
+    if (pending.empty())
+        return false;
+    QStringList names;
+    for (const auto &r : pending)
+        names << (r.originalFile.isEmpty() ? tr("an unsaved new planbase")
+                                           : QFileInfo(r.originalFile).fileName());
+    const auto answer =
+        QMessageBox::question(this, tr("Recover unsaved work?"),
+                              tr("The Strategist did not close properly last time. Unsaved work "
+                                 "can be recovered:\n\n%1\n\nRestore it?")
+                                  .arg(names.join(u'\n')),
+                              QMessageBox::Yes | QMessageBox::Discard, QMessageBox::Yes);
+    bool restored = false;
+    for (const auto &r : pending) {
+        if (answer == QMessageBox::Yes)
+            restored |= mRecovery->restore(r) != nullptr;
+        else
+            mRecovery->discard(r);
     }
-    statusBar()->showMessage(
-        tr("Opened %1 of %n file(s).", nullptr, int(fileNames.size())).arg(opened), 5000);
-    return opened;
+    return restored;
 }
 
 void MainWindow::closeEvent(QCloseEvent *event)
@@ -80,6 +167,10 @@ void MainWindow::closeEvent(QCloseEvent *event)
     QSettings settings;
     settings.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());
     settings.setValue(QStringLiteral("mainWindow/state"), saveState());
+    if (!mFiles->closeAll()) {
+        event->ignore();
+        return;
+    }
     event->accept();
 }
 
@@ -90,31 +181,108 @@ QDockWidget *MainWindow::addPanel(const QString &title, const QString &objectNam
     dock->setObjectName(objectName);
     dock->setWidget(panel);
     addDockWidget(area, dock);
-    mViewMenu->addAction(dock->toggleViewAction());
+    mPanelsMenu->addAction(dock->toggleViewAction());
     return dock;
 }
 
-void MainWindow::createMenus()
+void MainWindow::createFileMenu()
 {
     QMenu *file = menuBar()->addMenu(tr("&File"));
-    QAction *open = file->addAction(tr("&Open\u2026"), this, &MainWindow::openWithDialog);
-    open->setShortcut(QKeySequence::Open);
-    open->setToolTip(tr("Open one or more planbases"));
+    auto add = [file](const QString &text, QKeySequence::StandardKey key, const QString &tip,
+                      auto slot) {
+        QAction *action = file->addAction(text, slot);
+        action->setShortcut(key);
+        action->setToolTip(tip);
+        action->setStatusTip(tip);
+        return action;
+    };
+    add(tr("&New planbase"), QKeySequence::New, tr("Start an empty planbase"), [this] {
+        mFiles->newDocument();
+    })->setObjectName(QStringLiteral("newAction"));
+    add(tr("&Open\u2026"), QKeySequence::Open, tr("Open one or more planbases"), [this] {
+        mFiles->open(QFileDialog::getOpenFileNames(this, tr("Open planbases"), QString(),
+                                                   FileController::fileFilter()));
+    })->setObjectName(QStringLiteral("openAction"));
+    mRecentMenu = file->addMenu(tr("Open &recent"));
     file->addSeparator();
-    QAction *quit = file->addAction(tr("&Quit"), this, &QWidget::close);
-    quit->setShortcut(QKeySequence::Quit);
-    mViewMenu = menuBar()->addMenu(tr("&View"));
+    add(tr("&Save"), QKeySequence::Save, tr("Save the current planbase"), [this] {
+        mFiles->save(mManager->currentDocument());
+    })->setObjectName(QStringLiteral("saveAction"));
+    add(tr("Save &as\u2026"), QKeySequence::SaveAs,
+        tr("Save the current planbase under another name"),
+        [this] { mFiles->saveAs(mManager->currentDocument()); })
+        ->setObjectName(QStringLiteral("saveAsAction"));
+    add(tr("&Close"), QKeySequence::Close, tr("Close the current planbase"), [this] {
+        mFiles->close(mManager->currentDocument());
+    })->setObjectName(QStringLiteral("closeAction"));
+    file->addSeparator();
+    add(tr("&Quit"), QKeySequence::Quit, tr("Quit the Strategist"), [this] { close(); });
 }
 
-void MainWindow::openWithDialog()
+void MainWindow::createEditMenu()
 {
-    const QStringList fileNames = QFileDialog::getOpenFileNames(
-        this, tr("Open planbases"), QString(), tr("Planbases (*.planbase.xml);;XML files (*.xml)"));
-    const int opened = openFiles(fileNames);
-    if (opened < fileNames.size())
-        QMessageBox::warning(this, tr("Could not open"),
-                             tr("%n file(s) could not be opened; the Problems panel says why.",
-                                nullptr, int(fileNames.size() - opened)));
+    QMenu *edit = menuBar()->addMenu(tr("&Edit"));
+    QAction *undo = mManager->undoGroup()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    undo->setObjectName(QStringLiteral("undoAction"));
+    QAction *redo = mManager->undoGroup()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    redo->setObjectName(QStringLiteral("redoAction"));
+    edit->addActions({undo, redo});
+}
+
+void MainWindow::createViewMenu()
+{
+    mViewMenu = menuBar()->addMenu(tr("&View"));
+    QAction *fit = mViewMenu->addAction(tr("&Fit to window"), mCanvas, &FieldCanvas::fitToWindow);
+    fit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
+    fit->setObjectName(QStringLiteral("fitAction"));
+    fit->setToolTip(tr("Show the whole field (wheel zooms, middle button pans)"));
+    mViewMenu->addSeparator();
+    mPanelsMenu = mViewMenu->addMenu(tr("&Panels"));
+}
+
+void MainWindow::createToolBars()
+{
+    QToolBar *tools = addToolBar(tr("Tools"));
+    tools->setObjectName(QStringLiteral("toolsToolBar"));
+    tools->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    for (QAction *action : mTools->actions()) {
+        tools->addAction(action);
+    }
+    tools->addSeparator();
+    tools->addAction(mPlanActions->mirrorPlan());
+}
+
+void MainWindow::createStepShortcuts()
+{
+    // Number keys jump to a step of the plan on the board.
+    for (int n = 1; n <= 9; ++n) {
+        auto *action = new QAction(tr("Go to step %1").arg(n), this);
+        action->setShortcut(QKeySequence(Qt::Key_0 + n));
+        action->setShortcutContext(Qt::WindowShortcut);
+        connect(action, &QAction::triggered, this, [this, n] {
+            PlanbaseDocument *document = mManager->currentDocument();
+            const int plan = mManager->currentPath().plan;
+            if (document && plan >= 0 && n <= int(document->plan(plan).steps.size()))
+                mManager->setCurrent(document, ElementPath::ofStep(plan, n - 1));
+        });
+        addAction(action);
+    }
+}
+
+void MainWindow::updateRecentMenu()
+{
+    mRecentMenu->clear();
+    const QStringList files = mFiles->recentFiles();
+    for (const QString &file : files)
+        mRecentMenu
+            ->addAction(QFileInfo(file).fileName(), this, [this, file] { mFiles->open({file}); })
+            ->setToolTip(file);
+    mRecentMenu->addSeparator();
+    mRecentMenu->addAction(tr("Clear list"), mFiles, &FileController::clearRecentFiles)
+        ->setEnabled(!files.isEmpty());
+    mRecentMenu->setEnabled(!files.isEmpty());
 }
 
 void MainWindow::updateTitle()

@@ -4,32 +4,57 @@
 #include <QMainWindow>
 #include <QStringList>
 
+#include <memory>
+
 class QDockWidget;
+class QLabel;
+class QMenu;
 
 namespace sc {
 
+class BoardController;
 class DocumentManager;
 class ElementList;
+class FieldCanvas;
+class FileController;
+class Inspector;
+class Palette;
+class PlanActions;
 class PlanbaseTree;
 class ProblemsPanel;
+class RecoveryManager;
+class StepStrip;
+class ThumbnailRenderer;
+class ToolManager;
 
-/// Assembles the panels and the menus around the canvas; the work is done
-/// by the documents, the tools and the panels themselves.
+/// Assembles the canvas, the panels and the menus; the work is done by the
+/// documents, the tools, the controllers and the panels themselves.
 class MainWindow : public QMainWindow
 {
     Q_OBJECT
 public:
-    explicit MainWindow(QWidget *parent = nullptr);
+    /// @p recoveryDirectory: where unsaved work is kept (default: AppDataLocation).
+    explicit MainWindow(QWidget *parent = nullptr, const QString &recoveryDirectory = {});
     ~MainWindow() override;
 
     DocumentManager *documentManager() const { return mManager; }
+    FileController *fileController() const { return mFiles; }
+    RecoveryManager *recoveryManager() const { return mRecovery; }
+    BoardController *board() const { return mBoard; }
+    FieldCanvas *canvas() const { return mCanvas; }
+    ToolManager *tools() const { return mTools; }
+    PlanActions *planActions() const { return mPlanActions; }
     PlanbaseTree *planbaseTree() const { return mTree; }
     ElementList *elementList() const { return mElements; }
+    Inspector *inspector() const { return mInspector; }
+    StepStrip *stepStrip() const { return mSteps; }
     ProblemsPanel *problemsPanel() const { return mProblems; }
+    Palette *palette() const { return mPalette; }
 
-    /// Opens each file; those that fail are listed with their diagnostics in
-    /// the problems panel. Returns the number of files opened.
+    /// Opens each file; failures are listed in the problems panel.
     int openFiles(const QStringList &fileNames);
+    /// Offers what a crashed editor left behind; true if something was restored.
+    bool offerRecovery();
 
 protected:
     void closeEvent(QCloseEvent *event) override;
@@ -37,16 +62,33 @@ protected:
 private:
     QDockWidget *addPanel(const QString &title, const QString &objectName, QWidget *panel,
                           Qt::DockWidgetArea area);
-    void createMenus();
-    void openWithDialog();
+    void createFileMenu();
+    void createEditMenu();
+    void createViewMenu();
+    void createToolBars();
+    void createStepShortcuts();
+    void updateRecentMenu();
     void updateTitle();
 
     DocumentManager *mManager;
+    FileController *mFiles;
+    RecoveryManager *mRecovery;
+    FieldCanvas *mCanvas;
+    BoardController *mBoard;
+    ToolManager *mTools;
     PlanbaseTree *mTree;
+    PlanActions *mPlanActions;
     ElementList *mElements;
+    Inspector *mInspector;
+    StepStrip *mSteps;
     ProblemsPanel *mProblems;
+    Palette *mPalette;
+    std::unique_ptr<ThumbnailRenderer> mThumbnails;
     QDockWidget *mProblemsDock = nullptr;
     QMenu *mViewMenu = nullptr;
+    QMenu *mPanelsMenu = nullptr;
+    QMenu *mRecentMenu = nullptr;
+    QLabel *mToolStatus = nullptr;
 };
 
 } // namespace sc

@@ -1,20 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/editor/planbasedocument.h"
 
-#include <QFileInfo>
-#include <QUndoStack>
-
-// The readers and writers arrive from a parallel work stream; until they do
-// the editor is a browser of planbases built in code.
-#if __has_include("engine/planbasereader.h")
 #include "engine/planbasereader.h"
-#define SC_HAVE_READER 1
-#endif
-#if __has_include("engine/planbasewriter.h") && __has_include("engine/savefile.h")
 #include "engine/planbasewriter.h"
 #include "engine/savefile.h"
-#define SC_HAVE_WRITER 1
-#endif
+
+#include <QFileInfo>
+#include <QUndoStack>
 
 namespace sc {
 
@@ -31,18 +23,12 @@ PlanbaseDocument::~PlanbaseDocument() = default;
 std::unique_ptr<PlanbaseDocument> PlanbaseDocument::load(const QString &fileName,
                                                          Diagnostics *diagnostics)
 {
-#ifdef SC_HAVE_READER
     PlanbaseReadResult result = readPlanbaseFile(fileName);
     if (diagnostics)
         *diagnostics = result.diagnostics;
     if (!result.planbase)
         return nullptr;
     return std::make_unique<PlanbaseDocument>(std::move(*result.planbase), fileName);
-#else
-    if (diagnostics)
-        *diagnostics = {Diagnostic{fileName, 0, 0, tr("this build has no planbase reader")}};
-    return nullptr;
-#endif
 }
 
 void PlanbaseDocument::setFileName(const QString &fileName)
@@ -69,27 +55,16 @@ bool PlanbaseDocument::isModified() const
 
 QByteArray PlanbaseDocument::toXml() const
 {
-#ifdef SC_HAVE_WRITER
     return writePlanbase(mPlanbase);
-#else
-    return {};
-#endif
 }
 
 bool PlanbaseDocument::save(const QString &fileName, QString *error)
 {
-#ifdef SC_HAVE_WRITER
     if (!writeFileAtomically(fileName, toXml(), error))
         return false;
     setFileName(fileName);
     mUndoStack->setClean();
     return true;
-#else
-    Q_UNUSED(fileName);
-    if (error)
-        *error = tr("this build has no planbase writer");
-    return false;
-#endif
 }
 
 void PlanbaseDocument::insertPlan(int index, Plan plan)

@@ -4,7 +4,12 @@
 #include "ui/editor/documentmanager.h"
 #include "ui/editor/planbasedocument.h"
 
+#include "ui/editor/documentcommands.h"
+
+#include <QDropEvent>
 #include <QHeaderView>
+#include <QPointer>
+#include <QUndoStack>
 
 namespace sc {
 
@@ -13,6 +18,10 @@ namespace {
 QTreeWidgetItem *makeItem(PlanbaseTree::Kind kind, const QString &text, const ElementPath &path)
 {
     auto *item = new QTreeWidgetItem({text});
+    item->setFlags(Qt::ItemIsSelectable | Qt::ItemIsEnabled |
+                   (kind == PlanbaseTree::DocumentItem || kind == PlanbaseTree::PlanItem
+                        ? Qt::ItemIsDropEnabled
+                        : Qt::NoItemFlags));
     item->setData(0, PlanbaseTree::KindRole, kind);
     item->setData(0, PlanbaseTree::PlanRole, path.plan);
     item->setData(0, PlanbaseTree::VariantRole, path.variant);
@@ -35,6 +44,68 @@ PlanbaseTree::PlanbaseTree(DocumentManager *manager, QWidget *parent)
     connect(manager, &DocumentManager::documentAboutToClose, this, &PlanbaseTree::removeDocument);
     connect(manager, &DocumentManager::currentChanged, this, &PlanbaseTree::followCurrent);
     connect(this, &QTreeWidget::itemSelectionChanged, this, &PlanbaseTree::selectionToCurrent);
+    connect(this, &QTreeWidget::itemChanged, this, &PlanbaseTree::renamed);
+    // Plans are reordered by dragging them within their planbase.
+    setDragDropMode(QAbstractItemView::InternalMove);
+    setDefaultDropAction(Qt::MoveAction);
+    setEditTriggers(QAbstractItemView::EditKeyPressed | QAbstractItemView::SelectedClicked);
+}
+
+void PlanbaseTree::renamed(QTreeWidgetItem *item)
+{
+    if (mSyncing || item->data(0, KindRole).toInt() != PlanItem)
+        return;
+    PlanbaseDocument *document = documentOf(item);
+    const int index = item->data(0, PlanRole).toInt();
+    const QString wanted = item->text(0).trimmed();
+    const int other = document ? document->planbase().indexOfPlan(wanted) : -1;
+    if (!document || wanted.isEmpty() || (other >= 0 && other != index)) {
+        // Names are unique in a planbase: refuse and show the old one.
+        QMetaObject::invokeMethod(
+            this, [this, document] { rebuild(document); }, Qt::QueuedConnection);
+        return;
+    }
+    // Not from inside the item's own change: the rename rebuilds the tree.
+    if (wanted != document->plan(index).name)
+        QMetaObject::invokeMethod(
+            this,
+            [document = QPointer(document), index, wanted] {
+                if (document && index < document->planCount())
+                    document->undoStack()->push(new RenamePlan(document, index, wanted));
+            },
+            Qt::QueuedConnection);
+}
+
+void PlanbaseTree::dropEvent(QDropEvent *event)
+{
+    // The tree never moves items itself: a drop becomes one MovePlan command.
+    QTreeWidgetItem *dragged = currentItem();
+    QTreeWidgetItem *target = itemAt(event->position().toPoint());
+    event->setDropAction(Qt::IgnoreAction);
+    event->accept();
+    if (!dragged || !target || dragged->data(0, KindRole).toInt() != PlanItem)
+        return;
+    PlanbaseDocument *document = documentOf(dragged);
+    if (documentOf(target) != document)
+        return;
+    const int from = dragged->data(0, PlanRole).toInt();
+    int to = target->data(0, KindRole).toInt() == DocumentItem ? document->planCount() - 1
+                                                               : target->data(0, PlanRole).toInt();
+    if (target->data(0, KindRole).toInt() == PlanItem && dropIndicatorPosition() == BelowItem &&
+        to < from)
+        ++to;
+    if (target->data(0, KindRole).toInt() == PlanItem && dropIndicatorPosition() == AboveItem &&
+        to > from)
+        --to;
+    if (to == from)
+        return;
+    QMetaObject::invokeMethod(
+        this,
+        [this, document, from, to] {
+            document->undoStack()->push(new MovePlan(document, from, to));
+            mManager->setCurrent(document, ElementPath::ofPlan(to));
+        },
+        Qt::QueuedConnection);
 }
 
 QTreeWidgetItem *PlanbaseTree::itemFor(const PlanbaseDocument *document,
@@ -112,6 +183,7 @@ void PlanbaseTree::rebuild(PlanbaseDocument *document)
     for (int p = 0; p < document->planCount(); ++p) {
         const Plan &plan = document->plan(p);
         auto *planItem = makeItem(PlanItem, plan.name, ElementPath::ofPlan(p));
+        planItem->setFlags(planItem->flags() | Qt::ItemIsEditable | Qt::ItemIsDragEnabled);
         planItem->setToolTip(0, plan.description);
         docItem->addChild(planItem);
         fillPlan(planItem, plan, p);

@@ -40,7 +40,11 @@ public:
     PlanbaseDocument *documentOf(const QTreeWidgetItem *item) const;
     static ElementPath pathOf(const QTreeWidgetItem *item);
 
+protected:
+    void dropEvent(QDropEvent *event) override;
+
 private:
+    void renamed(QTreeWidgetItem *item);
     void addDocument(PlanbaseDocument *document);
     void removeDocument(PlanbaseDocument *document);
     void rebuild(PlanbaseDocument *document);

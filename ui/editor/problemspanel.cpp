@@ -8,10 +8,7 @@
 #include <QFileInfo>
 #include <QTimer>
 
-#if __has_include("engine/planbasevalidator.h")
 #include "engine/planbasevalidator.h"
-#define SC_HAVE_VALIDATOR 1
-#endif
 
 namespace sc {
 
@@ -112,7 +109,6 @@ void ProblemsPanel::validate(PlanbaseDocument *document)
     if (!group)
         return;
     qDeleteAll(group->takeChildren());
-#ifdef SC_HAVE_VALIDATOR
     for (const ValidationIssue &issue : validatePlanbase(document->planbase())) {
         auto *item = new QTreeWidgetItem(group, {issue.message});
         item->setIcon(0, style()->standardIcon(QStyle::SP_MessageBoxWarning));
@@ -120,7 +116,6 @@ void ProblemsPanel::validate(PlanbaseDocument *document)
         item->setData(0, PathRole, elementPathToVariant(issue.path));
         item->setToolTip(0, tr("Click to select the element at fault"));
     }
-#endif
     group->setText(
         0,
         tr("%1 \u2014 %n problem(s)", nullptr, group->childCount()).arg(document->displayName()));

@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/editor/abstracttool.h"
+
+#include "ui/editor/boardcontroller.h"
+
+#include <QKeyEvent>
+
+namespace sc {
+
+AbstractTool::AbstractTool(const QString &name, const QString &objectName, BoardController *board)
+    : QObject(board), mName(name), mBoard(board)
+{
+    setObjectName(objectName);
+}
+
+void AbstractTool::activate() {}
+
+void AbstractTool::deactivate()
+{
+    cancel();
+}
+
+void AbstractTool::dropAt(const CanvasMouseEvent &event)
+{
+    CanvasMouseEvent click = event;
+    click.button = Qt::LeftButton;
+    click.buttons = Qt::LeftButton;
+    mousePressed(click);
+    click.buttons = Qt::NoButton;
+    mouseReleased(click);
+}
+
+bool AbstractTool::keyPressed(QKeyEvent *event)
+{
+    if (event->key() == Qt::Key_Escape) {
+        cancel();
+        mBoard->refresh();
+        return true;
+    }
+    return false;
+}
+
+void AbstractTool::hoverLeft()
+{
+    mBoard->refresh();
+}
+
+void AbstractTool::setStatusText(const QString &text)
+{
+    if (text == mStatusText)
+        return;
+    mStatusText = text;
+    emit statusTextChanged(text);
+}
+
+void AbstractTool::hoverRole(FieldScene &scene, const QString &role)
+{
+    if (role.isEmpty())
+        return;
+    for (SceneRobot &robot : scene.robots)
+        if (robot.role == role && robot.team == SceneTeam::Own)
+            robot.hovered = true;
+    for (SceneRegionShade &shade : scene.regions)
+        if (shade.role == role)
+            shade.hovered = true;
+}
+
+} // namespace sc

@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "ui/canvas/canvasinputhandler.h"
+#include "ui/render/fieldscene.h"
+
+#include <QCursor>
+#include <QIcon>
+#include <QObject>
+#include <QString>
+
+namespace sc {
+
+class BoardController;
+
+/// A way of editing the board with the mouse (Tiled's AbstractTool): the
+/// board hands it the canvas's input while it is active; it pushes undo
+/// commands, says in the status bar what a click would do and decorates the
+/// scene with what it would hit.
+class AbstractTool : public QObject, public CanvasInputHandler
+{
+    Q_OBJECT
+public:
+    AbstractTool(const QString &name, const QString &objectName, BoardController *board);
+
+    QString name() const { return mName; }
+    QString statusText() const { return mStatusText; }
+    virtual QCursor cursor() const { return Qt::ArrowCursor; }
+
+    virtual void activate();
+    virtual void deactivate();
+    /// Drops the gesture in progress, if any (Esc).
+    virtual void cancel() {}
+    /// Draws hover, previews and rubber bands into the scene about to be shown.
+    virtual void decorate(FieldScene &scene) const { Q_UNUSED(scene); }
+
+    /// A palette item of this tool dropped on the board: by default a click there.
+    virtual void dropAt(const CanvasMouseEvent &event);
+
+    bool keyPressed(QKeyEvent *event) override;
+    void hoverLeft() override;
+
+signals:
+    void statusTextChanged(const QString &text);
+
+protected:
+    void setStatusText(const QString &text);
+    BoardController *board() const { return mBoard; }
+    /// Marks the robot, shade and hover cell of @p role / @p region as hovered.
+    static void hoverRole(FieldScene &scene, const QString &role);
+    static void hoverCell(FieldScene &scene, int region) { scene.hoverCell = region; }
+
+private:
+    QString mName;
+    QString mStatusText;
+    BoardController *mBoard;
+};
+
+} // namespace sc

@@ -1,0 +1,236 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/editor/boardcontroller.h"
+
+#include "ui/canvas/fieldcanvas.h"
+#include "ui/editor/abstracttool.h"
+#include "ui/editor/documentmanager.h"
+#include "ui/editor/planbasedocument.h"
+#include "ui/render/planscene.h"
+
+#include <QUndoStack>
+
+namespace sc {
+
+namespace {
+// How close to an arrow a click counts as on it (mm).
+constexpr double kArrowPickDistance = 180;
+const std::vector<Condition> kNoConditions;
+} // namespace
+
+BoardController::BoardController(DocumentManager *manager, FieldCanvas *canvas, QObject *parent)
+    : QObject(parent), mManager(manager), mCanvas(canvas)
+{
+    connect(manager, &DocumentManager::currentChanged, this, &BoardController::followCurrent);
+    followCurrent();
+}
+
+BoardController::~BoardController()
+{
+    if (mCanvas)
+        mCanvas->setInputHandler(nullptr);
+}
+
+const Plan *BoardController::plan() const
+{
+    if (!mDocument || mPage.plan < 0 || mPage.plan >= mDocument->planCount())
+        return nullptr;
+    return &mDocument->plan(mPage.plan);
+}
+
+Field BoardController::field() const
+{
+    return mDocument ? mDocument->planbase().effectiveField() : Field{};
+}
+
+const std::vector<Condition> &BoardController::conditions() const
+{
+    const Plan *p = plan();
+    const auto *list = p ? planedit::pageConditions(*p, mPage) : nullptr;
+    return list ? *list : kNoConditions;
+}
+
+QString BoardController::roleAt(const Vec2 &p) const
+{
+    QString best;
+    double bestDistance = mScene.robotRadius * 1.5;
+    for (const SceneRobot &robot : mScene.robots) {
+        if (robot.team != SceneTeam::Own || robot.role.isEmpty() || robot.ghost)
+            continue;
+        const double d = (robot.position - p).norm();
+        if (d <= bestDistance) {
+            bestDistance = d;
+            best = robot.role;
+        }
+    }
+    return best;
+}
+
+std::optional<Vec2> BoardController::rolePosition(const QString &role) const
+{
+    for (const SceneRobot &robot : mScene.robots)
+        if (robot.team == SceneTeam::Own && robot.role == role && !robot.ghost)
+            return robot.position;
+    return std::nullopt;
+}
+
+int BoardController::actionAt(const Vec2 &p) const
+{
+    const Plan *pl = plan();
+    if (!pl || mPage.step >= int(pl->steps.size()))
+        return -1;
+    const Field f = field();
+    const auto &actions = pl->steps[mPage.step].actions;
+    int best = -1;
+    double bestDistance = kArrowPickDistance * kArrowPickDistance;
+    for (int i = 0; i < int(actions.size()); ++i) {
+        const auto from = rolePosition(actingRole(actions[i]));
+        if (!from)
+            continue;
+        std::optional<Vec2> to;
+        if (const int region = actionTargetRegion(actions[i]))
+            to = f.regionCenter(region);
+        else if (const auto *pass = std::get_if<PassAction>(&actions[i]))
+            to = rolePosition(pass->to);
+        else
+            to = f.opponentGoal();
+        if (!to)
+            continue;
+        const double d = squaredDistanceToSegment(p, *from, *to);
+        if (d < bestDistance) {
+            bestDistance = d;
+            best = i;
+        }
+    }
+    return best;
+}
+
+int BoardController::zoneAt(int region) const
+{
+    const auto &list = conditions();
+    for (int i = int(list.size()) - 1; i >= 0; --i) {
+        const bool zone = std::holds_alternative<OpponentsCondition>(list[i]) ||
+                          std::holds_alternative<TeammatesCondition>(list[i]);
+        if (zone && planedit::regionsOf(list[i])->contains(region))
+            return i;
+    }
+    return -1;
+}
+
+int BoardController::assignmentAt(int region) const
+{
+    const auto &list = conditions();
+    for (int i = int(list.size()) - 1; i >= 0; --i)
+        if (conditionClass(list[i]) == ConditionClass::Assignment &&
+            planedit::regionsOf(list[i])->contains(region))
+            return i;
+    return -1;
+}
+
+int BoardController::assignmentOf(const QString &role) const
+{
+    return planedit::assignmentIndex(conditions(), role);
+}
+
+QString BoardController::ballHolder() const
+{
+    const Plan *p = plan();
+    return p ? planedit::ballHolder(*p, mPage) : QString();
+}
+
+void BoardController::push(QUndoCommand *command)
+{
+    if (mDocument)
+        mDocument->undoStack()->push(command);
+    else
+        delete command;
+}
+
+void BoardController::select(const ElementPath &path)
+{
+    mManager->setCurrent(mDocument, path);
+}
+
+void BoardController::setTool(AbstractTool *tool)
+{
+    if (tool == mTool)
+        return;
+    if (mTool) {
+        mTool->deactivate();
+        disconnect(mTool, nullptr, this, nullptr);
+    }
+    mTool = tool;
+    mCanvas->setInputHandler(tool);
+    if (tool) {
+        tool->activate();
+        mCanvas->setCursor(tool->cursor());
+        connect(tool, &AbstractTool::statusTextChanged, this, &BoardController::statusTextChanged);
+        emit statusTextChanged(tool->statusText());
+    }
+    refresh();
+}
+
+void BoardController::followCurrent()
+{
+    PlanbaseDocument *document = mManager->currentDocument();
+    if (document != mDocument) {
+        if (mDocument)
+            disconnect(mDocument, nullptr, this, nullptr);
+        mDocument = document;
+        if (mDocument)
+            connect(mDocument, &PlanbaseDocument::changed, this, &BoardController::rebuildScene);
+    }
+    const BoardPage page = BoardPage::of(mManager->currentPath());
+    const bool pageMoved = !(page == mPage);
+    mPage = page;
+    if (pageMoved && mTool)
+        mTool->cancel();
+    rebuildScene();
+    if (pageMoved)
+        emit pageChanged();
+}
+
+void BoardController::rebuildScene()
+{
+    if (plan()) {
+        // The scene builder counts steps from 1.
+        mScene = buildPlanScene(mDocument->planbase(), mPage.plan, mPage.step + 1, nullptr, nullptr,
+                                mPage.variant);
+    } else {
+        mScene = FieldScene{};
+        mScene.field = field();
+    }
+    refresh();
+    emit contentChanged();
+}
+
+void BoardController::decorateSelection(FieldScene &scene) const
+{
+    const ElementPath path = mManager->currentPath();
+    if (path.condition < 0 || BoardPage::of(path) != mPage)
+        return;
+    const auto &list = conditions();
+    if (path.condition >= int(list.size()))
+        return;
+    const Condition &c = list[path.condition];
+    const QString role = assignedRole(c);
+    for (SceneRegionShade &shade : scene.regions) {
+        const RegionSet *regions = planedit::regionsOf(c);
+        if ((!role.isEmpty() && shade.role == role) ||
+            (role.isEmpty() && regions && shade.regions == *regions))
+            shade.highlighted = true;
+    }
+    for (SceneRobot &robot : scene.robots)
+        if (!role.isEmpty() && robot.role == role)
+            robot.selected = true;
+}
+
+void BoardController::refresh()
+{
+    FieldScene scene = mScene;
+    decorateSelection(scene);
+    if (mTool)
+        mTool->decorate(scene);
+    mCanvas->setScene(scene);
+}
+
+} // namespace sc

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "engine/diagnostic.h"
+
+#include <QMessageBox>
+#include <QObject>
+#include <QStringList>
+
+#include <functional>
+
+namespace sc {
+
+class DocumentManager;
+class PlanbaseDocument;
+
+/// New, Open, Save, Save As, Recent files and Close, with the prompt for
+/// unsaved changes. Saves are atomic and write the engine's canonical XML.
+class FileController : public QObject
+{
+    Q_OBJECT
+public:
+    /// Asked before closing a modified document: Save, Discard or Cancel.
+    using UnsavedPrompt = std::function<QMessageBox::StandardButton(PlanbaseDocument *)>;
+    /// Asked for a file name to save to; empty = cancelled.
+    using SaveNamePrompt = std::function<QString(PlanbaseDocument *)>;
+
+    FileController(DocumentManager *manager, QWidget *dialogParent, QObject *parent = nullptr);
+
+    PlanbaseDocument *newDocument();
+    /// Opens each file (or shows it if already open); failures are reported
+    /// through loadFailed. Returns the number opened.
+    int open(const QStringList &fileNames);
+    bool save(PlanbaseDocument *document);
+    bool saveAs(PlanbaseDocument *document, const QString &fileName = {});
+    /// Closes after asking about unsaved changes; false if the coach cancelled.
+    bool close(PlanbaseDocument *document);
+    bool closeAll();
+
+    QStringList recentFiles() const;
+    void clearRecentFiles();
+
+    /// Replace the dialogs, e.g. in tests.
+    void setUnsavedPrompt(UnsavedPrompt prompt) { mUnsavedPrompt = std::move(prompt); }
+    void setSaveNamePrompt(SaveNamePrompt prompt) { mSaveNamePrompt = std::move(prompt); }
+
+    static QString fileFilter();
+
+signals:
+    void loadFailed(const QString &fileName, const sc::Diagnostics &diagnostics);
+    void saveFailed(const QString &fileName, const QString &error);
+    void recentFilesChanged();
+    void message(const QString &text);
+
+private:
+    void noteRecent(const QString &fileName);
+
+    DocumentManager *mManager;
+    QWidget *mDialogParent;
+    UnsavedPrompt mUnsavedPrompt;
+    SaveNamePrompt mSaveNamePrompt;
+};
+
+} // namespace sc

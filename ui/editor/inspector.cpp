@@ -1,0 +1,387 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/editor/inspector.h"
+
+#include "ui/editor/documentcommands.h"
+#include "ui/editor/documentmanager.h"
+#include "ui/editor/elementtext.h"
+#include "ui/editor/planbasedocument.h"
+#include "ui/editor/plancommands.h"
+#include "ui/editor/planedit.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPlainTextEdit>
+#include <QSpinBox>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+namespace sc {
+
+namespace {
+
+template <class... Ts> struct Overloaded : Ts...
+{
+    using Ts::operator()...;
+};
+
+// A plain-text editor that reports each change; used for descriptions.
+QPlainTextEdit *descriptionEditor(const QString &text, std::function<void(const QString &)> apply)
+{
+    auto *edit = new QPlainTextEdit(text);
+    edit->setTabChangesFocus(true);
+    edit->setMaximumHeight(90);
+    if (apply)
+        QObject::connect(edit, &QPlainTextEdit::textChanged, edit,
+                         [edit, apply] { apply(edit->toPlainText()); });
+    return edit;
+}
+
+} // namespace
+
+Inspector::Inspector(DocumentManager *manager, QWidget *parent)
+    : QWidget(parent), mManager(manager), mHeading(new QLabel), mForm(new QFormLayout)
+{
+    setObjectName(QStringLiteral("inspector"));
+    auto *layout = new QVBoxLayout(this);
+    QFont headingFont = mHeading->font();
+    headingFont.setBold(true);
+    mHeading->setFont(headingFont);
+    mHeading->setWordWrap(true);
+    layout->addWidget(mHeading);
+    layout->addLayout(mForm);
+    layout->addStretch();
+    mForm->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    connect(manager, &DocumentManager::currentChanged, this, &Inspector::followCurrent);
+    followCurrent();
+}
+
+void Inspector::followCurrent()
+{
+    if (mDocument != mManager->currentDocument()) {
+        if (mDocument)
+            disconnect(mDocument, nullptr, this, nullptr);
+        mDocument = mManager->currentDocument();
+        if (mDocument)
+            connect(mDocument, &PlanbaseDocument::changed, this, &Inspector::documentChanged);
+    }
+    mPath = mManager->currentPath();
+    rebuild();
+}
+
+void Inspector::documentChanged()
+{
+    // An edit made here already shows in the widget being typed into. Others
+    // rebuild the form later: the widget that caused the change may be
+    // inside its own signal right now.
+    if (mApplying || mRebuildPending)
+        return;
+    mRebuildPending = true;
+    QMetaObject::invokeMethod(
+        this,
+        [this] {
+            mRebuildPending = false;
+            rebuild();
+        },
+        Qt::QueuedConnection);
+}
+
+void Inspector::clearForm()
+{
+    while (mForm->rowCount() > 0)
+        mForm->removeRow(0);
+}
+
+void Inspector::rebuild()
+{
+    clearForm();
+    mHeading->clear();
+    if (!mDocument)
+        return;
+    if (mPath.plan < 0 || mPath.plan >= mDocument->planCount())
+        buildPlanbaseForm();
+    else if (mPath.condition >= 0)
+        buildConditionForm();
+    else if (mPath.action >= 0)
+        buildActionForm();
+    else
+        buildPlanForm();
+}
+
+void Inspector::buildPlanbaseForm()
+{
+    mHeading->setText(tr("Planbase"));
+    const Planbase &pb = mDocument->planbase();
+    auto *name = new QLineEdit(pb.name);
+    name->setObjectName(QStringLiteral("planbaseName"));
+    auto *description = descriptionEditor(pb.description, {});
+    description->setObjectName(QStringLiteral("planbaseDescription"));
+    auto apply = [this, name, description] {
+        mApplying = true;
+        mDocument->undoStack()->push(
+            new SetPlanbaseProperties(mDocument, name->text(), description->toPlainText()));
+        mApplying = false;
+    };
+    connect(name, &QLineEdit::textEdited, this, apply);
+    connect(description, &QPlainTextEdit::textChanged, this, apply);
+    mForm->addRow(tr("Name"), name);
+    mForm->addRow(tr("Description"), description);
+}
+
+void Inspector::buildPlanForm()
+{
+    const int planIndex = mPath.plan;
+    const Plan &plan = mDocument->plan(planIndex);
+    mHeading->setText(tr("Plan \u201c%1\u201d").arg(plan.name));
+    auto *name = new QLineEdit(plan.name);
+    name->setObjectName(QStringLiteral("planName"));
+    name->setToolTip(tr("A name no other plan of this planbase has"));
+    connect(name, &QLineEdit::editingFinished, this, [this, name, planIndex] {
+        const QString wanted = name->text().trimmed();
+        const int other = mDocument->planbase().indexOfPlan(wanted);
+        if (wanted.isEmpty() || (other >= 0 && other != planIndex)) {
+            name->setText(mDocument->plan(planIndex).name);
+            return;
+        }
+        if (wanted != mDocument->plan(planIndex).name)
+            mDocument->undoStack()->push(new RenamePlan(mDocument, planIndex, wanted));
+    });
+    auto *description = descriptionEditor(plan.description, [this, planIndex](const QString &text) {
+        mApplying = true;
+        mDocument->undoStack()->push(new SetPlanDescription(mDocument, planIndex, text));
+        mApplying = false;
+    });
+    description->setObjectName(QStringLiteral("planDescription"));
+    mForm->addRow(tr("Name"), name);
+    mForm->addRow(tr("Description"), description);
+    if (mPath.variant >= 0 || mPath.step >= 0) {
+        const bool variant = mPath.variant >= 0;
+        mHeading->setText(
+            variant ? tr("Variant %1 of \u201c%2\u201d").arg(mPath.variant + 1).arg(plan.name)
+                    : tr("Step %1 of \u201c%2\u201d").arg(mPath.step + 1).arg(plan.name));
+    }
+    auto *summary =
+        new QLabel(tr("%n variant(s)", nullptr, int(plan.variants.size())) + QStringLiteral(", ") +
+                   tr("%n step(s)", nullptr, int(plan.steps.size())));
+    mForm->addRow(tr("Contents"), summary);
+}
+
+QWidget *Inspector::roleEditor(const QString &role, std::function<void(const QString &)> apply)
+{
+    auto *combo = new QComboBox;
+    combo->setEditable(true);
+    for (const QString &r : planedit::planRoles(mDocument->plan(mPath.plan)))
+        combo->addItem(r);
+    combo->setCurrentText(role);
+    combo->setToolTip(tr("A role of this plan, or a new name"));
+    connect(combo, &QComboBox::currentTextChanged, this, [apply](const QString &text) {
+        if (!text.trimmed().isEmpty())
+            apply(text.trimmed());
+    });
+    return combo;
+}
+
+QWidget *Inspector::regionsEditor(const RegionSet &regions,
+                                  std::function<void(const RegionSet &)> apply)
+{
+    auto *edit = new QLineEdit(regions.toString());
+    edit->setObjectName(QStringLiteral("regionsEdit"));
+    edit->setToolTip(
+        tr("Region numbers 1\u201380, e.g. \u201c23 24 33\u201d or \u201c58-60\u201d"));
+    connect(edit, &QLineEdit::textEdited, this, [edit, apply](const QString &text) {
+        QString error;
+        const auto parsed = RegionSet::parse(text, &error);
+        edit->setStyleSheet(parsed ? QString() : QStringLiteral("color: #c0392b"));
+        edit->setToolTip(parsed ? QString() : error);
+        if (parsed && !parsed->isEmpty())
+            apply(*parsed);
+    });
+    return edit;
+}
+
+QWidget *Inspector::regionEditor(int region, std::function<void(int)> apply)
+{
+    auto *spin = new QSpinBox;
+    spin->setRange(1, kRegionCount);
+    spin->setValue(std::max(1, region));
+    spin->setToolTip(tr("Target region 1\u201380"));
+    connect(spin, &QSpinBox::valueChanged, this, apply);
+    return spin;
+}
+
+void Inspector::pushCondition(const Condition &condition, int mergeKey)
+{
+    mApplying = true;
+    mDocument->undoStack()->push(new SetCondition(mDocument, mPath, condition, mergeKey));
+    mApplying = false;
+}
+
+void Inspector::pushAction(const Action &action, int mergeKey)
+{
+    mApplying = true;
+    mDocument->undoStack()->push(new SetAction(mDocument, mPath, action, mergeKey));
+    mApplying = false;
+}
+
+void Inspector::buildConditionForm()
+{
+    const Condition condition = planedit::conditionAt(mDocument->planbase(), mPath);
+    mHeading->setText(conditionTitle(condition));
+    // One merge key per field: typing into it is one undo step.
+    auto key = [] { return EditPlan::newMergeKey(); };
+    std::visit(
+        Overloaded{
+            [&](const auto &assign) requires requires { assign.role; assign.regions;
+}
+{
+    using T = std::decay_t<decltype(assign)>;
+    mForm->addRow(tr("Role"), roleEditor(assign.role, [=, this, k = key()](const QString &role) {
+                      T next = std::get<T>(planedit::conditionAt(mDocument->planbase(), mPath));
+                      next.role = role;
+                      pushCondition(next, k);
+                  }));
+    mForm->addRow(tr("Regions"),
+                  regionsEditor(assign.regions, [=, this, k = key()](const RegionSet &r) {
+                      T next = std::get<T>(planedit::conditionAt(mDocument->planbase(), mPath));
+                      next.regions = r;
+                      pushCondition(next, k);
+                  }));
+}
+,
+    [&](const PassLineFreeCondition &p) {
+        auto current = [this] {
+            return std::get<PassLineFreeCondition>(
+                planedit::conditionAt(mDocument->planbase(), mPath));
+        };
+        mForm->addRow(tr("From"), roleEditor(p.from, [=, this, k = key()](const QString &r) {
+                          auto next = current();
+                          next.from = r;
+                          pushCondition(next, k);
+                      }));
+        mForm->addRow(tr("To"), roleEditor(p.to, [=, this, k = key()](const QString &r) {
+                          auto next = current();
+                          next.to = r;
+                          pushCondition(next, k);
+                      }));
+        auto *clearance = new QDoubleSpinBox;
+        clearance->setRange(0, 5000);
+        clearance->setSuffix(tr(" mm"));
+        clearance->setDecimals(0);
+        clearance->setSingleStep(50);
+        clearance->setValue(p.clearance);
+        clearance->setToolTip(tr("No opponent centre may come this close to the pass line"));
+        connect(clearance, &QDoubleSpinBox::valueChanged, this, [=, this, k = key()](double v) {
+            auto next = current();
+            next.clearance = v;
+            pushCondition(next, k);
+        });
+        mForm->addRow(tr("Clearance"), clearance);
+    },
+    [&](const FreeCondition &f) {
+        auto current = [this] {
+            return std::get<FreeCondition>(planedit::conditionAt(mDocument->planbase(), mPath));
+        };
+        mForm->addRow(tr("Role"), roleEditor(f.role, [=, this, k = key()](const QString &r) {
+                          auto next = current();
+                          next.role = r;
+                          pushCondition(next, k);
+                      }));
+        auto *radius = new QDoubleSpinBox;
+        radius->setRange(0, 5000);
+        radius->setSuffix(tr(" mm"));
+        radius->setDecimals(0);
+        radius->setSingleStep(50);
+        radius->setValue(f.radius);
+        radius->setToolTip(tr("No opponent centre may come this close to the robot"));
+        connect(radius, &QDoubleSpinBox::valueChanged, this, [=, this, k = key()](double v) {
+            auto next = current();
+            next.radius = v;
+            pushCondition(next, k);
+        });
+        mForm->addRow(tr("Radius"), radius);
+    },
+    [&](const auto &count) requires std::derived_from<std::decay_t<decltype(count)>, CountCondition>
+{
+    using T = std::decay_t<decltype(count)>;
+    auto current = [this] {
+        return std::get<T>(planedit::conditionAt(mDocument->planbase(), mPath));
+    };
+    mForm->addRow(tr("Regions"),
+                  regionsEditor(count.regions, [=, this, k = key()](const RegionSet &r) {
+                      auto next = current();
+                      next.regions = r;
+                      pushCondition(next, k);
+                  }));
+    auto *min = new QSpinBox;
+    min->setRange(0, 11);
+    min->setValue(count.min);
+    min->setObjectName(QStringLiteral("minSpin"));
+    auto *max = new QSpinBox;
+    max->setRange(CountCondition::kUnbounded, 11);
+    max->setSpecialValueText(tr("no limit"));
+    max->setValue(count.max);
+    max->setObjectName(QStringLiteral("maxSpin"));
+    connect(min, &QSpinBox::valueChanged, this, [=, this, k = key()](int v) {
+        auto next = current();
+        next.min = v;
+        pushCondition(next, k);
+    });
+    connect(max, &QSpinBox::valueChanged, this, [=, this, k = key()](int v) {
+        auto next = current();
+        next.max = v;
+        pushCondition(next, k);
+    });
+    mForm->addRow(tr("At least"), min);
+    mForm->addRow(tr("At most"), max);
+}
+,
+} // namespace sc
+,
+        condition);
+}
+
+void Inspector::buildActionForm()
+{
+    const Action action = planedit::actionAt(mDocument->planbase(), mPath);
+    mHeading->setText(actionTitle(actionKind(action)));
+    auto key = [] { return EditPlan::newMergeKey(); };
+    std::visit(Overloaded{
+                   [&](const auto &a) requires requires { a.role;
+}
+{
+    using T = std::decay_t<decltype(a)>;
+    auto current = [this] { return std::get<T>(planedit::actionAt(mDocument->planbase(), mPath)); };
+    mForm->addRow(tr("Role"), roleEditor(a.role, [=, this, k = key()](const QString &r) {
+                      auto next = current();
+                      next.role = r;
+                      pushAction(next, k);
+                  }));
+    if constexpr (requires { a.to; })
+        mForm->addRow(tr("Target"), regionEditor(a.to, [=, this, k = key()](int region) {
+                          auto next = current();
+                          next.to = region;
+                          pushAction(next, k);
+                      }));
+}
+, [&](const PassAction &p) {
+    auto current = [this] {
+        return std::get<PassAction>(planedit::actionAt(mDocument->planbase(), mPath));
+    };
+    mForm->addRow(tr("From"), roleEditor(p.from, [=, this, k = key()](const QString &r) {
+                      auto next = current();
+                      next.from = r;
+                      pushAction(next, k);
+                  }));
+    mForm->addRow(tr("To"), roleEditor(p.to, [=, this, k = key()](const QString &r) {
+                      auto next = current();
+                      next.to = r;
+                      pushAction(next, k);
+                  }));
+},
+},
+               action);
+}
+
+} // namespace sc

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "engine/planbase.h"
+
+#include <QPointer>
+#include <QWidget>
+
+class QFormLayout;
+class QLabel;
+
+namespace sc {
+
+class DocumentManager;
+class PlanbaseDocument;
+
+/// Every parameter of the selected element, edited in place: the planbase's
+/// and a plan's name and description, a condition's role, regions,
+/// clearance, radius and bounds, an action's roles and target. Each edit is
+/// an undo command; typing into one field is one undo step.
+class Inspector : public QWidget
+{
+    Q_OBJECT
+public:
+    explicit Inspector(DocumentManager *manager, QWidget *parent = nullptr);
+
+private:
+    void followCurrent();
+    void documentChanged();
+    void rebuild();
+    void clearForm();
+    void buildPlanbaseForm();
+    void buildPlanForm();
+    void buildConditionForm();
+    void buildActionForm();
+    QWidget *roleEditor(const QString &role, std::function<void(const QString &)> apply);
+    QWidget *regionsEditor(const RegionSet &regions, std::function<void(const RegionSet &)> apply);
+    QWidget *regionEditor(int region, std::function<void(int)> apply);
+    void pushCondition(const Condition &condition, int mergeKey);
+    void pushAction(const Action &action, int mergeKey);
+
+    DocumentManager *mManager;
+    QPointer<PlanbaseDocument> mDocument;
+    ElementPath mPath;
+    QLabel *mHeading;
+    QFormLayout *mForm;
+    bool mApplying = false; ///< our own edit is going through: keep the widgets
+    bool mRebuildPending = false;
+};
+
+} // namespace sc

@@ -1,0 +1,180 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "engine/planbase.h"
+#include "ui/editor/planedit.h"
+
+#include <QUndoCommand>
+
+#include <type_traits>
+
+namespace sc {
+
+class PlanbaseDocument;
+
+/// Undo commands inside one plan. Plans are small, so a command keeps the
+/// plan as it was and as it becomes; the named subclasses say what the
+/// change is and compute it. A command with a merge key merges with the
+/// next one of the same key: one drag, one stroke or one typed field is one
+/// undo step.
+class EditPlan : public QUndoCommand
+{
+public:
+    enum
+    {
+        Id = 1100
+    };
+    EditPlan(PlanbaseDocument *document, int plan, Plan after, const QString &text,
+             int mergeKey = 0);
+
+    void redo() override;
+    void undo() override;
+    int id() const override { return mMergeKey ? Id : -1; }
+    bool mergeWith(const QUndoCommand *other) override;
+
+    /// A key no command has used yet, for a drag that starts now.
+    static int newMergeKey();
+    /// True when the command would change nothing (the caller may drop it).
+    bool isNoOp() const { return mBefore == mAfter; }
+
+protected:
+    PlanbaseDocument *mDocument;
+    int mPlan;
+    Plan mBefore;
+    Plan mAfter;
+    int mMergeKey;
+};
+
+class AddCondition : public EditPlan
+{
+public:
+    AddCondition(PlanbaseDocument *document, const BoardPage &page, const Condition &condition);
+};
+
+class RemoveCondition : public EditPlan
+{
+public:
+    RemoveCondition(PlanbaseDocument *document, const ElementPath &path);
+};
+
+class AddAction : public EditPlan
+{
+public:
+    AddAction(PlanbaseDocument *document, const BoardPage &page, const Action &action);
+};
+
+class RemoveAction : public EditPlan
+{
+public:
+    RemoveAction(PlanbaseDocument *document, const ElementPath &path);
+};
+
+/// Removes a role from a page with every condition and action naming it.
+class RemoveRole : public EditPlan
+{
+public:
+    RemoveRole(PlanbaseDocument *document, const BoardPage &page, const QString &role);
+};
+
+/// Moves the regions of roles (and of head-count zones) on a page by whole
+/// rows and columns; @p rows and @p columns count from where the drag began.
+class MoveRoles : public EditPlan
+{
+public:
+    MoveRoles(PlanbaseDocument *document, const BoardPage &page, const Plan &dragStart,
+              const std::vector<int> &conditions, int rows, int columns, int mergeKey);
+};
+
+class AddStep : public EditPlan
+{
+public:
+    AddStep(PlanbaseDocument *document, int plan, int index, const Step &step);
+};
+
+class RemoveStep : public EditPlan
+{
+public:
+    RemoveStep(PlanbaseDocument *document, int plan, int index);
+};
+
+/// Moves step @p from to index @p to. Conditions travel with their step,
+/// except that the first step never has any.
+class ReorderSteps : public EditPlan
+{
+public:
+    ReorderSteps(PlanbaseDocument *document, int plan, int from, int to);
+};
+
+class AddVariant : public EditPlan
+{
+public:
+    AddVariant(PlanbaseDocument *document, int plan, const Variant &variant);
+};
+
+class RemoveVariant : public EditPlan
+{
+public:
+    RemoveVariant(PlanbaseDocument *document, int plan, int index);
+};
+
+/// Left wing <-> right wing: every region of the plan across the long axis.
+class MirrorPlan : public EditPlan
+{
+public:
+    MirrorPlan(PlanbaseDocument *document, int plan);
+};
+
+class SetPlanDescription : public EditPlan
+{
+public:
+    SetPlanDescription(PlanbaseDocument *document, int plan, const QString &description);
+};
+
+/// One condition or action replaced in place (the inspector's edits, a
+/// region stroke); edits with the same merge key merge.
+template <class Element> class SetElement : public QUndoCommand
+{
+public:
+    enum
+    {
+        Id = std::is_same_v<Element, Condition> ? 1200 : 1300
+    };
+    SetElement(PlanbaseDocument *document, const ElementPath &path, const Element &element,
+               int mergeKey, const QString &text);
+    void redo() override;
+    void undo() override;
+    int id() const override { return mMergeKey ? int(Id) : -1; }
+    bool mergeWith(const QUndoCommand *other) override;
+
+private:
+    void apply(const Element &element);
+    PlanbaseDocument *mDocument;
+    ElementPath mPath;
+    Element mBefore;
+    Element mAfter;
+    int mMergeKey;
+};
+
+class SetCondition : public SetElement<Condition>
+{
+public:
+    SetCondition(PlanbaseDocument *document, const ElementPath &path, const Condition &condition,
+                 int mergeKey = 0, const QString &text = {});
+};
+
+/// A condition's region set painted or typed; a stroke is one step.
+class SetRegions : public SetCondition
+{
+public:
+    SetRegions(PlanbaseDocument *document, const ElementPath &path, const RegionSet &regions,
+               int mergeKey = 0);
+};
+
+class SetAction : public SetElement<Action>
+{
+public:
+    SetAction(PlanbaseDocument *document, const ElementPath &path, const Action &action,
+              int mergeKey = 0);
+};
+
+} // namespace sc

@@ -1,0 +1,283 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/editor/planedit.h"
+
+#include <algorithm>
+
+namespace sc {
+
+ElementPath BoardPage::conditionPath(int index) const
+{
+    return step == 0 ? ElementPath::ofVariantCondition(plan, variant, index)
+                     : ElementPath::ofStepCondition(plan, step, index);
+}
+
+BoardPage BoardPage::of(const ElementPath &path)
+{
+    BoardPage page;
+    page.plan = path.plan;
+    page.variant = std::max(0, path.variant);
+    page.step = std::max(0, path.step);
+    return page;
+}
+
+namespace planedit {
+
+const std::vector<Condition> *pageConditions(const Plan &plan, const BoardPage &page)
+{
+    if (page.step == 0)
+        return page.variant < int(plan.variants.size()) ? &plan.variants[page.variant].conditions
+                                                        : nullptr;
+    return page.step < int(plan.steps.size()) ? &plan.steps[page.step].conditions : nullptr;
+}
+
+std::vector<Condition> *pageConditions(Plan &plan, const BoardPage &page)
+{
+    return const_cast<std::vector<Condition> *>(pageConditions(std::as_const(plan), page));
+}
+
+std::vector<QString> planRoles(const Plan &plan)
+{
+    std::vector<QString> roles;
+    auto note = [&roles](const std::vector<Condition> &conditions) {
+        for (const Condition &c : conditions) {
+            const QString role = assignedRole(c);
+            if (!role.isEmpty() && std::find(roles.begin(), roles.end(), role) == roles.end())
+                roles.push_back(role);
+        }
+    };
+    for (const Variant &v : plan.variants)
+        note(v.conditions);
+    for (const Step &s : plan.steps)
+        note(s.conditions);
+    return roles;
+}
+
+QString nextRoleName(const Plan &plan)
+{
+    const std::vector<QString> used = planRoles(plan);
+    for (int round = 1;; ++round)
+        for (char c = 'A'; c <= 'Z'; ++c) {
+            QString name = QString(QChar::fromLatin1(c));
+            if (round > 1)
+                name += QString::number(round);
+            if (std::find(used.begin(), used.end(), name) == used.end())
+                return name;
+        }
+}
+
+int assignmentIndex(const std::vector<Condition> &conditions, const QString &role)
+{
+    for (int i = 0; i < int(conditions.size()); ++i)
+        if (assignedRole(conditions[i]) == role)
+            return i;
+    return -1;
+}
+
+QString ballHolder(const Plan &plan, const BoardPage &page)
+{
+    if (const auto *conditions = pageConditions(plan, page))
+        for (const Condition &c : *conditions)
+            if (const auto *b = std::get_if<BallCarrierCondition>(&c))
+                return b->role;
+    // Follow the ball from the variant through the passes of earlier steps.
+    QString holder;
+    if (page.variant < int(plan.variants.size()))
+        for (const Condition &c : plan.variants[page.variant].conditions)
+            if (const auto *b = std::get_if<BallCarrierCondition>(&c))
+                holder = b->role;
+    for (int s = 0; s < std::min<int>(page.step, int(plan.steps.size())); ++s) {
+        for (const Condition &c : plan.steps[s].conditions)
+            if (const auto *b = std::get_if<BallCarrierCondition>(&c))
+                holder = b->role;
+        for (const Action &a : plan.steps[s].actions)
+            if (const auto *p = std::get_if<PassAction>(&a))
+                holder = p->to;
+    }
+    return holder;
+}
+
+int shiftedRegion(int region, int rows, int columns)
+{
+    const int row = regionRow(region) + rows;
+    const int column = regionColumn(region) + columns;
+    if (row < 0 || row >= kRows || column < 0 || column >= kColumns)
+        return 0;
+    return row * kColumns + column + 1;
+}
+
+std::optional<RegionSet> shiftedRegions(const RegionSet &regions, int rows, int columns)
+{
+    RegionSet out;
+    for (int r : regions.toList()) {
+        const int moved = shiftedRegion(r, rows, columns);
+        if (!moved)
+            return std::nullopt;
+        out.insert(moved);
+    }
+    return out;
+}
+
+int mirroredRegion(int region)
+{
+    if (region < 1 || region > kRegionCount)
+        return region;
+    return (kRows - 1 - regionRow(region)) * kColumns + regionColumn(region) + 1;
+}
+
+RegionSet mirroredRegions(const RegionSet &regions)
+{
+    RegionSet out;
+    for (int r : regions.toList())
+        out.insert(mirroredRegion(r));
+    return out;
+}
+
+RegionSet rectangle(int cornerA, int cornerB)
+{
+    RegionSet out;
+    const auto [r0, r1] = std::minmax(regionRow(cornerA), regionRow(cornerB));
+    const auto [c0, c1] = std::minmax(regionColumn(cornerA), regionColumn(cornerB));
+    for (int r = r0; r <= r1; ++r)
+        for (int c = c0; c <= c1; ++c)
+            out.insert(r * kColumns + c + 1);
+    return out;
+}
+
+namespace {
+
+void mirrorAction(Action &a)
+{
+    if (auto *d = std::get_if<DribbleAction>(&a))
+        d->to = mirroredRegion(d->to);
+    else if (auto *m = std::get_if<MoveAction>(&a))
+        m->to = mirroredRegion(m->to);
+}
+
+// Where a role stands after a step: its move or dribble target, else where it was.
+void applyActions(const Step &step, std::vector<std::pair<QString, RegionSet>> &where,
+                  QString &holder)
+{
+    auto set = [&where](const QString &role, const RegionSet &regions) {
+        for (auto &[r, regs] : where)
+            if (r == role) {
+                regs = regions;
+                return;
+            }
+        where.emplace_back(role, regions);
+    };
+    for (const Condition &c : step.conditions) {
+        const QString role = assignedRole(c);
+        if (role.isEmpty())
+            continue;
+        set(role, *regionsOf(c));
+        if (std::holds_alternative<BallCarrierCondition>(c))
+            holder = role;
+    }
+    for (const Action &a : step.actions) {
+        if (const int to = actionTargetRegion(a))
+            set(actingRole(a), RegionSet::single(to));
+        if (const auto *p = std::get_if<PassAction>(&a))
+            holder = p->to;
+    }
+}
+
+} // namespace
+
+Plan mirrored(Plan plan)
+{
+    for (Variant &v : plan.variants)
+        for (Condition &c : v.conditions)
+            if (RegionSet *regions = regionsOf(c))
+                *regions = mirroredRegions(*regions);
+    for (Step &s : plan.steps) {
+        for (Condition &c : s.conditions)
+            if (RegionSet *regions = regionsOf(c))
+                *regions = mirroredRegions(*regions);
+        for (Action &a : s.actions)
+            mirrorAction(a);
+    }
+    return plan;
+}
+
+Step followingStep(const Plan &plan, int after)
+{
+    std::vector<std::pair<QString, RegionSet>> where;
+    QString holder;
+    if (!plan.variants.empty())
+        applyActions(Step{plan.variants.front().conditions, {}}, where, holder);
+    for (int s = 0; s <= after && s < int(plan.steps.size()); ++s)
+        applyActions(plan.steps[s], where, holder);
+    Step step;
+    for (const auto &[role, regions] : where)
+        if (role == holder)
+            step.conditions.insert(step.conditions.begin(), BallCarrierCondition{role, regions});
+        else
+            step.conditions.push_back(PlayerCondition{role, regions});
+    return step;
+}
+
+Plan emptyPlan(const QString &name)
+{
+    Plan plan;
+    plan.name = name;
+    plan.variants.emplace_back();
+    plan.steps.emplace_back();
+    return plan;
+}
+
+QString uniquePlanName(const Planbase &planbase, const QString &base)
+{
+    if (planbase.indexOfPlan(base) < 0)
+        return base;
+    for (int n = 2;; ++n) {
+        const QString name = QStringLiteral("%1 %2").arg(base).arg(n);
+        if (planbase.indexOfPlan(name) < 0)
+            return name;
+    }
+}
+
+const Condition &conditionAt(const Planbase &planbase, const ElementPath &path)
+{
+    const Plan &plan = planbase.plans.at(path.plan);
+    const auto &list = path.variant >= 0 ? plan.variants.at(path.variant).conditions
+                                         : plan.steps.at(path.step).conditions;
+    return list.at(path.condition);
+}
+
+const Action &actionAt(const Planbase &planbase, const ElementPath &path)
+{
+    return planbase.plans.at(path.plan).steps.at(path.step).actions.at(path.action);
+}
+
+RegionSet *regionsOf(Condition &condition)
+{
+    return const_cast<RegionSet *>(regionsOf(std::as_const(condition)));
+}
+
+const RegionSet *regionsOf(const Condition &condition)
+{
+    if (const auto *b = std::get_if<BallCarrierCondition>(&condition))
+        return &b->regions;
+    if (const auto *p = std::get_if<PlayerCondition>(&condition))
+        return &p->regions;
+    if (const auto *o = std::get_if<OpponentsCondition>(&condition))
+        return &o->regions;
+    if (const auto *t = std::get_if<TeammatesCondition>(&condition))
+        return &t->regions;
+    return nullptr;
+}
+
+void removeRoleFromPage(Plan &plan, const BoardPage &page, const QString &role)
+{
+    auto names = [&role](const std::vector<QString> &roles) {
+        return std::find(roles.begin(), roles.end(), role) != roles.end();
+    };
+    if (auto *conditions = pageConditions(plan, page))
+        std::erase_if(*conditions, [&](const Condition &c) { return names(conditionRoles(c)); });
+    if (page.step < int(plan.steps.size()))
+        std::erase_if(plan.steps[page.step].actions,
+                      [&](const Action &a) { return names(actionRoles(a)); });
+}
+
+} // namespace planedit
+} // namespace sc

@@ -1,0 +1,155 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/editor/selecttool.h"
+
+#include "ui/editor/boardcontroller.h"
+#include "ui/editor/documentmanager.h"
+#include "ui/editor/plancommands.h"
+
+namespace sc {
+
+SelectTool::SelectTool(BoardController *board)
+    : AbstractTool(tr("Select and move"), QStringLiteral("selectTool"), board)
+{
+    connect(board, &BoardController::pageChanged, this, [this] { mSelection.clear(); });
+}
+
+void SelectTool::activate()
+{
+    updateStatus();
+}
+
+int SelectTool::conditionAt(const CanvasMouseEvent &event) const
+{
+    const QString role = board()->roleAt(event.field);
+    if (!role.isEmpty())
+        return board()->assignmentOf(role);
+    if (const int shaded = board()->assignmentAt(event.region); shaded >= 0)
+        return shaded;
+    return board()->zoneAt(event.region);
+}
+
+void SelectTool::mousePressed(const CanvasMouseEvent &event)
+{
+    if (event.button != Qt::LeftButton || !board()->plan())
+        return;
+    mPressRegion = event.region;
+    mPressPoint = event.field;
+    mPointer = event.field;
+    const int hit = conditionAt(event);
+    const bool extend = event.modifiers & Qt::ShiftModifier;
+    if (hit >= 0) {
+        if (extend && mSelection.count(hit)) {
+            mSelection.erase(hit);
+            return board()->refresh();
+        }
+        if (!extend && !mSelection.count(hit))
+            mSelection.clear();
+        mSelection.insert(hit);
+        board()->select(board()->page().conditionPath(hit));
+        mMode = Mode::Moving;
+        mDragStart = *board()->plan();
+        mMergeKey = EditPlan::newMergeKey();
+    } else if (const int action = board()->actionAt(event.field); action >= 0) {
+        mSelection.clear();
+        board()->select(board()->page().actionPath(action));
+    } else {
+        if (!extend)
+            mSelection.clear();
+        mMode = Mode::RubberBand;
+    }
+    updateStatus();
+    board()->refresh();
+}
+
+void SelectTool::mouseMoved(const CanvasMouseEvent &event)
+{
+    mPointer = event.field;
+    mHoverRole = board()->roleAt(event.field);
+    mHoverRegion = event.region;
+    if (mMode == Mode::Moving && mDragStart && event.region != 0) {
+        const int rows = regionRow(event.region) - regionRow(mPressRegion);
+        const int columns = regionColumn(event.region) - regionColumn(mPressRegion);
+        auto *command =
+            new MoveRoles(board()->document(), board()->page(), *mDragStart,
+                          {mSelection.begin(), mSelection.end()}, rows, columns, mMergeKey);
+        board()->push(command);
+    }
+    updateStatus();
+    board()->refresh();
+}
+
+void SelectTool::mouseReleased(const CanvasMouseEvent &event)
+{
+    if (event.button != Qt::LeftButton)
+        return;
+    if (mMode == Mode::RubberBand) {
+        const Vec2 lo = mPressPoint.cwiseMin(event.field);
+        const Vec2 hi = mPressPoint.cwiseMax(event.field);
+        for (const SceneRobot &robot : board()->scene().robots) {
+            const bool inside = (robot.position.array() >= lo.array()).all() &&
+                                (robot.position.array() <= hi.array()).all();
+            if (inside && !robot.role.isEmpty())
+                if (const int c = board()->assignmentOf(robot.role); c >= 0)
+                    mSelection.insert(c);
+        }
+        if (mSelection.size() == 1)
+            board()->select(board()->page().conditionPath(*mSelection.begin()));
+    }
+    mMode = Mode::Idle;
+    mDragStart.reset();
+    updateStatus();
+    board()->refresh();
+}
+
+void SelectTool::cancel()
+{
+    // Esc during a drag puts everything back where the drag found it.
+    if (mMode == Mode::Moving && mDragStart && board()->document())
+        board()->push(new MoveRoles(board()->document(), board()->page(), *mDragStart,
+                                    {mSelection.begin(), mSelection.end()}, 0, 0, mMergeKey));
+    mMode = Mode::Idle;
+    mDragStart.reset();
+    updateStatus();
+}
+
+void SelectTool::decorate(FieldScene &scene) const
+{
+    const auto &conditions = board()->conditions();
+    for (int index : mSelection) {
+        if (index >= int(conditions.size()))
+            continue;
+        const QString role = assignedRole(conditions[index]);
+        for (SceneRobot &robot : scene.robots)
+            if (!role.isEmpty() && robot.role == role)
+                robot.selected = true;
+        for (SceneRegionShade &shade : scene.regions)
+            if ((!role.isEmpty() && shade.role == role) ||
+                (role.isEmpty() && shade.regions == *planedit::regionsOf(conditions[index])))
+                shade.highlighted = true;
+    }
+    if (mMode == Mode::RubberBand)
+        scene.rubberBand = SceneRect{mPressPoint, mPointer};
+    if (mMode == Mode::Idle)
+        hoverRole(scene, mHoverRole);
+}
+
+void SelectTool::updateStatus()
+{
+    if (!board()->plan())
+        return setStatusText(tr("Select a plan to edit it on the board."));
+    switch (mMode) {
+    case Mode::Moving:
+        return setStatusText(tr("Release to drop; Esc puts it back."));
+    case Mode::RubberBand:
+        return setStatusText(tr("Release to select the roles inside the rectangle."));
+    case Mode::Idle:
+        break;
+    }
+    if (!mHoverRole.isEmpty())
+        return setStatusText(
+            tr("Click to select role %1, drag to move it by whole regions.").arg(mHoverRole));
+    setStatusText(tr(
+        "Click a role, zone or arrow to select it; Shift adds; drag empty board to select many."));
+}
+
+} // namespace sc

@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "engine/planbase.h"
+
+#include <QPointer>
+#include <QWidget>
+
+#include <functional>
+
+class QListWidget;
+class QToolButton;
+
+namespace sc {
+
+class DocumentManager;
+class PlanbaseDocument;
+
+/// The current plan's steps as thumbnails: click one to edit it, drag to
+/// reorder, add and remove steps.
+class StepStrip : public QWidget
+{
+    Q_OBJECT
+public:
+    /// Draws the thumbnail of one step; without one the strip shows text only.
+    using ThumbnailRenderer =
+        std::function<QImage(const Planbase &, int plan, int step, QSize size)>;
+
+    explicit StepStrip(DocumentManager *manager, QWidget *parent = nullptr);
+
+    void setThumbnailRenderer(ThumbnailRenderer renderer);
+    QListWidget *list() const { return mList; }
+    /// Adds a step after the current one, its conditions saying where the
+    /// previous steps leave the roles.
+    void addStep();
+    void removeStep();
+
+private:
+    void followCurrent();
+    void rebuild();
+    void rowsMoved(int from, int to);
+    int currentStep() const;
+
+    DocumentManager *mManager;
+    QPointer<PlanbaseDocument> mDocument;
+    int mPlan = -1;
+    QListWidget *mList;
+    QToolButton *mAdd;
+    QToolButton *mRemove;
+    ThumbnailRenderer mRenderer;
+    bool mSyncing = false;
+};
+
+} // namespace sc

@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QObject>
+
+#include <vector>
+
+class QAction;
+class QActionGroup;
+
+namespace sc {
+
+class AbstractTool;
+class BoardController;
+class PlaceRoleTool;
+class SelectTool;
+
+/// The board's tools, one checkable action each (with its key), and which
+/// one is active.
+class ToolManager : public QObject
+{
+    Q_OBJECT
+public:
+    explicit ToolManager(BoardController *board, QObject *parent = nullptr);
+
+    const std::vector<AbstractTool *> &tools() const { return mTools; }
+    QList<QAction *> actions() const;
+    QAction *actionFor(const AbstractTool *tool) const;
+    AbstractTool *tool(const QString &objectName) const;
+    AbstractTool *activeTool() const;
+    SelectTool *selectTool() const { return mSelect; }
+    PlaceRoleTool *playerTool() const { return mPlayer; }
+
+    void activate(AbstractTool *tool);
+    /// Short help for a tool: the action's tooltip.
+    static QString help(const QString &objectName);
+
+private:
+    void add(AbstractTool *tool, const QString &shortcut, const QString &iconText);
+
+    BoardController *mBoard;
+    QActionGroup *mGroup;
+    std::vector<AbstractTool *> mTools;
+    std::vector<QAction *> mActions;
+    SelectTool *mSelect = nullptr;
+    PlaceRoleTool *mPlayer = nullptr;
+};
+
+} // namespace sc
