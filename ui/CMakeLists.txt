@@ -1,9 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Qt Widgets and the field renderer; each library only where its sources exist.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
-    add_subdirectory(render)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/canvas/CMakeLists.txt)
+# The field renderer (no Widgets: the coach CLI links it), the canvas widget
+# and the Strategist's editor.
+add_subdirectory(render)
+if(SC_BUILD_GUI)
     add_subdirectory(canvas)
 endif()
 if(SC_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/editor/CMakeLists.txt)

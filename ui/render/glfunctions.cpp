@@ -1,0 +1,20 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/render/glfunctions.h"
+
+namespace sc {
+
+bool GlFunctions::load(const GlProcResolver &resolve, const char **missing)
+{
+#define SC_GL_LOAD(type, name)                                                                     \
+    name = reinterpret_cast<type>(resolve("gl" #name));                                            \
+    if (!name) {                                                                                   \
+        if (missing)                                                                               \
+            *missing = "gl" #name;                                                                 \
+        return false;                                                                              \
+    }
+    SC_GL_FUNCTIONS(SC_GL_LOAD)
+#undef SC_GL_LOAD
+    return true;
+}
+
+} // namespace sc

@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/render/renderjobs.h"
+
+#include "ui/render/offscreenrenderer.h"
+#include "ui/render/planscene.h"
+
+#include <memory>
+
+namespace sc {
+
+QImage renderPlanImage(const Planbase &planbase, int plan, std::optional<int> step,
+                       const Situation *situation, QSize size, const Binding *binding,
+                       int variantIndex, QString *error, OffscreenRenderer *renderer)
+{
+    auto fail = [error](const QString &why) {
+        if (error)
+            *error = why;
+        return QImage();
+    };
+    if (plan < 0 || plan >= int(planbase.plans.size()))
+        return fail(QStringLiteral("no plan number %1 in the planbase").arg(plan + 1));
+    const int steps = int(planbase.plans[std::size_t(plan)].steps.size());
+    if (step && (*step < 1 || *step > steps))
+        return fail(QStringLiteral("step %1 is out of range: plan \"%2\" has %3 step(s)")
+                        .arg(*step)
+                        .arg(planbase.plans[std::size_t(plan)].name)
+                        .arg(steps));
+    if (size.width() < 16 || size.height() < 16)
+        return fail(
+            QStringLiteral("image size %1x%2 is too small").arg(size.width()).arg(size.height()));
+
+    std::unique_ptr<OffscreenRenderer> own;
+    if (!renderer) {
+        own = std::make_unique<OffscreenRenderer>();
+        renderer = own.get();
+    }
+    if (!renderer->isValid())
+        return fail(renderer->errorString());
+    const FieldScene scene = buildPlanScene(planbase, plan, step, situation, binding, variantIndex);
+    QImage image = renderer->render(scene, size);
+    if (image.isNull())
+        return fail(renderer->errorString());
+    return image;
+}
+
+} // namespace sc

@@ -1,0 +1,245 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/render/scenepainter.h"
+
+#include "ui/render/arrowpainter.h"
+#include "ui/render/boardpainter.h"
+#include "ui/render/overlaypainter.h"
+#include "ui/render/renderstyle.h"
+#include "ui/render/shapebatch.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sc::scenepainter {
+
+namespace {
+
+QColor withAlpha(QColor c, double alpha)
+{
+    c.setAlphaF(float(std::clamp(alpha, 0.0, 1.0)));
+    return c;
+}
+
+QRectF regionRect(const Field &f, const ViewTransform &view, int region)
+{
+    const Vec2 min = f.regionMin(region);
+    const Vec2 max = f.regionMax(region);
+    return QRectF(view.fieldToView(Vec2(min.x(), max.y())),
+                  view.fieldToView(Vec2(max.x(), min.y())));
+}
+
+void paintHeatmap(ShapeBatch &batch, const FieldScene &scene, const ViewTransform &view)
+{
+    if (!scene.heatmap)
+        return;
+    const SceneHeatmap &heat = *scene.heatmap;
+    const double span = heat.max - heat.min;
+    for (int region = 1; region <= kRegionCount; ++region) {
+        const double v = heat.values[std::size_t(region - 1)];
+        const double t = span > 0 ? (v - heat.min) / span : 0.5;
+        batch.rect(regionRect(scene.field, view, region), withAlpha(style::heatColor(t), 0.75));
+    }
+}
+
+/// The outline of a region set: every cell edge whose neighbour is not in the set.
+void paintSetOutline(ShapeBatch &batch, const Field &f, const ViewTransform &view,
+                     const RegionSet &set, double width, const QColor &color, bool dashed)
+{
+    LineStyle ls;
+    if (dashed) {
+        ls.dash = width * 3 + 2;
+        ls.gap = width * 2 + 2;
+    }
+    for (const int region : set.toList()) {
+        const int row = regionRow(region);
+        const int col = regionColumn(region);
+        const QRectF r = regionRect(f, view, region);
+        if (row == 0 || !set.contains(region - kColumns))
+            batch.segment(r.topLeft(), r.topRight(), width, color, ls);
+        if (row == kRows - 1 || !set.contains(region + kColumns))
+            batch.segment(r.bottomLeft(), r.bottomRight(), width, color, ls);
+        if (col == 0 || !set.contains(region - 1))
+            batch.segment(r.topLeft(), r.bottomLeft(), width, color, ls);
+        if (col == kColumns - 1 || !set.contains(region + 1))
+            batch.segment(r.topRight(), r.bottomRight(), width, color, ls);
+    }
+}
+
+void paintShades(ShapeBatch &batch, const FieldScene &scene, const ViewTransform &view,
+                 const boardpainter::Metrics &m)
+{
+    batch.beginGroup(); // fills, then outlines, then labels
+    for (const SceneRegionShade &shade : scene.regions) {
+        const double fill = 0.2 + (shade.highlighted ? 0.14 : 0) + (shade.hovered ? 0.1 : 0);
+        for (const int region : shade.regions.toList())
+            batch.rect(regionRect(scene.field, view, region), withAlpha(shade.color, fill));
+    }
+    for (const SceneRegionShade &shade : scene.regions) {
+        const double width = m.lineWidth * (shade.highlighted ? 1.1 : 0.8);
+        paintSetOutline(batch, scene.field, view, shade.regions, width,
+                        withAlpha(shade.color, shade.highlighted ? 1.0 : 0.8), shade.dashedOutline);
+        if (!shade.label.isEmpty() && !shade.regions.isEmpty()) {
+            const int last = shade.regions.toList().back();
+            const QRectF r = regionRect(scene.field, view, last);
+            const double inset = std::max(2.0, m.numberSize * 0.4);
+            batch.text(r.bottomRight() - QPointF(inset, inset), shade.label, m.numberSize,
+                       withAlpha(shade.color, 0.95), FontWeight::Bold,
+                       Qt::AlignRight | Qt::AlignBottom);
+        }
+    }
+    batch.endGroup();
+}
+
+void paintHoverCell(ShapeBatch &batch, const FieldScene &scene, const ViewTransform &view,
+                    const boardpainter::Metrics &m)
+{
+    if (scene.hoverCell < 1 || scene.hoverCell > kRegionCount)
+        return;
+    const QRectF r = regionRect(scene.field, view, scene.hoverCell);
+    batch.rect(r, withAlpha(style::kChalk, 0.08), 0, m.lineWidth * 0.8,
+               withAlpha(style::kChalk, 0.7));
+}
+
+void paintConstraints(ShapeBatch &batch, const FieldScene &scene, const ViewTransform &view,
+                      const boardpainter::Metrics &m)
+{
+    for (const SceneCorridor &c : scene.corridors) {
+        const QColor color = c.color.isValid() ? c.color : style::kChalk;
+        const QPointF a = view.fieldToView(c.from);
+        const QPointF b = view.fieldToView(c.to);
+        batch.segment(a, b, 2 * view.toView(c.halfWidth), withAlpha(color, 0.1));
+    }
+    for (const SceneCircle &c : scene.circles) {
+        const QColor color = c.color.isValid() ? c.color : style::kChalk;
+        const QPointF center = view.fieldToView(c.center);
+        const double r = view.toView(c.radius);
+        batch.disc(center, r, withAlpha(color, 0.07));
+        const double w = m.lineWidth * 0.8;
+        batch.ring(center, r, w, withAlpha(color, 0.75), c.dashed ? w * 3 + 3 : 0,
+                   c.dashed ? w * 2.5 + 2 : 0);
+    }
+}
+
+void paintRobot(ShapeBatch &batch, const SceneRobot &robot, const ViewTransform &view, double r,
+                double lineWidth)
+{
+    const QPointF c = view.fieldToView(robot.position);
+    const bool own = robot.team == SceneTeam::Own;
+    QColor fill = robot.color.isValid() ? robot.color : own ? style::kOwnTeam : style::kOpponent;
+    const double textSize = std::clamp(r * 1.05, 7.0, 40.0);
+    const QString mainText = !robot.role.isEmpty() ? robot.role
+                             : robot.id >= 0       ? QString::number(robot.id)
+                                                   : QString();
+
+    if (robot.ghost) {
+        batch.ring(c, r, std::max(1.2, lineWidth * 0.7), withAlpha(fill, 0.6), r * 0.5, r * 0.32);
+        if (!mainText.isEmpty())
+            batch.text(c, mainText, textSize * 0.85, withAlpha(fill, 0.6), FontWeight::Bold,
+                       Qt::AlignHCenter | Qt::AlignVCenter);
+        return;
+    }
+    if (robot.selected)
+        batch.ring(c, r + lineWidth * 2.6 + 3, lineWidth * 1.2 + 0.5, style::kSelection);
+    else if (robot.hovered)
+        batch.ring(c, r + lineWidth * 2.6 + 3, lineWidth + 0.5, withAlpha(style::kSelection, 0.5));
+    if (robot.ballCarrier)
+        batch.ring(c, r + lineWidth * 1.4 + 1.5, lineWidth * 1.1 + 0.5,
+                   withAlpha(style::kBall, 0.95));
+
+    // Opponents are darker discs with a chalk rim; own robots are bright
+    // chalk-coloured discs with dark writing.
+    const QColor rim = own ? fill.darker(230) : withAlpha(style::kChalk, 0.85);
+    if (!own)
+        fill = fill.darker(115);
+    batch.disc(c, r, fill, std::max(1.0, lineWidth * 0.6), rim);
+    const QColor ink = own ? style::kSlate : style::kChalk;
+    if (!mainText.isEmpty()) {
+        const double size = mainText.size() > 2 ? textSize * 0.7 : textSize;
+        batch.text(c, mainText, size, ink, FontWeight::Bold, Qt::AlignHCenter | Qt::AlignVCenter);
+    }
+    // A robot playing a role keeps its id in a small badge.
+    if (!robot.role.isEmpty() && robot.id >= 0) {
+        const double br = std::max(5.5, r * 0.52);
+        const QPointF bc = c + QPointF(r * 0.78, r * 0.78);
+        batch.disc(bc, br, style::kChalk, std::max(1.0, lineWidth * 0.5), style::kSlate);
+        batch.text(bc, QString::number(robot.id), std::max(6.5, br * 1.25), style::kSlate,
+                   FontWeight::Bold, Qt::AlignHCenter | Qt::AlignVCenter);
+    }
+}
+
+void paintRubberBand(ShapeBatch &batch, const SceneRect &band, const ViewTransform &view,
+                     double lineWidth)
+{
+    const QRectF r = QRectF(view.fieldToView(band.a), view.fieldToView(band.b)).normalized();
+    batch.rect(r, withAlpha(style::kChalk, 0.08));
+    LineStyle ls;
+    ls.dash = 5;
+    ls.gap = 4;
+    const double w = std::max(1.0, lineWidth * 0.6);
+    const QColor c = withAlpha(style::kChalk, 0.9);
+    batch.segment(r.topLeft(), r.topRight(), w, c, ls);
+    batch.segment(r.bottomLeft(), r.bottomRight(), w, c, ls);
+    batch.segment(r.topLeft(), r.bottomLeft(), w, c, ls);
+    batch.segment(r.topRight(), r.bottomRight(), w, c, ls);
+}
+
+} // namespace
+
+void paintUnderlay(ShapeBatch &batch, const FieldScene &scene, const ViewTransform &view)
+{
+    paintHeatmap(batch, scene, view);
+}
+
+double robotRadius(const FieldScene &scene, const ViewTransform &view)
+{
+    return std::max(view.toView(scene.robotRadius), 6.5);
+}
+
+void paintScene(ShapeBatch &batch, const FieldScene &scene, const ViewTransform &view,
+                const SceneLayout &layout)
+{
+    const boardpainter::Metrics m = boardpainter::Metrics::of(scene.field, view);
+    paintShades(batch, scene, view, m);
+    paintHoverCell(batch, scene, view, m);
+    paintConstraints(batch, scene, view, m);
+
+    const double r = robotRadius(scene, view);
+    // Dimmed arrows first, so the step in focus is drawn over the others.
+    batch.beginGroup();
+    for (const bool dimmedPass : {true, false})
+        for (const SceneArrow &arrow : scene.arrows)
+            if (arrow.dimmed == dimmedPass)
+                arrowpainter::paintArrow(batch, arrow, view, r, m.lineWidth);
+    batch.endGroup();
+
+    // Robots overlap rarely; their labels are drawn after all bodies.
+    batch.beginGroup();
+    for (const SceneRobot &robot : scene.robots)
+        if (robot.ghost)
+            paintRobot(batch, robot, view, r, m.lineWidth);
+    for (const SceneTeam team : {SceneTeam::Opponent, SceneTeam::Own})
+        for (const SceneRobot &robot : scene.robots)
+            if (!robot.ghost && robot.team == team)
+                paintRobot(batch, robot, view, r, m.lineWidth);
+    if (scene.ball) {
+        const double br = std::max(view.toView(scene.ballRadius), 3.5);
+        batch.disc(view.fieldToView(*scene.ball), br, style::kBall, std::max(1.0, br * 0.28),
+                   style::kBall.darker(190));
+    }
+    batch.endGroup();
+
+    batch.beginGroup();
+    for (const bool dimmedPass : {true, false})
+        for (const SceneArrow &arrow : scene.arrows)
+            if (arrow.dimmed == dimmedPass)
+                arrowpainter::paintArrowLabel(batch, arrow, view, r, m.lineWidth);
+    if (scene.rubberBand)
+        paintRubberBand(batch, *scene.rubberBand, view, m.lineWidth);
+    batch.endGroup();
+
+    batch.beginGroup();
+    overlaypainter::paintOverlays(batch, scene, layout, view);
+    batch.endGroup();
+}
+
+} // namespace sc::scenepainter
