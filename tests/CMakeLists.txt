@@ -36,3 +36,14 @@ if(SC_BUILD_GUI AND TARGET sc::editor)
     sc_add_test(tst_editor_browser SOURCES tst_editor_browser.cpp LIBS sc::editor)
     sc_add_test(tst_editor_draw SOURCES tst_editor_draw.cpp editordriver.h LIBS sc::editor)
 endif()
+# The field renderer through OSMesa: parts, promises and snapshot goldens.
+sc_add_test(tst_render SOURCES tst_render.cpp tst_render_fixtures.h LIBS sc::render)
+sc_add_test(tst_render_snapshot SOURCES tst_render_snapshot.cpp tst_render_fixtures.h
+    LIBS sc::render)
+# Regenerates tests/snapshots/*.png from the current renderer; see tests/snapshots/README.md.
+add_custom_target(update-render-snapshots
+    COMMAND ${CMAKE_COMMAND} -E env SC_UPDATE_SNAPSHOTS=1 QT_QPA_PLATFORM=offscreen
+            $<TARGET_FILE:tst_render_snapshot>
+    DEPENDS tst_render_snapshot
+    COMMENT "Regenerating the render snapshot goldens in tests/snapshots"
+    VERBATIM)

@@ -1,0 +1,360 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The renderer's parts and its promises: view mapping, layout, the board
+// at step k, scenes built from plans, and frames that are antialiased,
+// deterministic and different where the scene differs.
+#include "tests/tst_render_fixtures.h"
+#include "ui/render/bundledfont.h"
+#include "ui/render/offscreenrenderer.h"
+#include "ui/render/planboard.h"
+#include "ui/render/planscene.h"
+#include "ui/render/renderjobs.h"
+#include "ui/render/renderstyle.h"
+#include "ui/render/scenelayout.h"
+#include "ui/render/viewtransform.h"
+
+#include <QFile>
+#include <QRegularExpression>
+#include <QSet>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace sc;
+
+namespace {
+
+/// Number of pixels that differ between two images of the same size.
+qsizetype differingPixels(const QImage &a, const QImage &b)
+{
+    const QImage x = a.convertToFormat(QImage::Format_ARGB32);
+    const QImage y = b.convertToFormat(QImage::Format_ARGB32);
+    qsizetype n = 0;
+    for (int row = 0; row < x.height(); ++row) {
+        const auto *p = reinterpret_cast<const QRgb *>(x.constScanLine(row));
+        const auto *q = reinterpret_cast<const QRgb *>(y.constScanLine(row));
+        for (int col = 0; col < x.width(); ++col)
+            n += p[col] != q[col];
+    }
+    return n;
+}
+
+QRgb pixelAtField(const QImage &image, const ViewTransform &view, const Vec2 &p)
+{
+    const QPointF v = view.fieldToView(p) * image.devicePixelRatio();
+    return image.pixel(int(v.x()), int(v.y()));
+}
+
+} // namespace
+
+class TestRender : public QObject
+{
+    Q_OBJECT
+private slots:
+    void viewTransformRoundTrip();
+    void zoomKeepsAnchor();
+    void fitShowsWholeField();
+    void bundledFontIsUsed();
+    void boardAtStep();
+    void planSceneWholePlan();
+    void planSceneStep();
+    void planSceneWithSituation();
+    void renderDrawsTheBoard();
+    void renderIsDeterministic();
+    void stepsGiveDifferentImages();
+    void edgesAreAntialiased();
+    void devicePixelRatioScales();
+    void renderPlanImageErrors();
+    void playbookPdf();
+};
+
+void TestRender::viewTransformRoundTrip()
+{
+    const ViewTransform view(Vec2(120, -40), 0.1, QSizeF(800, 500));
+    for (const Vec2 &p : {Vec2(0, 0), Vec2(-4500, 3000), Vec2(4500, -3000), Vec2(12.5, 7)}) {
+        const Vec2 back = view.viewToField(view.fieldToView(p));
+        QVERIFY((back - p).norm() < 1e-9);
+    }
+    // +y is up on screen: a point above the centre has a smaller view y.
+    QVERIFY(view.fieldToView(Vec2(120, 1000)).y() < view.fieldToView(Vec2(120, 0)).y());
+    QCOMPARE(view.fieldToView(Vec2(120, -40)), QPointF(400, 250));
+}
+
+void TestRender::zoomKeepsAnchor()
+{
+    const ViewTransform view(Vec2(0, 0), 0.1, QSizeF(800, 500));
+    const QPointF cursor(610, 120);
+    const Vec2 anchor = view.viewToField(cursor);
+    const ViewTransform zoomed = view.zoomedAt(cursor, 2.5);
+    QCOMPARE(zoomed.scale(), 0.25);
+    QVERIFY((zoomed.viewToField(cursor) - anchor).norm() < 1e-9);
+    const ViewTransform moved = zoomed.panned(QPointF(30, -20));
+    QVERIFY((moved.fieldToView(anchor) - (cursor + QPointF(30, -20))).manhattanLength() < 1e-9);
+}
+
+void TestRender::fitShowsWholeField()
+{
+    FieldScene scene;
+    scene.title = QStringLiteral("title");
+    scene.legend.push_back({style::roleColor(0), QStringLiteral("A")});
+    for (const QSizeF size : {QSizeF(1280, 800), QSizeF(400, 900), QSizeF(1600, 300)}) {
+        const SceneLayout layout = SceneLayout::compute(scene, size);
+        const ViewTransform view = fitSceneView(scene, size);
+        QVERIFY(!layout.titleRect.isEmpty());
+        QVERIFY(!layout.legendRect.isEmpty());
+        const QRectF bounds = SceneLayout::fieldBounds(scene.field);
+        const QPointF a = view.fieldToView(Vec2(bounds.left(), bounds.top()));
+        const QPointF b = view.fieldToView(Vec2(bounds.right(), bounds.bottom()));
+        const QRectF shown = QRectF(a, b).normalized();
+        QVERIFY2(layout.fieldArea.adjusted(-0.01, -0.01, 0.01, 0.01).contains(shown),
+                 qPrintable(QStringLiteral("size %1x%2").arg(size.width()).arg(size.height())));
+    }
+}
+
+void TestRender::bundledFontIsUsed()
+{
+    const BundledFont &font = BundledFont::get(FontWeight::Regular);
+    QVERIFY(font.isValid());
+    QVERIFY(BundledFont::get(FontWeight::Bold).isValid());
+    // DejaVu Sans's digits all advance 0.636 em: a fixed property of the
+    // bundled file, whatever fonts the machine has.
+    QCOMPARE(qRound(font.textWidth(u"1234567890", 100) * 10), 6362);
+    QCOMPARE(BundledFont::familyName(), QStringLiteral("DejaVu Sans"));
+}
+
+void TestRender::boardAtStep()
+{
+    const Plan plan = renderfixtures::wingPass();
+    const Field f;
+    const PlanBoard board(plan, f);
+    QCOMPARE(board.roles(), (std::vector<QString>{QStringLiteral("A"), QStringLiteral("B")}));
+    // Step 1: A at the centre of the bounding cell of 23 24 33 (columns 2-3,
+    // rows 2-3), B of 36 37 46 47.
+    const PlanBoard::State s1 = board.before(1);
+    QCOMPARE(s1.ballCarrier, QStringLiteral("A"));
+    QVERIFY((*s1.roles[0].position - Vec2(-1800, 750)).norm() < 1e-9);
+    QVERIFY((*s1.roles[1].position - Vec2(900, 0)).norm() < 1e-9);
+    // After step 1 A dribbled to 34 and B moved to 47.
+    const PlanBoard::State s2 = board.before(2);
+    QVERIFY((*s2.roles[0].position - f.regionCenter(34)).norm() < 1e-9);
+    QVERIFY((*s2.roles[1].position - f.regionCenter(47)).norm() < 1e-9);
+    QCOMPARE(s2.ballCarrier, QStringLiteral("A"));
+    // After step 2 the pass gave B the ball.
+    QCOMPARE(board.before(3).ballCarrier, QStringLiteral("B"));
+    // The moves: four actions; the pass goes from 34 to 47.
+    QCOMPARE(board.moves().size(), std::size_t(4));
+    const PlanBoard::Move pass = board.moves()[2];
+    QCOMPARE(pass.kind, ActionKind::Pass);
+    QVERIFY((*pass.from - f.regionCenter(34)).norm() < 1e-9);
+    QVERIFY((*pass.to - f.regionCenter(47)).norm() < 1e-9);
+    QVERIFY((*board.moves()[3].to - board.goalTarget()).norm() < 1e-9);
+}
+
+void TestRender::planSceneWholePlan()
+{
+    const Planbase pb = renderfixtures::planbase();
+    const FieldScene scene = buildPlanScene(pb, 0, std::nullopt);
+    QCOMPARE(scene.title, QStringLiteral("wing-pass"));
+    QCOMPARE(scene.arrows.size(), std::size_t(4));
+    QSet<QString> labels;
+    for (const SceneArrow &a : scene.arrows) {
+        labels.insert(a.label);
+        QVERIFY(!a.dimmed && !a.highlighted);
+    }
+    QCOMPARE(labels,
+             (QSet<QString>{QStringLiteral("1"), QStringLiteral("2"), QStringLiteral("3")}));
+    QCOMPARE(scene.arrows[0].kind, ArrowKind::Dribble);
+    QCOMPARE(scene.arrows[1].kind, ArrowKind::Move);
+    QCOMPARE(scene.arrows[2].kind, ArrowKind::Pass);
+    QCOMPARE(scene.arrows[3].kind, ArrowKind::Goalshot);
+    // The variant's condition regions: A, B and the opponents' head count.
+    QCOMPARE(scene.regions.size(), std::size_t(3));
+    QCOMPARE(scene.regions[0].color, style::roleColor(0));
+    QCOMPARE(scene.regions[1].color, style::roleColor(1));
+    QVERIFY(scene.regions[2].dashedOutline);
+    QCOMPARE(scene.corridors.size(), std::size_t(1));
+    int roles = 0;
+    for (const SceneRobot &r : scene.robots)
+        roles += !r.ghost && !r.role.isEmpty();
+    QCOMPARE(roles, 2);
+    QVERIFY(scene.ball);
+}
+
+void TestRender::planSceneStep()
+{
+    const Planbase pb = renderfixtures::planbase();
+    const FieldScene scene = buildPlanScene(pb, 0, 2);
+    int highlighted = 0;
+    for (const SceneArrow &a : scene.arrows) {
+        QCOMPARE(a.highlighted, a.label == QStringLiteral("2"));
+        QCOMPARE(a.dimmed, a.label != QStringLiteral("2"));
+        highlighted += a.highlighted;
+    }
+    QCOMPARE(highlighted, 1);
+    // Step 2's conditions: A in 34, B in 47; both stand there now.
+    QCOMPARE(scene.regions.size(), std::size_t(2));
+    QCOMPARE(scene.regions[0].regions, RegionSet::single(34));
+    const Field f;
+    for (const SceneRobot &r : scene.robots) {
+        if (r.role == QStringLiteral("A")) {
+            QVERIFY((r.position - f.regionCenter(34)).norm() < 1e-9);
+            QVERIFY(r.ballCarrier);
+        }
+    }
+    QVERIFY(scene.subtitle.contains(QStringLiteral("A passes to B")));
+    // Out of range: the plain field.
+    QVERIFY(buildPlanScene(pb, 0, 4).arrows.empty());
+}
+
+void TestRender::planSceneWithSituation()
+{
+    const Planbase pb = renderfixtures::planbase();
+    const Situation st = renderfixtures::wingSituation();
+    const Binding binding = renderfixtures::wingBinding();
+    const FieldScene scene = buildPlanScene(pb, 0, std::nullopt, &st, &binding);
+    int own = 0, opponents = 0;
+    for (const SceneRobot &r : scene.robots) {
+        if (r.ghost)
+            continue;
+        if (r.team == SceneTeam::Opponent) {
+            ++opponents;
+            continue;
+        }
+        ++own;
+        if (r.id == 3) {
+            QCOMPARE(r.role, QStringLiteral("A"));
+            QVERIFY(r.ballCarrier);
+        } else if (r.id == 5) {
+            QCOMPARE(r.role, QStringLiteral("B"));
+        } else {
+            QVERIFY(r.role.isEmpty());
+        }
+    }
+    QCOMPARE(own, 6);
+    QCOMPARE(opponents, 6);
+    // The pass leaves from robot 3's position, where the dribble took it.
+    QVERIFY((scene.arrows[0].from - st.own[3].position).norm() < 1e-9);
+    QCOMPARE(*scene.ball, *st.ball);
+}
+
+void TestRender::renderDrawsTheBoard()
+{
+    OffscreenRenderer renderer;
+    QVERIFY2(renderer.isValid(), qPrintable(renderer.errorString()));
+    const FieldScene scene = buildPlanScene(renderfixtures::planbase(), 0, std::nullopt);
+    const QSize size(900, 600);
+    const QImage image = renderer.render(scene, size);
+    QCOMPARE(image.size(), size);
+    QVERIFY(!image.hasAlphaChannel() || image.pixelColor(0, 0).alpha() == 255);
+    const ViewTransform view = fitSceneView(scene, QSizeF(size));
+    // Chalk on the halfway line, dark slate in an empty cell, the ball carrier's colour at A.
+    const QColor line(pixelAtField(image, view, Vec2(0, -2200)));
+    QVERIFY2(line.lightness() > 150, qPrintable(line.name()));
+    const QColor slate(pixelAtField(image, view, Vec2(-4050, -2700)));
+    QVERIFY2(slate.lightness() < 70, qPrintable(slate.name()));
+    const QColor a(pixelAtField(image, view, Vec2(-1800, 750) + Vec2(-40, 40)));
+    const QColor yellow = style::roleColor(0);
+    QVERIFY2(std::abs(a.hue() - yellow.hue()) < 12 && a.saturation() > 120, qPrintable(a.name()));
+}
+
+void TestRender::renderIsDeterministic()
+{
+    const FieldScene scene = buildPlanScene(renderfixtures::planbase(), 1, 3, nullptr, nullptr, 0);
+    QImage first;
+    {
+        OffscreenRenderer renderer;
+        first = renderer.render(scene, QSize(800, 520)).copy();
+    }
+    OffscreenRenderer renderer;
+    const QImage second = renderer.render(scene, QSize(800, 520));
+    QCOMPARE(differingPixels(first, second), qsizetype(0));
+    // And the same renderer again, with its board and glyphs cached.
+    QCOMPARE(differingPixels(first, renderer.render(scene, QSize(800, 520))), qsizetype(0));
+}
+
+void TestRender::stepsGiveDifferentImages()
+{
+    OffscreenRenderer renderer;
+    const Planbase pb = renderfixtures::planbase();
+    const QSize size(640, 420);
+    const QImage whole = renderer.render(buildPlanScene(pb, 0, std::nullopt), size).copy();
+    const QImage step1 = renderer.render(buildPlanScene(pb, 0, 1), size).copy();
+    const QImage step2 = renderer.render(buildPlanScene(pb, 0, 2), size).copy();
+    const qsizetype total = qsizetype(size.width()) * size.height();
+    QVERIFY(differingPixels(whole, step1) > total / 100);
+    QVERIFY(differingPixels(step1, step2) > total / 100);
+}
+
+void TestRender::edgesAreAntialiased()
+{
+    // A robot's rim blends into the slate: between the disc's colour and
+    // the background there are intermediate shades, not a hard step.
+    FieldScene scene;
+    scene.showGrid = false;
+    scene.showRegionNumbers = false;
+    SceneRobot robot;
+    robot.position = Vec2(-2000, 1100);
+    robot.color = QColor(255, 216, 77);
+    scene.robots.push_back(robot);
+    scene.robotRadius = 400;
+    OffscreenRenderer renderer;
+    const QSize size(600, 400);
+    const QImage image = renderer.render(scene, size);
+    const ViewTransform view = fitSceneView(scene, QSizeF(size));
+    const QPointF c = view.fieldToView(robot.position);
+    const double r = view.toView(scene.robotRadius);
+    QSet<int> shades;
+    for (double dx = r - 3; dx <= r + 3; dx += 1)
+        shades.insert(QColor(image.pixel(int(c.x() + dx), int(c.y()))).lightness());
+    QVERIFY2(shades.size() >= 4, "the rim has no intermediate shades");
+}
+
+void TestRender::devicePixelRatioScales()
+{
+    OffscreenRenderer renderer;
+    const FieldScene scene = buildPlanScene(renderfixtures::planbase(), 0, std::nullopt);
+    const QImage one = renderer.render(scene, QSize(400, 260), 1).copy();
+    const QImage two = renderer.render(scene, QSize(400, 260), 2);
+    QCOMPARE(two.size(), QSize(800, 520));
+    QCOMPARE(two.devicePixelRatio(), 2.0);
+    // Downscaled, the 2x frame is the 1x frame, only sharper.
+    const QImage down = two.scaled(one.size(), Qt::IgnoreAspectRatio, Qt::SmoothTransformation);
+    qint64 sum = 0;
+    for (int y = 0; y < one.height(); ++y)
+        for (int x = 0; x < one.width(); ++x)
+            sum += std::abs(qGray(one.pixel(x, y)) - qGray(down.pixel(x, y)));
+    const double mean = double(sum) / (one.width() * one.height());
+    QVERIFY2(mean < 6, qPrintable(QString::number(mean)));
+}
+
+void TestRender::renderPlanImageErrors()
+{
+    const Planbase pb = renderfixtures::planbase();
+    QString error;
+    QVERIFY(renderPlanImage(pb, 7, std::nullopt, nullptr, QSize(400, 300), nullptr, 0, &error)
+                .isNull());
+    QVERIFY(error.contains(QStringLiteral("no plan")));
+    QVERIFY(renderPlanImage(pb, 0, 9, nullptr, QSize(400, 300), nullptr, 0, &error).isNull());
+    QVERIFY2(error.contains(QStringLiteral("out of range")), qPrintable(error));
+    QVERIFY(!renderPlanImage(pb, 0, 3, nullptr, QSize(400, 300)).isNull());
+}
+
+void TestRender::playbookPdf()
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("playbook.pdf"));
+    QString error;
+    QVERIFY2(writePlaybookPdf(renderfixtures::planbase(), path, &error), qPrintable(error));
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QByteArray pdf = file.readAll();
+    QVERIFY(pdf.startsWith("%PDF-"));
+    // One page per plan, with the panels as images.
+    const QRegularExpression page(QStringLiteral("/Type\\s*/Page[^s]"));
+    QCOMPARE(QString::fromLatin1(pdf).count(page), 2);
+    QCOMPARE(pdf.count("/Subtype /Image"), 4 + 7);
+    QVERIFY(!writePlaybookPdf(renderfixtures::planbase(),
+                              dir.filePath(QStringLiteral("missing/dir/playbook.pdf")), &error));
+    QVERIFY(error.contains(QStringLiteral("cannot write")));
+}
+
+QTEST_MAIN(TestRender)
+#include "tst_render.moc"
