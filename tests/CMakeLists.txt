@@ -35,6 +35,8 @@ sc_add_test(tst_hostile SOURCES tst_hostile.cpp LIBS sc::engine)
 if(SC_BUILD_GUI AND TARGET sc::editor)
     sc_add_test(tst_editor_browser SOURCES tst_editor_browser.cpp LIBS sc::editor)
     sc_add_test(tst_editor_draw SOURCES tst_editor_draw.cpp editordriver.h LIBS sc::editor)
+    sc_add_test(tst_editor_snapshot SOURCES tst_editor_snapshot.cpp editordriver.h LIBS sc::editor)
+    sc_add_test(tst_editor_recovery SOURCES tst_editor_recovery.cpp editordriver.h LIBS sc::editor)
 endif()
 # The field renderer through OSMesa: parts, promises and snapshot goldens.
 sc_add_test(tst_render SOURCES tst_render.cpp tst_render_fixtures.h LIBS sc::render)

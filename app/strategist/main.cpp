@@ -27,6 +27,11 @@ int main(int argc, char *argv[])
 
     sc::MainWindow window;
     window.show();
-    window.openFiles(parser.positionalArguments());
+    const QStringList files = parser.positionalArguments();
+    // Once the window is up: first what a crash left behind, then the files asked for.
+    QTimer::singleShot(0, &window, [&window, files] {
+        window.offerRecovery();
+        window.openFiles(files);
+    });
     return app.exec();
 }

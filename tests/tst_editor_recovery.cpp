@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Unsaved work survives a crash: the recovery file is written while the
+// coach edits, and a later editor offers it back.
+#include "editordriver.h"
+
+#include "engine/planbasewriter.h"
+#include "ui/editor/filecontroller.h"
+#include "ui/editor/recoverymanager.h"
+
+#include <QDirIterator>
+#include <QTemporaryDir>
+#include <QUndoStack>
+
+using namespace sc;
+using namespace sc::test;
+
+namespace {
+
+// What a crash leaves: the session folder without a live lock.
+void copyAsCrashedSession(const QString &sessionDir, const QString &recoveryRoot)
+{
+    const QString crashed = QDir(recoveryRoot).filePath(QStringLiteral("crashed-session"));
+    QDir().mkpath(crashed);
+    for (const QString &name : QDir(sessionDir).entryList(QDir::Files))
+        if (name != QStringLiteral("session.lock"))
+            QFile::copy(QDir(sessionDir).filePath(name), QDir(crashed).filePath(name));
+}
+
+} // namespace
+
+class TestEditorRecovery : public QObject
+{
+    Q_OBJECT
+private slots:
+    void recoveredAfterCrash();
+    void savedWorkLeavesNothingToRecover();
+    void liveEditorIsNotRecovered();
+};
+
+void TestEditorRecovery::recoveredAfterCrash()
+{
+    QTemporaryDir dir;
+    const QString root = dir.filePath(QStringLiteral("recovery"));
+    const QString original = dir.filePath(QStringLiteral("team.planbase.xml"));
+    const Planbase expected =
+        readExpected(QStringLiteral(SC_SOURCE_DIR "/planbases/paper-fig6.planbase.xml"));
+    QByteArray edited;
+    {
+        MainWindow window(nullptr, root);
+        window.resize(1400, 900);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        window.fileController()->newDocument();
+        QVERIFY(
+            window.fileController()->saveAs(window.documentManager()->currentDocument(), original));
+        EditorDriver d(&window);
+        drawPaperPlanbase(d, expected);
+        PlanbaseDocument *document = d.document();
+        QVERIFY(document->isModified());
+        edited = document->toXml();
+        // The timer's work, done now rather than in five seconds.
+        window.recoveryManager()->writeNow();
+        const QString session = window.recoveryManager()->sessionDirectory();
+        const QStringList files =
+            QDir(session).entryList({QStringLiteral("*.planbase.xml")}, QDir::Files);
+        QCOMPARE(files.size(), 1);
+        QFile recovery(QDir(session).filePath(files.first()));
+        QVERIFY(recovery.open(QIODevice::ReadOnly));
+        QCOMPARE(recovery.readAll(), edited);
+        copyAsCrashedSession(session, root);
+        document->undoStack()->setClean(); // close without the prompt
+    }
+
+    MainWindow window(nullptr, root);
+    const auto pending = window.recoveryManager()->pendingRecoveries();
+    QCOMPARE(int(pending.size()), 1);
+    QCOMPARE(pending.front().originalFile, original);
+    PlanbaseDocument *restored = window.recoveryManager()->restore(pending.front());
+    QVERIFY(restored);
+    QCOMPARE(restored->toXml(), edited);
+    QCOMPARE(restored->fileName(), original);
+    QVERIFY(restored->isModified());
+    QCOMPARE(window.documentManager()->currentDocument(), restored);
+    // Offered once: restoring removes what was recovered.
+    QVERIFY(window.recoveryManager()->pendingRecoveries().empty());
+    restored->undoStack()->setClean();
+}
+
+void TestEditorRecovery::savedWorkLeavesNothingToRecover()
+{
+    QTemporaryDir dir;
+    const QString root = dir.filePath(QStringLiteral("recovery"));
+    MainWindow window(nullptr, root);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    PlanbaseDocument *document = window.fileController()->newDocument();
+    EditorDriver d(&window);
+    d.trigger(QStringLiteral("addPlanAction"));
+    window.recoveryManager()->writeNow();
+    const QString session = window.recoveryManager()->sessionDirectory();
+    QCOMPARE(QDir(session).entryList({QStringLiteral("*.planbase.xml")}, QDir::Files).size(), 1);
+    QVERIFY(window.fileController()->saveAs(document,
+                                            dir.filePath(QStringLiteral("saved.planbase.xml"))));
+    QCOMPARE(QDir(session).entryList({QStringLiteral("*.planbase.xml")}, QDir::Files).size(), 0);
+}
+
+void TestEditorRecovery::liveEditorIsNotRecovered()
+{
+    QTemporaryDir dir;
+    const QString root = dir.filePath(QStringLiteral("recovery"));
+    MainWindow first(nullptr, root);
+    first.fileController()->newDocument();
+    EditorDriver d(&first);
+    d.trigger(QStringLiteral("addPlanAction"));
+    first.recoveryManager()->writeNow();
+    // A second editor running at the same time must not take the first one's work.
+    MainWindow second(nullptr, root);
+    QVERIFY(second.recoveryManager()->pendingRecoveries().empty());
+    first.documentManager()->currentDocument()->undoStack()->setClean();
+}
+
+QTEST_MAIN(TestEditorRecovery)
+#include "tst_editor_recovery.moc"
