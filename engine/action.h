@@ -9,7 +9,13 @@
 namespace sc {
 
 /// The kinds of action; the first three each have an expert.
-enum class ActionKind { Dribble, Pass, Goalshot, Move };
+enum class ActionKind
+{
+    Dribble,
+    Pass,
+    Goalshot,
+    Move
+};
 inline constexpr int kActionKindCount = 4;
 
 /// `dribble role to`: the ball carrier dribbles to region `to`.
@@ -48,7 +54,10 @@ using Action = std::variant<DribbleAction, PassAction, GoalshotAction, MoveActio
 ActionKind actionKind(const Action &a);
 /// "dribble", "pass", "goalshot", "move": the XML element and the expert record key.
 QString actionKindName(ActionKind kind);
-inline QString actionElementName(const Action &a) { return actionKindName(actionKind(a)); }
+inline QString actionElementName(const Action &a)
+{
+    return actionKindName(actionKind(a));
+}
 /// The robot that performs the action (the passer for a pass).
 QString actingRole(const Action &a);
 /// Roles the action names, in attribute order.

@@ -57,8 +57,8 @@ double regularizedIncompleteBeta(double a, double b, double x)
         return 0;
     if (x >= 1)
         return 1;
-    const double lnFront = std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) +
-                           b * std::log1p(-x);
+    const double lnFront =
+        std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x);
     const double front = std::exp(lnFront);
     // The continued fraction converges fast for x < (a+1)/(a+b+2); use the
     // symmetry I_x(a,b) = 1 - I_{1-x}(b,a) on the other side.

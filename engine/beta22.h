@@ -22,7 +22,8 @@ class Beta22
 {
 public:
     Beta22(Record record, Factors factors = {})
-        : mSuccess(factors.success * double(record.success)), mFailure(factors.failure * double(record.failure))
+        : mSuccess(factors.success * double(record.success)),
+          mFailure(factors.failure * double(record.failure))
     {
     }
 

@@ -19,15 +19,16 @@ const std::vector<int> &Coach::possiblyApplicable(const World &world) const
     return mPlansByRegion[world.ballCarrierRegion()];
 }
 
-bool Coach::variantConsistent(int plan, int variant, const World &world, std::vector<int> &robotOfRole,
-                              CheckStats *stats) const
+bool Coach::variantConsistent(int plan, int variant, const World &world,
+                              std::vector<int> &robotOfRole, CheckStats *stats) const
 {
     const CompiledPlan &cp = mCompiled[plan];
     robotOfRole.assign(cp.roles.size(), -1);
     return mChecker.check(cp.variants[variant], world, robotOfRole, stats);
 }
 
-void Coach::applicable(const World &world, std::vector<ApplicablePlan> &out, CheckStats *stats) const
+void Coach::applicable(const World &world, std::vector<ApplicablePlan> &out,
+                       CheckStats *stats) const
 {
     std::size_t n = 0;
     for (int p : possiblyApplicable(world)) {

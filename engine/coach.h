@@ -19,8 +19,8 @@ namespace sc {
 /// A plan with a consistent variant in the current world.
 struct ApplicablePlan
 {
-    int plan = -1;    ///< index into the planbase
-    int variant = -1; ///< 0-based index of the first consistent variant
+    int plan = -1;                ///< index into the planbase
+    int variant = -1;             ///< 0-based index of the first consistent variant
     std::vector<int> robotOfRole; ///< robot index per plan role, -1 when unbound
 };
 
@@ -62,7 +62,8 @@ public:
     const std::vector<int> &possiblyApplicable(const World &world) const;
     /// The possibly applicable plans that have a consistent variant, in
     /// planbase order. @p out is reused to spare allocations.
-    void applicable(const World &world, std::vector<ApplicablePlan> &out, CheckStats *stats = nullptr) const;
+    void applicable(const World &world, std::vector<ApplicablePlan> &out,
+                    CheckStats *stats = nullptr) const;
     std::vector<ApplicablePlan> applicable(const World &world, CheckStats *stats = nullptr) const;
     /// Proves one variant; fills @p robotOfRole on success.
     bool variantConsistent(int plan, int variant, const World &world, std::vector<int> &robotOfRole,
@@ -85,7 +86,8 @@ public:
 private:
     Planbase mPlanbase;
     std::vector<CompiledPlan> mCompiled;
-    std::array<std::vector<int>, kRegionCount + 1> mPlansByRegion; ///< [0] stays empty: no ball carrier
+    std::array<std::vector<int>, kRegionCount + 1>
+        mPlansByRegion; ///< [0] stays empty: no ball carrier
     std::vector<std::unique_ptr<Expert>> mExperts;
     ConsistencyChecker mChecker;
     CoachMemory mMemory;

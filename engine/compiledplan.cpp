@@ -39,8 +39,9 @@ CompiledCondition compileCondition(const Condition &c, std::vector<QString> &rol
         out.distance2 = f->radius * f->radius;
     } else {
         const bool opponents = std::holds_alternative<OpponentsCondition>(c);
-        const CountCondition &n = opponents ? static_cast<const CountCondition &>(std::get<OpponentsCondition>(c))
-                                            : static_cast<const CountCondition &>(std::get<TeammatesCondition>(c));
+        const CountCondition &n =
+            opponents ? static_cast<const CountCondition &>(std::get<OpponentsCondition>(c))
+                      : static_cast<const CountCondition &>(std::get<TeammatesCondition>(c));
         out.kind = opponents ? K::Opponents : K::Teammates;
         out.regions = n.regions;
         out.min = n.min;

@@ -12,7 +12,15 @@ namespace sc {
 /// A condition with its roles resolved to indices into the plan's role table.
 struct CompiledCondition
 {
-    enum class Kind : std::uint8_t { BallCarrier, Player, PassLineFree, Free, Opponents, Teammates };
+    enum class Kind : std::uint8_t
+    {
+        BallCarrier,
+        Player,
+        PassLineFree,
+        Free,
+        Opponents,
+        Teammates
+    };
 
     Kind kind = Kind::Player;
     int roleA = -1; ///< role, or `from`
@@ -20,7 +28,7 @@ struct CompiledCondition
     RegionSet regions;
     double distance2 = 0; ///< squared clearance or radius, mm²
     int min = 0;
-    int max = -1; ///< -1: unbounded
+    int max = -1;    ///< -1: unbounded
     int source = -1; ///< index of the condition in its document list
 
     ConditionClass conditionClass() const

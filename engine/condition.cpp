@@ -24,27 +24,31 @@ ConditionClass conditionClass(const Condition &c)
 
 QString conditionElementName(const Condition &c)
 {
-    return std::visit(Overloaded{
-                          [](const BallCarrierCondition &) { return QStringLiteral("ballcarrier"); },
-                          [](const PlayerCondition &) { return QStringLiteral("player"); },
-                          [](const PassLineFreeCondition &) { return QStringLiteral("passlinefree"); },
-                          [](const FreeCondition &) { return QStringLiteral("free"); },
-                          [](const OpponentsCondition &) { return QStringLiteral("opponents"); },
-                          [](const TeammatesCondition &) { return QStringLiteral("teammates"); },
-                      },
-                      c);
+    return std::visit(
+        Overloaded{
+            [](const BallCarrierCondition &) { return QStringLiteral("ballcarrier"); },
+            [](const PlayerCondition &) { return QStringLiteral("player"); },
+            [](const PassLineFreeCondition &) { return QStringLiteral("passlinefree"); },
+            [](const FreeCondition &) { return QStringLiteral("free"); },
+            [](const OpponentsCondition &) { return QStringLiteral("opponents"); },
+            [](const TeammatesCondition &) { return QStringLiteral("teammates"); },
+        },
+        c);
 }
 
 std::vector<QString> conditionRoles(const Condition &c)
 {
-    return std::visit(Overloaded{
-                          [](const BallCarrierCondition &b) { return std::vector<QString>{b.role}; },
-                          [](const PlayerCondition &p) { return std::vector<QString>{p.role}; },
-                          [](const PassLineFreeCondition &p) { return std::vector<QString>{p.from, p.to}; },
-                          [](const FreeCondition &f) { return std::vector<QString>{f.role}; },
-                          [](const CountCondition &) { return std::vector<QString>{}; },
-                      },
-                      c);
+    return std::visit(
+        Overloaded{
+            [](const BallCarrierCondition &b) { return std::vector<QString>{b.role}; },
+            [](const PlayerCondition &p) { return std::vector<QString>{p.role}; },
+            [](const PassLineFreeCondition &p) {
+                return std::vector<QString>{p.from, p.to};
+            },
+            [](const FreeCondition &f) { return std::vector<QString>{f.role}; },
+            [](const CountCondition &) { return std::vector<QString>{}; },
+        },
+        c);
 }
 
 QString assignedRole(const Condition &c)

@@ -11,7 +11,12 @@
 namespace sc {
 
 /// The three condition classes of the paper, in the order they are proven.
-enum class ConditionClass { Assignment, Dependent, Independent };
+enum class ConditionClass
+{
+    Assignment,
+    Dependent,
+    Independent
+};
 
 /// `ballcarrier role regions`: role holds the ball and stands in regions.
 struct BallCarrierCondition

@@ -67,7 +67,8 @@ Mask assignmentMask(const CompiledCondition &c, const World &w)
     return robotsIn(w, c.regions);
 }
 
-bool dependentHolds(const CompiledCondition &c, const World &w, int robotA, int robotB, CheckStats *stats)
+bool dependentHolds(const CompiledCondition &c, const World &w, int robotA, int robotB,
+                    CheckStats *stats)
 {
     if (stats)
         ++stats->checks;
@@ -79,7 +80,8 @@ bool dependentHolds(const CompiledCondition &c, const World &w, int robotA, int 
 class Search
 {
 public:
-    Search(const ConditionSet &set, const World &w, std::vector<int> &robotOfRole, CheckStats *stats)
+    Search(const ConditionSet &set, const World &w, std::vector<int> &robotOfRole,
+           CheckStats *stats)
         : mSet(set), mWorld(w), mRobotOfRole(robotOfRole), mStats(stats), mS(tScratch)
     {
     }
@@ -347,8 +349,8 @@ private:
 
 } // namespace
 
-bool ConsistencyChecker::check(const ConditionSet &set, const World &world, std::vector<int> &robotOfRole,
-                               CheckStats *stats) const
+bool ConsistencyChecker::check(const ConditionSet &set, const World &world,
+                               std::vector<int> &robotOfRole, CheckStats *stats) const
 {
     return Search(set, world, robotOfRole, stats).run(mOptions.prune);
 }

@@ -10,7 +10,11 @@ namespace sc {
 /// One problem found in an input file, printed as `FILE:LINE:COLUMN: error: TEXT`.
 struct Diagnostic
 {
-    enum class Severity { Error, Warning };
+    enum class Severity
+    {
+        Error,
+        Warning
+    };
 
     QString file;
     qint64 line = 0;   ///< 1-based; 0 when unknown

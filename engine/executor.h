@@ -39,7 +39,15 @@ struct GoalOpportunityRule
 class Executor
 {
 public:
-    enum class Event { None, Advanced, Aborted, GoalOpportunity, Failed, Succeeded };
+    enum class Event
+    {
+        None,
+        Advanced,
+        Aborted,
+        GoalOpportunity,
+        Failed,
+        Succeeded
+    };
 
     /// Starts at step 1. @p coach learns the outcome when the plan ends and
     /// must outlive the executor.

@@ -87,8 +87,8 @@ std::vector<std::unique_ptr<Expert>> makeStandardExperts()
     return experts;
 }
 
-void learnOutcome(const std::vector<std::unique_ptr<Expert>> &experts, const Plan &plan, const Outcome &outcome,
-                  CoachMemory &memory)
+void learnOutcome(const std::vector<std::unique_ptr<Expert>> &experts, const Plan &plan,
+                  const Outcome &outcome, CoachMemory &memory)
 {
     for (const auto &e : experts)
         e->learn(plan, outcome, memory);

@@ -34,9 +34,11 @@ public:
 
     virtual QString name() const = 0;
     /// The records the expert reads for @p plan.
-    virtual std::vector<RecordUse> recordsFor(const Plan &plan, const CompiledPlan &compiled) const = 0;
+    virtual std::vector<RecordUse> recordsFor(const Plan &plan,
+                                              const CompiledPlan &compiled) const = 0;
     /// The product of the Beta 2-2 modes of recordsFor(); 1 when there are none.
-    double assess(const Plan &plan, const CompiledPlan &compiled, const CoachMemory &memory, Factors factors) const;
+    double assess(const Plan &plan, const CompiledPlan &compiled, const CoachMemory &memory,
+                  Factors factors) const;
     /// Counts the outcome into the expert's table.
     virtual void learn(const Plan &plan, const Outcome &outcome, CoachMemory &memory) const = 0;
 };
@@ -50,7 +52,8 @@ public:
 
     QString name() const override { return actionKindName(mKind); }
     ActionKind kind() const { return mKind; }
-    std::vector<RecordUse> recordsFor(const Plan &plan, const CompiledPlan &compiled) const override;
+    std::vector<RecordUse> recordsFor(const Plan &plan,
+                                      const CompiledPlan &compiled) const override;
     void learn(const Plan &plan, const Outcome &outcome, CoachMemory &memory) const override;
 
 private:
@@ -62,7 +65,8 @@ class StandardExpert final : public Expert
 {
 public:
     QString name() const override { return QStringLiteral("standard"); }
-    std::vector<RecordUse> recordsFor(const Plan &plan, const CompiledPlan &compiled) const override;
+    std::vector<RecordUse> recordsFor(const Plan &plan,
+                                      const CompiledPlan &compiled) const override;
     void learn(const Plan &plan, const Outcome &outcome, CoachMemory &memory) const override;
 };
 
@@ -72,7 +76,7 @@ std::vector<std::unique_ptr<Expert>> makeStandardExperts();
 
 /// Applies @p outcome to @p memory through every expert: what `coach learn`
 /// and the executor both do.
-void learnOutcome(const std::vector<std::unique_ptr<Expert>> &experts, const Plan &plan, const Outcome &outcome,
-                  CoachMemory &memory);
+void learnOutcome(const std::vector<std::unique_ptr<Expert>> &experts, const Plan &plan,
+                  const Outcome &outcome, CoachMemory &memory);
 
 } // namespace sc

@@ -44,8 +44,14 @@ struct Field
 };
 
 /// 0-based row and column of a region number 1..80.
-inline int regionRow(int region) { return (region - 1) / kColumns; }
-inline int regionColumn(int region) { return (region - 1) % kColumns; }
+inline int regionRow(int region)
+{
+    return (region - 1) / kColumns;
+}
+inline int regionColumn(int region)
+{
+    return (region - 1) % kColumns;
+}
 
 /// Squared distance from point p to the segment a-b.
 double squaredDistanceToSegment(const Vec2 &p, const Vec2 &a, const Vec2 &b);

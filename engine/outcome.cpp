@@ -37,13 +37,20 @@ QString Outcome::problemWith(const Plan &plan) const
     case Kind::GoalOpportunity:
     case Kind::Aborted:
         if (step < (kind == Kind::Aborted ? 1 : 0) || step > steps)
-            return QStringLiteral("step %1 is out of range: plan '%2' has %3 step(s)").arg(step).arg(plan.name).arg(steps);
+            return QStringLiteral("step %1 is out of range: plan '%2' has %3 step(s)")
+                .arg(step)
+                .arg(plan.name)
+                .arg(steps);
         return {};
     case Kind::Failed:
         if (step < 1 || step > steps)
-            return QStringLiteral("step %1 is out of range: plan '%2' has %3 step(s)").arg(step).arg(plan.name).arg(steps);
+            return QStringLiteral("step %1 is out of range: plan '%2' has %3 step(s)")
+                .arg(step)
+                .arg(plan.name)
+                .arg(steps);
         if (action < 1 || action > int(plan.steps[step - 1].actions.size()))
-            return QStringLiteral("action %1 is out of range: step %2 of plan '%3' has %4 action(s)")
+            return QStringLiteral(
+                       "action %1 is out of range: step %2 of plan '%3' has %4 action(s)")
                 .arg(action)
                 .arg(step)
                 .arg(plan.name)

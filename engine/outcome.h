@@ -13,7 +13,13 @@ struct Plan;
 /// 1-based, as on the command line.
 struct Outcome
 {
-    enum class Kind { Success, GoalOpportunity, Failed, Aborted };
+    enum class Kind
+    {
+        Success,
+        GoalOpportunity,
+        Failed,
+        Aborted
+    };
 
     Kind kind = Kind::Success;
     /// GoalOpportunity: the last step executed (0 = every step);

@@ -51,8 +51,14 @@ public:
     /// written as "a-b", everything else separated by single spaces.
     QString toString() const;
 
-    RegionSet operator|(const RegionSet &o) const { return {mBits[0] | o.mBits[0], mBits[1] | o.mBits[1]}; }
-    RegionSet operator&(const RegionSet &o) const { return {mBits[0] & o.mBits[0], mBits[1] & o.mBits[1]}; }
+    RegionSet operator|(const RegionSet &o) const
+    {
+        return {mBits[0] | o.mBits[0], mBits[1] | o.mBits[1]};
+    }
+    RegionSet operator&(const RegionSet &o) const
+    {
+        return {mBits[0] & o.mBits[0], mBits[1] & o.mBits[1]};
+    }
     RegionSet &operator|=(const RegionSet &o) { return *this = *this | o; }
     bool intersects(const RegionSet &o) const { return !(*this & o).isEmpty(); }
     bool operator==(const RegionSet &) const = default;

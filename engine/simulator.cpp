@@ -22,7 +22,8 @@ QString policyName(SimulationPolicy policy)
 
 std::optional<SimulationPolicy> parsePolicy(QStringView text)
 {
-    for (auto p : {SimulationPolicy::Coach, SimulationPolicy::Uniform, SimulationPolicy::Weights, SimulationPolicy::Oracle})
+    for (auto p : {SimulationPolicy::Coach, SimulationPolicy::Uniform, SimulationPolicy::Weights,
+                   SimulationPolicy::Oracle})
         if (text == policyName(p))
             return p;
     return std::nullopt;
@@ -52,7 +53,8 @@ Outcome Simulator::walk(int i, Rng *rng, double *probability) const
             where[r] = mWorld.ownRegions[a.robotOfRole[r]];
     for (const Step &s : plan.steps)
         for (const Condition &c : s.conditions)
-            if (const auto *p = std::get_if<PlayerCondition>(&c); p && !where[cp.roleIndex(p->role)])
+            if (const auto *p = std::get_if<PlayerCondition>(&c);
+                p && !where[cp.roleIndex(p->role)])
                 where[cp.roleIndex(p->role)] = p->regions.first();
     for (int r = 0; r < int(where.size()); ++r)
         if (!where[r])
@@ -116,7 +118,8 @@ SimulationReport Simulator::run(SimulationPolicy policy, int episodes, std::uint
     Rng rng(seed);
     std::vector<double> weights(n, 1.0);
     constexpr double kEta = 0.3;
-    const int best = int(std::max_element(mTrueProbability.begin(), mTrueProbability.end()) - mTrueProbability.begin());
+    const int best = int(std::max_element(mTrueProbability.begin(), mTrueProbability.end()) -
+                         mTrueProbability.begin());
     std::vector<PlanAssessment> assessed;
     for (int e = 0; e < episodes; ++e) {
         int chosen = 0;
@@ -167,7 +170,8 @@ SimulationReport Simulator::run(SimulationPolicy policy, int episodes, std::uint
         windowSuccesses[w] += success;
     }
     for (int w = 0; w < kWindows; ++w)
-        report.windows.push_back(windowEpisodes[w] ? double(windowSuccesses[w]) / windowEpisodes[w] : 0);
+        report.windows.push_back(windowEpisodes[w] ? double(windowSuccesses[w]) / windowEpisodes[w]
+                                                   : 0);
     return report;
 }
 

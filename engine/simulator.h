@@ -12,7 +12,13 @@
 namespace sc {
 
 /// How the simulated team chooses its plan (contract §7).
-enum class SimulationPolicy { Coach, Uniform, Weights, Oracle };
+enum class SimulationPolicy
+{
+    Coach,
+    Uniform,
+    Weights,
+    Oracle
+};
 
 QString policyName(SimulationPolicy policy);
 std::optional<SimulationPolicy> parsePolicy(QStringView text);
@@ -22,8 +28,8 @@ struct SimulationReport
     SimulationPolicy policy = SimulationPolicy::Coach;
     int episodes = 0;
     int successes = 0;
-    double oracleRate = 0;        ///< the highest true success probability
-    std::vector<double> windows;  ///< success rates over five equal parts
+    double oracleRate = 0;       ///< the highest true success probability
+    std::vector<double> windows; ///< success rates over five equal parts
     struct PlanStats
     {
         int plan = -1;

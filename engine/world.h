@@ -28,7 +28,10 @@ struct World
     /// Own robots past kMaxOwnRobots are ignored; callers reject such
     /// situations before they get here (see tooManyOwnRobots()).
     static World fromSituation(const Situation &situation, const Field &fallbackField);
-    static bool tooManyOwnRobots(const Situation &s) { return s.own.size() > std::size_t(kMaxOwnRobots); }
+    static bool tooManyOwnRobots(const Situation &s)
+    {
+        return s.own.size() > std::size_t(kMaxOwnRobots);
+    }
 
     int ballCarrierRegion() const { return ballCarrier >= 0 ? ownRegions[ballCarrier] : 0; }
     std::uint64_t allOwn() const

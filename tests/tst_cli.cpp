@@ -34,9 +34,15 @@ private:
         QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
     };
     Run coach(const QStringList &args) const;
-    QString source(const QString &relative) const { return QStringLiteral(SC_SOURCE_DIR "/") + relative; }
+    QString source(const QString &relative) const
+    {
+        return QStringLiteral(SC_SOURCE_DIR "/") + relative;
+    }
     QString fig6() const { return source(QStringLiteral("planbases/paper-fig6.planbase.xml")); }
-    QString fig6Situation() const { return source(QStringLiteral("planbases/situations/paper-fig6.situation.xml")); }
+    QString fig6Situation() const
+    {
+        return source(QStringLiteral("planbases/situations/paper-fig6.situation.xml"));
+    }
     QString writeTemp(const QString &name, const QByteArray &data);
 
     QTemporaryDir mDir;
@@ -83,22 +89,33 @@ void TestCli::helpAndUsage()
         QVERIFY2(h.out.contains("Usage: coach " + QByteArray(cmd)), h.out.constData());
     }
     QCOMPARE(coach({QStringLiteral("applicable"), fig6()}).code, 2); // missing SITUATION
-    QCOMPARE(coach({QStringLiteral("applicable"), fig6(), fig6Situation(), QStringLiteral("--bogus")}).code, 2);
-    QCOMPARE(coach({QStringLiteral("assess"), fig6(), fig6Situation(), QStringLiteral("--success-factor"), QStringLiteral("-1")}).code, 2);
-    QCOMPARE(coach({QStringLiteral("pick"), fig6(), fig6Situation(), QStringLiteral("--seed"), QStringLiteral("x")}).code, 2);
+    QCOMPARE(
+        coach({QStringLiteral("applicable"), fig6(), fig6Situation(), QStringLiteral("--bogus")})
+            .code,
+        2);
+    QCOMPARE(coach({QStringLiteral("assess"), fig6(), fig6Situation(),
+                    QStringLiteral("--success-factor"), QStringLiteral("-1")})
+                 .code,
+             2);
+    QCOMPARE(coach({QStringLiteral("pick"), fig6(), fig6Situation(), QStringLiteral("--seed"),
+                    QStringLiteral("x")})
+                 .code,
+             2);
 }
 
 void TestCli::validate()
 {
-    const Run ok = coach({QStringLiteral("validate"), fig6(), source(QStringLiteral("planbases/ssl-offense.planbase.xml"))});
+    const Run ok = coach({QStringLiteral("validate"), fig6(),
+                          source(QStringLiteral("planbases/ssl-offense.planbase.xml"))});
     QCOMPARE(ok.code, 0);
     QVERIFY(ok.out.contains("paper-fig6.planbase.xml: ok"));
     QVERIFY(ok.out.contains("2 plan(s)"));
 
-    const QString broken = writeTemp(QStringLiteral("broken.planbase.xml"),
-                                     "<?xml version=\"1.0\"?>\n<planbase name=\"x\">\n  <plan name=\"p\">\n"
-                                     "    <variant><ballcarrier role=\"A\" regions=\"81\"/></variant>\n"
-                                     "    <step><actions><goalshot role=\"A\"/></actions></step>\n  </plan>\n</planbase>\n");
+    const QString broken = writeTemp(
+        QStringLiteral("broken.planbase.xml"),
+        "<?xml version=\"1.0\"?>\n<planbase name=\"x\">\n  <plan name=\"p\">\n"
+        "    <variant><ballcarrier role=\"A\" regions=\"81\"/></variant>\n"
+        "    <step><actions><goalshot role=\"A\"/></actions></step>\n  </plan>\n</planbase>\n");
     const Run bad = coach({QStringLiteral("validate"), fig6(), broken});
     QCOMPARE(bad.code, 1);
     QVERIFY2(bad.err.contains("broken.planbase.xml:4:"), bad.err.constData());
@@ -107,16 +124,27 @@ void TestCli::validate()
 
     const Run json = coach({QStringLiteral("validate"), QStringLiteral("--json"), fig6()});
     QCOMPARE(json.code, 0);
-    QCOMPARE(json.json().value(QStringLiteral("files")).toArray().at(0).toObject().value(QStringLiteral("plans")).toInt(), 2);
+    QCOMPARE(json.json()
+                 .value(QStringLiteral("files"))
+                 .toArray()
+                 .at(0)
+                 .toObject()
+                 .value(QStringLiteral("plans"))
+                 .toInt(),
+             2);
 }
 
 void TestCli::applicableJson()
 {
-    const Run r = coach({QStringLiteral("applicable"), fig6(), fig6Situation(), QStringLiteral("--json")});
+    const Run r =
+        coach({QStringLiteral("applicable"), fig6(), fig6Situation(), QStringLiteral("--json")});
     QCOMPARE(r.code, 0);
     const QJsonObject o = r.json();
-    QCOMPARE(o.value(QStringLiteral("ballcarrier")).toObject().value(QStringLiteral("id")).toInt(), 2);
-    QCOMPARE(o.value(QStringLiteral("ballcarrier")).toObject().value(QStringLiteral("region")).toInt(), 36);
+    QCOMPARE(o.value(QStringLiteral("ballcarrier")).toObject().value(QStringLiteral("id")).toInt(),
+             2);
+    QCOMPARE(
+        o.value(QStringLiteral("ballcarrier")).toObject().value(QStringLiteral("region")).toInt(),
+        36);
     QCOMPARE(o.value(QStringLiteral("possibly_applicable")).toInt(), 2);
     const QJsonArray plans = o.value(QStringLiteral("applicable")).toArray();
     QCOMPARE(plans.size(), 2);
@@ -134,35 +162,44 @@ void TestCli::applicableJson()
 
 void TestCli::assessFig6Sequence()
 {
-    const QString memory = mDir.filePath(QStringLiteral("fig6.memory.xml")); // does not exist yet: empty memory
+    const QString memory =
+        mDir.filePath(QStringLiteral("fig6.memory.xml")); // does not exist yet: empty memory
     auto probabilities = [&] {
-        const Run r = coach({QStringLiteral("assess"), fig6(), fig6Situation(), QStringLiteral("--memory"), memory,
-                             QStringLiteral("--json")});
+        const Run r = coach({QStringLiteral("assess"), fig6(), fig6Situation(),
+                             QStringLiteral("--memory"), memory, QStringLiteral("--json")});
         const QJsonArray plans = r.json().value(QStringLiteral("plans")).toArray();
         return std::pair{plans[0].toObject().value(QStringLiteral("probability")).toDouble(),
                          plans[1].toObject().value(QStringLiteral("probability")).toDouble()};
     };
     auto near = [](double a, double b) { return qAbs(a - b) <= 0.005; };
 
-    const Run first = coach({QStringLiteral("assess"), fig6(), fig6Situation(), QStringLiteral("--json")});
+    const Run first =
+        coach({QStringLiteral("assess"), fig6(), fig6Situation(), QStringLiteral("--json")});
     QCOMPARE(first.code, 0);
     const QJsonObject b = first.json().value(QStringLiteral("plans")).toArray()[1].toObject();
-    QCOMPARE(b.value(QStringLiteral("experts")).toObject().value(QStringLiteral("dribble")).toDouble(), 1.0);
+    QCOMPARE(
+        b.value(QStringLiteral("experts")).toObject().value(QStringLiteral("dribble")).toDouble(),
+        1.0);
     QCOMPARE(b.value(QStringLiteral("score")).toDouble(), 0.125);
     auto [a0, b0] = probabilities();
     QVERIFY(near(a0, 1.0 / 3) && near(b0, 2.0 / 3));
 
-    const Run l1 = coach({QStringLiteral("learn"), memory, QStringLiteral("--planbase"), fig6(), QStringLiteral("--plan"),
-                          QStringLiteral("B"), QStringLiteral("--outcome"), QStringLiteral("failed"), QStringLiteral("--step"),
-                          QStringLiteral("1"), QStringLiteral("--action"), QStringLiteral("1")});
+    const Run l1 =
+        coach({QStringLiteral("learn"), memory, QStringLiteral("--planbase"), fig6(),
+               QStringLiteral("--plan"), QStringLiteral("B"), QStringLiteral("--outcome"),
+               QStringLiteral("failed"), QStringLiteral("--step"), QStringLiteral("1"),
+               QStringLiteral("--action"), QStringLiteral("1")});
     QVERIFY2(l1.code == 0, l1.err.constData());
     auto [a1, b1] = probabilities();
     QVERIFY2(near(a1, 0.43) && near(b1, 0.57), qPrintable(QStringLiteral("%1 %2").arg(a1).arg(b1)));
 
-    const Run l2 = coach({QStringLiteral("learn"), memory, QStringLiteral("--planbase"), fig6(), QStringLiteral("--plan"),
-                          QStringLiteral("A"), QStringLiteral("--outcome"), QStringLiteral("success"), QStringLiteral("--json")});
+    const Run l2 =
+        coach({QStringLiteral("learn"), memory, QStringLiteral("--planbase"), fig6(),
+               QStringLiteral("--plan"), QStringLiteral("A"), QStringLiteral("--outcome"),
+               QStringLiteral("success"), QStringLiteral("--json")});
     QVERIFY2(l2.code == 0, l2.err.constData());
-    QCOMPARE(l2.json().value(QStringLiteral("changed")).toArray().size(), 4); // dribble, goalshot, pass, standard/A
+    QCOMPARE(l2.json().value(QStringLiteral("changed")).toArray().size(),
+             4); // dribble, goalshot, pass, standard/A
     auto [a2, b2] = probabilities();
     QVERIFY2(near(a2, 0.57) && near(b2, 0.43), qPrintable(QStringLiteral("%1 %2").arg(a2).arg(b2)));
 
@@ -175,26 +212,32 @@ void TestCli::assessFig6Sequence()
 
 void TestCli::assessFactors()
 {
-    const QString memory = writeTemp(QStringLiteral("factors.memory.xml"),
-                                     "<coachmemory format=\"1\"><expert name=\"standard\">"
-                                     "<record key=\"A\" success=\"3\" failure=\"1\"/></expert></coachmemory>\n");
-    const Run r = coach({QStringLiteral("assess"), fig6(), fig6Situation(), QStringLiteral("--memory"), memory,
-                         QStringLiteral("--success-factor"), QStringLiteral("2"), QStringLiteral("--json")});
+    const QString memory =
+        writeTemp(QStringLiteral("factors.memory.xml"),
+                  "<coachmemory format=\"1\"><expert name=\"standard\">"
+                  "<record key=\"A\" success=\"3\" failure=\"1\"/></expert></coachmemory>\n");
+    const Run r = coach({QStringLiteral("assess"), fig6(), fig6Situation(),
+                         QStringLiteral("--memory"), memory, QStringLiteral("--success-factor"),
+                         QStringLiteral("2"), QStringLiteral("--json")});
     QCOMPARE(r.code, 0);
     const QJsonObject a = r.json().value(QStringLiteral("plans")).toArray()[0].toObject();
-    QCOMPARE(a.value(QStringLiteral("experts")).toObject().value(QStringLiteral("standard")).toDouble(), 7.0 / 9.0);
+    QCOMPARE(
+        a.value(QStringLiteral("experts")).toObject().value(QStringLiteral("standard")).toDouble(),
+        7.0 / 9.0);
 }
 
 void TestCli::pickIsSeeded()
 {
-    const QStringList args{QStringLiteral("pick"), fig6(), fig6Situation(), QStringLiteral("--seed"), QStringLiteral("7"),
-                           QStringLiteral("--json")};
+    const QStringList args{QStringLiteral("pick"), fig6(),
+                           fig6Situation(),        QStringLiteral("--seed"),
+                           QStringLiteral("7"),    QStringLiteral("--json")};
     const Run a = coach(args);
     const Run b = coach(args);
     QCOMPARE(a.code, 0);
     QCOMPARE(a.out, b.out);
     const QJsonObject o = a.json();
-    QVERIFY(o.value(QStringLiteral("plan")).toString() == u"A" || o.value(QStringLiteral("plan")).toString() == u"B");
+    QVERIFY(o.value(QStringLiteral("plan")).toString() == u"A" ||
+            o.value(QStringLiteral("plan")).toString() == u"B");
     QCOMPARE(o.value(QStringLiteral("seed")).toInt(), 7);
     QVERIFY(o.value(QStringLiteral("binding")).toObject().contains(QStringLiteral("B")));
 }
@@ -204,8 +247,9 @@ void TestCli::pickFrequencies()
     int b = 0;
     const int n = 200;
     for (int seed = 0; seed < n; ++seed) {
-        const Run r = coach({QStringLiteral("pick"), fig6(), fig6Situation(), QStringLiteral("--seed"), QString::number(seed),
-                             QStringLiteral("--json")});
+        const Run r =
+            coach({QStringLiteral("pick"), fig6(), fig6Situation(), QStringLiteral("--seed"),
+                   QString::number(seed), QStringLiteral("--json")});
         QCOMPARE(r.code, 0);
         b += r.json().value(QStringLiteral("plan")).toString() == u"B";
     }
@@ -215,9 +259,10 @@ void TestCli::pickFrequencies()
 
 void TestCli::noApplicablePlan()
 {
-    const QString nobody = writeTemp(QStringLiteral("loose-ball.situation.xml"),
-                                     "<situation><ball x=\"0\" y=\"0\"/><own><robot id=\"1\" x=\"2000\" y=\"0\"/></own>"
-                                     "<opponent/></situation>\n");
+    const QString nobody = writeTemp(
+        QStringLiteral("loose-ball.situation.xml"),
+        "<situation><ball x=\"0\" y=\"0\"/><own><robot id=\"1\" x=\"2000\" y=\"0\"/></own>"
+        "<opponent/></situation>\n");
     const Run pick = coach({QStringLiteral("pick"), fig6(), nobody, QStringLiteral("--json")});
     QCOMPARE(pick.code, 0);
     QVERIFY(pick.json().contains(QStringLiteral("plan")));
@@ -232,27 +277,44 @@ void TestCli::noApplicablePlan()
 
 void TestCli::learnLeavesMemoryOnError()
 {
-    const QByteArray original = "<coachmemory format=\"1\">\n  <expert name=\"pass\">\n"
-                                "    <record key=\"pass\" success=\"4\" failure=\"2\"/>\n  </expert>\n</coachmemory>\n";
+    const QByteArray original =
+        "<coachmemory format=\"1\">\n  <expert name=\"pass\">\n"
+        "    <record key=\"pass\" success=\"4\" failure=\"2\"/>\n  </expert>\n</coachmemory>\n";
     const QString memory = writeTemp(QStringLiteral("keep.memory.xml"), original);
     const QString pb = fig6();
     auto learn = [&](QStringList extra) {
-        return coach(QStringList{QStringLiteral("learn"), memory, QStringLiteral("--planbase"), pb} + extra);
+        return coach(
+            QStringList{QStringLiteral("learn"), memory, QStringLiteral("--planbase"), pb} + extra);
     };
-    QCOMPARE(learn({QStringLiteral("--plan"), QStringLiteral("Z"), QStringLiteral("--outcome"), QStringLiteral("success")}).code, 1);
-    QCOMPARE(learn({QStringLiteral("--plan"), QStringLiteral("A"), QStringLiteral("--outcome"), QStringLiteral("failed"),
-                    QStringLiteral("--step"), QStringLiteral("9")}).code, 1);
-    QCOMPARE(learn({QStringLiteral("--plan"), QStringLiteral("A"), QStringLiteral("--outcome"), QStringLiteral("failed"),
-                    QStringLiteral("--step"), QStringLiteral("1"), QStringLiteral("--action"), QStringLiteral("2")}).code, 1);
-    QCOMPARE(learn({QStringLiteral("--plan"), QStringLiteral("A"), QStringLiteral("--outcome"), QStringLiteral("won")}).code, 2);
-    QCOMPARE(learn({QStringLiteral("--plan"), QStringLiteral("A"), QStringLiteral("--outcome"), QStringLiteral("aborted")}).code, 2);
+    QCOMPARE(learn({QStringLiteral("--plan"), QStringLiteral("Z"), QStringLiteral("--outcome"),
+                    QStringLiteral("success")})
+                 .code,
+             1);
+    QCOMPARE(learn({QStringLiteral("--plan"), QStringLiteral("A"), QStringLiteral("--outcome"),
+                    QStringLiteral("failed"), QStringLiteral("--step"), QStringLiteral("9")})
+                 .code,
+             1);
+    QCOMPARE(learn({QStringLiteral("--plan"), QStringLiteral("A"), QStringLiteral("--outcome"),
+                    QStringLiteral("failed"), QStringLiteral("--step"), QStringLiteral("1"),
+                    QStringLiteral("--action"), QStringLiteral("2")})
+                 .code,
+             1);
+    QCOMPARE(learn({QStringLiteral("--plan"), QStringLiteral("A"), QStringLiteral("--outcome"),
+                    QStringLiteral("won")})
+                 .code,
+             2);
+    QCOMPARE(learn({QStringLiteral("--plan"), QStringLiteral("A"), QStringLiteral("--outcome"),
+                    QStringLiteral("aborted")})
+                 .code,
+             2);
     QCOMPARE(learn({QStringLiteral("--outcome"), QStringLiteral("success")}).code, 2);
     QFile f(memory);
     QVERIFY(f.open(QIODevice::ReadOnly));
     QCOMPARE(f.readAll(), original);
     f.close();
-    const Run ok = learn({QStringLiteral("--plan"), QStringLiteral("A"), QStringLiteral("--outcome"), QStringLiteral("aborted"),
-                          QStringLiteral("--step"), QStringLiteral("2")});
+    const Run ok =
+        learn({QStringLiteral("--plan"), QStringLiteral("A"), QStringLiteral("--outcome"),
+               QStringLiteral("aborted"), QStringLiteral("--step"), QStringLiteral("2")});
     QVERIFY2(ok.code == 0, ok.err.constData());
     QVERIFY(ok.out.contains("pass/pass: 4/2 -> 5/2"));
     QVERIFY(ok.out.contains("standard/A: 0/0 -> 0/1"));
@@ -260,13 +322,16 @@ void TestCli::learnLeavesMemoryOnError()
 
 void TestCli::corruptMemoryIsAnError()
 {
-    const QByteArray garbage = "<coachmemory format=\"1\"><expert name=\"pass\"><record key=\"pass\" success=\"-3\"/>";
+    const QByteArray garbage =
+        "<coachmemory format=\"1\"><expert name=\"pass\"><record key=\"pass\" success=\"-3\"/>";
     const QString memory = writeTemp(QStringLiteral("corrupt.memory.xml"), garbage);
-    const Run assess = coach({QStringLiteral("assess"), fig6(), fig6Situation(), QStringLiteral("--memory"), memory});
+    const Run assess = coach(
+        {QStringLiteral("assess"), fig6(), fig6Situation(), QStringLiteral("--memory"), memory});
     QCOMPARE(assess.code, 1);
     QVERIFY2(assess.err.contains("corrupt.memory.xml:1:"), assess.err.constData());
-    const Run learn = coach({QStringLiteral("learn"), memory, QStringLiteral("--planbase"), fig6(), QStringLiteral("--plan"),
-                             QStringLiteral("A"), QStringLiteral("--outcome"), QStringLiteral("success")});
+    const Run learn = coach({QStringLiteral("learn"), memory, QStringLiteral("--planbase"), fig6(),
+                             QStringLiteral("--plan"), QStringLiteral("A"),
+                             QStringLiteral("--outcome"), QStringLiteral("success")});
     QCOMPARE(learn.code, 1);
     QFile f(memory);
     QVERIFY(f.open(QIODevice::ReadOnly));
@@ -275,8 +340,9 @@ void TestCli::corruptMemoryIsAnError()
 
 void TestCli::bench()
 {
-    const Run r = coach({QStringLiteral("bench"), fig6(), fig6Situation(), QStringLiteral("--iterations"), QStringLiteral("200"),
-                         QStringLiteral("--json")});
+    const Run r =
+        coach({QStringLiteral("bench"), fig6(), fig6Situation(), QStringLiteral("--iterations"),
+               QStringLiteral("200"), QStringLiteral("--json")});
     QCOMPARE(r.code, 0);
     const QJsonObject o = r.json();
     QCOMPARE(o.value(QStringLiteral("iterations")).toInt(), 200);
@@ -286,17 +352,22 @@ void TestCli::bench()
     QCOMPARE(o.value(QStringLiteral("picks")).toInt(), 200);
     for (const char *key : {"median_us", "mean_us", "p99_us"})
         QVERIFY2(o.value(QLatin1String(key)).toDouble() > 0, key);
-    QCOMPARE(coach({QStringLiteral("bench"), fig6(), fig6Situation(), QStringLiteral("--iterations"), QStringLiteral("0")}).code, 2);
+    QCOMPARE(coach({QStringLiteral("bench"), fig6(), fig6Situation(),
+                    QStringLiteral("--iterations"), QStringLiteral("0")})
+                 .code,
+             2);
 }
 
 void TestCli::simulate()
 {
     const QString pb = source(QStringLiteral("planbases/ssl-offense.planbase.xml"));
-    const QString situation = source(QStringLiteral("planbases/situations/left-wing-attack.situation.xml"));
+    const QString situation =
+        source(QStringLiteral("planbases/situations/left-wing-attack.situation.xml"));
     const QString opponent = source(QStringLiteral("planbases/opponents/weak-keeper.opponent.xml"));
     auto simulate = [&](const QString &policy) {
-        return coach({QStringLiteral("simulate"), pb, situation, QStringLiteral("--opponent"), opponent, QStringLiteral("--policy"),
-                      policy, QStringLiteral("--episodes"), QStringLiteral("1000"), QStringLiteral("--seed"), QStringLiteral("4"),
+        return coach({QStringLiteral("simulate"), pb, situation, QStringLiteral("--opponent"),
+                      opponent, QStringLiteral("--policy"), policy, QStringLiteral("--episodes"),
+                      QStringLiteral("1000"), QStringLiteral("--seed"), QStringLiteral("4"),
                       QStringLiteral("--json")});
     };
     const Run oracle = simulate(QStringLiteral("oracle"));
@@ -310,7 +381,8 @@ void TestCli::simulate()
     QVERIFY(qAbs(o.value(QStringLiteral("success_rate")).toDouble() - best) < 0.05);
     const Run uniform = simulate(QStringLiteral("uniform"));
     QVERIFY(uniform.json().value(QStringLiteral("success_rate")).toDouble() < best);
-    QCOMPARE(simulate(QStringLiteral("coach")).out, simulate(QStringLiteral("coach")).out); // seeded
+    QCOMPARE(simulate(QStringLiteral("coach")).out,
+             simulate(QStringLiteral("coach")).out); // seeded
     QCOMPARE(simulate(QStringLiteral("greedy")).code, 2);
     QCOMPARE(coach({QStringLiteral("simulate"), pb, situation}).code, 2); // --opponent is required
 }

@@ -49,7 +49,9 @@ std::pair<double, double> probabilities(const Coach &coach)
 void TestCoach::regionLookup()
 {
     Planbase pb = paperFig5();
-    Plan c{QStringLiteral("C"), {}, {Variant{{ballcarrier("A", "70")}}, Variant{{ballcarrier("A", "1 2")}}},
+    Plan c{QStringLiteral("C"),
+           {},
+           {Variant{{ballcarrier("A", "70")}}, Variant{{ballcarrier("A", "1 2")}}},
            {Step{{}, {goalshot("A")}}}};
     pb.plans.push_back(c);
     const Coach coach(pb);
@@ -80,11 +82,12 @@ void TestCoach::applicableInPlanbaseOrder()
 void TestCoach::firstConsistentVariant()
 {
     Planbase pb;
-    pb.plans.push_back({QStringLiteral("two-ways"), {},
-                        {Variant{{ballcarrier("A", "35"), player("B", "70")}}, // nobody in 70
-                         Variant{{ballcarrier("A", "35"), player("B", "38")}},
-                         Variant{{ballcarrier("A", "35")}}},
-                        {Step{{}, {goalshot("A")}}}});
+    pb.plans.push_back(
+        {QStringLiteral("two-ways"),
+         {},
+         {Variant{{ballcarrier("A", "35"), player("B", "70")}}, // nobody in 70
+          Variant{{ballcarrier("A", "35"), player("B", "38")}}, Variant{{ballcarrier("A", "35")}}},
+         {Step{{}, {goalshot("A")}}}});
     const Coach coach(pb);
     const auto plans = coach.applicable(coach.prepare(fig5Situation()));
     QCOMPARE(plans.size(), std::size_t(1));
@@ -112,15 +115,18 @@ void TestCoach::fig6Sequence()
     QVERIFY2(qAbs(a1 - 0.43) < 0.005, qPrintable(QString::number(a1)));
     QVERIFY2(qAbs(b1 - 0.57) < 0.005, qPrintable(QString::number(b1)));
     QCOMPARE(coach.memory().record(QStringLiteral("pass"), QStringLiteral("pass")), (Record{0, 1}));
-    QCOMPARE(coach.memory().record(QStringLiteral("standard"), QStringLiteral("B")), (Record{0, 1}));
+    QCOMPARE(coach.memory().record(QStringLiteral("standard"), QStringLiteral("B")),
+             (Record{0, 1}));
 
     coach.learn(0, Outcome::success());
     auto [a2, b2] = probabilities(coach);
     QVERIFY2(qAbs(a2 - 0.57) < 0.005, qPrintable(QString::number(a2)));
     QVERIFY2(qAbs(b2 - 0.43) < 0.005, qPrintable(QString::number(b2)));
     QCOMPARE(coach.memory().record(QStringLiteral("pass"), QStringLiteral("pass")), (Record{1, 1}));
-    QCOMPARE(coach.memory().record(QStringLiteral("dribble"), QStringLiteral("dribble")), (Record{1, 0}));
-    QCOMPARE(coach.memory().record(QStringLiteral("goalshot"), QStringLiteral("goalshot")), (Record{1, 0}));
+    QCOMPARE(coach.memory().record(QStringLiteral("dribble"), QStringLiteral("dribble")),
+             (Record{1, 0}));
+    QCOMPARE(coach.memory().record(QStringLiteral("goalshot"), QStringLiteral("goalshot")),
+             (Record{1, 0}));
 }
 
 void TestCoach::factors()
@@ -147,12 +153,18 @@ void TestCoach::learningRules_data()
     QTest::addColumn<Record>("standard");
     using K = Outcome::Kind;
     // Plan A: step 1 dribble, step 2 pass, step 3 goalshot.
-    QTest::newRow("success") << int(K::Success) << 0 << 0 << Record{1, 0} << Record{1, 0} << Record{1, 0} << Record{1, 0};
-    QTest::newRow("goal opportunity at 2") << int(K::GoalOpportunity) << 2 << 0 << Record{1, 0} << Record{1, 0} << Record{} << Record{1, 0};
-    QTest::newRow("failed at 2.1") << int(K::Failed) << 2 << 1 << Record{1, 0} << Record{0, 1} << Record{} << Record{0, 1};
-    QTest::newRow("failed at 1.1") << int(K::Failed) << 1 << 1 << Record{0, 1} << Record{} << Record{} << Record{0, 1};
-    QTest::newRow("aborted after 1") << int(K::Aborted) << 1 << 0 << Record{1, 0} << Record{} << Record{} << Record{0, 1};
-    QTest::newRow("aborted after 3") << int(K::Aborted) << 3 << 0 << Record{1, 0} << Record{1, 0} << Record{1, 0} << Record{0, 1};
+    QTest::newRow("success") << int(K::Success) << 0 << 0 << Record{1, 0} << Record{1, 0}
+                             << Record{1, 0} << Record{1, 0};
+    QTest::newRow("goal opportunity at 2") << int(K::GoalOpportunity) << 2 << 0 << Record{1, 0}
+                                           << Record{1, 0} << Record{} << Record{1, 0};
+    QTest::newRow("failed at 2.1")
+        << int(K::Failed) << 2 << 1 << Record{1, 0} << Record{0, 1} << Record{} << Record{0, 1};
+    QTest::newRow("failed at 1.1")
+        << int(K::Failed) << 1 << 1 << Record{0, 1} << Record{} << Record{} << Record{0, 1};
+    QTest::newRow("aborted after 1")
+        << int(K::Aborted) << 1 << 0 << Record{1, 0} << Record{} << Record{} << Record{0, 1};
+    QTest::newRow("aborted after 3") << int(K::Aborted) << 3 << 0 << Record{1, 0} << Record{1, 0}
+                                     << Record{1, 0} << Record{0, 1};
 }
 
 void TestCoach::learningRules()
@@ -178,13 +190,17 @@ void TestCoach::learningRules()
 void TestCoach::moveIsRecordedByNoExpert()
 {
     Planbase pb;
-    pb.plans.push_back({QStringLiteral("m"), {}, {Variant{{ballcarrier("A", "35"), player("B", "38")}}},
-                        {Step{{}, {move("B", 39), dribble("A", 36)}}, Step{{ballcarrier("A", "36")}, {goalshot("A")}}}});
+    pb.plans.push_back({QStringLiteral("m"),
+                        {},
+                        {Variant{{ballcarrier("A", "35"), player("B", "38")}}},
+                        {Step{{}, {move("B", 39), dribble("A", 36)}},
+                         Step{{ballcarrier("A", "36")}, {goalshot("A")}}}});
     Coach coach(pb);
     coach.learn(0, Outcome::failed(1, 1)); // the move "failed": no expert records it
     QCOMPARE(coach.memory().record(QStringLiteral("dribble"), QStringLiteral("dribble")), Record{});
     QVERIFY(!coach.memory().tables().contains(QStringLiteral("move")));
-    QCOMPARE(coach.memory().record(QStringLiteral("standard"), QStringLiteral("m")), (Record{0, 1}));
+    QCOMPARE(coach.memory().record(QStringLiteral("standard"), QStringLiteral("m")),
+             (Record{0, 1}));
     QVERIFY(!Outcome::failed(1, 3).problemWith(pb.plans[0]).isEmpty());
     QVERIFY(!Outcome::failed(3, 1).problemWith(pb.plans[0]).isEmpty());
 }

@@ -46,7 +46,8 @@ World worldOf(std::vector<Robot> own, std::vector<Robot> opp, int ballCarrierId)
     return World::fromSituation(s, Field{});
 }
 
-bool run(const ConditionSet &set, const World &w, std::vector<int> &robots, bool prune, CheckStats *stats = nullptr)
+bool run(const ConditionSet &set, const World &w, std::vector<int> &robots, bool prune,
+         CheckStats *stats = nullptr)
 {
     return ConsistencyChecker({prune}).check(set, w, robots, stats);
 }
@@ -55,8 +56,9 @@ bool run(const ConditionSet &set, const World &w, std::vector<int> &robots, bool
 
 void TestConsistency::conditionsOrderedByClass()
 {
-    const ConditionSet set = compileVariant(
-        {opponents("1-10"), passLineFree("A", "B"), player("B", "5"), freeRole("A"), ballcarrier("A", "4")});
+    const ConditionSet set =
+        compileVariant({opponents("1-10"), passLineFree("A", "B"), player("B", "5"), freeRole("A"),
+                        ballcarrier("A", "4")});
     QCOMPARE(set.assignmentEnd, 2);
     QCOMPARE(set.dependentEnd, 4);
     QCOMPARE(set.conditions[0].kind, CompiledCondition::Kind::Player);
@@ -73,7 +75,8 @@ void TestConsistency::conditionsOrderedByClass()
 void TestConsistency::fig3Backtracking()
 {
     CompiledPlan cp;
-    const ConditionSet set = compileVariant({ballcarrier("C", "50"), player("one", "1 2"), player("two", "1")}, &cp);
+    const ConditionSet set =
+        compileVariant({ballcarrier("C", "50"), player("one", "1 2"), player("two", "1")}, &cp);
     const World w = worldOf({robotIn(7, 1), robotIn(8, 2), robotIn(9, 50)}, {}, 9);
     std::vector<int> robots(cp.roles.size(), -1);
     CheckStats stats;
@@ -87,7 +90,8 @@ void TestConsistency::fig3Backtracking()
 void TestConsistency::fig3PrunedNeedsNoBacktrack()
 {
     CompiledPlan cp;
-    const ConditionSet set = compileVariant({ballcarrier("C", "50"), player("one", "1 2"), player("two", "1")}, &cp);
+    const ConditionSet set =
+        compileVariant({ballcarrier("C", "50"), player("one", "1 2"), player("two", "1")}, &cp);
     const World w = worldOf({robotIn(7, 1), robotIn(8, 2), robotIn(9, 50)}, {}, 9);
     std::vector<int> robots(cp.roles.size(), -1);
     CheckStats stats;
@@ -100,7 +104,8 @@ void TestConsistency::fig3PrunedNeedsNoBacktrack()
 void TestConsistency::allDifferent()
 {
     CompiledPlan cp;
-    const ConditionSet set = compileVariant({ballcarrier("A", "1"), player("B", "1 2"), player("C", "2")}, &cp);
+    const ConditionSet set =
+        compileVariant({ballcarrier("A", "1"), player("B", "1 2"), player("C", "2")}, &cp);
     // Only two robots: A takes the carrier, B and C both need the one in region 2.
     const World w = worldOf({robotIn(1, 1), robotIn(2, 2)}, {}, 1);
     for (bool prune : {false, true}) {
@@ -114,7 +119,8 @@ void TestConsistency::dependentFailureBacktracks()
 {
     // Two candidate receivers; an opponent blocks the line to the first.
     CompiledPlan cp;
-    const ConditionSet set = compileVariant({ballcarrier("A", "41"), player("B", "44 53"), passLineFree("A", "B")}, &cp);
+    const ConditionSet set =
+        compileVariant({ballcarrier("A", "41"), player("B", "44 53"), passLineFree("A", "B")}, &cp);
     const Field f;
     const Vec2 a = f.regionCenter(41), b1 = f.regionCenter(44);
     const World w = worldOf({robotIn(0, 41), robotIn(1, 44), robotIn(2, 53)},
@@ -127,7 +133,8 @@ void TestConsistency::dependentFailureBacktracks()
         QVERIFY(stats.checks >= 2);
     }
     // With clearance 100 the opponent 150 mm off the line no longer blocks it.
-    const ConditionSet narrow = compileVariant({ballcarrier("A", "41"), player("B", "44 53"), passLineFree("A", "B", 100)}, &cp);
+    const ConditionSet narrow = compileVariant(
+        {ballcarrier("A", "41"), player("B", "44 53"), passLineFree("A", "B", 100)}, &cp);
     std::vector<int> robots(cp.roles.size(), -1);
     QVERIFY(run(narrow, w, robots, true));
     QCOMPARE(w.ownIds[robots[cp.roleIndex(u"B")]], 1);
@@ -151,7 +158,8 @@ void TestConsistency::independentConditions()
     QFETCH(int, max);
     QFETCH(bool, holds);
     CompiledPlan cp;
-    const ConditionSet set = compileVariant({ballcarrier("A", "1"), opponents("8-10", min, max), teammates("1", 1, 1)}, &cp);
+    const ConditionSet set = compileVariant(
+        {ballcarrier("A", "1"), opponents("8-10", min, max), teammates("1", 1, 1)}, &cp);
     const World w = worldOf({robotIn(0, 1)}, {robotIn(0, 8), robotIn(1, 10), robotIn(2, 30)}, 0);
     for (bool prune : {false, true}) {
         std::vector<int> robots(cp.roles.size(), -1);
@@ -188,8 +196,11 @@ void TestConsistency::stepBindsNewRole()
 {
     CompiledPlan cp;
     compileVariant({ballcarrier("A", "5")}, &cp);
-    Plan p{QStringLiteral("p"), {}, {Variant{{ballcarrier("A", "5")}}},
-           {Step{{}, {dribble("A", 6)}}, Step{{ballcarrier("A", "6"), player("C", "7")}, {pass("A", "C")}}}};
+    Plan p{QStringLiteral("p"),
+           {},
+           {Variant{{ballcarrier("A", "5")}}},
+           {Step{{}, {dribble("A", 6)}},
+            Step{{ballcarrier("A", "6"), player("C", "7")}, {pass("A", "C")}}}};
     cp = CompiledPlan::compile(p);
     const World w = worldOf({robotIn(0, 6), robotIn(1, 7)}, {}, 0);
     std::vector<int> robots(cp.roles.size(), -1);
@@ -229,10 +240,11 @@ void TestConsistency::worstCasePrunes()
 void TestConsistency::pruningAgreesWithPlainSearch()
 {
     CompiledPlan cp;
-    const ConditionSet set = compileVariant({ballcarrier("A", "31-38 41-48"), player("B", "33-39 43-49"),
-                                             player("C", "21-29 51-59"), passLineFree("A", "B", 300),
-                                             passLineFree("B", "C", 300), freeRole("C", 400), opponents("9 10 19 20", 0, 3)},
-                                            &cp);
+    const ConditionSet set = compileVariant(
+        {ballcarrier("A", "31-38 41-48"), player("B", "33-39 43-49"), player("C", "21-29 51-59"),
+         passLineFree("A", "B", 300), passLineFree("B", "C", 300), freeRole("C", 400),
+         opponents("9 10 19 20", 0, 3)},
+        &cp);
     std::uint64_t seed = 12345;
     auto rnd = [&seed](double lo, double hi) {
         seed = seed * 6364136223846793005ull + 1442695040888963407ull;

@@ -93,8 +93,10 @@ void TestExecutor::abortsWhenOthersAreNotReady()
     // carrier does not wait.
     QCOMPARE(x.feed(at(45, 38, 1, {mid})), Executor::Event::Aborted);
     QCOMPARE(*x.outcome(), Outcome::aborted(1));
-    QCOMPARE(coach.memory().record(QStringLiteral("dribble"), QStringLiteral("dribble")), (Record{1, 0}));
-    QCOMPARE(coach.memory().record(QStringLiteral("standard"), QStringLiteral("A")), (Record{0, 1}));
+    QCOMPARE(coach.memory().record(QStringLiteral("dribble"), QStringLiteral("dribble")),
+             (Record{1, 0}));
+    QCOMPARE(coach.memory().record(QStringLiteral("standard"), QStringLiteral("A")),
+             (Record{0, 1}));
 }
 
 void TestExecutor::failedAction()
@@ -105,7 +107,8 @@ void TestExecutor::failedAction()
     QCOMPARE(x.actionFailed(1), Executor::Event::Failed); // the pass was intercepted
     QCOMPARE(*x.outcome(), Outcome::failed(2, 1));
     QCOMPARE(coach.memory().record(QStringLiteral("pass"), QStringLiteral("pass")), (Record{0, 1}));
-    QCOMPARE(coach.memory().record(QStringLiteral("dribble"), QStringLiteral("dribble")), (Record{1, 0}));
+    QCOMPARE(coach.memory().record(QStringLiteral("dribble"), QStringLiteral("dribble")),
+             (Record{1, 0}));
 }
 
 void TestExecutor::goalOpportunity()
@@ -117,9 +120,11 @@ void TestExecutor::goalOpportunity()
     const Vec2 keeper(4450, 0);
     QCOMPARE(x.feed(at(39, 28, 1, {keeper})), Executor::Event::GoalOpportunity);
     QCOMPARE(*x.outcome(), Outcome::goalOpportunity(1));
-    QCOMPARE(coach.memory().record(QStringLiteral("dribble"), QStringLiteral("dribble")), (Record{1, 0}));
+    QCOMPARE(coach.memory().record(QStringLiteral("dribble"), QStringLiteral("dribble")),
+             (Record{1, 0}));
     QCOMPARE(coach.memory().record(QStringLiteral("pass"), QStringLiteral("pass")), Record{});
-    QCOMPARE(coach.memory().record(QStringLiteral("standard"), QStringLiteral("A")), (Record{1, 0}));
+    QCOMPARE(coach.memory().record(QStringLiteral("standard"), QStringLiteral("A")),
+             (Record{1, 0}));
 }
 
 void TestExecutor::noOpportunityWhenTheLaneIsBlocked()
@@ -144,8 +149,11 @@ void TestExecutor::noOpportunityWhenTheLaneIsBlocked()
 void TestExecutor::stepBindsNewRole()
 {
     Planbase pb;
-    pb.plans.push_back({QStringLiteral("late"), {}, {Variant{{ballcarrier("A", "35")}}},
-                        {Step{{}, {dribble("A", 45)}}, Step{{ballcarrier("A", "45"), player("C", "71")}, {pass("A", "C")}},
+    pb.plans.push_back({QStringLiteral("late"),
+                        {},
+                        {Variant{{ballcarrier("A", "35")}}},
+                        {Step{{}, {dribble("A", 45)}},
+                         Step{{ballcarrier("A", "45"), player("C", "71")}, {pass("A", "C")}},
                          Step{{ballcarrier("C", "71")}, {goalshot("C")}}}});
     Coach coach(pb);
     Executor x = start(coach, 0, at(35, 38, 1));

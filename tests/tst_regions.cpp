@@ -77,12 +77,18 @@ void TestRegions::parseErrors_data()
 {
     QTest::addColumn<QString>("text");
     QTest::addColumn<QString>("error");
-    QTest::newRow("zero") << "0" << "region 0 is outside 1-80";
-    QTest::newRow("81") << "3 81" << "region 81 is outside 1-80";
-    QTest::newRow("word") << "a" << "'a' is not a region number";
-    QTest::newRow("empty") << "  " << "no regions given";
-    QTest::newRow("backwards") << "9-3" << "region run '9-3' runs backwards";
-    QTest::newRow("negative") << "-3" << "region -3 is outside 1-80";
+    QTest::newRow("zero") << "0"
+                          << "region 0 is outside 1-80";
+    QTest::newRow("81") << "3 81"
+                        << "region 81 is outside 1-80";
+    QTest::newRow("word") << "a"
+                          << "'a' is not a region number";
+    QTest::newRow("empty") << "  "
+                           << "no regions given";
+    QTest::newRow("backwards") << "9-3"
+                               << "region run '9-3' runs backwards";
+    QTest::newRow("negative") << "-3"
+                              << "region -3 is outside 1-80";
 }
 
 void TestRegions::parseErrors()

@@ -67,8 +67,11 @@ void TestSimulator::positionsFollowTheActions()
     // B moves out of the marked zone to 47 before the pass: the pass is then
     // played into 47 (0.9), and the shot comes from there.
     Planbase pb;
-    pb.plans.push_back({QStringLiteral("move-then-pass"), {}, {Variant{{ballcarrier("A", "35"), player("B", "38")}}},
-                        {Step{{}, {move("B", 47), pass("A", "B")}}, Step{{ballcarrier("B", "47")}, {goalshot("B")}}}});
+    pb.plans.push_back({QStringLiteral("move-then-pass"),
+                        {},
+                        {Variant{{ballcarrier("A", "35"), player("B", "38")}}},
+                        {Step{{}, {move("B", 47), pass("A", "B")}},
+                         Step{{ballcarrier("B", "47")}, {goalshot("B")}}}});
     Coach coach(pb);
     OpponentProfile p = profile();
     p.rules.push_back({ActionKind::Goalshot, RegionSet::parse(u"47"), 0.7});
@@ -78,8 +81,8 @@ void TestSimulator::positionsFollowTheActions()
 
 void TestSimulator::policies()
 {
-    for (SimulationPolicy policy : {SimulationPolicy::Coach, SimulationPolicy::Uniform, SimulationPolicy::Weights,
-                                    SimulationPolicy::Oracle}) {
+    for (SimulationPolicy policy : {SimulationPolicy::Coach, SimulationPolicy::Uniform,
+                                    SimulationPolicy::Weights, SimulationPolicy::Oracle}) {
         Coach coach(paperFig5());
         Simulator sim(coach, fig5Situation(), profile());
         const SimulationReport r = sim.run(policy, 4000, 11);
@@ -96,7 +99,8 @@ void TestSimulator::policies()
         // Only the coach policy learns, and it learns into the coach memory.
         QCOMPARE(!coach.memory().isEmpty(), policy == SimulationPolicy::Coach);
         if (policy == SimulationPolicy::Coach) {
-            const Record standardB = coach.memory().record(QStringLiteral("standard"), QStringLiteral("B"));
+            const Record standardB =
+                coach.memory().record(QStringLiteral("standard"), QStringLiteral("B"));
             QCOMPARE(standardB.success + standardB.failure, qint64(r.plans[1].chosen));
             QCOMPARE(standardB.success, qint64(r.plans[1].successes));
         }

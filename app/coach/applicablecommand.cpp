@@ -12,10 +12,10 @@ namespace {
 int run(const Command &self, const QStringList &args, Io &io)
 {
     QCommandLineParser parser;
-    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print the result as JSON."));
+    const QCommandLineOption json(QStringLiteral("json"),
+                                  QStringLiteral("Print the result as JSON."));
     parser.addOption(json);
-    parser.addPositionalArgument(QStringLiteral("PLANBASE"), QStringLiteral("The planbase."));
-    parser.addPositionalArgument(QStringLiteral("SITUATION"), QStringLiteral("The situation."));
+    addPlanbaseAndSituation(parser);
     if (const int code = parseArguments(parser, self, args, io, 2, 2); code >= 0)
         return code;
     const QStringList pos = parser.positionalArguments();
@@ -40,8 +40,8 @@ int run(const Command &self, const QStringList &args, Io &io)
     if (w.ballCarrier < 0)
         io.out << "ball carrier: none (no own robot within 200 mm of the ball)\n";
     else
-        io.out << "ball carrier: robot " << w.ownIds[w.ballCarrier] << " in region " << w.ownRegions[w.ballCarrier]
-               << '\n';
+        io.out << "ball carrier: robot " << w.ownIds[w.ballCarrier] << " in region "
+               << w.ownRegions[w.ballCarrier] << '\n';
     io.out << "possibly applicable: " << possible.size() << " plan(s)\n"
            << "applicable: " << plans.size() << " plan(s)\n";
     for (const ApplicablePlan &p : plans)
@@ -54,8 +54,11 @@ int run(const Command &self, const QStringList &args, Io &io)
 
 Command applicableCommand()
 {
-    Command c{QStringLiteral("applicable"), QStringLiteral("PLANBASE SITUATION [--json]"),
-              QStringLiteral("List the possibly applicable and the applicable plans in a situation."), {}};
+    Command c{
+        QStringLiteral("applicable"),
+        QStringLiteral("PLANBASE SITUATION [--json]"),
+        QStringLiteral("List the possibly applicable and the applicable plans in a situation."),
+        {}};
     c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
     return c;
 }

@@ -12,12 +12,12 @@ namespace {
 int run(const Command &self, const QStringList &args, Io &io)
 {
     QCommandLineParser parser;
-    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print the result as JSON."));
+    const QCommandLineOption json(QStringLiteral("json"),
+                                  QStringLiteral("Print the result as JSON."));
     parser.addOption(json);
     MemoryOptions memory;
     memory.addTo(parser, true);
-    parser.addPositionalArgument(QStringLiteral("PLANBASE"), QStringLiteral("The planbase."));
-    parser.addPositionalArgument(QStringLiteral("SITUATION"), QStringLiteral("The situation."));
+    addPlanbaseAndSituation(parser);
     if (const int code = parseArguments(parser, self, args, io, 2, 2); code >= 0)
         return code;
     QString error;
@@ -59,7 +59,8 @@ int run(const Command &self, const QStringList &args, Io &io)
         io.out << "  " << e->name().rightJustified(8);
     io.out << "     score  probability  binding\n";
     for (const PlanAssessment &a : assessed) {
-        io.out << session->planName(a.applicable).leftJustified(width) << "  " << QString::number(a.applicable.variant + 1).rightJustified(3);
+        io.out << session->planName(a.applicable).leftJustified(width) << "  "
+               << QString::number(a.applicable.variant + 1).rightJustified(3);
         for (double v : a.experts)
             io.out << "  " << QString::number(v, 'f', 4).rightJustified(8);
         io.out << "  " << QString::number(a.score, 'g', 4).rightJustified(8) << "  "
@@ -73,9 +74,13 @@ int run(const Command &self, const QStringList &args, Io &io)
 
 Command assessCommand()
 {
-    Command c{QStringLiteral("assess"),
-              QStringLiteral("PLANBASE SITUATION [--memory M] [--success-factor F] [--failure-factor F] [--json]"),
-              QStringLiteral("Show the experts' values, scores and probabilities of the applicable plans."), {}};
+    Command c{
+        QStringLiteral("assess"),
+        QStringLiteral(
+            "PLANBASE SITUATION [--memory M] [--success-factor F] [--failure-factor F] [--json]"),
+        QStringLiteral(
+            "Show the experts' values, scores and probabilities of the applicable plans."),
+        {}};
     c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
     return c;
 }

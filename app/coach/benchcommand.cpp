@@ -27,39 +27,43 @@ double peakResidentMiB()
 
 double percentile(const std::vector<double> &sorted, double p)
 {
-    const std::size_t i = std::min(sorted.size() - 1, std::size_t(p * double(sorted.size() - 1) + 0.5));
+    const std::size_t i =
+        std::min(sorted.size() - 1, std::size_t(p * double(sorted.size() - 1) + 0.5));
     return sorted[i];
 }
 
 int run(const Command &self, const QStringList &args, Io &io)
 {
     QCommandLineParser parser;
-    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print the figures as JSON."));
-    const QCommandLineOption iterationsOption(QStringLiteral("iterations"),
-                                              QStringLiteral("Selection cycles to time (default 10000)."),
-                                              QStringLiteral("N"));
-    const QCommandLineOption plainOption(QStringLiteral("plain"),
-                                         QStringLiteral("Check consistency with the paper's plain backtracking, "
-                                                        "without pruning (for comparison)."));
+    const QCommandLineOption json(QStringLiteral("json"),
+                                  QStringLiteral("Print the figures as JSON."));
+    const QCommandLineOption iterationsOption(
+        QStringLiteral("iterations"), QStringLiteral("Selection cycles to time (default 10000)."),
+        QStringLiteral("N"));
+    const QCommandLineOption plainOption(
+        QStringLiteral("plain"),
+        QStringLiteral("Check consistency with the paper's plain backtracking, "
+                       "without pruning (for comparison)."));
     parser.addOption(json);
     parser.addOption(iterationsOption);
     parser.addOption(plainOption);
     MemoryOptions memory;
     memory.addTo(parser, false);
-    parser.addPositionalArgument(QStringLiteral("PLANBASE"), QStringLiteral("The planbase."));
-    parser.addPositionalArgument(QStringLiteral("SITUATION"), QStringLiteral("The situation."));
+    addPlanbaseAndSituation(parser);
     if (const int code = parseArguments(parser, self, args, io, 2, 2); code >= 0)
         return code;
     qint64 iterations = 10000;
     if (parser.isSet(iterationsOption)) {
         QString error;
-        const auto n = parseCount(parser.value(iterationsOption), QStringLiteral("iterations"), 1, &error);
+        const auto n =
+            parseCount(parser.value(iterationsOption), QStringLiteral("iterations"), 1, &error);
         if (!n)
             return usageError(self, error, io);
         iterations = *n;
     }
     const QStringList pos = parser.positionalArguments();
-    const auto session = Session::open(pos[0], pos[1], parser.value(memory.memory), io, {!parser.isSet(plainOption)});
+    const auto session = Session::open(pos[0], pos[1], parser.value(memory.memory), io,
+                                       {!parser.isSet(plainOption)});
     if (!session)
         return InvalidInput;
     const Coach &coach = *session->coach;
@@ -104,7 +108,8 @@ int run(const Command &self, const QStringList &args, Io &io)
                    {QStringLiteral("p99_us"), p99},
                    {QStringLiteral("min_us"), times.front()},
                    {QStringLiteral("max_us"), times.back()},
-                   {QStringLiteral("check"), parser.isSet(plainOption) ? QStringLiteral("plain") : QStringLiteral("pruned")},
+                   {QStringLiteral("check"),
+                    parser.isSet(plainOption) ? QStringLiteral("plain") : QStringLiteral("pruned")},
                    {QStringLiteral("check_nodes"), qint64(stats.nodes)},
                    {QStringLiteral("check_evaluations"), qint64(stats.checks)},
                    {QStringLiteral("load_ms"), loadMs},
@@ -113,13 +118,15 @@ int run(const Command &self, const QStringList &args, Io &io)
                   io);
         return Done;
     }
-    io.out << "plans: " << planCount << ", possibly applicable: " << possible << ", applicable: " << applicable
-           << " (" << stats.nodes << " search nodes, " << stats.checks << " geometric checks per cycle)\n"
-           << "selection cycle over " << iterations << " iterations: median " << QString::number(median, 'f', 2)
-           << " us, mean " << QString::number(mean, 'f', 2) << " us, p99 " << QString::number(p99, 'f', 2)
-           << " us, max " << QString::number(times.back(), 'f', 2) << " us\n"
-           << "planbase load: " << QString::number(loadMs, 'f', 1) << " ms, peak resident: "
-           << QString::number(rss, 'f', 1) << " MiB\n";
+    io.out << "plans: " << planCount << ", possibly applicable: " << possible
+           << ", applicable: " << applicable << " (" << stats.nodes << " search nodes, "
+           << stats.checks << " geometric checks per cycle)\n"
+           << "selection cycle over " << iterations << " iterations: median "
+           << QString::number(median, 'f', 2) << " us, mean " << QString::number(mean, 'f', 2)
+           << " us, p99 " << QString::number(p99, 'f', 2) << " us, max "
+           << QString::number(times.back(), 'f', 2) << " us\n"
+           << "planbase load: " << QString::number(loadMs, 'f', 1)
+           << " ms, peak resident: " << QString::number(rss, 'f', 1) << " MiB\n";
     return Done;
 }
 
@@ -127,8 +134,12 @@ int run(const Command &self, const QStringList &args, Io &io)
 
 Command benchCommand()
 {
-    Command c{QStringLiteral("bench"), QStringLiteral("PLANBASE SITUATION [--memory M] [--iterations N] [--plain] [--json]"),
-              QStringLiteral("Time whole selection cycles (possibly applicable, applicable, assessment, pick)."), {}};
+    Command c{
+        QStringLiteral("bench"),
+        QStringLiteral("PLANBASE SITUATION [--memory M] [--iterations N] [--plain] [--json]"),
+        QStringLiteral(
+            "Time whole selection cycles (possibly applicable, applicable, assessment, pick)."),
+        {}};
     c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
     return c;
 }

@@ -11,8 +11,8 @@ int usageError(const Command &command, const QString &message, Io &io)
     return UsageError;
 }
 
-int parseArguments(QCommandLineParser &parser, const Command &command, const QStringList &args, Io &io,
-                   int minPositional, int maxPositional)
+int parseArguments(QCommandLineParser &parser, const Command &command, const QStringList &args,
+                   Io &io, int minPositional, int maxPositional)
 {
     parser.setApplicationDescription(command.summary);
     parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
@@ -22,7 +22,8 @@ int parseArguments(QCommandLineParser &parser, const Command &command, const QSt
     if (!parser.parse(QStringList{QStringLiteral("coach ") + command.name} + args))
         return usageError(command, parser.errorText(), io);
     if (parser.isSet(help)) {
-        io.out << "Usage: coach " << command.name << ' ' << command.synopsis << "\n\n" << command.summary << "\n\n";
+        io.out << "Usage: coach " << command.name << ' ' << command.synopsis << "\n\n"
+               << command.summary << "\n\n";
         // helpText() starts with its own usage line naming the parser's
         // program; the options part is what we want.
         const QString text = parser.helpText();
@@ -34,7 +35,10 @@ int parseArguments(QCommandLineParser &parser, const Command &command, const QSt
     if (n < minPositional)
         return usageError(command, QStringLiteral("missing arguments"), io);
     if (maxPositional >= 0 && n > maxPositional)
-        return usageError(command, QStringLiteral("unexpected argument '%1'").arg(parser.positionalArguments().at(maxPositional)), io);
+        return usageError(command,
+                          QStringLiteral("unexpected argument '%1'")
+                              .arg(parser.positionalArguments().at(maxPositional)),
+                          io);
     return -1;
 }
 

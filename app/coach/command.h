@@ -11,7 +11,12 @@
 namespace sc::cli {
 
 /// Exit statuses of every `coach` command (contract §6).
-enum ExitCode { Done = 0, InvalidInput = 1, UsageError = 2 };
+enum ExitCode
+{
+    Done = 0,
+    InvalidInput = 1,
+    UsageError = 2
+};
 
 /// Where a command writes: stdout for results, stderr for diagnostics.
 struct Io
@@ -35,8 +40,8 @@ const std::vector<Command> &commands();
 /// Parses @p args (without the program and command names) with the
 /// options the command set up. Handles --help. Returns -1 to go on, or
 /// the exit code to return right away.
-int parseArguments(QCommandLineParser &parser, const Command &command, const QStringList &args, Io &io,
-                   int minPositional, int maxPositional);
+int parseArguments(QCommandLineParser &parser, const Command &command, const QStringList &args,
+                   Io &io, int minPositional, int maxPositional);
 
 /// Reports a usage error for @p command and returns UsageError.
 int usageError(const Command &command, const QString &message, Io &io);

@@ -6,7 +6,8 @@ namespace sc::cli {
 const std::vector<Command> &commands()
 {
     static const std::vector<Command> all{
-        validateCommand(), applicableCommand(), assessCommand(), pickCommand(), learnCommand(), benchCommand(), simulateCommand(),
+        validateCommand(), applicableCommand(), assessCommand(),   pickCommand(),
+        learnCommand(),    benchCommand(),      simulateCommand(),
     };
     return all;
 }

@@ -59,15 +59,36 @@ std::optional<double> parseFactor(const QString &text, const QString &option, QS
     return value;
 }
 
-std::optional<qint64> parseCount(const QString &text, const QString &option, qint64 min, QString *error)
+std::optional<qint64> parseCount(const QString &text, const QString &option, qint64 min,
+                                 QString *error)
 {
     bool ok = false;
     const qint64 value = text.toLongLong(&ok);
     if (!ok || value < min) {
-        *error = QStringLiteral("--%1 takes a whole number of at least %2, not '%3'").arg(option).arg(min).arg(text);
+        *error = QStringLiteral("--%1 takes a whole number of at least %2, not '%3'")
+                     .arg(option)
+                     .arg(min)
+                     .arg(text);
         return std::nullopt;
     }
     return value;
+}
+
+std::optional<std::uint64_t> parseSeed(const QString &text, QString *error)
+{
+    bool ok = false;
+    const std::uint64_t seed = text.toULongLong(&ok);
+    if (!ok) {
+        *error = QStringLiteral("--seed takes a whole number from 0 to 2^64-1, not '%1'").arg(text);
+        return std::nullopt;
+    }
+    return seed;
+}
+
+void addPlanbaseAndSituation(QCommandLineParser &parser, const QString &situationHelp)
+{
+    parser.addPositionalArgument(QStringLiteral("PLANBASE"), QStringLiteral("The planbase."));
+    parser.addPositionalArgument(QStringLiteral("SITUATION"), situationHelp);
 }
 
 QJsonObject bindingJson(const Binding &binding)

@@ -27,7 +27,14 @@ std::optional<CoachMemory> loadMemory(const QString &path, Io &io);
 /// A non-negative finite number given to option @p option.
 std::optional<double> parseFactor(const QString &text, const QString &option, QString *error);
 /// A whole number >= @p min given to option @p option.
-std::optional<qint64> parseCount(const QString &text, const QString &option, qint64 min, QString *error);
+std::optional<qint64> parseCount(const QString &text, const QString &option, qint64 min,
+                                 QString *error);
+
+/// A seed: any whole number from 0 to 2^64-1.
+std::optional<std::uint64_t> parseSeed(const QString &text, QString *error);
+/// The PLANBASE and SITUATION arguments every selection command takes.
+void addPlanbaseAndSituation(QCommandLineParser &parser,
+                             const QString &situationHelp = QStringLiteral("The situation."));
 
 QJsonObject bindingJson(const Binding &binding);
 /// "A=3 B=5"

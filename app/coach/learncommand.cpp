@@ -15,36 +15,46 @@ namespace {
 int run(const Command &self, const QStringList &args, Io &io)
 {
     QCommandLineParser parser;
-    const QCommandLineOption planbaseOption(QStringLiteral("planbase"), QStringLiteral("The planbase of the plan."),
+    const QCommandLineOption planbaseOption(QStringLiteral("planbase"),
+                                            QStringLiteral("The planbase of the plan."),
                                             QStringLiteral("PLANBASE"));
-    const QCommandLineOption planOption(QStringLiteral("plan"), QStringLiteral("The plan that was executed."),
+    const QCommandLineOption planOption(QStringLiteral("plan"),
+                                        QStringLiteral("The plan that was executed."),
                                         QStringLiteral("NAME"));
-    const QCommandLineOption outcomeOption(QStringLiteral("outcome"),
-                                           QStringLiteral("success, goal-opportunity, failed or aborted."),
-                                           QStringLiteral("OUTCOME"));
-    const QCommandLineOption stepOption(QStringLiteral("step"),
-                                        QStringLiteral("failed: the step that failed; aborted: the last step "
-                                                       "completed; goal-opportunity: the last step executed "
-                                                       "(default: every step). 1-based."),
-                                        QStringLiteral("K"));
-    const QCommandLineOption actionOption(QStringLiteral("action"),
-                                          QStringLiteral("failed: the action of the step that failed (1-based, "
-                                                         "default 1)."),
-                                          QStringLiteral("J"));
-    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print the changed records as JSON."));
-    for (const auto &o : {planbaseOption, planOption, outcomeOption, stepOption, actionOption, json})
+    const QCommandLineOption outcomeOption(
+        QStringLiteral("outcome"), QStringLiteral("success, goal-opportunity, failed or aborted."),
+        QStringLiteral("OUTCOME"));
+    const QCommandLineOption stepOption(
+        QStringLiteral("step"),
+        QStringLiteral("failed: the step that failed; aborted: the last step "
+                       "completed; goal-opportunity: the last step executed "
+                       "(default: every step). 1-based."),
+        QStringLiteral("K"));
+    const QCommandLineOption actionOption(
+        QStringLiteral("action"),
+        QStringLiteral("failed: the action of the step that failed (1-based, "
+                       "default 1)."),
+        QStringLiteral("J"));
+    const QCommandLineOption json(QStringLiteral("json"),
+                                  QStringLiteral("Print the changed records as JSON."));
+    for (const auto &o :
+         {planbaseOption, planOption, outcomeOption, stepOption, actionOption, json})
         parser.addOption(o);
-    parser.addPositionalArgument(QStringLiteral("MEMORY"), QStringLiteral("The coach memory to update in place."));
+    parser.addPositionalArgument(QStringLiteral("MEMORY"),
+                                 QStringLiteral("The coach memory to update in place."));
     if (const int code = parseArguments(parser, self, args, io, 1, 1); code >= 0)
         return code;
     for (const auto &required : {planbaseOption, planOption, outcomeOption})
         if (!parser.isSet(required))
-            return usageError(self, QStringLiteral("--%1 is required").arg(required.names().constFirst()), io);
+            return usageError(
+                self, QStringLiteral("--%1 is required").arg(required.names().constFirst()), io);
     const auto kind = Outcome::parseKind(parser.value(outcomeOption));
     if (!kind)
-        return usageError(self, QStringLiteral("--outcome takes success, goal-opportunity, failed or aborted, not '%1'")
-                                    .arg(parser.value(outcomeOption)),
-                          io);
+        return usageError(
+            self,
+            QStringLiteral("--outcome takes success, goal-opportunity, failed or aborted, not '%1'")
+                .arg(parser.value(outcomeOption)),
+            io);
     Outcome outcome{*kind};
     QString error;
     if (parser.isSet(stepOption)) {
@@ -53,12 +63,14 @@ int run(const Command &self, const QStringList &args, Io &io)
             return usageError(self, error, io);
         outcome.step = int(std::min<qint64>(*step, 1 << 30));
     } else if (*kind == Outcome::Kind::Failed || *kind == Outcome::Kind::Aborted) {
-        return usageError(self, QStringLiteral("--outcome %1 needs --step").arg(parser.value(outcomeOption)), io);
+        return usageError(
+            self, QStringLiteral("--outcome %1 needs --step").arg(parser.value(outcomeOption)), io);
     }
     if (parser.isSet(actionOption)) {
         if (*kind != Outcome::Kind::Failed)
             return usageError(self, QStringLiteral("--action goes with --outcome failed"), io);
-        const auto action = parseCount(parser.value(actionOption), QStringLiteral("action"), 1, &error);
+        const auto action =
+            parseCount(parser.value(actionOption), QStringLiteral("action"), 1, &error);
         if (!action)
             return usageError(self, error, io);
         outcome.action = int(std::min<qint64>(*action, 1 << 30));
@@ -102,8 +114,8 @@ int run(const Command &self, const QStringList &args, Io &io)
                                        {QStringLiteral("success"), r->success},
                                        {QStringLiteral("failure"), r->failure}});
             if (!parser.isSet(json))
-                io.out << t.key() << '/' << r.key() << ": " << old.success << '/' << old.failure << " -> "
-                       << r->success << '/' << r->failure << " (success/failure)\n";
+                io.out << t.key() << '/' << r.key() << ": " << old.success << '/' << old.failure
+                       << " -> " << r->success << '/' << r->failure << " (success/failure)\n";
         }
     }
     if (parser.isSet(json))
@@ -119,10 +131,13 @@ int run(const Command &self, const QStringList &args, Io &io)
 
 Command learnCommand()
 {
-    Command c{QStringLiteral("learn"),
-              QStringLiteral("MEMORY --planbase PLANBASE --plan NAME --outcome success|goal-opportunity|failed|aborted "
-                             "[--step K] [--action J]"),
-              QStringLiteral("Count an execution outcome into a coach memory, in place and atomically."), {}};
+    Command c{
+        QStringLiteral("learn"),
+        QStringLiteral("MEMORY --planbase PLANBASE --plan NAME --outcome "
+                       "success|goal-opportunity|failed|aborted "
+                       "[--step K] [--action J]"),
+        QStringLiteral("Count an execution outcome into a coach memory, in place and atomically."),
+        {}};
     c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
     return c;
 }

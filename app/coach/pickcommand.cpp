@@ -12,29 +12,31 @@ namespace {
 int run(const Command &self, const QStringList &args, Io &io)
 {
     QCommandLineParser parser;
-    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print the result as JSON."));
-    const QCommandLineOption seedOption(QStringLiteral("seed"),
-                                        QStringLiteral("Seed of the draw; the same seed gives the same pick "
-                                                       "(default: a random seed, printed)."),
-                                        QStringLiteral("N"));
+    const QCommandLineOption json(QStringLiteral("json"),
+                                  QStringLiteral("Print the result as JSON."));
+    const QCommandLineOption seedOption(
+        QStringLiteral("seed"),
+        QStringLiteral("Seed of the draw; the same seed gives the same pick "
+                       "(default: a random seed, printed)."),
+        QStringLiteral("N"));
     parser.addOption(json);
     parser.addOption(seedOption);
     MemoryOptions memory;
     memory.addTo(parser, true);
-    parser.addPositionalArgument(QStringLiteral("PLANBASE"), QStringLiteral("The planbase."));
-    parser.addPositionalArgument(QStringLiteral("SITUATION"), QStringLiteral("The situation."));
+    addPlanbaseAndSituation(parser);
     if (const int code = parseArguments(parser, self, args, io, 2, 2); code >= 0)
         return code;
     QString error;
     const std::optional<Factors> factors = memory.factors(parser, &error);
     if (!factors)
         return usageError(self, error, io);
-    std::uint64_t seed = QRandomGenerator::system()->generate64() >> 11; // fits a JSON number exactly
+    std::uint64_t seed =
+        QRandomGenerator::system()->generate64() >> 11; // fits a JSON number exactly
     if (parser.isSet(seedOption)) {
-        bool ok = false;
-        seed = parser.value(seedOption).toULongLong(&ok);
-        if (!ok)
-            return usageError(self, QStringLiteral("--seed takes a whole number from 0 to 2^64-1, not '%1'").arg(parser.value(seedOption)), io);
+        const auto given = parseSeed(parser.value(seedOption), &error);
+        if (!given)
+            return usageError(self, error, io);
+        seed = *given;
     }
     const QStringList pos = parser.positionalArguments();
     const auto session = Session::open(pos[0], pos[1], parser.value(memory.memory), io);
@@ -55,8 +57,9 @@ int run(const Command &self, const QStringList &args, Io &io)
             o.insert(QStringLiteral("probability"), assessed[chosen].probability);
         }
         // Seeds past 2^53 do not survive a JSON number: give those as text.
-        o.insert(QStringLiteral("seed"), seed <= (std::uint64_t(1) << 53) ? QJsonValue(qint64(seed))
-                                                                          : QJsonValue(QString::number(seed)));
+        o.insert(QStringLiteral("seed"), seed <= (std::uint64_t(1) << 53)
+                                             ? QJsonValue(qint64(seed))
+                                             : QJsonValue(QString::number(seed)));
         o.insert(QStringLiteral("applicable"), int(assessed.size()));
         printJson(o, io);
         return Done;
@@ -68,8 +71,8 @@ int run(const Command &self, const QStringList &args, Io &io)
     const PlanAssessment &a = assessed[chosen];
     io.out << session->planName(a.applicable) << " (variant " << a.applicable.variant + 1 << ", "
            << bindingText(coach.bindingOf(a.applicable, session->world)) << "), probability "
-           << QString::number(a.probability, 'f', 4) << ", one of " << assessed.size() << " applicable plan(s), seed "
-           << seed << '\n';
+           << QString::number(a.probability, 'f', 4) << ", one of " << assessed.size()
+           << " applicable plan(s), seed " << seed << '\n';
     return Done;
 }
 
@@ -77,8 +80,10 @@ int run(const Command &self, const QStringList &args, Io &io)
 
 Command pickCommand()
 {
-    Command c{QStringLiteral("pick"), QStringLiteral("PLANBASE SITUATION [--memory M] [--seed N] [--json]"),
-              QStringLiteral("Draw one applicable plan in proportion to its probability."), {}};
+    Command c{QStringLiteral("pick"),
+              QStringLiteral("PLANBASE SITUATION [--memory M] [--seed N] [--json]"),
+              QStringLiteral("Draw one applicable plan in proportion to its probability."),
+              {}};
     c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
     return c;
 }

@@ -13,7 +13,8 @@ std::unique_ptr<Session> Session::open(const QString &planbasePath, const QStrin
     timer.start();
     std::optional<Planbase> planbase = loadPlanbase(planbasePath, io);
     std::optional<Situation> situation = loadSituation(situationPath, io);
-    std::optional<CoachMemory> memory = memoryPath.isEmpty() ? CoachMemory{} : loadMemory(memoryPath, io);
+    std::optional<CoachMemory> memory =
+        memoryPath.isEmpty() ? CoachMemory{} : loadMemory(memoryPath, io);
     if (!planbase || !situation || !memory)
         return nullptr;
     auto s = std::make_unique<Session>();
@@ -41,17 +42,20 @@ void MemoryOptions::addTo(QCommandLineParser &parser, bool withFactors)
     }
 }
 
-std::optional<Factors> MemoryOptions::factors(const QCommandLineParser &parser, QString *error) const
+std::optional<Factors> MemoryOptions::factors(const QCommandLineParser &parser,
+                                              QString *error) const
 {
     Factors f;
     if (parser.isSet(successFactor)) {
-        const auto v = parseFactor(parser.value(successFactor), QStringLiteral("success-factor"), error);
+        const auto v =
+            parseFactor(parser.value(successFactor), QStringLiteral("success-factor"), error);
         if (!v)
             return std::nullopt;
         f.success = *v;
     }
     if (parser.isSet(failureFactor)) {
-        const auto v = parseFactor(parser.value(failureFactor), QStringLiteral("failure-factor"), error);
+        const auto v =
+            parseFactor(parser.value(failureFactor), QStringLiteral("failure-factor"), error);
         if (!v)
             return std::nullopt;
         f.failure = *v;

@@ -22,22 +22,29 @@ struct Session
 
     /// Prints diagnostics and returns null when an input is invalid.
     static std::unique_ptr<Session> open(const QString &planbasePath, const QString &situationPath,
-                                         const QString &memoryPath, Io &io, CheckOptions options = {});
+                                         const QString &memoryPath, Io &io,
+                                         CheckOptions options = {});
 
     /// {"plan", "variant" (1-based), "binding"} of an applicable plan.
     QJsonObject applicableJson(const ApplicablePlan &plan) const;
-    QString planName(const ApplicablePlan &plan) const { return coach->planbase().plans[plan.plan].name; }
+    QString planName(const ApplicablePlan &plan) const
+    {
+        return coach->planbase().plans[plan.plan].name;
+    }
 };
 
 /// The options --memory, --success-factor and --failure-factor.
 struct MemoryOptions
 {
-    QCommandLineOption memory{QStringLiteral("memory"), QStringLiteral("Coach memory file (missing = empty)."),
+    QCommandLineOption memory{QStringLiteral("memory"),
+                              QStringLiteral("Coach memory file (missing = empty)."),
                               QStringLiteral("M")};
     QCommandLineOption successFactor{QStringLiteral("success-factor"),
-                                     QStringLiteral("Weight of an observed success (default 1)."), QStringLiteral("F")};
+                                     QStringLiteral("Weight of an observed success (default 1)."),
+                                     QStringLiteral("F")};
     QCommandLineOption failureFactor{QStringLiteral("failure-factor"),
-                                     QStringLiteral("Weight of an observed failure (default 1)."), QStringLiteral("F")};
+                                     QStringLiteral("Weight of an observed failure (default 1)."),
+                                     QStringLiteral("F")};
     void addTo(QCommandLineParser &parser, bool withFactors);
     /// The factors given; nullopt, with @p error set, when one is malformed.
     std::optional<Factors> factors(const QCommandLineParser &parser, QString *error) const;

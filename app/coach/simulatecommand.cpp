@@ -15,22 +15,25 @@ namespace {
 int run(const Command &self, const QStringList &args, Io &io)
 {
     QCommandLineParser parser;
-    const QCommandLineOption opponentOption(QStringLiteral("opponent"), QStringLiteral("The simulated opponent profile."),
+    const QCommandLineOption opponentOption(QStringLiteral("opponent"),
+                                            QStringLiteral("The simulated opponent profile."),
                                             QStringLiteral("PROFILE"));
-    const QCommandLineOption episodesOption(QStringLiteral("episodes"), QStringLiteral("Executions to play (default 500)."),
+    const QCommandLineOption episodesOption(QStringLiteral("episodes"),
+                                            QStringLiteral("Executions to play (default 500)."),
                                             QStringLiteral("N"));
-    const QCommandLineOption seedOption(QStringLiteral("seed"), QStringLiteral("Seed of the simulation (default 1)."),
+    const QCommandLineOption seedOption(QStringLiteral("seed"),
+                                        QStringLiteral("Seed of the simulation (default 1)."),
                                         QStringLiteral("S"));
-    const QCommandLineOption policyOption(QStringLiteral("policy"),
-                                          QStringLiteral("coach (default), uniform, weights or oracle."),
-                                          QStringLiteral("POLICY"));
-    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print the result as JSON."));
+    const QCommandLineOption policyOption(
+        QStringLiteral("policy"), QStringLiteral("coach (default), uniform, weights or oracle."),
+        QStringLiteral("POLICY"));
+    const QCommandLineOption json(QStringLiteral("json"),
+                                  QStringLiteral("Print the result as JSON."));
     for (const auto &o : {opponentOption, episodesOption, seedOption, policyOption, json})
         parser.addOption(o);
     MemoryOptions memory;
     memory.addTo(parser, true);
-    parser.addPositionalArgument(QStringLiteral("PLANBASE"), QStringLiteral("The planbase."));
-    parser.addPositionalArgument(QStringLiteral("SITUATION"), QStringLiteral("The situation every episode starts from."));
+    addPlanbaseAndSituation(parser, QStringLiteral("The situation every episode starts from."));
     if (const int code = parseArguments(parser, self, args, io, 2, 2); code >= 0)
         return code;
     if (!parser.isSet(opponentOption))
@@ -38,23 +41,29 @@ int run(const Command &self, const QStringList &args, Io &io)
     QString error;
     qint64 episodes = 500;
     if (parser.isSet(episodesOption)) {
-        const auto n = parseCount(parser.value(episodesOption), QStringLiteral("episodes"), 1, &error);
+        const auto n =
+            parseCount(parser.value(episodesOption), QStringLiteral("episodes"), 1, &error);
         if (!n || *n > 100'000'000)
-            return usageError(self, n ? QStringLiteral("--episodes takes at most 100000000") : error, io);
+            return usageError(self,
+                              n ? QStringLiteral("--episodes takes at most 100000000") : error, io);
         episodes = *n;
     }
     std::uint64_t seed = 1;
     if (parser.isSet(seedOption)) {
-        bool ok = false;
-        seed = parser.value(seedOption).toULongLong(&ok);
-        if (!ok)
-            return usageError(self, QStringLiteral("--seed takes a whole number, not '%1'").arg(parser.value(seedOption)), io);
+        const auto given = parseSeed(parser.value(seedOption), &error);
+        if (!given)
+            return usageError(self, error, io);
+        seed = *given;
     }
     SimulationPolicy policy = SimulationPolicy::Coach;
     if (parser.isSet(policyOption)) {
         const auto p = parsePolicy(parser.value(policyOption));
         if (!p)
-            return usageError(self, QStringLiteral("--policy takes coach, uniform, weights or oracle, not '%1'").arg(parser.value(policyOption)), io);
+            return usageError(
+                self,
+                QStringLiteral("--policy takes coach, uniform, weights or oracle, not '%1'")
+                    .arg(parser.value(policyOption)),
+                io);
         policy = *p;
     }
     const std::optional<Factors> factors = memory.factors(parser, &error);
@@ -96,15 +105,16 @@ int run(const Command &self, const QStringList &args, Io &io)
         io.out << "no applicable plan in this situation: nothing to simulate\n";
         return Done;
     }
-    io.out << report.episodes << " episodes, policy " << policyName(report.policy) << ": " << report.successes
-           << " successes, rate " << QString::number(report.successRate(), 'f', 3) << " (best plan's true rate "
+    io.out << report.episodes << " episodes, policy " << policyName(report.policy) << ": "
+           << report.successes << " successes, rate "
+           << QString::number(report.successRate(), 'f', 3) << " (best plan's true rate "
            << QString::number(report.oracleRate, 'f', 3) << ")\nwindows:";
     for (double w : report.windows)
         io.out << ' ' << QString::number(w, 'f', 3);
     io.out << "\n\nplan  true probability  chosen  successes\n";
     for (const auto &p : report.plans)
-        io.out << pb.plans[p.plan].name << "  " << QString::number(p.trueProbability, 'f', 3) << "  " << p.chosen << "  "
-               << p.successes << '\n';
+        io.out << pb.plans[p.plan].name << "  " << QString::number(p.trueProbability, 'f', 3)
+               << "  " << p.chosen << "  " << p.successes << '\n';
     return Done;
 }
 
@@ -115,7 +125,8 @@ Command simulateCommand()
     Command c{QStringLiteral("simulate"),
               QStringLiteral("PLANBASE SITUATION --opponent PROFILE [--episodes N] [--seed S] "
                              "[--policy coach|uniform|weights|oracle] [--memory M] [--json]"),
-              QStringLiteral("Play executions against a simulated opponent, learning as it goes."), {}};
+              QStringLiteral("Play executions against a simulated opponent, learning as it goes."),
+              {}};
     c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
     return c;
 }

@@ -13,9 +13,11 @@ namespace {
 int run(const Command &self, const QStringList &args, Io &io)
 {
     QCommandLineParser parser;
-    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print the summaries as JSON."));
+    const QCommandLineOption json(QStringLiteral("json"),
+                                  QStringLiteral("Print the summaries as JSON."));
     parser.addOption(json);
-    parser.addPositionalArgument(QStringLiteral("PLANBASE"), QStringLiteral("Planbase files to check."),
+    parser.addPositionalArgument(QStringLiteral("PLANBASE"),
+                                 QStringLiteral("Planbase files to check."),
                                  QStringLiteral("PLANBASE..."));
     if (const int code = parseArguments(parser, self, args, io, 1, -1); code >= 0)
         return code;
@@ -26,7 +28,8 @@ int run(const Command &self, const QStringList &args, Io &io)
         const PlanbaseReadResult result = readPlanbaseFile(path);
         for (const Diagnostic &d : result.diagnostics)
             io.err << d.toString() << '\n';
-        QJsonObject summary{{QStringLiteral("file"), path}, {QStringLiteral("valid"), bool(result.planbase)}};
+        QJsonObject summary{{QStringLiteral("file"), path},
+                            {QStringLiteral("valid"), bool(result.planbase)}};
         if (!result.planbase) {
             allValid = false;
             summary.insert(QStringLiteral("errors"), qint64(result.diagnostics.size()));
@@ -49,8 +52,9 @@ int run(const Command &self, const QStringList &args, Io &io)
             summary.insert(QStringLiteral("steps"), steps);
             summary.insert(QStringLiteral("actions"), actions);
             if (!parser.isSet(json))
-                io.out << path << ": ok, planbase '" << pb.name << "' with " << pb.plans.size() << " plan(s), "
-                       << variants << " variant(s), " << steps << " step(s), " << actions << " action(s)\n";
+                io.out << path << ": ok, planbase '" << pb.name << "' with " << pb.plans.size()
+                       << " plan(s), " << variants << " variant(s), " << steps << " step(s), "
+                       << actions << " action(s)\n";
         }
         files.append(summary);
     }
@@ -63,8 +67,10 @@ int run(const Command &self, const QStringList &args, Io &io)
 
 Command validateCommand()
 {
-    Command c{QStringLiteral("validate"), QStringLiteral("PLANBASE... [--json]"),
-              QStringLiteral("Load and check planbases; print a summary per file."), {}};
+    Command c{QStringLiteral("validate"),
+              QStringLiteral("PLANBASE... [--json]"),
+              QStringLiteral("Load and check planbases; print a summary per file."),
+              {}};
     c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
     return c;
 }

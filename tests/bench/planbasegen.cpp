@@ -57,17 +57,21 @@ Plan realisticPlan(Rng &rng, int index)
     for (int v = 0; v < variants; ++v) {
         Variant variant;
         const int vr = std::clamp(row + (v ? pick(rng, -1, 1) : 0), 0, kRows - 2);
-        variant.conditions.push_back(BallCarrierCondition{QStringLiteral("A"), pick(rng, 0, 1) ? block(vr, col, 2, 2) : block(vr, col, 1, 3)});
+        variant.conditions.push_back(BallCarrierCondition{
+            QStringLiteral("A"), pick(rng, 0, 1) ? block(vr, col, 2, 2) : block(vr, col, 1, 3)});
         for (int r = 1; r <= receivers; ++r) {
             const int rr = std::clamp(vr + pick(rng, -3, 3), 0, kRows - 2);
             const int rc = std::clamp(col + pick(rng, 1, 3), 0, kColumns - 2);
-            variant.conditions.push_back(PlayerCondition{QString::fromLatin1(roleNames[r]), block(rr, rc, 2, 2)});
+            variant.conditions.push_back(
+                PlayerCondition{QString::fromLatin1(roleNames[r]), block(rr, rc, 2, 2)});
         }
-        variant.conditions.push_back(PassLineFreeCondition{QStringLiteral("A"), QStringLiteral("B"), 200});
+        variant.conditions.push_back(
+            PassLineFreeCondition{QStringLiteral("A"), QStringLiteral("B"), 200});
         if (pick(rng, 0, 2) == 0)
             variant.conditions.push_back(FreeCondition{QStringLiteral("B"), 400});
         if (pick(rng, 0, 1) == 0)
-            variant.conditions.push_back(OpponentsCondition{{block(2, 8, 4, 2), 0, pick(rng, 2, 4)}});
+            variant.conditions.push_back(
+                OpponentsCondition{{block(2, 8, 4, 2), 0, pick(rng, 2, 4)}});
         plan.variants.push_back(variant);
     }
     // Step 1: the carrier dribbles or passes, the others move up.
@@ -80,19 +84,23 @@ Plan realisticPlan(Rng &rng, int index)
     else
         first.actions.push_back(PassAction{carrier, QStringLiteral("B")});
     for (int r = 2; r <= receivers; ++r)
-        first.actions.push_back(MoveAction{QString::fromLatin1(roleNames[r]), regionOf(pick(rng, 2, 5), pick(rng, 7, 9))});
+        first.actions.push_back(MoveAction{QString::fromLatin1(roleNames[r]),
+                                           regionOf(pick(rng, 2, 5), pick(rng, 7, 9))});
     plan.steps.push_back(first);
     if (dribbleFirst) {
-        plan.steps.push_back({{BallCarrierCondition{carrier, block(row, col + 1, 1, 1) | block(row, col, 1, 1)}},
-                              {PassAction{carrier, QStringLiteral("B")}}});
+        plan.steps.push_back(
+            {{BallCarrierCondition{carrier, block(row, col + 1, 1, 1) | block(row, col, 1, 1)}},
+             {PassAction{carrier, QStringLiteral("B")}}});
     }
     carrier = QStringLiteral("B");
     if (receivers >= 2 && pick(rng, 0, 1)) {
-        plan.steps.push_back({{BallCarrierCondition{carrier, RegionSet::all()}, PassLineFreeCondition{carrier, QStringLiteral("C"), 200}},
+        plan.steps.push_back({{BallCarrierCondition{carrier, RegionSet::all()},
+                               PassLineFreeCondition{carrier, QStringLiteral("C"), 200}},
                               {PassAction{carrier, QStringLiteral("C")}}});
         carrier = QStringLiteral("C");
     }
-    plan.steps.push_back({{BallCarrierCondition{carrier, block(0, 6, kRows, 4)}}, {GoalshotAction{carrier}}});
+    plan.steps.push_back(
+        {{BallCarrierCondition{carrier, block(0, 6, kRows, 4)}}, {GoalshotAction{carrier}}});
     return plan;
 }
 
@@ -122,7 +130,8 @@ void worstCase(Planbase &pb, Situation &s)
     v.conditions.push_back(BallCarrierCondition{QStringLiteral("R0"), RegionSet::all()});
     for (int r = 1; r < 8; ++r)
         v.conditions.push_back(PlayerCondition{QStringLiteral("R%1").arg(r), RegionSet::all()});
-    v.conditions.push_back(PassLineFreeCondition{QStringLiteral("R6"), QStringLiteral("R7"), 20000});
+    v.conditions.push_back(
+        PassLineFreeCondition{QStringLiteral("R6"), QStringLiteral("R7"), 20000});
     plan.variants.push_back(v);
     plan.steps.push_back({{}, {GoalshotAction{QStringLiteral("R0")}}});
     pb.plans.push_back(plan);
@@ -139,13 +148,19 @@ int main(int argc, char *argv[])
     QCoreApplication app(argc, argv);
     QTextStream err(stderr);
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral("Generate synthetic planbases for benchmarks and tests."));
+    parser.setApplicationDescription(
+        QStringLiteral("Generate synthetic planbases for benchmarks and tests."));
     parser.addHelpOption();
-    const QCommandLineOption plans(QStringLiteral("plans"), QStringLiteral("Number of plans."), QStringLiteral("N"), QStringLiteral("100"));
-    const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Random seed."), QStringLiteral("S"), QStringLiteral("1"));
-    const QCommandLineOption output(QStringLiteral("output"), QStringLiteral("Planbase to write."), QStringLiteral("FILE"));
-    const QCommandLineOption situation(QStringLiteral("situation"), QStringLiteral("Situation to write."), QStringLiteral("FILE"));
-    const QCommandLineOption worst(QStringLiteral("worst-case"), QStringLiteral("The consistency check's worst case."));
+    const QCommandLineOption plans(QStringLiteral("plans"), QStringLiteral("Number of plans."),
+                                   QStringLiteral("N"), QStringLiteral("100"));
+    const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Random seed."),
+                                  QStringLiteral("S"), QStringLiteral("1"));
+    const QCommandLineOption output(QStringLiteral("output"), QStringLiteral("Planbase to write."),
+                                    QStringLiteral("FILE"));
+    const QCommandLineOption situation(
+        QStringLiteral("situation"), QStringLiteral("Situation to write."), QStringLiteral("FILE"));
+    const QCommandLineOption worst(QStringLiteral("worst-case"),
+                                   QStringLiteral("The consistency check's worst case."));
     parser.addOptions({plans, seed, output, situation, worst});
     parser.process(app);
     if (!parser.isSet(output)) {
@@ -172,7 +187,8 @@ int main(int argc, char *argv[])
     }
     QString error;
     if (!writeFileAtomically(parser.value(output), writePlanbase(pb), &error) ||
-        (parser.isSet(situation) && !writeFileAtomically(parser.value(situation), writeSituation(s), &error))) {
+        (parser.isSet(situation) &&
+         !writeFileAtomically(parser.value(situation), writeSituation(s), &error))) {
         err << "sc-planbasegen: " << error << '\n';
         return 1;
     }
