@@ -30,6 +30,7 @@ add_library(sc_editor STATIC
     recoverymanager.cpp recoverymanager.h
     selecttool.cpp selecttool.h
     stepstrip.cpp stepstrip.h
+    symbolicon.cpp symbolicon.h
     thumbnailrenderer.cpp thumbnailrenderer.h
     toolmanager.cpp toolmanager.h
     zonetool.cpp zonetool.h

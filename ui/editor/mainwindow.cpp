@@ -69,22 +69,32 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
     createToolBars();
     createStepShortcuts();
 
-    addPanel(tr("Planbases"), QStringLiteral("planbasesDock"), mTree, Qt::LeftDockWidgetArea);
+    // The step strip runs under the board only; the side panels take the full height.
+    setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+    QDockWidget *treeDock =
+        addPanel(tr("Planbases"), QStringLiteral("planbasesDock"), mTree, Qt::LeftDockWidgetArea);
     addPanel(tr("Palette"), QStringLiteral("paletteDock"), mPalette, Qt::LeftDockWidgetArea);
-    addPanel(tr("Inspector"), QStringLiteral("inspectorDock"), mInspector, Qt::RightDockWidgetArea);
-    addPanel(tr("Conditions and actions"), QStringLiteral("elementsDock"), mElements,
-             Qt::RightDockWidgetArea);
+    QDockWidget *inspectorDock = addPanel(tr("Inspector"), QStringLiteral("inspectorDock"),
+                                          mInspector, Qt::RightDockWidgetArea);
+    QDockWidget *elementsDock =
+        addPanel(tr("Conditions and actions"), QStringLiteral("elementsDock"), mElements,
+                 Qt::RightDockWidgetArea);
     auto *history = new QUndoView(mManager->undoGroup());
     history->setObjectName(QStringLiteral("undoHistory"));
     history->setEmptyLabel(tr("<opened>"));
     QDockWidget *historyDock =
         addPanel(tr("History"), QStringLiteral("historyDock"), history, Qt::RightDockWidgetArea);
-    addPanel(tr("Steps"), QStringLiteral("stepsDock"), mSteps, Qt::BottomDockWidgetArea);
+    QDockWidget *stepsDock =
+        addPanel(tr("Steps"), QStringLiteral("stepsDock"), mSteps, Qt::BottomDockWidgetArea);
     mProblemsDock = addPanel(tr("Problems"), QStringLiteral("problemsDock"), mProblems,
-                             Qt::BottomDockWidgetArea);
-    tabifyDockWidget(findChild<QDockWidget *>(QStringLiteral("elementsDock")), historyDock);
-    findChild<QDockWidget *>(QStringLiteral("elementsDock"))->raise();
-    resizeDocks({findChild<QDockWidget *>(QStringLiteral("planbasesDock"))}, {240}, Qt::Horizontal);
+                             Qt::RightDockWidgetArea);
+    tabifyDockWidget(elementsDock, historyDock);
+    elementsDock->raise();
+    resizeDocks({treeDock, inspectorDock}, {250, 340}, Qt::Horizontal);
+    resizeDocks({inspectorDock, elementsDock, mProblemsDock}, {250, 300, 170}, Qt::Vertical);
+    resizeDocks({treeDock}, {260}, Qt::Vertical);
+    resizeDocks({stepsDock}, {mSteps->sizeHint().height()}, Qt::Vertical);
 
     mToolStatus = new QLabel;
     mToolStatus->setObjectName(QStringLiteral("toolStatus"));
@@ -238,6 +248,14 @@ void MainWindow::createViewMenu()
     fit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
     fit->setObjectName(QStringLiteral("fitAction"));
     fit->setToolTip(tr("Show the whole field (wheel zooms, middle button pans)"));
+    QAction *zoomIn = mViewMenu->addAction(tr("Zoom &in"), this, [this] {
+        mCanvas->zoomAt(QPointF(mCanvas->width() / 2.0, mCanvas->height() / 2.0), 1.25);
+    });
+    zoomIn->setShortcut(QKeySequence::ZoomIn);
+    QAction *zoomOut = mViewMenu->addAction(tr("Zoom &out"), this, [this] {
+        mCanvas->zoomAt(QPointF(mCanvas->width() / 2.0, mCanvas->height() / 2.0), 0.8);
+    });
+    zoomOut->setShortcut(QKeySequence::ZoomOut);
     mViewMenu->addSeparator();
     mPanelsMenu = mViewMenu->addMenu(tr("&Panels"));
 }
@@ -246,7 +264,8 @@ void MainWindow::createToolBars()
 {
     QToolBar *tools = addToolBar(tr("Tools"));
     tools->setObjectName(QStringLiteral("toolsToolBar"));
-    tools->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    tools->setToolButtonStyle(Qt::ToolButtonIconOnly);
+    tools->setIconSize(QSize(24, 24));
     for (QAction *action : mTools->actions()) {
         tools->addAction(action);
     }

@@ -54,6 +54,8 @@ Palette::Palette(ToolManager *tools, BoardController *board, QWidget *parent)
     mList->setDragEnabled(true);
     mList->setDragDropMode(QAbstractItemView::DragOnly);
     mList->setSelectionMode(QAbstractItemView::SingleSelection);
+    mList->setIconSize(QSize(22, 22));
+    mList->setSpacing(1);
     for (const char *name : kPaletteTools) {
         AbstractTool *tool = tools->tool(QString::fromLatin1(name));
         QAction *action = tools->actionFor(tool);

@@ -65,6 +65,8 @@ int ProblemsPanel::problemCount() const
     int count = 0;
     for (int i = 0; i < topLevelItemCount(); ++i) {
         QTreeWidgetItem *group = topLevelItem(i);
+        if (group == mAllClear)
+            continue;
         if (group == mLoadRoot) {
             for (int f = 0; f < group->childCount(); ++f)
                 count += group->child(f)->childCount();
@@ -135,7 +137,16 @@ void ProblemsPanel::activate(QTreeWidgetItem *item)
 
 void ProblemsPanel::emitCount()
 {
-    emit problemCountChanged(problemCount());
+    const int count = problemCount();
+    // Say so when all is well, rather than show an empty box.
+    if (!mAllClear) {
+        mAllClear = new QTreeWidgetItem({tr("No problems: every open planbase is valid.")});
+        mAllClear->setFlags(Qt::ItemIsEnabled);
+        mAllClear->setIcon(0, style()->standardIcon(QStyle::SP_DialogApplyButton));
+        addTopLevelItem(mAllClear);
+    }
+    mAllClear->setHidden(count > 0 || mManager->documentCount() == 0);
+    emit problemCountChanged(count);
 }
 
 } // namespace sc

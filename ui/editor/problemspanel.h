@@ -38,6 +38,7 @@ private:
 
     DocumentManager *mManager;
     QTreeWidgetItem *mLoadRoot = nullptr;
+    QTreeWidgetItem *mAllClear = nullptr;
 };
 
 } // namespace sc

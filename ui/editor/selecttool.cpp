@@ -5,6 +5,9 @@
 #include "ui/editor/documentmanager.h"
 #include "ui/editor/plancommands.h"
 
+#include <QKeyEvent>
+#include <QUndoStack>
+
 namespace sc {
 
 SelectTool::SelectTool(BoardController *board)
@@ -110,6 +113,51 @@ void SelectTool::cancel()
     mMode = Mode::Idle;
     mDragStart.reset();
     updateStatus();
+}
+
+bool SelectTool::keyPressed(QKeyEvent *event)
+{
+    if (event->key() == Qt::Key_Delete || event->key() == Qt::Key_Backspace) {
+        deleteSelection();
+        return true;
+    }
+    return AbstractTool::keyPressed(event);
+}
+
+void SelectTool::deleteSelection()
+{
+    PlanbaseDocument *document = board()->document();
+    if (!document || !board()->plan())
+        return;
+    const BoardPage page = board()->page();
+    const ElementPath current = board()->manager()->currentPath();
+    std::set<int> conditions = mSelection;
+    if (current.condition >= 0 && BoardPage::of(current) == page)
+        conditions.insert(current.condition);
+    QUndoStack *stack = document->undoStack();
+    stack->beginMacro(tr("Delete selection"));
+    if (current.action >= 0 && BoardPage::of(current) == page && conditions.empty())
+        stack->push(new RemoveAction(document, current));
+    // Roles first by name (indices shift as they go), then zones from the back.
+    std::vector<QString> roles;
+    std::vector<int> others;
+    for (int index : conditions) {
+        if (index >= int(board()->conditions().size()))
+            continue;
+        const QString role = assignedRole(board()->conditions()[index]);
+        if (role.isEmpty())
+            others.push_back(index);
+        else
+            roles.push_back(role);
+    }
+    for (auto it = others.rbegin(); it != others.rend(); ++it)
+        stack->push(new RemoveCondition(document, page.conditionPath(*it)));
+    for (const QString &role : roles)
+        stack->push(new RemoveRole(document, page, role));
+    stack->endMacro();
+    mSelection.clear();
+    board()->select(page.step == 0 ? ElementPath::ofVariant(page.plan, page.variant)
+                                   : ElementPath::ofStep(page.plan, page.step));
 }
 
 void SelectTool::decorate(FieldScene &scene) const

@@ -25,6 +25,8 @@ public:
     void cancel() override;
     void decorate(FieldScene &scene) const override;
     void activate() override;
+    /// Delete or Backspace removes what is selected, as one undo step.
+    bool keyPressed(QKeyEvent *event) override;
 
     /// The page conditions selected on the board.
     const std::set<int> &selection() const { return mSelection; }
@@ -37,6 +39,7 @@ private:
         RubberBand
     };
     void updateStatus();
+    void deleteSelection();
     /// The page condition under the pointer: a role's assignment or a zone.
     int conditionAt(const CanvasMouseEvent &event) const;
 

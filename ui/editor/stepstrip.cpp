@@ -33,7 +33,7 @@ StepStrip::StepStrip(DocumentManager *manager, QWidget *parent)
     mList->setDragDropMode(QAbstractItemView::InternalMove);
     mList->setIconSize(kThumbnail);
     mList->setSpacing(4);
-    mList->setMinimumHeight(kThumbnail.height() + 48);
+    mList->setFixedHeight(kThumbnail.height() + 44);
     mList->setToolTip(tr("Click a step to edit it; drag to reorder; keys 1\u20139 jump to a step"));
 
     mAdd->setText(QStringLiteral("+"));

@@ -7,6 +7,7 @@
 #include "ui/editor/painttool.h"
 #include "ui/editor/placeroletool.h"
 #include "ui/editor/selecttool.h"
+#include "ui/editor/symbolicon.h"
 #include "ui/editor/zonetool.h"
 
 #include <QAction>
@@ -72,6 +73,7 @@ void ToolManager::add(AbstractTool *tool, const QString &shortcut, const QString
     action->setCheckable(true);
     action->setShortcut(QKeySequence(shortcut));
     action->setIconText(iconText);
+    action->setIcon(symbolIcon(iconText));
     action->setToolTip(
         QStringLiteral("%1 (%2) \u2014 %3").arg(tool->name(), shortcut, help(tool->objectName())));
     action->setStatusTip(help(tool->objectName()));
