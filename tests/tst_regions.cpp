@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "engine/diagnostic.h"
 #include "engine/field.h"
 #include "engine/regionset.h"
 
@@ -18,6 +19,7 @@ private slots:
     void parseErrors_data();
     void parseErrors();
     void canonicalText();
+    void diagnosticText();
 };
 
 void TestRegions::regionNumbering_data()
@@ -109,6 +111,12 @@ void TestRegions::canonicalText()
     QCOMPARE(RegionSet::all().toString().count(u'-'), kRows);
     QCOMPARE(RegionSet::all().count(), kRegionCount);
     QCOMPARE(RegionSet::parse(u"80")->first(), 80);
+}
+
+void TestRegions::diagnosticText()
+{
+    const Diagnostic d{QStringLiteral("odd %2 name.xml"), 3, 14, QStringLiteral("region 81 is outside 1-80")};
+    QCOMPARE(d.toString(), QStringLiteral("odd %2 name.xml:3:14: error: region 81 is outside 1-80"));
 }
 
 QTEST_GUILESS_MAIN(TestRegions)
