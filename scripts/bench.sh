@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Reproduce docs/performance.md: build (Release), generate the synthetic
+# planbases and time the Coach's selection cycle on each.
+#   scripts/bench.sh [ITERATIONS]
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
+
+sc_install_dependencies
+build="$SC_ROOT/build/test"
+sc_configure "$build" -DBUILD_TESTING=ON
+cmake --build "$build" --target coach sc-planbasegen
+coach="$build/app/coach/coach"
+gen="$build/tests/sc-planbasegen"
+out="$build/bench"
+mkdir -p "$out"
+iterations="${1:-20000}"
+
+"$gen" --plans 100 --seed 1 --output "$out/synthetic-100.planbase.xml" --situation "$out/synthetic.situation.xml"
+"$gen" --plans 10000 --seed 1 --output "$out/synthetic-10000.planbase.xml"
+"$gen" --worst-case --output "$out/worst-case.planbase.xml" --situation "$out/worst-case.situation.xml"
+
+run() {
+    echo "== $1"
+    shift
+    "$coach" bench "$@"
+    echo
+}
+run "ssl-offense (47 plans), central build-up" \
+    "$SC_ROOT/planbases/ssl-offense.planbase.xml" "$SC_ROOT/planbases/situations/central-buildup.situation.xml" \
+    --iterations "$iterations"
+run "synthetic, 100 plans" "$out/synthetic-100.planbase.xml" "$out/synthetic.situation.xml" --iterations "$iterations"
+run "synthetic, 10000 plans" "$out/synthetic-10000.planbase.xml" "$out/synthetic.situation.xml" \
+    --iterations $((iterations / 10))
+run "worst case: 8 roles, 11 robots, all regions, a pass line that never clears" \
+    "$out/worst-case.planbase.xml" "$out/worst-case.situation.xml" --iterations "$iterations"
