@@ -9,6 +9,30 @@ namespace sc::cli {
 
 namespace {
 
+/// Every record the experts read for the plan, with its Beta 2-2
+/// distribution: what a coach looks at to see how sure the Coach is.
+QJsonArray recordsJson(const Coach &coach, int planIndex)
+{
+    QJsonArray records;
+    const Plan &plan = coach.planbase().plans[planIndex];
+    for (const auto &expert : coach.experts()) {
+        for (const RecordUse &use : expert->recordsFor(plan, coach.compiled(planIndex))) {
+            const Record r = coach.memory().record(expert->name(), use.key);
+            const Beta22 beta(r, coach.factors());
+            const auto [lo, hi] = beta.credibleInterval(0.9);
+            records.append(QJsonObject{{QStringLiteral("expert"), expert->name()},
+                                       {QStringLiteral("key"), use.key},
+                                       {QStringLiteral("uses"), use.uses},
+                                       {QStringLiteral("success"), r.success},
+                                       {QStringLiteral("failure"), r.failure},
+                                       {QStringLiteral("mode"), beta.mode()},
+                                       {QStringLiteral("mean"), beta.mean()},
+                                       {QStringLiteral("interval90"), QJsonArray{lo, hi}}});
+        }
+    }
+    return records;
+}
+
 int run(const Command &self, const QStringList &args, Io &io)
 {
     QCommandLineParser parser;
@@ -40,6 +64,7 @@ int run(const Command &self, const QStringList &args, Io &io)
             for (std::size_t e = 0; e < coach.experts().size(); ++e)
                 experts.insert(coach.experts()[e]->name(), a.experts[e]);
             o.insert(QStringLiteral("experts"), experts);
+            o.insert(QStringLiteral("records"), recordsJson(coach, a.applicable.plan));
             o.insert(QStringLiteral("score"), a.score);
             o.insert(QStringLiteral("probability"), a.probability);
             list.append(o);
