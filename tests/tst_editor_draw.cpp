@@ -27,6 +27,7 @@ private slots:
     void escCancelsADrag();
     void passNeedsTheBallCarrierAndARole();
     void mirrorPlanIsOneCommand();
+    void zoneIsARectangleOfRegions();
 
 private:
     Planbase mExpected;
@@ -191,6 +192,19 @@ void TestEditorDraw::mirrorPlanIsOneCommand()
     QCOMPARE(std::get<DribbleAction>(mirrored.steps[0].actions[0]).to, 47);
     d.trigger(QStringLiteral("undoAction"));
     QCOMPARE(d.document()->plan(0), mExpected.plans[0]);
+}
+
+void TestEditorDraw::zoneIsARectangleOfRegions()
+{
+    EditorDriver d(mWindow.get());
+    d.trigger(QStringLiteral("addPlanAction"));
+    d.useTool(QStringLiteral("opponentZoneTool"));
+    d.drag({d.regionPoint(38), d.regionPoint(49)});
+    const auto &conditions = d.document()->plan(0).variants[0].conditions;
+    QCOMPARE(int(conditions.size()), 1);
+    const auto &zone = std::get<OpponentsCondition>(conditions[0]);
+    QCOMPARE(zone.regions.toString(), QStringLiteral("38 39 48 49"));
+    QCOMPARE(zone.max, 1);
 }
 
 QTEST_MAIN(TestEditorDraw)

@@ -135,8 +135,11 @@ RegionSet mirroredRegions(const RegionSet &regions)
 RegionSet rectangle(int cornerA, int cornerB)
 {
     RegionSet out;
-    const auto [r0, r1] = std::minmax(regionRow(cornerA), regionRow(cornerB));
-    const auto [c0, c1] = std::minmax(regionColumn(cornerA), regionColumn(cornerB));
+    // Not std::minmax: it would hand back references to these temporaries.
+    const int r0 = std::min(regionRow(cornerA), regionRow(cornerB));
+    const int r1 = std::max(regionRow(cornerA), regionRow(cornerB));
+    const int c0 = std::min(regionColumn(cornerA), regionColumn(cornerB));
+    const int c1 = std::max(regionColumn(cornerA), regionColumn(cornerB));
     for (int r = r0; r <= r1; ++r)
         for (int c = c0; c <= c1; ++c)
             out.insert(r * kColumns + c + 1);

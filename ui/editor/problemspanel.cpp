@@ -6,6 +6,7 @@
 #include "ui/editor/planbasedocument.h"
 
 #include <QFileInfo>
+#include <QHeaderView>
 #include <QTimer>
 
 #include "engine/planbasevalidator.h"
@@ -29,6 +30,11 @@ ProblemsPanel::ProblemsPanel(DocumentManager *manager, QWidget *parent)
     setHeaderHidden(true);
     setRootIsDecorated(true);
     setWordWrap(true);
+    // Long messages wrap instead of being cut off.
+    setUniformRowHeights(false);
+    header()->setStretchLastSection(true);
+    header()->setSectionResizeMode(QHeaderView::Stretch);
+    setTextElideMode(Qt::ElideNone);
     for (int i = 0; i < manager->documentCount(); ++i)
         watch(manager->document(i));
     connect(manager, &DocumentManager::documentAdded, this, &ProblemsPanel::watch);

@@ -184,7 +184,8 @@ void SelectTool::decorate(FieldScene &scene) const
 void SelectTool::updateStatus()
 {
     if (!board()->plan())
-        return setStatusText(tr("Select a plan to edit it on the board."));
+        return setStatusText(
+            tr("Pick a plan in the tree, or add one with Plan \u25b8 New plan (Ctrl+Shift+N)."));
     switch (mMode) {
     case Mode::Moving:
         return setStatusText(tr("Release to drop; Esc puts it back."));
