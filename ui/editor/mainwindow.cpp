@@ -201,7 +201,12 @@ void MainWindow::createFileMenu()
     auto add = [file](const QString &text, QKeySequence::StandardKey key, const QString &tip,
                       auto slot) {
         QAction *action = file->addAction(text, slot);
-        action->setShortcut(key);
+        // Some platforms leave a standard key unbound (Save As under a bare X
+        // server): fall back to the common binding rather than to none.
+        QList<QKeySequence> keys = QKeySequence::keyBindings(key);
+        if (keys.isEmpty() && key == QKeySequence::SaveAs)
+            keys = {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)};
+        action->setShortcuts(keys);
         action->setToolTip(tip);
         action->setStatusTip(tip);
         return action;
