@@ -59,6 +59,13 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
     createEditMenu();
     QMenu *plan = menuBar()->addMenu(tr("&Plan"));
     mPlanActions->populate(plan);
+    // The same commands on the tree's context menu.
+    mTree->setContextMenuPolicy(Qt::CustomContextMenu);
+    connect(mTree, &QWidget::customContextMenuRequested, this, [this](const QPoint &pos) {
+        QMenu menu;
+        mPlanActions->populate(&menu);
+        menu.exec(mTree->viewport()->mapToGlobal(pos));
+    });
     plan->addSeparator();
     QAction *addStep = plan->addAction(tr("Add &step"), mSteps, &StepStrip::addStep);
     addStep->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
