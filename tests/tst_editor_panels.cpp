@@ -10,9 +10,11 @@
 #include "ui/editor/problemspanel.h"
 #include "ui/editor/stepstrip.h"
 
+#include <QFileInfo>
 #include <QListWidget>
 #include <QMimeData>
 #include <QSpinBox>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QUndoStack>
 
@@ -23,6 +25,7 @@ class TestEditorPanels : public QObject
 {
     Q_OBJECT
 private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
     void init();
     void cleanup();
     void paletteDropPlacesOnTheBoard();
@@ -31,6 +34,7 @@ private slots:
     void inspectorEditsAreUndoable();
     void problemSelectsTheElementAtFault();
     void planCommandsFromTheTree();
+    void closeAsksAboutUnsavedChanges();
 
 private:
     void openPaper();
@@ -203,6 +207,44 @@ void TestEditorPanels::planCommandsFromTheTree()
     QCOMPARE(document->planCount(), 2);
     QCOMPARE(document->plan(1).name, QStringLiteral("B"));
     QVERIFY(!document->isModified());
+}
+
+void TestEditorPanels::closeAsksAboutUnsavedChanges()
+{
+    FileController *files = mWindow->fileController();
+    files->clearRecentFiles();
+    openPaper();
+    QCOMPARE(files->recentFiles().size(), 1);
+    QVERIFY(files->recentFiles().front().endsWith(QStringLiteral("paper-fig6.planbase.xml")));
+    PlanbaseDocument *document = mWindow->documentManager()->currentDocument();
+    EditorDriver d(mWindow.get());
+    d.trigger(QStringLiteral("mirrorPlanAction"));
+    QVERIFY(document->isModified());
+    int asked = 0;
+    QMessageBox::StandardButton answer = QMessageBox::Cancel;
+    files->setUnsavedPrompt([&](PlanbaseDocument *) {
+        ++asked;
+        return answer;
+    });
+    d.trigger(QStringLiteral("closeAction"));
+    QCOMPARE(asked, 1);
+    QCOMPARE(mWindow->documentManager()->documentCount(), 1);
+    // Save writes where the file came from: here a copy, to keep the example intact.
+    const QString copy = mDir->filePath(QStringLiteral("copy.planbase.xml"));
+    QVERIFY(files->saveAs(document, copy));
+    QCOMPARE(
+        std::get<DribbleAction>(readPlanbaseFile(copy).planbase->plans[0].steps[0].actions[0]).to,
+        47);
+    d.trigger(QStringLiteral("mirrorPlanAction"));
+    answer = QMessageBox::Save;
+    d.trigger(QStringLiteral("closeAction"));
+    QCOMPARE(asked, 2);
+    QCOMPARE(mWindow->documentManager()->documentCount(), 0);
+    PlanbaseReadResult saved = readPlanbaseFile(copy);
+    QVERIFY(saved.planbase);
+    // Mirrored back by the second mirror, and saved so on close.
+    QCOMPARE(std::get<DribbleAction>(saved.planbase->plans[0].steps[0].actions[0]).to, 37);
+    QCOMPARE(files->recentFiles().front(), QFileInfo(copy).absoluteFilePath());
 }
 
 QTEST_MAIN(TestEditorPanels)

@@ -122,7 +122,7 @@ void ProblemsPanel::validate(PlanbaseDocument *document)
         item->setIcon(0, style()->standardIcon(QStyle::SP_MessageBoxWarning));
         item->setData(0, DocumentRole, QVariant::fromValue<QObject *>(document));
         item->setData(0, PathRole, elementPathToVariant(issue.path));
-        item->setToolTip(0, tr("Click to select the element at fault"));
+        item->setToolTip(0, tr("%1\n\nClick to select the element at fault.").arg(issue.message));
     }
     group->setText(
         0,
