@@ -93,7 +93,7 @@ public:
         if (!collectVars())
             return false;
         if (prune) {
-            if (!foldDependents() || !arcConsistency())
+            if (!foldDependents() || !arcConsistency() || !allDifferentPossible())
                 return false;
             if (!searchPruned(0))
                 return false;
@@ -239,6 +239,36 @@ private:
         for (std::size_t v = 0; v < n; ++v)
             mS.levels[v] = mS.vars[v].domain;
         return true;
+    }
+
+    /// All-different as a whole: a binding exists only if every role can be
+    /// matched to its own robot (Hall's theorem). A bipartite matching decides
+    /// that in polynomial time, where the search would try every permutation
+    /// before giving up on, say, twelve roles for eleven robots.
+    bool allDifferentPossible()
+    {
+        const int n = int(mS.vars.size());
+        std::array<int, World::kMaxOwnRobots> owner;
+        owner.fill(-1);
+        for (int v = 0; v < n; ++v) {
+            Mask seen = 0;
+            if (!augment(v, owner, seen))
+                return false;
+        }
+        return true;
+    }
+
+    bool augment(int v, std::array<int, World::kMaxOwnRobots> &owner, Mask &seen)
+    {
+        for (Mask d = mS.vars[v].domain & ~seen; d; d &= d - 1) {
+            const int r = std::countr_zero(d);
+            seen |= bit(r);
+            if (owner[r] < 0 || augment(owner[r], owner, seen)) {
+                owner[r] = v;
+                return true;
+            }
+        }
+        return false;
     }
 
     /// Most-constrained role first, forward checking over all-different and

@@ -24,6 +24,7 @@ private slots:
     void stepBindsNewRole();
     void worstCasePrunes();
     void pruningAgreesWithPlainSearch();
+    void moreRolesThanRobotsFailsAtOnce();
 };
 
 namespace {
@@ -275,6 +276,36 @@ void TestConsistency::pruningAgreesWithPlainSearch()
         QVERIFY(ConsistencyChecker::robotFree(w, C, 400 * 400));
     }
     QVERIFY2(consistent > 5, qPrintable(QString::number(consistent)));
+}
+
+// A hostile planbase: twelve roles that all fit anywhere, eleven robots.
+// The search alone would try 11! orders before giving up; the matching
+// check sees it at once.
+void TestConsistency::moreRolesThanRobotsFailsAtOnce()
+{
+    std::vector<Condition> conds{ballcarrier("R0", "1-80")};
+    QList<QByteArray> names;
+    for (int r = 1; r < 12; ++r)
+        names << "R" + QByteArray::number(r);
+    for (const QByteArray &n : names)
+        conds.push_back(player(n.constData(), "1-80"));
+    CompiledPlan cp;
+    const ConditionSet set = compileVariant(conds, &cp);
+    std::vector<Robot> own;
+    for (int i = 0; i < 11; ++i)
+        own.push_back(robotAt(i, -4000 + 800 * i, 0));
+    const World w = worldOf(own, {}, 0);
+    std::vector<int> robots(cp.roles.size(), -1);
+    CheckStats stats;
+    QVERIFY(!run(set, w, robots, true, &stats));
+    QCOMPARE(stats.nodes, 0u);
+    // One role fewer fits exactly, without a single dead end.
+    conds.pop_back();
+    const ConditionSet fits = compileVariant(conds, &cp);
+    robots.assign(cp.roles.size(), -1);
+    CheckStats ok;
+    QVERIFY(run(fits, w, robots, true, &ok));
+    QCOMPARE(ok.nodes, 11u);
 }
 
 QTEST_GUILESS_MAIN(TestConsistency)
