@@ -35,6 +35,10 @@ sc_add_test(tst_hostile SOURCES tst_hostile.cpp LIBS sc::engine)
 if(SC_BUILD_GUI AND TARGET sc::editor)
     sc_add_test(tst_editor_browser SOURCES tst_editor_browser.cpp LIBS sc::editor)
     sc_add_test(tst_editor_draw SOURCES tst_editor_draw.cpp editordriver.h LIBS sc::editor)
+    # The same drawing on a HiDPI screen: tools work in logical pixels.
+    add_test(NAME tst_editor_draw_hidpi COMMAND tst_editor_draw)
+    set_tests_properties(tst_editor_draw_hidpi PROPERTIES
+        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_SCALE_FACTOR=2" TIMEOUT 300)
     sc_add_test(tst_editor_panels SOURCES tst_editor_panels.cpp editordriver.h LIBS sc::editor)
     sc_add_test(tst_editor_snapshot SOURCES tst_editor_snapshot.cpp editordriver.h LIBS sc::editor)
     sc_add_test(tst_editor_recovery SOURCES tst_editor_recovery.cpp editordriver.h LIBS sc::editor)

@@ -4,6 +4,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QIcon>
 #include <QTimer>
 
 int main(int argc, char *argv[])
@@ -14,6 +15,8 @@ int main(int argc, char *argv[])
     QApplication::setOrganizationName(QStringLiteral("strategist-coach"));
     QApplication::setApplicationVersion(QStringLiteral(SC_VERSION));
     QApplication::setDesktopFileName(QStringLiteral("strategist"));
+    // Installed with the .desktop file into the hicolor theme.
+    QApplication::setWindowIcon(QIcon::fromTheme(QStringLiteral("strategist")));
 
     QCommandLineParser parser;
     parser.setApplicationDescription(
