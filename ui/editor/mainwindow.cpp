@@ -107,6 +107,14 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
     mToolStatus->setObjectName(QStringLiteral("toolStatus"));
     statusBar()->addWidget(mToolStatus, 1);
     connect(mBoard, &BoardController::statusTextChanged, mToolStatus, &QLabel::setText);
+    auto *regionStatus = new QLabel;
+    regionStatus->setObjectName(QStringLiteral("regionStatus"));
+    regionStatus->setMinimumWidth(90);
+    statusBar()->addPermanentWidget(regionStatus);
+    connect(mCanvas, &FieldCanvas::fieldHovered, regionStatus,
+            [regionStatus](const Vec2 &, int region) {
+                regionStatus->setText(region ? tr("Region %1").arg(region) : QString());
+            });
     if (mBoard->tool())
         mToolStatus->setText(mBoard->tool()->statusText());
     connect(mFiles, &FileController::message, this,

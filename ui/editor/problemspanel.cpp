@@ -43,6 +43,13 @@ ProblemsPanel::ProblemsPanel(DocumentManager *manager, QWidget *parent)
     connect(this, &QTreeWidget::itemClicked, this, &ProblemsPanel::activate);
 }
 
+void ProblemsPanel::resizeEvent(QResizeEvent *event)
+{
+    QTreeWidget::resizeEvent(event);
+    // Wrapped rows take their height from the width: lay them out again.
+    scheduleDelayedItemsLayout();
+}
+
 void ProblemsPanel::addLoadDiagnostics(const QString &fileName, const Diagnostics &diagnostics)
 {
     if (!mLoadRoot) {

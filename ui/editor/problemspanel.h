@@ -29,6 +29,9 @@ public:
 signals:
     void problemCountChanged(int count);
 
+protected:
+    void resizeEvent(QResizeEvent *event) override;
+
 private:
     void watch(PlanbaseDocument *document);
     void forget(PlanbaseDocument *document);

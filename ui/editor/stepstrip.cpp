@@ -10,6 +10,7 @@
 #include <QAbstractItemModel>
 #include <QHBoxLayout>
 #include <QListWidget>
+#include <QTimer>
 #include <QToolButton>
 #include <QUndoStack>
 #include <QVBoxLayout>
@@ -22,8 +23,11 @@ const QSize kThumbnail(150, 100);
 
 StepStrip::StepStrip(DocumentManager *manager, QWidget *parent)
     : QWidget(parent), mManager(manager), mList(new QListWidget), mAdd(new QToolButton),
-      mRemove(new QToolButton)
+      mRemove(new QToolButton), mRebuildTimer(new QTimer(this))
 {
+    mRebuildTimer->setSingleShot(true);
+    mRebuildTimer->setInterval(100);
+    connect(mRebuildTimer, &QTimer::timeout, this, &StepStrip::rebuild);
     setObjectName(QStringLiteral("stepStrip"));
     mList->setObjectName(QStringLiteral("stepList"));
     mList->setViewMode(QListView::IconMode);
@@ -82,11 +86,14 @@ void StepStrip::followCurrent()
 {
     PlanbaseDocument *document = mManager->currentDocument();
     if (document != mDocument) {
-        if (mDocument)
+        if (mDocument) {
             disconnect(mDocument, nullptr, this, nullptr);
+            disconnect(mDocument, nullptr, mRebuildTimer, nullptr);
+        }
         mDocument = document;
         if (mDocument)
-            connect(mDocument, &PlanbaseDocument::changed, this, &StepStrip::rebuild);
+            connect(mDocument, &PlanbaseDocument::changed, mRebuildTimer,
+                    qOverload<>(&QTimer::start));
     }
     mPlan = mManager->currentPath().plan;
     rebuild();
@@ -94,6 +101,7 @@ void StepStrip::followCurrent()
 
 void StepStrip::rebuild()
 {
+    mRebuildTimer->stop();
     mSyncing = true;
     mList->clear();
     const bool havePlan = mDocument && mPlan >= 0 && mPlan < mDocument->planCount();

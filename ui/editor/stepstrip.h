@@ -9,6 +9,7 @@
 #include <functional>
 
 class QListWidget;
+class QTimer;
 class QToolButton;
 
 namespace sc {
@@ -48,6 +49,7 @@ private:
     QToolButton *mAdd;
     QToolButton *mRemove;
     ThumbnailRenderer mRenderer;
+    QTimer *mRebuildTimer; ///< coalesces the edits of a drag into one redraw
     bool mSyncing = false;
 };
 
