@@ -97,7 +97,7 @@ void paintBoard(ShapeBatch &batch, const FieldScene &scene, const ViewTransform 
     for (const double side : {-1.0, 1.0}) {
         const double x0 = side * hl;
         const double x1 = side * (hl + gd);
-        batch.rect(QRectF(at(view, x0, gw), at(view, x1, -gw)), chalk(0.12));
+        batch.fill(QRectF(at(view, x0, gw), at(view, x1, -gw)), chalk(0.12));
         outline(batch, view, std::min(x0, x1), -gw, std::max(x0, x1), gw, post, chalk(0.95), {},
                 side > 0, side < 0);
     }

@@ -11,6 +11,7 @@
 #include "ui/render/shaders.h"
 #include "ui/render/shapebatch.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -44,8 +45,8 @@ class FieldRenderer::Private
 public:
     GlFunctions gl;
     bool initialized = false;
-    GlProgram boardProgram, rectProgram, shapeProgram, glyphProgram;
-    GLuint shapeVao = 0, glyphVao = 0, emptyVao = 0;
+    GlProgram programs[ShapeBatch::kProgramCount]; ///< by ShapeBatch::Program
+    GLuint shapeVao = 0, glyphVao = 0;
     GLuint atlasTexture = 0;
     GpuBatch underlayGpu, boardGpu, dynamicGpu;
     GlyphAtlas atlas;
@@ -64,15 +65,28 @@ public:
 
 bool FieldRenderer::Private::createObjects(QString *error)
 {
-    if (!boardProgram.build(gl, shaders::kBoardVertex, shaders::kBoardFragment, error) ||
-        !rectProgram.build(gl, shaders::kRectVertex, shaders::kRectFragment, error) ||
-        !shapeProgram.build(gl, shaders::kShapeVertex, shaders::kShapeFragment, error) ||
-        !glyphProgram.build(gl, shaders::kGlyphVertex, shaders::kGlyphFragment, error))
-        return false;
+    using P = ShapeBatch::Program;
+    const struct
+    {
+        P program;
+        const char *vertex;
+        const char *fragment;
+        const char *defines = nullptr;
+    } sources[] = {
+        {P::Fills, shaders::kFillVertex, shaders::kFillFragment},
+        {P::Rects, shaders::kRectVertex, shaders::kRectFragment},
+        {P::Segments, shaders::kSegmentVertex, shaders::kSegmentFragment},
+        {P::Waves, shaders::kSegmentVertex, shaders::kSegmentFragment, shaders::kWaveDefine},
+        {P::Circles, shaders::kCircleVertex, shaders::kCircleFragment},
+        {P::Triangles, shaders::kTriangleVertex, shaders::kTriangleFragment},
+        {P::Glyphs, shaders::kGlyphVertex, shaders::kGlyphFragment},
+    };
+    for (const auto &s : sources)
+        if (!programs[int(s.program)].build(gl, s.vertex, s.fragment, error, s.defines))
+            return false;
 
     gl.GenVertexArrays(1, &shapeVao);
     gl.GenVertexArrays(1, &glyphVao);
-    gl.GenVertexArrays(1, &emptyVao);
     for (GpuBatch *b : {&underlayGpu, &boardGpu, &dynamicGpu}) {
         gl.GenBuffers(1, &b->shapes);
         gl.GenBuffers(1, &b->glyphs);
@@ -130,24 +144,28 @@ void FieldRenderer::Private::upload(const ShapeBatch &batch, GpuBatch &gpu)
 void FieldRenderer::Private::drawBackground(const FieldScene &scene, const ViewTransform &view,
                                             double dpr, int w, int h)
 {
+    // Slate, and the playing surface a shade lighter: two clears, which
+    // llvmpipe fills at memset speed where a shader pass would cost more
+    // than everything else of the frame together.
+    const auto clear = [this](const QColor &c) {
+        gl.ClearColor(c.redF(), c.greenF(), c.blueF(), 1.0f);
+        gl.Clear(GL_COLOR_BUFFER_BIT);
+    };
+    clear(style::kSlate);
     const Field &f = scene.field;
     const QPointF a = view.fieldToView(Vec2(-f.length / 2, f.width / 2)) * dpr;
     const QPointF b = view.fieldToView(Vec2(f.length / 2, -f.width / 2)) * dpr;
-    // Opaque: the background replaces whatever the framebuffer held.
-    gl.Disable(GL_BLEND);
-    gl.UseProgram(boardProgram.id());
-    gl.Uniform2f(boardProgram.uniform("uViewport"), float(w), float(h));
-    gl.Uniform4f(boardProgram.uniform("uField"), float(a.x()), float(a.y()), float(b.x()),
-                 float(b.y()));
-    const QColor slate = style::kSlate;
-    const QColor surface = style::kSlateField;
-    gl.Uniform3f(boardProgram.uniform("uSlate"), slate.redF(), slate.greenF(), slate.blueF());
-    gl.Uniform3f(boardProgram.uniform("uSurface"), surface.redF(), surface.greenF(),
-                 surface.blueF());
-    gl.BindVertexArray(emptyVao);
-    gl.DrawArrays(GL_TRIANGLES, 0, 3);
-    gl.Enable(GL_BLEND);
-    ++stats.drawCalls;
+    // Scissor boxes count from the bottom row; ours from the top.
+    const int x0 = std::clamp(int(std::lround(a.x())), 0, w);
+    const int x1 = std::clamp(int(std::lround(b.x())), 0, w);
+    const int y0 = std::clamp(int(std::lround(a.y())), 0, h);
+    const int y1 = std::clamp(int(std::lround(b.y())), 0, h);
+    if (x1 > x0 && y1 > y0) {
+        gl.Enable(GL_SCISSOR_TEST);
+        gl.Scissor(x0, h - y1, x1 - x0, y1 - y0);
+        clear(style::kSlateField);
+        gl.Disable(GL_SCISSOR_TEST);
+    }
 }
 
 void FieldRenderer::Private::pointAttributes(GLuint count, GLsizei stride, int first)
@@ -162,30 +180,26 @@ void FieldRenderer::Private::pointAttributes(GLuint count, GLsizei stride, int f
 
 void FieldRenderer::Private::draw(const ShapeBatch &batch, const GpuBatch &gpu, int w, int h)
 {
-    for (GlProgram *p : {&rectProgram, &shapeProgram, &glyphProgram}) {
-        gl.UseProgram(p->id());
-        gl.Uniform2f(p->uniform("uViewport"), float(w), float(h));
+    for (GlProgram &p : programs) {
+        gl.UseProgram(p.id());
+        gl.Uniform2f(p.uniform("uViewport"), float(w), float(h));
     }
-    gl.Uniform1i(glyphProgram.uniform("uAtlas"), 0);
+    GlProgram &glyphs = programs[int(ShapeBatch::Program::Glyphs)];
+    gl.UseProgram(glyphs.id());
+    gl.Uniform1i(glyphs.uniform("uAtlas"), 0);
     gl.ActiveTexture(GL_TEXTURE0);
     gl.BindTexture(GL_TEXTURE_2D, atlasTexture);
 
     for (const ShapeBatch::Run &run : batch.runs()) {
-        switch (run.program) {
-        case ShapeBatch::Program::Rects:
-        case ShapeBatch::Program::Shapes:
-            gl.UseProgram(run.program == ShapeBatch::Program::Rects ? rectProgram.id()
-                                                                    : shapeProgram.id());
-            gl.BindVertexArray(shapeVao);
-            gl.BindBuffer(GL_ARRAY_BUFFER, gpu.shapes);
-            pointAttributes(5, sizeof(ShapeBatch::Shape), run.first);
-            break;
-        case ShapeBatch::Program::Glyphs:
-            gl.UseProgram(glyphProgram.id());
+        gl.UseProgram(programs[int(run.program)].id());
+        if (run.program == ShapeBatch::Program::Glyphs) {
             gl.BindVertexArray(glyphVao);
             gl.BindBuffer(GL_ARRAY_BUFFER, gpu.glyphs);
             pointAttributes(3, sizeof(ShapeBatch::Glyph), run.first);
-            break;
+        } else {
+            gl.BindVertexArray(shapeVao);
+            gl.BindBuffer(GL_ARRAY_BUFFER, gpu.shapes);
+            pointAttributes(5, sizeof(ShapeBatch::Shape), run.first);
         }
         gl.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, run.count);
         ++stats.drawCalls;
@@ -272,6 +286,7 @@ void FieldRenderer::render(const FieldScene &scene, const ViewTransform &view,
     gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA); // premultiplied colours
     gl.Viewport(0, 0, w, h);
     d->drawBackground(scene, view, dpr, w, h);
+    gl.Enable(GL_BLEND);
     d->draw(underlay, d->underlayGpu, w, h);
     d->draw(d->board, d->boardGpu, w, h);
     d->draw(dynamic, d->dynamicGpu, w, h);
@@ -287,15 +302,15 @@ void FieldRenderer::releaseResources()
     if (!d->initialized)
         return;
     GlFunctions &gl = d->gl;
-    for (GLuint *vao : {&d->shapeVao, &d->glyphVao, &d->emptyVao})
+    for (GLuint *vao : {&d->shapeVao, &d->glyphVao})
         gl.DeleteVertexArrays(1, vao);
     for (GpuBatch *b : {&d->underlayGpu, &d->boardGpu, &d->dynamicGpu}) {
         gl.DeleteBuffers(1, &b->shapes);
         gl.DeleteBuffers(1, &b->glyphs);
     }
     gl.DeleteTextures(1, &d->atlasTexture);
-    for (GlProgram *p : {&d->boardProgram, &d->rectProgram, &d->shapeProgram, &d->glyphProgram})
-        p->release(gl);
+    for (GlProgram &p : d->programs)
+        p.release(gl);
     d->boardKey.reset();
     d->atlas.clear();
     d->initialized = false;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/render/glprogram.h"
 
+#include <string>
 #include <vector>
 
 namespace sc {
@@ -43,13 +44,19 @@ GLuint compile(GlFunctions &gl, GLenum type, const char *source, QString *error)
 
 } // namespace
 
-bool GlProgram::build(GlFunctions &gl, const char *vertex, const char *fragment, QString *error)
+bool GlProgram::build(GlFunctions &gl, const char *vertex, const char *fragment, QString *error,
+                      const char *defines)
 {
     mGl = &gl;
     const GLuint vs = compile(gl, GL_VERTEX_SHADER, vertex, error);
     if (!vs)
         return false;
-    const GLuint fs = compile(gl, GL_FRAGMENT_SHADER, fragment, error);
+    std::string source = fragment;
+    if (defines) {
+        const std::size_t eol = source.find('\n');
+        source.insert(eol == std::string::npos ? source.size() : eol + 1, defines);
+    }
+    const GLuint fs = compile(gl, GL_FRAGMENT_SHADER, source.c_str(), error);
     if (!fs) {
         gl.DeleteShader(vs);
         return false;

@@ -14,7 +14,10 @@ namespace sc {
 class GlProgram
 {
 public:
-    bool build(GlFunctions &gl, const char *vertex, const char *fragment, QString *error);
+    /// Compiles and links; @p defines (if any) go right after the fragment
+    /// shader's #version line.
+    bool build(GlFunctions &gl, const char *vertex, const char *fragment, QString *error,
+               const char *defines = nullptr);
     void release(GlFunctions &gl);
 
     GLuint id() const { return mId; }

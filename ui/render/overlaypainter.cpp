@@ -24,7 +24,7 @@ QColor withAlpha(QColor c, double alpha)
 void backdrop(ShapeBatch &batch, const QRectF &band, const QRectF &fieldOnScreen)
 {
     if (band.intersects(fieldOnScreen))
-        batch.rect(band, withAlpha(style::kSlate.darker(125), 0.86));
+        batch.fill(band, withAlpha(style::kSlate.darker(125), 0.86));
 }
 
 void paintTitle(ShapeBatch &batch, const FieldScene &scene, const SceneLayout &l,
@@ -63,10 +63,9 @@ void paintHeatBar(ShapeBatch &batch, const SceneHeatmap &heat, const SceneLayout
                FontWeight::Regular, Qt::AlignLeft | Qt::AlignVCenter);
     const double step = bar.width() / kHeatBarSteps;
     for (int i = 0; i < kHeatBarSteps; ++i) {
-        // Overlap by a pixel so that the cells join without seams.
-        const QRectF cell(bar.left() + i * step, bar.top(), step + (i + 1 < kHeatBarSteps ? 1 : 0),
-                          bar.height());
-        batch.rect(cell, style::heatColor((i + 0.5) / kHeatBarSteps));
+        // Fills snap to whole pixels, so neighbouring cells join without seams.
+        const QRectF cell(bar.left() + i * step, bar.top(), step, bar.height());
+        batch.fill(cell, style::heatColor((i + 0.5) / kHeatBarSteps));
     }
     batch.rect(bar, QColor(), 2, 1, withAlpha(style::kChalk, 0.7));
 }

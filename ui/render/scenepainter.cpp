@@ -37,8 +37,44 @@ void paintHeatmap(ShapeBatch &batch, const FieldScene &scene, const ViewTransfor
     for (int region = 1; region <= kRegionCount; ++region) {
         const double v = heat.values[std::size_t(region - 1)];
         const double t = span > 0 ? (v - heat.min) / span : 0.5;
-        batch.rect(regionRect(scene.field, view, region), withAlpha(style::heatColor(t), 0.75));
+        batch.fill(regionRect(scene.field, view, region), withAlpha(style::heatColor(t), 0.75));
     }
+}
+
+/// A region set as few rectangles: runs of regions in a row, and runs of
+/// rows with the same columns. Fewer instances, and no seams between cells.
+std::vector<QRectF> setRects(const Field &f, const ViewTransform &view, const RegionSet &set)
+{
+    struct Run
+    {
+        int row0, row1, col0, col1;
+    };
+    std::vector<Run> runs;
+    for (int row = 0; row < kRows; ++row) {
+        for (int col = 0; col < kColumns; ++col) {
+            if (!set.contains(row * kColumns + col + 1))
+                continue;
+            int end = col;
+            while (end + 1 < kColumns && set.contains(row * kColumns + end + 2))
+                ++end;
+            // Extend a run of the row above with the same columns.
+            auto above = std::find_if(runs.begin(), runs.end(), [&](const Run &r) {
+                return r.row1 == row - 1 && r.col0 == col && r.col1 == end;
+            });
+            if (above != runs.end())
+                above->row1 = row;
+            else
+                runs.push_back({row, row, col, end});
+            col = end;
+        }
+    }
+    std::vector<QRectF> rects;
+    for (const Run &r : runs) {
+        const QRectF a = regionRect(f, view, r.row0 * kColumns + r.col0 + 1);
+        const QRectF b = regionRect(f, view, r.row1 * kColumns + r.col1 + 1);
+        rects.push_back(a.united(b));
+    }
+    return rects;
 }
 
 /// The outline of a region set: every cell edge whose neighbour is not in the set.
@@ -71,8 +107,8 @@ void paintShades(ShapeBatch &batch, const FieldScene &scene, const ViewTransform
     batch.beginGroup(); // fills, then outlines, then labels
     for (const SceneRegionShade &shade : scene.regions) {
         const double fill = 0.2 + (shade.highlighted ? 0.14 : 0) + (shade.hovered ? 0.1 : 0);
-        for (const int region : shade.regions.toList())
-            batch.rect(regionRect(scene.field, view, region), withAlpha(shade.color, fill));
+        for (const QRectF &r : setRects(scene.field, view, shade.regions))
+            batch.fill(r, withAlpha(shade.color, fill));
     }
     for (const SceneRegionShade &shade : scene.regions) {
         const double width = m.lineWidth * (shade.highlighted ? 1.1 : 0.8);
@@ -171,7 +207,7 @@ void paintRubberBand(ShapeBatch &batch, const SceneRect &band, const ViewTransfo
                      double lineWidth)
 {
     const QRectF r = QRectF(view.fieldToView(band.a), view.fieldToView(band.b)).normalized();
-    batch.rect(r, withAlpha(style::kChalk, 0.08));
+    batch.fill(r, withAlpha(style::kChalk, 0.08));
     LineStyle ls;
     ls.dash = 5;
     ls.gap = 4;

@@ -42,8 +42,8 @@ void ShapeBatch::clear()
     mShapes.clear();
     mGlyphs.clear();
     mRuns.clear();
-    mGroupRects.clear();
-    mGroupShapes.clear();
+    for (auto &shapes : mGroupShapes)
+        shapes.clear();
     mGroupGlyphs.clear();
     mGrouping = false;
     mAtlasOverflow = false;
@@ -57,14 +57,13 @@ void ShapeBatch::beginGroup()
 void ShapeBatch::endGroup()
 {
     mGrouping = false;
-    for (const Shape &s : mGroupRects)
-        addShape(s, Program::Rects);
-    for (const Shape &s : mGroupShapes)
-        addShape(s, Program::Shapes);
+    for (int p = 0; p < kProgramCount - 1; ++p) {
+        for (const Shape &s : mGroupShapes[p])
+            addShape(s, Program(p));
+        mGroupShapes[p].clear();
+    }
     for (const Glyph &g : mGroupGlyphs)
         addGlyph(g);
-    mGroupRects.clear();
-    mGroupShapes.clear();
     mGroupGlyphs.clear();
 }
 
@@ -79,7 +78,7 @@ void ShapeBatch::extendRun(Program program, int index)
 void ShapeBatch::addShape(const Shape &shape, Program program)
 {
     if (mGrouping) {
-        (program == Program::Rects ? mGroupRects : mGroupShapes).push_back(shape);
+        mGroupShapes[int(program)].push_back(shape);
         return;
     }
     mShapes.push_back(shape);
@@ -120,7 +119,8 @@ void ShapeBatch::segment(const QPointF &p0, const QPointF &p1, double width, con
     s.c[2] = float(style.grain);
     s.c[3] = d(style.waveLength);
     premultiplied(c, s.fill);
-    addShape(s);
+    addShape(s,
+             style.waveAmplitude > 0 && style.waveLength > 0 ? Program::Waves : Program::Segments);
 }
 
 void ShapeBatch::disc(const QPointF &center, double radius, const QColor &fill, double strokeWidth,
@@ -133,7 +133,7 @@ void ShapeBatch::disc(const QPointF &center, double radius, const QColor &fill, 
     s.c[1] = d(strokeWidth);
     premultiplied(fill, s.fill);
     premultiplied(stroke, s.stroke);
-    addShape(s);
+    addShape(s, Program::Circles);
 }
 
 void ShapeBatch::ring(const QPointF &center, double radius, double width, const QColor &color,
@@ -147,7 +147,21 @@ void ShapeBatch::ring(const QPointF &center, double radius, double width, const 
     s.b[0] = d(dash);
     s.b[1] = d(gap);
     premultiplied(color, s.fill);
-    addShape(s);
+    addShape(s, Program::Circles);
+}
+
+void ShapeBatch::fill(const QRectF &rect, const QColor &color)
+{
+    const QRectF r = rect.normalized();
+    Shape s = emptyShape(Kind::Rect);
+    s.a[0] = std::round(d(r.left()));
+    s.a[1] = std::round(d(r.top()));
+    s.a[2] = std::round(d(r.right()));
+    s.a[3] = std::round(d(r.bottom()));
+    if (s.a[2] <= s.a[0] || s.a[3] <= s.a[1])
+        return;
+    premultiplied(color, s.fill);
+    addShape(s, Program::Fills);
 }
 
 void ShapeBatch::rect(const QRectF &rect, const QColor &fill, double cornerRadius,
@@ -177,7 +191,7 @@ void ShapeBatch::triangle(const QPointF &p0, const QPointF &p1, const QPointF &p
     s.b[0] = d(p2.x());
     s.b[1] = d(p2.y());
     premultiplied(fill, s.fill);
-    addShape(s);
+    addShape(s, Program::Triangles);
 }
 
 int ShapeBatch::devicePixelSize(double pixelSize) const

@@ -54,16 +54,20 @@ public:
         float uv[4];   ///< atlas texels: x0, y0, x1, y1
         float color[4];
     };
-    /// Rectangles have a program of their own: they cover the large areas
-    /// (region shades, heatmap cells), and llvmpipe runs every branch of a
-    /// shader, so the shapes program's segment, circle and triangle code
-    /// would cost on every pixel of them.
+    /// One program per kind of shape: llvmpipe runs every branch of a
+    /// shader, so one program for all kinds would make every pixel pay for
+    /// all of them.
     enum class Program
     {
+        Fills,
         Rects,
-        Shapes,
+        Segments,
+        Waves,
+        Circles,
+        Triangles,
         Glyphs
     };
+    static constexpr int kProgramCount = 7;
     /// Consecutive instances of one program: one draw call.
     struct Run
     {
@@ -77,10 +81,11 @@ public:
     void clear();
     double devicePixelRatio() const { return mDpr; }
 
-    /// Within a group, what is added is drawn by program: all rectangles,
-    /// then all other shapes, then all text, each in the order added. A
-    /// layer of many small things (robots and their labels) then costs
-    /// three draw calls instead of two per robot. Groups do not nest.
+    /// Within a group, what is added is drawn by program: fills and
+    /// rectangles, then segments, circles, triangles and last all text,
+    /// each in the order added. A layer of many small things (robots and their labels)
+    /// then costs a few draw calls instead of two per robot. Groups do not
+    /// nest.
     void beginGroup();
     void endGroup();
 
@@ -91,6 +96,11 @@ public:
     /// A ring between radius - width and radius, optionally dashed.
     void ring(const QPointF &center, double radius, double width, const QColor &color,
               double dash = 0, double gap = 0);
+    /// A flat fill of an axis-aligned rectangle snapped to device pixels:
+    /// no antialiasing needed, and the cheapest thing to draw, for the big
+    /// areas (region shades, heatmap cells, band backdrops).
+    void fill(const QRectF &rect, const QColor &color);
+    /// A rectangle with rounded corners and an inner stroke, antialiased.
     void rect(const QRectF &rect, const QColor &fill, double cornerRadius = 0,
               double strokeWidth = 0, const QColor &stroke = {});
     void triangle(const QPointF &p0, const QPointF &p1, const QPointF &p2, const QColor &fill);
@@ -119,7 +129,7 @@ public:
     const std::vector<Run> &runs() const { return mRuns; }
 
 private:
-    void addShape(const Shape &shape, Program program = Program::Shapes);
+    void addShape(const Shape &shape, Program program);
     void addGlyph(const Glyph &glyph);
     void extendRun(Program program, int index);
     float d(double logical) const { return float(logical * mDpr); }
@@ -131,8 +141,7 @@ private:
     std::vector<Glyph> mGlyphs;
     std::vector<Run> mRuns;
     bool mGrouping = false;
-    std::vector<Shape> mGroupRects;
-    std::vector<Shape> mGroupShapes;
+    std::vector<Shape> mGroupShapes[kProgramCount - 1]; ///< by program, glyphs apart
     std::vector<Glyph> mGroupGlyphs;
 };
 
