@@ -10,7 +10,9 @@
 #include "ui/editor/problemspanel.h"
 #include "ui/editor/stepstrip.h"
 
+#include <QComboBox>
 #include <QFileInfo>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QMimeData>
 #include <QSpinBox>
@@ -33,6 +35,7 @@ private slots:
     void stepStripReordersSteps();
     void inspectorEditsAreUndoable();
     void problemSelectsTheElementAtFault();
+    void renamingARoleRenamesItInThePlan();
     void planCommandsFromTheTree();
     void closeAsksAboutUnsavedChanges();
 
@@ -151,6 +154,37 @@ void TestEditorPanels::inspectorEditsAreUndoable()
     QCOMPARE(std::get<DribbleAction>(document->plan(0).steps[0].actions[0]).to, 37);
     QCoreApplication::processEvents();
     QCOMPARE(mWindow->inspector()->findChild<QSpinBox *>()->value(), 37);
+}
+
+void TestEditorPanels::renamingARoleRenamesItInThePlan()
+{
+    openPaper();
+    PlanbaseDocument *document = mWindow->documentManager()->currentDocument();
+    const Plan before = document->plan(1);
+    // Plan B, variant 1, the player condition of B.
+    mWindow->documentManager()->setCurrentPath(ElementPath::ofVariantCondition(1, 0, 1));
+    QCoreApplication::processEvents();
+    auto *role = mWindow->inspector()->findChild<QComboBox *>();
+    QVERIFY(role);
+    QCOMPARE(role->currentText(), QStringLiteral("B"));
+    role->lineEdit()->selectAll();
+    QTest::keyClicks(role->lineEdit(), QStringLiteral("Striker"));
+    // Nothing happens while typing ...
+    QCOMPARE(document->undoStack()->count(), 0);
+    QTest::keyClick(role->lineEdit(), Qt::Key_Return);
+    // ... and Enter renames B everywhere in plan B, as one step.
+    QCOMPARE(document->undoStack()->count(), 1);
+    const Plan &after = document->plan(1);
+    QCOMPARE(std::get<PassAction>(after.steps[0].actions[0]).to, QStringLiteral("Striker"));
+    QCOMPARE(std::get<GoalshotAction>(after.steps[1].actions[0]).role, QStringLiteral("Striker"));
+    QCOMPARE(std::get<PassLineFreeCondition>(after.variants[0].conditions[2]).to,
+             QStringLiteral("Striker"));
+    QCOMPARE(document->plan(0),
+    // Roles are plan-local: plan A's B stays B.
+    QCOMPARE(std::get<PassAction>(document->plan(0).steps[1].actions[0]).to, QStringLiteral("B"));
+    QTRY_COMPARE(mWindow->problemsPanel()->problemCount(), 0);
+    document->undoStack()->undo();
+    QCOMPARE(document->plan(1), before);
 }
 
 void TestEditorPanels::problemSelectsTheElementAtFault()

@@ -18,6 +18,8 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include <memory>
+
 namespace sc {
 
 namespace {
@@ -175,11 +177,20 @@ QWidget *Inspector::roleEditor(const QString &role, std::function<void(const QSt
     for (const QString &r : planedit::planRoles(mDocument->plan(mPath.plan)))
         combo->addItem(r);
     combo->setCurrentText(role);
-    combo->setToolTip(tr("A role of this plan, or a new name"));
-    connect(combo, &QComboBox::currentTextChanged, this, [apply](const QString &text) {
-        if (!text.trimmed().isEmpty())
-            apply(text.trimmed());
-    });
+    combo->setToolTip(tr("A role of this plan, or a new name (Enter to apply)"));
+    // Applied when chosen or when typing is done, not on every keystroke:
+    // half-typed names are not roles.
+    // Enter both finishes the edit and activates the item: apply once.
+    auto applied = std::make_shared<QString>(role);
+    auto commit = [combo, applied, apply] {
+        const QString text = combo->currentText().trimmed();
+        if (text.isEmpty() || text == *applied)
+            return;
+        *applied = text;
+        apply(text);
+    };
+    connect(combo, &QComboBox::activated, this, commit);
+    connect(combo->lineEdit(), &QLineEdit::editingFinished, this, commit);
     return combo;
 }
 
@@ -213,6 +224,8 @@ QWidget *Inspector::regionEditor(int region, std::function<void(int)> apply)
 
 void Inspector::pushCondition(const Condition &condition, int mergeKey)
 {
+    if (condition == planedit::conditionAt(mDocument->planbase(), mPath))
+        return;
     mApplying = true;
     mDocument->undoStack()->push(new SetCondition(mDocument, mPath, condition, mergeKey));
     mApplying = false;
@@ -220,6 +233,8 @@ void Inspector::pushCondition(const Condition &condition, int mergeKey)
 
 void Inspector::pushAction(const Action &action, int mergeKey)
 {
+    if (action == planedit::actionAt(mDocument->planbase(), mPath))
+        return;
     mApplying = true;
     mDocument->undoStack()->push(new SetAction(mDocument, mPath, action, mergeKey));
     mApplying = false;
@@ -238,6 +253,13 @@ void Inspector::buildConditionForm()
 {
     using T = std::decay_t<decltype(assign)>;
     mForm->addRow(tr("Role"), roleEditor(assign.role, [=, this, k = key()](const QString &role) {
+                      const auto roles = planedit::planRoles(mDocument->plan(mPath.plan));
+                      if (std::find(roles.begin(), roles.end(), role) == roles.end()) {
+                          // A new name renames the role throughout the plan.
+                          mDocument->undoStack()->push(
+                              new RenameRole(mDocument, mPath.plan, assign.role, role));
+                          return;
+                      }
                       T next = std::get<T>(planedit::conditionAt(mDocument->planbase(), mPath));
                       next.role = role;
                       pushCondition(next, k);

@@ -143,6 +143,13 @@ MoveRoles::MoveRoles(PlanbaseDocument *document, const BoardPage &page, const Pl
 {
 }
 
+RenameRole::RenameRole(PlanbaseDocument *document, int plan, const QString &from, const QString &to)
+    : EditPlan(document, plan,
+               edited(document, plan, [&](Plan &p) { planedit::renameRole(p, from, to); }),
+               tr("Rename role %1 to %2").arg(from, to))
+{
+}
+
 AddStep::AddStep(PlanbaseDocument *document, int plan, int index, const Step &step)
     : EditPlan(
           document, plan,

@@ -85,6 +85,13 @@ public:
               const std::vector<int> &conditions, int rows, int columns, int mergeKey);
 };
 
+/// A role renamed everywhere in its plan.
+class RenameRole : public EditPlan
+{
+public:
+    RenameRole(PlanbaseDocument *document, int plan, const QString &from, const QString &to);
+};
+
 class AddStep : public EditPlan
 {
 public:

@@ -270,6 +270,40 @@ const RegionSet *regionsOf(const Condition &condition)
     return nullptr;
 }
 
+void renameRole(Plan &plan, const QString &from, const QString &to)
+{
+    auto rename = [&](QString &role) {
+        if (role == from)
+            role = to;
+    };
+    auto inCondition = [&](Condition &c) {
+        std::visit(
+            [&](auto &x) {
+                if constexpr (requires { x.role; })
+                    rename(x.role);
+                if constexpr (requires { x.from; })
+                    rename(x.from), rename(x.to);
+            },
+            c);
+    };
+    auto inAction = [&](Action &a) {
+        std::visit(
+            [&](auto &x) {
+                if constexpr (requires { x.role; })
+                    rename(x.role);
+                if constexpr (requires { x.from; })
+                    rename(x.from), rename(x.to);
+            },
+            a);
+    };
+    for (Variant &v : plan.variants)
+        std::for_each(v.conditions.begin(), v.conditions.end(), inCondition);
+    for (Step &s : plan.steps) {
+        std::for_each(s.conditions.begin(), s.conditions.end(), inCondition);
+        std::for_each(s.actions.begin(), s.actions.end(), inAction);
+    }
+}
+
 void removeRoleFromPage(Plan &plan, const BoardPage &page, const QString &role)
 {
     auto names = [&role](const std::vector<QString> &roles) {

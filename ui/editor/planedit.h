@@ -72,6 +72,9 @@ const Action &actionAt(const Planbase &planbase, const ElementPath &path);
 RegionSet *regionsOf(Condition &condition);
 const RegionSet *regionsOf(const Condition &condition);
 
+/// Every mention of role @p from in the plan renamed to @p to.
+void renameRole(Plan &plan, const QString &from, const QString &to);
+
 /// Removes from a page every condition and action that names @p role.
 void removeRoleFromPage(Plan &plan, const BoardPage &page, const QString &role);
 
