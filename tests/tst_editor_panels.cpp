@@ -179,7 +179,6 @@ void TestEditorPanels::renamingARoleRenamesItInThePlan()
     QCOMPARE(std::get<GoalshotAction>(after.steps[1].actions[0]).role, QStringLiteral("Striker"));
     QCOMPARE(std::get<PassLineFreeCondition>(after.variants[0].conditions[2]).to,
              QStringLiteral("Striker"));
-    QCOMPARE(document->plan(0),
     // Roles are plan-local: plan A's B stays B.
     QCOMPARE(std::get<PassAction>(document->plan(0).steps[1].actions[0]).to, QStringLiteral("B"));
     QTRY_COMPARE(mWindow->problemsPanel()->problemCount(), 0);
