@@ -276,7 +276,8 @@ void renameRole(Plan &plan, const QString &from, const QString &to)
         if (role == from)
             role = to;
     };
-    auto inCondition = [&](Condition &c) {
+    // Conditions and actions alike: whatever names a role, by any attribute.
+    auto renameIn = [&](auto &element) {
         std::visit(
             [&](auto &x) {
                 if constexpr (requires { x.role; })
@@ -284,23 +285,13 @@ void renameRole(Plan &plan, const QString &from, const QString &to)
                 if constexpr (requires { x.from; })
                     rename(x.from), rename(x.to);
             },
-            c);
-    };
-    auto inAction = [&](Action &a) {
-        std::visit(
-            [&](auto &x) {
-                if constexpr (requires { x.role; })
-                    rename(x.role);
-                if constexpr (requires { x.from; })
-                    rename(x.from), rename(x.to);
-            },
-            a);
+            element);
     };
     for (Variant &v : plan.variants)
-        std::for_each(v.conditions.begin(), v.conditions.end(), inCondition);
+        std::for_each(v.conditions.begin(), v.conditions.end(), renameIn);
     for (Step &s : plan.steps) {
-        std::for_each(s.conditions.begin(), s.conditions.end(), inCondition);
-        std::for_each(s.actions.begin(), s.actions.end(), inAction);
+        std::for_each(s.conditions.begin(), s.conditions.end(), renameIn);
+        std::for_each(s.actions.begin(), s.actions.end(), renameIn);
     }
 }
 
