@@ -54,3 +54,7 @@ add_custom_target(update-render-snapshots
     DEPENDS tst_render_snapshot
     COMMENT "Regenerating the render snapshot goldens in tests/snapshots"
     VERBATIM)
+# coach render end to end, with no display.
+sc_add_test(tst_render_cli SOURCES tst_render_cli.cpp LIBS Qt6::Gui)
+target_compile_definitions(tst_render_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
+add_dependencies(tst_render_cli coach)

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# The coach command line: the engine without any widgets.
+# The coach command line: the engine (and, for render, the field renderer) without widgets.
 qt_add_executable(coach
     main.cpp
     command.cpp command.h
@@ -11,10 +11,11 @@ qt_add_executable(coach
     benchcommand.cpp
     learncommand.cpp
     pickcommand.cpp
+    rendercommand.cpp
     simulatecommand.cpp
     validatecommand.cpp
 )
 set_target_properties(coach PROPERTIES MACOSX_BUNDLE OFF)
 target_compile_definitions(coach PRIVATE SC_VERSION="${PROJECT_VERSION}")
-target_link_libraries(coach PRIVATE sc::engine sc::warnings)
+target_link_libraries(coach PRIVATE sc::engine sc::render sc::warnings)
 install(TARGETS coach RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -12,5 +12,6 @@ Command pickCommand();
 Command learnCommand();
 Command benchCommand();
 Command simulateCommand();
+Command renderCommand();
 
 } // namespace sc::cli

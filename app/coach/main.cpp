@@ -2,9 +2,13 @@
 // coach: the Coach engine on the command line (contract §6).
 #include "command.h"
 
+#include "ui/render/guiapplication.h"
+
 #include <QCoreApplication>
 
 #include <cstdio>
+#include <cstring>
+#include <memory>
 
 using namespace sc::cli;
 
@@ -25,7 +29,13 @@ void printOverview(QTextStream &out)
 
 int main(int argc, char *argv[])
 {
-    QCoreApplication app(argc, argv);
+    // `render` draws text, which needs a QGuiApplication: an offscreen one,
+    // so that it runs with no display whatever DISPLAY and QT_QPA_PLATFORM say.
+    std::unique_ptr<QCoreApplication> app;
+    if (argc > 1 && std::strcmp(argv[1], "render") == 0)
+        app = sc::ensureGuiApplication(argc, argv);
+    if (!app)
+        app = std::make_unique<QCoreApplication>(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("coach"));
     QCoreApplication::setApplicationVersion(QStringLiteral(SC_VERSION));
     QTextStream out(stdout);

@@ -28,7 +28,23 @@ std::unique_ptr<QGuiApplication> ensureGuiApplication(int argc, char **argv)
     args.push_back(platformName);
     args.push_back(nullptr);
     count = argc + 2;
-    return std::make_unique<QGuiApplication>(count, args.data());
+    // Without a session (a CI job, a cron job), Qt's platform setup says on
+    // stderr that XDG_RUNTIME_DIR is unset: true, harmless, and noise in a
+    // command line tool's output. Only that notice is dropped, and only
+    // while the application is made.
+    static QtMessageHandler previous = nullptr;
+    previous = qInstallMessageHandler(
+        [](QtMsgType type, const QMessageLogContext &context, const QString &message) {
+            if (message.startsWith(QLatin1String("QStandardPaths: XDG_RUNTIME_DIR")))
+                return;
+            if (previous)
+                previous(type, context, message);
+            else
+                qt_message_output(type, context, message);
+        });
+    auto app = std::make_unique<QGuiApplication>(count, args.data());
+    qInstallMessageHandler(previous);
+    return app;
 }
 
 bool hasGuiApplication()
