@@ -58,3 +58,16 @@ add_custom_target(update-render-snapshots
 sc_add_test(tst_render_cli SOURCES tst_render_cli.cpp LIBS Qt6::Gui)
 target_compile_definitions(tst_render_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
 add_dependencies(tst_render_cli coach)
+# The field canvas through its real widget: OSMesa under the offscreen
+# platform, and QOpenGLWidget on an X server where xvfb-run is found.
+if(SC_BUILD_GUI)
+    sc_add_test(tst_render_canvas SOURCES tst_render_canvas.cpp tst_render_fixtures.h
+        LIBS sc::canvas)
+    find_program(SC_XVFB_RUN xvfb-run)
+    if(SC_XVFB_RUN)
+        add_test(NAME tst_render_canvas_xcb
+            COMMAND ${SC_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:tst_render_canvas>)
+        set_tests_properties(tst_render_canvas_xcb PROPERTIES
+            ENVIRONMENT "QT_QPA_PLATFORM=xcb;SC_CANVAS_EXPECT_GL=1" TIMEOUT 300)
+    endif()
+endif()
