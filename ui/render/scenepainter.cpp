@@ -8,6 +8,7 @@
 #include "ui/render/shapebatch.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace sc::scenepainter {
@@ -110,17 +111,20 @@ void paintShades(ShapeBatch &batch, const FieldScene &scene, const ViewTransform
         for (const QRectF &r : setRects(scene.field, view, shade.regions))
             batch.fill(r, withAlpha(shade.color, fill));
     }
+    std::array<int, kRegionCount + 1> labelsIn{};
     for (const SceneRegionShade &shade : scene.regions) {
         const double width = m.lineWidth * (shade.highlighted ? 1.1 : 0.8);
         paintSetOutline(batch, scene.field, view, shade.regions, width,
                         withAlpha(shade.color, shade.highlighted ? 1.0 : 0.8), shade.dashedOutline);
         if (!shade.label.isEmpty() && !shade.regions.isEmpty()) {
+            // Labels of sets that end in the same region stack upwards.
             const int last = shade.regions.toList().back();
+            const int below = labelsIn[std::size_t(last)]++;
             const QRectF r = regionRect(scene.field, view, last);
             const double inset = std::max(2.0, m.numberSize * 0.4);
-            batch.text(r.bottomRight() - QPointF(inset, inset), shade.label, m.numberSize,
-                       withAlpha(shade.color, 0.95), FontWeight::Bold,
-                       Qt::AlignRight | Qt::AlignBottom);
+            const QPointF at = r.bottomRight() - QPointF(inset, inset + below * m.numberSize * 1.2);
+            batch.text(at, shade.label, m.numberSize, withAlpha(shade.color, 0.95),
+                       FontWeight::Bold, Qt::AlignRight | Qt::AlignBottom);
         }
     }
     batch.endGroup();
