@@ -42,7 +42,10 @@ int Executor::stepCount() const
 
 bool Executor::currentStepShoots() const
 {
-    for (const Action &a : mCoach.planbase().plans[mSelected.plan].steps[mStep - 1].actions)
+    const auto &steps = mCoach.planbase().plans[mSelected.plan].steps;
+    if (mStep < 1 || mStep > int(steps.size()))
+        return false; // only an invalid plan has no steps
+    for (const Action &a : steps[mStep - 1].actions)
         if (actionKind(a) == ActionKind::Goalshot)
             return true;
     return false;
