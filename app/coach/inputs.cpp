@@ -34,7 +34,7 @@ std::optional<Situation> loadSituation(const QString &path, Io &io)
     SituationReadResult result = readSituationFile(path);
     printDiagnostics(result.diagnostics, io);
     if (result.situation && World::tooManyOwnRobots(*result.situation)) {
-        io.err << path << ":0:0: error: the Coach handles at most " << World::kMaxOwnRobots
+        io.err << path << ":1:1: error: the Coach handles at most " << World::kMaxOwnRobots
                << " own robots; this situation has " << result.situation->own.size() << '\n';
         return std::nullopt;
     }
