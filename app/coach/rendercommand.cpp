@@ -15,6 +15,7 @@ namespace {
 
 constexpr QSize kDefaultSize(1280, 800);
 constexpr int kMaxSide = 8192;
+constexpr int kPngQuality = 80;
 
 std::optional<QSize> parseSize(const QString &text)
 {
@@ -53,7 +54,9 @@ int writePng(const QImage &image, const QString &path, Io &io)
         io.err << "coach render: cannot write " << path << ": " << file.errorString() << '\n';
         return InvalidInput;
     }
-    if (!image.save(&file, "PNG") || !file.commit()) {
+    // Quality 80 is zlib level 1 in Qt's PNG writer: some 20 ms less per
+    // run for files about an eighth larger.
+    if (!image.save(&file, "PNG", kPngQuality) || !file.commit()) {
         io.err << "coach render: cannot write " << path << ": " << file.errorString() << '\n';
         return InvalidInput;
     }
@@ -162,6 +165,13 @@ int run(const Command &self, const QStringList &args, Io &io)
                    << "; drawing its robots without a binding\n";
     }
 
+    // One frame, drawn once: llvmpipe's time goes into compiling the
+    // shaders, not into running them. Without LLVM's optimisation passes a
+    // first run on a machine (no Mesa shader cache yet) is 0.1-0.17 s
+    // shorter, for the same pixels. Not for the playbook, which draws
+    // hundreds of frames; a GALLIVM_PERF of the user's own wins.
+    if (!qEnvironmentVariableIsSet("GALLIVM_PERF"))
+        qputenv("GALLIVM_PERF", "nopt");
     QString error;
     const QImage image =
         renderPlanImage(*planbase, planIndex, stepNumber, world ? &*world : nullptr, imageSize,
