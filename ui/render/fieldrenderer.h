@@ -21,8 +21,9 @@ namespace sc {
 /// needed), text comes from the bundled font through a glyph atlas. The
 /// board under the scene (field markings, grid, region numbers) is built
 /// once into an instance buffer of its own and kept until the field, the
-/// toggles or the view change; a frame is one opaque background pass plus
-/// a few instanced draw calls, about one per kind of shape and layer.
+/// toggles or the view change; a frame is two clears (slate, playing
+/// surface) and about a dozen instanced draw calls, one per kind of shape
+/// and layer.
 class FieldRenderer
 {
 public:

@@ -46,7 +46,8 @@ public:
         float b[4]; ///< segment half width,dash,gap,phase | circle dash,gap | rect corner | tri p2
         float fill[4];   ///< premultiplied RGBA
         float stroke[4]; ///< premultiplied RGBA
-        float c[4];      ///< kind, stroke width (segment: wave amplitude), grain, wave length
+        float c[4];      ///< kind (informative: the program decides), stroke width
+                         ///< (segment: wave amplitude), grain, wave length
     };
     struct Glyph
     {
