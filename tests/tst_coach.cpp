@@ -40,7 +40,9 @@ std::pair<double, double> probabilities(const Coach &coach)
 {
     const World w = coach.prepare(fig5Situation());
     const auto assessed = coach.assess(coach.applicable(w));
-    Q_ASSERT(assessed.size() == 2);
+    // Q_ASSERT vanishes in Release: a missing plan must fail the comparisons, not crash.
+    if (assessed.size() != 2)
+        return {-1, -1};
     return {assessed[0].probability, assessed[1].probability};
 }
 
