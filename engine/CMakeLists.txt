@@ -19,6 +19,7 @@ add_library(sc_engine STATIC
     opponentprofile.cpp opponentprofile.h
     outcome.cpp outcome.h
     planbase.cpp planbase.h
+    plantimeline.cpp plantimeline.h
     planbasereader.cpp planbasereader.h
     planbasevalidator.cpp planbasevalidator.h
     planbasewriter.cpp planbasewriter.h

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/simulator.h"
 
+#include "engine/plantimeline.h"
+
 #include <algorithm>
 
 namespace sc {
@@ -33,145 +35,155 @@ Simulator::Simulator(Coach &coach, const Situation &situation, OpponentProfile o
     : mCoach(coach), mWorld(coach.prepare(situation)), mOpponent(std::move(opponent))
 {
     mApplicable = mCoach.applicable(mWorld);
-    for (int i = 0; i < int(mApplicable.size()); ++i) {
-        double p = 1;
-        walk(i, nullptr, &p);
-        mTrueProbability.push_back(p);
+    for (const ApplicablePlan &a : mApplicable) {
+        // Where every action plays, from the one model of the plan over time.
+        const Binding binding = mCoach.bindingOf(a, mWorld);
+        const PlanTimeline timeline(mCoach.planbase().plans[a.plan], mWorld.field, a.variant,
+                                    &situation, &binding);
+        std::vector<Play> plays;
+        for (const PlanTimeline::ActionSpan &span : timeline.actions())
+            plays.push_back({span.step, span.action + 1, span.kind,
+                             mOpponent.successFor(span.kind, span.targetRegion)});
+        mPlays.push_back(std::move(plays));
+        mTrueProbability.push_back(planSuccessProbability(timeline, mOpponent));
     }
 }
 
-Outcome Simulator::walk(int i, Rng *rng, double *probability) const
+double planSuccessProbability(const PlanTimeline &timeline, const OpponentProfile &opponent)
 {
-    const ApplicablePlan &a = mApplicable[i];
-    const Plan &plan = mCoach.planbase().plans[a.plan];
-    const CompiledPlan &cp = mCoach.compiled(a.plan);
-    // Every role's position region: its robot's, or for a role that only a
-    // later step binds, the first region the coach drew for it.
-    std::vector<int> where(cp.roles.size(), 0);
-    for (int r = 0; r < int(cp.roles.size()); ++r)
-        if (a.robotOfRole[r] >= 0)
-            where[r] = mWorld.ownRegions[a.robotOfRole[r]];
-    for (const Step &s : plan.steps)
-        for (const Condition &c : s.conditions)
-            if (const auto *p = std::get_if<PlayerCondition>(&c);
-                p && !where[cp.roleIndex(p->role)])
-                where[cp.roleIndex(p->role)] = p->regions.first();
-    for (int r = 0; r < int(where.size()); ++r)
-        if (!where[r])
-            where[r] = mWorld.ballCarrierRegion();
+    double p = 1;
+    for (const PlanTimeline::ActionSpan &span : timeline.actions())
+        p *= opponent.successFor(span.kind, span.targetRegion);
+    return p;
+}
 
-    for (int s = 0; s < int(plan.steps.size()); ++s) {
-        const auto &actions = plan.steps[s].actions;
-        for (int j = 0; j < int(actions.size()); ++j) {
-            const Action &act = actions[j];
-            const ActionKind kind = actionKind(act);
-            const int actor = cp.roleIndex(actingRole(act));
-            int target = 0;
-            int moves = -1; // the role whose position changes on success
-            switch (kind) {
-            case ActionKind::Dribble:
-            case ActionKind::Move:
-                target = actionTargetRegion(act);
-                moves = actor;
-                break;
-            case ActionKind::Pass:
-                target = where[cp.roleIndex(std::get<PassAction>(act).to)];
-                break;
-            case ActionKind::Goalshot:
-                target = where[actor];
-                break;
-            }
-            const double p = kind == ActionKind::Move ? 1.0 : mOpponent.successFor(kind, target);
-            if (probability)
-                *probability *= p;
-            if (rng && kind != ActionKind::Move && !(rng->uniform() < p))
-                return Outcome::failed(s + 1, j + 1);
-            if (moves >= 0)
-                where[moves] = target;
-        }
+std::vector<double> SimulationReport::curve(int parts) const
+{
+    const qint64 n = qint64(outcomes.size());
+    parts = int(std::min<qint64>(parts, n));
+    std::vector<double> rates;
+    for (int w = 0; w < parts; ++w) {
+        const qint64 begin = n * w / parts;
+        const qint64 end = n * (w + 1) / parts;
+        int successes = 0;
+        for (qint64 e = begin; e < end; ++e)
+            successes += outcomes[std::size_t(e)];
+        rates.push_back(end > begin ? double(successes) / double(end - begin) : 0);
     }
-    return Outcome::success();
+    return rates;
 }
 
 Outcome Simulator::play(int i, Rng &rng) const
 {
-    return walk(i, &rng, nullptr);
+    for (const Play &play : mPlays[i])
+        if (play.kind != ActionKind::Move && !(rng.uniform() < play.probability))
+            return Outcome::failed(play.step, play.action);
+    return Outcome::success();
 }
 
-SimulationReport Simulator::run(SimulationPolicy policy, int episodes, std::uint64_t seed)
+namespace {
+
+/// The multiplicative-weights baseline (contract §7): draw in proportion
+/// to the weights.
+int drawByWeight(const std::vector<double> &weights, Rng &rng)
+{
+    double total = 0;
+    for (double w : weights)
+        total += w;
+    double u = rng.uniform() * total;
+    for (int i = 0; i < int(weights.size()); ++i) {
+        if (u < weights[std::size_t(i)])
+            return i;
+        u -= weights[std::size_t(i)];
+    }
+    return int(weights.size()) - 1;
+}
+
+void updateWeight(std::vector<double> &weights, int chosen, bool success)
+{
+    constexpr double kEta = 0.3;
+    weights[std::size_t(chosen)] *= success ? 1 + kEta : 1 - kEta;
+    // Only ratios matter: rescale before the weights under- or overflow.
+    const double top = *std::max_element(weights.begin(), weights.end());
+    if (top < 1e-100 || top > 1e100)
+        for (double &w : weights)
+            w /= top;
+}
+
+} // namespace
+
+int Simulator::choose(SimulationPolicy policy, Rng &rng, const std::vector<double> &weights,
+                      std::vector<PlanAssessment> &assessed) const
+{
+    const int n = int(mApplicable.size());
+    switch (policy) {
+    case SimulationPolicy::Coach:
+        mCoach.assess(mApplicable, assessed);
+        return Coach::draw(assessed, rng);
+    case SimulationPolicy::Uniform:
+        return std::min(n - 1, int(rng.uniform() * n));
+    case SimulationPolicy::Weights:
+        return drawByWeight(weights, rng);
+    case SimulationPolicy::Oracle:
+        break;
+    }
+    return int(std::max_element(mTrueProbability.begin(), mTrueProbability.end()) -
+               mTrueProbability.begin());
+}
+
+SimulationReport Simulator::run(SimulationPolicy policy, int episodes, std::uint64_t seed,
+                                const SimulationProgress &progress, int progressEvery)
 {
     SimulationReport report;
     report.policy = policy;
-    report.episodes = episodes;
     const int n = int(mApplicable.size());
     for (int i = 0; i < n; ++i)
         report.plans.push_back({mApplicable[i].plan, mTrueProbability[i], 0, 0});
     if (n > 0)
         report.oracleRate = *std::max_element(mTrueProbability.begin(), mTrueProbability.end());
     constexpr int kWindows = 5;
-    std::vector<int> windowSuccesses(kWindows, 0), windowEpisodes(kWindows, 0);
     if (n == 0 || episodes <= 0) {
+        report.episodes = std::max(episodes, 0);
         report.windows.assign(kWindows, 0);
         return report;
     }
 
     Rng rng(seed);
-    std::vector<double> weights(n, 1.0);
-    constexpr double kEta = 0.3;
-    const int best = int(std::max_element(mTrueProbability.begin(), mTrueProbability.end()) -
-                         mTrueProbability.begin());
+    std::vector<double> weights(std::size_t(n), 1.0);
     std::vector<PlanAssessment> assessed;
+    report.outcomes.reserve(std::size_t(episodes));
     for (int e = 0; e < episodes; ++e) {
-        int chosen = 0;
-        switch (policy) {
-        case SimulationPolicy::Coach:
-            mCoach.assess(mApplicable, assessed);
-            chosen = Coach::draw(assessed, rng);
-            break;
-        case SimulationPolicy::Uniform:
-            chosen = std::min(n - 1, int(rng.uniform() * n));
-            break;
-        case SimulationPolicy::Weights: {
-            double total = 0;
-            for (double w : weights)
-                total += w;
-            double u = rng.uniform() * total;
-            chosen = n - 1;
-            for (int i = 0; i < n; ++i) {
-                if (u < weights[i]) {
-                    chosen = i;
-                    break;
-                }
-                u -= weights[i];
-            }
+        if (progress && progressEvery > 0 && e % progressEvery == 0 && e > 0 && !progress(e)) {
+            report.cancelled = true;
             break;
         }
-        case SimulationPolicy::Oracle:
-            chosen = best;
-            break;
-        }
+        const int chosen = choose(policy, rng, weights, assessed);
         const Outcome outcome = play(chosen, rng);
         const bool success = outcome.isSuccess();
         if (policy == SimulationPolicy::Coach)
-            mCoach.learn(mApplicable[chosen].plan, outcome);
-        if (policy == SimulationPolicy::Weights) {
-            weights[chosen] *= success ? 1 + kEta : 1 - kEta;
-            // Only ratios matter: rescale before the weights under- or overflow.
-            const double top = *std::max_element(weights.begin(), weights.end());
-            if (top < 1e-100 || top > 1e100)
-                for (double &w : weights)
-                    w /= top;
-        }
+            mCoach.learn(mApplicable[std::size_t(chosen)].plan, outcome);
+        if (policy == SimulationPolicy::Weights)
+            updateWeight(weights, chosen, success);
         report.successes += success;
-        ++report.plans[chosen].chosen;
-        report.plans[chosen].successes += success;
+        ++report.plans[std::size_t(chosen)].chosen;
+        report.plans[std::size_t(chosen)].successes += success;
+        report.outcomes.push_back(success);
+    }
+    report.episodes = int(report.outcomes.size());
+    // The five windows of contract §7 are over the episodes asked for.
+    std::vector<int> windowSuccesses(kWindows, 0), windowEpisodes(kWindows, 0);
+    for (int e = 0; e < report.episodes; ++e) {
         const int w = int(qint64(e) * kWindows / episodes);
-        ++windowEpisodes[w];
-        windowSuccesses[w] += success;
+        ++windowEpisodes[std::size_t(w)];
+        windowSuccesses[std::size_t(w)] += report.outcomes[std::size_t(e)];
     }
     for (int w = 0; w < kWindows; ++w)
-        report.windows.push_back(windowEpisodes[w] ? double(windowSuccesses[w]) / windowEpisodes[w]
-                                                   : 0);
+        report.windows.push_back(windowEpisodes[std::size_t(w)]
+                                     ? double(windowSuccesses[std::size_t(w)]) /
+                                           windowEpisodes[std::size_t(w)]
+                                     : 0);
+    if (progress && !report.cancelled)
+        progress(report.episodes);
     return report;
 }
 

@@ -3,9 +3,12 @@
 
 #include "engine/coach.h"
 #include "engine/opponentprofile.h"
+#include "engine/plantimeline.h"
 
 #include <QString>
 
+#include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -38,8 +41,23 @@ struct SimulationReport
         int successes = 0;
     };
     std::vector<PlanStats> plans; ///< the applicable plans, in planbase order
+    /// One entry per episode played: 1 success, 0 failure.
+    std::vector<std::uint8_t> outcomes;
+    bool cancelled = false; ///< the run stopped early; episodes counts those played
     double successRate() const { return episodes ? double(successes) / episodes : 0; }
+    /// Success rates over @p parts consecutive, equal parts of the episodes
+    /// played (fewer parts when there are fewer episodes).
+    std::vector<double> curve(int parts) const;
 };
+
+/// The chance that every action of a plan succeeds against @p opponent
+/// (contract §7): the product over the actions, in the order the timeline
+/// plays them, of the opponent's success for the action's target region.
+double planSuccessProbability(const PlanTimeline &timeline, const OpponentProfile &opponent);
+
+/// Reports progress during Simulator::run; returns false to stop the run.
+/// Called from the thread that runs the simulation.
+using SimulationProgress = std::function<bool(int episodesDone)>;
 
 /// Plays episodes of the plans applicable in one situation against a
 /// simulated opponent (contract §7): every action succeeds independently
@@ -58,17 +76,29 @@ public:
 
     /// One episode of applicable plan @p i: its outcome.
     Outcome play(int i, Rng &rng) const;
-    SimulationReport run(SimulationPolicy policy, int episodes, std::uint64_t seed);
+    /// Plays @p episodes episodes. @p progress, if given, is called every
+    /// @p progressEvery episodes and may stop the run.
+    SimulationReport run(SimulationPolicy policy, int episodes, std::uint64_t seed,
+                         const SimulationProgress &progress = {}, int progressEvery = 1000);
 
 private:
-    /// Walks the plan's actions; with @p rng draws each one, without it
-    /// multiplies the probabilities (assuming every action succeeds).
-    Outcome walk(int i, Rng *rng, double *probability) const;
+    int choose(SimulationPolicy policy, Rng &rng, const std::vector<double> &weights,
+               std::vector<PlanAssessment> &assessed) const;
+
+    /// One action of an applicable plan as the simulated opponent sees it.
+    struct Play
+    {
+        int step = 0;   ///< 1-based
+        int action = 0; ///< 1-based within the step
+        ActionKind kind = ActionKind::Move;
+        double probability = 1;
+    };
 
     Coach &mCoach;
     World mWorld;
     OpponentProfile mOpponent;
     std::vector<ApplicablePlan> mApplicable;
+    std::vector<std::vector<Play>> mPlays; ///< per applicable plan, in order of play
     std::vector<double> mTrueProbability;
 };
 

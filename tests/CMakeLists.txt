@@ -17,6 +17,7 @@ sc_add_test(tst_consistency SOURCES tst_consistency.cpp testplans.h LIBS sc::eng
 sc_add_test(tst_coach SOURCES tst_coach.cpp testplans.h LIBS sc::engine)
 sc_add_test(tst_executor SOURCES tst_executor.cpp testplans.h LIBS sc::engine)
 sc_add_test(tst_simulator SOURCES tst_simulator.cpp testplans.h LIBS sc::engine)
+sc_add_test(tst_plantimeline SOURCES tst_plantimeline.cpp tst_render_fixtures.h LIBS sc::engine)
 
 # Synthetic planbases for benchmarks (scripts/bench.sh) and tests.
 qt_add_executable(sc-planbasegen bench/planbasegen.cpp)

@@ -5,7 +5,7 @@
 #include "tests/tst_render_fixtures.h"
 #include "ui/render/bundledfont.h"
 #include "ui/render/offscreenrenderer.h"
-#include "ui/render/planboard.h"
+#include "engine/plantimeline.h"
 #include "ui/render/planscene.h"
 #include "ui/render/renderjobs.h"
 #include "ui/render/renderstyle.h"
@@ -53,7 +53,6 @@ private slots:
     void zoomKeepsAnchor();
     void fitShowsWholeField();
     void bundledFontIsUsed();
-    void boardAtStep();
     void planSceneWholePlan();
     void planSceneStep();
     void planSceneWithSituation();
@@ -118,34 +117,6 @@ void TestRender::bundledFontIsUsed()
     // bundled file, whatever fonts the machine has.
     QCOMPARE(qRound(font.textWidth(u"1234567890", 100) * 10), 6362);
     QCOMPARE(BundledFont::familyName(), QStringLiteral("DejaVu Sans"));
-}
-
-void TestRender::boardAtStep()
-{
-    const Plan plan = renderfixtures::wingPass();
-    const Field f;
-    const PlanBoard board(plan, f);
-    QCOMPARE(board.roles(), (std::vector<QString>{QStringLiteral("A"), QStringLiteral("B")}));
-    // Step 1: A at the centre of the bounding cell of 23 24 33 (columns 2-3,
-    // rows 2-3), B of 36 37 46 47.
-    const PlanBoard::State s1 = board.before(1);
-    QCOMPARE(s1.ballCarrier, QStringLiteral("A"));
-    QVERIFY((*s1.roles[0].position - Vec2(-1800, 750)).norm() < 1e-9);
-    QVERIFY((*s1.roles[1].position - Vec2(900, 0)).norm() < 1e-9);
-    // After step 1 A dribbled to 34 and B moved to 47.
-    const PlanBoard::State s2 = board.before(2);
-    QVERIFY((*s2.roles[0].position - f.regionCenter(34)).norm() < 1e-9);
-    QVERIFY((*s2.roles[1].position - f.regionCenter(47)).norm() < 1e-9);
-    QCOMPARE(s2.ballCarrier, QStringLiteral("A"));
-    // After step 2 the pass gave B the ball.
-    QCOMPARE(board.before(3).ballCarrier, QStringLiteral("B"));
-    // The moves: four actions; the pass goes from 34 to 47.
-    QCOMPARE(board.moves().size(), std::size_t(4));
-    const PlanBoard::Move pass = board.moves()[2];
-    QCOMPARE(pass.kind, ActionKind::Pass);
-    QVERIFY((*pass.from - f.regionCenter(34)).norm() < 1e-9);
-    QVERIFY((*pass.to - f.regionCenter(47)).norm() < 1e-9);
-    QVERIFY((*board.moves()[3].to - board.goalTarget()).norm() < 1e-9);
 }
 
 void TestRender::planSceneWholePlan()

@@ -75,30 +75,16 @@ std::optional<Vec2> BoardController::rolePosition(const QString &role) const
 
 int BoardController::actionAt(const Vec2 &p) const
 {
-    const Plan *pl = plan();
-    if (!pl || mPage.step >= int(pl->steps.size()))
-        return -1;
-    const Field f = field();
-    const auto &actions = pl->steps[mPage.step].actions;
+    // Hit-test what was drawn: each arrow carries the action it shows.
     int best = -1;
     double bestDistance = kArrowPickDistance * kArrowPickDistance;
-    for (int i = 0; i < int(actions.size()); ++i) {
-        const auto from = rolePosition(actingRole(actions[i]));
-        if (!from)
+    for (const SceneArrow &arrow : mScene.arrows) {
+        if (arrow.step != mPage.step + 1 || arrow.action < 0)
             continue;
-        std::optional<Vec2> to;
-        if (const int region = actionTargetRegion(actions[i]))
-            to = f.regionCenter(region);
-        else if (const auto *pass = std::get_if<PassAction>(&actions[i]))
-            to = rolePosition(pass->to);
-        else
-            to = f.opponentGoal();
-        if (!to)
-            continue;
-        const double d = squaredDistanceToSegment(p, *from, *to);
+        const double d = squaredDistanceToSegment(p, arrow.from, arrow.to);
         if (d < bestDistance) {
             bestDistance = d;
-            best = i;
+            best = arrow.action;
         }
     }
     return best;

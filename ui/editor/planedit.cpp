@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/editor/planedit.h"
 
+#include "engine/plantimeline.h"
+
 #include <algorithm>
 
 namespace sc {
@@ -80,20 +82,8 @@ QString ballHolder(const Plan &plan, const BoardPage &page)
             if (const auto *b = std::get_if<BallCarrierCondition>(&c))
                 return b->role;
     // Follow the ball from the variant through the passes of earlier steps.
-    QString holder;
-    if (page.variant < int(plan.variants.size()))
-        for (const Condition &c : plan.variants[page.variant].conditions)
-            if (const auto *b = std::get_if<BallCarrierCondition>(&c))
-                holder = b->role;
-    for (int s = 0; s < std::min<int>(page.step, int(plan.steps.size())); ++s) {
-        for (const Condition &c : plan.steps[s].conditions)
-            if (const auto *b = std::get_if<BallCarrierCondition>(&c))
-                holder = b->role;
-        for (const Action &a : plan.steps[s].actions)
-            if (const auto *p = std::get_if<PassAction>(&a))
-                holder = p->to;
-    }
-    return holder;
+    const PlanTimeline timeline(plan, Field{}, page.variant);
+    return timeline.before(page.step + 1).ballCarrier;
 }
 
 int shiftedRegion(int region, int rows, int columns)
@@ -156,34 +146,6 @@ void mirrorAction(Action &a)
         m->to = mirroredRegion(m->to);
 }
 
-// Where a role stands after a step: its move or dribble target, else where it was.
-void applyActions(const Step &step, std::vector<std::pair<QString, RegionSet>> &where,
-                  QString &holder)
-{
-    auto set = [&where](const QString &role, const RegionSet &regions) {
-        for (auto &[r, regs] : where)
-            if (r == role) {
-                regs = regions;
-                return;
-            }
-        where.emplace_back(role, regions);
-    };
-    for (const Condition &c : step.conditions) {
-        const QString role = assignedRole(c);
-        if (role.isEmpty())
-            continue;
-        set(role, *regionsOf(c));
-        if (std::holds_alternative<BallCarrierCondition>(c))
-            holder = role;
-    }
-    for (const Action &a : step.actions) {
-        if (const int to = actionTargetRegion(a))
-            set(actingRole(a), RegionSet::single(to));
-        if (const auto *p = std::get_if<PassAction>(&a))
-            holder = p->to;
-    }
-}
-
 } // namespace
 
 Plan mirrored(Plan plan)
@@ -204,18 +166,19 @@ Plan mirrored(Plan plan)
 
 Step followingStep(const Plan &plan, int after)
 {
-    std::vector<std::pair<QString, RegionSet>> where;
-    QString holder;
-    if (!plan.variants.empty())
-        applyActions(Step{plan.variants.front().conditions, {}}, where, holder);
-    for (int s = 0; s <= after && s < int(plan.steps.size()); ++s)
-        applyActions(plan.steps[s], where, holder);
+    // Where each role may stand once step `after` (0-based) has played.
+    const PlanTimeline timeline(plan, Field{});
+    const PlanTimeline::State &state = timeline.after(after + 1);
     Step step;
-    for (const auto &[role, regions] : where)
-        if (role == holder)
-            step.conditions.insert(step.conditions.begin(), BallCarrierCondition{role, regions});
+    for (const PlanTimeline::RoleState &rs : state.roles) {
+        if (!rs.inPlay || rs.regions.isEmpty())
+            continue;
+        if (rs.role == state.ballCarrier)
+            step.conditions.insert(step.conditions.begin(),
+                                   BallCarrierCondition{rs.role, rs.regions});
         else
-            step.conditions.push_back(PlayerCondition{role, regions});
+            step.conditions.push_back(PlayerCondition{rs.role, rs.regions});
+    }
     return step;
 }
 

@@ -26,7 +26,6 @@ add_library(sc_render STATIC
     guiapplication.cpp guiapplication.h
     offscreenrenderer.cpp offscreenrenderer.h
     overlaypainter.cpp overlaypainter.h
-    planboard.cpp planboard.h
     planscene.cpp planscene.h
     planwording.cpp planwording.h
     playbookwriter.cpp playbookwriter.h

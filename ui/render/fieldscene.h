@@ -62,6 +62,8 @@ struct SceneArrow
     Vec2 to = Vec2::Zero();   ///< mm
     QString label;            ///< usually the step number
     QColor color;             ///< invalid = chalk white
+    int step = 0;             ///< 1-based step of the action drawn, 0 for none
+    int action = -1;          ///< 0-based index of the action within its step, -1 for none
     bool highlighted = false;
     bool dimmed = false;
     bool hovered = false;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/render/planscene.h"
 
-#include "ui/render/planboard.h"
+#include "engine/plantimeline.h"
 #include "ui/render/planwording.h"
 #include "ui/render/renderstyle.h"
 
@@ -29,7 +29,7 @@ ArrowKind arrowKind(ActionKind kind)
 class SceneBuilder
 {
 public:
-    SceneBuilder(const PlanBoard &board, const PlanBoard::State &state, FieldScene &scene)
+    SceneBuilder(const PlanTimeline &board, const PlanTimeline::State &state, FieldScene &scene)
         : mBoard(board), mState(state), mScene(scene)
     {
     }
@@ -42,7 +42,7 @@ public:
 
     std::optional<Vec2> positionOf(const QString &role) const
     {
-        for (const PlanBoard::RoleState &rs : mState.roles)
+        for (const PlanTimeline::RoleState &rs : mState.roles)
             if (rs.role == role)
                 return rs.position;
         return std::nullopt;
@@ -68,7 +68,7 @@ public:
 
     void addArrows(std::optional<int> step)
     {
-        for (const PlanBoard::Move &m : mBoard.moves()) {
+        for (const PlanTimeline::ActionSpan &m : mBoard.actions()) {
             if (!m.from || !m.to)
                 continue;
             SceneArrow a;
@@ -76,6 +76,8 @@ public:
             a.from = *m.from;
             a.to = *m.to;
             a.label = QString::number(m.step);
+            a.step = m.step;
+            a.action = m.action;
             a.color = color(m.role);
             a.highlighted = step && m.step == *step;
             a.dimmed = step && m.step != *step;
@@ -86,7 +88,7 @@ public:
     /// Marks where dribbles and moves will take the roles (whole-plan view).
     void addDestinations()
     {
-        for (const PlanBoard::Move &m : mBoard.moves()) {
+        for (const PlanTimeline::ActionSpan &m : mBoard.actions()) {
             if ((m.kind != ActionKind::Dribble && m.kind != ActionKind::Move) || !m.to)
                 continue;
             SceneRobot ghost;
@@ -100,7 +102,7 @@ public:
 
     void addRoleRobots(const Situation *situation)
     {
-        for (const PlanBoard::RoleState &rs : mState.roles) {
+        for (const PlanTimeline::RoleState &rs : mState.roles) {
             // Bound roles are drawn on their robots by addSituation().
             if (!rs.position ||
                 (situation && rs.robotId >= 0 && situation->indexOfOwn(rs.robotId) >= 0))
@@ -123,7 +125,7 @@ public:
             r.position = robot.position;
             r.id = robot.id;
             r.ballCarrier = int(i) == carrierIndex;
-            for (const PlanBoard::RoleState &rs : mState.roles) {
+            for (const PlanTimeline::RoleState &rs : mState.roles) {
                 if (rs.robotId != robot.id)
                     continue;
                 r.role = rs.role;
@@ -149,7 +151,7 @@ public:
             QString text = role;
             if (role == ballCarrier)
                 text += QStringLiteral(" \u00b7 ball carrier");
-            for (const PlanBoard::RoleState &rs : mState.roles)
+            for (const PlanTimeline::RoleState &rs : mState.roles)
                 if (rs.role == role && rs.robotId >= 0)
                     text += QStringLiteral(" \u00b7 robot %1").arg(rs.robotId);
             mScene.legend.push_back({color(role), text, false});
@@ -201,8 +203,8 @@ private:
             mScene.circles.push_back({*p, f.radius, color(f.role), true});
     }
 
-    const PlanBoard &mBoard;
-    const PlanBoard::State &mState;
+    const PlanTimeline &mBoard;
+    const PlanTimeline::State &mState;
     FieldScene &mScene;
 };
 
@@ -210,13 +212,14 @@ private:
 
 QColor planRoleColor(const Plan &plan, const QString &role)
 {
-    const std::vector<QString> roles = PlanBoard::rolesOf(plan);
+    const std::vector<QString> roles = PlanTimeline::rolesOf(plan);
     const auto it = std::find(roles.begin(), roles.end(), role);
     return it == roles.end() ? QColor() : style::roleColor(int(it - roles.begin()));
 }
 
 FieldScene buildPlanScene(const Planbase &planbase, int planIndex, std::optional<int> step,
-                          const Situation *situation, const Binding *binding, int variantIndex)
+                          const Situation *situation, const Binding *binding, int variantIndex,
+                          std::optional<double> time)
 {
     FieldScene scene;
     scene.field = planbase.effectiveField();
@@ -232,8 +235,8 @@ FieldScene buildPlanScene(const Planbase &planbase, int planIndex, std::optional
     if (variantIndex < 0 || variantIndex >= int(plan.variants.size()))
         variantIndex = 0;
 
-    const PlanBoard board(plan, scene.field, variantIndex, situation, binding);
-    const PlanBoard::State state = board.before(step.value_or(1));
+    const PlanTimeline board(plan, scene.field, variantIndex, situation, binding);
+    const PlanTimeline::State state = time ? board.at(*time) : board.before(step.value_or(1));
     SceneBuilder builder(board, state, scene);
 
     static const std::vector<Condition> none;

@@ -27,10 +27,14 @@ namespace sc {
 /// @p binding as well, role letters on the bound robots. An invalid plan
 /// index or a step out of range gives the plain field with the plan's
 /// (or the planbase's) name as title.
+///
+/// With a playback @p time (see PlanTimeline::at): the roles and the ball
+/// where they are at that moment, for animation; @p step says which
+/// step's actions are highlighted.
 FieldScene buildPlanScene(const Planbase &planbase, int planIndex,
                           std::optional<int> step = std::nullopt,
                           const Situation *situation = nullptr, const Binding *binding = nullptr,
-                          int variantIndex = 0);
+                          int variantIndex = 0, std::optional<double> time = std::nullopt);
 
 /// The colour of @p role in @p plan: the fixed palette by the order in
 /// which roles first appear (invalid if the plan has no such role).
