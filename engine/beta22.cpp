@@ -67,6 +67,16 @@ double regularizedIncompleteBeta(double a, double b, double x)
     return 1 - front * betaContinuedFraction(b, a, 1 - x) / b;
 }
 
+double Beta22::density(double x) const
+{
+    if (!(x > 0) || !(x < 1))
+        return 0; // alpha, beta >= 2: the density vanishes at both ends
+    const double a = alpha();
+    const double b = beta();
+    return std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + (a - 1) * std::log(x) +
+                    (b - 1) * std::log1p(-x));
+}
+
 double Beta22::cdf(double x) const
 {
     return regularizedIncompleteBeta(alpha(), beta(), x);

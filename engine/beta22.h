@@ -33,6 +33,8 @@ public:
     /// (fs*s + 1) / (fs*s + ff*f + 2): the estimate the experts use.
     double mode() const { return (mSuccess + 1) / (mSuccess + mFailure + 2); }
     double mean() const { return alpha() / (alpha() + beta()); }
+    /// Probability density at @p x in [0, 1] (for plotting how sure the expert is).
+    double density(double x) const;
     /// Regularised incomplete beta function: P(X <= x).
     double cdf(double x) const;
     /// Inverse of cdf() by bisection on [0, 1], good to 1e-10.

@@ -82,11 +82,28 @@ std::vector<PlanAssessment> Coach::assess(const std::vector<ApplicablePlan> &pla
     return out;
 }
 
+std::vector<double> Coach::assessPlan(const Plan &plan) const
+{
+    // The experts read the plan's name and its action counts only.
+    CompiledPlan counts;
+    counts.actionCounts = CompiledPlan::countActions(plan);
+    std::vector<double> values;
+    for (const auto &e : mExperts)
+        values.push_back(e->assess(plan, counts, mMemory, mFactors));
+    return values;
+}
+
 int Coach::draw(const std::vector<PlanAssessment> &assessments, Rng &rng)
 {
     if (assessments.empty())
         return -1;
-    const double u = rng.uniform();
+    return drawAt(assessments, rng.uniform());
+}
+
+int Coach::drawAt(const std::vector<PlanAssessment> &assessments, double u)
+{
+    if (assessments.empty())
+        return -1;
     double cumulative = 0;
     for (int i = 0; i < int(assessments.size()); ++i) {
         cumulative += assessments[i].probability;

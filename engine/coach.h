@@ -74,8 +74,17 @@ public:
     void assess(const std::vector<ApplicablePlan> &plans, std::vector<PlanAssessment> &out) const;
     std::vector<PlanAssessment> assess(const std::vector<ApplicablePlan> &plans) const;
 
+    /// The experts' values for a plan that need not be in the planbase nor
+    /// be valid (the Strategist's estimate while a plan is drawn), from
+    /// the current memory and factors; same order as experts().
+    std::vector<double> assessPlan(const Plan &plan) const;
+
     /// Draws one assessment in proportion to its probability; -1 if empty.
+    /// It takes one rng.uniform() number u and returns drawAt(u).
     static int draw(const std::vector<PlanAssessment> &assessments, Rng &rng);
+    /// The assessment whose interval [sum of the probabilities before it,
+    /// that sum plus its own) holds @p u in [0, 1); -1 if empty.
+    static int drawAt(const std::vector<PlanAssessment> &assessments, double u);
 
     /// Role names to robot ids, for reports.
     Binding bindingOf(const ApplicablePlan &plan, const World &world) const;

@@ -106,15 +106,22 @@ CompiledPlan CompiledPlan::compile(const Plan &plan)
     for (const Step &s : plan.steps) {
         out.steps.push_back(compileSet(s.conditions, out.roles));
         out.stepBallCarrierParts.push_back(compileSet(s.conditions, out.roles, true));
-        for (const Action &a : s.actions) {
-            const ActionKind k = actionKind(a);
-            if (k != ActionKind::Move)
-                ++out.actionCounts[int(k)];
+        for (const Action &a : s.actions)
             for (const QString &role : actionRoles(a))
                 internRole(out.roles, role);
-        }
     }
+    out.actionCounts = countActions(plan);
     return out;
+}
+
+std::array<int, 3> CompiledPlan::countActions(const Plan &plan)
+{
+    std::array<int, 3> counts{};
+    for (const Step &s : plan.steps)
+        for (const Action &a : s.actions)
+            if (const ActionKind k = actionKind(a); k != ActionKind::Move)
+                ++counts[std::size_t(k)];
+    return counts;
 }
 
 } // namespace sc

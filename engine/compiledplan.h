@@ -72,6 +72,8 @@ struct CompiledPlan
     RegionSet ballCarrierRegions;      ///< union over the variants
 
     int roleIndex(QStringView role) const;
+    /// Dribble, pass and goalshot actions of @p plan (any plan, valid or not).
+    static std::array<int, 3> countActions(const Plan &plan);
 
     /// @p plan must be valid (validatePlanbase() found nothing).
     static CompiledPlan compile(const Plan &plan);

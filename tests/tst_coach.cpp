@@ -23,6 +23,9 @@ private slots:
     void seededDrawIsReproducible();
     void drawFrequenciesMatchProbabilities();
     void rngIsPlatformIndependent();
+    void drawAtIsTheDrawsInterval();
+    void assessPlanMatchesAssess();
+    void betaDensity();
 };
 
 namespace {
@@ -267,6 +270,58 @@ void TestCoach::rngIsPlatformIndependent()
     Rng u(42);
     const double x = u.uniform();
     QVERIFY(x >= 0 && x < 1);
+}
+
+void TestCoach::drawAtIsTheDrawsInterval()
+{
+    Coach coach(paperFig5());
+    const auto assessed = coach.assess(coach.applicable(coach.prepare(fig5Situation())));
+    QCOMPARE(assessed.size(), std::size_t(2)); // A 1/3, B 2/3
+    QCOMPARE(Coach::drawAt(assessed, 0.0), 0);
+    QCOMPARE(Coach::drawAt(assessed, 0.3333), 0);
+    QCOMPARE(Coach::drawAt(assessed, 0.3334), 1);
+    QCOMPARE(Coach::drawAt(assessed, 0.9999), 1);
+    QCOMPARE(Coach::drawAt({}, 0.5), -1);
+    for (std::uint64_t seed = 0; seed < 50; ++seed) {
+        Rng a(seed), b(seed);
+        QCOMPARE(Coach::draw(assessed, a), Coach::drawAt(assessed, b.uniform()));
+    }
+}
+
+void TestCoach::assessPlanMatchesAssess()
+{
+    Coach coach(paperFig5());
+    coach.learn(1, Outcome::failed(1, 1));
+    const auto assessed = coach.assess(coach.applicable(coach.prepare(fig5Situation())));
+    for (const PlanAssessment &a : assessed)
+        QCOMPARE(coach.assessPlan(coach.planbase().plans[std::size_t(a.applicable.plan)]),
+                 a.experts);
+    // A plan being drawn: not in the planbase, not even valid.
+    Plan drawn;
+    drawn.name = QStringLiteral("B");
+    drawn.steps.resize(1);
+    drawn.steps[0].actions = {PassAction{QStringLiteral("A"), QStringLiteral("Z")},
+                              PassAction{QStringLiteral("A"), QStringLiteral("Z")}};
+    const std::vector<double> v = coach.assessPlan(drawn);
+    QCOMPARE(v.size(), std::size_t(4));
+    QCOMPARE(v[0], 1.0);                                 // no dribble
+    QVERIFY(qAbs(v[1] - (1.0 / 3) * (1.0 / 3)) < 1e-12); // two passes at 1/3
+    QVERIFY(qAbs(v[3] - 1.0 / 3) < 1e-12);               // plan B's record
+}
+
+void TestCoach::betaDensity()
+{
+    const Beta22 beta(Record{3, 1});
+    // Beta(5, 3): integrates to 1, peaks at the mode, vanishes at the ends.
+    double integral = 0;
+    constexpr int n = 20000;
+    for (int i = 0; i < n; ++i)
+        integral += beta.density((i + 0.5) / n) / n;
+    QVERIFY(qAbs(integral - 1) < 1e-6);
+    QVERIFY(beta.density(beta.mode()) > beta.density(beta.mode() - 0.05));
+    QVERIFY(beta.density(beta.mode()) > beta.density(beta.mode() + 0.05));
+    QCOMPARE(beta.density(0), 0.0);
+    QCOMPARE(beta.density(1), 0.0);
 }
 
 QTEST_GUILESS_MAIN(TestCoach)

@@ -17,6 +17,9 @@ private slots:
     void policies();
     void seededRunsRepeat();
     void noApplicablePlan();
+    void progressAndCancel();
+    void outcomesAndCurve();
+    void planProbabilityFromTheTimeline();
 };
 
 namespace {
@@ -126,6 +129,64 @@ void TestSimulator::noApplicablePlan()
     const SimulationReport r = sim.run(SimulationPolicy::Coach, 10, 1);
     QVERIFY(r.plans.empty());
     QCOMPARE(r.successes, 0);
+}
+
+void TestSimulator::progressAndCancel()
+{
+    Coach coach(paperFig5());
+    Simulator sim(coach, fig5Situation(), profile());
+    std::vector<int> seen;
+    const SimulationReport full = sim.run(
+        SimulationPolicy::Uniform, 1000, 3,
+        [&](int done) {
+            seen.push_back(done);
+            return true;
+        },
+        250);
+    // Every 250 episodes, then once at the end.
+    QCOMPARE(seen, (std::vector<int>{250, 500, 750, 1000}));
+    QVERIFY(!full.cancelled);
+    QCOMPARE(full.episodes, 1000);
+    // Stopping at the second check leaves 500 episodes played, the same ones.
+    const SimulationReport part = sim.run(
+        SimulationPolicy::Uniform, 1000, 3, [](int done) { return done < 500; }, 250);
+    QVERIFY(part.cancelled);
+    QCOMPARE(part.episodes, 500);
+    QCOMPARE(int(part.outcomes.size()), 500);
+    QVERIFY(std::equal(part.outcomes.begin(), part.outcomes.end(), full.outcomes.begin()));
+}
+
+void TestSimulator::outcomesAndCurve()
+{
+    Coach coach(paperFig5());
+    Simulator sim(coach, fig5Situation(), profile());
+    const SimulationReport r = sim.run(SimulationPolicy::Oracle, 400, 11);
+    QCOMPARE(int(r.outcomes.size()), 400);
+    int successes = 0;
+    for (std::uint8_t o : r.outcomes)
+        successes += o;
+    QCOMPARE(successes, r.successes);
+    // Five parts of the curve are the contract's five windows.
+    const std::vector<double> curve = r.curve(5);
+    QCOMPARE(curve.size(), r.windows.size());
+    for (std::size_t i = 0; i < curve.size(); ++i)
+        QCOMPARE(curve[i], r.windows[i]);
+    QCOMPARE(r.curve(1000).size(), std::size_t(400)); // never more parts than episodes
+}
+
+void TestSimulator::planProbabilityFromTheTimeline()
+{
+    Coach coach(paperFig5());
+    const Situation s = fig5Situation();
+    const Simulator sim(coach, s, profile());
+    const World world = coach.prepare(s);
+    for (int i = 0; i < int(sim.applicable().size()); ++i) {
+        const ApplicablePlan &a = sim.applicable()[std::size_t(i)];
+        const Binding binding = coach.bindingOf(a, world);
+        const PlanTimeline timeline(coach.planbase().plans[std::size_t(a.plan)], world.field,
+                                    a.variant, &s, &binding);
+        QCOMPARE(planSuccessProbability(timeline, profile()), sim.trueProbability(i));
+    }
 }
 
 QTEST_GUILESS_MAIN(TestSimulator)
