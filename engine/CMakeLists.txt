@@ -5,11 +5,13 @@ add_library(sc_engine STATIC
     beta22.cpp beta22.h
     binding.h
     coach.cpp coach.h
+    coachmap.cpp coachmap.h
     compiledplan.cpp compiledplan.h
     consistency.cpp consistency.h
     condition.cpp condition.h
     diagnostic.cpp diagnostic.h
     executor.cpp executor.h
+    explanation.cpp explanation.h
     expert.cpp expert.h
     field.cpp field.h
     fieldio.cpp fieldio.h

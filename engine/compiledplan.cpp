@@ -84,7 +84,49 @@ ConditionSet compileSet(const std::vector<Condition> &conditions, std::vector<QS
     return set;
 }
 
+bool bindsRole(const ConditionSet &set, int role)
+{
+    for (int i = 0; i < set.assignmentEnd; ++i)
+        if (set.conditions[i].roleA == role)
+            return true;
+    return false;
+}
+
 } // namespace
+
+void selectConditions(const ConditionSet &set, int begin, int end, ConditionSet &out)
+{
+    auto inRange = [begin, end](const CompiledCondition &c) {
+        return c.source >= begin && c.source < end;
+    };
+    out.conditions.clear();
+    for (int i = 0; i < set.assignmentEnd; ++i)
+        if (inRange(set.conditions[i]))
+            out.conditions.push_back(set.conditions[i]);
+    out.assignmentEnd = int(out.conditions.size());
+    for (int i = set.assignmentEnd; i < set.dependentEnd; ++i) {
+        const CompiledCondition &c = set.conditions[i];
+        if (!inRange(c))
+            continue;
+        for (int role : {c.roleA, c.roleB}) {
+            if (role < 0 || bindsRole(out, role))
+                continue;
+            CompiledCondition any;
+            any.kind = CompiledCondition::Kind::Player;
+            any.roleA = role;
+            any.regions = RegionSet::all();
+            out.conditions.insert(out.conditions.begin() + out.assignmentEnd++, any);
+        }
+    }
+    for (int i = set.assignmentEnd; i < int(set.conditions.size()); ++i) {
+        if (i == set.dependentEnd)
+            out.dependentEnd = int(out.conditions.size());
+        if (inRange(set.conditions[i]))
+            out.conditions.push_back(set.conditions[i]);
+    }
+    if (set.dependentEnd == int(set.conditions.size()))
+        out.dependentEnd = int(out.conditions.size());
+}
 
 int CompiledPlan::roleIndex(QStringView role) const
 {

@@ -21,9 +21,11 @@ World World::fromSituation(const Situation &situation, const Field &fallbackFiel
     }
     w.opponentPositions.reserve(situation.opponents.size());
     w.opponentRegions.reserve(situation.opponents.size());
+    w.opponentIds.reserve(situation.opponents.size());
     for (const Robot &r : situation.opponents) {
         w.opponentPositions.push_back(r.position);
         w.opponentRegions.push_back(Situation::regionOf(r, w.field));
+        w.opponentIds.push_back(r.id);
     }
     const int bc = situation.ballCarrierIndex();
     w.ballCarrier = bc < int(n) ? bc : -1;

@@ -22,7 +22,8 @@ struct World
     std::vector<int> ownIds;
     std::vector<Vec2> opponentPositions;
     std::vector<int> opponentRegions;
-    int ballCarrier = -1; ///< index into own*, -1 if no own robot holds the ball
+    std::vector<int> opponentIds; ///< for reports (who blocks a pass line)
+    int ballCarrier = -1;         ///< index into own*, -1 if no own robot holds the ball
 
     /// @p fallbackField is used when the situation names no field of its own.
     /// Own robots past kMaxOwnRobots are ignored; callers reject such

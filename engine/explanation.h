@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "engine/coach.h"
+
+#include <QString>
+
+#include <vector>
+
+namespace sc {
+
+/// Why one variant has no consistent binding (contract §9).
+struct VariantExplanation
+{
+    int variant = -1;   ///< 0-based
+    int condition = -1; ///< 0-based document index of the first condition k such that conditions
+                        ///< 0..k have no consistent binding together; -1 when the variant is
+                        ///< consistent
+    QString kind;       ///< element name of condition k: "ballcarrier", "player", "passlinefree",
+                        ///< "free", "opponents", "teammates"
+    QString text;       ///< a sentence for a coach, without the "variant N:" prefix
+};
+
+struct PlanExplanation
+{
+    int plan = -1;
+    std::vector<VariantExplanation> variants;
+};
+
+/// Every variant of @p plan explained in @p world.
+PlanExplanation explainPlan(const Coach &coach, int plan, const World &world);
+
+/// Every plan of the planbase that is not in @p applicable, in planbase
+/// order (also plans that are not possibly applicable).
+std::vector<PlanExplanation> explainNotApplicable(const Coach &coach, const World &world,
+                                                  const std::vector<ApplicablePlan> &applicable);
+
+} // namespace sc
