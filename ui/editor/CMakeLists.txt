@@ -14,6 +14,7 @@ add_library(sc_editor STATIC
     documentmanager.cpp documentmanager.h
     elementlist.cpp elementlist.h
     elementpathdata.h
+    editormode.h
     elementtext.cpp elementtext.h
     filecontroller.cpp filecontroller.h
     inspector.cpp inspector.h
@@ -29,6 +30,12 @@ add_library(sc_editor STATIC
     problemspanel.cpp problemspanel.h
     recoverymanager.cpp recoverymanager.h
     selecttool.cpp selecttool.h
+    situationactions.cpp situationactions.h
+    situationcommands.cpp situationcommands.h
+    situationcontroller.cpp situationcontroller.h
+    situationdocument.cpp situationdocument.h
+    situationpalette.cpp situationpalette.h
+    situationtool.cpp situationtool.h
     stepstrip.cpp stepstrip.h
     symbolicon.cpp symbolicon.h
     thumbnailrenderer.cpp thumbnailrenderer.h

@@ -159,12 +159,32 @@ void BoardController::setTool(AbstractTool *tool)
         disconnect(mTool, nullptr, this, nullptr);
     }
     mTool = tool;
-    mCanvas->setInputHandler(tool);
+    if (mActive)
+        mCanvas->setInputHandler(tool);
     if (tool) {
         tool->activate();
-        mCanvas->setCursor(tool->cursor());
+        if (mActive)
+            mCanvas->setCursor(tool->cursor());
         connect(tool, &AbstractTool::statusTextChanged, this, &BoardController::statusTextChanged);
         emit statusTextChanged(tool->statusText());
+    }
+    refresh();
+}
+
+void BoardController::setActive(bool active)
+{
+    if (active == mActive)
+        return;
+    mActive = active;
+    if (!active) {
+        if (mTool)
+            mTool->cancel();
+        return;
+    }
+    mCanvas->setInputHandler(mTool);
+    if (mTool) {
+        mCanvas->setCursor(mTool->cursor());
+        emit statusTextChanged(mTool->statusText());
     }
     refresh();
 }
@@ -226,6 +246,8 @@ void BoardController::decorateSelection(FieldScene &scene) const
 
 void BoardController::refresh()
 {
+    if (!mActive)
+        return;
     FieldScene scene = mScene;
     decorateSelection(scene);
     if (mTool)

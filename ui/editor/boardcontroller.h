@@ -62,6 +62,10 @@ public:
 
     AbstractTool *tool() const { return mTool; }
     void setTool(AbstractTool *tool);
+    /// Whether the board owns the canvas (Plan mode). An inactive board keeps
+    /// its scene up to date but neither draws on the canvas nor takes its input.
+    bool isActive() const { return mActive; }
+    void setActive(bool active);
     /// Rebuilds the decorated scene and hands it to the canvas.
     void refresh();
 
@@ -82,6 +86,7 @@ private:
     BoardPage mPage;
     FieldScene mScene;
     AbstractTool *mTool = nullptr;
+    bool mActive = true;
 };
 
 } // namespace sc

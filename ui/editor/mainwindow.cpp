@@ -14,6 +14,10 @@
 #include "ui/editor/planbasetree.h"
 #include "ui/editor/problemspanel.h"
 #include "ui/editor/recoverymanager.h"
+#include "ui/editor/situationactions.h"
+#include "ui/editor/situationcontroller.h"
+#include "ui/editor/situationdocument.h"
+#include "ui/editor/situationpalette.h"
 #include "ui/editor/stepstrip.h"
 #include "ui/editor/thumbnailrenderer.h"
 #include "ui/editor/toolmanager.h"
@@ -27,6 +31,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
+#include <QStackedWidget>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QUndoGroup>
@@ -43,13 +48,19 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
       mTree(new PlanbaseTree(mManager)), mPlanActions(new PlanActions(mManager, mTree, this)),
       mElements(new ElementList(mManager)), mInspector(new Inspector(mManager)),
       mSteps(new StepStrip(mManager)), mProblems(new ProblemsPanel(mManager)),
-      mPalette(new Palette(mTools, mBoard))
+      mPalette(new Palette(mTools, mBoard)),
+      mSituation(new SituationController(mManager, mCanvas, this)),
+      mSituationActions(new SituationActions(mSituation, this, this)),
+      mSituationPalette(new SituationPalette(mSituation)), mPalettes(new QStackedWidget)
 {
     setObjectName(QStringLiteral("strategistMainWindow"));
     mCanvas->setObjectName(QStringLiteral("fieldCanvas"));
     mCanvas->setMinimumSize(480, 320);
     setCentralWidget(mCanvas);
     mPalette->acceptDropsOn(mCanvas);
+    mSituationPalette->acceptDropsOn(mCanvas);
+    mPalettes->addWidget(mPalette);
+    mPalettes->addWidget(mSituationPalette);
     mThumbnails = std::make_unique<ThumbnailRenderer>();
     mSteps->setThumbnailRenderer([this](const Planbase &planbase, int plan, int step, QSize size) {
         return mThumbnails->render(planbase, plan, step, size);
@@ -75,13 +86,14 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
     createViewMenu();
     createToolBars();
     createStepShortcuts();
+    connectSituation();
 
     // The step strip runs under the board only; the side panels take the full height.
     setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
     setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
     QDockWidget *treeDock =
         addPanel(tr("Planbases"), QStringLiteral("planbasesDock"), mTree, Qt::LeftDockWidgetArea);
-    addPanel(tr("Palette"), QStringLiteral("paletteDock"), mPalette, Qt::LeftDockWidgetArea);
+    addPanel(tr("Palette"), QStringLiteral("paletteDock"), mPalettes, Qt::LeftDockWidgetArea);
     QDockWidget *inspectorDock = addPanel(tr("Inspector"), QStringLiteral("inspectorDock"),
                                           mInspector, Qt::RightDockWidgetArea);
     QDockWidget *elementsDock =
@@ -106,7 +118,10 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
     mToolStatus = new QLabel;
     mToolStatus->setObjectName(QStringLiteral("toolStatus"));
     statusBar()->addWidget(mToolStatus, 1);
-    connect(mBoard, &BoardController::statusTextChanged, mToolStatus, &QLabel::setText);
+    connect(mBoard, &BoardController::statusTextChanged, this, [this](const QString &text) {
+        if (mMode == EditorMode::Plan)
+            mToolStatus->setText(text);
+    });
     auto *regionStatus = new QLabel;
     regionStatus->setObjectName(QStringLiteral("regionStatus"));
     regionStatus->setMinimumWidth(90);
@@ -119,17 +134,8 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
         mToolStatus->setText(mBoard->tool()->statusText());
     connect(mFiles, &FileController::message, this,
             [this](const QString &text) { statusBar()->showMessage(text, 4000); });
-    connect(mFiles, &FileController::loadFailed, this,
-            [this](const QString &fileName, const Diagnostics &d) {
-                mProblems->addLoadDiagnostics(fileName, d);
-                mProblemsDock->show();
-                mProblemsDock->raise();
-            });
-    connect(mFiles, &FileController::saveFailed, this,
-            [this](const QString &fileName, const QString &error) {
-                QMessageBox::warning(this, tr("Could not save"),
-                                     tr("%1 could not be saved:\n%2").arg(fileName, error));
-            });
+    connect(mFiles, &FileController::loadFailed, this, &MainWindow::showLoadFailure);
+    connect(mFiles, &FileController::saveFailed, this, &MainWindow::showSaveFailure);
     connect(mFiles, &FileController::recentFilesChanged, this, &MainWindow::updateRecentMenu);
     connect(mManager, &DocumentManager::currentChanged, this, &MainWindow::updateTitle);
     connect(mManager, &DocumentManager::documentAdded, this, [this](PlanbaseDocument *document) {
@@ -159,7 +165,80 @@ MainWindow::~MainWindow()
 
 int MainWindow::openFiles(const QStringList &fileNames)
 {
-    return mFiles->open(fileNames);
+    QStringList planbases, situations;
+    for (const QString &fileName : fileNames)
+        (fileName.endsWith(QStringLiteral(".situation.xml"), Qt::CaseInsensitive) ? situations
+                                                                                  : planbases)
+            << fileName;
+    // Planbases first: a situation is shown on the current planbase's field.
+    int opened = planbases.isEmpty() ? 0 : mFiles->open(planbases);
+    for (const QString &fileName : situations)
+        if (mSituationActions->open(fileName)) {
+            ++opened;
+            setMode(EditorMode::Situation);
+        }
+    return opened;
+}
+
+void MainWindow::setMode(EditorMode mode)
+{
+    if (mode == mMode)
+        return;
+    const bool situation = mode == EditorMode::Situation;
+    if (situation && !mSituation->document())
+        mSituationActions->newSituation();
+    mMode = mode;
+    mBoard->setActive(!situation);
+    mSituation->setActive(situation);
+    // The plan tools stay as they are, for Plan mode.
+    for (QAction *action : mTools->actions())
+        action->setEnabled(!situation);
+    mPalettes->setCurrentIndex(situation ? 1 : 0);
+    mSituationActions->modeAction()->setChecked(situation);
+    mToolStatus->setText(situation        ? mSituation->statusText()
+                         : mBoard->tool() ? mBoard->tool()->statusText()
+                                          : QString());
+    updateTitle();
+    emit modeChanged(mode);
+}
+
+void MainWindow::connectSituation()
+{
+    QMenu *menu = menuBar()->addMenu(tr("S&ituation"));
+    mSituationActions->populateSituationMenu(menu);
+    connect(mSituationActions->modeAction(), &QAction::toggled, this,
+            [this](bool on) { setMode(on ? EditorMode::Situation : EditorMode::Plan); });
+    connect(mSituation, &SituationController::statusTextChanged, this, [this](const QString &text) {
+        if (mMode == EditorMode::Situation)
+            mToolStatus->setText(text);
+    });
+    connect(mSituationActions, &SituationActions::loadFailed, this, &MainWindow::showLoadFailure);
+    connect(mSituationActions, &SituationActions::saveFailed, this, &MainWindow::showSaveFailure);
+    connect(mSituationActions, &SituationActions::message, this,
+            [this](const QString &text) { statusBar()->showMessage(text, 4000); });
+    connect(mSituation, &SituationController::documentChanged, this,
+            [this](SituationDocument *document) {
+                if (document) {
+                    connect(document, &SituationDocument::modifiedChanged, this,
+                            &MainWindow::updateTitle);
+                    connect(document, &SituationDocument::fileNameChanged, this,
+                            &MainWindow::updateTitle);
+                }
+                updateTitle();
+            });
+}
+
+void MainWindow::showLoadFailure(const QString &fileName, const Diagnostics &diagnostics)
+{
+    mProblems->addLoadDiagnostics(fileName, diagnostics);
+    mProblemsDock->show();
+    mProblemsDock->raise();
+}
+
+void MainWindow::showSaveFailure(const QString &fileName, const QString &error)
+{
+    QMessageBox::warning(this, tr("Could not save"),
+                         tr("%1 could not be saved:\n%2").arg(fileName, error));
 }
 
 bool MainWindow::offerRecovery()
@@ -192,7 +271,7 @@ void MainWindow::closeEvent(QCloseEvent *event)
     QSettings settings;
     settings.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());
     settings.setValue(QStringLiteral("mainWindow/state"), saveState());
-    if (!mFiles->closeAll()) {
+    if (!mSituationActions->maybeDiscard() || !mFiles->closeAll()) {
         event->ignore();
         return;
     }
@@ -246,6 +325,8 @@ void MainWindow::createFileMenu()
         mFiles->close(mManager->currentDocument());
     })->setObjectName(QStringLiteral("closeAction"));
     file->addSeparator();
+    mSituationActions->populateFileMenu(file);
+    file->addSeparator();
     add(tr("&Quit"), QKeySequence::Quit, tr("Quit the Strategist"), [this] { close(); });
 }
 
@@ -264,6 +345,8 @@ void MainWindow::createEditMenu()
 void MainWindow::createViewMenu()
 {
     mViewMenu = menuBar()->addMenu(tr("&View"));
+    mViewMenu->addAction(mSituationActions->modeAction());
+    mViewMenu->addSeparator();
     QAction *fit = mViewMenu->addAction(tr("&Fit to window"), mCanvas, &FieldCanvas::fitToWindow);
     fit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
     fit->setObjectName(QStringLiteral("fitAction"));
@@ -282,6 +365,10 @@ void MainWindow::createViewMenu()
 
 void MainWindow::createToolBars()
 {
+    QToolBar *mode = addToolBar(tr("Mode"));
+    mode->setObjectName(QStringLiteral("modeToolBar"));
+    mode->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    mode->addAction(mSituationActions->modeAction());
     QToolBar *tools = addToolBar(tr("Tools"));
     tools->setObjectName(QStringLiteral("toolsToolBar"));
     tools->setToolButtonStyle(Qt::ToolButtonIconOnly);
@@ -327,9 +414,16 @@ void MainWindow::updateRecentMenu()
 void MainWindow::updateTitle()
 {
     PlanbaseDocument *document = mManager->currentDocument();
-    setWindowTitle(document ? tr("%1[*] \u2014 Strategist").arg(document->displayName())
-                            : tr("Strategist"));
-    setWindowModified(document && document->isModified());
+    QString name = document ? document->displayName() : QString();
+    bool modified = document && document->isModified();
+    if (SituationDocument *situation = mSituation->document();
+        situation && mMode == EditorMode::Situation) {
+        name = name.isEmpty() ? situation->displayName()
+                              : tr("%1 \u00b7 %2").arg(situation->displayName(), name);
+        modified = situation->isModified();
+    }
+    setWindowTitle(name.isEmpty() ? tr("Strategist") : tr("%1[*] \u2014 Strategist").arg(name));
+    setWindowModified(modified);
 }
 
 } // namespace sc

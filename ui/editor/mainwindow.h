@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "engine/diagnostic.h"
+#include "ui/editor/editormode.h"
+
 #include <QMainWindow>
 #include <QStringList>
 
@@ -9,6 +12,7 @@
 class QDockWidget;
 class QLabel;
 class QMenu;
+class QStackedWidget;
 
 namespace sc {
 
@@ -23,6 +27,9 @@ class PlanActions;
 class PlanbaseTree;
 class ProblemsPanel;
 class RecoveryManager;
+class SituationActions;
+class SituationController;
+class SituationPalette;
 class StepStrip;
 class ThumbnailRenderer;
 class ToolManager;
@@ -50,11 +57,23 @@ public:
     StepStrip *stepStrip() const { return mSteps; }
     ProblemsPanel *problemsPanel() const { return mProblems; }
     Palette *palette() const { return mPalette; }
+    SituationController *situationController() const { return mSituation; }
+    SituationActions *situationActions() const { return mSituationActions; }
+    SituationPalette *situationPalette() const { return mSituationPalette; }
 
-    /// Opens each file; failures are listed in the problems panel.
+    EditorMode mode() const { return mMode; }
+    /// Plan mode: the board edits plans. Situation mode: the canvas shows the
+    /// situation (a new kick-off if none is open) and its tool takes the input.
+    void setMode(sc::EditorMode mode);
+
+    /// Opens each file; failures are listed in the problems panel. A
+    /// `*.situation.xml` opens as the situation, in Situation mode.
     int openFiles(const QStringList &fileNames);
     /// Offers what a crashed editor left behind; true if something was restored.
     bool offerRecovery();
+
+signals:
+    void modeChanged(sc::EditorMode mode);
 
 protected:
     void closeEvent(QCloseEvent *event) override;
@@ -67,8 +86,11 @@ private:
     void createViewMenu();
     void createToolBars();
     void createStepShortcuts();
+    void connectSituation();
     void updateRecentMenu();
     void updateTitle();
+    void showLoadFailure(const QString &fileName, const sc::Diagnostics &diagnostics);
+    void showSaveFailure(const QString &fileName, const QString &error);
 
     DocumentManager *mManager;
     FileController *mFiles;
@@ -83,6 +105,11 @@ private:
     StepStrip *mSteps;
     ProblemsPanel *mProblems;
     Palette *mPalette;
+    SituationController *mSituation;
+    SituationActions *mSituationActions;
+    SituationPalette *mSituationPalette;
+    QStackedWidget *mPalettes;
+    EditorMode mMode = EditorMode::Plan;
     std::unique_ptr<ThumbnailRenderer> mThumbnails;
     QDockWidget *mProblemsDock = nullptr;
     QMenu *mViewMenu = nullptr;

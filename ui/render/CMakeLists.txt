@@ -36,6 +36,7 @@ add_library(sc_render STATIC
     scenepainter.cpp scenepainter.h
     shaders.cpp shaders.h
     shapebatch.cpp shapebatch.h
+    situationscene.cpp situationscene.h
     viewtransform.cpp viewtransform.h
 )
 add_library(sc::render ALIAS sc_render)

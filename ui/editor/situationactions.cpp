@@ -1,0 +1,210 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/editor/situationactions.h"
+
+#include "ui/editor/situationcommands.h"
+#include "ui/editor/situationcontroller.h"
+#include "ui/editor/situationdocument.h"
+#include "ui/editor/situationtool.h"
+
+#include <QAction>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenu>
+
+namespace sc {
+
+SituationActions::SituationActions(SituationController *controller, QWidget *dialogParent,
+                                   QObject *parent)
+    : QObject(parent), mController(controller), mDialogParent(dialogParent)
+{
+    mUnsavedPrompt = [this](SituationDocument *document) {
+        return QMessageBox::question(
+            mDialogParent, tr("Unsaved changes"),
+            tr("The situation \u201c%1\u201d has changes that are not saved. Save them?")
+                .arg(document->displayName()),
+            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    };
+    mSaveNamePrompt = [this](SituationDocument *document) {
+        QString suggestion = document->fileName();
+        if (suggestion.isEmpty())
+            suggestion = document->displayName().toLower().replace(u' ', u'-') +
+                         QStringLiteral(".situation.xml");
+        return QFileDialog::getSaveFileName(mDialogParent, tr("Save situation"), suggestion,
+                                            fileFilter());
+    };
+    mOpenNamePrompt = [this] {
+        return QFileDialog::getOpenFileName(mDialogParent, tr("Open situation"), QString(),
+                                            fileFilter());
+    };
+    createActions();
+    connect(controller, &SituationController::documentChanged, this,
+            &SituationActions::updateActions);
+    connect(controller, &SituationController::situationChanged, this,
+            &SituationActions::updateActions);
+    connect(controller->tool(), &SituationTool::targetChanged, this,
+            &SituationActions::updateActions);
+    connect(controller->tool(), &SituationTool::contextMenuRequested, this,
+            &SituationActions::showContextMenu);
+    updateActions();
+}
+
+QString SituationActions::fileFilter()
+{
+    return tr("Situations (*.situation.xml);;XML files (*.xml);;All files (*)");
+}
+
+QAction *SituationActions::addAction(const QString &text, const QString &objectName,
+                                     const QString &tip)
+{
+    auto *action = new QAction(text, this);
+    action->setObjectName(objectName);
+    action->setToolTip(tip);
+    action->setStatusTip(tip);
+    return action;
+}
+
+void SituationActions::createActions()
+{
+    mNew = addAction(tr("New si&tuation"), QStringLiteral("newSituationAction"),
+                     tr("Start a kick-off situation to try the plans in"));
+    connect(mNew, &QAction::triggered, this, [this] { newSituation(); });
+    mOpen = addAction(tr("Open s&ituation\u2026"), QStringLiteral("openSituationAction"),
+                      tr("Open a situation file (*.situation.xml)"));
+    connect(mOpen, &QAction::triggered, this, [this] {
+        if (const QString name = mOpenNamePrompt(); !name.isEmpty())
+            open(name);
+    });
+    mSave = addAction(tr("Save situa&tion"), QStringLiteral("saveSituationAction"),
+                      tr("Save the current situation"));
+    connect(mSave, &QAction::triggered, this, [this] { save(); });
+    mSaveAs = addAction(tr("Save situation as\u2026"), QStringLiteral("saveSituationAsAction"),
+                        tr("Save the current situation under another name"));
+    connect(mSaveAs, &QAction::triggered, this, [this] { saveAs(); });
+
+    mMode = addAction(tr("&Situation mode"), QStringLiteral("situationModeAction"),
+                      tr("Situation mode (Ctrl+E): place robots and the ball to try the plans "
+                         "in; off: edit plans"));
+    mMode->setCheckable(true);
+    mMode->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    mMode->setIconText(QStringLiteral("\u26bd"));
+
+    mMakeCarrier = addAction(tr("Make &ball carrier"), QStringLiteral("makeBallCarrierAction"),
+                             tr("This robot holds the ball, wherever the ball is"));
+    connect(mMakeCarrier, &QAction::triggered, this, [this] {
+        const auto robot = mController->tool()->target();
+        if (robot && robot->team == Team::Own && mController->document())
+            mController->push(new SetBallCarrier(mController->document(), robot->id));
+    });
+    mAutomaticCarrier =
+        addAction(tr("&Automatic ball carrier"), QStringLiteral("automaticBallCarrierAction"),
+                  tr("The ball carrier is the own robot nearest the ball, within 200 mm"));
+    connect(mAutomaticCarrier, &QAction::triggered, this, [this] {
+        if (mController->document())
+            mController->push(new SetBallCarrier(mController->document(), std::nullopt));
+    });
+    mDeleteRobot = addAction(tr("&Delete robot"), QStringLiteral("deleteRobotAction"),
+                             tr("Remove the robot from the situation (Delete on the field)"));
+    connect(mDeleteRobot, &QAction::triggered, this, [this] {
+        if (const auto robot = mController->tool()->target())
+            mController->tool()->deleteRobot(*robot);
+    });
+}
+
+void SituationActions::updateActions()
+{
+    SituationDocument *document = mController->document();
+    const auto robot = mController->tool()->target();
+    mSave->setEnabled(document);
+    mSaveAs->setEnabled(document);
+    mMakeCarrier->setEnabled(document && robot && robot->team == Team::Own &&
+                             document->situation().ballCarrierId != robot->id);
+    mAutomaticCarrier->setEnabled(document && document->situation().ballCarrierId);
+    mDeleteRobot->setEnabled(document && robot);
+}
+
+void SituationActions::populateFileMenu(QMenu *menu) const
+{
+    menu->addActions({mNew, mOpen, mSave, mSaveAs});
+}
+
+void SituationActions::populateSituationMenu(QMenu *menu) const
+{
+    menu->addActions({mMakeCarrier, mAutomaticCarrier, mDeleteRobot});
+}
+
+void SituationActions::showContextMenu(const QPoint &globalPos)
+{
+    updateActions();
+    QMenu menu(mDialogParent);
+    populateSituationMenu(&menu);
+    menu.exec(globalPos);
+}
+
+bool SituationActions::maybeDiscard()
+{
+    SituationDocument *document = mController->document();
+    if (!document || !document->isModified())
+        return true;
+    switch (mUnsavedPrompt(document)) {
+    case QMessageBox::Save:
+        return save();
+    case QMessageBox::Discard:
+        return true;
+    default:
+        return false;
+    }
+}
+
+SituationDocument *SituationActions::newSituation()
+{
+    if (!maybeDiscard())
+        return nullptr;
+    const Field field = mController->field();
+    Situation situation = SituationDocument::kickOff(field);
+    if (!(field == Field{}))
+        situation.field = field;
+    auto *document = new SituationDocument(std::move(situation));
+    mController->setDocument(document);
+    return document;
+}
+
+SituationDocument *SituationActions::open(const QString &fileName)
+{
+    if (!maybeDiscard())
+        return nullptr;
+    Diagnostics diagnostics;
+    std::unique_ptr<SituationDocument> document = SituationDocument::load(fileName, &diagnostics);
+    if (!document) {
+        emit loadFailed(fileName, diagnostics);
+        return nullptr;
+    }
+    SituationDocument *opened = document.release();
+    mController->setDocument(opened);
+    emit message(tr("Opened %1").arg(QFileInfo(fileName).fileName()));
+    return opened;
+}
+
+bool SituationActions::save()
+{
+    SituationDocument *document = mController->document();
+    return document && saveAs(document->fileName());
+}
+
+bool SituationActions::saveAs(const QString &fileName)
+{
+    SituationDocument *document = mController->document();
+    if (!document)
+        return false;
+    const QString target = fileName.isEmpty() ? mSaveNamePrompt(document) : fileName;
+    if (target.isEmpty())
+        return false;
+    QString error;
+    if (!document->save(target, &error)) {
+        emit saveFailed(target, error);
+        return false;
+    }
+    emit message(tr("Saved %1").arg(QFileInfo(target).fileName()));
+    return true;
+}
+
+} // namespace sc

@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/editor/situationcommands.h"
+
+#include <QCoreApplication>
+
+#include <tuple>
+
+namespace sc {
+
+namespace {
+QString teamWord(Team team)
+{
+    return team == Team::Own ? QCoreApplication::translate("sc::SituationCommands", "robot")
+                             : QCoreApplication::translate("sc::SituationCommands", "opponent");
+}
+} // namespace
+
+MoveRobot::MoveRobot(SituationDocument *document, Team team, int id, const Vec2 &to, bool carryBall,
+                     int mergeKey)
+    : mDocument(document), mTeam(team), mBallBefore(document->situation().ball), mTo(to),
+      mCarryBall(carryBall && mBallBefore), mMergeKey(mergeKey)
+{
+    if (const Robot *robot = document->robot(team, id))
+        mBefore = *robot;
+    mBefore.id = id;
+    setText(QCoreApplication::translate("sc::SituationCommands", "Move %1 %2")
+                .arg(teamWord(team))
+                .arg(id));
+}
+
+int MoveRobot::newMergeKey()
+{
+    static int next = 0;
+    return ++next;
+}
+
+void MoveRobot::redo()
+{
+    SituationDocument::Batch batch(mDocument);
+    mDocument->setRobotPosition(mTeam, mBefore.id, mTo);
+    if (mCarryBall)
+        mDocument->setBall(*mBallBefore + (mTo - mBefore.position));
+}
+
+void MoveRobot::undo()
+{
+    SituationDocument::Batch batch(mDocument);
+    mDocument->setRobot(mTeam, mBefore);
+    if (mCarryBall)
+        mDocument->setBall(mBallBefore);
+}
+
+bool MoveRobot::mergeWith(const QUndoCommand *other)
+{
+    const auto *next = static_cast<const MoveRobot *>(other);
+    if (next->mMergeKey != mMergeKey || next->mTeam != mTeam || next->mBefore.id != mBefore.id)
+        return false;
+    mTo = next->mTo;
+    return true;
+}
+
+MoveBall::MoveBall(SituationDocument *document, const Vec2 &to, int mergeKey)
+    : mDocument(document), mBefore(document->situation().ball), mTo(to), mMergeKey(mergeKey)
+{
+    setText(QCoreApplication::translate("sc::SituationCommands", "Move the ball"));
+}
+
+void MoveBall::redo()
+{
+    mDocument->setBall(mTo);
+}
+
+void MoveBall::undo()
+{
+    mDocument->setBall(mBefore);
+}
+
+bool MoveBall::mergeWith(const QUndoCommand *other)
+{
+    const auto *next = static_cast<const MoveBall *>(other);
+    if (next->mMergeKey != mMergeKey)
+        return false;
+    mTo = next->mTo;
+    return true;
+}
+
+AddRobot::AddRobot(SituationDocument *document, Team team, const Robot &robot)
+    : mDocument(document), mTeam(team), mRobot(robot)
+{
+    setText(QCoreApplication::translate("sc::SituationCommands", "Add %1 %2")
+                .arg(teamWord(team))
+                .arg(robot.id));
+}
+
+void AddRobot::redo()
+{
+    const auto &list = mDocument->robots(mTeam);
+    int index = 0;
+    while (index < int(list.size()) && list[std::size_t(index)].id < mRobot.id)
+        ++index;
+    mDocument->addRobot(mTeam, mRobot, index);
+}
+
+void AddRobot::undo()
+{
+    mDocument->removeRobot(mTeam, mRobot.id);
+}
+
+RemoveRobot::RemoveRobot(SituationDocument *document, Team team, int id)
+    : mDocument(document), mTeam(team), mId(id)
+{
+    setText(QCoreApplication::translate("sc::SituationCommands", "Delete %1 %2")
+                .arg(teamWord(team))
+                .arg(id));
+}
+
+void RemoveRobot::redo()
+{
+    SituationDocument::Batch batch(mDocument);
+    mCarrierBefore = mDocument->situation().ballCarrierId;
+    std::tie(mRobot, mIndex) = mDocument->removeRobot(mTeam, mId);
+    if (mTeam == Team::Own && mCarrierBefore == mId)
+        mDocument->setBallCarrier(std::nullopt);
+}
+
+void RemoveRobot::undo()
+{
+    if (mIndex < 0)
+        return;
+    SituationDocument::Batch batch(mDocument);
+    mDocument->addRobot(mTeam, mRobot, mIndex);
+    if (mDocument->situation().ballCarrierId != mCarrierBefore)
+        mDocument->setBallCarrier(mCarrierBefore);
+}
+
+SetBallCarrier::SetBallCarrier(SituationDocument *document, std::optional<int> id)
+    : mDocument(document), mBefore(document->situation().ballCarrierId), mAfter(id)
+{
+    setText(id ? QCoreApplication::translate("sc::SituationCommands", "Make robot %1 ball carrier")
+                     .arg(*id)
+               : QCoreApplication::translate("sc::SituationCommands", "Automatic ball carrier"));
+}
+
+void SetBallCarrier::redo()
+{
+    mDocument->setBallCarrier(mAfter);
+}
+
+void SetBallCarrier::undo()
+{
+    mDocument->setBallCarrier(mBefore);
+}
+
+} // namespace sc

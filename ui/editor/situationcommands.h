@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "ui/editor/situationdocument.h"
+
+#include <QUndoCommand>
+
+#include <optional>
+
+namespace sc {
+
+/// Undo commands on a situation. Each changes the document only through its
+/// mutators and names robots by team and id. A move with a merge key merges
+/// with the next move of the same key and robot: one drag, one undo step.
+
+/// Ids of the mergeable situation commands (after the planbase's 1001..1300).
+enum SituationCommandId
+{
+    MoveRobotId = 1400,
+    MoveBallId = 1401
+};
+
+/// Moves a robot to a point; the ball carrier takes the ball along.
+class MoveRobot : public QUndoCommand
+{
+public:
+    MoveRobot(SituationDocument *document, Team team, int id, const Vec2 &to, bool carryBall,
+              int mergeKey = 0);
+    void redo() override;
+    void undo() override;
+    int id() const override { return mMergeKey ? MoveRobotId : -1; }
+    bool mergeWith(const QUndoCommand *other) override;
+    /// A key no drag has used yet, for a drag that starts now.
+    static int newMergeKey();
+
+private:
+    SituationDocument *mDocument;
+    Team mTeam;
+    Robot mBefore;
+    std::optional<Vec2> mBallBefore;
+    Vec2 mTo;
+    bool mCarryBall;
+    int mMergeKey;
+};
+
+class MoveBall : public QUndoCommand
+{
+public:
+    MoveBall(SituationDocument *document, const Vec2 &to, int mergeKey = 0);
+    void redo() override;
+    void undo() override;
+    int id() const override { return mMergeKey ? MoveBallId : -1; }
+    bool mergeWith(const QUndoCommand *other) override;
+
+private:
+    SituationDocument *mDocument;
+    std::optional<Vec2> mBefore;
+    Vec2 mTo;
+    int mMergeKey;
+};
+
+/// Adds a robot, kept in id order within its team.
+class AddRobot : public QUndoCommand
+{
+public:
+    AddRobot(SituationDocument *document, Team team, const Robot &robot);
+    void redo() override;
+    void undo() override;
+
+private:
+    SituationDocument *mDocument;
+    Team mTeam;
+    Robot mRobot;
+};
+
+/// Removes a robot; an explicit ball carrier removed falls back to the automatic rule.
+class RemoveRobot : public QUndoCommand
+{
+public:
+    RemoveRobot(SituationDocument *document, Team team, int id);
+    void redo() override;
+    void undo() override;
+
+private:
+    SituationDocument *mDocument;
+    Team mTeam;
+    int mId;
+    Robot mRobot;
+    int mIndex = -1;
+    std::optional<int> mCarrierBefore;
+};
+
+/// Makes an own robot the explicit ball carrier, or (nullopt) returns to the
+/// automatic rule: the own robot nearest the ball within 200 mm.
+class SetBallCarrier : public QUndoCommand
+{
+public:
+    SetBallCarrier(SituationDocument *document, std::optional<int> id);
+    void redo() override;
+    void undo() override;
+
+private:
+    SituationDocument *mDocument;
+    std::optional<int> mBefore;
+    std::optional<int> mAfter;
+};
+
+} // namespace sc
