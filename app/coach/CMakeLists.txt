@@ -4,12 +4,14 @@ qt_add_executable(coach
     main.cpp
     command.cpp command.h
     commands.cpp commands.h
+    imageoutput.cpp imageoutput.h
     inputs.cpp inputs.h
     session.cpp session.h
     applicablecommand.cpp
     assesscommand.cpp
     benchcommand.cpp
     learncommand.cpp
+    mapcommand.cpp
     pickcommand.cpp
     rendercommand.cpp
     simulatecommand.cpp

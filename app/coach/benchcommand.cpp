@@ -3,6 +3,9 @@
 #include "inputs.h"
 #include "session.h"
 
+#include "engine/coachmap.h"
+#include "engine/explanation.h"
+
 #include <QFile>
 
 #include <algorithm>
@@ -12,6 +15,15 @@
 namespace sc::cli {
 
 namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Median and 99th percentile, in microseconds, of @p n runs of @p work.
+struct Timing
+{
+    double median = 0;
+    double p99 = 0;
+};
 
 /// Peak resident set size of this process in MiB, from /proc (0 elsewhere).
 double peakResidentMiB()
@@ -30,6 +42,21 @@ double percentile(const std::vector<double> &sorted, double p)
     const std::size_t i =
         std::min(sorted.size() - 1, std::size_t(p * double(sorted.size() - 1) + 0.5));
     return sorted[i];
+}
+
+template <class Work> Timing timeRuns(qint64 n, Work work)
+{
+    std::vector<double> times;
+    times.reserve(std::size_t(n));
+    for (qint64 i = 0; i < n; ++i) {
+        const auto t0 = Clock::now();
+        work();
+        times.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    }
+    if (times.empty())
+        return {};
+    std::sort(times.begin(), times.end());
+    return {percentile(times, 0.5), percentile(times, 0.99)};
 }
 
 int run(const Command &self, const QStringList &args, Io &io)
@@ -80,7 +107,6 @@ int run(const Command &self, const QStringList &args, Io &io)
     times.reserve(std::size_t(std::min<qint64>(iterations, 100'000'000)));
     Rng rng(1);
     int picks = 0;
-    using Clock = std::chrono::steady_clock;
     for (qint64 i = 0; i < iterations; ++i) {
         const auto t0 = Clock::now();
         const World world = coach.prepare(session->situation);
@@ -98,6 +124,23 @@ int run(const Command &self, const QStringList &args, Io &io)
     const double rss = peakResidentMiB();
     const int planCount = int(coach.planbase().plans.size());
 
+    // The explanations of every plan that is not applicable (contract §9)
+    // and the Coach map of 80 regions (§8): a tenth as many runs, each
+    // from the situation as loaded.
+    const qint64 extra = std::max<qint64>(1, iterations / 10);
+    std::size_t explained = 0;
+    const Timing explain = timeRuns(extra, [&] {
+        const World world = coach.prepare(session->situation);
+        coach.applicable(world, plans);
+        explained = explainNotApplicable(coach, world, plans).size();
+    });
+    const bool mappable = first.ballCarrier >= 0;
+    std::optional<CoachMap> lastMap;
+    const Timing map = timeRuns(mappable ? extra : 0, [&] {
+        QString error;
+        lastMap = computeCoachMap(coach, session->situation, &error);
+    });
+
     if (parser.isSet(json)) {
         printJson({{QStringLiteral("iterations"), iterations},
                    {QStringLiteral("plans"), planCount},
@@ -114,7 +157,12 @@ int run(const Command &self, const QStringList &args, Io &io)
                    {QStringLiteral("check_evaluations"), qint64(stats.checks)},
                    {QStringLiteral("load_ms"), loadMs},
                    {QStringLiteral("peak_rss_mib"), rss},
-                   {QStringLiteral("picks"), picks}},
+                   {QStringLiteral("picks"), picks},
+                   {QStringLiteral("explained"), qint64(explained)},
+                   {QStringLiteral("explain_us"), explain.median},
+                   {QStringLiteral("explain_p99_us"), explain.p99},
+                   {QStringLiteral("map_us"), mappable ? QJsonValue(map.median) : QJsonValue()},
+                   {QStringLiteral("map_p99_us"), mappable ? QJsonValue(map.p99) : QJsonValue()}},
                   io);
         return Done;
     }
@@ -126,7 +174,14 @@ int run(const Command &self, const QStringList &args, Io &io)
            << " us, p99 " << QString::number(p99, 'f', 2) << " us, max "
            << QString::number(times.back(), 'f', 2) << " us\n"
            << "planbase load: " << QString::number(loadMs, 'f', 1)
-           << " ms, peak resident: " << QString::number(rss, 'f', 1) << " MiB\n";
+           << " ms, peak resident: " << QString::number(rss, 'f', 1) << " MiB\n"
+           << "explain " << explained << " plan(s) that are not applicable: median "
+           << QString::number(explain.median, 'f', 1) << " us, p99 "
+           << QString::number(explain.p99, 'f', 1) << " us\n";
+    if (mappable)
+        io.out << "coach map of " << kRegionCount << " regions: median "
+               << QString::number(map.median, 'f', 1) << " us, p99 "
+               << QString::number(map.p99, 'f', 1) << " us\n";
     return Done;
 }
 

@@ -6,8 +6,8 @@ namespace sc::cli {
 const std::vector<Command> &commands()
 {
     static const std::vector<Command> all{
-        validateCommand(), applicableCommand(), assessCommand(),   pickCommand(),
-        learnCommand(),    benchCommand(),      simulateCommand(), renderCommand(),
+        validateCommand(), applicableCommand(), assessCommand(), pickCommand(), learnCommand(),
+        benchCommand(),    simulateCommand(),   renderCommand(), mapCommand(),
     };
     return all;
 }

@@ -13,5 +13,6 @@ Command learnCommand();
 Command benchCommand();
 Command simulateCommand();
 Command renderCommand();
+Command mapCommand();
 
 } // namespace sc::cli

@@ -25,14 +25,29 @@ void printOverview(QTextStream &out)
            "Exit status: 0 done, 1 invalid input, 2 usage error.\n";
 }
 
+/// `render`, and `map` with --output, draw text.
+bool drawsText(int argc, char *argv[])
+{
+    if (argc < 2)
+        return false;
+    if (std::strcmp(argv[1], "render") == 0)
+        return true;
+    if (std::strcmp(argv[1], "map") != 0)
+        return false;
+    for (int i = 2; i < argc; ++i)
+        if (std::strncmp(argv[i], "--output", 8) == 0 || std::strncmp(argv[i], "-output", 7) == 0)
+            return true;
+    return false;
+}
+
 } // namespace
 
 int main(int argc, char *argv[])
 {
-    // `render` draws text, which needs a QGuiApplication: an offscreen one,
+    // Text needs a QGuiApplication: an offscreen one,
     // so that it runs with no display whatever DISPLAY and QT_QPA_PLATFORM say.
     std::unique_ptr<QCoreApplication> app;
-    if (argc > 1 && std::strcmp(argv[1], "render") == 0)
+    if (drawsText(argc, argv))
         app = sc::ensureGuiApplication(argc, argv);
     if (!app)
         app = std::make_unique<QCoreApplication>(argc, argv);

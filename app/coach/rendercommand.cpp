@@ -1,34 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "commands.h"
+#include "imageoutput.h"
 #include "inputs.h"
 
 #include "engine/coach.h"
 #include "ui/render/renderjobs.h"
 
 #include <QFileInfo>
-#include <QRegularExpression>
-#include <QSaveFile>
 
 namespace sc::cli {
 
 namespace {
-
-constexpr QSize kDefaultSize(1280, 800);
-constexpr int kMaxSide = 8192;
-constexpr int kPngQuality = 80;
-
-std::optional<QSize> parseSize(const QString &text)
-{
-    static const QRegularExpression pattern(QStringLiteral("^(\\d{1,5})[xX](\\d{1,5})$"));
-    const QRegularExpressionMatch m = pattern.match(text);
-    if (!m.hasMatch())
-        return std::nullopt;
-    const QSize size(m.captured(1).toInt(), m.captured(2).toInt());
-    if (size.width() < 64 || size.height() < 64 || size.width() > kMaxSide ||
-        size.height() > kMaxSide)
-        return std::nullopt;
-    return size;
-}
 
 /// The first consistent variant of @p plan in @p situation and its binding.
 std::optional<std::pair<int, Binding>> firstConsistentVariant(const Planbase &planbase, int plan,
@@ -45,22 +27,6 @@ std::optional<std::pair<int, Binding>> firstConsistentVariant(const Planbase &pl
         }
     }
     return std::nullopt;
-}
-
-int writePng(const QImage &image, const QString &path, Io &io)
-{
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly)) {
-        io.err << "coach render: cannot write " << path << ": " << file.errorString() << '\n';
-        return InvalidInput;
-    }
-    // Quality 80 is zlib level 1 in Qt's PNG writer: some 20 ms less per
-    // run for files about an eighth larger.
-    if (!image.save(&file, "PNG", kPngQuality) || !file.commit()) {
-        io.err << "coach render: cannot write " << path << ": " << file.errorString() << '\n';
-        return InvalidInput;
-    }
-    return Done;
 }
 
 int run(const Command &self, const QStringList &args, Io &io)
@@ -114,15 +80,11 @@ int run(const Command &self, const QStringList &args, Io &io)
                 QStringLiteral("--step takes a whole number, not '%1'").arg(parser.value(step)),
                 io);
     }
-    QSize imageSize = kDefaultSize;
+    QSize imageSize = kDefaultImageSize;
     if (parser.isSet(size)) {
-        const std::optional<QSize> s = parseSize(parser.value(size));
+        const std::optional<QSize> s = parseImageSize(parser.value(size));
         if (!s)
-            return usageError(self,
-                              QStringLiteral("--size takes WxH, each 64 to %1, not '%2'")
-                                  .arg(kMaxSide)
-                                  .arg(parser.value(size)),
-                              io);
+            return usageError(self, imageSizeError(parser.value(size)), io);
         imageSize = *s;
     }
 
@@ -165,13 +127,8 @@ int run(const Command &self, const QStringList &args, Io &io)
                    << "; drawing its robots without a binding\n";
     }
 
-    // One frame, drawn once: llvmpipe's time goes into compiling the
-    // shaders, not into running them. Without LLVM's optimisation passes a
-    // first run on a machine (no Mesa shader cache yet) is 0.1-0.17 s
-    // shorter, for the same pixels. Not for the playbook, which draws
-    // hundreds of frames; a GALLIVM_PERF of the user's own wins.
-    if (!qEnvironmentVariableIsSet("GALLIVM_PERF"))
-        qputenv("GALLIVM_PERF", "nopt");
+    // Not for the playbook, which draws hundreds of frames.
+    preferFastShaderCompile();
     QString error;
     const QImage image =
         renderPlanImage(*planbase, planIndex, stepNumber, world ? &*world : nullptr, imageSize,
@@ -180,7 +137,7 @@ int run(const Command &self, const QStringList &args, Io &io)
         io.err << "coach render: " << error << '\n';
         return InvalidInput;
     }
-    if (const int code = writePng(image, parser.value(output), io); code != Done)
+    if (const int code = writePng(image, parser.value(output), self.name, io); code != Done)
         return code;
     io.out << parser.value(output) << ": " << parser.value(plan);
     if (stepNumber)

@@ -17,6 +17,7 @@ endif()
 add_library(sc_render STATIC
     arrowpainter.cpp arrowpainter.h
     boardpainter.cpp boardpainter.h
+    coachmapscene.cpp coachmapscene.h
     bundledfont.cpp bundledfont.h
     fieldrenderer.cpp fieldrenderer.h
     fieldscene.h

@@ -88,7 +88,12 @@ struct SceneCircle
 /// One value per region, drawn as a colour layer with a colour legend.
 struct SceneHeatmap
 {
-    std::array<double, kRegionCount> values{}; ///< index 0 is region 1
+    std::array<double, kRegionCount> values{}; ///< index 0 is region 1; NaN leaves it unfilled
+    /// Text drawn centred in each region, empty for none; index 0 is region
+    /// 1. The last of several '\n'-separated lines is a figure in regular
+    /// type, the text before it a name in bold, wrapped at hyphens into two
+    /// lines at most and elided to the cell.
+    std::array<QString, kRegionCount> labels{};
     double min = 0;
     double max = 1;
     QString title;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/render/renderjobs.h"
 
+#include "ui/render/coachmapscene.h"
 #include "ui/render/offscreenrenderer.h"
 #include "ui/render/planscene.h"
 
@@ -40,6 +41,26 @@ QImage renderPlanImage(const Planbase &planbase, int plan, std::optional<int> st
     QImage image = renderer->render(scene, size);
     if (image.isNull())
         return fail(renderer->errorString());
+    return image;
+}
+
+QImage renderCoachMapImage(const Planbase &planbase, const CoachMap &map, QSize size,
+                           QString *error)
+{
+    auto fail = [error](const QString &why) {
+        if (error)
+            *error = why;
+        return QImage();
+    };
+    if (size.width() < 16 || size.height() < 16)
+        return fail(
+            QStringLiteral("image size %1x%2 is too small").arg(size.width()).arg(size.height()));
+    OffscreenRenderer renderer;
+    if (!renderer.isValid())
+        return fail(renderer.errorString());
+    QImage image = renderer.render(buildCoachMapScene(planbase, map), size);
+    if (image.isNull())
+        return fail(renderer.errorString());
     return image;
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "engine/binding.h"
+#include "engine/coachmap.h"
 #include "engine/planbase.h"
 #include "engine/situation.h"
 
@@ -25,6 +26,11 @@ QImage renderPlanImage(const Planbase &planbase, int plan, std::optional<int> st
                        const Situation *situation, QSize size, const Binding *binding = nullptr,
                        int variantIndex = 0, QString *error = nullptr,
                        OffscreenRenderer *renderer = nullptr);
+
+/// The Coach map (buildCoachMapScene()) as an image, through OSMesa; a null
+/// image on failure, with the reason in @p error.
+QImage renderCoachMapImage(const Planbase &planbase, const CoachMap &map, QSize size,
+                           QString *error = nullptr);
 
 /// A printable playbook of the whole planbase (A4 landscape): one page per
 /// plan with the whole plan and each of its steps as panels drawn by the

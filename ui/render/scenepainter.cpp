@@ -7,6 +7,8 @@
 #include "ui/render/renderstyle.h"
 #include "ui/render/shapebatch.h"
 
+#include <QStringList>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -37,6 +39,8 @@ void paintHeatmap(ShapeBatch &batch, const FieldScene &scene, const ViewTransfor
     const double span = heat.max - heat.min;
     for (int region = 1; region <= kRegionCount; ++region) {
         const double v = heat.values[std::size_t(region - 1)];
+        if (std::isnan(v))
+            continue; // no value: the field shows through
         const double t = span > 0 ? (v - heat.min) / span : 0.5;
         batch.fill(regionRect(scene.field, view, region), withAlpha(style::heatColor(t), 0.75));
     }
@@ -128,6 +132,76 @@ void paintShades(ShapeBatch &batch, const FieldScene &scene, const ViewTransform
         }
     }
     batch.endGroup();
+}
+
+/// @p text in lines no wider than @p width, broken after hyphens and
+/// spaces; what does not fit into @p maxLines is elided.
+QStringList wrapText(const ShapeBatch &batch, const QString &text, double width, double size,
+                     FontWeight weight, int maxLines)
+{
+    QStringList pieces; // each ends with its break character
+    qsizetype start = 0;
+    for (qsizetype i = 0; i < text.size(); ++i) {
+        if (text[i] == u'-' || text[i] == u' ' || i + 1 == text.size()) {
+            pieces << text.mid(start, i - start + 1);
+            start = i + 1;
+        }
+    }
+    QStringList lines;
+    QString line;
+    for (int i = 0; i < int(pieces.size()); ++i) {
+        const QString next = line + pieces[i];
+        if (line.isEmpty() || batch.textWidth(next.trimmed(), size, weight) <= width) {
+            line = next;
+            continue;
+        }
+        lines << line.trimmed();
+        if (int(lines.size()) == maxLines - 1) {
+            line = QStringList(pieces.mid(i)).join(QString());
+            break;
+        }
+        line = pieces[i];
+    }
+    lines << batch.elided(line.trimmed(), width, size, weight);
+    for (QString &l : lines)
+        l = batch.elided(l, width, size, weight);
+    return lines;
+}
+
+/// The heatmap's labels, over the board: chalk on dark cells, slate on
+/// bright ones. A label's last line is a figure in regular type; the lines
+/// before it, a name in bold, wrapped into at most two lines.
+void paintHeatmapLabels(ShapeBatch &batch, const FieldScene &scene, const ViewTransform &view,
+                        const boardpainter::Metrics &m)
+{
+    if (!scene.heatmap)
+        return;
+    const SceneHeatmap &heat = *scene.heatmap;
+    const double span = heat.max - heat.min;
+    const double size = m.numberSize * 0.95;
+    const double lineHeight = size * 1.2;
+    for (int region = 1; region <= kRegionCount; ++region) {
+        const QString &label = heat.labels[std::size_t(region - 1)];
+        if (label.isEmpty())
+            continue;
+        const double v = heat.values[std::size_t(region - 1)];
+        const QColor cell = style::heatColor(span > 0 ? (v - heat.min) / span : 0.5);
+        const QColor ink = cell.lightnessF() > 0.55 ? style::kSlate : style::kChalk;
+        const QRectF r = regionRect(scene.field, view, region);
+        const double width = r.width() - size * 0.6;
+        QStringList given = label.split(u'\n');
+        const QString figure = given.size() > 1 ? given.takeLast() : QString();
+        QStringList lines = wrapText(batch, given.join(u' '), width, size, FontWeight::Bold, 2);
+        const int bold = int(lines.size());
+        if (!figure.isEmpty())
+            lines << batch.elided(figure, width, size);
+        // Centred a little below the middle, clear of the region number.
+        const double top = r.center().y() + size * 0.45 - lineHeight * double(lines.size()) / 2;
+        for (int i = 0; i < int(lines.size()); ++i)
+            batch.text(QPointF(r.center().x(), top + lineHeight * (i + 0.5)), lines[i], size, ink,
+                       i < bold ? FontWeight::Bold : FontWeight::Regular,
+                       Qt::AlignHCenter | Qt::AlignVCenter);
+    }
 }
 
 void paintHoverCell(ShapeBatch &batch, const FieldScene &scene, const ViewTransform &view,
@@ -240,6 +314,7 @@ void paintScene(ShapeBatch &batch, const FieldScene &scene, const ViewTransform 
 {
     const boardpainter::Metrics m = boardpainter::Metrics::of(scene.field, view);
     paintShades(batch, scene, view, m);
+    paintHeatmapLabels(batch, scene, view, m);
     paintHoverCell(batch, scene, view, m);
     paintConstraints(batch, scene, view, m);
 

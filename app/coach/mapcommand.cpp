@@ -1,0 +1,160 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "commands.h"
+#include "imageoutput.h"
+#include "inputs.h"
+#include "session.h"
+
+#include "engine/coachmap.h"
+#include "ui/render/renderjobs.h"
+
+#include <QFileInfo>
+#include <QJsonArray>
+
+#include <map>
+
+namespace sc::cli {
+
+namespace {
+
+/// Contract §8: 80 regions in order, each with its applicable plans.
+QJsonObject mapJson(const Coach &coach, const CoachMap &map)
+{
+    const auto &plans = coach.planbase().plans;
+    QJsonArray regions;
+    for (const CoachMapCell &cell : map.cells) {
+        QJsonArray assessed;
+        for (const PlanAssessment &a : cell.plans)
+            assessed.append(QJsonObject{{QStringLiteral("plan"), plans[a.applicable.plan].name},
+                                        {QStringLiteral("probability"), a.probability}});
+        regions.append(
+            QJsonObject{{QStringLiteral("region"), cell.region},
+                        {QStringLiteral("applicable"), int(cell.plans.size())},
+                        {QStringLiteral("top"), cell.top >= 0 ? QJsonValue(plans[cell.top].name)
+                                                              : QJsonValue(QJsonValue::Null)},
+                        {QStringLiteral("probability"), cell.probability},
+                        {QStringLiteral("plans"), assessed}});
+    }
+    return {{QStringLiteral("ballcarrier"), map.ballCarrierId},
+            {QStringLiteral("regions"), regions}};
+}
+
+/// The field as 8 rows of 10 cells, each the top plan's number and its
+/// probability, and the numbers' plans below: what fits a terminal.
+void printMap(const Coach &coach, const CoachMap &map, Io &io)
+{
+    io.out << "ball carrier: robot " << map.ballCarrierId
+           << ", moved with the ball to each region; own goal on the left, attacking right\n"
+           << "each cell: the number of the likeliest plan (listed below) and its probability;\n"
+           << "row r, column c is region 10*(r-1) + c\n\n";
+    io.out << "regions ";
+    for (int col = 1; col <= kColumns; ++col)
+        io.out << QString::number(col).rightJustified(8);
+    io.out << '\n';
+    std::map<int, int> regionsOfPlan;
+    for (int row = 0; row < kRows; ++row) {
+        io.out << QStringLiteral("%1-%2")
+                      .arg(row * kColumns + 1)
+                      .arg(row * kColumns + kColumns)
+                      .rightJustified(6)
+               << "  ";
+        for (int col = 0; col < kColumns; ++col) {
+            const CoachMapCell &cell = map.cells[std::size_t(row * kColumns + col)];
+            QString text = QStringLiteral("-");
+            if (cell.top >= 0) {
+                ++regionsOfPlan[cell.top];
+                text = QStringLiteral("%1 %2")
+                           .arg(cell.top + 1)
+                           .arg(QString::number(cell.probability, 'f', 2));
+            }
+            io.out << text.rightJustified(8);
+        }
+        io.out << '\n';
+    }
+    io.out << '\n';
+    if (regionsOfPlan.empty())
+        io.out << "no plan is applicable in any region\n";
+    for (const auto &[plan, regions] : regionsOfPlan)
+        io.out << QString::number(plan + 1).rightJustified(4) << "  "
+               << coach.planbase().plans[plan].name << " (top in " << regions << " region"
+               << (regions == 1 ? "" : "s") << ")\n";
+}
+
+int run(const Command &self, const QStringList &args, Io &io)
+{
+    QCommandLineParser parser;
+    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print the map as JSON."));
+    const QCommandLineOption output(QStringLiteral("output"),
+                                    QStringLiteral("Also draw the map as a heatmap PNG."),
+                                    QStringLiteral("FILE.png"));
+    const QCommandLineOption size(QStringLiteral("size"),
+                                  QStringLiteral("Image size in pixels (default 1280x800)."),
+                                  QStringLiteral("WxH"));
+    parser.addOptions({json, output, size});
+    MemoryOptions memory;
+    memory.addTo(parser, true);
+    addPlanbaseAndSituation(parser);
+    if (const int code = parseArguments(parser, self, args, io, 2, 2); code >= 0)
+        return code;
+    QString error;
+    const std::optional<Factors> factors = memory.factors(parser, &error);
+    if (!factors)
+        return usageError(self, error, io);
+    if (parser.isSet(output) &&
+        QFileInfo(parser.value(output)).suffix().compare(u"png", Qt::CaseInsensitive) != 0)
+        return usageError(self, QStringLiteral("--output must name a .png file"), io);
+    if (parser.isSet(size) && !parser.isSet(output))
+        return usageError(self, QStringLiteral("--size needs --output"), io);
+    QSize imageSize = kDefaultImageSize;
+    if (parser.isSet(size)) {
+        const std::optional<QSize> s = parseImageSize(parser.value(size));
+        if (!s)
+            return usageError(self, imageSizeError(parser.value(size)), io);
+        imageSize = *s;
+    }
+    const QStringList pos = parser.positionalArguments();
+    const auto session = Session::open(pos[0], pos[1], parser.value(memory.memory), io);
+    if (!session)
+        return InvalidInput;
+    Coach &coach = *session->coach;
+    coach.setFactors(*factors);
+    const std::optional<CoachMap> map = computeCoachMap(coach, session->situation, &error);
+    if (!map) {
+        io.err << "coach map: " << pos[1] << ": " << error << '\n';
+        return InvalidInput;
+    }
+    if (parser.isSet(output)) {
+        preferFastShaderCompile();
+        const QImage image = renderCoachMapImage(coach.planbase(), *map, imageSize, &error);
+        if (image.isNull()) {
+            io.err << "coach map: " << error << '\n';
+            return InvalidInput;
+        }
+        if (const int code = writePng(image, parser.value(output), self.name, io); code != Done)
+            return code;
+    }
+    if (parser.isSet(json)) {
+        printJson(mapJson(coach, *map), io);
+        return Done;
+    }
+    printMap(coach, *map, io);
+    if (parser.isSet(output))
+        io.out << "\n" << parser.value(output) << ": " << imageSize.width() << 'x'
+               << imageSize.height() << '\n';
+    return Done;
+}
+
+} // namespace
+
+Command mapCommand()
+{
+    Command c{QStringLiteral("map"),
+              QStringLiteral("PLANBASE SITUATION [--memory M] [--success-factor F] "
+                             "[--failure-factor F] [--json] [--output FILE.png] [--size WxH]"),
+              QStringLiteral("Show, region by region, which plan the Coach would most likely "
+                             "pick with the ball there."),
+              {}};
+    c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
+    return c;
+}
+
+} // namespace sc::cli
