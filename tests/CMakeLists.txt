@@ -60,6 +60,10 @@ add_custom_target(update-render-snapshots
 sc_add_test(tst_render_cli SOURCES tst_render_cli.cpp LIBS Qt6::Gui)
 target_compile_definitions(tst_render_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
 add_dependencies(tst_render_cli coach)
+# coach map end to end: JSON against coach assess, errors, the picture.
+sc_add_test(tst_map_cli SOURCES tst_map_cli.cpp LIBS sc::render)
+target_compile_definitions(tst_map_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
+add_dependencies(tst_map_cli coach)
 # The field canvas through its real widget: OSMesa under the offscreen
 # platform, and QOpenGLWidget on an X server where xvfb-run is found.
 if(SC_BUILD_GUI)

@@ -15,6 +15,7 @@ private slots:
     void helpAndUsage();
     void validate();
     void applicableJson();
+    void applicableExplain();
     void assessFig6Sequence();
     void assessFactors();
     void pickIsSeeded();
@@ -82,7 +83,7 @@ void TestCli::helpAndUsage()
     QCOMPARE(coach({QStringLiteral("frobnicate")}).code, 2);
     const Run help = coach({QStringLiteral("--help")});
     QCOMPARE(help.code, 0);
-    for (const char *cmd : {"validate", "applicable", "assess", "pick", "learn", "bench"}) {
+    for (const char *cmd : {"validate", "applicable", "assess", "pick", "learn", "bench", "map"}) {
         QVERIFY2(help.out.contains(cmd), cmd);
         const Run h = coach({QString::fromLatin1(cmd), QStringLiteral("--help")});
         QCOMPARE(h.code, 0);
@@ -158,6 +159,67 @@ void TestCli::applicableJson()
     const Run text = coach({QStringLiteral("applicable"), fig6(), fig6Situation()});
     QCOMPARE(text.code, 0);
     QVERIFY(text.out.contains("ball carrier: robot 2 in region 36"));
+}
+
+// Contract §9: for every plan that is not applicable, the first failing
+// condition of each variant, 1-based, with its kind and words.
+void TestCli::applicableExplain()
+{
+    const QString pb = writeTemp(
+        QStringLiteral("why.planbase.xml"),
+        "<planbase name=\"why\">\n"
+        " <plan name=\"fits\"><variant><ballcarrier role=\"A\" regions=\"34\"/></variant>\n"
+        "  <step><actions><goalshot role=\"A\"/></actions></step></plan>\n"
+        " <plan name=\"blocked\"><variant><ballcarrier role=\"A\" regions=\"34\"/>\n"
+        "   <player role=\"B\" regions=\"37\"/><passlinefree from=\"A\" to=\"B\"/></variant>\n"
+        "  <variant><ballcarrier role=\"A\" regions=\"1\"/></variant>\n"
+        "  <step><actions><goalshot role=\"A\"/></actions></step></plan>\n"
+        " <plan name=\"crowded\"><variant><ballcarrier role=\"A\" regions=\"34\"/>\n"
+        "   <opponents regions=\"58-60\" max=\"1\"/></variant>\n"
+        "  <step><actions><goalshot role=\"A\"/></actions></step></plan>\n"
+        "</planbase>\n");
+    // Region 34's centre is (-1350, 375), region 37's (1350, 375).
+    const QString situation =
+        writeTemp(QStringLiteral("why.situation.xml"),
+                  "<situation><ball x=\"-1350\" y=\"375\"/>\n"
+                  " <own><robot id=\"3\" region=\"34\"/><robot id=\"5\" region=\"37\"/></own>\n"
+                  " <opponent><robot id=\"3\" x=\"0\" y=\"420\"/><robot id=\"1\" region=\"58\"/>\n"
+                  "  <robot id=\"2\" region=\"59\"/></opponent>\n"
+                  "</situation>\n");
+    const Run r = coach({QStringLiteral("applicable"), pb, situation, QStringLiteral("--explain"),
+                         QStringLiteral("--json")});
+    QVERIFY2(r.code == 0, r.err.constData());
+    const QJsonObject o = r.json();
+    QCOMPARE(o.value(QStringLiteral("applicable")).toArray().size(), 1);
+    const QByteArray expected =
+        R"([{"plan":"blocked","variants":[)"
+        R"({"condition":3,"kind":"passlinefree","text":"the pass line A\u2192B is blocked by opponent 3","variant":1},)"
+        R"({"condition":1,"kind":"ballcarrier","text":"the ball carrier is not in region 1","variant":2}]},)"
+        R"({"plan":"crowded","variants":[)"
+        R"({"condition":2,"kind":"opponents","text":"at most 1 opponent in 58-60, 2 there","variant":1}]}])";
+    QCOMPARE(QJsonDocument(o.value(QStringLiteral("explanations")).toArray())
+                 .toJson(QJsonDocument::Compact),
+             QJsonDocument::fromJson(expected).toJson(QJsonDocument::Compact));
+
+    // The text form: the same, one line per variant, after the usual output.
+    const Run plain = coach({QStringLiteral("applicable"), pb, situation});
+    const Run text =
+        coach({QStringLiteral("applicable"), pb, situation, QStringLiteral("--explain")});
+    QCOMPARE(text.code, 0);
+    QVERIFY(text.out.startsWith(plain.out));
+    QCOMPARE(text.out.mid(plain.out.size()),
+             QByteArray("not applicable: 2 plan(s)\n"
+                        "  blocked variant 1: condition 3 (passlinefree): the pass line "
+                        "A\xe2\x86\x92"
+                        "B is blocked by opponent 3\n"
+                        "  blocked variant 2: condition 1 (ballcarrier): the ball carrier is not "
+                        "in region 1\n"
+                        "  crowded variant 1: condition 2 (opponents): at most 1 opponent in "
+                        "58-60, 2 there\n"));
+    // Without --explain nothing is added.
+    QVERIFY(!plain.out.contains("not applicable"));
+    const Run json = coach({QStringLiteral("applicable"), pb, situation, QStringLiteral("--json")});
+    QVERIFY(!json.json().contains(QStringLiteral("explanations")));
 }
 
 void TestCli::assessFig6Sequence()
