@@ -34,3 +34,22 @@ run "synthetic, 10000 plans" "$out/synthetic-10000.planbase.xml" "$out/synthetic
     --iterations $((iterations / 10))
 run "worst case: 8 roles, 11 robots, all regions, a pass line that never clears" \
     "$out/worst-case.planbase.xml" "$out/worst-case.situation.xml" --iterations "$iterations"
+
+# Explaining every plan that is not applicable, and the Coach map of 80
+# regions, on ssl-offense with each bundled situation (the last two lines of
+# each bench: medians and p99 over a tenth as many runs as the cycle).
+echo "== ssl-offense: explain and coach map, every bundled situation"
+for situation in "$SC_ROOT"/planbases/situations/*.situation.xml; do
+    echo "-- $(basename "$situation")"
+    "$coach" bench "$SC_ROOT/planbases/ssl-offense.planbase.xml" "$situation" \
+        --iterations "$iterations" | tail -n 2
+done
+echo
+echo "== coach map --output as a whole process, wall time of 10 runs (ms)"
+for run in $(seq 10); do
+    start=$(date +%s%N)
+    "$coach" map "$SC_ROOT/planbases/ssl-offense.planbase.xml" \
+        "$SC_ROOT/planbases/situations/counter-attack.situation.xml" --output "$out/map.png" >/dev/null
+    echo -n " $(( ($(date +%s%N) - start) / 1000000 ))"
+done
+echo

@@ -412,8 +412,9 @@ void TestCli::bench()
     QCOMPARE(o.value(QStringLiteral("possibly_applicable")).toInt(), 2);
     QCOMPARE(o.value(QStringLiteral("applicable")).toInt(), 2);
     QCOMPARE(o.value(QStringLiteral("picks")).toInt(), 200);
-    for (const char *key : {"median_us", "mean_us", "p99_us"})
+    for (const char *key : {"median_us", "mean_us", "p99_us", "explain_us", "map_us"})
         QVERIFY2(o.value(QLatin1String(key)).toDouble() > 0, key);
+    QCOMPARE(o.value(QStringLiteral("explained")).toInt(), 0); // both plans are applicable
     QCOMPARE(coach({QStringLiteral("bench"), fig6(), fig6Situation(),
                     QStringLiteral("--iterations"), QStringLiteral("0")})
                  .code,
