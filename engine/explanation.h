@@ -27,7 +27,10 @@ struct PlanExplanation
     std::vector<VariantExplanation> variants;
 };
 
-/// Every variant of @p plan explained in @p world.
+/// Every variant of @p plan explained in @p world. @p plan indexes
+/// coach.planbase().plans; @p world comes from coach.prepare(). Uses the
+/// Coach's compiled plans and a ConsistencyChecker of its own: as
+/// thread-safe as Coach::applicable().
 PlanExplanation explainPlan(const Coach &coach, int plan, const World &world);
 
 /// Every plan of the planbase that is not in @p applicable, in planbase

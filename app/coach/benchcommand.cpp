@@ -59,6 +59,35 @@ template <class Work> Timing timeRuns(qint64 n, Work work)
     return {percentile(times, 0.5), percentile(times, 0.99)};
 }
 
+struct ExtraTimings
+{
+    Timing explain;
+    Timing map;
+    std::size_t explained = 0;
+    bool mappable = false;
+};
+
+/// The explanations of every plan that is not applicable (contract §9) and
+/// the Coach map of 80 regions (§8), @p n runs each from the situation as
+/// loaded.
+ExtraTimings timeExplainAndMap(const Coach &coach, const Situation &situation, qint64 n)
+{
+    ExtraTimings out;
+    std::vector<ApplicablePlan> plans;
+    out.explain = timeRuns(n, [&] {
+        const World world = coach.prepare(situation);
+        coach.applicable(world, plans);
+        out.explained = explainNotApplicable(coach, world, plans).size();
+    });
+    out.mappable = situation.ballCarrierIndex() >= 0;
+    std::optional<CoachMap> last;
+    out.map = timeRuns(out.mappable ? n : 0, [&] {
+        QString error;
+        last = computeCoachMap(coach, situation, &error);
+    });
+    return out;
+}
+
 int run(const Command &self, const QStringList &args, Io &io)
 {
     QCommandLineParser parser;
@@ -124,22 +153,12 @@ int run(const Command &self, const QStringList &args, Io &io)
     const double rss = peakResidentMiB();
     const int planCount = int(coach.planbase().plans.size());
 
-    // The explanations of every plan that is not applicable (contract §9)
-    // and the Coach map of 80 regions (§8): a tenth as many runs, each
-    // from the situation as loaded.
-    const qint64 extra = std::max<qint64>(1, iterations / 10);
-    std::size_t explained = 0;
-    const Timing explain = timeRuns(extra, [&] {
-        const World world = coach.prepare(session->situation);
-        coach.applicable(world, plans);
-        explained = explainNotApplicable(coach, world, plans).size();
-    });
-    const bool mappable = first.ballCarrier >= 0;
-    std::optional<CoachMap> lastMap;
-    const Timing map = timeRuns(mappable ? extra : 0, [&] {
-        QString error;
-        lastMap = computeCoachMap(coach, session->situation, &error);
-    });
+    const ExtraTimings extra =
+        timeExplainAndMap(coach, session->situation, std::max<qint64>(1, iterations / 10));
+    const Timing &explain = extra.explain;
+    const Timing &map = extra.map;
+    const std::size_t explained = extra.explained;
+    const bool mappable = extra.mappable;
 
     if (parser.isSet(json)) {
         printJson({{QStringLiteral("iterations"), iterations},
