@@ -7,6 +7,7 @@
 
 #include "engine/situationio.h"
 #include "ui/editor/situationactions.h"
+#include "ui/editor/situationcommands.h"
 #include "ui/editor/situationcontroller.h"
 #include "ui/editor/situationdocument.h"
 #include "ui/editor/situationpalette.h"
@@ -295,17 +296,27 @@ void TestEditorSituation::ballCarrierExplicitAndAutomatic()
     QCOMPARE(carrierShown(), 4);
     QVERIFY2(canvas()->scene().subtitle.contains(QStringLiteral("robot 4 (automatic")),
              qPrintable(canvas()->scene().subtitle));
-    // Double-click: robot 1 holds the ball, though it stands far from it.
+    // Double-click: robot 1 holds the ball, and the ball goes to its feet.
+    const Vec2 ballBefore = *document()->situation().ball;
     const QPoint one = robotPoint(Team::Own, 1);
     QTest::mouseDClick(canvas(), Qt::LeftButton, {}, one);
     QCOMPARE(document()->situation().ballCarrierId, std::optional<int>(1));
+    QVERIFY(near(*document()->situation().ball,
+                 robotPosition(Team::Own, 1) + Vec2(SetBallCarrier::kBallOffset, 0)));
     QCOMPARE(carrierShown(), 1);
     QVERIFY2(canvas()->scene().subtitle.contains(QStringLiteral("robot 1 (set explicitly)")),
              qPrintable(canvas()->scene().subtitle));
-    // Back to the rule.
+    QCOMPARE(document()->undoStack()->count(), 1);
+    // Back to the rule: the ball is at robot 1, so robot 1 it is.
     d.trigger(QStringLiteral("automaticBallCarrierAction"));
     QCOMPARE(document()->situation().ballCarrierId, std::nullopt);
+    QCOMPARE(carrierShown(), 1);
+    QVERIFY2(canvas()->scene().subtitle.contains(QStringLiteral("robot 1 (automatic")),
+             qPrintable(canvas()->scene().subtitle));
+    d.trigger(QStringLiteral("undoAction"));
+    d.trigger(QStringLiteral("undoAction"));
     QCOMPARE(carrierShown(), 4);
+    QVERIFY(near(*document()->situation().ball, ballBefore));
     // The rule follows the ball: next to robot 3, robot 3 has it.
     const Vec2 three = robotPosition(Team::Own, 3);
     const QPoint ball = canvas()->fieldToWidget(*document()->situation().ball).toPoint();

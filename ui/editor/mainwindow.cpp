@@ -367,7 +367,7 @@ void MainWindow::createToolBars()
 {
     QToolBar *mode = addToolBar(tr("Mode"));
     mode->setObjectName(QStringLiteral("modeToolBar"));
-    mode->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    mode->setToolButtonStyle(Qt::ToolButtonTextOnly);
     mode->addAction(mSituationActions->modeAction());
     QToolBar *tools = addToolBar(tr("Tools"));
     tools->setObjectName(QStringLiteral("toolsToolBar"));

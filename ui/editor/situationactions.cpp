@@ -86,7 +86,7 @@ void SituationActions::createActions()
                          "in; off: edit plans"));
     mMode->setCheckable(true);
     mMode->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
-    mMode->setIconText(QStringLiteral("\u26bd"));
+    mMode->setIconText(tr("Situation mode"));
 
     mMakeCarrier = addAction(tr("Make &ball carrier"), QStringLiteral("makeBallCarrierAction"),
                              tr("This robot holds the ball, wherever the ball is"));

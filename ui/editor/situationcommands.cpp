@@ -134,8 +134,16 @@ void RemoveRobot::undo()
 }
 
 SetBallCarrier::SetBallCarrier(SituationDocument *document, std::optional<int> id)
-    : mDocument(document), mBefore(document->situation().ballCarrierId), mAfter(id)
+    : mDocument(document), mBefore(document->situation().ballCarrierId), mAfter(id),
+      mBallBefore(document->situation().ball), mBallAfter(mBallBefore)
 {
+    if (const Robot *robot = id ? document->robot(Team::Own, *id) : nullptr) {
+        const Field f = document->situation().field.value_or(Field{});
+        const double x = robot->position.x() + kBallOffset;
+        // At the goal line the ball goes behind the robot rather than off the field.
+        mBallAfter =
+            Vec2(x <= f.length / 2 ? x : robot->position.x() - kBallOffset, robot->position.y());
+    }
     setText(id ? QCoreApplication::translate("sc::SituationCommands", "Make robot %1 ball carrier")
                      .arg(*id)
                : QCoreApplication::translate("sc::SituationCommands", "Automatic ball carrier"));
@@ -143,12 +151,18 @@ SetBallCarrier::SetBallCarrier(SituationDocument *document, std::optional<int> i
 
 void SetBallCarrier::redo()
 {
+    SituationDocument::Batch batch(mDocument);
     mDocument->setBallCarrier(mAfter);
+    if (mBallAfter != mBallBefore)
+        mDocument->setBall(mBallAfter);
 }
 
 void SetBallCarrier::undo()
 {
+    SituationDocument::Batch batch(mDocument);
     mDocument->setBallCarrier(mBefore);
+    if (mBallAfter != mBallBefore)
+        mDocument->setBall(mBallBefore);
 }
 
 } // namespace sc

@@ -91,10 +91,15 @@ private:
 };
 
 /// Makes an own robot the explicit ball carrier, or (nullopt) returns to the
-/// automatic rule: the own robot nearest the ball within 200 mm.
+/// automatic rule: the own robot nearest the ball within 200 mm. A new
+/// carrier gets the ball at its feet (kBallOffset in front of it, towards
+/// the opponent goal), so that the picture and the rule agree.
 class SetBallCarrier : public QUndoCommand
 {
 public:
+    /// Ball centre to robot centre for a ball at a robot's feet (mm).
+    static constexpr double kBallOffset = 110;
+
     SetBallCarrier(SituationDocument *document, std::optional<int> id);
     void redo() override;
     void undo() override;
@@ -103,6 +108,8 @@ private:
     SituationDocument *mDocument;
     std::optional<int> mBefore;
     std::optional<int> mAfter;
+    std::optional<Vec2> mBallBefore;
+    std::optional<Vec2> mBallAfter;
 };
 
 } // namespace sc

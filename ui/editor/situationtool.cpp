@@ -255,8 +255,8 @@ void SituationTool::updateStatus()
     } else if (mHoverBall && !mHover) {
         text = tr("The ball: drag to move it.");
     } else if (mHover && mHover->team == Team::Own) {
-        text = tr("%1: drag to move it; double-click makes it the ball carrier (again: automatic); "
-                  "Delete removes it; right-click for more.")
+        text = tr("%1: drag to move it; double-click gives it the ball (again: the automatic "
+                  "rule); Delete removes it; right-click for more.")
                    .arg(robotName(*mHover));
     } else if (mHover) {
         text = tr("%1: drag to move it; Delete removes it.").arg(robotName(*mHover));
@@ -267,8 +267,9 @@ void SituationTool::updateStatus()
     } else if (mPlacing == Placing::Ball) {
         text = tr("Click the field to put the ball there; Esc stops.");
     } else {
-        text = tr("Drag robots and the ball; add robots from the palette. %1.")
-                   .arg(ballCarrierText(document->situation()));
+        QString carrier = ballCarrierText(document->situation());
+        carrier[0] = carrier[0].toUpper();
+        text = tr("Drag robots and the ball; add robots from the palette. %1.").arg(carrier);
     }
     if (target() != mLastTarget) {
         mLastTarget = target();
