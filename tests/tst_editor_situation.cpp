@@ -58,6 +58,7 @@ private slots:
     void deleteRemovesHoveredOrSelectedRobot();
     void ballCarrierExplicitAndAutomatic();
     void saveLoadRoundTrip();
+    void planOverlayDrawsTheBoundPlan();
     void unsavedChangesArePrompted();
 
 private:
@@ -378,6 +379,67 @@ void TestEditorSituation::saveLoadRoundTrip()
     // Robot 7 was placed by region and keeps it; the dragged opponent has x/y now.
     QCOMPARE(document()->robot(Team::Own, 7)->givenRegion, 46);
     QCOMPARE(document()->robot(Team::Opponent, 5)->givenRegion, 0);
+}
+
+void TestEditorSituation::planOverlayDrawsTheBoundPlan()
+{
+    QCOMPARE(mWindow->openFiles({kByline}), 1);
+    const Planbase &planbase = mWindow->documentManager()->currentDocument()->planbase();
+    int plan = -1;
+    for (int i = 0; i < int(planbase.plans.size()); ++i)
+        if (planbase.plans[std::size_t(i)].name == QStringLiteral("left-byline-cutback"))
+            plan = i;
+    QVERIFY(plan >= 0);
+    auto roleOf = [this](int id) {
+        for (const SceneRobot &r : canvas()->scene().robots)
+            if (r.team == SceneTeam::Own && r.id == id && !r.ghost)
+                return r.role;
+        return QStringLiteral("?");
+    };
+    QVERIFY(canvas()->scene().arrows.empty());
+    // The file's comment: variant 2, A=3 B=4.
+    PlanOverlay overlay;
+    overlay.plan = plan;
+    overlay.variant = 1;
+    overlay.binding = {{QStringLiteral("A"), 3}, {QStringLiteral("B"), 4}};
+    controller()->setPlanOverlay(overlay);
+    QVERIFY(controller()->planOverlay());
+    QCOMPARE(canvas()->scene().title, QStringLiteral("left-byline-cutback"));
+    QCOMPARE(roleOf(3), QStringLiteral("A"));
+    QCOMPARE(roleOf(4), QStringLiteral("B"));
+    QCOMPARE(roleOf(0), QString());
+    QVERIFY(!canvas()->scene().arrows.empty());
+    // Opponents stay on the board, with their ids.
+    int opponents = 0;
+    for (const SceneRobot &r : canvas()->scene().robots)
+        opponents += r.team == SceneTeam::Opponent && r.id >= 0;
+    QCOMPARE(opponents, 7);
+
+    // Robots keep being dragged under the overlay; the overlay follows.
+    EditorDriver d(mWindow.get());
+    const Vec2 before = robotPosition(Team::Own, 6);
+    d.drag({robotPoint(Team::Own, 6), robotPoint(Team::Own, 6) + QPoint(-50, 0)});
+    QVERIFY(robotPosition(Team::Own, 6).x() < before.x() - 100);
+    QVERIFY(near(*controller()->drawnPosition({Team::Own, 6}), robotPosition(Team::Own, 6)));
+    QCOMPARE(roleOf(3), QStringLiteral("A"));
+
+    // An animation frame: the shown situation, not the document's.
+    Situation frame = document()->situation();
+    frame.own[std::size_t(document()->indexOf(Team::Own, 4))].position = Vec2(1000, -1000);
+    overlay.shown = frame;
+    overlay.step = 1;
+    controller()->setPlanOverlay(overlay);
+    QVERIFY(near(*controller()->drawnPosition({Team::Own, 4}), Vec2(1000, -1000)));
+    QVERIFY(!near(robotPosition(Team::Own, 4), Vec2(1000, -1000), 1));
+    QVERIFY(canvas()->scene().subtitle.startsWith(QStringLiteral("step 1 of")));
+
+    // Without a binding: no consistent variant, said on the board.
+    overlay = PlanOverlay{plan, 0, {}, std::nullopt, std::nullopt};
+    controller()->setPlanOverlay(overlay);
+    QVERIFY(canvas()->scene().subtitle.contains(QStringLiteral("no consistent variant")));
+    controller()->setPlanOverlay(std::nullopt);
+    QCOMPARE(canvas()->scene().title, QStringLiteral("byline-cutback"));
+    QVERIFY(canvas()->scene().arrows.empty());
 }
 
 void TestEditorSituation::unsavedChangesArePrompted()
