@@ -94,4 +94,15 @@ xdotool mousemove 640 660 click 1; key ctrl+m; sleep 6.5
 kill -9 "$app_pid"; sleep 1
 start
 shot strategist-recovery.png
+
+# Situation mode: a planbase and a situation from the command line, a robot
+# dragged (a fresh data folder, so that nothing is offered for recovery).
+kill -9 "$app_pid"; sleep 1
+XDG_DATA_HOME=$work/data-situation start "$root/planbases/ssl-offense.planbase.xml" \
+    "$root/planbases/situations/byline-cutback.situation.xml"
+xdotool mousemove 850 301; sleep 0.3; xdotool mousedown 1
+for i in 1 2 3 4 5 6; do xdotool mousemove $((850 + i * 12)) $((301 - i * 10)); sleep 0.1; done
+sleep 0.3
+shot strategist-situation.png
+xdotool mouseup 1; sleep 0.3
 echo "wrote $out/strategist-*.png; the plan drawn is $work/wing-pass.planbase.xml (removed on exit)"
