@@ -182,6 +182,21 @@ void TestEditorSituation::dragIsLiveAndOneUndoStep()
     QVERIFY(!document()->isModified());
     d.trigger(QStringLiteral("redoAction"));
     QVERIFY(near(robotPosition(Team::Own, 3), end));
+    // Esc during a drag puts the robot back and leaves nothing to undo.
+    const QPoint two = robotPoint(Team::Own, 2);
+    const Vec2 twoStart = robotPosition(Team::Own, 2);
+    QTest::mouseMove(canvas(), two);
+    QTest::mousePress(canvas(), Qt::LeftButton, {}, two);
+    QTest::mouseMove(canvas(), two + QPoint(40, 40));
+    QVERIFY(!near(robotPosition(Team::Own, 2), twoStart, 100));
+    QCOMPARE(stack->count(), 2);
+    QTest::keyClick(canvas(), Qt::Key_Escape);
+    QVERIFY(near(robotPosition(Team::Own, 2), twoStart));
+    QCOMPARE(stack->count(), 1);
+    QTest::mouseMove(canvas(), two + QPoint(80, 80));
+    QTest::mouseRelease(canvas(), Qt::LeftButton, {}, two + QPoint(80, 80));
+    QVERIFY(near(robotPosition(Team::Own, 2), twoStart));
+    QCOMPARE(stack->count(), 1);
     // A click without a move changes nothing and leaves no undo step.
     d.click(robotPoint(Team::Own, 2));
     QCOMPARE(stack->count(), 1);

@@ -120,6 +120,13 @@ void SituationActions::updateActions()
                              document->situation().ballCarrierId != robot->id);
     mAutomaticCarrier->setEnabled(document && document->situation().ballCarrierId);
     mDeleteRobot->setEnabled(document && robot);
+    // The menu names the robot it acts on.
+    const bool own = robot && robot->team == Team::Own;
+    mMakeCarrier->setText(own ? tr("Make robot %1 &ball carrier").arg(robot->id)
+                              : tr("Make &ball carrier"));
+    mDeleteRobot->setText(!robot ? tr("&Delete robot")
+                          : own  ? tr("&Delete robot %1").arg(robot->id)
+                                 : tr("&Delete opponent %1").arg(robot->id));
 }
 
 void SituationActions::populateFileMenu(QMenu *menu) const

@@ -56,6 +56,8 @@ bool MoveRobot::mergeWith(const QUndoCommand *other)
     if (next->mMergeKey != mMergeKey || next->mTeam != mTeam || next->mBefore.id != mBefore.id)
         return false;
     mTo = next->mTo;
+    // Back where it started (Esc): the stack drops the drag as if it never was.
+    setObsolete(mTo == mBefore.position && mBefore.givenRegion == 0);
     return true;
 }
 
@@ -81,6 +83,7 @@ bool MoveBall::mergeWith(const QUndoCommand *other)
     if (next->mMergeKey != mMergeKey)
         return false;
     mTo = next->mTo;
+    setObsolete(mBefore == mTo);
     return true;
 }
 
