@@ -42,8 +42,10 @@ if(SC_BUILD_GUI AND TARGET sc::editor)
     sc_add_test(tst_editor_panels SOURCES tst_editor_panels.cpp editordriver.h LIBS sc::editor)
     sc_add_test(tst_editor_snapshot SOURCES tst_editor_snapshot.cpp editordriver.h LIBS sc::editor)
     sc_add_test(tst_editor_recovery SOURCES tst_editor_recovery.cpp editordriver.h LIBS sc::editor)
-    sc_add_test(tst_editor_situation SOURCES tst_editor_situation.cpp editordriver.h
-        LIBS sc::editor)
+    sc_add_test(tst_editor_situation SOURCES tst_editor_situation.cpp situationfixture.h
+        editordriver.h LIBS sc::editor)
+    sc_add_test(tst_editor_situationfiles SOURCES tst_editor_situationfiles.cpp
+        situationfixture.h editordriver.h LIBS sc::editor)
 endif()
 # The field renderer through OSMesa: parts, promises and snapshot goldens.
 sc_add_test(tst_render SOURCES tst_render.cpp tst_render_fixtures.h LIBS sc::render)

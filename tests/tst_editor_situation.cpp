@@ -1,107 +1,37 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Situation mode: the key and the toolbar switch the canvas to a situation;
+// Situation mode on the canvas: the key and the toolbar switch to it;
 // robots and the ball are dragged (live, one undo step per drag), added
-// from the palette, deleted, given the ball; situations load, save and ask
-// about unsaved changes.
-#include "editordriver.h"
+// from the palette, deleted, and given the ball.
+#include "situationfixture.h"
 
-#include "engine/situationio.h"
 #include "ui/editor/situationactions.h"
 #include "ui/editor/situationcommands.h"
-#include "ui/editor/situationcontroller.h"
-#include "ui/editor/situationdocument.h"
 #include "ui/editor/situationpalette.h"
 #include "ui/editor/situationtool.h"
 
-#include <QFile>
 #include <QLabel>
 #include <QListWidget>
 #include <QMimeData>
 #include <QSignalSpy>
-#include <QStandardPaths>
-#include <QStatusBar>
-#include <QTemporaryDir>
 #include <QToolBar>
 #include <QUndoGroup>
-#include <QUndoStack>
 
 using namespace sc;
 using namespace sc::test;
 
-namespace {
-const QString kPlanbase = QStringLiteral(SC_SOURCE_DIR "/planbases/ssl-offense.planbase.xml");
-const QString kByline =
-    QStringLiteral(SC_SOURCE_DIR "/planbases/situations/byline-cutback.situation.xml");
-
-SituationActions *actionsOf(MainWindow *window)
-{
-    return window->situationActions();
-}
-
-bool near(const Vec2 &a, const Vec2 &b, double tolerance = 1e-6)
-{
-    return (a - b).norm() <= tolerance;
-}
-} // namespace
-
-class TestEditorSituation : public QObject
+class TestEditorSituation : public QObject, public SituationFixture
 {
     Q_OBJECT
 private slots:
-    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
-    void init();
-    void cleanup();
+    void init() { open(); }
+    void cleanup() { close(); }
     void keyAndToolbarSwitchMode();
     void dragIsLiveAndOneUndoStep();
     void dragClampsIntoTheFieldAndCarriesTheBall();
     void paletteAddsRobotsWithTheLowestFreeId();
     void deleteRemovesHoveredOrSelectedRobot();
     void ballCarrierExplicitAndAutomatic();
-    void saveLoadRoundTrip();
-    void planOverlayDrawsTheBoundPlan();
-    void unsavedChangesArePrompted();
-
-private:
-    SituationController *controller() const { return mWindow->situationController(); }
-    SituationDocument *document() const { return controller()->document(); }
-    FieldCanvas *canvas() const { return mWindow->canvas(); }
-    QPoint robotPoint(Team team, int id) const;
-    Vec2 robotPosition(Team team, int id) const { return document()->robot(team, id)->position; }
-    void enterSituationMode();
-
-    std::unique_ptr<QTemporaryDir> mDir;
-    std::unique_ptr<MainWindow> mWindow;
 };
-
-void TestEditorSituation::init()
-{
-    mDir = std::make_unique<QTemporaryDir>();
-    mWindow = std::make_unique<MainWindow>(nullptr, mDir->filePath(QStringLiteral("recovery")));
-    mWindow->resize(1400, 900);
-    mWindow->show();
-    QVERIFY(QTest::qWaitForWindowExposed(mWindow.get()));
-    QCOMPARE(mWindow->openFiles({kPlanbase}), 1);
-}
-
-void TestEditorSituation::cleanup()
-{
-    if (document())
-        document()->undoStack()->setClean();
-    mWindow.reset();
-}
-
-QPoint TestEditorSituation::robotPoint(Team team, int id) const
-{
-    const std::optional<Vec2> p = controller()->drawnPosition(RobotRef{team, id});
-    return p ? canvas()->fieldToWidget(*p).toPoint() : QPoint(-1, -1);
-}
-
-void TestEditorSituation::enterSituationMode()
-{
-    QTest::keyClick(mWindow.get(), Qt::Key_E, Qt::ControlModifier);
-    QCOMPARE(mWindow->mode(), EditorMode::Situation);
-    QVERIFY(document());
-}
 
 void TestEditorSituation::keyAndToolbarSwitchMode()
 {
@@ -355,153 +285,6 @@ void TestEditorSituation::ballCarrierExplicitAndAutomatic()
     d.trigger(QStringLiteral("undoAction"));
     QCOMPARE(document()->situation().ballCarrierId, std::optional<int>(5));
     QVERIFY(document()->robot(Team::Own, 5));
-}
-
-void TestEditorSituation::saveLoadRoundTrip()
-{
-    // From the command line: a situation file opens in Situation mode.
-    QCOMPARE(mWindow->openFiles({kByline}), 1);
-    QCOMPARE(mWindow->mode(), EditorMode::Situation);
-    const SituationReadResult original = readSituationFile(kByline);
-    QVERIFY(original.situation);
-    QCOMPARE(document()->situation(), *original.situation);
-    QCOMPARE(document()->displayName(), QStringLiteral("byline-cutback"));
-    QVERIFY(mWindow->windowTitle().startsWith(QStringLiteral("byline-cutback")));
-
-    EditorDriver d(mWindow.get());
-    d.drag({robotPoint(Team::Opponent, 5), robotPoint(Team::Opponent, 5) + QPoint(-80, 40)});
-    // An opponent is selected: it cannot hold our ball.
-    QVERIFY(!actionsOf(mWindow.get())->makeBallCarrierAction()->isEnabled());
-    QCOMPARE(document()->situation().ballCarrierId, std::optional<int>(3));
-    QVERIFY(document()->isModified());
-    const QString copy = mDir->filePath(QStringLiteral("copy.situation.xml"));
-    SituationActions *actions = mWindow->situationActions();
-    actions->setSaveNamePrompt([&](SituationDocument *) { return copy; });
-    d.trigger(QStringLiteral("saveSituationAsAction"));
-    QVERIFY(!document()->isModified());
-    QCOMPARE(document()->fileName(), copy);
-    QFile file(copy);
-    QVERIFY(file.open(QIODevice::ReadOnly));
-    QCOMPARE(file.readAll(), writeSituation(document()->situation()));
-    const Situation saved = document()->situation();
-
-    actions->setOpenNamePrompt([&] { return copy; });
-    d.trigger(QStringLiteral("newSituationAction"));
-    QVERIFY(document()->situation() != saved);
-    d.trigger(QStringLiteral("openSituationAction"));
-    QCOMPARE(document()->situation(), saved);
-    QCOMPARE(readSituationFile(copy).situation, std::optional<Situation>(saved));
-    // Robot 7 was placed by region and keeps it; the dragged opponent has x/y now.
-    QCOMPARE(document()->robot(Team::Own, 7)->givenRegion, 46);
-    QCOMPARE(document()->robot(Team::Opponent, 5)->givenRegion, 0);
-}
-
-void TestEditorSituation::planOverlayDrawsTheBoundPlan()
-{
-    QCOMPARE(mWindow->openFiles({kByline}), 1);
-    const Planbase &planbase = mWindow->documentManager()->currentDocument()->planbase();
-    int plan = -1;
-    for (int i = 0; i < int(planbase.plans.size()); ++i)
-        if (planbase.plans[std::size_t(i)].name == QStringLiteral("left-byline-cutback"))
-            plan = i;
-    QVERIFY(plan >= 0);
-    auto roleOf = [this](int id) {
-        for (const SceneRobot &r : canvas()->scene().robots)
-            if (r.team == SceneTeam::Own && r.id == id && !r.ghost)
-                return r.role;
-        return QStringLiteral("?");
-    };
-    QVERIFY(canvas()->scene().arrows.empty());
-    // The file's comment: variant 2, A=3 B=4.
-    PlanOverlay overlay;
-    overlay.plan = plan;
-    overlay.variant = 1;
-    overlay.binding = {{QStringLiteral("A"), 3}, {QStringLiteral("B"), 4}};
-    controller()->setPlanOverlay(overlay);
-    QVERIFY(controller()->planOverlay());
-    QCOMPARE(canvas()->scene().title, QStringLiteral("left-byline-cutback"));
-    QCOMPARE(roleOf(3), QStringLiteral("A"));
-    QCOMPARE(roleOf(4), QStringLiteral("B"));
-    QCOMPARE(roleOf(0), QString());
-    QVERIFY(!canvas()->scene().arrows.empty());
-    // Opponents stay on the board, with their ids.
-    int opponents = 0;
-    for (const SceneRobot &r : canvas()->scene().robots)
-        opponents += r.team == SceneTeam::Opponent && r.id >= 0;
-    QCOMPARE(opponents, 7);
-
-    // Robots keep being dragged under the overlay; the overlay follows.
-    EditorDriver d(mWindow.get());
-    const Vec2 before = robotPosition(Team::Own, 6);
-    d.drag({robotPoint(Team::Own, 6), robotPoint(Team::Own, 6) + QPoint(-50, 0)});
-    QVERIFY(robotPosition(Team::Own, 6).x() < before.x() - 100);
-    QVERIFY(near(*controller()->drawnPosition({Team::Own, 6}), robotPosition(Team::Own, 6)));
-    QCOMPARE(roleOf(3), QStringLiteral("A"));
-
-    // An animation frame: the shown situation, not the document's.
-    Situation frame = document()->situation();
-    frame.own[std::size_t(document()->indexOf(Team::Own, 4))].position = Vec2(1000, -1000);
-    overlay.shown = frame;
-    overlay.step = 1;
-    controller()->setPlanOverlay(overlay);
-    QVERIFY(near(*controller()->drawnPosition({Team::Own, 4}), Vec2(1000, -1000)));
-    QVERIFY(!near(robotPosition(Team::Own, 4), Vec2(1000, -1000), 1));
-    QVERIFY(canvas()->scene().subtitle.startsWith(QStringLiteral("step 1 of")));
-
-    // Without a binding: no consistent variant, said on the board.
-    overlay = PlanOverlay{plan, 0, {}, std::nullopt, std::nullopt};
-    controller()->setPlanOverlay(overlay);
-    QVERIFY(canvas()->scene().subtitle.contains(QStringLiteral("no consistent variant")));
-    controller()->setPlanOverlay(std::nullopt);
-    QCOMPARE(canvas()->scene().title, QStringLiteral("byline-cutback"));
-    QVERIFY(canvas()->scene().arrows.empty());
-}
-
-void TestEditorSituation::unsavedChangesArePrompted()
-{
-    enterSituationMode();
-    EditorDriver d(mWindow.get());
-    SituationActions *actions = mWindow->situationActions();
-    int asked = 0;
-    QMessageBox::StandardButton answer = QMessageBox::Cancel;
-    actions->setUnsavedPrompt([&](SituationDocument *) {
-        ++asked;
-        return answer;
-    });
-    const QString target = mDir->filePath(QStringLiteral("kept.situation.xml"));
-    actions->setSaveNamePrompt([&](SituationDocument *) { return target; });
-    // Unmodified: no question.
-    d.trigger(QStringLiteral("newSituationAction"));
-    QCOMPARE(asked, 0);
-    SituationDocument *first = document();
-    QTest::mouseMove(canvas(), robotPoint(Team::Own, 0));
-    QTest::keyClick(canvas(), Qt::Key_Delete);
-    QVERIFY(first->isModified());
-    QVERIFY(mWindow->isWindowModified());
-    // Cancel keeps the situation.
-    d.trigger(QStringLiteral("newSituationAction"));
-    QCOMPARE(asked, 1);
-    QCOMPARE(document(), first);
-    QVERIFY(!first->robot(Team::Own, 0));
-    // Closing the window asks too; Cancel keeps it open.
-    QVERIFY(!mWindow->close());
-    QCOMPARE(asked, 2);
-    QVERIFY(mWindow->isVisible());
-    // Save writes it, then a new one starts.
-    answer = QMessageBox::Save;
-    d.trigger(QStringLiteral("newSituationAction"));
-    QCOMPARE(asked, 3);
-    QCOMPARE(document()->situation(), SituationDocument::kickOff());
-    const SituationReadResult kept = readSituationFile(target);
-    QVERIFY(kept.situation);
-    QCOMPARE(kept.situation->own.size(), size_t(5));
-    // Discard drops the changes.
-    QTest::mouseMove(canvas(), robotPoint(Team::Own, 1));
-    QTest::keyClick(canvas(), Qt::Key_Delete);
-    answer = QMessageBox::Discard;
-    QVERIFY(actions->open(target));
-    QCOMPARE(asked, 4);
-    QCOMPARE(document()->situation(), *kept.situation);
 }
 
 QTEST_MAIN(TestEditorSituation)

@@ -216,16 +216,7 @@ void MainWindow::connectSituation()
     connect(mSituationActions, &SituationActions::saveFailed, this, &MainWindow::showSaveFailure);
     connect(mSituationActions, &SituationActions::message, this,
             [this](const QString &text) { statusBar()->showMessage(text, 4000); });
-    connect(mSituation, &SituationController::documentChanged, this,
-            [this](SituationDocument *document) {
-                if (document) {
-                    connect(document, &SituationDocument::modifiedChanged, this,
-                            &MainWindow::updateTitle);
-                    connect(document, &SituationDocument::fileNameChanged, this,
-                            &MainWindow::updateTitle);
-                }
-                updateTitle();
-            });
+    connect(mSituationActions, &SituationActions::titleChanged, this, &MainWindow::updateTitle);
 }
 
 void MainWindow::showLoadFailure(const QString &fileName, const Diagnostics &diagnostics)

@@ -38,7 +38,16 @@ SituationActions::SituationActions(SituationController *controller, QWidget *dia
     };
     createActions();
     connect(controller, &SituationController::documentChanged, this,
-            &SituationActions::updateActions);
+            [this](SituationDocument *document) {
+                if (document) {
+                    connect(document, &SituationDocument::modifiedChanged, this,
+                            &SituationActions::titleChanged);
+                    connect(document, &SituationDocument::fileNameChanged, this,
+                            &SituationActions::titleChanged);
+                }
+                updateActions();
+                emit titleChanged();
+            });
     connect(controller, &SituationController::situationChanged, this,
             &SituationActions::updateActions);
     connect(controller->tool(), &SituationTool::targetChanged, this,

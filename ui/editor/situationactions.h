@@ -68,6 +68,8 @@ signals:
     void loadFailed(const QString &fileName, const sc::Diagnostics &diagnostics);
     void saveFailed(const QString &fileName, const QString &error);
     void message(const QString &text);
+    /// Another situation, or the current one's file name or modified flag changed.
+    void titleChanged();
 
 private:
     QAction *addAction(const QString &text, const QString &objectName, const QString &tip);
