@@ -170,6 +170,7 @@ void TestEditorSituation::paletteAddsRobotsWithTheLowestFreeId()
     // Own robot: click the item, then the field.
     clickItem(1);
     QCOMPARE(controller()->tool()->placing(), SituationTool::Placing::OwnRobot);
+    QVERIFY(canvas()->hasFocus());
     d.click(d.regionPoint(44));
     QCOMPARE(document()->situation().own.size(), size_t(7));
     QVERIFY(document()->robot(Team::Own, 6));

@@ -194,6 +194,7 @@ void MainWindow::setMode(EditorMode mode)
     for (QAction *action : mTools->actions())
         action->setEnabled(!situation);
     mPalettes->setCurrentIndex(situation ? 1 : 0);
+    mCanvas->setFocus();
     mSituationActions->modeAction()->setChecked(situation);
     mToolStatus->setText(situation        ? mSituation->statusText()
                          : mBoard->tool() ? mBoard->tool()->statusText()

@@ -120,7 +120,9 @@ void SituationController::rebuildScene()
         mScene = buildPlanScene(planbase->planbase(), mOverlay->plan, mOverlay->step, &shown,
                                 binding, mOverlay->variant);
     } else {
-        mScene = buildSituationScene(mDocument->situation(), field(), mDocument->displayName());
+        const Situation &shown =
+            mOverlay && mOverlay->shown ? *mOverlay->shown : mDocument->situation();
+        mScene = buildSituationScene(shown, field(), mDocument->displayName());
     }
     refresh();
 }

@@ -55,7 +55,8 @@ public:
     void setDocument(SituationDocument *document);
 
     /// Rebuilds the scene with buildPlanScene(planbase, plan, step, &situation,
-    /// &binding, variant), situation = overlay's `shown` or the document's.
+    /// &binding, variant), situation = overlay's `shown` or the document's
+    /// (an overlay whose plan is out of range draws the situation alone).
     void setPlanOverlay(std::optional<PlanOverlay> overlay);
     const std::optional<PlanOverlay> &planOverlay() const { return mOverlay; }
 

@@ -89,6 +89,8 @@ SituationPalette::SituationPalette(SituationController *controller, QWidget *par
 
     connect(mList, &QListWidget::itemClicked, this, [this](QListWidgetItem *item) {
         mController->tool()->setPlacing(Placing(item->data(Qt::UserRole).toInt()));
+        // The next click is on the field; so are Delete and Esc.
+        mController->canvas()->setFocus();
     });
     connect(controller->tool(), &SituationTool::placingChanged, this,
             &SituationPalette::syncWithTool);
