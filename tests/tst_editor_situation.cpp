@@ -1,105 +1,37 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Situation mode: the key and the toolbar switch the canvas to a situation;
+// Situation mode on the canvas: the key and the toolbar switch to it;
 // robots and the ball are dragged (live, one undo step per drag), added
-// from the palette, deleted, given the ball; situations load, save and ask
-// about unsaved changes.
-#include "editordriver.h"
+// from the palette, deleted, and given the ball.
+#include "situationfixture.h"
 
-#include "engine/situationio.h"
 #include "ui/editor/situationactions.h"
-#include "ui/editor/situationcontroller.h"
-#include "ui/editor/situationdocument.h"
+#include "ui/editor/situationcommands.h"
 #include "ui/editor/situationpalette.h"
 #include "ui/editor/situationtool.h"
 
-#include <QFile>
 #include <QLabel>
 #include <QListWidget>
 #include <QMimeData>
 #include <QSignalSpy>
-#include <QStandardPaths>
-#include <QStatusBar>
-#include <QTemporaryDir>
 #include <QToolBar>
 #include <QUndoGroup>
-#include <QUndoStack>
 
 using namespace sc;
 using namespace sc::test;
 
-namespace {
-const QString kPlanbase = QStringLiteral(SC_SOURCE_DIR "/planbases/ssl-offense.planbase.xml");
-const QString kByline =
-    QStringLiteral(SC_SOURCE_DIR "/planbases/situations/byline-cutback.situation.xml");
-
-SituationActions *actionsOf(MainWindow *window)
-{
-    return window->situationActions();
-}
-
-bool near(const Vec2 &a, const Vec2 &b, double tolerance = 1e-6)
-{
-    return (a - b).norm() <= tolerance;
-}
-} // namespace
-
-class TestEditorSituation : public QObject
+class TestEditorSituation : public QObject, public SituationFixture
 {
     Q_OBJECT
 private slots:
-    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
-    void init();
-    void cleanup();
+    void init() { open(); }
+    void cleanup() { close(); }
     void keyAndToolbarSwitchMode();
     void dragIsLiveAndOneUndoStep();
     void dragClampsIntoTheFieldAndCarriesTheBall();
     void paletteAddsRobotsWithTheLowestFreeId();
     void deleteRemovesHoveredOrSelectedRobot();
     void ballCarrierExplicitAndAutomatic();
-    void saveLoadRoundTrip();
-    void unsavedChangesArePrompted();
-
-private:
-    SituationController *controller() const { return mWindow->situationController(); }
-    SituationDocument *document() const { return controller()->document(); }
-    FieldCanvas *canvas() const { return mWindow->canvas(); }
-    QPoint robotPoint(Team team, int id) const;
-    Vec2 robotPosition(Team team, int id) const { return document()->robot(team, id)->position; }
-    void enterSituationMode();
-
-    std::unique_ptr<QTemporaryDir> mDir;
-    std::unique_ptr<MainWindow> mWindow;
 };
-
-void TestEditorSituation::init()
-{
-    mDir = std::make_unique<QTemporaryDir>();
-    mWindow = std::make_unique<MainWindow>(nullptr, mDir->filePath(QStringLiteral("recovery")));
-    mWindow->resize(1400, 900);
-    mWindow->show();
-    QVERIFY(QTest::qWaitForWindowExposed(mWindow.get()));
-    QCOMPARE(mWindow->openFiles({kPlanbase}), 1);
-}
-
-void TestEditorSituation::cleanup()
-{
-    if (document())
-        document()->undoStack()->setClean();
-    mWindow.reset();
-}
-
-QPoint TestEditorSituation::robotPoint(Team team, int id) const
-{
-    const std::optional<Vec2> p = controller()->drawnPosition(RobotRef{team, id});
-    return p ? canvas()->fieldToWidget(*p).toPoint() : QPoint(-1, -1);
-}
-
-void TestEditorSituation::enterSituationMode()
-{
-    QTest::keyClick(mWindow.get(), Qt::Key_E, Qt::ControlModifier);
-    QCOMPARE(mWindow->mode(), EditorMode::Situation);
-    QVERIFY(document());
-}
 
 void TestEditorSituation::keyAndToolbarSwitchMode()
 {
@@ -180,6 +112,21 @@ void TestEditorSituation::dragIsLiveAndOneUndoStep()
     QVERIFY(!document()->isModified());
     d.trigger(QStringLiteral("redoAction"));
     QVERIFY(near(robotPosition(Team::Own, 3), end));
+    // Esc during a drag puts the robot back and leaves nothing to undo.
+    const QPoint two = robotPoint(Team::Own, 2);
+    const Vec2 twoStart = robotPosition(Team::Own, 2);
+    QTest::mouseMove(canvas(), two);
+    QTest::mousePress(canvas(), Qt::LeftButton, {}, two);
+    QTest::mouseMove(canvas(), two + QPoint(40, 40));
+    QVERIFY(!near(robotPosition(Team::Own, 2), twoStart, 100));
+    QCOMPARE(stack->count(), 2);
+    QTest::keyClick(canvas(), Qt::Key_Escape);
+    QVERIFY(near(robotPosition(Team::Own, 2), twoStart));
+    QCOMPARE(stack->count(), 1);
+    QTest::mouseMove(canvas(), two + QPoint(80, 80));
+    QTest::mouseRelease(canvas(), Qt::LeftButton, {}, two + QPoint(80, 80));
+    QVERIFY(near(robotPosition(Team::Own, 2), twoStart));
+    QCOMPARE(stack->count(), 1);
     // A click without a move changes nothing and leaves no undo step.
     d.click(robotPoint(Team::Own, 2));
     QCOMPARE(stack->count(), 1);
@@ -223,6 +170,7 @@ void TestEditorSituation::paletteAddsRobotsWithTheLowestFreeId()
     // Own robot: click the item, then the field.
     clickItem(1);
     QCOMPARE(controller()->tool()->placing(), SituationTool::Placing::OwnRobot);
+    QVERIFY(canvas()->hasFocus());
     d.click(d.regionPoint(44));
     QCOMPARE(document()->situation().own.size(), size_t(7));
     QVERIFY(document()->robot(Team::Own, 6));
@@ -295,17 +243,27 @@ void TestEditorSituation::ballCarrierExplicitAndAutomatic()
     QCOMPARE(carrierShown(), 4);
     QVERIFY2(canvas()->scene().subtitle.contains(QStringLiteral("robot 4 (automatic")),
              qPrintable(canvas()->scene().subtitle));
-    // Double-click: robot 1 holds the ball, though it stands far from it.
+    // Double-click: robot 1 holds the ball, and the ball goes to its feet.
+    const Vec2 ballBefore = *document()->situation().ball;
     const QPoint one = robotPoint(Team::Own, 1);
     QTest::mouseDClick(canvas(), Qt::LeftButton, {}, one);
     QCOMPARE(document()->situation().ballCarrierId, std::optional<int>(1));
+    QVERIFY(near(*document()->situation().ball,
+                 robotPosition(Team::Own, 1) + Vec2(SetBallCarrier::kBallOffset, 0)));
     QCOMPARE(carrierShown(), 1);
     QVERIFY2(canvas()->scene().subtitle.contains(QStringLiteral("robot 1 (set explicitly)")),
              qPrintable(canvas()->scene().subtitle));
-    // Back to the rule.
+    QCOMPARE(document()->undoStack()->count(), 1);
+    // Back to the rule: the ball is at robot 1, so robot 1 it is.
     d.trigger(QStringLiteral("automaticBallCarrierAction"));
     QCOMPARE(document()->situation().ballCarrierId, std::nullopt);
+    QCOMPARE(carrierShown(), 1);
+    QVERIFY2(canvas()->scene().subtitle.contains(QStringLiteral("robot 1 (automatic")),
+             qPrintable(canvas()->scene().subtitle));
+    d.trigger(QStringLiteral("undoAction"));
+    d.trigger(QStringLiteral("undoAction"));
     QCOMPARE(carrierShown(), 4);
+    QVERIFY(near(*document()->situation().ball, ballBefore));
     // The rule follows the ball: next to robot 3, robot 3 has it.
     const Vec2 three = robotPosition(Team::Own, 3);
     const QPoint ball = canvas()->fieldToWidget(*document()->situation().ball).toPoint();
@@ -328,92 +286,6 @@ void TestEditorSituation::ballCarrierExplicitAndAutomatic()
     d.trigger(QStringLiteral("undoAction"));
     QCOMPARE(document()->situation().ballCarrierId, std::optional<int>(5));
     QVERIFY(document()->robot(Team::Own, 5));
-}
-
-void TestEditorSituation::saveLoadRoundTrip()
-{
-    // From the command line: a situation file opens in Situation mode.
-    QCOMPARE(mWindow->openFiles({kByline}), 1);
-    QCOMPARE(mWindow->mode(), EditorMode::Situation);
-    const SituationReadResult original = readSituationFile(kByline);
-    QVERIFY(original.situation);
-    QCOMPARE(document()->situation(), *original.situation);
-    QCOMPARE(document()->displayName(), QStringLiteral("byline-cutback"));
-    QVERIFY(mWindow->windowTitle().startsWith(QStringLiteral("byline-cutback")));
-
-    EditorDriver d(mWindow.get());
-    d.drag({robotPoint(Team::Opponent, 5), robotPoint(Team::Opponent, 5) + QPoint(-80, 40)});
-    // An opponent is selected: it cannot hold our ball.
-    QVERIFY(!actionsOf(mWindow.get())->makeBallCarrierAction()->isEnabled());
-    QCOMPARE(document()->situation().ballCarrierId, std::optional<int>(3));
-    QVERIFY(document()->isModified());
-    const QString copy = mDir->filePath(QStringLiteral("copy.situation.xml"));
-    SituationActions *actions = mWindow->situationActions();
-    actions->setSaveNamePrompt([&](SituationDocument *) { return copy; });
-    d.trigger(QStringLiteral("saveSituationAsAction"));
-    QVERIFY(!document()->isModified());
-    QCOMPARE(document()->fileName(), copy);
-    QFile file(copy);
-    QVERIFY(file.open(QIODevice::ReadOnly));
-    QCOMPARE(file.readAll(), writeSituation(document()->situation()));
-    const Situation saved = document()->situation();
-
-    actions->setOpenNamePrompt([&] { return copy; });
-    d.trigger(QStringLiteral("newSituationAction"));
-    QVERIFY(document()->situation() != saved);
-    d.trigger(QStringLiteral("openSituationAction"));
-    QCOMPARE(document()->situation(), saved);
-    QCOMPARE(readSituationFile(copy).situation, std::optional<Situation>(saved));
-    // Robot 7 was placed by region and keeps it; the dragged opponent has x/y now.
-    QCOMPARE(document()->robot(Team::Own, 7)->givenRegion, 46);
-    QCOMPARE(document()->robot(Team::Opponent, 5)->givenRegion, 0);
-}
-
-void TestEditorSituation::unsavedChangesArePrompted()
-{
-    enterSituationMode();
-    EditorDriver d(mWindow.get());
-    SituationActions *actions = mWindow->situationActions();
-    int asked = 0;
-    QMessageBox::StandardButton answer = QMessageBox::Cancel;
-    actions->setUnsavedPrompt([&](SituationDocument *) {
-        ++asked;
-        return answer;
-    });
-    const QString target = mDir->filePath(QStringLiteral("kept.situation.xml"));
-    actions->setSaveNamePrompt([&](SituationDocument *) { return target; });
-    // Unmodified: no question.
-    d.trigger(QStringLiteral("newSituationAction"));
-    QCOMPARE(asked, 0);
-    SituationDocument *first = document();
-    QTest::mouseMove(canvas(), robotPoint(Team::Own, 0));
-    QTest::keyClick(canvas(), Qt::Key_Delete);
-    QVERIFY(first->isModified());
-    QVERIFY(mWindow->isWindowModified());
-    // Cancel keeps the situation.
-    d.trigger(QStringLiteral("newSituationAction"));
-    QCOMPARE(asked, 1);
-    QCOMPARE(document(), first);
-    QVERIFY(!first->robot(Team::Own, 0));
-    // Closing the window asks too; Cancel keeps it open.
-    QVERIFY(!mWindow->close());
-    QCOMPARE(asked, 2);
-    QVERIFY(mWindow->isVisible());
-    // Save writes it, then a new one starts.
-    answer = QMessageBox::Save;
-    d.trigger(QStringLiteral("newSituationAction"));
-    QCOMPARE(asked, 3);
-    QCOMPARE(document()->situation(), SituationDocument::kickOff());
-    const SituationReadResult kept = readSituationFile(target);
-    QVERIFY(kept.situation);
-    QCOMPARE(kept.situation->own.size(), size_t(5));
-    // Discard drops the changes.
-    QTest::mouseMove(canvas(), robotPoint(Team::Own, 1));
-    QTest::keyClick(canvas(), Qt::Key_Delete);
-    answer = QMessageBox::Discard;
-    QVERIFY(actions->open(target));
-    QCOMPARE(asked, 4);
-    QCOMPARE(document()->situation(), *kept.situation);
 }
 
 QTEST_MAIN(TestEditorSituation)

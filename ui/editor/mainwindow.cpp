@@ -194,6 +194,7 @@ void MainWindow::setMode(EditorMode mode)
     for (QAction *action : mTools->actions())
         action->setEnabled(!situation);
     mPalettes->setCurrentIndex(situation ? 1 : 0);
+    mCanvas->setFocus();
     mSituationActions->modeAction()->setChecked(situation);
     mToolStatus->setText(situation        ? mSituation->statusText()
                          : mBoard->tool() ? mBoard->tool()->statusText()
@@ -216,16 +217,7 @@ void MainWindow::connectSituation()
     connect(mSituationActions, &SituationActions::saveFailed, this, &MainWindow::showSaveFailure);
     connect(mSituationActions, &SituationActions::message, this,
             [this](const QString &text) { statusBar()->showMessage(text, 4000); });
-    connect(mSituation, &SituationController::documentChanged, this,
-            [this](SituationDocument *document) {
-                if (document) {
-                    connect(document, &SituationDocument::modifiedChanged, this,
-                            &MainWindow::updateTitle);
-                    connect(document, &SituationDocument::fileNameChanged, this,
-                            &MainWindow::updateTitle);
-                }
-                updateTitle();
-            });
+    connect(mSituationActions, &SituationActions::titleChanged, this, &MainWindow::updateTitle);
 }
 
 void MainWindow::showLoadFailure(const QString &fileName, const Diagnostics &diagnostics)
@@ -367,7 +359,7 @@ void MainWindow::createToolBars()
 {
     QToolBar *mode = addToolBar(tr("Mode"));
     mode->setObjectName(QStringLiteral("modeToolBar"));
-    mode->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    mode->setToolButtonStyle(Qt::ToolButtonTextOnly);
     mode->addAction(mSituationActions->modeAction());
     QToolBar *tools = addToolBar(tr("Tools"));
     tools->setObjectName(QStringLiteral("toolsToolBar"));

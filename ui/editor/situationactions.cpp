@@ -38,7 +38,16 @@ SituationActions::SituationActions(SituationController *controller, QWidget *dia
     };
     createActions();
     connect(controller, &SituationController::documentChanged, this,
-            &SituationActions::updateActions);
+            [this](SituationDocument *document) {
+                if (document) {
+                    connect(document, &SituationDocument::modifiedChanged, this,
+                            &SituationActions::titleChanged);
+                    connect(document, &SituationDocument::fileNameChanged, this,
+                            &SituationActions::titleChanged);
+                }
+                updateActions();
+                emit titleChanged();
+            });
     connect(controller, &SituationController::situationChanged, this,
             &SituationActions::updateActions);
     connect(controller->tool(), &SituationTool::targetChanged, this,
@@ -86,7 +95,7 @@ void SituationActions::createActions()
                          "in; off: edit plans"));
     mMode->setCheckable(true);
     mMode->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
-    mMode->setIconText(QStringLiteral("\u26bd"));
+    mMode->setIconText(tr("Situation mode"));
 
     mMakeCarrier = addAction(tr("Make &ball carrier"), QStringLiteral("makeBallCarrierAction"),
                              tr("This robot holds the ball, wherever the ball is"));
@@ -120,6 +129,13 @@ void SituationActions::updateActions()
                              document->situation().ballCarrierId != robot->id);
     mAutomaticCarrier->setEnabled(document && document->situation().ballCarrierId);
     mDeleteRobot->setEnabled(document && robot);
+    // The menu names the robot it acts on.
+    const bool own = robot && robot->team == Team::Own;
+    mMakeCarrier->setText(own ? tr("Make robot %1 &ball carrier").arg(robot->id)
+                              : tr("Make &ball carrier"));
+    mDeleteRobot->setText(!robot ? tr("&Delete robot")
+                          : own  ? tr("&Delete robot %1").arg(robot->id)
+                                 : tr("&Delete opponent %1").arg(robot->id));
 }
 
 void SituationActions::populateFileMenu(QMenu *menu) const

@@ -56,6 +56,8 @@ bool MoveRobot::mergeWith(const QUndoCommand *other)
     if (next->mMergeKey != mMergeKey || next->mTeam != mTeam || next->mBefore.id != mBefore.id)
         return false;
     mTo = next->mTo;
+    // Back where it started (Esc): the stack drops the drag as if it never was.
+    setObsolete(mTo == mBefore.position && mBefore.givenRegion == 0);
     return true;
 }
 
@@ -81,6 +83,7 @@ bool MoveBall::mergeWith(const QUndoCommand *other)
     if (next->mMergeKey != mMergeKey)
         return false;
     mTo = next->mTo;
+    setObsolete(mBefore == mTo);
     return true;
 }
 
@@ -134,8 +137,16 @@ void RemoveRobot::undo()
 }
 
 SetBallCarrier::SetBallCarrier(SituationDocument *document, std::optional<int> id)
-    : mDocument(document), mBefore(document->situation().ballCarrierId), mAfter(id)
+    : mDocument(document), mBefore(document->situation().ballCarrierId), mAfter(id),
+      mBallBefore(document->situation().ball), mBallAfter(mBallBefore)
 {
+    if (const Robot *robot = id ? document->robot(Team::Own, *id) : nullptr) {
+        const Field f = document->situation().field.value_or(Field{});
+        const double x = robot->position.x() + kBallOffset;
+        // At the goal line the ball goes behind the robot rather than off the field.
+        mBallAfter =
+            Vec2(x <= f.length / 2 ? x : robot->position.x() - kBallOffset, robot->position.y());
+    }
     setText(id ? QCoreApplication::translate("sc::SituationCommands", "Make robot %1 ball carrier")
                      .arg(*id)
                : QCoreApplication::translate("sc::SituationCommands", "Automatic ball carrier"));
@@ -143,12 +154,18 @@ SetBallCarrier::SetBallCarrier(SituationDocument *document, std::optional<int> i
 
 void SetBallCarrier::redo()
 {
+    SituationDocument::Batch batch(mDocument);
     mDocument->setBallCarrier(mAfter);
+    if (mBallAfter != mBallBefore)
+        mDocument->setBall(mBallAfter);
 }
 
 void SetBallCarrier::undo()
 {
+    SituationDocument::Batch batch(mDocument);
     mDocument->setBallCarrier(mBefore);
+    if (mBallAfter != mBallBefore)
+        mDocument->setBall(mBallBefore);
 }
 
 } // namespace sc
