@@ -147,7 +147,10 @@ void TestEditorSituation::dragClampsIntoTheFieldAndCarriesTheBall()
     // The ball carrier takes the ball along: it stays the carrier.
     const Vec2 ball = *document()->situation().ball;
     const Vec2 carrier = robotPosition(Team::Own, 4);
+    QSignalSpy changes(controller(), &SituationController::situationChanged);
     d.drag({robotPoint(Team::Own, 4), robotPoint(Team::Own, 4) + QPoint(0, -120)});
+    // Two moves (the driver goes half way first), each announced once for robot and ball.
+    QCOMPARE(changes.count(), 2);
     const Vec2 moved = robotPosition(Team::Own, 4) - carrier;
     QVERIFY(moved.norm() > 500);
     QVERIFY(near(*document()->situation().ball, ball + moved));

@@ -112,14 +112,17 @@ void SituationTool::mousePressed(const CanvasMouseEvent &event)
     if (event.button != Qt::LeftButton)
         return;
     mMergeKey = MoveRobot::newMergeKey();
-    if (mController->isOnBall(event.field) && mPlacing != Placing::Ball) {
+    // What is drawn may be an animation frame: drag only what the document has.
+    const Robot *robot = hit ? document->robot(hit->team, hit->id) : nullptr;
+    if (mController->isOnBall(event.field) && document->situation().ball &&
+        mPlacing != Placing::Ball) {
         mDrag = Drag::Ball;
         mDragStart = *document->situation().ball;
         mGrabOffset = mDragStart - event.field;
-    } else if (hit) {
+    } else if (robot) {
         mDrag = Drag::Robot;
         mDragged = *hit;
-        mDragStart = document->robot(hit->team, hit->id)->position;
+        mDragStart = robot->position;
         mGrabOffset = mDragStart - event.field;
         const int carrier = document->situation().ballCarrierIndex();
         mCarryBall = hit->team == Team::Own && carrier >= 0 &&
