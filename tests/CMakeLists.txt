@@ -49,6 +49,15 @@ if(SC_BUILD_GUI AND TARGET sc::editor)
         editordriver.h LIBS sc::editor)
     sc_add_test(tst_editor_situationfiles SOURCES tst_editor_situationfiles.cpp
         situationfixture.h editordriver.h LIBS sc::editor)
+    # The Simulation panel: the Coach on a situation, through the real window.
+    sc_add_test(tst_simulation_panel SOURCES tst_simulation_panel.cpp editordriver.h
+        LIBS sc::editor)
+    target_compile_definitions(tst_simulation_panel PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
+    add_dependencies(tst_simulation_panel coach)
+    # The panel's figures for docs/performance.md; run by hand, never by ctest.
+    qt_add_executable(bench_panel bench/bench_panel.cpp)
+    set_target_properties(bench_panel PROPERTIES MACOSX_BUNDLE OFF)
+    target_link_libraries(bench_panel PRIVATE sc::editor sc::warnings)
 endif()
 # The field renderer through OSMesa: parts, promises and snapshot goldens.
 sc_add_test(tst_render SOURCES tst_render.cpp tst_render_fixtures.h LIBS sc::render)

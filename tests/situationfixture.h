@@ -9,6 +9,7 @@
 #include "ui/editor/situationcontroller.h"
 #include "ui/editor/situationdocument.h"
 
+#include <QSettings>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QUndoStack>
@@ -31,6 +32,7 @@ public:
     void open()
     {
         QStandardPaths::setTestModeEnabled(true);
+        QSettings().clear(); // no dock layout remembered from an earlier run
         mDir = std::make_unique<QTemporaryDir>();
         mWindow = std::make_unique<MainWindow>(nullptr, mDir->filePath(QStringLiteral("recovery")));
         mWindow->resize(1400, 900);

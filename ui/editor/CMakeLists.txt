@@ -9,16 +9,26 @@ add_library(sc_editor STATIC
     abstracttool.cpp abstracttool.h
     arrowtool.cpp arrowtool.h
     boardcontroller.cpp boardcontroller.h
+    certaintychart.cpp certaintychart.h
+    coachcontroller.cpp coachcontroller.h
+    coachmaptab.cpp coachmaptab.h
+    coachpanel.cpp coachpanel.h
+    coachsession.cpp coachsession.h
     deletetool.cpp deletetool.h
     documentcommands.cpp documentcommands.h
     documentmanager.cpp documentmanager.h
+    editormode.h
     elementlist.cpp elementlist.h
     elementpathdata.h
-    editormode.h
     elementtext.cpp elementtext.h
+    executionpanel.cpp executionpanel.h
     filecontroller.cpp filecontroller.h
     inspector.cpp inspector.h
+    learningchart.cpp learningchart.h
+    learningpanel.cpp learningpanel.h
+    learningrun.cpp learningrun.h
     mainwindow.cpp mainwindow.h
+    memorypanel.cpp memorypanel.h
     painttool.cpp painttool.h
     palette.cpp palette.h
     placeroletool.cpp placeroletool.h
@@ -27,6 +37,8 @@ add_library(sc_editor STATIC
     planbasetree.cpp planbasetree.h
     plancommands.cpp plancommands.h
     planedit.cpp planedit.h
+    planestimateview.cpp planestimateview.h
+    planstatustree.cpp planstatustree.h
     problemspanel.cpp problemspanel.h
     recoverymanager.cpp recoverymanager.h
     selecttool.cpp selecttool.h
@@ -44,5 +56,5 @@ add_library(sc_editor STATIC
 )
 add_library(sc::editor ALIAS sc_editor)
 target_link_libraries(sc_editor
-    PUBLIC sc::engine sc::render sc::canvas Qt6::Widgets
+    PUBLIC sc::engine sc::render sc::canvas Qt6::Widgets Qt6::Charts
     PRIVATE sc::warnings)

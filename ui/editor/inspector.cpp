@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/editor/inspector.h"
 
+#include "ui/editor/coachsession.h"
 #include "ui/editor/documentcommands.h"
 #include "ui/editor/documentmanager.h"
 #include "ui/editor/elementtext.h"
 #include "ui/editor/planbasedocument.h"
 #include "ui/editor/plancommands.h"
 #include "ui/editor/planedit.h"
+#include "ui/editor/planestimateview.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -60,6 +62,28 @@ Inspector::Inspector(DocumentManager *manager, QWidget *parent)
     followCurrent();
 }
 
+void Inspector::setCoachSession(CoachSession *session)
+{
+    if (mEstimate || !session)
+        return;
+    mEstimate = new PlanEstimateView(session, this);
+    // Below the form, above the stretch.
+    static_cast<QVBoxLayout *>(layout())->insertWidget(2, mEstimate);
+    connect(session, &CoachSession::memoryChanged, this, &Inspector::updateEstimate);
+    connect(session, &CoachSession::profileChanged, this, &Inspector::updateEstimate);
+    updateEstimate();
+}
+
+void Inspector::updateEstimate()
+{
+    if (!mEstimate)
+        return;
+    const bool onPlan = mDocument && mPath.plan >= 0 && mPath.plan < mDocument->planCount();
+    mEstimate->showPlan(onPlan ? &mDocument->plan(mPath.plan) : nullptr,
+                        mDocument ? mDocument->planbase().effectiveField() : Field{},
+                        std::max(0, mPath.variant));
+}
+
 void Inspector::followCurrent()
 {
     if (mDocument != mManager->currentDocument()) {
@@ -77,7 +101,8 @@ void Inspector::documentChanged()
 {
     // An edit made here already shows in the widget being typed into. Others
     // rebuild the form later: the widget that caused the change may be
-    // inside its own signal right now.
+    // inside its own signal right now. The estimate is only a label.
+    updateEstimate();
     if (mApplying || mRebuildPending)
         return;
     mRebuildPending = true;
@@ -100,6 +125,7 @@ void Inspector::rebuild()
 {
     clearForm();
     mHeading->clear();
+    updateEstimate();
     if (!mDocument)
         return;
     if (mPath.plan < 0 || mPath.plan >= mDocument->planCount())

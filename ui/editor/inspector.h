@@ -11,8 +11,10 @@ class QLabel;
 
 namespace sc {
 
+class CoachSession;
 class DocumentManager;
 class PlanbaseDocument;
+class PlanEstimateView;
 
 /// Every parameter of the selected element, edited in place: the planbase's
 /// and a plan's name and description, a condition's role, regions,
@@ -24,6 +26,11 @@ class Inspector : public QWidget
 public:
     explicit Inspector(DocumentManager *manager, QWidget *parent = nullptr);
 
+    /// Shows, for a plan being edited, its true chance against the Coach
+    /// panel's opponent profile and the Coach's estimate from memory.
+    void setCoachSession(CoachSession *session);
+    PlanEstimateView *estimateView() const { return mEstimate; }
+
 private:
     void followCurrent();
     void documentChanged();
@@ -33,6 +40,7 @@ private:
     void buildPlanForm();
     void buildConditionForm();
     void buildActionForm();
+    void updateEstimate();
     QWidget *roleEditor(const QString &role, std::function<void(const QString &)> apply);
     QWidget *regionsEditor(const RegionSet &regions, std::function<void(const RegionSet &)> apply);
     QWidget *regionEditor(int region, std::function<void(int)> apply);
@@ -46,6 +54,7 @@ private:
     QFormLayout *mForm;
     bool mApplying = false; ///< our own edit is going through: keep the widgets
     bool mRebuildPending = false;
+    PlanEstimateView *mEstimate = nullptr;
 };
 
 } // namespace sc

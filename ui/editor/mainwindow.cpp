@@ -4,6 +4,8 @@
 #include "ui/canvas/fieldcanvas.h"
 #include "ui/editor/abstracttool.h"
 #include "ui/editor/boardcontroller.h"
+#include "ui/editor/coachcontroller.h"
+#include "ui/editor/coachpanel.h"
 #include "ui/editor/documentmanager.h"
 #include "ui/editor/elementlist.h"
 #include "ui/editor/filecontroller.h"
@@ -96,6 +98,13 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
     addPanel(tr("Palette"), QStringLiteral("paletteDock"), mPalettes, Qt::LeftDockWidgetArea);
     QDockWidget *inspectorDock = addPanel(tr("Inspector"), QStringLiteral("inspectorDock"),
                                           mInspector, Qt::RightDockWidgetArea);
+    mInspectorDock = inspectorDock;
+    // The Simulation panel: what would the Coach pick here, and why.
+    mCoach = new CoachController(mManager, mSituation, mInspector, this);
+    mCoachDock = addPanel(tr("Coach"), QStringLiteral("coachDock"), mCoach->panel(),
+                          Qt::RightDockWidgetArea);
+    tabifyDockWidget(inspectorDock, mCoachDock);
+    inspectorDock->raise();
     QDockWidget *elementsDock =
         addPanel(tr("Conditions and actions"), QStringLiteral("elementsDock"), mElements,
                  Qt::RightDockWidgetArea);
@@ -110,7 +119,8 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
                              Qt::RightDockWidgetArea);
     tabifyDockWidget(elementsDock, historyDock);
     elementsDock->raise();
-    resizeDocks({treeDock, inspectorDock}, {250, 340}, Qt::Horizontal);
+    // Wide enough for the Coach panel's numbers, which shares the Inspector's place.
+    resizeDocks({treeDock, inspectorDock}, {250, 420}, Qt::Horizontal);
     resizeDocks({inspectorDock, elementsDock, mProblemsDock}, {250, 300, 170}, Qt::Vertical);
     resizeDocks({treeDock}, {260}, Qt::Vertical);
     resizeDocks({stepsDock}, {mSteps->sizeHint().height()}, Qt::Vertical);
@@ -163,6 +173,11 @@ MainWindow::~MainWindow()
     mBoard = nullptr;
 }
 
+CoachPanel *MainWindow::coachPanel() const
+{
+    return mCoach ? mCoach->panel() : nullptr;
+}
+
 int MainWindow::openFiles(const QStringList &fileNames)
 {
     QStringList planbases, situations;
@@ -199,6 +214,8 @@ void MainWindow::setMode(EditorMode mode)
     mToolStatus->setText(situation        ? mSituation->statusText()
                          : mBoard->tool() ? mBoard->tool()->statusText()
                                           : QString());
+    // The Coach panel is what Situation mode is for; the inspector is for plans.
+    (situation ? mCoachDock : mInspectorDock)->raise();
     updateTitle();
     emit modeChanged(mode);
 }

@@ -17,6 +17,8 @@ class QStackedWidget;
 namespace sc {
 
 class BoardController;
+class CoachController;
+class CoachPanel;
 class DocumentManager;
 class ElementList;
 class FieldCanvas;
@@ -58,6 +60,8 @@ public:
     ProblemsPanel *problemsPanel() const { return mProblems; }
     Palette *palette() const { return mPalette; }
     SituationController *situationController() const { return mSituation; }
+    CoachController *coach() const { return mCoach; }
+    CoachPanel *coachPanel() const;
     SituationActions *situationActions() const { return mSituationActions; }
     SituationPalette *situationPalette() const { return mSituationPalette; }
 
@@ -108,6 +112,9 @@ private:
     SituationController *mSituation;
     SituationActions *mSituationActions;
     SituationPalette *mSituationPalette;
+    CoachController *mCoach = nullptr;
+    QDockWidget *mCoachDock = nullptr;
+    QDockWidget *mInspectorDock = nullptr;
     QStackedWidget *mPalettes;
     EditorMode mMode = EditorMode::Plan;
     std::unique_ptr<ThumbnailRenderer> mThumbnails;

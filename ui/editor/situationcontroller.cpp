@@ -118,13 +118,26 @@ void SituationController::rebuildScene()
         const Situation &shown = mOverlay->shown ? *mOverlay->shown : mDocument->situation();
         const Binding *binding = mOverlay->binding.isEmpty() ? nullptr : &mOverlay->binding;
         mScene = buildPlanScene(planbase->planbase(), mOverlay->plan, mOverlay->step, &shown,
-                                binding, mOverlay->variant);
+                                binding, mOverlay->variant, mOverlay->time);
     } else {
         const Situation &shown =
             mOverlay && mOverlay->shown ? *mOverlay->shown : mDocument->situation();
         mScene = buildSituationScene(shown, field(), mDocument->displayName());
     }
+    if (mMap) {
+        mScene.heatmap = mMap->heatmap;
+        mScene.regions.insert(mScene.regions.begin(), mMap->regions.begin(), mMap->regions.end());
+        mScene.legend.insert(mScene.legend.end(), mMap->legend.begin(), mMap->legend.end());
+        if (!mMap->subtitle.isEmpty())
+            mScene.subtitle = mMap->subtitle;
+    }
     refresh();
+}
+
+void SituationController::setMapScene(std::optional<FieldScene> map)
+{
+    mMap = std::move(map);
+    rebuildScene();
 }
 
 std::optional<RobotRef> SituationController::robotAt(const Vec2 &p) const

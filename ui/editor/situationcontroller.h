@@ -27,7 +27,9 @@ struct PlanOverlay
     int variant = 0;                ///< 0-based
     Binding binding;                ///< role -> own robot id; empty = no consistent variant
     std::optional<int> step;        ///< 1-based step to show, nullopt = whole plan
-    std::optional<Situation> shown; ///< if set, drawn instead of the document's (animation)
+    std::optional<Situation> shown; ///< if set, drawn instead of the document's
+    /// Playback time (PlanTimeline::at): roles and ball where they are then.
+    std::optional<double> time;
 };
 
 /// Situation mode's board: puts the current situation on the canvas (alone,
@@ -59,6 +61,10 @@ public:
     /// (an overlay whose plan is out of range draws the situation alone).
     void setPlanOverlay(std::optional<PlanOverlay> overlay);
     const std::optional<PlanOverlay> &planOverlay() const { return mOverlay; }
+    /// A layer drawn under the robots, e.g. the Coach map: its heatmap,
+    /// region shades and legend join the situation's scene.
+    void setMapScene(std::optional<FieldScene> map);
+    const std::optional<FieldScene> &mapScene() const { return mMap; }
 
     bool isActive() const { return mActive; }
     /// Takes the canvas (draws on it, gets its input) or lets it go.
@@ -97,6 +103,7 @@ private:
     SituationTool *mTool = nullptr;
     QPointer<SituationDocument> mDocument;
     std::optional<PlanOverlay> mOverlay;
+    std::optional<FieldScene> mMap;
     FieldScene mScene;
     bool mActive = false;
 };

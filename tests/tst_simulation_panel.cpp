@@ -1,0 +1,491 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The Simulation panel ("what would the Coach pick here, and why?") driven
+// through the real window: robots dragged with the mouse, rows clicked,
+// buttons pressed; every number checked against the engine's own.
+#include "editordriver.h"
+#include "snapshotcompare.h"
+
+#include "engine/memoryio.h"
+#include "engine/opponentprofile.h"
+#include "engine/plantimeline.h"
+#include "engine/simulator.h"
+#include "ui/editor/certaintychart.h"
+#include "ui/editor/coachmaptab.h"
+#include "ui/editor/coachpanel.h"
+#include "ui/editor/coachsession.h"
+#include "ui/editor/executionpanel.h"
+#include "ui/editor/inspector.h"
+#include "ui/editor/learningchart.h"
+#include "ui/editor/learningpanel.h"
+#include "ui/editor/learningrun.h"
+#include "ui/editor/memorypanel.h"
+#include "ui/editor/plancommands.h"
+#include "ui/editor/planedit.h"
+#include "ui/editor/planestimateview.h"
+#include "ui/editor/planstatustree.h"
+#include "ui/editor/situationcontroller.h"
+#include "ui/editor/situationdocument.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLabel>
+#include <QProcess>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QStandardPaths>
+#include <QTableWidget>
+#include <QTemporaryDir>
+
+using namespace sc;
+using namespace sc::test;
+
+namespace {
+const QString kFig6 = QStringLiteral(SC_SOURCE_DIR "/planbases/paper-fig6.planbase.xml");
+const QString kFig6Situation =
+    QStringLiteral(SC_SOURCE_DIR "/planbases/situations/paper-fig6.situation.xml");
+const QString kWeakKeeper =
+    QStringLiteral(SC_SOURCE_DIR "/planbases/opponents/weak-keeper.opponent.xml");
+
+OpponentProfile weakKeeper()
+{
+    return *readOpponentFile(kWeakKeeper).profile;
+}
+} // namespace
+
+class TestSimulationPanel : public QObject
+{
+    Q_OBJECT
+private slots:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        QSettings().clear(); // no remembered dock layout
+    }
+    void init();
+    void cleanup();
+    void dragOutOfTheRegionsAndBack();
+    void fig6ByClicks();
+    void pickShowsTheNumberAndTheIntervals();
+    void selectedPlanIsDrawnWithItsBinding();
+    void executionPlaysOnTheField();
+    void opponentDecidesLikeTheEngine();
+    void runEpisodesLearnsLikeSimulate();
+    void memoryPerOpponentSaveLoadReset();
+    void certaintyOfARecord();
+    void coachMapOnTheField();
+    void learningCurvesCancelAndMatchSimulate();
+    void estimateWhileEditing();
+    void invalidPlanbaseIsSaidNotCrashed();
+    void panelAndMapSnapshots();
+
+private:
+    CoachPanel *panel() const { return mWindow->coachPanel(); }
+    CoachSession *session() const { return panel()->session(); }
+    PlanStatusTree *tree() const { return panel()->tree(); }
+    FieldCanvas *canvas() const { return mWindow->canvas(); }
+    SituationController *situations() const { return mWindow->situationController(); }
+    QPoint robotPoint(int id) const;
+    QPoint regionPoint(int region) const;
+    void clickPlanRow(const QString &name);
+    void clickButton(const QString &objectName);
+    QString probabilityShown(const QString &plan) const;
+    int planIndex(const QString &name) const { return session()->planbase().indexOfPlan(name); }
+
+    std::unique_ptr<QTemporaryDir> mDir;
+    std::unique_ptr<MainWindow> mWindow;
+};
+
+void TestSimulationPanel::init()
+{
+    QSettings().clear();
+    mDir = std::make_unique<QTemporaryDir>();
+    qputenv("SC_MEMORY_DIR", mDir->filePath(QStringLiteral("memories")).toUtf8());
+    mWindow = std::make_unique<MainWindow>(nullptr, mDir->filePath(QStringLiteral("recovery")));
+    mWindow->resize(1500, 950);
+    mWindow->show();
+    QVERIFY(QTest::qWaitForWindowExposed(mWindow.get()));
+    QCOMPARE(mWindow->openFiles({kFig6, kFig6Situation}), 2);
+    QCOMPARE(mWindow->mode(), EditorMode::Situation);
+    panel()->memoryPanel()->setDirectory(mDir->filePath(QStringLiteral("memories")));
+    panel()->tabs()->setCurrentIndex(0);
+    QCoreApplication::processEvents();
+}
+
+void TestSimulationPanel::cleanup()
+{
+    // Leave without the unsaved-changes prompts.
+    if (mWindow && situations()->document())
+        situations()->document()->undoStack()->setClean();
+    if (mWindow)
+        for (int i = 0; i < mWindow->documentManager()->documentCount(); ++i)
+            mWindow->documentManager()->document(i)->undoStack()->setClean();
+    mWindow.reset();
+    mDir.reset();
+}
+
+QPoint TestSimulationPanel::robotPoint(int id) const
+{
+    const std::optional<Vec2> p = situations()->drawnPosition(RobotRef{Team::Own, id});
+    return p ? canvas()->fieldToWidget(*p).toPoint() : QPoint(-1, -1);
+}
+
+QPoint TestSimulationPanel::regionPoint(int region) const
+{
+    return canvas()->fieldToWidget(situations()->field().regionCenter(region)).toPoint();
+}
+
+void TestSimulationPanel::clickPlanRow(const QString &name)
+{
+    QTreeWidgetItem *item = tree()->planItem(planIndex(name));
+    QVERIFY(item);
+    tree()->scrollToItem(item);
+    const QRect rect = tree()->visualItemRect(item);
+    QVERIFY(rect.isValid());
+    QTest::mouseClick(tree()->viewport(), Qt::LeftButton, {}, rect.center());
+    QCOMPARE(tree()->currentPlan(), planIndex(name));
+}
+
+void TestSimulationPanel::clickButton(const QString &objectName)
+{
+    auto *button = panel()->findChild<QPushButton *>(objectName);
+    QVERIFY2(button, qPrintable(objectName));
+    QVERIFY2(button->isEnabled(), qPrintable(objectName + QStringLiteral(" is disabled")));
+    QTest::mouseClick(button, Qt::LeftButton);
+}
+
+QString TestSimulationPanel::probabilityShown(const QString &plan) const
+{
+    QTreeWidgetItem *item = tree()->planItem(planIndex(plan));
+    return item ? item->text(PlanStatusTree::ProbabilityColumn) : QString();
+}
+
+void TestSimulationPanel::dragOutOfTheRegionsAndBack()
+{
+    // Raising the panel never has to widen its dock (which would move the board).
+    QVERIFY(panel()->minimumSizeHint().width() <= 400);
+    QTreeWidgetItem *applicable = tree()->groupItem(CoachSession::Group::Applicable);
+    QTreeWidgetItem *notConsistent = tree()->groupItem(CoachSession::Group::NotConsistent);
+    QTreeWidgetItem *a = tree()->planItem(planIndex(QStringLiteral("A")));
+    QCOMPARE(a->parent(), applicable);
+    const QString binding = a->text(PlanStatusTree::BindingColumn);
+    QCOMPARE(binding, QStringLiteral("A\u21922  B\u21923"));
+
+    // Drag the striker (robot 3, region 39) up to region 19: out of B's regions.
+    QSignalSpy refreshed(session(), &CoachSession::reportChanged);
+    const QRect board = canvas()->geometry();
+    const QPoint from = robotPoint(3);
+    const QPoint to = regionPoint(19);
+    QTest::mouseMove(canvas(), from);
+    QTest::mousePress(canvas(), Qt::LeftButton, {}, from);
+    QTest::mouseMove(canvas(), (from * 3 + to) / 4);
+    QTest::mouseMove(canvas(), (from + to) / 2);
+    // Live: the panel follows the drag before the button is released.
+    QVERIFY(refreshed.count() >= 2);
+    QTest::mouseMove(canvas(), to);
+    QCOMPARE(a->parent(), notConsistent);
+    QTest::mouseRelease(canvas(), Qt::LeftButton, {}, to);
+    QCoreApplication::processEvents();
+    // The panel's changing texts never move the board under the pointer.
+    QCOMPARE(canvas()->geometry(), board);
+    QCOMPARE(a->parent(), notConsistent);
+    QCOMPARE(tree()->planItem(planIndex(QStringLiteral("B")))->parent(), notConsistent);
+    QCOMPARE(a->childCount(), 1);
+    QCOMPARE(a->child(0)->text(0),
+             QStringLiteral("variant 1: no robot for role B in regions 38 39 48 49"));
+    QCOMPARE(notConsistent->text(0), QStringLiteral("Possibly applicable, not consistent (2)"));
+
+    // And back: applicable again, with the same binding.
+    QTest::mouseMove(canvas(), to);
+    QTest::mousePress(canvas(), Qt::LeftButton, {}, to);
+    QTest::mouseMove(canvas(), (from + to) / 2);
+    QTest::mouseMove(canvas(), regionPoint(39));
+    QTest::mouseRelease(canvas(), Qt::LeftButton, {}, regionPoint(39));
+    QCOMPARE(a->parent(), applicable);
+    QCOMPARE(a->text(PlanStatusTree::BindingColumn), binding);
+    QCOMPARE(a->childCount(), 0);
+}
+
+void TestSimulationPanel::fig6ByClicks()
+{
+    // A priori: A 1/3, B 2/3.
+    QCOMPARE(probabilityShown(QStringLiteral("A")), QStringLiteral("0.333"));
+    QCOMPARE(probabilityShown(QStringLiteral("B")), QStringLiteral("0.667"));
+    // B is executed and fails while passing: step 1, action 1.
+    clickPlanRow(QStringLiteral("B"));
+    clickButton(QStringLiteral("executeButton"));
+    panel()->execution()->failedStepBox()->setValue(1);
+    panel()->execution()->failedActionBox()->setValue(1);
+    clickButton(QStringLiteral("failedButton"));
+    QCOMPARE(probabilityShown(QStringLiteral("A")), QStringLiteral("0.429"));
+    QCOMPARE(probabilityShown(QStringLiteral("B")), QStringLiteral("0.571"));
+    // A is executed and succeeds.
+    clickPlanRow(QStringLiteral("A"));
+    clickButton(QStringLiteral("executeButton"));
+    clickButton(QStringLiteral("successButton"));
+    QCOMPARE(probabilityShown(QStringLiteral("A")), QStringLiteral("0.571"));
+    QCOMPARE(probabilityShown(QStringLiteral("B")), QStringLiteral("0.429"));
+    // The records behind it, as the experts keep them.
+    const CoachMemory &m = session()->memory();
+    QCOMPARE(m.record(QStringLiteral("pass"), QStringLiteral("pass")), (Record{1, 1}));
+    QCOMPARE(m.record(QStringLiteral("standard"), QStringLiteral("B")), (Record{0, 1}));
+    QCOMPARE(m.record(QStringLiteral("standard"), QStringLiteral("A")), (Record{1, 0}));
+}
+
+void TestSimulationPanel::pickShowsTheNumberAndTheIntervals()
+{
+    panel()->execution()->seedBox()->setValue(7);
+    clickButton(QStringLiteral("pickButton"));
+    // The same draw as `coach pick --seed 7`.
+    Rng rng(7);
+    const double u = rng.uniform();
+    const int expected =
+        u < 1.0 / 3 ? planIndex(QStringLiteral("A")) : planIndex(QStringLiteral("B"));
+    const QString text = panel()->execution()->pickLabel()->text();
+    QVERIFY2(text.contains(QStringLiteral("u = %1").arg(u, 0, 'f', 4)), qPrintable(text));
+    QVERIFY2(text.contains(QStringLiteral("A [0.000, 0.333)")), qPrintable(text));
+    QVERIFY2(text.contains(QStringLiteral("B [0.333, 1.000)")), qPrintable(text));
+    QCOMPARE(tree()->currentPlan(), expected);
+    QCOMPARE(panel()->execution()->seedBox()->value(), 8); // the next pick draws anew
+}
+
+void TestSimulationPanel::selectedPlanIsDrawnWithItsBinding()
+{
+    clickPlanRow(QStringLiteral("A"));
+    const auto &overlay = situations()->planOverlay();
+    QVERIFY(overlay);
+    QCOMPARE(overlay->plan, planIndex(QStringLiteral("A")));
+    QCOMPARE(overlay->binding, (Binding{{QStringLiteral("A"), 2}, {QStringLiteral("B"), 3}}));
+    // Role letters on the bound robots, the plan's arrows from them.
+    const FieldScene &scene = canvas()->scene();
+    bool letterOnRobot3 = false;
+    for (const SceneRobot &r : scene.robots)
+        letterOnRobot3 |= r.id == 3 && r.role == QStringLiteral("B");
+    QVERIFY(letterOnRobot3);
+    QCOMPARE(scene.arrows.size(), std::size_t(3));
+    const Vec2 robot2 = situations()->document()->robot(Team::Own, 2)->position;
+    QVERIFY((scene.arrows.front().from - robot2).norm() < 1e-6);
+}
+
+void TestSimulationPanel::executionPlaysOnTheField()
+{
+    panel()->execution()->setSecondsPerStep(0.2);
+    clickPlanRow(QStringLiteral("A"));
+    QSignalSpy time(panel()->execution(), &ExecutionPanel::playbackTime);
+    clickButton(QStringLiteral("executeButton"));
+    // The robots move: the ball carrier dribbles away from where it stood.
+    const Vec2 start = situations()->document()->robot(Team::Own, 2)->position;
+    QTRY_VERIFY(situations()->planOverlay() && situations()->planOverlay()->time &&
+                *situations()->planOverlay()->time > 0.5);
+    bool moved = false;
+    for (const SceneRobot &r : canvas()->scene().robots)
+        moved |= r.id == 2 && (r.position - start).norm() > 100;
+    QVERIFY(moved);
+    QTRY_VERIFY(
+        panel()->execution()->statusLabel()->text().startsWith(QStringLiteral("Step 3 of 3")));
+    QVERIFY(time.count() > 3);
+    // The document itself never moved: playback is a view.
+    QCOMPARE(situations()->document()->robot(Team::Own, 2)->position, start);
+}
+
+void TestSimulationPanel::opponentDecidesLikeTheEngine()
+{
+    QVERIFY(panel()->selectProfile(kWeakKeeper));
+    clickPlanRow(QStringLiteral("A"));
+    panel()->execution()->seedBox()->setValue(100);
+    for (int i = 0; i < 12; ++i)
+        clickButton(QStringLiteral("decideButton"));
+    // The engine, on its own, with the same seeds.
+    Coach coach(session()->planbase());
+    const Situation s = situations()->document()->situation();
+    const Simulator sim(coach, s, weakKeeper());
+    for (std::uint64_t seed = 100; seed < 112; ++seed) {
+        Rng rng(seed);
+        coach.learn(planIndex(QStringLiteral("A")), sim.play(0, rng));
+    }
+    QCOMPARE(session()->memory(), coach.memory());
+}
+
+void TestSimulationPanel::runEpisodesLearnsLikeSimulate()
+{
+    QVERIFY(panel()->selectProfile(kWeakKeeper));
+    panel()->execution()->seedBox()->setValue(5);
+    panel()->execution()->episodesBox()->setValue(60);
+    clickButton(QStringLiteral("runEpisodesButton"));
+    Coach coach(session()->planbase());
+    Simulator sim(coach, situations()->document()->situation(), weakKeeper());
+    sim.run(SimulationPolicy::Coach, 60, 5);
+    QCOMPARE(session()->memory(), coach.memory());
+    QVERIFY(!session()->memory().isEmpty());
+}
+
+void TestSimulationPanel::memoryPerOpponentSaveLoadReset()
+{
+    MemoryPanel *memory = panel()->memoryPanel();
+    QVERIFY(memory->selectOpponent(QStringLiteral("Tigers Mannheim")));
+    session()->learn(planIndex(QStringLiteral("B")), Outcome::failed(1, 1));
+    QVERIFY(memory->save());
+    const QString file = memory->fileFor(QStringLiteral("Tigers Mannheim"));
+    QVERIFY(file.endsWith(QStringLiteral("Tigers-Mannheim.memory.xml")));
+    const MemoryReadResult saved = readMemoryFile(file);
+    QVERIFY(saved.memory);
+    QCOMPARE(*saved.memory, session()->memory());
+    QCOMPARE(memory->table()->rowCount(), 2); // pass/pass and standard/B
+    // Another opponent has a memory of its own.
+    QVERIFY(memory->selectOpponent(QStringLiteral("ER-Force")));
+    QVERIFY(session()->memory().isEmpty());
+    QCOMPARE(probabilityShown(QStringLiteral("B")), QStringLiteral("0.667"));
+    QVERIFY(memory->selectOpponent(QStringLiteral("Tigers Mannheim")));
+    QCOMPARE(probabilityShown(QStringLiteral("B")), QStringLiteral("0.571"));
+    QTest::mouseClick(memory->findChild<QPushButton *>(QStringLiteral("resetMemoryButton")),
+                      Qt::LeftButton);
+    QVERIFY(session()->memory().isEmpty());
+    QCOMPARE(memory->table()->rowCount(), 0);
+    // The file keeps what was saved until the next save.
+    QCOMPARE(*readMemoryFile(file).memory, *saved.memory);
+}
+
+void TestSimulationPanel::certaintyOfARecord()
+{
+    session()->learn(planIndex(QStringLiteral("A")), Outcome::success());
+    session()->learn(planIndex(QStringLiteral("A")), Outcome::success());
+    MemoryPanel *memory = panel()->memoryPanel();
+    QTableWidget *table = memory->table();
+    int dribbleRow = -1;
+    for (int r = 0; r < table->rowCount(); ++r)
+        if (table->item(r, 1)->text() == QStringLiteral("dribble"))
+            dribbleRow = r;
+    QVERIFY(dribbleRow >= 0);
+    table->selectRow(dribbleRow);
+    const Beta22 beta(Record{2, 0});
+    QCOMPARE(memory->chart()->key(), QStringLiteral("dribble/dribble"));
+    QCOMPARE(memory->chart()->mode(), beta.mode());
+    QCOMPARE(memory->chart()->interval(), beta.credibleInterval(0.9));
+    QCOMPARE(memory->chart()->chart()->series().size(), 3); // interval, density, mode
+}
+
+void TestSimulationPanel::coachMapOnTheField()
+{
+    panel()->tabs()->setCurrentWidget(panel()->mapTab());
+    QCheckBox *show = panel()->mapTab()->showBox();
+    const QPoint box(8, show->height() / 2); // on the indicator
+    QTest::mouseClick(show, Qt::LeftButton, {}, box);
+    QVERIFY(panel()->mapTab()->isShown());
+    const auto &map = panel()->mapTab()->map();
+    QVERIFY(map);
+    QCOMPARE(map->ballCarrierId, 2);
+    QVERIFY(canvas()->scene().heatmap);
+    // Region 36, where the carrier stands: both plans, B on top (2/3).
+    const CoachMapCell &cell = map->cells[35];
+    QCOMPARE(cell.top, planIndex(QStringLiteral("B")));
+    QVERIFY(qAbs(cell.probability - 2.0 / 3) < 1e-9);
+    // The map follows the memory: after B fails twice, A leads there.
+    session()->learn(planIndex(QStringLiteral("B")), Outcome::failed(1, 1));
+    session()->learn(planIndex(QStringLiteral("B")), Outcome::failed(1, 1));
+    QCOMPARE(panel()->mapTab()->map()->cells[35].top, planIndex(QStringLiteral("A")));
+    QTest::mouseClick(show, Qt::LeftButton, {}, box);
+    QVERIFY(!canvas()->scene().heatmap);
+}
+
+void TestSimulationPanel::learningCurvesCancelAndMatchSimulate()
+{
+    QVERIFY(panel()->selectProfile(kWeakKeeper));
+    LearningPanel *learning = panel()->learning();
+    panel()->tabs()->setCurrentWidget(learning);
+    // A long run, cancelled midway: its thread ends.
+    learning->episodesBox()->setValue(5000000);
+    QVERIFY(learning->start());
+    QTRY_VERIFY(learning->progressBar()->value() > 0);
+    QPointer<LearningRun> run = learning->currentRun();
+    QTest::mouseClick(learning->findChild<QPushButton *>(QStringLiteral("learningCancelButton")),
+                      Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!learning->isRunning(), 10000);
+    QVERIFY(run && run->isFinished());
+    QCOMPARE(learning->statusLabel()->text(), QStringLiteral("Cancelled."));
+
+    // A finished run equals `coach simulate` with the same seed.
+    learning->episodesBox()->setValue(400);
+    learning->seedBox()->setValue(9);
+    QSignalSpy done(learning, &LearningPanel::runFinished);
+    QTest::mouseClick(learning->findChild<QPushButton *>(QStringLiteral("learningRunButton")),
+                      Qt::LeftButton);
+    QVERIFY(done.wait(20000));
+    const auto &reports = learning->currentRun()->reports();
+    QCOMPARE(reports.size(), std::size_t(4));
+    QCOMPARE(learning->chart()->seriesNames().size(), 5); // four policies and the oracle's rate
+    QProcess coach;
+    coach.start(QStringLiteral(COACH_BINARY),
+                {QStringLiteral("simulate"), kFig6, kFig6Situation, QStringLiteral("--opponent"),
+                 kWeakKeeper, QStringLiteral("--episodes"), QStringLiteral("400"),
+                 QStringLiteral("--seed"), QStringLiteral("9"), QStringLiteral("--policy"),
+                 QStringLiteral("coach"), QStringLiteral("--json")});
+    QVERIFY(coach.waitForFinished(30000));
+    const QJsonObject json = QJsonDocument::fromJson(coach.readAllStandardOutput()).object();
+    QCOMPARE(reports[0].policy, SimulationPolicy::Coach);
+    QCOMPARE(reports[0].successes, json.value(QStringLiteral("successes")).toInt());
+    QCOMPARE(reports[0].episodes, 400);
+}
+
+void TestSimulationPanel::estimateWhileEditing()
+{
+    QVERIFY(panel()->selectProfile(kWeakKeeper));
+    mWindow->setMode(EditorMode::Plan);
+    mWindow->documentManager()->setCurrentPath(ElementPath::ofPlan(planIndex(QStringLiteral("A"))));
+    PlanEstimateView *view = mWindow->inspector()->estimateView();
+    QVERIFY(view && view->isVisible());
+    PlanbaseDocument *doc = mWindow->documentManager()->currentDocument();
+    const Plan &plan = doc->plan(planIndex(QStringLiteral("A")));
+    const PlanTimeline timeline(plan, doc->planbase().effectiveField());
+    QCOMPARE(view->trueProbability(), planSuccessProbability(timeline, weakKeeper()));
+    QCOMPARE(view->estimate(), 0.0625);
+    // A second dribble before the shot: both numbers follow the edit at once.
+    doc->undoStack()->push(
+        new AddAction(doc, BoardPage::of(ElementPath::ofStep(planIndex(QStringLiteral("A")), 2)),
+                      DribbleAction{QStringLiteral("B"), 40}));
+    QCOMPARE(view->estimate(), 0.03125);
+    const PlanTimeline shorter(doc->plan(planIndex(QStringLiteral("A"))),
+                               doc->planbase().effectiveField());
+    QCOMPARE(view->trueProbability(), planSuccessProbability(shorter, weakKeeper()));
+    QVERIFY(view->text().contains(QStringLiteral("weak-keeper")));
+    QVERIFY(view->trueProbability() != planSuccessProbability(timeline, weakKeeper()));
+}
+
+void TestSimulationPanel::invalidPlanbaseIsSaidNotCrashed()
+{
+    PlanbaseDocument *doc = mWindow->documentManager()->currentDocument();
+    // Plan A's last step without its action: the planbase is invalid for a moment.
+    doc->undoStack()->push(
+        new RemoveAction(doc, ElementPath::ofAction(planIndex(QStringLiteral("A")), 2, 0)));
+    QVERIFY(!session()->report().valid);
+    QCOMPARE(tree()->planItem(0), nullptr);
+    QVERIFY(panel()->ballCarrierLabel()->text().contains(QStringLiteral("problems")));
+    doc->undoStack()->undo();
+    QVERIFY(session()->report().valid);
+    QCOMPARE(probabilityShown(QStringLiteral("A")), QStringLiteral("0.333"));
+}
+
+void TestSimulationPanel::panelAndMapSnapshots()
+{
+    // After "B failed at step 1, action 1", A selected: the panel as a coach sees it.
+    session()->learn(planIndex(QStringLiteral("B")), Outcome::failed(1, 1));
+    clickPlanRow(QStringLiteral("A"));
+    tree()->groupItem(CoachSession::Group::NotPossible)->setExpanded(false);
+    panel()->resize(560, 640);
+    QCoreApplication::processEvents();
+    compareWithGolden(panel()->grab().toImage(), QStringLiteral("coach-panel"));
+    // The Coach map on the field, with the situation's robots.
+    panel()->mapTab()->setShown(true);
+    tree()->setCurrentItem(nullptr);
+    QCoreApplication::processEvents();
+    const QImage frame = canvas()->grabFrame();
+    QVERIFY(!frame.isNull());
+    compareWithGolden(frame.scaled(900, 620, Qt::IgnoreAspectRatio, Qt::SmoothTransformation),
+                      QStringLiteral("coach-map"));
+}
+
+QTEST_MAIN(TestSimulationPanel)
+#include "tst_simulation_panel.moc"

@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/editor/coachcontroller.h"
+
+#include "ui/editor/coachpanel.h"
+#include "ui/editor/coachsession.h"
+#include "ui/editor/documentmanager.h"
+#include "ui/editor/inspector.h"
+#include "ui/editor/planbasedocument.h"
+#include "ui/editor/situationcontroller.h"
+#include "ui/editor/situationdocument.h"
+
+#include <QDir>
+#include <QFileInfo>
+
+namespace sc {
+
+CoachController::CoachController(DocumentManager *manager, SituationController *situations,
+                                 Inspector *inspector, QObject *parent)
+    : QObject(parent), mManager(manager), mSituations(situations), mSession(new CoachSession),
+      mPanel(new CoachPanel(mSession, situations))
+{
+    // The session lives as long as the panel that shows it.
+    mSession->setParent(mPanel);
+    connect(manager, &DocumentManager::currentChanged, this, &CoachController::followPlanbase);
+    connect(situations, &SituationController::situationChanged, this,
+            &CoachController::situationChanged);
+    connect(situations, &SituationController::documentChanged, this,
+            &CoachController::situationChanged);
+    if (inspector)
+        inspector->setCoachSession(mSession);
+    followPlanbase();
+    situationChanged();
+}
+
+CoachController::~CoachController() = default;
+
+CoachSession *CoachController::session() const
+{
+    return mSession;
+}
+
+CoachPanel *CoachController::panel() const
+{
+    return mPanel;
+}
+
+void CoachController::followPlanbase()
+{
+    PlanbaseDocument *document = mManager->currentDocument();
+    if (document == mDocument)
+        return;
+    if (mDocument)
+        disconnect(mDocument, nullptr, this, nullptr);
+    mDocument = document;
+    if (mDocument) {
+        connect(mDocument, &PlanbaseDocument::changed, this, &CoachController::planbaseChanged);
+        // Opponent profiles are kept next to the planbase, as the bundled ones are.
+        const QString dir = QFileInfo(mDocument->fileName()).absolutePath();
+        if (!mDocument->fileName().isEmpty() && mPanel)
+            mPanel->setProfileDirectory(QDir(dir).filePath(QStringLiteral("opponents")));
+    }
+    planbaseChanged();
+}
+
+void CoachController::planbaseChanged()
+{
+    if (!mSession)
+        return;
+    mSession->setPlanbase(mDocument ? mDocument->planbase() : Planbase{});
+}
+
+void CoachController::situationChanged()
+{
+    if (!mSession)
+        return;
+    SituationDocument *document = mSituations ? mSituations->document() : nullptr;
+    mSession->setSituation(document ? document->situation() : Situation{});
+}
+
+} // namespace sc

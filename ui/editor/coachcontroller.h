@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QObject>
+#include <QPointer>
+
+namespace sc {
+
+class CoachPanel;
+class CoachSession;
+class DocumentManager;
+class Inspector;
+class PlanbaseDocument;
+class SituationController;
+
+/// Feeds the Simulation panel's Coach from the documents: the current
+/// planbase (rebuilt as it is edited), the situation being edited (on every
+/// move of a drag), and the inspector's estimate while a plan is drawn.
+class CoachController : public QObject
+{
+    Q_OBJECT
+public:
+    CoachController(DocumentManager *manager, SituationController *situations, Inspector *inspector,
+                    QObject *parent = nullptr);
+    ~CoachController() override;
+
+    CoachSession *session() const;
+    /// The panel, created here and owned by whoever docks it.
+    CoachPanel *panel() const;
+
+private:
+    void followPlanbase();
+    void planbaseChanged();
+    void situationChanged();
+
+    DocumentManager *mManager;
+    QPointer<SituationController> mSituations;
+    QPointer<CoachSession> mSession;
+    QPointer<CoachPanel> mPanel;
+    QPointer<PlanbaseDocument> mDocument;
+};
+
+} // namespace sc

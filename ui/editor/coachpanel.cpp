@@ -1,0 +1,202 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/editor/coachpanel.h"
+
+#include "ui/editor/coachmaptab.h"
+#include "ui/editor/coachsession.h"
+#include "ui/editor/executionpanel.h"
+#include "ui/editor/learningpanel.h"
+#include "ui/editor/memorypanel.h"
+#include "ui/editor/planstatustree.h"
+#include "ui/editor/situationcontroller.h"
+
+#include <QComboBox>
+#include <QDir>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QLabel>
+#include <QMessageBox>
+#include <QSplitter>
+#include <QTabWidget>
+#include <QVBoxLayout>
+
+namespace sc {
+
+CoachPanel::CoachPanel(CoachSession *session, SituationController *situations, QWidget *parent)
+    : QWidget(parent), mSession(session), mSituations(situations)
+{
+    setObjectName(QStringLiteral("coachPanel"));
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(buildHeader());
+    mTabs = new QTabWidget;
+    mTabs->setObjectName(QStringLiteral("coachTabs"));
+
+    auto *plans = new QSplitter(Qt::Vertical);
+    mTree = new PlanStatusTree(session);
+    mExecution = new ExecutionPanel(session);
+    plans->addWidget(mTree);
+    plans->addWidget(mExecution);
+    plans->setStretchFactor(0, 3);
+    plans->setStretchFactor(1, 1);
+    mTabs->addTab(plans, tr("Plans"));
+    mMemory = new MemoryPanel(session);
+    mTabs->addTab(mMemory, tr("Memory"));
+    mMap = new CoachMapTab(session, situations);
+    mTabs->addTab(mMap, tr("Map"));
+    mLearning = new LearningPanel(session);
+    mTabs->addTab(mLearning, tr("Learning"));
+    layout->addWidget(mTabs, 1);
+
+    connect(mTree, &PlanStatusTree::currentPlanChanged, this, [this](int plan) {
+        mExecution->setPlan(plan);
+        mPlaybackTime.reset();
+        updateOverlay();
+    });
+    connect(mExecution, &ExecutionPanel::picked, mTree, &PlanStatusTree::selectPlan);
+    connect(mExecution, &ExecutionPanel::playbackTime, this, [this](double t) {
+        mPlaybackTime = t;
+        updateOverlay();
+    });
+    connect(mExecution, &ExecutionPanel::playbackStopped, this, [this] {
+        mPlaybackTime.reset();
+        updateOverlay();
+    });
+    connect(session, &CoachSession::reportChanged, this, [this] {
+        updateHeader();
+        updateOverlay();
+    });
+    updateHeader();
+}
+
+QWidget *CoachPanel::buildHeader()
+{
+    auto *box = new QWidget;
+    auto *form = new QFormLayout(box);
+    form->setContentsMargins(6, 4, 6, 0);
+    mProfile = new QComboBox;
+    mProfile->setObjectName(QStringLiteral("profileBox"));
+    mProfile->setToolTip(tr("The simulated opponent that decides outcomes and true chances"));
+    mProfile->addItem(tr("None"), QString());
+    mProfile->addItem(tr("Open\u2026"), QStringLiteral("?"));
+    connect(mProfile, &QComboBox::activated, this, &CoachPanel::profileActivated);
+    form->addRow(tr("Opponent profile:"), mProfile);
+    mCarrier = new QLabel;
+    mCarrier->setObjectName(QStringLiteral("ballCarrierLabel"));
+    mCarrier->setWordWrap(true);
+    form->addRow(tr("Ball carrier:"), mCarrier);
+    mTiming = new QLabel;
+    mTiming->setObjectName(QStringLiteral("coachTiming"));
+    mTiming->setEnabled(false);
+    // Texts that change with every move must not resize the dock (and so the
+    // board under the pointer): they take the width they are given.
+    for (QLabel *label : {mCarrier, mTiming})
+        label->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    form->addRow(QString(), mTiming);
+    return box;
+}
+
+void CoachPanel::setProfileDirectory(const QString &directory)
+{
+    const QDir dir(directory);
+    for (const QString &f : dir.entryList({QStringLiteral("*.opponent.xml")}, QDir::Files)) {
+        const QString path = dir.absoluteFilePath(f);
+        if (mProfile->findData(path) >= 0)
+            continue;
+        mProfile->insertItem(mProfile->count() - 1, f.chopped(int(qstrlen(".opponent.xml"))), path);
+    }
+}
+
+bool CoachPanel::selectProfile(const QString &fileName, QString *error)
+{
+    OpponentReadResult r = readOpponentFile(fileName);
+    if (!r.profile) {
+        QStringList lines;
+        for (const Diagnostic &d : r.diagnostics)
+            lines << d.toString();
+        if (error)
+            *error = lines.join(QLatin1Char('\n'));
+        return false;
+    }
+    int index = mProfile->findData(QFileInfo(fileName).absoluteFilePath());
+    if (index < 0) {
+        index = mProfile->count() - 1;
+        mProfile->insertItem(
+            index, r.profile->name.isEmpty() ? QFileInfo(fileName).baseName() : r.profile->name,
+            QFileInfo(fileName).absoluteFilePath());
+    }
+    mProfile->setCurrentIndex(index);
+    mSession->setProfile(std::move(r.profile));
+    return true;
+}
+
+void CoachPanel::profileActivated(int index)
+{
+    const QString data = mProfile->itemData(index).toString();
+    if (data.isEmpty()) {
+        mSession->setProfile(std::nullopt);
+        return;
+    }
+    QString file = data;
+    if (data == QLatin1String("?")) {
+        file = QFileDialog::getOpenFileName(this, tr("Open opponent profile"), QString(),
+                                            tr("Opponent profiles (*.opponent.xml)"));
+        if (file.isEmpty()) {
+            mProfile->setCurrentIndex(0);
+            mSession->setProfile(std::nullopt);
+            return;
+        }
+    }
+    QString error;
+    if (!selectProfile(file, &error)) {
+        QMessageBox::warning(this, tr("Opponent profile"), error);
+        mProfile->setCurrentIndex(0);
+        mSession->setProfile(std::nullopt);
+    }
+}
+
+void CoachPanel::updateHeader()
+{
+    const CoachSession::Report &r = mSession->report();
+    if (!r.valid)
+        mCarrier->setText(tr("the planbase has problems; the Coach runs once they are fixed"));
+    else if (r.ballCarrierId < 0)
+        mCarrier->setText(tr("none: no own robot within 200 mm of the ball, so no plan applies"));
+    else if (r.explicitCarrier)
+        mCarrier->setText(tr("robot %1 (set explicitly)").arg(r.ballCarrierId));
+    else
+        mCarrier->setText(tr("robot %1 (nearest the ball, within 200 mm)").arg(r.ballCarrierId));
+    mTiming->setText(tr("%1 applicable \u00b7 engine %2 \u00b5s")
+                         .arg(r.assessed.size())
+                         .arg(double(r.engineNanoseconds) / 1000.0, 0, 'f', 1));
+}
+
+void CoachPanel::updateOverlay()
+{
+    if (!mSituations)
+        return;
+    const int plan = mTree->currentPlan();
+    const auto &rows = mSession->report().rows;
+    if (plan < 0 || plan >= int(rows.size())) {
+        // Take back only what the panel put there; others may draw overlays too.
+        if (mOwnsOverlay)
+            mSituations->setPlanOverlay(std::nullopt);
+        mOwnsOverlay = false;
+        return;
+    }
+    const CoachSession::PlanRow &row = rows[std::size_t(plan)];
+    PlanOverlay overlay;
+    overlay.plan = plan;
+    if (row.group == CoachSession::Group::Applicable) {
+        overlay.variant =
+            mSession->report().assessed[std::size_t(row.assessment)].applicable.variant;
+        overlay.binding = row.binding;
+    }
+    overlay.time = mPlaybackTime;
+    if (mPlaybackTime)
+        overlay.step = std::min(int(*mPlaybackTime) + 1,
+                                int(mSession->planbase().plans[std::size_t(plan)].steps.size()));
+    mSituations->setPlanOverlay(overlay);
+    mOwnsOverlay = true;
+}
+
+} // namespace sc

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QPointer>
+#include <QWidget>
+
+#include <optional>
+
+class QComboBox;
+class QLabel;
+class QTabWidget;
+
+namespace sc {
+
+class CoachMapTab;
+class CoachSession;
+class ExecutionPanel;
+class LearningPanel;
+class MemoryPanel;
+class PlanStatusTree;
+class SituationController;
+
+/// The Simulation panel ("what would the Coach pick here, and why?"): the
+/// engine on the situation being edited. Plans grouped by applicability
+/// with their experts, scores, probabilities and reasons; pick, execute and
+/// learn; the memory per opponent; the Coach map; learning curves. The
+/// selected plan is drawn on the field with its binding, and played there.
+class CoachPanel : public QWidget
+{
+    Q_OBJECT
+public:
+    CoachPanel(CoachSession *session, SituationController *situations, QWidget *parent = nullptr);
+
+    CoachSession *session() const { return mSession; }
+    PlanStatusTree *tree() const { return mTree; }
+    ExecutionPanel *execution() const { return mExecution; }
+    MemoryPanel *memoryPanel() const { return mMemory; }
+    LearningPanel *learning() const { return mLearning; }
+    QTabWidget *tabs() const { return mTabs; }
+    QLabel *ballCarrierLabel() const { return mCarrier; }
+    QComboBox *profileBox() const { return mProfile; }
+    CoachMapTab *mapTab() const { return mMap; }
+
+    /// Lists the `*.opponent.xml` profiles of @p directory in the profile box.
+    void setProfileDirectory(const QString &directory);
+    /// Chooses the profile read from @p fileName; false (with @p error) when it is invalid.
+    bool selectProfile(const QString &fileName, QString *error = nullptr);
+
+private:
+    QWidget *buildHeader();
+    void updateHeader();
+    void updateOverlay();
+    void profileActivated(int index);
+
+    CoachSession *mSession;
+    QPointer<SituationController> mSituations;
+    QTabWidget *mTabs = nullptr;
+    PlanStatusTree *mTree = nullptr;
+    ExecutionPanel *mExecution = nullptr;
+    MemoryPanel *mMemory = nullptr;
+    LearningPanel *mLearning = nullptr;
+    QComboBox *mProfile = nullptr;
+    QLabel *mCarrier = nullptr;
+    QLabel *mTiming = nullptr;
+    CoachMapTab *mMap = nullptr;
+    std::optional<double> mPlaybackTime;
+    bool mOwnsOverlay = false; ///< the plan overlay on the field is the panel's
+};
+
+} // namespace sc

@@ -1,0 +1,177 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/editor/coachsession.h"
+
+#include "engine/memoryio.h"
+#include "engine/planbasevalidator.h"
+#include "engine/savefile.h"
+
+#include <QElapsedTimer>
+
+namespace sc {
+
+CoachSession::CoachSession(QObject *parent) : QObject(parent) {}
+
+CoachSession::~CoachSession() = default;
+
+void CoachSession::setPlanbase(const Planbase &planbase)
+{
+    mPlanbase = planbase;
+    mCoach.reset();
+    if (validatePlanbase(mPlanbase).empty()) {
+        mCoach = std::make_unique<Coach>(mPlanbase);
+        mCoach->setMemory(mMemory);
+        mCoach->setFactors(mFactors);
+    }
+    refresh();
+}
+
+void CoachSession::setSituation(const Situation &situation)
+{
+    mSituation = situation;
+    refresh();
+}
+
+void CoachSession::setMemory(CoachMemory memory)
+{
+    mMemory = std::move(memory);
+    mMemoryModified = true;
+    if (mCoach)
+        mCoach->setMemory(mMemory);
+    emit memoryChanged();
+    refresh();
+}
+
+void CoachSession::setFactors(Factors factors)
+{
+    mFactors = factors;
+    if (mCoach)
+        mCoach->setFactors(factors);
+    refresh();
+}
+
+void CoachSession::setOpponentName(const QString &name)
+{
+    mOpponentName = name;
+}
+
+bool CoachSession::loadMemory(const QString &fileName, QString *error)
+{
+    MemoryReadResult r = readMemoryFile(fileName);
+    if (!r.memory) {
+        if (error) {
+            QStringList lines;
+            for (const Diagnostic &d : r.diagnostics)
+                lines << d.toString();
+            *error = lines.join(QLatin1Char('\n'));
+        }
+        return false;
+    }
+    setMemory(std::move(*r.memory));
+    mMemoryModified = false;
+    return true;
+}
+
+bool CoachSession::saveMemory(const QString &fileName, QString *error)
+{
+    if (!writeFileAtomically(fileName, writeMemory(mMemory), error))
+        return false;
+    mMemoryModified = false;
+    emit memoryChanged();
+    return true;
+}
+
+void CoachSession::setProfile(std::optional<OpponentProfile> profile)
+{
+    mProfile = std::move(profile);
+    emit profileChanged();
+}
+
+CoachSession::Pick CoachSession::pick(std::uint64_t seed) const
+{
+    Pick p;
+    p.seed = seed;
+    Rng rng(seed);
+    p.u = rng.uniform(); // the one number Coach::draw() takes
+    p.assessment = Coach::drawAt(mReport.assessed, p.u);
+    return p;
+}
+
+std::optional<Outcome> CoachSession::decide(int plan, std::uint64_t seed)
+{
+    if (!mCoach || !mProfile)
+        return std::nullopt;
+    const Simulator simulator(*mCoach, mSituation, *mProfile);
+    const auto &applicable = simulator.applicable();
+    for (int i = 0; i < int(applicable.size()); ++i) {
+        if (applicable[std::size_t(i)].plan == plan) {
+            Rng rng(seed);
+            return simulator.play(i, rng);
+        }
+    }
+    return std::nullopt;
+}
+
+SimulationReport CoachSession::runEpisodes(int episodes, std::uint64_t seed)
+{
+    if (!mCoach || !mProfile)
+        return {};
+    Simulator simulator(*mCoach, mSituation, *mProfile);
+    SimulationReport report = simulator.run(SimulationPolicy::Coach, episodes, seed);
+    mMemory = mCoach->memory();
+    mMemoryModified = true;
+    emit memoryChanged();
+    refresh();
+    return report;
+}
+
+void CoachSession::learn(int plan, const Outcome &outcome)
+{
+    if (!mCoach || plan < 0 || plan >= int(mPlanbase.plans.size()))
+        return;
+    mCoach->learn(plan, outcome);
+    mMemory = mCoach->memory();
+    mMemoryModified = true;
+    emit memoryChanged();
+    refresh();
+}
+
+void CoachSession::refresh()
+{
+    Report r;
+    r.valid = mCoach != nullptr;
+    const int carrier = mSituation.ballCarrierIndex();
+    r.ballCarrierId = carrier >= 0 ? mSituation.own[std::size_t(carrier)].id : -1;
+    r.explicitCarrier = mSituation.ballCarrierId.has_value();
+    if (!mCoach) {
+        mReport = std::move(r);
+        emit reportChanged();
+        return;
+    }
+    QElapsedTimer timer;
+    timer.start();
+    const World world = mCoach->prepare(mSituation);
+    const std::vector<int> &possible = mCoach->possiblyApplicable(world);
+    mCoach->applicable(world, mApplicable);
+    mCoach->assess(mApplicable, r.assessed);
+    const std::vector<PlanExplanation> why = explainNotApplicable(*mCoach, world, mApplicable);
+
+    const int plans = int(mPlanbase.plans.size());
+    r.rows.resize(std::size_t(plans));
+    for (int p = 0; p < plans; ++p)
+        r.rows[std::size_t(p)].plan = p;
+    for (int p : possible)
+        r.rows[std::size_t(p)].group = Group::NotConsistent;
+    for (int i = 0; i < int(r.assessed.size()); ++i) {
+        PlanRow &row = r.rows[std::size_t(r.assessed[std::size_t(i)].applicable.plan)];
+        row.group = Group::Applicable;
+        row.assessment = i;
+        row.binding = mCoach->bindingOf(r.assessed[std::size_t(i)].applicable, world);
+    }
+    for (const PlanExplanation &e : why)
+        r.rows[std::size_t(e.plan)].why = e;
+    r.engineNanoseconds = timer.nsecsElapsed();
+    mReport = std::move(r);
+    emit reportChanged();
+}
+
+} // namespace sc

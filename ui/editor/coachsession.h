@@ -1,0 +1,124 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "engine/coach.h"
+#include "engine/explanation.h"
+#include "engine/opponentprofile.h"
+#include "engine/outcome.h"
+#include "engine/simulator.h"
+#include "engine/situation.h"
+
+#include <QObject>
+#include <QString>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace sc {
+
+/// The Coach as the Simulation panel runs it: the engine on the current
+/// planbase and situation, with a memory per opponent, a simulated
+/// opponent profile and the factors. Every number it reports comes from
+/// the engine (Coach, explainPlan, Simulator); the panel only shows them.
+class CoachSession : public QObject
+{
+    Q_OBJECT
+public:
+    enum class Group
+    {
+        Applicable,
+        NotConsistent, ///< possibly applicable, but no variant is consistent
+        NotPossible    ///< no variant's ball carrier may stand where the ball is
+    };
+
+    /// One plan of the planbase as the Coach sees it in the situation.
+    struct PlanRow
+    {
+        int plan = -1;
+        Group group = Group::NotPossible;
+        int assessment = -1; ///< index into Report::assessed when applicable
+        Binding binding;     ///< role -> robot id when applicable
+        PlanExplanation why; ///< when not applicable
+    };
+
+    struct Report
+    {
+        bool valid = false;     ///< a Coach runs: the planbase has no problems
+        int ballCarrierId = -1; ///< -1: no own robot holds the ball
+        bool explicitCarrier = false;
+        std::vector<PlanRow> rows; ///< every plan, planbase order
+        std::vector<PlanAssessment> assessed;
+        qint64 engineNanoseconds = 0; ///< the engine's part of the last refresh
+    };
+
+    /// A seeded draw as `coach pick --seed` makes it.
+    struct Pick
+    {
+        std::uint64_t seed = 0;
+        double u = 0;        ///< the random number drawn, in [0, 1)
+        int assessment = -1; ///< index into Report::assessed, -1 if none applicable
+    };
+
+    explicit CoachSession(QObject *parent = nullptr);
+    ~CoachSession() override;
+
+    /// Rebuilds the Coach; with problems in @p planbase none runs until it is valid.
+    void setPlanbase(const Planbase &planbase);
+    void setSituation(const Situation &situation);
+    const Situation &situation() const { return mSituation; }
+    const Report &report() const { return mReport; }
+    /// The Coach on the current planbase, null while the planbase is invalid.
+    const Coach *coach() const { return mCoach.get(); }
+    const Planbase &planbase() const { return mPlanbase; }
+
+    const CoachMemory &memory() const { return mMemory; }
+    void setMemory(CoachMemory memory);
+    Factors factors() const { return mFactors; }
+    void setFactors(Factors factors);
+
+    /// The opponent the memory belongs to (one memory file per opponent).
+    QString opponentName() const { return mOpponentName; }
+    void setOpponentName(const QString &name);
+    /// Loads or saves (atomically) the memory; a missing file is an empty memory.
+    bool loadMemory(const QString &fileName, QString *error);
+    bool saveMemory(const QString &fileName, QString *error);
+    bool isMemoryModified() const { return mMemoryModified; }
+
+    /// The simulated opponent that decides outcomes and true probabilities.
+    const std::optional<OpponentProfile> &profile() const { return mProfile; }
+    void setProfile(std::optional<OpponentProfile> profile);
+
+    Pick pick(std::uint64_t seed) const;
+    /// The outcome the simulated opponent gives one execution of applicable
+    /// plan @p plan, drawn with @p seed; nullopt without a profile or when
+    /// the plan is not applicable. Learns nothing.
+    std::optional<Outcome> decide(int plan, std::uint64_t seed);
+    /// @p episodes executions, each chosen by the Coach and decided by the
+    /// profile, learnt into the memory: `coach simulate --policy coach`
+    /// on this memory, with the same seed.
+    SimulationReport runEpisodes(int episodes, std::uint64_t seed);
+    /// Counts @p outcome of @p plan into the memory through the engine's learning.
+    void learn(int plan, const Outcome &outcome);
+
+signals:
+    void reportChanged();
+    void memoryChanged();
+    void profileChanged();
+
+private:
+    void refresh();
+
+    Planbase mPlanbase;
+    std::unique_ptr<Coach> mCoach;
+    Situation mSituation;
+    Report mReport;
+    CoachMemory mMemory;
+    bool mMemoryModified = false;
+    Factors mFactors;
+    QString mOpponentName;
+    std::optional<OpponentProfile> mProfile;
+    std::vector<ApplicablePlan> mApplicable; ///< reused between refreshes
+};
+
+} // namespace sc

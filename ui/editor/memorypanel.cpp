@@ -1,0 +1,230 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/editor/memorypanel.h"
+
+#include "engine/beta22.h"
+#include "ui/editor/certaintychart.h"
+#include "ui/editor/coachsession.h"
+
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QSplitter>
+#include <QStandardPaths>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+namespace sc {
+
+namespace {
+
+enum Column
+{
+    ExpertColumn,
+    KeyColumn,
+    SuccessColumn,
+    FailureColumn,
+    ModeColumn,
+    IntervalColumn,
+    ColumnCount
+};
+
+QString defaultDirectory()
+{
+    const QString fromEnv = qEnvironmentVariable("SC_MEMORY_DIR");
+    if (!fromEnv.isEmpty())
+        return fromEnv;
+    return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
+           QStringLiteral("/memories");
+}
+
+QTableWidgetItem *cell(const QString &text, bool number = false)
+{
+    auto *item = new QTableWidgetItem(text);
+    item->setFlags(Qt::ItemIsSelectable | Qt::ItemIsEnabled);
+    if (number)
+        item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    return item;
+}
+
+} // namespace
+
+MemoryPanel::MemoryPanel(CoachSession *session, QWidget *parent)
+    : QWidget(parent), mSession(session), mDirectory(defaultDirectory())
+{
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    auto *row = new QHBoxLayout;
+    row->addWidget(new QLabel(tr("Opponent:")));
+    mOpponent = new QComboBox;
+    mOpponent->setObjectName(QStringLiteral("memoryOpponentBox"));
+    mOpponent->setEditable(true);
+    mOpponent->setInsertPolicy(QComboBox::NoInsert);
+    mOpponent->setToolTip(tr("The memory belongs to this opponent: one file per opponent"));
+    connect(mOpponent, &QComboBox::textActivated, this,
+            [this](const QString &name) { selectOpponent(name); });
+    row->addWidget(mOpponent, 1);
+    layout->addLayout(row);
+    auto *buttons = new QHBoxLayout;
+    buttons->addStretch(1);
+    auto addButton = [&](const QString &text, const QString &name, auto slot) {
+        auto *b = new QPushButton(text);
+        b->setObjectName(name);
+        connect(b, &QPushButton::clicked, this, slot);
+        buttons->addWidget(b);
+    };
+    addButton(tr("Load"), QStringLiteral("loadMemoryButton"),
+              [this] { selectOpponent(mOpponent->currentText()); });
+    addButton(tr("Save"), QStringLiteral("saveMemoryButton"), [this] {
+        QString error;
+        if (!save(&error))
+            QMessageBox::warning(this, tr("Save memory"), error);
+    });
+    addButton(tr("Reset"), QStringLiteral("resetMemoryButton"), &MemoryPanel::reset);
+    layout->addLayout(buttons);
+    mFile = new QLabel;
+    mFile->setObjectName(QStringLiteral("memoryFileLabel"));
+    mFile->setWordWrap(true);
+    mFile->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    mFile->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    layout->addWidget(mFile);
+
+    auto *split = new QSplitter(Qt::Vertical);
+    mTable = new QTableWidget(0, ColumnCount);
+    mTable->setObjectName(QStringLiteral("memoryTable"));
+    mTable->setHorizontalHeaderLabels(
+        {tr("Expert"), tr("Key"), tr("Success"), tr("Failure"), tr("Mode"), tr("90% interval")});
+    mTable->verticalHeader()->hide();
+    mTable->setSelectionBehavior(QAbstractItemView::SelectRows);
+    mTable->setSelectionMode(QAbstractItemView::SingleSelection);
+    mTable->horizontalHeader()->setSectionResizeMode(KeyColumn, QHeaderView::Stretch);
+    connect(mTable, &QTableWidget::itemSelectionChanged, this, &MemoryPanel::showSelected);
+    split->addWidget(mTable);
+    mChart = new CertaintyChart;
+    split->addWidget(mChart);
+    layout->addWidget(split, 1);
+
+    connect(mSession, &CoachSession::memoryChanged, this, &MemoryPanel::refreshTable);
+    refreshOpponents();
+    refreshTable();
+}
+
+void MemoryPanel::setDirectory(const QString &directory)
+{
+    mDirectory = directory;
+    refreshOpponents();
+}
+
+QString MemoryPanel::fileFor(const QString &name) const
+{
+    QString safe = name.trimmed();
+    safe.replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9._-]+")), QStringLiteral("-"));
+    if (safe.isEmpty())
+        safe = QStringLiteral("default");
+    return QDir(mDirectory).filePath(safe + QStringLiteral(".memory.xml"));
+}
+
+void MemoryPanel::refreshOpponents()
+{
+    const QString current = mOpponent->currentText();
+    mOpponent->clear();
+    QStringList names;
+    for (const QString &f :
+         QDir(mDirectory).entryList({QStringLiteral("*.memory.xml")}, QDir::Files))
+        names << f.chopped(int(qstrlen(".memory.xml")));
+    if (!current.isEmpty() && !names.contains(current))
+        names << current;
+    names.sort();
+    mOpponent->addItems(names);
+    mOpponent->setCurrentText(current);
+}
+
+bool MemoryPanel::selectOpponent(const QString &name, QString *error)
+{
+    QString message;
+    const QString file = fileFor(name);
+    if (!mSession->loadMemory(file, &message)) {
+        if (error)
+            *error = message;
+        else
+            QMessageBox::warning(this, tr("Load memory"), message);
+        return false;
+    }
+    mSession->setOpponentName(name);
+    mOpponent->setCurrentText(name);
+    mFile->setText(QFileInfo::exists(file) ? tr("Memory of %1: %2").arg(name, file)
+                                           : tr("New memory for %1 (saved as %2)").arg(name, file));
+    return true;
+}
+
+bool MemoryPanel::save(QString *error)
+{
+    const QString name =
+        mOpponent->currentText().isEmpty() ? QStringLiteral("default") : mOpponent->currentText();
+    const QString file = fileFor(name);
+    if (!QDir().mkpath(mDirectory)) {
+        if (error)
+            *error = tr("%1: cannot create the directory").arg(mDirectory);
+        return false;
+    }
+    if (!mSession->saveMemory(file, error))
+        return false;
+    mSession->setOpponentName(name);
+    mFile->setText(tr("Memory of %1 saved: %2").arg(name, file));
+    refreshOpponents();
+    return true;
+}
+
+void MemoryPanel::reset()
+{
+    mSession->setMemory(CoachMemory{});
+    mFile->setText(tr("Memory reset: nothing learnt yet (not saved)"));
+}
+
+void MemoryPanel::refreshTable()
+{
+    const QString selectedKey = mChart->key();
+    mTable->setRowCount(0);
+    const CoachMemory &memory = mSession->memory();
+    const Factors factors = mSession->factors();
+    int selectRow = -1;
+    for (auto t = memory.tables().cbegin(); t != memory.tables().cend(); ++t) {
+        for (auto r = t.value().cbegin(); r != t.value().cend(); ++r) {
+            const int row = mTable->rowCount();
+            mTable->insertRow(row);
+            const Beta22 beta(r.value(), factors);
+            const auto [lo, hi] = beta.credibleInterval(0.9);
+            mTable->setItem(row, ExpertColumn, cell(t.key()));
+            mTable->setItem(row, KeyColumn, cell(r.key()));
+            mTable->setItem(row, SuccessColumn, cell(QString::number(r.value().success), true));
+            mTable->setItem(row, FailureColumn, cell(QString::number(r.value().failure), true));
+            mTable->setItem(row, ModeColumn, cell(QString::number(beta.mode(), 'f', 3), true));
+            mTable->setItem(
+                row, IntervalColumn,
+                cell(QStringLiteral("%1 \u2013 %2").arg(lo, 0, 'f', 3).arg(hi, 0, 'f', 3)));
+            if (t.key() + QLatin1Char('/') + r.key() == selectedKey)
+                selectRow = row;
+        }
+    }
+    if (selectRow >= 0)
+        mTable->selectRow(selectRow);
+    else
+        mChart->showRecord({}, {}, factors);
+}
+
+void MemoryPanel::showSelected()
+{
+    const QList<QTableWidgetItem *> items = mTable->selectedItems();
+    if (items.isEmpty())
+        return;
+    const int row = items.front()->row();
+    const QString expert = mTable->item(row, ExpertColumn)->text();
+    const QString key = mTable->item(row, KeyColumn)->text();
+    mChart->showRecord(expert + QLatin1Char('/') + key, mSession->memory().record(expert, key),
+                       mSession->factors());
+}
+
+} // namespace sc

@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QDir>
+#include <QWidget>
+
+class QComboBox;
+class QLabel;
+class QTableWidget;
+
+namespace sc {
+
+class CertaintyChart;
+class CoachSession;
+
+/// The Coach's memory: one file per opponent, chosen by the opponent's
+/// name (DIR/NAME.memory.xml); load, save (atomic), reset; the records in
+/// a table, and for the selected record how sure the Coach is of it.
+class MemoryPanel : public QWidget
+{
+    Q_OBJECT
+public:
+    explicit MemoryPanel(CoachSession *session, QWidget *parent = nullptr);
+
+    /// Where the per-opponent memories live (default: the application data
+    /// directory's `memories`; SC_MEMORY_DIR overrides it).
+    void setDirectory(const QString &directory);
+    QString directory() const { return mDirectory; }
+    /// The file of the opponent named @p name.
+    QString fileFor(const QString &name) const;
+
+    /// Switches to opponent @p name and loads its memory (missing = empty).
+    bool selectOpponent(const QString &name, QString *error = nullptr);
+    bool save(QString *error = nullptr);
+    void reset();
+
+    QTableWidget *table() const { return mTable; }
+    CertaintyChart *chart() const { return mChart; }
+    QComboBox *opponentBox() const { return mOpponent; }
+
+private:
+    void refreshTable();
+    void refreshOpponents();
+    void showSelected();
+
+    CoachSession *mSession;
+    QString mDirectory;
+    QComboBox *mOpponent = nullptr;
+    QLabel *mFile = nullptr;
+    QTableWidget *mTable = nullptr;
+    CertaintyChart *mChart = nullptr;
+};
+
+} // namespace sc
