@@ -16,7 +16,7 @@ CertaintyChart::CertaintyChart(QWidget *parent) : QChartView(parent)
 {
     setObjectName(QStringLiteral("certaintyChart"));
     setRenderHint(QPainter::Antialiasing);
-    setMinimumHeight(180);
+    setMinimumHeight(150);
     auto *chart = new QChart;
     chart->legend()->hide();
     chart->setTitle(tr("Select a record to see how sure the Coach is"));
@@ -80,15 +80,16 @@ void CertaintyChart::showRecord(const QString &key, const Record &record, Factor
         s->attachAxis(x);
         s->attachAxis(y);
     }
-    chart->setTitle(tr("%1: success %2, failure %3 \u2014 Beta(%4, %5), mode %6, 90% in [%7, %8]")
+    chart->setTitle(tr("%1: %2 succeeded, %3 failed \u00b7 mode %4 \u00b7 90% in [%5, %6]")
                         .arg(key)
                         .arg(record.success)
                         .arg(record.failure)
-                        .arg(beta.alpha())
-                        .arg(beta.beta())
                         .arg(mMode, 0, 'f', 3)
-                        .arg(mInterval.first, 0, 'f', 3)
-                        .arg(mInterval.second, 0, 'f', 3));
+                        .arg(mInterval.first, 0, 'f', 2)
+                        .arg(mInterval.second, 0, 'f', 2));
+    setToolTip(tr("Beta(%1, %2): the Beta 2-2 distribution of this record")
+                   .arg(beta.alpha())
+                   .arg(beta.beta()));
 }
 
 } // namespace sc

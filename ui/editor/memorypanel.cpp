@@ -9,6 +9,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -63,6 +64,7 @@ MemoryPanel::MemoryPanel(CoachSession *session, QWidget *parent)
     mOpponent->setObjectName(QStringLiteral("memoryOpponentBox"));
     mOpponent->setEditable(true);
     mOpponent->setInsertPolicy(QComboBox::NoInsert);
+    mOpponent->lineEdit()->setPlaceholderText(tr("the opponent team's name"));
     mOpponent->setToolTip(tr("The memory belongs to this opponent: one file per opponent"));
     connect(mOpponent, &QComboBox::textActivated, this,
             [this](const QString &name) { selectOpponent(name); });
@@ -98,6 +100,7 @@ MemoryPanel::MemoryPanel(CoachSession *session, QWidget *parent)
     mTable->setHorizontalHeaderLabels(
         {tr("Expert"), tr("Key"), tr("Success"), tr("Failure"), tr("Mode"), tr("90% interval")});
     mTable->verticalHeader()->hide();
+    mTable->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 6);
     mTable->setSelectionBehavior(QAbstractItemView::SelectRows);
     mTable->setSelectionMode(QAbstractItemView::SingleSelection);
     mTable->horizontalHeader()->setSectionResizeMode(KeyColumn, QHeaderView::Stretch);
@@ -105,6 +108,8 @@ MemoryPanel::MemoryPanel(CoachSession *session, QWidget *parent)
     split->addWidget(mTable);
     mChart = new CertaintyChart;
     split->addWidget(mChart);
+    split->setStretchFactor(0, 3);
+    split->setStretchFactor(1, 2);
     layout->addWidget(split, 1);
 
     connect(mSession, &CoachSession::memoryChanged, this, &MemoryPanel::refreshTable);
