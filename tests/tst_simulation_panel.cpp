@@ -167,7 +167,8 @@ QString TestSimulationPanel::probabilityShown(const QString &plan) const
 void TestSimulationPanel::dragOutOfTheRegionsAndBack()
 {
     // Raising the panel never has to widen its dock (which would move the board).
-    QVERIFY(panel()->minimumSizeHint().width() <= 400);
+    QVERIFY2(panel()->minimumSizeHint().width() <= 330,
+             qPrintable(QString::number(panel()->minimumSizeHint().width())));
     QTreeWidgetItem *applicable = tree()->groupItem(CoachSession::Group::Applicable);
     QTreeWidgetItem *notConsistent = tree()->groupItem(CoachSession::Group::NotConsistent);
     QTreeWidgetItem *a = tree()->planItem(planIndex(QStringLiteral("A")));

@@ -113,13 +113,17 @@ QWidget *ExecutionPanel::buildOutcomeRow()
         mOutcomeButtons << b;
         return b;
     };
-    grid->addWidget(new QLabel(tr("Outcome:")), 0, 0);
+    // Three columns, so that the panel fits the side dock.
+    grid->addWidget(new QLabel(tr("How did it go?")), 0, 0, 1, 3);
     grid->addWidget(button(tr("Success"), QStringLiteral("successButton"),
                            [this] { markOutcome(Outcome::success()); }),
-                    0, 1);
-    grid->addWidget(button(tr("Goal opportunity"), QStringLiteral("goalOpportunityButton"),
+                    1, 0);
+    grid->addWidget(button(tr("Goal chance"), QStringLiteral("goalOpportunityButton"),
                            [this] { markOutcome(Outcome::goalOpportunity(0)); }),
-                    0, 2);
+                    1, 1);
+    grid->addWidget(button(tr("By opponent"), QStringLiteral("decideButton"),
+                           &ExecutionPanel::decideByOpponent),
+                    1, 2);
     mFailedStep = smallSpin(1, 99, 1, QStringLiteral("failedStepBox"));
     mFailedStep->setPrefix(tr("step "));
     mFailedAction = smallSpin(1, 99, 1, QStringLiteral("failedActionBox"));
@@ -128,23 +132,24 @@ QWidget *ExecutionPanel::buildOutcomeRow()
         button(
             tr("Failed at"), QStringLiteral("failedButton"),
             [this] { markOutcome(Outcome::failed(mFailedStep->value(), mFailedAction->value())); }),
-        1, 1);
-    grid->addWidget(mFailedStep, 1, 2);
-    grid->addWidget(mFailedAction, 1, 3);
+        2, 0);
+    grid->addWidget(mFailedStep, 2, 1);
+    grid->addWidget(mFailedAction, 2, 2);
     mAbortedStep = smallSpin(0, 99, 1, QStringLiteral("abortedStepBox"));
     mAbortedStep->setPrefix(tr("after step "));
     grid->addWidget(button(tr("Aborted"), QStringLiteral("abortedButton"),
                            [this] { markOutcome(Outcome::aborted(mAbortedStep->value())); }),
-                    2, 1);
-    grid->addWidget(mAbortedStep, 2, 2);
-    grid->addWidget(button(tr("By opponent"), QStringLiteral("decideButton"),
-                           &ExecutionPanel::decideByOpponent),
-                    0, 3);
+                    3, 0);
+    grid->addWidget(mAbortedStep, 3, 1, 1, 2);
     mEpisodes = smallSpin(1, 1000000, 100, QStringLiteral("episodesBox"));
     mEpisodes->setSuffix(tr(" episodes"));
     grid->addWidget(
-        button(tr("Run"), QStringLiteral("runEpisodesButton"), &ExecutionPanel::runEpisodes), 3, 1);
-    grid->addWidget(mEpisodes, 3, 2, 1, 2);
+        button(tr("Run"), QStringLiteral("runEpisodesButton"), &ExecutionPanel::runEpisodes), 4, 0);
+    grid->addWidget(mEpisodes, 4, 1, 1, 2);
+    for (QPushButton *b : mOutcomeButtons)
+        b->setToolTip(b->objectName() == QLatin1String("goalOpportunityButton")
+                          ? tr("The plan stopped because a chance to score arose")
+                          : QString());
     return box;
 }
 

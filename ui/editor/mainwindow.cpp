@@ -119,8 +119,7 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
                              Qt::RightDockWidgetArea);
     tabifyDockWidget(elementsDock, historyDock);
     elementsDock->raise();
-    // Wide enough for the Coach panel's numbers, which shares the Inspector's place.
-    resizeDocks({treeDock, inspectorDock}, {250, 420}, Qt::Horizontal);
+    resizeDocks({treeDock, inspectorDock}, {250, 340}, Qt::Horizontal);
     resizeDocks({inspectorDock, elementsDock, mProblemsDock}, {250, 300, 170}, Qt::Vertical);
     resizeDocks({treeDock}, {260}, Qt::Vertical);
     resizeDocks({stepsDock}, {mSteps->sizeHint().height()}, Qt::Vertical);
