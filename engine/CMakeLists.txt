@@ -15,6 +15,7 @@ add_library(sc_engine STATIC
     fieldio.cpp fieldio.h
     memory.cpp memory.h
     memoryio.cpp memoryio.h
+    memorystore.cpp memorystore.h
     messagetext.cpp messagetext.h
     opponentprofile.cpp opponentprofile.h
     outcome.cpp outcome.h

@@ -71,3 +71,16 @@ if(SC_BUILD_GUI)
             ENVIRONMENT "QT_QPA_PLATFORM=xcb;SC_CANVAS_EXPECT_GL=1" TIMEOUT 300)
     endif()
 endif()
+# Fault injection: a full disk and a read-only directory through an
+# LD_PRELOAD shim (no privileges needed), concurrent learners, held and
+# stale locks, all on the real binaries.
+enable_language(C)
+add_library(sc_failwrite MODULE faultinject/failwrite.c)
+target_link_libraries(sc_failwrite PRIVATE ${CMAKE_DL_LIBS})
+sc_add_test(tst_faults SOURCES tst_faults.cpp)
+target_compile_definitions(tst_faults PRIVATE
+    COACH_BINARY="$<TARGET_FILE:coach>"
+    PLANBASEGEN_BINARY="$<TARGET_FILE:sc-planbasegen>"
+    FAILWRITE_LIBRARY="$<TARGET_FILE:sc_failwrite>")
+add_dependencies(tst_faults coach sc-planbasegen sc_failwrite)
+set_tests_properties(tst_faults PROPERTIES TIMEOUT 900)

@@ -351,9 +351,10 @@ void TestRender::playbookPdf()
     const QRegularExpression page(QStringLiteral("/Type\\s*/Page[^s]"));
     QCOMPARE(QString::fromLatin1(pdf).count(page), 2);
     QCOMPARE(pdf.count("/Subtype /Image"), 4 + 7);
-    QVERIFY(!writePlaybookPdf(renderfixtures::planbase(),
-                              dir.filePath(QStringLiteral("missing/dir/playbook.pdf")), &error));
-    QVERIFY(error.contains(QStringLiteral("cannot write")));
+    const QString missing = dir.filePath(QStringLiteral("missing/dir/playbook.pdf"));
+    QVERIFY(!writePlaybookPdf(renderfixtures::planbase(), missing, &error));
+    QVERIFY2(error.startsWith(missing + QStringLiteral(": error: ")), qPrintable(error));
+    QVERIFY2(error.contains(QStringLiteral("No such file or directory")), qPrintable(error));
 }
 
 QTEST_MAIN(TestRender)

@@ -181,7 +181,7 @@ void TestRenderCli::badArguments_data()
                                << "out of range";
     QTest::newRow("unwritable output")
         << args({pb, "--plan", plan, "--output", "/nonexistent-dir/x.png"}) << 1
-        << "cannot write /nonexistent-dir/x.png";
+        << "/nonexistent-dir/x.png: error: No such file or directory";
     QTest::newRow("missing planbase")
         << args({"/nonexistent.planbase.xml", "--plan", plan, "--output", png}) << 1 << "error";
     QTest::newRow("bad situation")

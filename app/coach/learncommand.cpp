@@ -3,8 +3,7 @@
 #include "inputs.h"
 
 #include "engine/expert.h"
-#include "engine/memoryio.h"
-#include "engine/savefile.h"
+#include "engine/memorystore.h"
 
 #include <QJsonArray>
 
@@ -35,10 +34,14 @@ int run(const Command &self, const QStringList &args, Io &io)
         QStringLiteral("failed: the action of the step that failed (1-based, "
                        "default 1)."),
         QStringLiteral("J"));
+    const QCommandLineOption lockTimeoutOption(
+        QStringLiteral("lock-timeout"),
+        QStringLiteral("How long to wait for another writer of MEMORY (default 10)."),
+        QStringLiteral("SECONDS"));
     const QCommandLineOption json(QStringLiteral("json"),
                                   QStringLiteral("Print the changed records as JSON."));
-    for (const auto &o :
-         {planbaseOption, planOption, outcomeOption, stepOption, actionOption, json})
+    for (const auto &o : {planbaseOption, planOption, outcomeOption, stepOption, actionOption,
+                          lockTimeoutOption, json})
         parser.addOption(o);
     parser.addPositionalArgument(QStringLiteral("MEMORY"),
                                  QStringLiteral("The coach memory to update in place."));
@@ -78,10 +81,18 @@ int run(const Command &self, const QStringList &args, Io &io)
         outcome.action = 1;
     }
 
+    MemoryLockOptions lockOptions;
+    if (parser.isSet(lockTimeoutOption)) {
+        const auto seconds =
+            parseCount(parser.value(lockTimeoutOption), QStringLiteral("lock-timeout"), 0, &error);
+        if (!seconds)
+            return usageError(self, error, io);
+        lockOptions.timeoutMs = int(std::min<qint64>(*seconds, 24 * 3600) * 1000);
+    }
+
     const QString memoryPath = parser.positionalArguments().constFirst();
     const auto planbase = loadPlanbase(parser.value(planbaseOption), io);
-    auto memory = loadMemory(memoryPath, io);
-    if (!planbase || !memory)
+    if (!planbase)
         return InvalidInput;
     const int index = planbase->indexOfPlan(parser.value(planOption));
     if (index < 0) {
@@ -95,17 +106,29 @@ int run(const Command &self, const QStringList &args, Io &io)
         return InvalidInput;
     }
 
-    const CoachMemory before = *memory;
-    learnOutcome(makeStandardExperts(), plan, outcome, *memory);
-    if (!writeFileAtomically(memoryPath, writeMemory(*memory), &error)) {
-        io.err << "coach learn: cannot write " << memoryPath << ": " << error << '\n';
+    // Read, learn and write under the memory's lock: no concurrent learner
+    // loses an update.
+    CoachMemory before;
+    CoachMemory after;
+    const auto experts = makeStandardExperts();
+    const bool updated = updateMemoryFile(
+        memoryPath,
+        [&](CoachMemory &memory) {
+            before = memory;
+            learnOutcome(experts, plan, outcome, memory);
+            after = memory;
+        },
+        &error, lockOptions);
+    if (!updated) {
+        io.err << error << '\n';
         return InvalidInput;
     }
+    const CoachMemory *memory = &after;
 
     // Report what changed, record by record.
     QJsonArray changed;
-    for (auto t = memory->tables().begin(); t != memory->tables().end(); ++t) {
-        for (auto r = t->begin(); r != t->end(); ++r) {
+    for (auto t = memory->tables().cbegin(); t != memory->tables().cend(); ++t) {
+        for (auto r = t->cbegin(); r != t->cend(); ++r) {
             const Record old = before.record(t.key(), r.key());
             if (old == r.value())
                 continue;
@@ -135,7 +158,7 @@ Command learnCommand()
         QStringLiteral("learn"),
         QStringLiteral("MEMORY --planbase PLANBASE --plan NAME --outcome "
                        "success|goal-opportunity|failed|aborted "
-                       "[--step K] [--action J]"),
+                       "[--step K] [--action J] [--lock-timeout SECONDS]"),
         QStringLiteral("Count an execution outcome into a coach memory, in place and atomically."),
         {}};
     c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };

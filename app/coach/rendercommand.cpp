@@ -3,11 +3,12 @@
 #include "inputs.h"
 
 #include "engine/coach.h"
+#include "engine/savefile.h"
 #include "ui/render/renderjobs.h"
 
+#include <QBuffer>
 #include <QFileInfo>
 #include <QRegularExpression>
-#include <QSaveFile>
 
 namespace sc::cli {
 
@@ -49,15 +50,19 @@ std::optional<std::pair<int, Binding>> firstConsistentVariant(const Planbase &pl
 
 int writePng(const QImage &image, const QString &path, Io &io)
 {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly)) {
-        io.err << "coach render: cannot write " << path << ": " << file.errorString() << '\n';
-        return InvalidInput;
-    }
+    // Encoded in memory, then saved atomically: a full disk is reported in
+    // words and never leaves half a PNG behind.
+    QBuffer buffer;
+    buffer.open(QIODevice::WriteOnly);
     // Quality 80 is zlib level 1 in Qt's PNG writer: some 20 ms less per
     // run for files about an eighth larger.
-    if (!image.save(&file, "PNG", kPngQuality) || !file.commit()) {
-        io.err << "coach render: cannot write " << path << ": " << file.errorString() << '\n';
+    if (!image.save(&buffer, "PNG", kPngQuality)) {
+        io.err << path << ": error: cannot encode the picture as PNG\n";
+        return InvalidInput;
+    }
+    QString error;
+    if (!writeFileAtomically(path, buffer.data(), &error)) {
+        io.err << error << '\n';
         return InvalidInput;
     }
     return Done;

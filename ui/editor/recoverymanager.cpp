@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/editor/recoverymanager.h"
 
+#include "engine/savefile.h"
 #include "ui/editor/documentmanager.h"
 #include "ui/editor/planbasedocument.h"
 
 #include <QCoreApplication>
 #include <QLockFile>
-#include <QSaveFile>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTimer>
@@ -105,12 +105,13 @@ void RecoveryManager::writeNow()
         if (!document->isModified() || !mDirty.value(document))
             continue;
         const QString path = fileFor(document);
-        QSaveFile file(path);
-        if (!file.open(QIODevice::WriteOnly))
+        // A failed write (a full disk) leaves the last recovery file whole
+        // and the document dirty, so the next tick tries again.
+        QString error;
+        if (!writeFileAtomically(path, document->toXml(), &error)) {
+            qWarning("%s", qPrintable(error));
             continue;
-        file.write(document->toXml());
-        if (!file.commit())
-            continue;
+        }
         QSettings index(QDir(mSessionDir).filePath(kIndexName), QSettings::IniFormat);
         index.setValue(QFileInfo(path).fileName(), document->fileName());
         index.sync();

@@ -1,16 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/render/playbookwriter.h"
 
+#include "engine/savefile.h"
 #include "ui/render/bundledfont.h"
 #include "ui/render/offscreenrenderer.h"
 #include "ui/render/planscene.h"
 #include "ui/render/planwording.h"
 #include "ui/render/renderjobs.h"
 
+#include <QBuffer>
 #include <QPageLayout>
 #include <QPainter>
 #include <QPdfWriter>
-#include <QSaveFile>
 #include <QStringList>
 
 #include <cmath>
@@ -176,9 +177,10 @@ bool writePlaybookPdf(const Planbase &planbase, const QString &path, QString *er
     if (!renderer.isValid())
         return fail(renderer.errorString());
 
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return fail(QStringLiteral("cannot write %1: %2").arg(path, file.errorString()));
+    // The PDF is built in memory and saved atomically: a full disk is
+    // reported in words and never leaves half a playbook behind.
+    QBuffer file;
+    file.open(QIODevice::WriteOnly);
     {
         QPdfWriter writer(&file);
         writer.setTitle(planbase.name);
@@ -201,9 +203,7 @@ bool writePlaybookPdf(const Planbase &planbase, const QString &path, QString *er
         }
         painter.end();
     }
-    if (!file.commit())
-        return fail(QStringLiteral("cannot write %1: %2").arg(path, file.errorString()));
-    return true;
+    return writeFileAtomically(path, file.data(), error);
 }
 
 } // namespace sc

@@ -1,0 +1,302 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Fault injection on the real binaries: a full disk and a read-only
+// directory (through the LD_PRELOAD shim tests/faultinject/failwrite.c, so no
+// privileges are needed), concurrent learners and stale or held locks.
+#include <QDir>
+#include <QFile>
+#include <QLockFile>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+class TestFaults : public QObject
+{
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void learnOnFullDisk_data();
+    void learnOnFullDisk();
+    void lockOnFullDisk();
+    void learnInReadOnlyDirectory();
+    void saveInReadOnlyDirectory();
+    void planbaseOnFullDisk();
+    void concurrentLearners();
+    void heldLockTimesOut();
+    void staleLockIsTakenOver();
+
+private:
+    struct Run
+    {
+        int code = -1;
+        QByteArray out;
+        QByteArray err;
+    };
+    Run run(const QString &program, const QStringList &args, const QStringList &faults = {}) const;
+    Run learn(const QString &memory, const QStringList &faults = {},
+              const QStringList &extra = {}) const;
+    QString writeFile(const QString &name, const QByteArray &data) const;
+    static QByteArray readFile(const QString &path);
+    static QByteArray memoryWithRecords(int records);
+    QString fig6() const
+    {
+        return QStringLiteral(SC_SOURCE_DIR "/planbases/paper-fig6.planbase.xml");
+    }
+
+    QTemporaryDir mDir;
+};
+
+TestFaults::Run TestFaults::run(const QString &program, const QStringList &args,
+                                const QStringList &faults) const
+{
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    if (!faults.isEmpty()) {
+        env.insert(QStringLiteral("LD_PRELOAD"), QStringLiteral(FAILWRITE_LIBRARY));
+        for (const QString &f : faults)
+            env.insert(f.section(QLatin1Char('='), 0, 0), f.section(QLatin1Char('='), 1));
+    }
+    p.setProcessEnvironment(env);
+    p.start(program, args);
+    Run r;
+    if (!p.waitForFinished(60000))
+        return r;
+    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+    return r;
+}
+
+TestFaults::Run TestFaults::learn(const QString &memory, const QStringList &faults,
+                                  const QStringList &extra) const
+{
+    return run(QStringLiteral(COACH_BINARY),
+               QStringList{QStringLiteral("learn"), memory, QStringLiteral("--planbase"), fig6(),
+                           QStringLiteral("--plan"), QStringLiteral("A"),
+                           QStringLiteral("--outcome"), QStringLiteral("success")} +
+                   extra,
+               faults);
+}
+
+QString TestFaults::writeFile(const QString &name, const QByteArray &data) const
+{
+    const QString path = mDir.filePath(name);
+    QDir().mkpath(QFileInfo(path).path());
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate) || f.write(data) != data.size())
+        qFatal("cannot write %s", qPrintable(path));
+    return path;
+}
+
+QByteArray TestFaults::readFile(const QString &path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray("<missing>");
+}
+
+/// A valid memory of about 70 bytes a record.
+QByteArray TestFaults::memoryWithRecords(int records)
+{
+    QByteArray xml = "<coachmemory format=\"1\">\n  <expert name=\"standard\">\n";
+    for (int i = 0; i < records; ++i)
+        xml += "    <record key=\"plan-" + QByteArray::number(i) + "\" success=\"" +
+               QByteArray::number(i) + "\" failure=\"1\"/>\n";
+    return xml + "  </expert>\n</coachmemory>\n";
+}
+
+void TestFaults::initTestCase()
+{
+    QVERIFY(mDir.isValid());
+    QVERIFY(QFile::exists(QStringLiteral(COACH_BINARY)));
+    QVERIFY(QFile::exists(QStringLiteral(FAILWRITE_LIBRARY)));
+    // The shim must really bite, or every test below would pass vacuously.
+    const QString probe = writeFile(QStringLiteral("probe.memory.xml"), memoryWithRecords(1));
+    const Run r = learn(probe, {QStringLiteral("SC_FAIL_WRITE_AFTER=0")});
+    QVERIFY2(r.code == 1, r.err.constData());
+}
+
+void TestFaults::learnOnFullDisk_data()
+{
+    QTest::addColumn<int>("records");
+    QTest::addColumn<QStringList>("faults");
+    const QString skipLock = QStringLiteral("SC_FAIL_SKIP=.lock");
+    for (int records : {3, 600}) { // under and well over Qt's 16 KiB write buffer
+        const QByteArray size = records < 10 ? "small" : "large";
+        QTest::newRow(size + ", no byte fits")
+            << records << QStringList{skipLock, QStringLiteral("SC_FAIL_WRITE_AFTER=0")};
+        QTest::newRow(size + ", cut off mid-record")
+            << records << QStringList{skipLock, QStringLiteral("SC_FAIL_WRITE_AFTER=100")};
+        QTest::newRow(size + ", first write call")
+            << records << QStringList{skipLock, QStringLiteral("SC_FAIL_WRITE_CALL=1")};
+        QTest::newRow(size + ", at the sync")
+            << records << QStringList{skipLock, QStringLiteral("SC_FAIL_FSYNC=1")};
+    }
+}
+
+void TestFaults::learnOnFullDisk()
+{
+    QFETCH(int, records);
+    QFETCH(QStringList, faults);
+    const QString dir =
+        QStringLiteral("full-%1")
+            .arg(QTest::currentDataTag())
+            .replace(QRegularExpression(QStringLiteral("[^a-z0-9-]")), QStringLiteral("-"));
+    const QByteArray original = memoryWithRecords(records);
+    QCOMPARE(original.size() > 16 * 1024, records > 10);
+    const QString memory = writeFile(dir + QStringLiteral("/m.memory.xml"), original);
+
+    const Run r = learn(memory, faults);
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains((memory + QStringLiteral(": error: No space left on device")).toUtf8()),
+             r.err.constData());
+    QVERIFY2(!r.err.contains("Unknown error"), r.err.constData());
+    QCOMPARE(readFile(memory), original);
+    // No temporary file and no lock is left behind.
+    QCOMPARE(QDir(mDir.filePath(dir)).entryList(QDir::Files), QStringList{"m.memory.xml"});
+
+    // The same learn on a disk with room succeeds and is readable.
+    const Run ok = learn(memory);
+    QVERIFY2(ok.code == 0, ok.err.constData());
+    QVERIFY(readFile(memory).contains("key=\"A\" success=\"1\""));
+}
+
+void TestFaults::lockOnFullDisk()
+{
+    const QByteArray original = memoryWithRecords(3);
+    const QString memory = writeFile(QStringLiteral("lockfull/m.memory.xml"), original);
+    const Run r = learn(memory, {QStringLiteral("SC_FAIL_WRITE_AFTER=0")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("m.memory.xml.lock: No space left on device"), r.err.constData());
+    QCOMPARE(readFile(memory), original);
+    QCOMPARE(QDir(mDir.filePath(QStringLiteral("lockfull"))).entryList(QDir::Files),
+             QStringList{"m.memory.xml"});
+}
+
+void TestFaults::learnInReadOnlyDirectory()
+{
+    const QByteArray original = memoryWithRecords(3);
+    const QString memory = writeFile(QStringLiteral("readonly/m.memory.xml"), original);
+    const QString dir = mDir.filePath(QStringLiteral("readonly"));
+    QVERIFY(::chmod(QFile::encodeName(dir).constData(), 0555) == 0);
+    // root ignores the mode; the shim then denies creating files there.
+    const Run r = learn(memory, {QStringLiteral("SC_FAIL_CREATE_IN=") + dir});
+    ::chmod(QFile::encodeName(dir).constData(), 0755);
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains((memory + QStringLiteral(": error: ")).toUtf8()), r.err.constData());
+    QVERIFY2(r.err.contains("Permission denied"), r.err.constData());
+    QCOMPARE(readFile(memory), original);
+    QCOMPARE(QDir(dir).entryList(QDir::Files), QStringList{"m.memory.xml"});
+}
+
+void TestFaults::saveInReadOnlyDirectory()
+{
+    // The lock is allowed; the save's temporary file is not.
+    const QByteArray original = memoryWithRecords(3);
+    const QString memory = writeFile(QStringLiteral("rosave/m.memory.xml"), original);
+    const QString dir = mDir.filePath(QStringLiteral("rosave"));
+    const QString gen = QStringLiteral(PLANBASEGEN_BINARY);
+    const QString planbase = writeFile(QStringLiteral("rosave/p.planbase.xml"), "old");
+    QVERIFY(::chmod(QFile::encodeName(dir).constData(), 0555) == 0);
+    const Run r = run(
+        gen, {QStringLiteral("--plans"), QStringLiteral("3"), QStringLiteral("--output"), planbase},
+        {QStringLiteral("SC_FAIL_CREATE_IN=") + dir});
+    ::chmod(QFile::encodeName(dir).constData(), 0755);
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains((planbase + QStringLiteral(": error: Permission denied")).toUtf8()),
+             r.err.constData());
+    QCOMPARE(readFile(planbase), QByteArray("old"));
+    QCOMPARE(readFile(memory), original);
+}
+
+void TestFaults::planbaseOnFullDisk()
+{
+    const QString planbase = writeFile(QStringLiteral("pbfull/p.planbase.xml"), "old");
+    for (const char *fault : {"SC_FAIL_WRITE_AFTER=0", "SC_FAIL_WRITE_AFTER=5000",
+                              "SC_FAIL_WRITE_CALL=1", "SC_FAIL_FSYNC=1"}) {
+        const Run r = run(
+            QStringLiteral(PLANBASEGEN_BINARY),
+            {QStringLiteral("--plans"), QStringLiteral("50"), QStringLiteral("--output"), planbase},
+            {QString::fromLatin1(fault)});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains(
+                     (planbase + QStringLiteral(": error: No space left on device")).toUtf8()),
+                 r.err.constData());
+        QCOMPARE(readFile(planbase), QByteArray("old"));
+    }
+    QCOMPARE(QDir(mDir.filePath(QStringLiteral("pbfull"))).entryList(QDir::Files),
+             QStringList{"p.planbase.xml"});
+}
+
+void TestFaults::concurrentLearners()
+{
+    // Two shells, each running `coach learn` N times on one memory: with the
+    // lock every update counts.
+    constexpr int kRuns = 200;
+    const QString memory = mDir.filePath(QStringLiteral("shared.memory.xml"));
+    const QString script =
+        QStringLiteral("i=0; fails=0; while [ $i -lt %1 ]; do "
+                       "\"$0\" learn \"$1\" --planbase \"$2\" --plan A --outcome success "
+                       ">/dev/null || fails=$((fails+1)); i=$((i+1)); done; exit $fails")
+            .arg(kRuns);
+    QProcess a, b;
+    for (QProcess *p : {&a, &b})
+        p->start(QStringLiteral("/bin/sh"),
+                 {QStringLiteral("-c"), script, QStringLiteral(COACH_BINARY), memory, fig6()});
+    for (QProcess *p : {&a, &b}) {
+        QVERIFY(p->waitForFinished(600000));
+        QCOMPARE(p->exitCode(), 0);
+    }
+    const QByteArray xml = readFile(memory);
+    for (const char *record : {"key=\"A\"", "key=\"dribble\"", "key=\"pass\"", "key=\"goalshot\""})
+        QVERIFY2(xml.contains(record + QByteArray(" success=\"") + QByteArray::number(2 * kRuns) +
+                              "\" failure=\"0\""),
+                 xml.constData());
+    QVERIFY(!QFile::exists(memory + QStringLiteral(".lock")));
+}
+
+void TestFaults::heldLockTimesOut()
+{
+    const QByteArray original = memoryWithRecords(3);
+    const QString memory = writeFile(QStringLiteral("held/m.memory.xml"), original);
+    QLockFile lock(memory + QStringLiteral(".lock"));
+    QVERIFY(lock.tryLock(0));
+    const Run r = learn(memory, {}, {QStringLiteral("--lock-timeout"), QStringLiteral("1")});
+    QCOMPARE(r.code, 1);
+    const QString expected =
+        QStringLiteral("%1: error: locked by another process (pid %2) for more than 1 s")
+            .arg(memory)
+            .arg(QCoreApplication::applicationPid());
+    QVERIFY2(r.err.contains(expected.toUtf8()), r.err.constData());
+    QCOMPARE(readFile(memory), original);
+    lock.unlock();
+    QCOMPARE(learn(memory).code, 0);
+}
+
+void TestFaults::staleLockIsTakenOver()
+{
+    // A learner killed while it held the lock leaves its lock file behind.
+    const QByteArray original = memoryWithRecords(3);
+    const QString memory = writeFile(QStringLiteral("stale/m.memory.xml"), original);
+    QProcess gone;
+    gone.start(QStringLiteral("/bin/sh"), {QStringLiteral("-c"), QStringLiteral("echo $$")});
+    QVERIFY(gone.waitForFinished());
+    const qint64 deadPid = gone.readAllStandardOutput().trimmed().toLongLong();
+    QVERIFY(deadPid > 0);
+    QLockFile probe(mDir.filePath(QStringLiteral("probe.lock")));
+    QVERIFY(probe.tryLock(0));
+    QByteArray contents = readFile(mDir.filePath(QStringLiteral("probe.lock")));
+    probe.unlock();
+    // Same format as a real lock file, with the dead learner's pid.
+    contents = QByteArray::number(deadPid) + contents.mid(contents.indexOf('\n'));
+    writeFile(QStringLiteral("stale/m.memory.xml.lock"), contents);
+    const Run r = learn(memory, {}, {QStringLiteral("--lock-timeout"), QStringLiteral("2")});
+    QVERIFY2(r.code == 0, r.err.constData());
+    QVERIFY(readFile(memory).contains("key=\"A\" success=\"1\""));
+    QVERIFY(!QFile::exists(memory + QStringLiteral(".lock")));
+}
+
+QTEST_GUILESS_MAIN(TestFaults)
+#include "tst_faults.moc"
