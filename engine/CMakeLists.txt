@@ -4,6 +4,7 @@ add_library(sc_engine STATIC
     action.cpp action.h
     beta22.cpp beta22.h
     binding.h
+    cliquebound.cpp cliquebound.h
     coach.cpp coach.h
     compiledplan.cpp compiledplan.h
     consistency.cpp consistency.h

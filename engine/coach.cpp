@@ -35,11 +35,24 @@ void Coach::applicable(const World &world, std::vector<ApplicablePlan> &out,
         if (out.size() <= n)
             out.emplace_back();
         ApplicablePlan &a = out[n];
-        for (int v = 0; v < int(mCompiled[p].variants.size()); ++v) {
-            if (variantConsistent(p, v, world, a.robotOfRole, stats)) {
+        const CompiledPlan &cp = mCompiled[p];
+        std::uint64_t budget = mChecker.options().nodeBudget; // one per plan and cycle
+        for (int v = 0; v < int(cp.variants.size()); ++v) {
+            a.robotOfRole.assign(cp.roles.size(), -1);
+            const CheckResult r =
+                mChecker.checkBounded(cp.variants[v], world, a.robotOfRole, budget, stats);
+            if (r == CheckResult::Consistent) {
                 a.plan = p;
                 a.variant = v;
                 ++n;
+                break;
+            }
+            if (r == CheckResult::BudgetExhausted) {
+                // Not proven this cycle: treated as not applicable, and said so.
+                if (stats) {
+                    ++stats->budgetExhausted;
+                    stats->exhaustedPlans.push_back(p);
+                }
                 break;
             }
         }

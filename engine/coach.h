@@ -61,11 +61,15 @@ public:
     /// carrier is: a table lookup built when the planbase loads.
     const std::vector<int> &possiblyApplicable(const World &world) const;
     /// The possibly applicable plans that have a consistent variant, in
-    /// planbase order. @p out is reused to spare allocations.
+    /// planbase order. @p out is reused to spare allocations. Each plan has
+    /// CheckOptions::nodeBudget units of search for all its variants; a plan
+    /// that runs out is left out (not applicable this cycle) and appended to
+    /// @p stats->exhaustedPlans, so one cycle is bounded whatever the
+    /// planbase. Thread-safety: const, may run from several threads at once.
     void applicable(const World &world, std::vector<ApplicablePlan> &out,
                     CheckStats *stats = nullptr) const;
     std::vector<ApplicablePlan> applicable(const World &world, CheckStats *stats = nullptr) const;
-    /// Proves one variant; fills @p robotOfRole on success.
+    /// Proves one variant (with its own budget); fills @p robotOfRole on success.
     bool variantConsistent(int plan, int variant, const World &world, std::vector<int> &robotOfRole,
                            CheckStats *stats = nullptr) const;
 

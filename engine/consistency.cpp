@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/consistency.h"
 
+#include "engine/cliquebound.h"
+
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <limits>
 
 namespace sc {
 
@@ -11,6 +14,11 @@ namespace {
 
 using Mask = std::uint64_t;
 using Kind = CompiledCondition::Kind;
+
+/// The budget's unit of work: a search node (an assignment with forward
+/// checking, the all-different matching and the clique bound) costs about
+/// as much as 16 segment-to-opponent distances, each of which is a tick.
+constexpr std::uint64_t kTicksPerNode = 16;
 
 Mask bit(int i)
 {
@@ -44,6 +52,12 @@ struct Scratch
     std::vector<Mask> levels; ///< candidate sets per search depth, vars.size() each
     std::vector<int> assigned;
     std::vector<std::vector<int>> attached; ///< plain search: Dependent conditions per depth
+    CliqueBound clique;                     ///< pruned search: roles joined by pass lines
+    /// Per robot pair (a < b: a * n + b): the squared distance from the pass
+    /// line to the nearest opponent, valid where lineStamp equals stamp.
+    std::vector<double> lineClearance2;
+    std::vector<std::uint32_t> lineStamp;
+    std::uint32_t stamp = 0; ///< one per check, so nothing is cleared between checks
 };
 
 thread_local Scratch tScratch;
@@ -67,33 +81,99 @@ Mask assignmentMask(const CompiledCondition &c, const World &w)
     return robotsIn(w, c.regions);
 }
 
-bool dependentHolds(const CompiledCondition &c, const World &w, int robotA, int robotB,
-                    CheckStats *stats)
-{
-    if (stats)
-        ++stats->checks;
-    if (c.kind == Kind::Free)
-        return ConsistencyChecker::robotFree(w, robotA, c.distance2);
-    return ConsistencyChecker::passLineFree(w, robotA, robotB, c.distance2);
-}
-
 class Search
 {
 public:
     Search(const ConditionSet &set, const World &w, std::vector<int> &robotOfRole,
-           CheckStats *stats)
-        : mSet(set), mWorld(w), mRobotOfRole(robotOfRole), mStats(stats), mS(tScratch)
+           CheckStats *stats, std::uint64_t *budget)
+        : mSet(set), mWorld(w), mRobotOfRole(robotOfRole), mStats(stats), mBudget(budget),
+          mS(tScratch)
     {
+        if (mBudget) // saturating: a budget beyond any search is no bound
+            mTicks = *mBudget > ~std::uint64_t(0) / kTicksPerNode ? ~std::uint64_t(0)
+                                                                  : *mBudget * kTicksPerNode;
+        if (++mS.stamp == 0) { // wrapped: forget every old distance
+            std::fill(mS.lineStamp.begin(), mS.lineStamp.end(), 0);
+            mS.stamp = 1;
+        }
     }
 
-    bool run(bool prune)
+    CheckResult run(bool prune)
+    {
+        const bool found = search(prune);
+        if (mBudget)
+            *mBudget = mTicks / kTicksPerNode;
+        if (mExhausted)
+            return CheckResult::BudgetExhausted;
+        return found ? CheckResult::Consistent : CheckResult::Inconsistent;
+    }
+
+private:
+    /// Work against the budget, in ticks (see kTicksPerNode); false once it
+    /// is spent (the search then unwinds as if every branch failed).
+    bool spend(std::uint64_t ticks)
+    {
+        if (!mBudget)
+            return true;
+        if (mTicks < ticks) {
+            mTicks = 0;
+            mExhausted = true;
+            return false;
+        }
+        mTicks -= ticks;
+        return true;
+    }
+
+    /// A Dependent condition for two robots. The distance from a pass line
+    /// to its nearest opponent is computed once per robot pair and check
+    /// (each costs a tick per opponent); repeating it costs one tick.
+    bool holds(const CompiledCondition &c, int robotA, int robotB)
+    {
+        const std::uint64_t opponents = mWorld.opponentPositions.size();
+        if (mStats)
+            ++mStats->checks;
+        if (c.kind == Kind::Free)
+            return spend(1 + opponents) &&
+                   ConsistencyChecker::robotFree(mWorld, robotA, c.distance2);
+        const std::size_t n = mWorld.ownPositions.size();
+        const std::size_t key =
+            std::size_t(std::min(robotA, robotB)) * n + std::size_t(std::max(robotA, robotB));
+        if (mS.lineStamp.size() < n * n) {
+            mS.lineStamp.assign(n * n, 0);
+            mS.lineClearance2.resize(n * n);
+        }
+        if (mS.lineStamp[key] != mS.stamp) {
+            if (!spend(1 + opponents))
+                return false;
+            mS.lineStamp[key] = mS.stamp;
+            mS.lineClearance2[key] = nearestOpponent2(robotA, robotB);
+        } else if (!spend(1)) {
+            return false;
+        }
+        return mS.lineClearance2[key] > c.distance2;
+    }
+
+    /// The squared distance from the segment between two own robots to the
+    /// nearest opponent centre (infinite without opponents).
+    double nearestOpponent2(int a, int b) const
+    {
+        double nearest = std::numeric_limits<double>::infinity();
+        const Vec2 &pa = mWorld.ownPositions[a];
+        const Vec2 &pb = mWorld.ownPositions[b];
+        for (const Vec2 &o : mWorld.opponentPositions)
+            nearest = std::min(nearest, squaredDistanceToSegment(o, pa, pb));
+        return nearest;
+    }
+
+    bool search(bool prune)
     {
         if (prune && !independentsHold())
             return false;
         if (!collectVars())
             return false;
         if (prune) {
-            if (!foldDependents() || !arcConsistency() || !allDifferentPossible())
+            if (!foldDependents() || !arcConsistency() || !allDifferentPossible() ||
+                !cliqueMayFit())
                 return false;
             if (!searchPruned(0))
                 return false;
@@ -108,7 +188,6 @@ public:
         return true;
     }
 
-private:
     bool independentsHold() const
     {
         for (int i = mSet.dependentEnd; i < int(mSet.conditions.size()); ++i)
@@ -169,7 +248,7 @@ private:
             if ((va < 0 && ra < 0) || (vb < 0 && rb < 0))
                 return false; // names a role nothing binds: can never hold
             if (va < 0 && vb < 0) {
-                if (!dependentHolds(c, mWorld, ra, rb, mStats))
+                if (!holds(c, ra, rb))
                     return false;
             } else if (va == vb || va < 0 || vb < 0) {
                 // One role to choose: keep the robots for which it holds.
@@ -179,7 +258,7 @@ private:
                 for (Mask d = mS.vars[v].domain; d; d &= d - 1) {
                     const int r = std::countr_zero(d);
                     const int other = fixed >= 0 ? fixed : r;
-                    if (dependentHolds(c, mWorld, r, other, mStats))
+                    if (holds(c, r, other))
                         keep |= bit(r);
                 }
                 mS.vars[v].domain &= keep;
@@ -193,7 +272,7 @@ private:
                     const int i = std::countr_zero(da);
                     for (Mask db = mS.vars[vb].domain & ~bit(i); db; db &= db - 1) {
                         const int j = std::countr_zero(db);
-                        if (dependentHolds(c, mWorld, i, j, mStats)) {
+                        if (holds(c, i, j)) {
                             b.fromA[i] |= bit(j);
                             b.fromB[j] |= bit(i);
                         }
@@ -245,25 +324,59 @@ private:
     /// matched to its own robot (Hall's theorem). A bipartite matching decides
     /// that in polynomial time, where the search would try every permutation
     /// before giving up on, say, twelve roles for eleven robots.
-    bool allDifferentPossible()
+    bool allDifferentPossible() { return matchingExists(mS.levels.data()); }
+
+    /// Roles pairwise joined by pass lines need robots pairwise joined by
+    /// free lines (cliquebound.h); checked here and after each assignment.
+    bool cliqueMayFit()
+    {
+        const std::size_t n = mS.vars.size();
+        std::array<Mask, CliqueBound::kMax> adjacency{};
+        mS.clique.reset(0, adjacency.data()); // none unless one is found below
+        if (mS.binaries.size() < 3 || n > std::size_t(CliqueBound::kMax))
+            return true; // no clique of three roles, or more roles than robots
+        for (const Binary &b : mS.binaries) {
+            adjacency[std::size_t(b.a)] |= bit(b.b);
+            adjacency[std::size_t(b.b)] |= bit(b.a);
+        }
+        CliqueBound &clique = mS.clique;
+        clique.reset(int(n), adjacency.data());
+        if (!clique.active())
+            return true;
+        const Mask vars = clique.vars();
+        for (const Binary &b : mS.binaries) {
+            if (!(vars & bit(b.a)) || !(vars & bit(b.b)))
+                continue;
+            for (Mask d = mS.levels[b.a]; d; d &= d - 1)
+                clique.allow(std::countr_zero(d), b.fromA[std::countr_zero(d)]);
+            for (Mask d = mS.levels[b.b]; d; d &= d - 1)
+                clique.allow(std::countr_zero(d), b.fromB[std::countr_zero(d)]);
+        }
+        return clique.mayFit(mS.levels.data(), mS.assigned.data());
+    }
+
+    /// Whether the unassigned roles, with candidate sets @p domains, can all
+    /// have robots of their own.
+    bool matchingExists(const Mask *domains) const
     {
         const int n = int(mS.vars.size());
         std::array<int, World::kMaxOwnRobots> owner;
         owner.fill(-1);
         for (int v = 0; v < n; ++v) {
             Mask seen = 0;
-            if (!augment(v, owner, seen))
+            if (mS.assigned[v] < 0 && !augment(v, domains, owner, seen))
                 return false;
         }
         return true;
     }
 
-    bool augment(int v, std::array<int, World::kMaxOwnRobots> &owner, Mask &seen)
+    static bool augment(int v, const Mask *domains, std::array<int, World::kMaxOwnRobots> &owner,
+                        Mask &seen)
     {
-        for (Mask d = mS.vars[v].domain & ~seen; d; d &= d - 1) {
+        for (Mask d = domains[v] & ~seen; d; d &= d - 1) {
             const int r = std::countr_zero(d);
             seen |= bit(r);
-            if (owner[r] < 0 || augment(owner[r], owner, seen)) {
+            if (owner[r] < 0 || augment(owner[r], domains, owner, seen)) {
                 owner[r] = v;
                 return true;
             }
@@ -293,6 +406,8 @@ private:
         }
         for (Mask d = cur[best]; d; d &= d - 1) {
             const int r = std::countr_zero(d);
+            if (!spend(kTicksPerNode))
+                break;
             if (mStats)
                 ++mStats->nodes;
             mS.assigned[best] = r;
@@ -307,6 +422,12 @@ private:
             }
             for (std::size_t u = 0; u < n && ok; ++u)
                 ok = mS.assigned[u] >= 0 || next[u];
+            // All-different again on what is left: stops a branch as soon as
+            // the remaining roles cannot all get robots of their own, where
+            // forward checking alone waits for one of them to run empty.
+            if (ok && depth + 2 < int(n))
+                ok = matchingExists(next) &&
+                     (!mS.clique.active() || mS.clique.mayFit(next, mS.assigned.data()));
             if (ok && searchPruned(depth + 1))
                 return true;
             mS.assigned[best] = -1;
@@ -332,7 +453,7 @@ private:
                 return false;
             const int depth = std::max(va, vb); // vars are bound in their order
             if (depth < 0) {
-                if (!dependentHolds(c, mWorld, mRobotOfRole[c.roleA], mRobotOfRole[roleB], mStats))
+                if (!holds(c, mRobotOfRole[c.roleA], mRobotOfRole[roleB]))
                     return false;
             } else {
                 mS.attached[depth].push_back(i);
@@ -351,6 +472,8 @@ private:
             used |= bit(mS.assigned[v]);
         for (Mask d = mS.vars[depth].domain & ~used; d; d &= d - 1) {
             const int r = std::countr_zero(d);
+            if (!spend(kTicksPerNode))
+                break;
             if (mStats)
                 ++mStats->nodes;
             mS.assigned[depth] = r;
@@ -358,7 +481,7 @@ private:
             for (int i : mS.attached[depth]) {
                 const CompiledCondition &c = mSet.conditions[i];
                 const int roleB = c.kind == Kind::Free ? c.roleA : c.roleB;
-                if (!dependentHolds(c, mWorld, robotOf(c.roleA), robotOf(roleB), mStats)) {
+                if (!holds(c, robotOf(c.roleA), robotOf(roleB))) {
                     ok = false;
                     break;
                 }
@@ -374,6 +497,9 @@ private:
     const World &mWorld;
     std::vector<int> &mRobotOfRole;
     CheckStats *mStats;
+    std::uint64_t *mBudget; ///< nodes left; null: unbounded
+    std::uint64_t mTicks = 0;
+    bool mExhausted = false;
     Scratch &mS;
 };
 
@@ -382,7 +508,19 @@ private:
 bool ConsistencyChecker::check(const ConditionSet &set, const World &world,
                                std::vector<int> &robotOfRole, CheckStats *stats) const
 {
-    return Search(set, world, robotOfRole, stats).run(mOptions.prune);
+    std::uint64_t budget = mOptions.nodeBudget;
+    const CheckResult result = checkBounded(set, world, robotOfRole, budget, stats);
+    if (result == CheckResult::BudgetExhausted && stats)
+        ++stats->budgetExhausted;
+    return result == CheckResult::Consistent;
+}
+
+CheckResult ConsistencyChecker::checkBounded(const ConditionSet &set, const World &world,
+                                             std::vector<int> &robotOfRole, std::uint64_t &budget,
+                                             CheckStats *stats) const
+{
+    return Search(set, world, robotOfRole, stats, mOptions.nodeBudget ? &budget : nullptr)
+        .run(mOptions.prune);
 }
 
 bool ConsistencyChecker::passLineFree(const World &w, int a, int b, double clearance2)

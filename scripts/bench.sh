@@ -19,6 +19,11 @@ iterations="${1:-20000}"
 "$gen" --plans 100 --seed 1 --output "$out/synthetic-100.planbase.xml" --situation "$out/synthetic.situation.xml"
 "$gen" --plans 10000 --seed 1 --output "$out/synthetic-10000.planbase.xml"
 "$gen" --worst-case --output "$out/worst-case.planbase.xml" --situation "$out/worst-case.situation.xml"
+for k in 8 10 12; do
+    "$gen" --adversarial "$k" --output "$out/adversarial-$k.planbase.xml" --situation "$out/adversarial-$k.situation.xml"
+done
+"$gen" --adversarial 8 --plans 100 --output "$out/adversarial-8x100.planbase.xml"
+"$gen" --adversarial 8 --plans 10000 --output "$out/adversarial-8x10000.planbase.xml"
 
 run() {
     echo "== $1"
@@ -34,3 +39,15 @@ run "synthetic, 10000 plans" "$out/synthetic-10000.planbase.xml" "$out/synthetic
     --iterations $((iterations / 10))
 run "worst case: 8 roles, 11 robots, all regions, a pass line that never clears" \
     "$out/worst-case.planbase.xml" "$out/worst-case.situation.xml" --iterations "$iterations"
+for k in 8 10 12; do
+    run "adversarial: $k roles, $((2 * k - 5)) robots, pass lines blocked only inside pairs of robots" \
+        "$out/adversarial-$k.planbase.xml" "$out/adversarial-$k.situation.xml" --iterations "$iterations"
+done
+run "adversarial: 100 plans of the 8-role kind" \
+    "$out/adversarial-8x100.planbase.xml" "$out/adversarial-8.situation.xml" --iterations $((iterations / 10))
+run "adversarial: 10000 plans of the 8-role kind" \
+    "$out/adversarial-8x10000.planbase.xml" "$out/adversarial-8.situation.xml" --iterations 20
+run "adversarial, 8 roles, --plain (the paper's backtracking, no budget)" \
+    "$out/adversarial-8.planbase.xml" "$out/adversarial-8.situation.xml" --iterations 20 --plain
+run "adversarial, 100 plans of the 8-role kind, --plain with the default budget: every plan gives up" \
+    "$out/adversarial-8x100.planbase.xml" "$out/adversarial-8.situation.xml" --iterations 50 --plain --node-budget 2000

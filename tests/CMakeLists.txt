@@ -24,8 +24,9 @@ set_target_properties(sc-planbasegen PROPERTIES MACOSX_BUNDLE OFF)
 target_link_libraries(sc-planbasegen PRIVATE sc::engine sc::warnings)
 
 sc_add_test(tst_cli SOURCES tst_cli.cpp)
-target_compile_definitions(tst_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
-add_dependencies(tst_cli coach)
+target_compile_definitions(tst_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>"
+    PLANBASEGEN_BINARY="$<TARGET_FILE:sc-planbasegen>")
+add_dependencies(tst_cli coach sc-planbasegen)
 
 # The engine's documents: readers, writers, validator, hostile input.
 sc_add_test(tst_planbaseio SOURCES tst_planbaseio.cpp LIBS sc::engine)

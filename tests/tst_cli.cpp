@@ -23,6 +23,7 @@ private slots:
     void learnLeavesMemoryOnError();
     void corruptMemoryIsAnError();
     void bench();
+    void budgetReported();
     void simulate();
 
 private:
@@ -356,6 +357,53 @@ void TestCli::bench()
                     QStringLiteral("--iterations"), QStringLiteral("0")})
                  .code,
              2);
+}
+
+// The adversarial family from sc-planbasegen: proven not applicable with
+// the default budget; with a tiny one the plans are given up and listed in
+// `bench` and `assess --json`.
+void TestCli::budgetReported()
+{
+    const QString pb = mDir.filePath(QStringLiteral("adversarial.planbase.xml"));
+    const QString situation = mDir.filePath(QStringLiteral("adversarial.situation.xml"));
+    QProcess gen;
+    gen.start(QStringLiteral(PLANBASEGEN_BINARY),
+              {QStringLiteral("--adversarial"), QStringLiteral("8"), QStringLiteral("--plans"),
+               QStringLiteral("3"), QStringLiteral("--output"), pb, QStringLiteral("--situation"),
+               situation});
+    QVERIFY(gen.waitForFinished(60000));
+    QCOMPARE(gen.exitCode(), 0);
+    auto bench = [&](const QStringList &extra) {
+        return coach(QStringList{QStringLiteral("bench"), pb, situation,
+                                 QStringLiteral("--iterations"), QStringLiteral("3")} +
+                     extra);
+    };
+    const QJsonObject proven = bench({QStringLiteral("--json")}).json();
+    QCOMPARE(proven.value(QStringLiteral("possibly_applicable")).toInt(), 3);
+    QCOMPARE(proven.value(QStringLiteral("applicable")).toInt(), 0);
+    QCOMPARE(proven.value(QStringLiteral("check_nodes")).toInt(), 0);
+    QCOMPARE(proven.value(QStringLiteral("budget_exhausted")).toInt(), 0);
+    QCOMPARE(proven.value(QStringLiteral("node_budget")).toInt(), 2000);
+
+    const Run tiny =
+        bench({QStringLiteral("--node-budget"), QStringLiteral("10"), QStringLiteral("--json")});
+    QCOMPARE(tiny.code, 0);
+    QCOMPARE(tiny.json().value(QStringLiteral("budget_exhausted")).toInt(), 3);
+    QCOMPARE(tiny.json().value(QStringLiteral("budget_exhausted_plans")).toArray().size(), 3);
+    const Run text = bench({QStringLiteral("--node-budget"), QStringLiteral("10")});
+    QVERIFY2(text.out.contains("exhausted by 3 plan(s)"), text.out.constData());
+    QVERIFY(text.out.contains("adversarial-8-00001"));
+
+    const Run assess =
+        coach({QStringLiteral("assess"), pb, situation, QStringLiteral("--node-budget"),
+               QStringLiteral("10"), QStringLiteral("--json")});
+    QCOMPARE(assess.code, 0);
+    const QJsonArray exhausted = assess.json().value(QStringLiteral("budget_exhausted")).toArray();
+    QCOMPARE(exhausted.size(), 3);
+    QCOMPARE(exhausted.at(0).toString(), QStringLiteral("adversarial-8-00001"));
+    const Run plain = coach({QStringLiteral("assess"), pb, situation, QStringLiteral("--json")});
+    QVERIFY(plain.json().value(QStringLiteral("budget_exhausted")).isArray());
+    QVERIFY(plain.json().value(QStringLiteral("budget_exhausted")).toArray().isEmpty());
 }
 
 void TestCli::simulate()

@@ -5,6 +5,9 @@
 
 #include <QTest>
 
+#include <algorithm>
+#include <cmath>
+
 using namespace sc;
 using namespace sc::test;
 
@@ -25,6 +28,11 @@ private slots:
     void worstCasePrunes();
     void pruningAgreesWithPlainSearch();
     void moreRolesThanRobotsFailsAtOnce();
+    void adversarialPairsFailAtOnce_data();
+    void adversarialPairsFailAtOnce();
+    void adversarialAgreesWithBruteForce();
+    void budgetBoundsTheSearch();
+    void coachReportsExhaustedPlans();
 };
 
 namespace {
@@ -51,6 +59,71 @@ bool run(const ConditionSet &set, const World &w, std::vector<int> &robots, bool
          CheckStats *stats = nullptr)
 {
     return ConsistencyChecker({prune}).check(set, w, robots, stats);
+}
+
+/// The adversarial family of sc-planbasegen --adversarial: @p roles roles,
+/// 2 * roles - 5 robots on a circle in pairs with an opponent between the two
+/// of each pair, a pass line between R0 and R1 and between every two
+/// players. Every two roles fit; no binding does (too few pairs). With
+/// @p freePair the opponent of that pair is left out, which makes room.
+struct Adversarial
+{
+    CompiledPlan plan;
+    ConditionSet set;
+    World world;
+};
+
+Adversarial adversarial(int roles, int freePair = -1)
+{
+    std::vector<Condition> conds{ballcarrier("R0", "1-80")};
+    std::vector<QByteArray> names;
+    for (int r = 0; r < roles; ++r)
+        names.push_back("R" + QByteArray::number(r));
+    for (int r = 1; r < roles; ++r)
+        conds.push_back(player(names[r].constData(), "1-80"));
+    conds.push_back(passLineFree("R0", "R1", 50));
+    for (int a = 1; a < roles; ++a)
+        for (int b = a + 1; b < roles; ++b)
+            conds.push_back(passLineFree(names[a].constData(), names[b].constData(), 50));
+    Adversarial adv;
+    adv.set = compileVariant(conds, &adv.plan);
+    const int robots = 2 * roles - 5;
+    std::vector<Robot> own, opp;
+    for (int i = 0; i < robots; ++i) {
+        const double a = 2 * 3.14159265358979323846 * i / robots;
+        own.push_back(robotAt(i, 2500 * std::cos(a), 2500 * std::sin(a)));
+    }
+    for (int i = 0; i + 1 < robots; i += 2)
+        if (i / 2 != freePair)
+            opp.push_back(robotAt(i / 2, (own[i].position.x() + own[i + 1].position.x()) / 2,
+                                  (own[i].position.y() + own[i + 1].position.y()) / 2));
+    adv.world = worldOf(own, opp, 0);
+    return adv;
+}
+
+/// Every map of the set's roles (R0, R1, ...: the first in the role table;
+/// the step's role A is not bound by the variant) to distinct robots.
+bool bruteForce(const Adversarial &adv, std::vector<int> &robotOfRole, int role = 0)
+{
+    const int roles = int(adv.plan.roles.size()) - 1;
+    if (role == roles) {
+        for (const CompiledCondition &c : adv.set.conditions)
+            if (c.kind == CompiledCondition::Kind::PassLineFree &&
+                !ConsistencyChecker::passLineFree(adv.world, robotOfRole[c.roleA],
+                                                  robotOfRole[c.roleB], c.distance2))
+                return false;
+        return robotOfRole[0] == adv.world.ballCarrier;
+    }
+    for (int r = 0; r < int(adv.world.ownIds.size()); ++r) {
+        if (std::find(robotOfRole.begin(), robotOfRole.begin() + role, r) !=
+            robotOfRole.begin() + role)
+            continue;
+        robotOfRole[role] = r;
+        if (bruteForce(adv, robotOfRole, role + 1))
+            return true;
+    }
+    robotOfRole[role] = -1;
+    return false;
 }
 
 } // namespace
@@ -230,9 +303,10 @@ void TestConsistency::worstCasePrunes()
     CheckStats pruned;
     QVERIFY(!run(set, w, robots, true, &pruned));
     QCOMPARE(pruned.nodes, 0u); // arc consistency empties the candidates before any assignment
-    // The plain search has to try every ordered choice of R1..R6 first.
+    // The plain search has to try every ordered choice of R1..R6 first
+    // (without a budget: with one it gives up early, see budgetBoundsTheSearch).
     CheckStats plain;
-    QVERIFY(!run(set, w, robots, false, &plain));
+    QVERIFY(!ConsistencyChecker({false, 0}).check(set, w, robots, &plain));
     QVERIFY2(plain.nodes > 100000, qPrintable(QString::number(plain.nodes)));
 }
 
@@ -276,6 +350,34 @@ void TestConsistency::pruningAgreesWithPlainSearch()
         QVERIFY(ConsistencyChecker::robotFree(w, C, 400 * 400));
     }
     QVERIFY2(consistent > 5, qPrintable(QString::number(consistent)));
+
+    // Four roles pairwise joined by pass lines: the clique bound is at work.
+    CompiledPlan cq;
+    const ConditionSet clique = compileVariant(
+        {ballcarrier("A", "1-80"), player("B", "1-80"), player("C", "1-80"), player("D", "1-80"),
+         passLineFree("A", "B", 250), passLineFree("A", "C", 250), passLineFree("A", "D", 250),
+         passLineFree("B", "C", 250), passLineFree("B", "D", 250), passLineFree("C", "D", 250)},
+        &cq);
+    int cliqueConsistent = 0;
+    for (int trial = 0; trial < 400; ++trial) {
+        std::vector<Robot> own, opp;
+        for (int i = 0; i < 7; ++i)
+            own.push_back(robotAt(i, rnd(-2500, 2500), rnd(-2000, 2000)));
+        for (int i = 0; i < 10; ++i)
+            opp.push_back(robotAt(i, rnd(-2500, 2500), rnd(-2000, 2000)));
+        const World w = worldOf(own, opp, 0);
+        std::vector<int> a(cq.roles.size(), -1), b(cq.roles.size(), -1);
+        const bool plain = run(clique, w, a, false);
+        QCOMPARE(run(clique, w, b, true), plain);
+        cliqueConsistent += plain;
+        if (plain)
+            for (const CompiledCondition &c : clique.conditions)
+                if (c.kind == CompiledCondition::Kind::PassLineFree)
+                    QVERIFY(
+                        ConsistencyChecker::passLineFree(w, b[c.roleA], b[c.roleB], c.distance2));
+    }
+    QVERIFY2(cliqueConsistent > 5 && cliqueConsistent < 395,
+             qPrintable(QString::number(cliqueConsistent)));
 }
 
 // A hostile planbase: twelve roles that all fit anywhere, eleven robots.
@@ -306,6 +408,129 @@ void TestConsistency::moreRolesThanRobotsFailsAtOnce()
     CheckStats ok;
     QVERIFY(run(fits, w, robots, true, &ok));
     QCOMPARE(ok.nodes, 11u);
+}
+
+void TestConsistency::adversarialPairsFailAtOnce_data()
+{
+    QTest::addColumn<int>("roles");
+    QTest::newRow("8 roles, 11 robots") << 8;
+    QTest::newRow("10 roles, 15 robots") << 10;
+    QTest::newRow("12 roles, 19 robots") << 12;
+}
+
+// Pass lines blocked only inside pairs of robots: arc consistency and the
+// matching see nothing; the clique bound proves it before any assignment.
+// (The search of the issue took 18,835 nodes for 8 roles, 4.2 million for
+// 10 and did not finish for 12.)
+void TestConsistency::adversarialPairsFailAtOnce()
+{
+    QFETCH(int, roles);
+    const Adversarial adv = adversarial(roles);
+    QCOMPARE(int(adv.world.ownIds.size()), 2 * roles - 5);
+    std::vector<int> robots(adv.plan.roles.size(), -1);
+    CheckStats stats;
+    QVERIFY(!ConsistencyChecker({true, 0}).check(adv.set, adv.world, robots, &stats));
+    QCOMPARE(stats.nodes, 0u);
+    QCOMPARE(stats.budgetExhausted, 0u);
+    // Any two of the players do fit: the pair-wise view sees no problem.
+    // Robots 2 and 3 are a pair: blocked; 1 and 2, or 3 and 4, are not.
+    QVERIFY(!ConsistencyChecker::passLineFree(adv.world, 2, 3, 50 * 50));
+    QVERIFY(ConsistencyChecker::passLineFree(adv.world, 1, 2, 50 * 50));
+    QVERIFY(ConsistencyChecker::passLineFree(adv.world, 3, 4, 50 * 50));
+    // With the default budget the check also ends proven, not given up.
+    CheckStats bounded;
+    QVERIFY(!ConsistencyChecker().check(adv.set, adv.world, robots, &bounded));
+    QCOMPARE(bounded.budgetExhausted, 0u);
+}
+
+// Small members of the family, with and without room: the pruned check, the
+// plain one and a brute-force enumeration agree, and bindings hold.
+void TestConsistency::adversarialAgreesWithBruteForce()
+{
+    for (int roles : {5, 6}) {
+        for (int freePair = -1; freePair < roles - 3; ++freePair) {
+            const Adversarial adv = adversarial(roles, freePair);
+            std::vector<int> brute(adv.plan.roles.size(), -1);
+            const bool exists = bruteForce(adv, brute);
+            std::vector<int> pruned(adv.plan.roles.size(), -1), plain(pruned);
+            QCOMPARE(ConsistencyChecker({true, 0}).check(adv.set, adv.world, pruned), exists);
+            QCOMPARE(ConsistencyChecker({false, 0}).check(adv.set, adv.world, plain), exists);
+            // Robot 0 carries the ball and robot 1 may not be R1: freeing any
+            // other pair gives the players one group more, which is enough.
+            QCOMPARE(exists, freePair >= 1);
+            if (!exists)
+                continue;
+            QCOMPARE(pruned[0], adv.world.ballCarrier);
+            for (const CompiledCondition &c : adv.set.conditions)
+                if (c.kind == CompiledCondition::Kind::PassLineFree)
+                    QVERIFY(ConsistencyChecker::passLineFree(adv.world, pruned[c.roleA],
+                                                             pruned[c.roleB], c.distance2));
+        }
+    }
+}
+
+// A budget ends a search that would go on: the plain search of the
+// adversarial family stops after the budget's nodes and says so.
+void TestConsistency::budgetBoundsTheSearch()
+{
+    const Adversarial adv = adversarial(8);
+    std::vector<int> robots(adv.plan.roles.size(), -1);
+    CheckStats unbounded;
+    QVERIFY(!ConsistencyChecker({false, 0}).check(adv.set, adv.world, robots, &unbounded));
+    QVERIFY2(unbounded.nodes > 5000, qPrintable(QString::number(unbounded.nodes)));
+    QCOMPARE(unbounded.budgetExhausted, 0u);
+    CheckStats bounded;
+    QVERIFY(!ConsistencyChecker({false, 1000}).check(adv.set, adv.world, robots, &bounded));
+    QCOMPARE(bounded.budgetExhausted, 1u);
+    QVERIFY2(bounded.nodes <= 1000, qPrintable(QString::number(bounded.nodes)));
+    QVERIFY(std::all_of(robots.begin(), robots.end(), [](int r) { return r < 0; }));
+    // checkBounded shares one budget between calls and says how it ended.
+    std::uint64_t budget = 10;
+    QCOMPARE(ConsistencyChecker({false, 10}).checkBounded(adv.set, adv.world, robots, budget),
+             CheckResult::BudgetExhausted);
+    QCOMPARE(budget, 0u);
+    // A small binding costs little: Fig. 3 fits in a budget of 5 nodes.
+    const ConditionSet fig3 =
+        compileVariant({ballcarrier("C", "50"), player("one", "1 2"), player("two", "1")});
+    const World w = worldOf({robotIn(7, 1), robotIn(8, 2), robotIn(9, 50)}, {}, 9);
+    std::vector<int> fig3Robots(3, -1);
+    QVERIFY(ConsistencyChecker({true, 5}).check(fig3, w, fig3Robots));
+}
+
+// The Coach gives each plan one budget per cycle: a plan that runs out is
+// not applicable for this cycle and is listed; the others are unaffected.
+void TestConsistency::coachReportsExhaustedPlans()
+{
+    Planbase pb;
+    Plan easy{QStringLiteral("easy"),
+              {},
+              {Variant{{ballcarrier("A", "1-80")}}},
+              {Step{{}, {goalshot("A")}}}};
+    std::vector<Condition> conds{ballcarrier("R0", "1-80")};
+    for (int r = 1; r < 8; ++r)
+        conds.push_back(player(("R" + QByteArray::number(r)).constData(), "1-80"));
+    conds.push_back(passLineFree("R0", "R1", 50));
+    for (int a = 1; a < 8; ++a)
+        for (int b = a + 1; b < 8; ++b)
+            conds.push_back(passLineFree(("R" + QByteArray::number(a)).constData(),
+                                         ("R" + QByteArray::number(b)).constData(), 50));
+    Plan hard{
+        QStringLiteral("hard"), {}, {Variant{conds}, Variant{conds}}, {Step{{}, {goalshot("R0")}}}};
+    pb.plans = {easy, hard, easy};
+    pb.plans[2].name = QStringLiteral("easy-too");
+    const World w = adversarial(8).world;
+    CheckStats stats;
+    const auto plain = Coach(pb, {false, 500}).applicable(w, &stats);
+    QCOMPARE(plain.size(), std::size_t(2));
+    QCOMPARE(plain[0].plan, 0);
+    QCOMPARE(plain[1].plan, 2);
+    QCOMPARE(stats.budgetExhausted, 1u); // once for the plan, not per variant
+    QCOMPARE(stats.exhaustedPlans, std::vector<int>{1});
+    QVERIFY2(stats.nodes <= 500, qPrintable(QString::number(stats.nodes)));
+    // The default check proves it, within the default budget.
+    CheckStats pruned;
+    QCOMPARE(Coach(pb).applicable(w, &pruned).size(), std::size_t(2));
+    QVERIFY(pruned.exhaustedPlans.empty());
 }
 
 QTEST_GUILESS_MAIN(TestConsistency)

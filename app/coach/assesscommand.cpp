@@ -39,6 +39,13 @@ int run(const Command &self, const QStringList &args, Io &io)
     const QCommandLineOption json(QStringLiteral("json"),
                                   QStringLiteral("Print the result as JSON."));
     parser.addOption(json);
+    const QCommandLineOption budgetOption(
+        QStringLiteral("node-budget"),
+        QStringLiteral("Search budget per plan (default %1; 0: none). A plan that exhausts it "
+                       "counts as not applicable and is listed.")
+            .arg(CheckOptions::kDefaultNodeBudget),
+        QStringLiteral("N"));
+    parser.addOption(budgetOption);
     MemoryOptions memory;
     memory.addTo(parser, true);
     addPlanbaseAndSituation(parser);
@@ -48,14 +55,26 @@ int run(const Command &self, const QStringList &args, Io &io)
     const std::optional<Factors> factors = memory.factors(parser, &error);
     if (!factors)
         return usageError(self, error, io);
+    CheckOptions options;
+    if (parser.isSet(budgetOption)) {
+        const auto n =
+            parseCount(parser.value(budgetOption), QStringLiteral("node-budget"), 0, &error);
+        if (!n)
+            return usageError(self, error, io);
+        options.nodeBudget = std::uint64_t(*n);
+    }
     const QStringList pos = parser.positionalArguments();
-    const auto session = Session::open(pos[0], pos[1], parser.value(memory.memory), io);
+    const auto session = Session::open(pos[0], pos[1], parser.value(memory.memory), io, options);
     if (!session)
         return InvalidInput;
     Coach &coach = *session->coach;
     coach.setFactors(*factors);
 
-    const auto assessed = coach.assess(coach.applicable(session->world));
+    CheckStats stats;
+    const auto assessed = coach.assess(coach.applicable(session->world, &stats));
+    QStringList exhausted; // plans the search budget gave up on
+    for (int p : stats.exhaustedPlans)
+        exhausted << coach.planbase().plans[p].name;
     if (parser.isSet(json)) {
         QJsonArray list;
         for (const PlanAssessment &a : assessed) {
@@ -69,9 +88,14 @@ int run(const Command &self, const QStringList &args, Io &io)
             o.insert(QStringLiteral("probability"), a.probability);
             list.append(o);
         }
-        printJson({{QStringLiteral("plans"), list}}, io);
+        printJson({{QStringLiteral("plans"), list},
+                   {QStringLiteral("budget_exhausted"), QJsonArray::fromStringList(exhausted)}},
+                  io);
         return Done;
     }
+    if (!exhausted.isEmpty())
+        io.out << "search budget exhausted, counted not applicable: "
+               << exhausted.join(QStringLiteral(", ")) << '\n';
     if (assessed.empty()) {
         io.out << "no applicable plan\n";
         return Done;
@@ -101,8 +125,8 @@ Command assessCommand()
 {
     Command c{
         QStringLiteral("assess"),
-        QStringLiteral(
-            "PLANBASE SITUATION [--memory M] [--success-factor F] [--failure-factor F] [--json]"),
+        QStringLiteral("PLANBASE SITUATION [--memory M] [--success-factor F] [--failure-factor F] "
+                       "[--node-budget N] [--json]"),
         QStringLiteral(
             "Show the experts' values, scores and probabilities of the applicable plans."),
         {}};

@@ -4,6 +4,7 @@
 #include "session.h"
 
 #include <QFile>
+#include <QJsonArray>
 
 #include <algorithm>
 #include <chrono>
@@ -25,6 +26,16 @@ double peakResidentMiB()
     return 0;
 }
 
+QString planNames(const Coach &coach, const std::vector<int> &plans)
+{
+    QStringList names;
+    for (int p : plans)
+        names << coach.planbase().plans[p].name;
+    if (names.size() > 10)
+        names = names.mid(0, 10) << QStringLiteral("...");
+    return names.join(QStringLiteral(", "));
+}
+
 double percentile(const std::vector<double> &sorted, double p)
 {
     const std::size_t i =
@@ -44,9 +55,16 @@ int run(const Command &self, const QStringList &args, Io &io)
         QStringLiteral("plain"),
         QStringLiteral("Check consistency with the paper's plain backtracking, "
                        "without pruning (for comparison)."));
+    const QCommandLineOption budgetOption(
+        QStringLiteral("node-budget"),
+        QStringLiteral("Search budget per plan and cycle (default %1; 0: none; "
+                       "--plain: none unless given).")
+            .arg(CheckOptions::kDefaultNodeBudget),
+        QStringLiteral("N"));
     parser.addOption(json);
     parser.addOption(iterationsOption);
     parser.addOption(plainOption);
+    parser.addOption(budgetOption);
     MemoryOptions memory;
     memory.addTo(parser, false);
     addPlanbaseAndSituation(parser);
@@ -61,9 +79,20 @@ int run(const Command &self, const QStringList &args, Io &io)
             return usageError(self, error, io);
         iterations = *n;
     }
+    CheckOptions options;
+    options.prune = !parser.isSet(plainOption);
+    if (!options.prune) // the paper's search, for comparison: unbounded
+        options.nodeBudget = 0;
+    if (parser.isSet(budgetOption)) {
+        QString error;
+        const auto n =
+            parseCount(parser.value(budgetOption), QStringLiteral("node-budget"), 0, &error);
+        if (!n)
+            return usageError(self, error, io);
+        options.nodeBudget = std::uint64_t(*n);
+    }
     const QStringList pos = parser.positionalArguments();
-    const auto session = Session::open(pos[0], pos[1], parser.value(memory.memory), io,
-                                       {!parser.isSet(plainOption)});
+    const auto session = Session::open(pos[0], pos[1], parser.value(memory.memory), io, options);
     if (!session)
         return InvalidInput;
     const Coach &coach = *session->coach;
@@ -97,6 +126,9 @@ int run(const Command &self, const QStringList &args, Io &io)
     const double loadMs = double(session->loadMicroseconds) / 1000.0;
     const double rss = peakResidentMiB();
     const int planCount = int(coach.planbase().plans.size());
+    QJsonArray exhausted;
+    for (int p : stats.exhaustedPlans)
+        exhausted.append(coach.planbase().plans[p].name);
 
     if (parser.isSet(json)) {
         printJson({{QStringLiteral("iterations"), iterations},
@@ -112,6 +144,9 @@ int run(const Command &self, const QStringList &args, Io &io)
                     parser.isSet(plainOption) ? QStringLiteral("plain") : QStringLiteral("pruned")},
                    {QStringLiteral("check_nodes"), qint64(stats.nodes)},
                    {QStringLiteral("check_evaluations"), qint64(stats.checks)},
+                   {QStringLiteral("node_budget"), qint64(options.nodeBudget)},
+                   {QStringLiteral("budget_exhausted"), qint64(stats.budgetExhausted)},
+                   {QStringLiteral("budget_exhausted_plans"), exhausted},
                    {QStringLiteral("load_ms"), loadMs},
                    {QStringLiteral("peak_rss_mib"), rss},
                    {QStringLiteral("picks"), picks}},
@@ -120,8 +155,13 @@ int run(const Command &self, const QStringList &args, Io &io)
     }
     io.out << "plans: " << planCount << ", possibly applicable: " << possible
            << ", applicable: " << applicable << " (" << stats.nodes << " search nodes, "
-           << stats.checks << " geometric checks per cycle)\n"
-           << "selection cycle over " << iterations << " iterations: median "
+           << stats.checks << " geometric checks per cycle)\n";
+    if (stats.budgetExhausted)
+        io.out << "search budget (" << options.nodeBudget << " per plan) exhausted by "
+               << stats.budgetExhausted
+               << " plan(s), counted not applicable: " << planNames(coach, stats.exhaustedPlans)
+               << '\n';
+    io.out << "selection cycle over " << iterations << " iterations: median "
            << QString::number(median, 'f', 2) << " us, mean " << QString::number(mean, 'f', 2)
            << " us, p99 " << QString::number(p99, 'f', 2) << " us, max "
            << QString::number(times.back(), 'f', 2) << " us\n"
@@ -136,7 +176,9 @@ Command benchCommand()
 {
     Command c{
         QStringLiteral("bench"),
-        QStringLiteral("PLANBASE SITUATION [--memory M] [--iterations N] [--plain] [--json]"),
+        QStringLiteral(
+            "PLANBASE SITUATION [--memory M] [--iterations N] [--plain] [--node-budget N] "
+            "[--json]"),
         QStringLiteral(
             "Time whole selection cycles (possibly applicable, applicable, assessment, pick)."),
         {}};

@@ -4,6 +4,8 @@
 //
 //   sc-planbasegen --plans N [--seed S] --output FILE.planbase.xml [--situation FILE.situation.xml]
 //   sc-planbasegen --worst-case --output FILE.planbase.xml --situation FILE.situation.xml
+//   sc-planbasegen --adversarial K [--plans N] --output FILE.planbase.xml --situation
+//   FILE.situation.xml
 //
 // Realistic plans look like the ones a coach draws: the ball carrier in a
 // 2x2 or 1x3 block of the middle third or opponent half, one to three team
@@ -19,6 +21,7 @@
 #include <QTextStream>
 
 #include <algorithm>
+#include <cmath>
 
 using namespace sc;
 
@@ -141,6 +144,50 @@ void worstCase(Planbase &pb, Situation &s)
     s.ballCarrierId = 5;
 }
 
+/// The adversarial family: @p roles roles (at least 4) over 2 * roles - 5
+/// own robots standing on a circle in pairs of neighbours (and one alone),
+/// with an opponent in the middle of each pair. A pass line is blocked
+/// exactly between the two robots of a pair. Every player role needs a free
+/// pass line to every other, so every two roles can be bound, arc
+/// consistency and the matching see nothing wrong, and yet no full binding
+/// exists: roles - 1 players would need as many robots from different
+/// pairs, and there are only roles - 3 groups besides the carrier's. With
+/// @p plans > 1 the plan is repeated under other names.
+void adversarial(Planbase &pb, Situation &s, int roles, int plans)
+{
+    Variant v;
+    v.conditions.push_back(BallCarrierCondition{QStringLiteral("R0"), RegionSet::all()});
+    for (int r = 1; r < roles; ++r)
+        v.conditions.push_back(PlayerCondition{QStringLiteral("R%1").arg(r), RegionSet::all()});
+    v.conditions.push_back(PassLineFreeCondition{QStringLiteral("R0"), QStringLiteral("R1"), 50});
+    for (int a = 1; a < roles; ++a)
+        for (int b = a + 1; b < roles; ++b)
+            v.conditions.push_back(PassLineFreeCondition{QStringLiteral("R%1").arg(a),
+                                                         QStringLiteral("R%1").arg(b), 50});
+    for (int p = 0; p < plans; ++p) {
+        Plan plan;
+        plan.name = plans == 1 ? QStringLiteral("adversarial-%1").arg(roles)
+                               : QStringLiteral("adversarial-%1-%2")
+                                     .arg(roles)
+                                     .arg(p + 1, 5, 10, QLatin1Char('0'));
+        plan.variants.push_back(v);
+        plan.steps.push_back({{}, {GoalshotAction{QStringLiteral("R0")}}});
+        pb.plans.push_back(plan);
+    }
+    const int robots = 2 * roles - 5;
+    const double pi = 3.14159265358979323846;
+    std::vector<Vec2> at;
+    for (int i = 0; i < robots; ++i) {
+        const double a = 2 * pi * i / robots;
+        at.push_back(Vec2(2500 * std::cos(a), 2500 * std::sin(a)));
+        s.own.push_back({i, at.back(), 0});
+    }
+    for (int i = 0; i + 1 < robots; i += 2)
+        s.opponents.push_back({i / 2, (at[i] + at[i + 1]) / 2, 0});
+    s.ball = at[0];
+    s.ballCarrierId = 0;
+}
+
 } // namespace
 
 int main(int argc, char *argv[])
@@ -161,7 +208,12 @@ int main(int argc, char *argv[])
         QStringLiteral("situation"), QStringLiteral("Situation to write."), QStringLiteral("FILE"));
     const QCommandLineOption worst(QStringLiteral("worst-case"),
                                    QStringLiteral("The consistency check's worst case."));
-    parser.addOptions({plans, seed, output, situation, worst});
+    const QCommandLineOption adversarialOption(
+        QStringLiteral("adversarial"),
+        QStringLiteral("The adversarial family: K roles, 2K-5 robots, pass lines blocked only "
+                       "inside pairs of robots (--plans copies of the plan)."),
+        QStringLiteral("K"));
+    parser.addOptions({plans, seed, output, situation, worst, adversarialOption});
     parser.process(app);
     if (!parser.isSet(output)) {
         err << "sc-planbasegen: --output is required\n";
@@ -175,7 +227,15 @@ int main(int argc, char *argv[])
     }
     Planbase pb;
     Situation s;
-    if (parser.isSet(worst)) {
+    if (parser.isSet(adversarialOption)) {
+        const int roles = parser.value(adversarialOption).toInt(&ok);
+        if (!ok || roles < 4 || roles > 32) {
+            err << "sc-planbasegen: --adversarial takes a number of roles from 4 to 32\n";
+            return 2;
+        }
+        pb.name = QStringLiteral("Adversarial %1").arg(roles);
+        adversarial(pb, s, roles, parser.isSet(plans) ? n : 1);
+    } else if (parser.isSet(worst)) {
         pb.name = QStringLiteral("Worst case");
         worstCase(pb, s);
     } else {
