@@ -54,12 +54,12 @@ void ActionExpert::learn(const Plan &plan, const Outcome &outcome, CoachMemory &
     for (int s = 0; s < std::min(lastSuccessStep, steps); ++s)
         for (const Action &a : plan.steps[s].actions)
             if (actionKind(a) == mKind)
-                ++rec().success;
+                Record::countOne(rec().success);
     if (outcome.kind == Outcome::Kind::Failed && outcome.step >= 1 && outcome.step <= steps) {
         const auto &actions = plan.steps[outcome.step - 1].actions;
         if (outcome.action >= 1 && outcome.action <= int(actions.size()) &&
             actionKind(actions[outcome.action - 1]) == mKind)
-            ++rec().failure;
+            Record::countOne(rec().failure);
     }
 }
 
@@ -72,9 +72,9 @@ void StandardExpert::learn(const Plan &plan, const Outcome &outcome, CoachMemory
 {
     Record &r = memory.recordRef(name(), plan.name);
     if (outcome.isSuccess())
-        ++r.success;
+        Record::countOne(r.success);
     else
-        ++r.failure;
+        Record::countOne(r.failure);
 }
 
 std::vector<std::unique_ptr<Expert>> makeStandardExperts()

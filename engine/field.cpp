@@ -6,16 +6,30 @@
 
 namespace sc {
 
+namespace {
+
+/// floor(@p cell) clamped to [0, @p count - 1] in floating point before it
+/// becomes an int: a huge, infinite or NaN cell (a robot far away, a
+/// degenerate field) must not reach the conversion, which would be
+/// undefined. NaN goes to 0.
+int clampedCell(double cell, int count)
+{
+    const double c = std::floor(cell);
+    if (!(c >= 0))
+        return 0;
+    return c >= count - 1 ? count - 1 : int(c);
+}
+
+} // namespace
+
 int Field::columnAt(const Vec2 &p) const
 {
-    const int col = int(std::floor((p.x() + length / 2) / regionLength()));
-    return std::clamp(col, 0, kColumns - 1);
+    return clampedCell((p.x() + length / 2) / regionLength(), kColumns);
 }
 
 int Field::rowAt(const Vec2 &p) const
 {
-    const int row = int(std::floor((width / 2 - p.y()) / regionWidth()));
-    return std::clamp(row, 0, kRows - 1);
+    return clampedCell((width / 2 - p.y()) / regionWidth(), kRows);
 }
 
 Vec2 Field::regionCenter(int region) const

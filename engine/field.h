@@ -13,6 +13,15 @@ using Vec2 = Eigen::Vector2d;
 /// opponent goal, +y towards the top touchline. Defaults: SSL Division B.
 struct Field
 {
+    /// Readers accept field lengths and widths within [kMinSize, kMaxSize]
+    /// mm, other field dimensions within (0, kMaxSize], and positions with
+    /// |x|, |y| <= kMaxCoordinate mm; anything else (NaN and infinities
+    /// included) is an error in the document, so no later arithmetic sees
+    /// an absurd number.
+    static constexpr double kMinSize = 100;
+    static constexpr double kMaxSize = 1e5;
+    static constexpr double kMaxCoordinate = 1e6;
+
     double length = 9000;
     double width = 6000;
     double goalWidth = 1000;

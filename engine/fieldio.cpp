@@ -40,9 +40,20 @@ std::optional<Field> readFieldElement(XmlDocumentReader &reader)
         if (!reader.readNumber(a.name, &value,
                                a.required ? Presence::Required : Presence::Optional))
             continue;
-        if (value <= 0) {
-            reader.error(QStringLiteral("attribute %1 on <field>: expected a size > 0, got %2")
-                             .arg(quoted(a.name), XmlDocumentWriter::formatNumber(value)));
+        // Length and width divide every position into regions: bounded on
+        // both sides, so that no region is absurdly small or large. The
+        // rest only draws.
+        const bool inRange = a.required ? value >= Field::kMinSize && value <= Field::kMaxSize
+                                        : value > 0 && value <= Field::kMaxSize;
+        if (!inRange) {
+            const QString range = a.required
+                                      ? QStringLiteral("from %1 to %2")
+                                            .arg(XmlDocumentWriter::formatNumber(Field::kMinSize),
+                                                 XmlDocumentWriter::formatNumber(Field::kMaxSize))
+                                      : QStringLiteral("> 0 and at most %1")
+                                            .arg(XmlDocumentWriter::formatNumber(Field::kMaxSize));
+            reader.error(QStringLiteral("attribute %1 on <field>: expected a size %2, got %3")
+                             .arg(quoted(a.name), range, QString::number(value)));
             continue;
         }
         field.*a.member = value;

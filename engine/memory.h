@@ -9,6 +9,17 @@ namespace sc {
 /// Observed outcomes of one expert record.
 struct Record
 {
+    /// The largest count a memory holds (10^15, exact in a double): readers
+    /// reject larger ones, learning stops counting there (countOne), so a
+    /// count can never overflow and a memory always stays readable.
+    static constexpr qint64 kMaxCount = 1'000'000'000'000'000;
+    /// Counts one more outcome, saturating at kMaxCount.
+    static void countOne(qint64 &count)
+    {
+        if (count < kMaxCount)
+            ++count;
+    }
+
     qint64 success = 0;
     qint64 failure = 0;
     bool operator==(const Record &) const = default;

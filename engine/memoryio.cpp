@@ -44,8 +44,10 @@ void readExpert(XmlDocumentReader &r, CoachMemory &memory, QHash<QString, qint64
         QString key;
         Record record;
         const bool keyed = r.readString(u"key", &key, kRequired);
-        const bool success = r.readInteger(u"success", &record.success, kRequired, 0);
-        const bool failure = r.readInteger(u"failure", &record.failure, kRequired, 0);
+        const bool success =
+            r.readInteger(u"success", &record.success, kRequired, 0, Record::kMaxCount);
+        const bool failure =
+            r.readInteger(u"failure", &record.failure, kRequired, 0, Record::kMaxCount);
         if (keyed &&
             checkName(r, key, u"record", keys,
                       QStringLiteral(" in expert %1").arg(quoted(expert))) &&

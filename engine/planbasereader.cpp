@@ -281,13 +281,15 @@ std::optional<Condition> PlanbaseParser::readCondition()
         PassLineFreeCondition c;
         readRole(u"from", &c.from);
         readRole(u"to", &c.to);
-        r.readNumber(u"clearance", &c.clearance, kOptional);
+        r.readNumber(u"clearance", &c.clearance, kOptional, -Field::kMaxCoordinate,
+                     Field::kMaxCoordinate);
         condition = c;
     } else if (name == u"free") {
         r.checkAttributes({u"role", u"radius"});
         FreeCondition c;
         readRole(u"role", &c.role);
-        r.readNumber(u"radius", &c.radius, kOptional);
+        r.readNumber(u"radius", &c.radius, kOptional, -Field::kMaxCoordinate,
+                     Field::kMaxCoordinate);
         condition = c;
     } else if (name == u"opponents" || name == u"teammates") {
         r.checkAttributes({u"regions", u"min", u"max"});

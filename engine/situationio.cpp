@@ -54,8 +54,8 @@ void SituationParser::read()
                 continue;
             r.checkAttributes({u"x", u"y"});
             Vec2 p = Vec2::Zero();
-            r.readNumber(u"x", &p.x(), kRequired);
-            r.readNumber(u"y", &p.y(), kRequired);
+            r.readNumber(u"x", &p.x(), kRequired, -Field::kMaxCoordinate, Field::kMaxCoordinate);
+            r.readNumber(u"y", &p.y(), kRequired, -Field::kMaxCoordinate, Field::kMaxCoordinate);
             situation.ball = p;
             r.readEmptyElement();
         } else if (name == u"own") {
@@ -127,8 +127,10 @@ void SituationParser::readRobot(std::vector<Robot> &team, QHash<int, qint64> &li
                 robot.givenRegion = region;
         }
     } else if (byPosition) {
-        r.readNumber(u"x", &robot.position.x(), kRequired);
-        r.readNumber(u"y", &robot.position.y(), kRequired);
+        r.readNumber(u"x", &robot.position.x(), kRequired, -Field::kMaxCoordinate,
+                     Field::kMaxCoordinate);
+        r.readNumber(u"y", &robot.position.y(), kRequired, -Field::kMaxCoordinate,
+                     Field::kMaxCoordinate);
     } else {
         r.error(at, QStringLiteral("<robot> needs a position: x and y, or region"));
     }

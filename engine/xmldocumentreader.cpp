@@ -324,7 +324,8 @@ bool XmlDocumentReader::readString(QStringView name, QString *out, Presence pres
     return value.has_value();
 }
 
-bool XmlDocumentReader::readNumber(QStringView name, double *out, Presence presence)
+bool XmlDocumentReader::readNumber(QStringView name, double *out, Presence presence, double minimum,
+                                   double maximum)
 {
     const auto value = attributeValue(name, presence);
     if (!value)
@@ -336,21 +337,29 @@ bool XmlDocumentReader::readNumber(QStringView name, double *out, Presence prese
                   .arg(attributeLabel(name), quoted(*value)));
         return false;
     }
+    if (number < minimum || number > maximum) {
+        error(QStringLiteral("%1: expected a number from %2 to %3, got %4")
+                  .arg(attributeLabel(name), QString::number(minimum), QString::number(maximum),
+                       quoted(*value)));
+        return false;
+    }
     *out = number == 0 ? 0.0 : number; // no "-0"
     return true;
 }
 
 bool XmlDocumentReader::readInteger(QStringView name, qint64 *out, Presence presence,
-                                    qint64 minimum)
+                                    qint64 minimum, qint64 maximum)
 {
     const auto value = attributeValue(name, presence);
     if (!value)
         return false;
     bool ok = false;
     const qint64 number = value->toLongLong(&ok);
-    if (!ok || number < minimum) {
-        const QString expected = minimum == kAnyInteger
-                                     ? QStringLiteral("a whole number")
+    if (!ok || number < minimum || number > maximum) {
+        const QString expected =
+            maximum != kMaxInteger
+                ? QStringLiteral("a whole number from %1 to %2").arg(minimum).arg(maximum)
+            : minimum == kAnyInteger ? QStringLiteral("a whole number")
                                      : QStringLiteral("a whole number >= %1").arg(minimum);
         error(QStringLiteral("%1: expected %2, got %3")
                   .arg(attributeLabel(name), expected, quoted(*value)));

@@ -101,10 +101,16 @@ public:
     /// The typed readers leave @p out alone when the attribute is absent (and
     /// Optional) or bad, and return whether it was present and good.
     bool readString(QStringView name, QString *out, Presence presence);
-    bool readNumber(QStringView name, double *out, Presence presence);
+    /// A finite number (NaN and infinities are rejected) within
+    /// [@p minimum, @p maximum].
+    bool readNumber(QStringView name, double *out, Presence presence,
+                    double minimum = -std::numeric_limits<double>::max(),
+                    double maximum = std::numeric_limits<double>::max());
     static constexpr qint64 kAnyInteger = std::numeric_limits<qint64>::min();
-    bool readInteger(QStringView name, qint64 *out, Presence presence,
-                     qint64 minimum = kAnyInteger);
+    static constexpr qint64 kMaxInteger = std::numeric_limits<qint64>::max();
+    /// A whole number within [@p minimum, @p maximum].
+    bool readInteger(QStringView name, qint64 *out, Presence presence, qint64 minimum = kAnyInteger,
+                     qint64 maximum = kMaxInteger);
     bool readInteger(QStringView name, int *out, Presence presence, qint64 minimum = kAnyInteger);
     bool readRegions(QStringView name, RegionSet *out, Presence presence);
     /// Checks the `format` attribute: absent is fine unless @p presence is

@@ -3,6 +3,8 @@
 // without a crash and without a document.
 #include "engine/planbasereader.h"
 #include "engine/planbasewriter.h"
+#include "engine/situationio.h"
+#include "engine/world.h"
 #include "engine/xmlsource.h"
 
 #include <QElapsedTimer>
@@ -78,6 +80,9 @@ private slots:
     void hugeText();
     void charactersAcrossPieces();
     void thousandsOfErrors();
+    void absurdNumbers_data();
+    void absurdNumbers();
+    void regionsOfAbsurdPositions();
 };
 
 void TestHostile::billionLaughs()
@@ -346,6 +351,77 @@ void TestHostile::thousandsOfErrors()
              QStringLiteral("plan 'p0' has no step (a plan needs at least one)"));
     QCOMPARE(semantic.diagnostics[100].message,
              QStringLiteral("too many errors; stopped after 100"));
+}
+
+void TestHostile::absurdNumbers_data()
+{
+    QTest::addColumn<QByteArray>("document");
+    QTest::addColumn<QString>("expected");
+    const QByteArray head = "<situation>\n";
+    const QByteArray tail = "  <own><robot id=\"1\" x=\"0\" y=\"0\"/></own>\n</situation>\n";
+    QTest::newRow("robot at y = 1e300")
+        << QByteArray("<situation>\n  <own><robot id=\"1\" x=\"0\" y=\"1e300\"/></own>\n"
+                      "</situation>\n")
+        << "2:8: attribute 'y' on <robot>: expected a number from -1e+06 to 1e+06, got '1e300'";
+    QTest::newRow("robot at x = -1e300")
+        << QByteArray("<situation>\n  <own><robot id=\"1\" x=\"-1e300\" y=\"0\"/></own>\n"
+                      "</situation>\n")
+        << "2:8: attribute 'x' on <robot>: expected a number from -1e+06 to 1e+06, got '-1e300'";
+    QTest::newRow("ball at nan") << QByteArray(head + "  <ball x=\"nan\" y=\"0\"/>\n" + tail)
+                                 << "2:3: attribute 'x' on <ball>: expected a number, got 'nan'";
+    QTest::newRow("ball at inf") << QByteArray(head + "  <ball x=\"0\" y=\"-inf\"/>\n" + tail)
+                                 << "2:3: attribute 'y' on <ball>: expected a number, got '-inf'";
+    QTest::newRow("field of 1e-300 mm")
+        << QByteArray(head + "  <field length=\"1e-300\" width=\"6000\"/>\n" + tail)
+        << "2:3: attribute 'length' on <field>: expected a size from 100 to 100000, got 1e-300";
+    QTest::newRow("field of 1e300 mm")
+        << QByteArray(head + "  <field length=\"9000\" width=\"1e300\"/>\n" + tail)
+        << "2:3: attribute 'width' on <field>: expected a size from 100 to 100000, got 1e+300";
+}
+
+// Numbers no game has: refused with FILE:LINE:COLUMN before any arithmetic
+// (a region computation converting 1e300 to int is undefined behaviour).
+void TestHostile::absurdNumbers()
+{
+    QFETCH(QByteArray, document);
+    QFETCH(QString, expected);
+    const SituationReadResult read = readSituation(document, QStringLiteral("s.xml"));
+    QVERIFY(!read.situation);
+    QStringList actual;
+    for (const Diagnostic &d : read.diagnostics)
+        actual << QStringLiteral("%1:%2: %3")
+                      .arg(QString::number(d.line), QString::number(d.column), d.message);
+    QCOMPARE(actual, QStringList{expected});
+    // The bounds themselves are fine.
+    const SituationReadResult edge =
+        readSituation("<situation><field length=\"100\" width=\"100000\"/>"
+                      "<own><robot id=\"1\" x=\"-1e6\" y=\"1e6\"/></own></situation>",
+                      QStringLiteral("edge.xml"));
+    QVERIFY(edge.situation);
+    // The planbase's field goes through the same reader.
+    QByteArray planbase = kValid;
+    planbase.replace("<description>", "<field length=\"1e-300\" width=\"6000\"/><description>");
+    QVERIFY(!readPlanbase(planbase, QStringLiteral("p.xml")).planbase);
+}
+
+// The region computation clamps in floating point: positions and fields the
+// readers refuse, built in code, still land in a border region.
+void TestHostile::regionsOfAbsurdPositions()
+{
+    const Field normal;
+    Field tiny;
+    tiny.length = 1e-300;
+    tiny.width = 1e-300;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    QCOMPARE(normal.regionAt(Vec2(0, 1e300)), 6);   // top row, column 6 (x = 0)
+    QCOMPARE(normal.regionAt(Vec2(-1e300, 0)), 41); // own goal line, row 5 (y = 0)
+    QCOMPARE(normal.regionAt(Vec2(1e300, -1e300)), 80);
+    QCOMPARE(normal.regionAt(Vec2(inf, -inf)), 80);
+    QCOMPARE(normal.regionAt(Vec2(nan, nan)), 1);
+    QCOMPARE(tiny.regionAt(Vec2(1, -1)), 80);
+    QCOMPARE(tiny.regionAt(Vec2(-1, 1)), 1);
+    QCOMPARE(tiny.regionAt(Vec2(0, 0)), 46); // the centre spot, as on any field
 }
 
 QTEST_GUILESS_MAIN(TestHostile)

@@ -3,6 +3,7 @@
 // -> read gives an equal model, and writing again the same bytes), the
 // canonical text, every bundled planbase, situation and opponent, and the
 // coach memory's missing-file rule.
+#include "engine/expert.h"
 #include "engine/memoryio.h"
 #include "engine/opponentprofile.h"
 #include "engine/planbasereader.h"
@@ -185,6 +186,7 @@ private slots:
     void missingMemoryIsEmpty();
     void corruptMemoryIsAnError_data();
     void corruptMemoryIsAnError();
+    void countsSaturateAtTheBound();
     void opponentRoundTrip();
     void opponentSuccessFor();
     void bigPlanbase();
@@ -477,8 +479,25 @@ void TestPlanbaseIo::corruptMemoryIsAnError_data()
     QTest::newRow("fractional count")
         << QByteArray("<coachmemory format=\"1\"><expert name=\"pass\"><record key=\"pass\" "
                       "success=\"0.5\" failure=\"1\"/></expert></coachmemory>")
-        << QStringLiteral(
-               "attribute 'success' on <record>: expected a whole number >= 0, got '0.5'");
+        << QStringLiteral("attribute 'success' on <record>: expected a whole number from 0 to "
+                          "1000000000000000, got '0.5'");
+    // Counts are bounded (Record::kMaxCount = 10^15): one past the bound, and
+    // a count near 2^63 that one more learn would overflow, are refused.
+    QTest::newRow("count past the bound")
+        << QByteArray("<coachmemory format=\"1\"><expert name=\"pass\"><record key=\"pass\" "
+                      "success=\"1\" failure=\"1000000000000001\"/></expert></coachmemory>")
+        << QStringLiteral("attribute 'failure' on <record>: expected a whole number from 0 to "
+                          "1000000000000000, got '1000000000000001'");
+    QTest::newRow("count near 2^63")
+        << QByteArray("<coachmemory format=\"1\"><expert name=\"pass\"><record key=\"pass\" "
+                      "success=\"9223372036854775807\" failure=\"1\"/></expert></coachmemory>")
+        << QStringLiteral("attribute 'success' on <record>: expected a whole number from 0 to "
+                          "1000000000000000, got '9223372036854775807'");
+    QTest::newRow("count past 2^63")
+        << QByteArray("<coachmemory format=\"1\"><expert name=\"pass\"><record key=\"pass\" "
+                      "success=\"99999999999999999999\" failure=\"1\"/></expert></coachmemory>")
+        << QStringLiteral("attribute 'success' on <record>: expected a whole number from 0 to "
+                          "1000000000000000, got '99999999999999999999'");
     QTest::newRow("a planbase") << QByteArray("<planbase/>")
                                 << QStringLiteral(
                                        "the root element is <planbase>; expected <coachmemory>");
@@ -499,6 +518,32 @@ void TestPlanbaseIo::corruptMemoryIsAnError()
     QCOMPARE(read.diagnostics.size(), size_t(1));
     QCOMPARE(read.diagnostics[0].file, path);
     QCOMPARE(read.diagnostics[0].message, message);
+    QVERIFY(read.diagnostics[0].line >= 1 && read.diagnostics[0].column >= 1);
+}
+
+// A count at the bound is read, and learning keeps it there: the memory
+// stays readable and no count ever decreases.
+void TestPlanbaseIo::countsSaturateAtTheBound()
+{
+    const QByteArray atBound =
+        "<coachmemory format=\"1\"><expert name=\"standard\"><record key=\"p\" "
+        "success=\"1000000000000000\" failure=\"999999999999999\"/></expert></coachmemory>";
+    MemoryReadResult read = readMemory(atBound, QStringLiteral("m"));
+    QVERIFY(read.memory);
+    QCOMPARE(read.memory->record(QStringLiteral("standard"), QStringLiteral("p")).success,
+             Record::kMaxCount);
+    const Plan plan{QStringLiteral("p"), {}, {}, {Step{{}, {GoalshotAction{QStringLiteral("A")}}}}};
+    const auto experts = makeStandardExperts();
+    for (int i = 0; i < 3; ++i) {
+        learnOutcome(experts, plan, Outcome{Outcome::Kind::Success}, *read.memory);
+        learnOutcome(experts, plan, Outcome{Outcome::Kind::Aborted, 1}, *read.memory);
+    }
+    const Record r = read.memory->record(QStringLiteral("standard"), QStringLiteral("p"));
+    QCOMPARE(r.success, Record::kMaxCount);
+    QCOMPARE(r.failure, Record::kMaxCount); // 10^15 - 1, then stopped at the bound
+    const MemoryReadResult again = readMemory(writeMemory(*read.memory), QStringLiteral("m"));
+    QVERIFY(again.memory);
+    QCOMPARE(*again.memory, *read.memory);
 }
 
 void TestPlanbaseIo::opponentRoundTrip()

@@ -21,5 +21,5 @@
     </step>
   </plan>
 </planbase>
-<!-- expect: 3:3: attribute 'length' on <field>: expected a size > 0, got 0 -->
+<!-- expect: 3:3: attribute 'length' on <field>: expected a size from 100 to 100000, got 0 -->
 <!-- expect: 3:3: attribute 'goal-width' on <field>: expected a number, got 'wide' -->

@@ -9,7 +9,7 @@
   </expert>
   <expert name="pass"/>
 </coachmemory>
-<!-- expect: 4:5: attribute 'success' on <record>: expected a whole number >= 0, got '-1' -->
-<!-- expect: 4:5: attribute 'failure' on <record>: expected a whole number >= 0, got '1.5' -->
+<!-- expect: 4:5: attribute 'success' on <record>: expected a whole number from 0 to 1000000000000000, got '-1' -->
+<!-- expect: 4:5: attribute 'failure' on <record>: expected a whole number from 0 to 1000000000000000, got '1.5' -->
 <!-- expect: 8:5: record 'wing-pass' is given twice in expert 'standard' (first on line 7) -->
 <!-- expect: 10:3: expert 'pass' is given twice (first on line 3) -->
