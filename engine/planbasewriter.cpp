@@ -12,6 +12,8 @@ template <class... Ts> struct Overloaded : Ts...
 {
     using Ts::operator()...;
 };
+// Clang 14 does not deduce aggregate template arguments (P1816): say how.
+template <class... Ts> Overloaded(Ts...) -> Overloaded<Ts...>;
 
 void writeCount(XmlDocumentWriter &w, const QString &element, const CountCondition &c)
 {

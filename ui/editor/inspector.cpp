@@ -28,6 +28,8 @@ template <class... Ts> struct Overloaded : Ts...
 {
     using Ts::operator()...;
 };
+// Clang 14 does not deduce aggregate template arguments (P1816): say how.
+template <class... Ts> Overloaded(Ts...) -> Overloaded<Ts...>;
 
 // A plain-text editor that reports each change; used for descriptions.
 QPlainTextEdit *descriptionEditor(const QString &text, std::function<void(const QString &)> apply)
