@@ -19,6 +19,14 @@ GlCanvasView::GlCanvasView(SceneSource scene, ViewSource view, QWidget *parent)
 
 GlCanvasView::~GlCanvasView()
 {
+    // QOpenGLWidget's destructor, which runs after this one, destroys the
+    // context and so emits aboutToBeDestroyed: by then this object is only
+    // a QOpenGLWidget, and calling release() on it is undefined (a Debug
+    // build of Qt aborts: "class destructor may have already run"). So cut
+    // the connection first and release here, with the context made current
+    // while the renderer still exists.
+    if (QOpenGLContext *c = context())
+        disconnect(c, &QOpenGLContext::aboutToBeDestroyed, this, &GlCanvasView::release);
     release();
 }
 
