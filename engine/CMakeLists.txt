@@ -4,6 +4,7 @@ add_library(sc_engine STATIC
     action.cpp action.h
     beta22.cpp beta22.h
     binding.h
+    alldifferent.cpp alldifferent.h
     cliquebound.cpp cliquebound.h
     coach.cpp coach.h
     compiledplan.cpp compiledplan.h
@@ -20,6 +21,7 @@ add_library(sc_engine STATIC
     messagetext.cpp messagetext.h
     opponentprofile.cpp opponentprofile.h
     outcome.cpp outcome.h
+    passlinecache.cpp passlinecache.h
     planbase.cpp planbase.h
     planbasereader.cpp planbasereader.h
     planbasevalidator.cpp planbasevalidator.h

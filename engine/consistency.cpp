@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/consistency.h"
 
+#include "engine/alldifferent.h"
 #include "engine/cliquebound.h"
+#include "engine/passlinecache.h"
 
 #include <algorithm>
 #include <array>
 #include <bit>
-#include <limits>
 
 namespace sc {
 
@@ -53,11 +54,7 @@ struct Scratch
     std::vector<int> assigned;
     std::vector<std::vector<int>> attached; ///< plain search: Dependent conditions per depth
     CliqueBound clique;                     ///< pruned search: roles joined by pass lines
-    /// Per robot pair (a < b: a * n + b): the squared distance from the pass
-    /// line to the nearest opponent, valid where lineStamp equals stamp.
-    std::vector<double> lineClearance2;
-    std::vector<std::uint32_t> lineStamp;
-    std::uint32_t stamp = 0; ///< one per check, so nothing is cleared between checks
+    PassLineCache lines;                    ///< pass-line distances, per check
 };
 
 thread_local Scratch tScratch;
@@ -92,10 +89,7 @@ public:
         if (mBudget) // saturating: a budget beyond any search is no bound
             mTicks = *mBudget > ~std::uint64_t(0) / kTicksPerNode ? ~std::uint64_t(0)
                                                                   : *mBudget * kTicksPerNode;
-        if (++mS.stamp == 0) { // wrapped: forget every old distance
-            std::fill(mS.lineStamp.begin(), mS.lineStamp.end(), 0);
-            mS.stamp = 1;
-        }
+        mS.lines.startCheck(w.ownPositions.size());
     }
 
     CheckResult run(bool prune)
@@ -124,9 +118,9 @@ private:
         return true;
     }
 
-    /// A Dependent condition for two robots. The distance from a pass line
-    /// to its nearest opponent is computed once per robot pair and check
-    /// (each costs a tick per opponent); repeating it costs one tick.
+    /// A Dependent condition for two robots. A pass line's distance to the
+    /// nearest opponent costs a tick per opponent the first time in a check
+    /// (passlinecache.h), one tick after that.
     bool holds(const CompiledCondition &c, int robotA, int robotB)
     {
         const std::uint64_t opponents = mWorld.opponentPositions.size();
@@ -135,34 +129,9 @@ private:
         if (c.kind == Kind::Free)
             return spend(1 + opponents) &&
                    ConsistencyChecker::robotFree(mWorld, robotA, c.distance2);
-        const std::size_t n = mWorld.ownPositions.size();
-        const std::size_t key =
-            std::size_t(std::min(robotA, robotB)) * n + std::size_t(std::max(robotA, robotB));
-        if (mS.lineStamp.size() < n * n) {
-            mS.lineStamp.assign(n * n, 0);
-            mS.lineClearance2.resize(n * n);
-        }
-        if (mS.lineStamp[key] != mS.stamp) {
-            if (!spend(1 + opponents))
-                return false;
-            mS.lineStamp[key] = mS.stamp;
-            mS.lineClearance2[key] = nearestOpponent2(robotA, robotB);
-        } else if (!spend(1)) {
+        if (!spend(mS.lines.known(robotA, robotB) ? 1 : 1 + opponents))
             return false;
-        }
-        return mS.lineClearance2[key] > c.distance2;
-    }
-
-    /// The squared distance from the segment between two own robots to the
-    /// nearest opponent centre (infinite without opponents).
-    double nearestOpponent2(int a, int b) const
-    {
-        double nearest = std::numeric_limits<double>::infinity();
-        const Vec2 &pa = mWorld.ownPositions[a];
-        const Vec2 &pb = mWorld.ownPositions[b];
-        for (const Vec2 &o : mWorld.opponentPositions)
-            nearest = std::min(nearest, squaredDistanceToSegment(o, pa, pb));
-        return nearest;
+        return mS.lines.nearest2(mWorld, robotA, robotB) > c.distance2;
     }
 
     bool search(bool prune)
@@ -320,11 +289,13 @@ private:
         return true;
     }
 
-    /// All-different as a whole: a binding exists only if every role can be
-    /// matched to its own robot (Hall's theorem). A bipartite matching decides
-    /// that in polynomial time, where the search would try every permutation
-    /// before giving up on, say, twelve roles for eleven robots.
+    /// All-different as a whole (alldifferent.h), before the search.
     bool allDifferentPossible() { return matchingExists(mS.levels.data()); }
+
+    bool matchingExists(const Mask *domains) const
+    {
+        return allDifferentMatchable(domains, mS.assigned.data(), int(mS.vars.size()));
+    }
 
     /// Roles pairwise joined by pass lines need robots pairwise joined by
     /// free lines (cliquebound.h); checked here and after each assignment.
@@ -353,35 +324,6 @@ private:
                 clique.allow(std::countr_zero(d), b.fromB[std::countr_zero(d)]);
         }
         return clique.mayFit(mS.levels.data(), mS.assigned.data());
-    }
-
-    /// Whether the unassigned roles, with candidate sets @p domains, can all
-    /// have robots of their own.
-    bool matchingExists(const Mask *domains) const
-    {
-        const int n = int(mS.vars.size());
-        std::array<int, World::kMaxOwnRobots> owner;
-        owner.fill(-1);
-        for (int v = 0; v < n; ++v) {
-            Mask seen = 0;
-            if (mS.assigned[v] < 0 && !augment(v, domains, owner, seen))
-                return false;
-        }
-        return true;
-    }
-
-    static bool augment(int v, const Mask *domains, std::array<int, World::kMaxOwnRobots> &owner,
-                        Mask &seen)
-    {
-        for (Mask d = domains[v] & ~seen; d; d &= d - 1) {
-            const int r = std::countr_zero(d);
-            seen |= bit(r);
-            if (owner[r] < 0 || augment(owner[r], domains, owner, seen)) {
-                owner[r] = v;
-                return true;
-            }
-        }
-        return false;
     }
 
     /// Most-constrained role first, forward checking over all-different and
