@@ -15,6 +15,17 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(SC_BUILD_GUI "Build the Strategist (Qt Widgets)" ON)
+# libFuzzer targets for the readers (tests/fuzz, scripts/fuzz.sh): clang, with
+# address and undefined-behaviour sanitizers on everything built.
+option(SC_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
+if(SC_BUILD_FUZZERS)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        message(FATAL_ERROR "SC_BUILD_FUZZERS needs clang (CXX=clang++-14)")
+    endif()
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined
+                        -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+    add_link_options(-fsanitize=address,undefined)
+endif()
 include(CTest)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui)
@@ -39,6 +50,9 @@ add_subdirectory(ui)
 add_subdirectory(app)
 if(BUILD_TESTING)
     add_subdirectory(tests)
+endif()
+if(SC_BUILD_FUZZERS)
+    add_subdirectory(tests/fuzz)
 endif()
 
 install(DIRECTORY planbases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/strategist-coach/planbases)
