@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Fault injection on the real binaries: a full disk and a read-only
+// Fault injection on the real binaries: a full disk (a real tmpfs where a
+// user namespace allows one) and a read-only
 // directory (through the LD_PRELOAD shim tests/faultinject/failwrite.c, so no
 // privileges are needed), concurrent learners and stale or held locks.
 #include <QDir>
@@ -21,6 +22,7 @@ private slots:
     void learnOnFullDisk_data();
     void learnOnFullDisk();
     void lockOnFullDisk();
+    void learnOnFullTmpfs();
     void learnInReadOnlyDirectory();
     void saveInReadOnlyDirectory();
     void planbaseOnFullDisk();
@@ -173,6 +175,39 @@ void TestFaults::lockOnFullDisk()
     QCOMPARE(readFile(memory), original);
     QCOMPARE(QDir(mDir.filePath(QStringLiteral("lockfull"))).entryList(QDir::Files),
              QStringList{"m.memory.xml"});
+}
+
+// A real full file system where one can be had without privileges: a small
+// tmpfs in a user and mount namespace of its own (unshare -rm). The disk is
+// filled but for one page, which the lock file takes; the save then finds
+// no room at all.
+void TestFaults::learnOnFullTmpfs()
+{
+    if (QProcess::execute(QStringLiteral("unshare"),
+                          {QStringLiteral("-rm"), QStringLiteral("true")}) != 0)
+        QSKIP("no unshare -rm here (user namespaces off): the shim tests stand in");
+    const QByteArray original = memoryWithRecords(3);
+    const QString source = writeFile(QStringLiteral("tmpfs-source.memory.xml"), original);
+    const QString mount = mDir.filePath(QStringLiteral("tmpfs"));
+    QVERIFY(QDir().mkpath(mount));
+    const QString script = QStringLiteral(
+        "set -e; d=\"$1\"; mount -t tmpfs -o size=64k tmpfs \"$d\"; "
+        "cp \"$2\" \"$d/m.memory.xml\"; head -c 4096 /dev/zero > \"$d/spare\"; "
+        "head -c 1048576 /dev/zero > \"$d/fill\" 2>/dev/null || true; rm \"$d/spare\"; "
+        "set +e; \"$3\" learn \"$d/m.memory.xml\" --planbase \"$4\" --plan A --outcome success; "
+        "echo \"rc=$?\"; cmp -s \"$d/m.memory.xml\" \"$2\" && echo unchanged; ls \"$d\"");
+    const Run r =
+        run(QStringLiteral("unshare"),
+            {QStringLiteral("-rm"), QStringLiteral("/bin/sh"), QStringLiteral("-c"), script,
+             QStringLiteral("sh"), mount, source, QStringLiteral(COACH_BINARY), fig6()});
+    if (r.out.isEmpty() && r.err.contains("mount"))
+        QSKIP(qPrintable(QStringLiteral("cannot mount a tmpfs here: ") + QString::fromUtf8(r.err)));
+    QVERIFY2(r.out.contains("rc=1"), (r.out + r.err).constData());
+    QVERIFY2(r.out.contains("unchanged"), (r.out + r.err).constData());
+    QVERIFY2(r.err.contains("m.memory.xml: error: No space left on device"), r.err.constData());
+    QVERIFY2(!r.err.contains("Unknown error"), r.err.constData());
+    // Nothing but the memory and the filler is left: no temporary, no lock.
+    QVERIFY2(!r.out.contains(".lock") && !r.out.contains("m.memory.xml."), r.out.constData());
 }
 
 void TestFaults::learnInReadOnlyDirectory()
