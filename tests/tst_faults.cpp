@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Fault injection on the real binaries: a full disk (a real tmpfs where a
-// user namespace allows one) and a read-only
-// directory (through the LD_PRELOAD shim tests/faultinject/failwrite.c, so no
-// privileges are needed), concurrent learners and stale or held locks.
+// Fault injection on the real binaries: a full disk and a read-only
+// directory through the LD_PRELOAD shim tests/faultinject/failwrite.c (no
+// privileges needed), a really full tmpfs where a user namespace allows
+// one, concurrent learners, and stale or held locks.
 #include <QDir>
 #include <QFile>
 #include <QLockFile>
