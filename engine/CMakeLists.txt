@@ -4,6 +4,8 @@ add_library(sc_engine STATIC
     action.cpp action.h
     beta22.cpp beta22.h
     binding.h
+    alldifferent.cpp alldifferent.h
+    cliquebound.cpp cliquebound.h
     coach.cpp coach.h
     coachmap.cpp coachmap.h
     compiledplan.cpp compiledplan.h
@@ -17,9 +19,11 @@ add_library(sc_engine STATIC
     fieldio.cpp fieldio.h
     memory.cpp memory.h
     memoryio.cpp memoryio.h
+    memorystore.cpp memorystore.h
     messagetext.cpp messagetext.h
     opponentprofile.cpp opponentprofile.h
     outcome.cpp outcome.h
+    passlinecache.cpp passlinecache.h
     planbase.cpp planbase.h
     plantimeline.cpp plantimeline.h
     planbasereader.cpp planbasereader.h

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "imageoutput.h"
 
+#include "engine/savefile.h"
+
+#include <QBuffer>
 #include <QRegularExpression>
-#include <QSaveFile>
 
 namespace sc::cli {
 
@@ -30,17 +32,19 @@ QString imageSizeError(const QString &text)
 
 int writePng(const QImage &image, const QString &path, const QString &command, Io &io)
 {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly)) {
-        io.err << "coach " << command << ": cannot write " << path << ": " << file.errorString()
-               << '\n';
-        return InvalidInput;
-    }
+    // Encoded in memory, then saved atomically: a full disk is reported in
+    // words and never leaves half a PNG behind.
+    QBuffer buffer;
+    buffer.open(QIODevice::WriteOnly);
     // Quality 80 is zlib level 1 in Qt's PNG writer: some 20 ms less per
     // run for files about an eighth larger.
-    if (!image.save(&file, "PNG", kPngQuality) || !file.commit()) {
-        io.err << "coach " << command << ": cannot write " << path << ": " << file.errorString()
-               << '\n';
+    if (!image.save(&buffer, "PNG", kPngQuality)) {
+        io.err << "coach " << command << ": " << path << ": error: cannot encode the picture as PNG\n";
+        return InvalidInput;
+    }
+    QString error;
+    if (!writeFileAtomically(path, buffer.data(), &error)) {
+        io.err << error << '\n';
         return InvalidInput;
     }
     return Done;
