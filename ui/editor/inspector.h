@@ -42,6 +42,8 @@ private:
     DocumentManager *mManager;
     QPointer<PlanbaseDocument> mDocument;
     ElementPath mPath;
+    ElementPath mBuiltPath; ///< what the form shows, to keep the focus across rebuilds
+    QPointer<PlanbaseDocument> mBuiltDocument;
     QLabel *mHeading;
     QFormLayout *mForm;
     bool mApplying = false; ///< our own edit is going through: keep the widgets

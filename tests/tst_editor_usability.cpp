@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// What trips a coach up the first time (issue 8): each test drives the real
+// window the way the coach did when the defect showed.
+#include "editordriver.h"
+
+#include "ui/editor/filecontroller.h"
+#include "ui/editor/inspector.h"
+#include "ui/editor/palette.h"
+
+#include <QApplication>
+#include <QLabel>
+#include <QListWidget>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QUndoStack>
+
+using namespace sc;
+using namespace sc::test;
+
+class TestEditorUsability : public QObject
+{
+    Q_OBJECT
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+    void init();
+    void cleanup();
+    void typingAfterTabDoesNotSwitchTools();
+
+private:
+    void openPaper();
+    /// Types @p text where a coach's keystrokes go: the focus widget.
+    void typeAtFocus(const QString &text);
+    std::unique_ptr<QTemporaryDir> mDir;
+    std::unique_ptr<MainWindow> mWindow;
+};
+
+void TestEditorUsability::init()
+{
+    mDir = std::make_unique<QTemporaryDir>();
+    mWindow = std::make_unique<MainWindow>(nullptr, mDir->filePath(QStringLiteral("recovery")));
+    mWindow->resize(1400, 900);
+    mWindow->show();
+    QVERIFY(QTest::qWaitForWindowExposed(mWindow.get()));
+    mWindow->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(mWindow.get()));
+}
+
+void TestEditorUsability::cleanup()
+{
+    for (int i = 0; i < mWindow->documentManager()->documentCount(); ++i)
+        mWindow->documentManager()->document(i)->undoStack()->setClean();
+    mWindow.reset();
+    mDir.reset();
+}
+
+void TestEditorUsability::openPaper()
+{
+    QCOMPARE(
+        mWindow->openFiles({QStringLiteral(SC_SOURCE_DIR "/planbases/paper-fig6.planbase.xml")}),
+        1);
+    QCoreApplication::processEvents();
+}
+
+void TestEditorUsability::typeAtFocus(const QString &text)
+{
+    for (const QChar c : text) {
+        QWidget *target = QApplication::focusWidget();
+        QTest::keyClick(target ? target : mWindow.get(), c.toLatin1());
+        QCoreApplication::processEvents();
+    }
+}
+
+// Defect 2: rename a plan, Tab, type: the text goes into the description,
+// never to the tools.
+void TestEditorUsability::typingAfterTabDoesNotSwitchTools()
+{
+    openPaper();
+    EditorDriver d(mWindow.get());
+    mWindow->documentManager()->setCurrentPath(ElementPath::ofPlan(1));
+    QCoreApplication::processEvents();
+    auto *name = d.field<QLineEdit>(QStringLiteral("planName"));
+    QVERIFY(name);
+    name->setFocus();
+    name->selectAll();
+    QTest::keyClicks(name, QStringLiteral("Direct"));
+    QTest::keyClick(name, Qt::Key_Tab);
+    QCoreApplication::processEvents();
+    QCOMPARE(d.document()->plan(1).name, QStringLiteral("Direct"));
+    typeAtFocus(QStringLiteral("d"));
+    QCOMPARE(mWindow->board()->tool()->objectName(), QStringLiteral("selectTool"));
+    QVERIFY2(d.document()->plan(1).description.contains(QLatin1Char('d')),
+             qPrintable(d.document()->plan(1).description));
+    // The letter keys still pick tools once the board has the keys.
+    d.canvas()->setFocus();
+    typeAtFocus(QStringLiteral("d"));
+    QCOMPARE(mWindow->board()->tool()->objectName(), QStringLiteral("dribbleTool"));
+}
+
+QTEST_MAIN(TestEditorUsability)
+#include "tst_editor_usability.moc"
