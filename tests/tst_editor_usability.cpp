@@ -25,6 +25,7 @@ private slots:
     void init();
     void cleanup();
     void typingAfterTabDoesNotSwitchTools();
+    void regionsApplyOnEnterOnlyWhenValid();
 
 private:
     void openPaper();
@@ -94,6 +95,58 @@ void TestEditorUsability::typingAfterTabDoesNotSwitchTools()
     d.canvas()->setFocus();
     typeAtFocus(QStringLiteral("d"));
     QCOMPARE(mWindow->board()->tool()->objectName(), QStringLiteral("dribbleTool"));
+}
+
+// Defect 3: typing into a role's regions changes nothing until Enter, and an
+// invalid value is refused with the error shown beside the field.
+void TestEditorUsability::regionsApplyOnEnterOnlyWhenValid()
+{
+    openPaper();
+    EditorDriver d(mWindow.get());
+    PlanbaseDocument *document = d.document();
+    QUndoStack *stack = document->undoStack();
+    // Plan A, variant 1, A has the ball in 35 36 45 46.
+    const ElementPath path = ElementPath::ofVariantCondition(0, 0, 0);
+    mWindow->documentManager()->setCurrentPath(path);
+    QCoreApplication::processEvents();
+    const Condition before = planedit::conditionAt(document->planbase(), path);
+    auto *edit = d.field<QLineEdit>(QStringLiteral("regionsEdit"));
+    QVERIFY(edit);
+    edit->setFocus();
+    edit->selectAll();
+    QTest::keyClicks(edit, QStringLiteral("6-8 16-18 99 abc"));
+    QCOMPARE(stack->count(), 0);
+    QTest::keyClick(edit, Qt::Key_Return);
+    QCoreApplication::processEvents();
+    QCOMPARE(stack->count(), 0);
+    QCOMPARE(planedit::conditionAt(document->planbase(), path), before);
+    auto *error = d.field<QLabel>(QStringLiteral("regionsError"));
+    QVERIFY(error);
+    QVERIFY(error->isVisible());
+    QVERIFY2(error->text().contains(QStringLiteral("99")), qPrintable(error->text()));
+
+    // A valid value: one undo step on Enter, and the error goes.
+    edit->selectAll();
+    QTest::keyClicks(edit, QStringLiteral("6-8 16-18"));
+    QCOMPARE(stack->count(), 0);
+    QTest::keyClick(edit, Qt::Key_Return);
+    QCoreApplication::processEvents();
+    QCOMPARE(stack->count(), 1);
+    QCOMPARE(std::get<BallCarrierCondition>(planedit::conditionAt(document->planbase(), path))
+                 .regions.toString(),
+             QStringLiteral("6-8 16-18"));
+    QVERIFY(!d.field<QLabel>(QStringLiteral("regionsError"))->isVisible());
+    // Focus leaving the field applies too, still as one step per edit.
+    edit = d.field<QLineEdit>(QStringLiteral("regionsEdit"));
+    edit->setFocus();
+    edit->selectAll();
+    QTest::keyClicks(edit, QStringLiteral("6 7"));
+    d.canvas()->setFocus();
+    QCoreApplication::processEvents();
+    QCOMPARE(stack->count(), 2);
+    QCOMPARE(std::get<BallCarrierCondition>(planedit::conditionAt(document->planbase(), path))
+                 .regions.toString(),
+             QStringLiteral("6 7"));
 }
 
 QTEST_MAIN(TestEditorUsability)

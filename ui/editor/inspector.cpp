@@ -259,19 +259,38 @@ QWidget *Inspector::roleEditor(const QString &role, std::function<void(const QSt
 QWidget *Inspector::regionsEditor(const RegionSet &regions,
                                   std::function<void(const RegionSet &)> apply)
 {
+    auto *box = new QWidget;
+    auto *layout = new QVBoxLayout(box);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(2);
     auto *edit = new QLineEdit(regions.toString());
     edit->setObjectName(QStringLiteral("regionsEdit"));
-    edit->setToolTip(
-        tr("Region numbers 1\u201380, e.g. \u201c23 24 33\u201d or \u201c58-60\u201d"));
-    connect(edit, &QLineEdit::textEdited, this, [edit, apply](const QString &text) {
-        QString error;
-        const auto parsed = RegionSet::parse(text, &error);
-        edit->setStyleSheet(parsed ? QString() : QStringLiteral("color: #c0392b"));
-        edit->setToolTip(parsed ? QString() : error);
+    edit->setToolTip(tr("Region numbers 1\u201380, e.g. \u201c23 24 33\u201d or "
+                        "\u201c58-60\u201d; Enter applies"));
+    auto *error = new QLabel;
+    error->setObjectName(QStringLiteral("regionsError"));
+    error->setWordWrap(true);
+    error->setStyleSheet(QStringLiteral("color: #c0392b"));
+    error->hide();
+    layout->addWidget(edit);
+    layout->addWidget(error);
+    auto showError = [edit, error](const QString &text) {
+        edit->setStyleSheet(text.isEmpty() ? QString() : QStringLiteral("color: #c0392b"));
+        error->setText(text);
+        error->setVisible(!text.isEmpty());
+    };
+    // Half-typed values never reach the plan: Enter or leaving the field
+    // applies, and only a valid, non-empty set.
+    connect(edit, &QLineEdit::editingFinished, this, [edit, apply, showError] {
+        QString message;
+        const auto parsed = RegionSet::parse(edit->text(), &message);
+        if (parsed && parsed->isEmpty())
+            message = tr("At least one region");
+        showError(parsed && !parsed->isEmpty() ? QString() : message);
         if (parsed && !parsed->isEmpty())
             apply(*parsed);
     });
-    return edit;
+    return box;
 }
 
 QWidget *Inspector::regionEditor(int region, std::function<void(int)> apply)
@@ -326,11 +345,10 @@ void Inspector::buildConditionForm()
                       next.role = role;
                       pushCondition(next, k);
                   }));
-    mForm->addRow(tr("Regions"),
-                  regionsEditor(assign.regions, [=, this, k = key()](const RegionSet &r) {
+    mForm->addRow(tr("Regions"), regionsEditor(assign.regions, [=, this](const RegionSet &r) {
                       T next = std::get<T>(planedit::conditionAt(mDocument->planbase(), mPath));
                       next.regions = r;
-                      pushCondition(next, k);
+                      pushCondition(next, 0); // each applied value is one step
                   }));
 }
 ,
@@ -392,11 +410,10 @@ void Inspector::buildConditionForm()
     auto current = [this] {
         return std::get<T>(planedit::conditionAt(mDocument->planbase(), mPath));
     };
-    mForm->addRow(tr("Regions"),
-                  regionsEditor(count.regions, [=, this, k = key()](const RegionSet &r) {
+    mForm->addRow(tr("Regions"), regionsEditor(count.regions, [=, this](const RegionSet &r) {
                       auto next = current();
                       next.regions = r;
-                      pushCondition(next, k);
+                      pushCondition(next, 0); // each applied value is one step
                   }));
     auto *min = new QSpinBox;
     min->setRange(0, 11);
