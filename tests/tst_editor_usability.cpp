@@ -26,6 +26,7 @@ private slots:
     void cleanup();
     void typingAfterTabDoesNotSwitchTools();
     void regionsApplyOnEnterOnlyWhenValid();
+    void paletteHighlightsTheActiveTool();
 
 private:
     void openPaper();
@@ -147,6 +148,38 @@ void TestEditorUsability::regionsApplyOnEnterOnlyWhenValid()
     QCOMPARE(std::get<BallCarrierCondition>(planedit::conditionAt(document->planbase(), path))
                  .regions.toString(),
              QStringLiteral("6 7"));
+}
+
+// Defect 1: the palette highlights the tool just picked, not the one before.
+void TestEditorUsability::paletteHighlightsTheActiveTool()
+{
+    openPaper();
+    QListWidget *list = mWindow->palette()->list();
+    auto pick = [&](const QString &tool) {
+        for (int i = 0; i < list->count(); ++i)
+            if (list->item(i)->data(Qt::UserRole).toString() == tool) {
+                const QRect rect = list->visualItemRect(list->item(i));
+                QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, rect.center());
+                return;
+            }
+        QFAIL(qPrintable(tool));
+    };
+    auto highlighted = [&] {
+        const auto selected = list->selectedItems();
+        return selected.size() == 1 ? selected.front()->data(Qt::UserRole).toString() : QString();
+    };
+    pick(QStringLiteral("passTool"));
+    QCOMPARE(mWindow->board()->tool()->objectName(), QStringLiteral("passTool"));
+    QCOMPARE(highlighted(), QStringLiteral("passTool"));
+    pick(QStringLiteral("ballCarrierTool"));
+    QCOMPARE(mWindow->board()->tool()->objectName(), QStringLiteral("ballCarrierTool"));
+    QCOMPARE(highlighted(), QStringLiteral("ballCarrierTool"));
+    // The toolbar or a key picks a tool: the palette follows.
+    EditorDriver d(mWindow.get());
+    d.useTool(QStringLiteral("dribbleTool"));
+    QCOMPARE(highlighted(), QStringLiteral("dribbleTool"));
+    d.useTool(QStringLiteral("selectTool"));
+    QCOMPARE(highlighted(), QString());
 }
 
 QTEST_MAIN(TestEditorUsability)

@@ -80,8 +80,9 @@ Palette::Palette(ToolManager *tools, BoardController *board, QWidget *parent)
         mTools->playerTool()->setRole(mRole->itemData(index).toString());
         mTools->activate(mTools->playerTool());
     });
-    for (QAction *action : tools->actions())
-        connect(action, &QAction::toggled, this, &Palette::syncWithActiveTool);
+    // Not the actions' toggled(): an action is checked before its tool is
+    // the board's, so the palette would show the tool before.
+    connect(tools, &ToolManager::toolActivated, this, &Palette::syncWithActiveTool);
     connect(board, &BoardController::pageChanged, this, &Palette::updateRoles);
     connect(board, &BoardController::contentChanged, this, &Palette::updateRoles);
     updateRoles();

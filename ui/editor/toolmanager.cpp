@@ -114,6 +114,7 @@ void ToolManager::activate(AbstractTool *tool)
     if (QAction *action = actionFor(tool))
         action->setChecked(true);
     mBoard->setTool(tool);
+    emit toolActivated(tool);
 }
 
 } // namespace sc

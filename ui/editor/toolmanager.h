@@ -35,6 +35,10 @@ public:
     /// Short help for a tool: the action's tooltip.
     static QString help(const QString &objectName);
 
+signals:
+    /// After @p tool became the board's tool (from any toolbar, key or palette).
+    void toolActivated(sc::AbstractTool *tool);
+
 private:
     void add(AbstractTool *tool, const QString &shortcut, const QString &iconText);
 
