@@ -27,6 +27,7 @@ private slots:
     void typingAfterTabDoesNotSwitchTools();
     void regionsApplyOnEnterOnlyWhenValid();
     void paletteHighlightsTheActiveTool();
+    void deletingNothingAddsNoUndoStep();
 
 private:
     void openPaper();
@@ -180,6 +181,34 @@ void TestEditorUsability::paletteHighlightsTheActiveTool()
     QCOMPARE(highlighted(), QStringLiteral("dribbleTool"));
     d.useTool(QStringLiteral("selectTool"));
     QCOMPARE(highlighted(), QString());
+}
+
+// Defect 5: Delete on a role that the step does not name (it stands where
+// the earlier steps left it) changes nothing, so History stays as it was.
+void TestEditorUsability::deletingNothingAddsNoUndoStep()
+{
+    openPaper();
+    EditorDriver d(mWindow.get());
+    // Plan A, step 3 names only B; A stands where step 2 left it.
+    mWindow->documentManager()->setCurrentPath(ElementPath::ofStep(0, 2));
+    QCoreApplication::processEvents();
+    const QPoint a = d.rolePoint(QStringLiteral("A"));
+    QVERIFY(a.x() >= 0);
+    d.useTool(QStringLiteral("deleteTool"));
+    QTest::mouseMove(d.canvas(), a);
+    QVERIFY2(mWindow->board()->tool()->statusText().contains(QStringLiteral("earlier")),
+             qPrintable(mWindow->board()->tool()->statusText()));
+    d.click(a);
+    d.click(a);
+    QCOMPARE(d.document()->undoStack()->count(), 0);
+    // B is named in step 3: deleting it is one step.
+    d.click(d.rolePoint(QStringLiteral("B")));
+    QCOMPARE(d.document()->undoStack()->count(), 1);
+    // The inspector's no-op edits do not count either: a value set to itself.
+    mWindow->documentManager()->setCurrentPath(ElementPath::ofVariantCondition(0, 0, 0));
+    QCoreApplication::processEvents();
+    d.typeLine(QStringLiteral("regionsEdit"), QStringLiteral("35 36 45 46"));
+    QCOMPARE(d.document()->undoStack()->count(), 1);
 }
 
 QTEST_MAIN(TestEditorUsability)

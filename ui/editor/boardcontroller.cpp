@@ -5,6 +5,7 @@
 #include "ui/editor/abstracttool.h"
 #include "ui/editor/documentmanager.h"
 #include "ui/editor/planbasedocument.h"
+#include "ui/editor/plancommands.h"
 #include "ui/render/planscene.h"
 
 #include <QUndoStack>
@@ -125,6 +126,11 @@ QString BoardController::ballHolder() const
 
 void BoardController::push(QUndoCommand *command)
 {
+    // An edit that changes nothing has nothing to undo: History stays as it is.
+    if (const auto *edit = dynamic_cast<const EditPlan *>(command); edit && edit->isNoOp()) {
+        delete command;
+        return;
+    }
     if (mDocument)
         mDocument->undoStack()->push(command);
     else

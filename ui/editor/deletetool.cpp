@@ -60,6 +60,11 @@ void DeleteTool::updateStatus()
     const Plan *plan = board()->plan();
     if (!plan)
         return setStatusText(tr("Select a plan to delete from it."));
+    if (!mHoverRole.isEmpty() && !planedit::pageNamesRole(*plan, board()->page(), mHoverRole))
+        return setStatusText(tr("Step %1 does not name role %2: it stands where the earlier "
+                                "steps left it. Delete it in the step that places it.")
+                                 .arg(board()->page().step + 1)
+                                 .arg(mHoverRole));
     if (!mHoverRole.isEmpty())
         return setStatusText(tr("Click to delete role %1 from step %2, with what names it there.")
                                  .arg(mHoverRole)

@@ -258,6 +258,13 @@ void renameRole(Plan &plan, const QString &from, const QString &to)
     }
 }
 
+bool pageNamesRole(const Plan &plan, const BoardPage &page, const QString &role)
+{
+    Plan copy = plan;
+    removeRoleFromPage(copy, page, role);
+    return !(copy == plan);
+}
+
 void removeRoleFromPage(Plan &plan, const BoardPage &page, const QString &role)
 {
     auto names = [&role](const std::vector<QString> &roles) {

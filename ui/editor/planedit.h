@@ -75,6 +75,9 @@ const RegionSet *regionsOf(const Condition &condition);
 /// Every mention of role @p from in the plan renamed to @p to.
 void renameRole(Plan &plan, const QString &from, const QString &to);
 
+/// Whether a condition or action of the page names @p role (a role a page
+/// does not name stands where the earlier steps left it).
+bool pageNamesRole(const Plan &plan, const BoardPage &page, const QString &role);
 /// Removes from a page every condition and action that names @p role.
 void removeRoleFromPage(Plan &plan, const BoardPage &page, const QString &role);
 
