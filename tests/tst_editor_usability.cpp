@@ -28,6 +28,7 @@ private slots:
     void regionsApplyOnEnterOnlyWhenValid();
     void paletteHighlightsTheActiveTool();
     void deletingNothingAddsNoUndoStep();
+    void redoAllShowsThePlanAgain();
 
 private:
     void openPaper();
@@ -209,6 +210,40 @@ void TestEditorUsability::deletingNothingAddsNoUndoStep()
     QCoreApplication::processEvents();
     d.typeLine(QStringLiteral("regionsEdit"), QStringLiteral("35 36 45 46"));
     QCOMPARE(d.document()->undoStack()->count(), 1);
+}
+
+// Defect 6: Undo all back to the opened planbase, Redo all: the plan is on
+// the board again.
+void TestEditorUsability::redoAllShowsThePlanAgain()
+{
+    mWindow->fileController()->newDocument();
+    QCoreApplication::processEvents();
+    EditorDriver d(mWindow.get());
+    d.trigger(QStringLiteral("addPlanAction"));
+    d.useTool(QStringLiteral("ballCarrierTool"));
+    d.clickRegion(35);
+    d.useTool(QStringLiteral("playerTool"));
+    d.clickRegion(38);
+    QUndoStack *stack = d.document()->undoStack();
+    const int steps = stack->count();
+    QVERIFY(steps >= 3);
+    stack->setIndex(0); // History: click "<opened>"
+    QCoreApplication::processEvents();
+    QCOMPARE(d.document()->planCount(), 0);
+    QVERIFY(!mWindow->board()->plan());
+    stack->setIndex(steps); // History: click the last entry
+    QCoreApplication::processEvents();
+    QVERIFY(mWindow->board()->plan());
+    QCOMPARE(mWindow->documentManager()->currentPath().plan, 0);
+    QVERIFY(d.rolePoint(QStringLiteral("A")).x() >= 0);
+    QVERIFY(d.rolePoint(QStringLiteral("B")).x() >= 0);
+    // Undo one by one and redo the same way: the same.
+    while (stack->canUndo())
+        d.trigger(QStringLiteral("undoAction"));
+    while (stack->canRedo())
+        d.trigger(QStringLiteral("redoAction"));
+    QCoreApplication::processEvents();
+    QVERIFY(d.rolePoint(QStringLiteral("B")).x() >= 0);
 }
 
 QTEST_MAIN(TestEditorUsability)

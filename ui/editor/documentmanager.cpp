@@ -42,6 +42,13 @@ PlanbaseDocument *DocumentManager::addDocument(std::unique_ptr<PlanbaseDocument>
     mUndoGroup->addStack(added->undoStack());
     // Undo may remove the plan or step the selection points at.
     connect(added, &PlanbaseDocument::changed, this, [this, added] { keepPathValid(added); });
+    // A plan coming back (redo of its adding, undo of its deletion) while the
+    // planbase itself is selected goes on the board: the edits that follow
+    // in History are made to it.
+    connect(added, &PlanbaseDocument::planAdded, this, [this, added](int index) {
+        if (added == mCurrent && mCurrentPath.plan < 0)
+            setCurrentPath(ElementPath::ofPlan(index));
+    });
     emit documentAdded(added);
     setCurrent(added, added->planCount() > 0 ? ElementPath::ofPlan(0) : ElementPath{});
     return added;
