@@ -5,13 +5,17 @@
 
 #include "ui/editor/filecontroller.h"
 #include "ui/editor/inspector.h"
+#include "ui/editor/elementtext.h"
 #include "ui/editor/palette.h"
+#include "ui/editor/stepstrip.h"
 
 #include <QApplication>
+#include <QInputDialog>
 #include <QLabel>
 #include <QListWidget>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QUndoStack>
 
 using namespace sc;
@@ -29,6 +33,7 @@ private slots:
     void paletteHighlightsTheActiveTool();
     void deletingNothingAddsNoUndoStep();
     void redoAllShowsThePlanAgain();
+    void paintStrokeFromTheOwnCellAdds();
 
 private:
     void openPaper();
@@ -244,6 +249,56 @@ void TestEditorUsability::redoAllShowsThePlanAgain()
         d.trigger(QStringLiteral("redoAction"));
     QCoreApplication::processEvents();
     QVERIFY(d.rolePoint(QStringLiteral("B")).x() >= 0);
+}
+
+// Defect 4: the README's gesture, R and a drag that starts on A's own cell,
+// widens A; right-drag or Alt removes; the mode shows before the press.
+void TestEditorUsability::paintStrokeFromTheOwnCellAdds()
+{
+    mWindow->fileController()->newDocument();
+    QCoreApplication::processEvents();
+    EditorDriver d(mWindow.get());
+    d.trigger(QStringLiteral("addPlanAction"));
+    d.useTool(QStringLiteral("ballCarrierTool"));
+    d.clickRegion(35);
+    d.useTool(QStringLiteral("paintTool"));
+    auto regions = [&] {
+        return std::get<BallCarrierCondition>(d.document()->plan(0).variants[0].conditions[0])
+            .regions.toString();
+    };
+    QUndoStack *stack = d.document()->undoStack();
+    const int before = stack->count();
+    // Before the press: the hover cell and the cursor say "add".
+    QTest::mouseMove(d.canvas(), d.regionPoint(35));
+    QCOMPARE(d.canvas()->scene().hoverCell, 35);
+    QCOMPARE(d.canvas()->scene().hoverCellMark, SceneCellMark::Add);
+    const QCursor addCursor = d.canvas()->cursor();
+    d.paint({35, 36, 46});
+    QCOMPARE(regions(), QStringLiteral("35 36 46"));
+    QCOMPARE(stack->count(), before + 1);
+    // A click on a cell of the set does not take it away either.
+    d.clickRegion(36);
+    QCOMPARE(regions(), QStringLiteral("35 36 46"));
+    QCOMPARE(stack->count(), before + 1);
+
+    // Alt held: the hover and the cursor say "remove" before the press.
+    QTest::mouseMove(d.canvas(), d.regionPoint(46));
+    QTest::keyPress(d.canvas(), Qt::Key_Alt, Qt::AltModifier);
+    QCOMPARE(d.canvas()->scene().hoverCellMark, SceneCellMark::Remove);
+    QVERIFY(d.canvas()->cursor().pixmap().toImage() != addCursor.pixmap().toImage());
+    QTest::keyRelease(d.canvas(), Qt::Key_Alt, {});
+    QCOMPARE(d.canvas()->scene().hoverCellMark, SceneCellMark::Add);
+    d.drag({d.regionPoint(46)}, Qt::AltModifier);
+    QCOMPARE(regions(), QStringLiteral("35 36"));
+    // Right-drag removes too, one undo step per stroke.
+    const int count = stack->count();
+    QTest::mouseMove(d.canvas(), d.regionPoint(36));
+    QTest::mousePress(d.canvas(), Qt::RightButton, {}, d.regionPoint(36));
+    QTest::mouseMove(d.canvas(), d.regionPoint(35));
+    QTest::mouseRelease(d.canvas(), Qt::RightButton, {}, d.regionPoint(35));
+    // The set never becomes empty: 35 stays.
+    QCOMPARE(regions(), QStringLiteral("35"));
+    QCOMPARE(stack->count(), count + 1);
 }
 
 QTEST_MAIN(TestEditorUsability)

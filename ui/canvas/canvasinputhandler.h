@@ -34,6 +34,8 @@ public:
     virtual void mouseDoubleClicked(const CanvasMouseEvent &) {}
     /// Return true if the key was used; otherwise the canvas may use it.
     virtual bool keyPressed(QKeyEvent *) { return false; }
+    /// A key let go (a modifier that changes what a click would do).
+    virtual bool keyReleased(QKeyEvent *) { return false; }
     virtual void hoverLeft() {}
 };
 

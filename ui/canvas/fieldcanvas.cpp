@@ -262,6 +262,13 @@ void FieldCanvas::keyPressEvent(QKeyEvent *event)
     }
 }
 
+void FieldCanvas::keyReleaseEvent(QKeyEvent *event)
+{
+    if (mHandler && mHandler->keyReleased(event))
+        return;
+    QWidget::keyReleaseEvent(event);
+}
+
 void FieldCanvas::leaveEvent(QEvent *event)
 {
     if (mHandler)

@@ -7,7 +7,45 @@
 #include "ui/editor/plancommands.h"
 #include "ui/editor/planedit.h"
 
+#include "ui/canvas/fieldcanvas.h"
+
+#include <QKeyEvent>
+#include <QPainter>
+#include <QPixmap>
+
 namespace sc {
+
+namespace {
+
+bool removeModifiers(Qt::KeyboardModifiers modifiers)
+{
+    return modifiers & (Qt::AltModifier | Qt::ControlModifier);
+}
+
+// A crosshair with a plus or minus badge: the stroke's mode at the pointer.
+QCursor markCursor(bool add)
+{
+    QPixmap pixmap(24, 24);
+    pixmap.fill(Qt::transparent);
+    QPainter p(&pixmap);
+    p.setRenderHint(QPainter::Antialiasing);
+    for (const QColor &color : {QColor(Qt::black), QColor(Qt::white)}) {
+        p.setPen(QPen(color, color == Qt::black ? 3 : 1));
+        p.drawLine(8, 1, 8, 15);
+        p.drawLine(1, 8, 15, 8);
+    }
+    p.setPen(Qt::NoPen);
+    p.setBrush(add ? QColor(0x2e, 0x8b, 0x3e) : QColor(0xc0, 0x39, 0x2b));
+    p.drawEllipse(QRectF(13, 13, 10, 10));
+    p.setPen(QPen(Qt::white, 2));
+    p.drawLine(QPointF(15.5, 18), QPointF(20.5, 18));
+    if (add)
+        p.drawLine(QPointF(18, 15.5), QPointF(18, 20.5));
+    p.end();
+    return QCursor(pixmap, 8, 8);
+}
+
+} // namespace
 
 PaintRegionsTool::PaintRegionsTool(BoardController *board)
     : AbstractTool(tr("Paint regions"), QStringLiteral("paintTool"), board)
@@ -28,10 +66,15 @@ int PaintRegionsTool::target() const
 
 void PaintRegionsTool::mousePressed(const CanvasMouseEvent &event)
 {
-    if (event.button != Qt::LeftButton || !board()->plan() || event.region == 0)
+    const bool right = event.button == Qt::RightButton;
+    if ((event.button != Qt::LeftButton && !right) || mMode != Mode::Idle || !board()->plan() ||
+        event.region == 0)
         return;
+    setRemoveHeld(removeModifiers(event.modifiers));
     int index = target();
     if (index < 0) {
+        if (right)
+            return;
         // Nothing to paint yet: a click on a role or zone picks it.
         const QString role = board()->roleAt(event.field);
         int hit =
@@ -45,13 +88,13 @@ void PaintRegionsTool::mousePressed(const CanvasMouseEvent &event)
     }
     mBefore = *planedit::regionsOf(board()->conditions()[index]);
     mRectangle = event.modifiers & Qt::ShiftModifier;
-    const bool remove =
-        (event.modifiers & Qt::ControlModifier) || (!mRectangle && mBefore.contains(event.region));
-    mMode = remove ? Mode::Remove : Mode::Add;
+    mMode = right || mRemoveHeld ? Mode::Remove : Mode::Add;
+    mButton = event.button;
     mStart = event.region;
     mHover = event.region;
     mMergeKey = EditPlan::newMergeKey();
     paint(event.region);
+    board()->refresh();
 }
 
 RegionSet PaintRegionsTool::strokeResult(int region) const
@@ -86,6 +129,8 @@ void PaintRegionsTool::paint(int region)
 
 void PaintRegionsTool::mouseMoved(const CanvasMouseEvent &event)
 {
+    if (mMode == Mode::Idle)
+        setRemoveHeld(removeModifiers(event.modifiers));
     if (event.region != mHover) {
         mHover = event.region;
         paint(event.region);
@@ -96,11 +141,57 @@ void PaintRegionsTool::mouseMoved(const CanvasMouseEvent &event)
 
 void PaintRegionsTool::mouseReleased(const CanvasMouseEvent &event)
 {
-    if (event.button != Qt::LeftButton)
+    if (mMode == Mode::Idle || event.button != mButton)
         return;
     mMode = Mode::Idle;
+    mButton = Qt::NoButton;
     mRectangle = false;
+    setRemoveHeld(removeModifiers(event.modifiers));
     updateStatus();
+    board()->refresh();
+}
+
+bool PaintRegionsTool::keyPressed(QKeyEvent *event)
+{
+    if (event->key() == Qt::Key_Alt || event->key() == Qt::Key_Control) {
+        setRemoveHeld(true);
+        return true;
+    }
+    return AbstractTool::keyPressed(event);
+}
+
+bool PaintRegionsTool::keyReleased(QKeyEvent *event)
+{
+    if (event->key() != Qt::Key_Alt && event->key() != Qt::Key_Control)
+        return false;
+    // The release still reports the key's own modifier: only the other one counts.
+    const Qt::KeyboardModifier released =
+        event->key() == Qt::Key_Alt ? Qt::AltModifier : Qt::ControlModifier;
+    setRemoveHeld(removeModifiers(event->modifiers() & ~released));
+    return true;
+}
+
+bool PaintRegionsTool::removing() const
+{
+    return mMode == Mode::Idle ? mRemoveHeld : mMode == Mode::Remove;
+}
+
+QCursor PaintRegionsTool::cursor() const
+{
+    static const QCursor add = markCursor(true);
+    static const QCursor remove = markCursor(false);
+    return removing() ? remove : add;
+}
+
+void PaintRegionsTool::setRemoveHeld(bool held)
+{
+    if (held == mRemoveHeld)
+        return;
+    mRemoveHeld = held;
+    if (board()->isActive() && board()->tool() == this)
+        board()->canvas()->setCursor(cursor());
+    updateStatus();
+    board()->refresh();
 }
 
 void PaintRegionsTool::cancel()
@@ -110,12 +201,15 @@ void PaintRegionsTool::cancel()
         board()->push(new SetRegions(board()->document(), board()->page().conditionPath(index),
                                      mBefore, mMergeKey));
     mMode = Mode::Idle;
+    mButton = Qt::NoButton;
     updateStatus();
 }
 
 void PaintRegionsTool::decorate(FieldScene &scene) const
 {
     hoverCell(scene, mHover);
+    if (target() >= 0)
+        scene.hoverCellMark = removing() ? SceneCellMark::Remove : SceneCellMark::Add;
 }
 
 void PaintRegionsTool::updateStatus()
@@ -128,13 +222,12 @@ void PaintRegionsTool::updateStatus()
         return setStatusText(tr("Adding regions to %1; Esc undoes the stroke.").arg(what));
     if (mMode == Mode::Remove)
         return setStatusText(tr("Removing regions from %1; Esc undoes the stroke.").arg(what));
-    const RegionSet regions = *planedit::regionsOf(board()->conditions()[index]);
-    if (mHover && regions.contains(mHover))
-        return setStatusText(tr("Click or drag to remove region %1 from %2 (Shift: rectangle).")
-                                 .arg(mHover)
-                                 .arg(what));
-    setStatusText(
-        tr("Click or drag to add regions to %1 (Shift: rectangle, Ctrl: remove).").arg(what));
+    if (mRemoveHeld)
+        return setStatusText(
+            tr("Click or drag to remove regions from %1 (Shift: rectangle).").arg(what));
+    setStatusText(tr("Click or drag to add regions to %1 (Shift: rectangle; right button, Alt "
+                     "or Ctrl: remove).")
+                      .arg(what));
 }
 
 } // namespace sc

@@ -117,6 +117,14 @@ struct SceneRect
 
 /// A plain description of one frame; the renderer draws nothing else.
 /// Items are drawn in a fixed order: heatmap, shades, corridors and
+/// What a click on the hover cell would do, drawn on it (the paint tool).
+enum class SceneCellMark
+{
+    Plain,
+    Add,
+    Remove
+};
+
 /// circles, arrows, robots, ball, overlays (legend, title).
 struct FieldScene
 {
@@ -136,6 +144,7 @@ struct FieldScene
     QString subtitle;
     std::optional<SceneRect> rubberBand;
     int hoverCell = 0; ///< region under the pointer, 0 = none
+    SceneCellMark hoverCellMark = SceneCellMark::Plain;
 
     double robotRadius = 125; ///< mm as drawn (larger than the real 90, for the labels)
     double ballRadius = 50;   ///< mm as drawn

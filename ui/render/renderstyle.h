@@ -19,6 +19,8 @@ inline const QColor kBall{0xff, 0x9a, 0x1f};
 inline const QColor kSelection{0xff, 0xff, 0xff};
 inline const QColor kOpponentZone{0xe0, 0x5a, 0x4f};
 inline const QColor kTeammateZone{0x6f, 0xa8, 0xdc};
+inline const QColor kAddMark{0x7d, 0xd8, 0x7d};    ///< a click adds this cell
+inline const QColor kRemoveMark{0xff, 0x6b, 0x5e}; ///< a click removes this cell
 
 /// Chalk colours for roles, in the order the roles first appear in a plan.
 QColor roleColor(int index);

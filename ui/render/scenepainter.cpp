@@ -210,8 +210,17 @@ void paintHoverCell(ShapeBatch &batch, const FieldScene &scene, const ViewTransf
     if (scene.hoverCell < 1 || scene.hoverCell > kRegionCount)
         return;
     const QRectF r = regionRect(scene.field, view, scene.hoverCell);
-    batch.rect(r, withAlpha(style::kChalk, 0.08), 0, m.lineWidth * 0.8,
-               withAlpha(style::kChalk, 0.7));
+    if (scene.hoverCellMark == SceneCellMark::Plain)
+        return batch.rect(r, withAlpha(style::kChalk, 0.08), 0, m.lineWidth * 0.8,
+                          withAlpha(style::kChalk, 0.7));
+    // Add or remove: a tinted cell with a plus or minus in its corner.
+    const bool add = scene.hoverCellMark == SceneCellMark::Add;
+    const QColor tint = add ? style::kAddMark : style::kRemoveMark;
+    batch.rect(r, withAlpha(tint, 0.18), 0, m.lineWidth * 1.2, withAlpha(tint, 0.9));
+    const double size = m.numberSize * 1.6;
+    batch.text(r.topLeft() + QPointF(size * 0.6, size * 0.6),
+               add ? QStringLiteral("+") : QStringLiteral("\u2212"), size, tint, FontWeight::Bold,
+               Qt::AlignHCenter | Qt::AlignVCenter);
 }
 
 void paintConstraints(ShapeBatch &batch, const FieldScene &scene, const ViewTransform &view,
