@@ -3,11 +3,12 @@
 // window the way the coach did when the defect showed.
 #include "editordriver.h"
 
+#include "ui/editor/elementtext.h"
 #include "ui/editor/filecontroller.h"
 #include "ui/editor/inspector.h"
-#include "ui/editor/elementtext.h"
 #include "ui/editor/palette.h"
 #include "ui/editor/stepstrip.h"
+#include "ui/render/scenelayout.h"
 
 #include <QApplication>
 #include <QInputDialog>
@@ -34,6 +35,7 @@ private slots:
     void deletingNothingAddsNoUndoStep();
     void redoAllShowsThePlanAgain();
     void paintStrokeFromTheOwnCellAdds();
+    void boardStaysPutWhenTheLegendAppears();
 
 private:
     void openPaper();
@@ -269,6 +271,7 @@ void TestEditorUsability::paintStrokeFromTheOwnCellAdds()
     QUndoStack *stack = d.document()->undoStack();
     const int before = stack->count();
     // Before the press: the hover cell and the cursor say "add".
+    QTest::mouseMove(d.canvas(), d.regionPoint(45));
     QTest::mouseMove(d.canvas(), d.regionPoint(35));
     QCOMPARE(d.canvas()->scene().hoverCell, 35);
     QCOMPARE(d.canvas()->scene().hoverCellMark, SceneCellMark::Add);
@@ -299,6 +302,36 @@ void TestEditorUsability::paintStrokeFromTheOwnCellAdds()
     // The set never becomes empty: 35 stays.
     QCOMPARE(regions(), QStringLiteral("35"));
     QCOMPARE(stack->count(), count + 1);
+}
+
+// Defect 7: the first role adds the legend; the field must not move, or a
+// click aimed before lands in the wrong row.
+void TestEditorUsability::boardStaysPutWhenTheLegendAppears()
+{
+    mWindow->fileController()->newDocument();
+    QCoreApplication::processEvents();
+    EditorDriver d(mWindow.get());
+    d.trigger(QStringLiteral("addPlanAction"));
+    QCoreApplication::processEvents();
+    QVERIFY(d.canvas()->scene().legend.empty());
+    const FieldScene before = d.canvas()->scene();
+    d.useTool(QStringLiteral("ballCarrierTool"));
+    d.clickRegion(35);
+    const FieldScene after = d.canvas()->scene();
+    QCOMPARE(after.legend.size(), size_t(1));
+    // The same canvas fits both boards alike (the docks beside it may move
+    // in the offscreen test; the board must not move by itself).
+    const QSizeF size(d.canvas()->size());
+    const Vec2 center = mWindow->board()->field().regionCenter(25);
+    for (const QSizeF viewport : {size, QSizeF(800, 600), QSizeF(1200, 500)}) {
+        const QPointF was = fitSceneView(before, viewport).fieldToView(center);
+        const QPointF is = fitSceneView(after, viewport).fieldToView(center);
+        QVERIFY2((was - is).manhattanLength() < 0.5, qPrintable(QStringLiteral("%1,%2 -> %3,%4")
+                                                                    .arg(was.x())
+                                                                    .arg(was.y())
+                                                                    .arg(is.x())
+                                                                    .arg(is.y())));
+    }
 }
 
 QTEST_MAIN(TestEditorUsability)

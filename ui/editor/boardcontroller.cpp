@@ -211,6 +211,8 @@ void BoardController::rebuildScene()
         mScene = FieldScene{};
         mScene.field = field();
     }
+    // The first role's legend entry must not move the field under the pointer.
+    mScene.reserveLegendRow = true;
     refresh();
     emit contentChanged();
 }

@@ -140,6 +140,9 @@ struct FieldScene
     std::optional<Vec2> ball;
     std::optional<SceneHeatmap> heatmap;
     std::vector<SceneLegendEntry> legend;
+    /// Keep the legend's first row even while it is empty, so that the field
+    /// does not move when the first entry appears (the editor's board).
+    bool reserveLegendRow = false;
     QString title;
     QString subtitle;
     std::optional<SceneRect> rubberBand;

@@ -73,8 +73,8 @@ void paintHeatBar(ShapeBatch &batch, const SceneHeatmap &heat, const SceneLayout
 void paintLegend(ShapeBatch &batch, const FieldScene &scene, const SceneLayout &l,
                  const QRectF &fieldOnScreen)
 {
-    if (l.legendRect.isEmpty())
-        return;
+    if (l.legendRect.isEmpty() || l.legendItems.empty())
+        return; // an empty reserved row shows nothing
     backdrop(batch, l.legendRect, fieldOnScreen);
     for (const SceneLayout::LegendItem &item : l.legendItems) {
         if (item.entry < 0) {

@@ -98,6 +98,10 @@ SceneLayout SceneLayout::compute(const FieldScene &scene, const QSizeF &viewport
         rowWidths.push_back(bx + barWidth + gap + widthOf(heatLabel(heat.max), l.textSize, dpr));
     }
 
+    if (rows.empty() && scene.reserveLegendRow) {
+        rows.emplace_back();
+        rowWidths.push_back(0);
+    }
     double bottom = h;
     if (!rows.empty()) {
         const double bandHeight = rowHeight * double(rows.size()) + pad;
