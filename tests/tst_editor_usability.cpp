@@ -36,6 +36,7 @@ private slots:
     void redoAllShowsThePlanAgain();
     void paintStrokeFromTheOwnCellAdds();
     void boardStaysPutWhenTheLegendAppears();
+    void inspectorShowsTheSelectedVariantAndStep();
 
 private:
     void openPaper();
@@ -332,6 +333,50 @@ void TestEditorUsability::boardStaysPutWhenTheLegendAppears()
                                                                     .arg(is.x())
                                                                     .arg(is.y())));
     }
+}
+
+// Defect 8: a selected variant or step shows its own contents, not the
+// plan's name and description; the step thumbnails draw the variant.
+void TestEditorUsability::inspectorShowsTheSelectedVariantAndStep()
+{
+    openOffense();
+    EditorDriver d(mWindow.get());
+    std::vector<int> drawnVariants;
+    mWindow->stepStrip()->setThumbnailRenderer(
+        [&drawnVariants](const Planbase &, int, int variant, int, QSize size) {
+            drawnVariants.push_back(variant);
+            QImage image(size, QImage::Format_ARGB32);
+            image.fill(Qt::darkGreen);
+            return image;
+        });
+    const Plan &plan = d.document()->plan(0); // left-wing-cross: two variants
+    QCOMPARE(plan.variants.size(), size_t(2));
+    drawnVariants.clear();
+    mWindow->documentManager()->setCurrentPath(ElementPath::ofVariant(0, 1));
+    QCoreApplication::processEvents();
+    QVERIFY(!d.field<QLineEdit>(QStringLiteral("planName")));
+    QVERIFY(!d.field<QPlainTextEdit>(QStringLiteral("planDescription")));
+    auto *conditions = d.field<QLabel>(QStringLiteral("variantConditions"));
+    QVERIFY(conditions);
+    for (const Condition &c : plan.variants[1].conditions)
+        QVERIFY2(conditions->text().contains(describeCondition(c).toHtmlEscaped()),
+                 qPrintable(describeCondition(c)));
+    QCOMPARE(drawnVariants, std::vector<int>(plan.steps.size(), 1));
+
+    mWindow->documentManager()->setCurrentPath(ElementPath::ofStep(0, 1));
+    QCoreApplication::processEvents();
+    QVERIFY(!d.field<QLineEdit>(QStringLiteral("planName")));
+    auto *stepConditions = d.field<QLabel>(QStringLiteral("stepConditions"));
+    auto *stepActions = d.field<QLabel>(QStringLiteral("stepActions"));
+    QVERIFY(stepConditions && stepActions);
+    for (const Condition &c : plan.steps[1].conditions)
+        QVERIFY(stepConditions->text().contains(describeCondition(c).toHtmlEscaped()));
+    for (const Action &a : plan.steps[1].actions)
+        QVERIFY(stepActions->text().contains(describeAction(a).toHtmlEscaped()));
+    // The plan itself still has its name and description.
+    mWindow->documentManager()->setCurrentPath(ElementPath::ofPlan(0));
+    QCoreApplication::processEvents();
+    QVERIFY(d.field<QLineEdit>(QStringLiteral("planName")));
 }
 
 QTEST_MAIN(TestEditorUsability)

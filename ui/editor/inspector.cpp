@@ -169,6 +169,10 @@ void Inspector::rebuild()
         buildConditionForm();
     else if (mPath.action >= 0)
         buildActionForm();
+    else if (mPath.variant >= 0)
+        buildVariantForm();
+    else if (mPath.step >= 0)
+        buildStepForm();
     else
         buildPlanForm();
     restoreFormFocus(mForm, focus);
@@ -220,16 +224,52 @@ void Inspector::buildPlanForm()
     description->setObjectName(QStringLiteral("planDescription"));
     mForm->addRow(tr("Name"), name);
     mForm->addRow(tr("Description"), description);
-    if (mPath.variant >= 0 || mPath.step >= 0) {
-        const bool variant = mPath.variant >= 0;
-        mHeading->setText(
-            variant ? tr("Variant %1 of \u201c%2\u201d").arg(mPath.variant + 1).arg(plan.name)
-                    : tr("Step %1 of \u201c%2\u201d").arg(mPath.step + 1).arg(plan.name));
-    }
     auto *summary =
         new QLabel(tr("%n variant(s)", nullptr, int(plan.variants.size())) + QStringLiteral(", ") +
                    tr("%n step(s)", nullptr, int(plan.steps.size())));
     mForm->addRow(tr("Contents"), summary);
+}
+
+void Inspector::addListRow(const QString &label, const QString &objectName,
+                           const QStringList &lines)
+{
+    QStringList escaped;
+    for (const QString &line : lines)
+        escaped << line.toHtmlEscaped();
+    auto *list = new QLabel(escaped.isEmpty() ? tr("<i>none</i>") : escaped.join(u"<br>"));
+    list->setObjectName(objectName);
+    list->setTextFormat(Qt::RichText);
+    list->setWordWrap(true);
+    list->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    mForm->addRow(label, list);
+}
+
+void Inspector::buildVariantForm()
+{
+    const Plan &plan = mDocument->plan(mPath.plan);
+    mHeading->setText(tr("Variant %1 of \u201c%2\u201d").arg(mPath.variant + 1).arg(plan.name));
+    QStringList conditions;
+    for (const Condition &c : plan.variants.at(mPath.variant).conditions)
+        conditions << describeCondition(c);
+    addListRow(tr("Conditions"), QStringLiteral("variantConditions"), conditions);
+    mForm->addRow(QString(), new QLabel(tr("Select a condition on the board or in the "
+                                           "elements list to edit it.")));
+}
+
+void Inspector::buildStepForm()
+{
+    const Plan &plan = mDocument->plan(mPath.plan);
+    const Step &step = plan.steps.at(mPath.step);
+    mHeading->setText(tr("Step %1 of \u201c%2\u201d").arg(mPath.step + 1).arg(plan.name));
+    QStringList conditions, actions;
+    for (const Condition &c : step.conditions)
+        conditions << describeCondition(c);
+    for (const Action &a : step.actions)
+        actions << describeAction(a);
+    if (mPath.step == 0)
+        conditions = {tr("those of the variant")};
+    addListRow(tr("Conditions"), QStringLiteral("stepConditions"), conditions);
+    addListRow(tr("Actions"), QStringLiteral("stepActions"), actions);
 }
 
 QWidget *Inspector::roleEditor(const QString &role, std::function<void(const QString &)> apply)

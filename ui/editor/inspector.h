@@ -31,6 +31,10 @@ private:
     void clearForm();
     void buildPlanbaseForm();
     void buildPlanForm();
+    void buildVariantForm();
+    void buildStepForm();
+    /// A read-only list of what a variant or step holds, one line each.
+    void addListRow(const QString &label, const QString &objectName, const QStringList &lines);
     void buildConditionForm();
     void buildActionForm();
     QWidget *roleEditor(const QString &role, std::function<void(const QString &)> apply);

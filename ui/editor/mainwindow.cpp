@@ -62,9 +62,10 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
     mPalettes->addWidget(mPalette);
     mPalettes->addWidget(mSituationPalette);
     mThumbnails = std::make_unique<ThumbnailRenderer>();
-    mSteps->setThumbnailRenderer([this](const Planbase &planbase, int plan, int step, QSize size) {
-        return mThumbnails->render(planbase, plan, step, size);
-    });
+    mSteps->setThumbnailRenderer(
+        [this](const Planbase &planbase, int plan, int variant, int step, QSize size) {
+            return mThumbnails->render(planbase, plan, variant, step, size);
+        });
 
     createFileMenu();
     createEditMenu();

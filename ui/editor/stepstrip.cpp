@@ -95,7 +95,9 @@ void StepStrip::followCurrent()
             connect(mDocument, &PlanbaseDocument::changed, mRebuildTimer,
                     qOverload<>(&QTimer::start));
     }
-    mPlan = mManager->currentPath().plan;
+    const ElementPath path = mManager->currentPath();
+    mPlan = path.plan;
+    mVariant = BoardPage::of(path).variant;
     rebuild();
 }
 
@@ -117,8 +119,8 @@ void StepStrip::rebuild()
             item->setToolTip(actions.isEmpty() ? tr("No actions yet") : actions.join(u'\n'));
             item->setFlags(item->flags() | Qt::ItemIsDragEnabled);
             if (mRenderer)
-                item->setIcon(QIcon(
-                    QPixmap::fromImage(mRenderer(mDocument->planbase(), mPlan, s, kThumbnail))));
+                item->setIcon(QIcon(QPixmap::fromImage(
+                    mRenderer(mDocument->planbase(), mPlan, mVariant, s, kThumbnail))));
         }
         const ElementPath path = mManager->currentPath();
         mList->setCurrentRow(path.step >= 0 ? path.step : (path.variant >= 0 ? 0 : -1));

@@ -23,9 +23,10 @@ class StepStrip : public QWidget
 {
     Q_OBJECT
 public:
-    /// Draws the thumbnail of one step; without one the strip shows text only.
+    /// Draws the thumbnail of one step, the roles placed by @p variant;
+    /// without one the strip shows text only.
     using ThumbnailRenderer =
-        std::function<QImage(const Planbase &, int plan, int step, QSize size)>;
+        std::function<QImage(const Planbase &, int plan, int variant, int step, QSize size)>;
 
     explicit StepStrip(DocumentManager *manager, QWidget *parent = nullptr);
 
@@ -45,6 +46,7 @@ private:
     DocumentManager *mManager;
     QPointer<PlanbaseDocument> mDocument;
     int mPlan = -1;
+    int mVariant = 0; ///< the variant the board shows: the thumbnails draw it too
     QListWidget *mList;
     QToolButton *mAdd;
     QToolButton *mRemove;

@@ -12,14 +12,15 @@ ThumbnailRenderer::ThumbnailRenderer() = default;
 
 ThumbnailRenderer::~ThumbnailRenderer() = default;
 
-QImage ThumbnailRenderer::render(const Planbase &planbase, int plan, int step, QSize size)
+QImage ThumbnailRenderer::render(const Planbase &planbase, int plan, int variant, int step,
+                                 QSize size)
 {
     // Made on first use: a window that never shows a step never pays for a context.
     if (!mRenderer)
         mRenderer = std::make_unique<OffscreenRenderer>();
     if (!mRenderer->isValid())
         return {};
-    FieldScene scene = buildPlanScene(planbase, plan, step + 1);
+    FieldScene scene = buildPlanScene(planbase, plan, step + 1, nullptr, nullptr, variant);
     scene.showRegionNumbers = false;
     scene.title.clear();
     scene.subtitle.clear();

@@ -21,7 +21,7 @@ public:
     ~ThumbnailRenderer();
 
     /// A null image when no offscreen GL context could be made.
-    QImage render(const Planbase &planbase, int plan, int step, QSize size);
+    QImage render(const Planbase &planbase, int plan, int variant, int step, QSize size);
 
 private:
     std::unique_ptr<OffscreenRenderer> mRenderer;
