@@ -37,9 +37,12 @@ private slots:
     void paintStrokeFromTheOwnCellAdds();
     void boardStaysPutWhenTheLegendAppears();
     void inspectorShowsTheSelectedVariantAndStep();
+    void noStaleTextsOnANewPlan();
+    void planbaseNameIsAskedOnNewAndRenamable();
 
 private:
     void openPaper();
+    void openOffense();
     /// Types @p text where a coach's keystrokes go: the focus widget.
     void typeAtFocus(const QString &text);
     std::unique_ptr<QTemporaryDir> mDir;
@@ -69,6 +72,14 @@ void TestEditorUsability::openPaper()
 {
     QCOMPARE(
         mWindow->openFiles({QStringLiteral(SC_SOURCE_DIR "/planbases/paper-fig6.planbase.xml")}),
+        1);
+    QCoreApplication::processEvents();
+}
+
+void TestEditorUsability::openOffense()
+{
+    QCOMPARE(
+        mWindow->openFiles({QStringLiteral(SC_SOURCE_DIR "/planbases/ssl-offense.planbase.xml")}),
         1);
     QCoreApplication::processEvents();
 }
@@ -377,6 +388,64 @@ void TestEditorUsability::inspectorShowsTheSelectedVariantAndStep()
     mWindow->documentManager()->setCurrentPath(ElementPath::ofPlan(0));
     QCoreApplication::processEvents();
     QVERIFY(d.field<QLineEdit>(QStringLiteral("planName")));
+}
+
+// Defect 9: a new plan's board and status bar say nothing about what is not
+// there: no "step 1 of 1:" with nothing after it, no role of another plan.
+void TestEditorUsability::noStaleTextsOnANewPlan()
+{
+    openPaper();
+    EditorDriver d(mWindow.get());
+    d.useTool(QStringLiteral("selectTool"));
+    QTest::mouseMove(d.canvas(), d.rolePoint(QStringLiteral("A")));
+    QVERIFY(mWindow->board()->tool()->statusText().contains(QStringLiteral("role A")));
+    d.trigger(QStringLiteral("addPlanAction"));
+    QCoreApplication::processEvents();
+    QVERIFY(mWindow->board()->plan());
+    QVERIFY(mWindow->board()->plan()->steps[0].actions.empty());
+    const QString status = mWindow->board()->tool()->statusText();
+    QVERIFY2(!status.contains(QStringLiteral("role A")), qPrintable(status));
+    const QString subtitle = d.canvas()->scene().subtitle;
+    QVERIFY2(!subtitle.contains(QStringLiteral(":")), qPrintable(subtitle));
+    QVERIFY2(subtitle.startsWith(QStringLiteral("step 1 of 1")), qPrintable(subtitle));
+}
+
+// Defect 9: New asks for the planbase's name (it goes into files and
+// playbook footers), and the Inspector renames it later.
+void TestEditorUsability::planbaseNameIsAskedOnNewAndRenamable()
+{
+    EditorDriver d(mWindow.get());
+    bool asked = false;
+    QTimer::singleShot(0, this, [&asked] {
+        auto *dialog = qobject_cast<QInputDialog *>(QApplication::activeModalWidget());
+        QVERIFY(dialog);
+        asked = true;
+        dialog->setTextValue(QStringLiteral("Kick-off drills"));
+        dialog->accept();
+    });
+    d.trigger(QStringLiteral("newAction"));
+    QVERIFY(asked);
+    QVERIFY(d.document());
+    QCOMPARE(d.document()->planbase().name, QStringLiteral("Kick-off drills"));
+    QVERIFY(mWindow->windowTitle().contains(QStringLiteral("Kick-off drills")));
+    // Cancel: no new planbase.
+    const int count = mWindow->documentManager()->documentCount();
+    QTimer::singleShot(0, this, [] {
+        if (auto *dialog = qobject_cast<QInputDialog *>(QApplication::activeModalWidget()))
+            dialog->reject();
+    });
+    d.trigger(QStringLiteral("newAction"));
+    QCOMPARE(mWindow->documentManager()->documentCount(), count);
+    // The Inspector of the planbase renames it, as one undo step.
+    d.trigger(QStringLiteral("addPlanAction"));
+    mWindow->documentManager()->setCurrentPath(ElementPath{});
+    QCoreApplication::processEvents();
+    const int steps = d.document()->undoStack()->count();
+    d.typeLine(QStringLiteral("planbaseName"), QStringLiteral("Set pieces"));
+    QCoreApplication::processEvents();
+    QCOMPARE(d.document()->planbase().name, QStringLiteral("Set pieces"));
+    QCOMPARE(d.document()->undoStack()->count(), steps + 1);
+    QVERIFY(mWindow->windowTitle().contains(QStringLiteral("Set pieces")));
 }
 
 QTEST_MAIN(TestEditorUsability)

@@ -41,10 +41,10 @@ QString FileController::fileFilter()
     return tr("Planbases (*.planbase.xml);;XML files (*.xml);;All files (*)");
 }
 
-PlanbaseDocument *FileController::newDocument()
+PlanbaseDocument *FileController::newDocument(const QString &name)
 {
     Planbase planbase;
-    planbase.name = tr("New planbase");
+    planbase.name = name.trimmed().isEmpty() ? tr("New planbase") : name.trimmed();
     return mManager->addDocument(std::make_unique<PlanbaseDocument>(std::move(planbase)));
 }
 

@@ -27,7 +27,8 @@ public:
 
     FileController(DocumentManager *manager, QWidget *dialogParent, QObject *parent = nullptr);
 
-    PlanbaseDocument *newDocument();
+    /// An empty planbase named @p name (default "New planbase").
+    PlanbaseDocument *newDocument(const QString &name = {});
     /// Opens each file (or shows it if already open); failures are reported
     /// through loadFailed. Returns the number opened.
     int open(const QStringList &fileNames);

@@ -27,6 +27,7 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -299,7 +300,13 @@ void MainWindow::createFileMenu()
         return action;
     };
     add(tr("&New planbase"), QKeySequence::New, tr("Start an empty planbase"), [this] {
-        mFiles->newDocument();
+        // The name goes into the file and the playbook's footers: ask for it.
+        bool ok = false;
+        const QString name = QInputDialog::getText(
+            this, tr("New planbase"), tr("Name of the planbase (the Inspector renames it later):"),
+            QLineEdit::Normal, tr("New planbase"), &ok);
+        if (ok)
+            mFiles->newDocument(name);
     })->setObjectName(QStringLiteral("newAction"));
     add(tr("&Open\u2026"), QKeySequence::Open, tr("Open one or more planbases"), [this] {
         mFiles->open(QFileDialog::getOpenFileNames(this, tr("Open planbases"), QString(),

@@ -13,7 +13,19 @@ namespace sc {
 SelectTool::SelectTool(BoardController *board)
     : AbstractTool(tr("Select and move"), QStringLiteral("selectTool"), board)
 {
-    connect(board, &BoardController::pageChanged, this, [this] { mSelection.clear(); });
+    connect(board, &BoardController::pageChanged, this, [this] {
+        mSelection.clear();
+        mHoverRole.clear();
+        updateStatus();
+    });
+    // A role under the pointer that is gone (another plan, an undo) is no
+    // longer what a click would select.
+    connect(board, &BoardController::contentChanged, this, [this] {
+        if (!mHoverRole.isEmpty() && !this->board()->rolePosition(mHoverRole)) {
+            mHoverRole.clear();
+            updateStatus();
+        }
+    });
 }
 
 void SelectTool::activate()

@@ -255,12 +255,13 @@ FieldScene buildPlanScene(const Planbase &planbase, int planIndex, std::optional
     builder.addLegend(shown, state.ballCarrier);
 
     QStringList subtitle;
-    if (step)
-        subtitle << QStringLiteral("step %1 of %2: %3")
-                        .arg(*step)
-                        .arg(steps)
-                        .arg(planwording::actions(plan.steps[std::size_t(*step - 1)].actions));
-    else
+    if (step) {
+        // A step without actions yet says so by its number alone.
+        const QString actions = planwording::actions(plan.steps[std::size_t(*step - 1)].actions);
+        subtitle << (actions.isEmpty()
+                         ? QStringLiteral("step %1 of %2").arg(*step).arg(steps)
+                         : QStringLiteral("step %1 of %2: %3").arg(*step).arg(steps).arg(actions));
+    } else
         subtitle << (steps == 1 ? QStringLiteral("1 step") : QStringLiteral("%1 steps").arg(steps));
     if (plan.variants.size() > 1)
         subtitle
