@@ -94,7 +94,9 @@ void PlanActions::doAddPlan()
     const Plan plan =
         planedit::emptyPlan(planedit::uniquePlanName(document->planbase(), tr("plan")));
     document->undoStack()->push(new AddPlan(document, index, plan));
-    mManager->setCurrent(document, ElementPath::ofVariant(index, 0));
+    // The plan itself: the Inspector asks for its name first; the board
+    // shows its first variant all the same.
+    mManager->setCurrent(document, ElementPath::ofPlan(index));
 }
 
 void PlanActions::doDuplicate()
