@@ -327,10 +327,15 @@ void TestEditorUsability::boardStaysPutWhenTheLegendAppears()
     QCoreApplication::processEvents();
     QVERIFY(d.canvas()->scene().legend.empty());
     const FieldScene before = d.canvas()->scene();
+    const QSize canvasBefore = d.canvas()->size();
+    const QPoint aimed = d.regionPoint(25);
     d.useTool(QStringLiteral("ballCarrierTool"));
     d.clickRegion(35);
     const FieldScene after = d.canvas()->scene();
     QCOMPARE(after.legend.size(), size_t(1));
+    // The Inspector's new form does not widen its dock and squeeze the board.
+    QCOMPARE(d.canvas()->size(), canvasBefore);
+    QCOMPARE(d.regionPoint(25), aimed);
     // The same canvas fits both boards alike (the docks beside it may move
     // in the offscreen test; the board must not move by itself).
     const QSizeF size(d.canvas()->size());

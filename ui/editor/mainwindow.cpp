@@ -96,6 +96,9 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
     QDockWidget *treeDock =
         addPanel(tr("Planbases"), QStringLiteral("planbasesDock"), mTree, Qt::LeftDockWidgetArea);
     addPanel(tr("Palette"), QStringLiteral("paletteDock"), mPalettes, Qt::LeftDockWidgetArea);
+    // The form's rows change with the selection; they must not widen the
+    // dock and so move the board beside it.
+    mInspector->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     QDockWidget *inspectorDock = addPanel(tr("Inspector"), QStringLiteral("inspectorDock"),
                                           mInspector, Qt::RightDockWidgetArea);
     QDockWidget *elementsDock =
