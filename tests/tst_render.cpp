@@ -2,14 +2,15 @@
 // The renderer's parts and its promises: view mapping, layout, the board
 // at step k, scenes built from plans, and frames that are antialiased,
 // deterministic and different where the scene differs.
+#include "engine/plantimeline.h"
 #include "tests/tst_render_fixtures.h"
 #include "ui/render/bundledfont.h"
 #include "ui/render/offscreenrenderer.h"
-#include "engine/plantimeline.h"
 #include "ui/render/planscene.h"
 #include "ui/render/renderjobs.h"
 #include "ui/render/renderstyle.h"
 #include "ui/render/scenelayout.h"
+#include "ui/render/scenepainter.h"
 #include "ui/render/viewtransform.h"
 
 #include <QFile>
@@ -54,6 +55,7 @@ private slots:
     void fitShowsWholeField();
     void bundledFontIsUsed();
     void planSceneWholePlan();
+    void longRoleNamesFitTheDisc();
     void planSceneStep();
     void planSceneWithSituation();
     void renderDrawsTheBoard();
@@ -117,6 +119,28 @@ void TestRender::bundledFontIsUsed()
     // bundled file, whatever fonts the machine has.
     QCOMPARE(qRound(font.textWidth(u"1234567890", 100) * 10), 6362);
     QCOMPARE(BundledFont::familyName(), QStringLiteral("DejaVu Sans"));
+}
+
+// Issue 8, defect 11: a role name longer than two letters stays inside its
+// robot's disc: smaller, or abbreviated (the legend has the full name).
+void TestRender::longRoleNamesFitTheDisc()
+{
+    const BundledFont &font = BundledFont::get(FontWeight::Bold);
+    const double radius = 14, size = 14.7;
+    for (const QString name : {QStringLiteral("A"), QStringLiteral("B2"), QStringLiteral("Striker"),
+                               QStringLiteral("LeftWing"), QStringLiteral("Goalkeeper"),
+                               QStringLiteral("left wing back")}) {
+        const scenepainter::DiscLabel label = scenepainter::fitDiscLabel(name, radius, size);
+        QVERIFY2(font.textWidth(label.text, label.size) <= 2 * radius * 0.9,
+                 qPrintable(name + QStringLiteral(" -> ") + label.text));
+        QVERIFY2(label.size >= 6, qPrintable(name));
+    }
+    // Short names keep their size; long ones are abbreviated by initials.
+    QCOMPARE(scenepainter::fitDiscLabel(QStringLiteral("A"), radius, size).size, size);
+    QCOMPARE(scenepainter::fitDiscLabel(QStringLiteral("LeftWing"), radius, size).text,
+             QStringLiteral("LW"));
+    QCOMPARE(scenepainter::fitDiscLabel(QStringLiteral("Goalkeeper"), radius, size).text,
+             QStringLiteral("Go"));
 }
 
 void TestRender::planSceneWholePlan()

@@ -3,6 +3,7 @@
 
 #include "ui/render/arrowpainter.h"
 #include "ui/render/boardpainter.h"
+#include "ui/render/bundledfont.h"
 #include "ui/render/overlaypainter.h"
 #include "ui/render/renderstyle.h"
 #include "ui/render/shapebatch.h"
@@ -243,6 +244,22 @@ void paintConstraints(ShapeBatch &batch, const FieldScene &scene, const ViewTran
     }
 }
 
+QString abbreviated(const QString &text)
+{
+    // Initials of words or capitals ("LeftWing", "left wing" -> "LW"), else
+    // the first two letters.
+    QString initials;
+    for (int i = 0; i < text.size(); ++i) {
+        const bool wordStart = i == 0 || text[i - 1].isSpace() || text[i - 1] == u'-' ||
+                               text[i - 1] == u'_' || (text[i].isUpper() && text[i - 1].isLower());
+        if (wordStart && text[i].isLetterOrNumber())
+            initials += text[i].toUpper();
+    }
+    if (initials.size() >= 2)
+        return initials.left(3);
+    return text.left(2);
+}
+
 void paintRobot(ShapeBatch &batch, const SceneRobot &robot, const ViewTransform &view, double r,
                 double lineWidth)
 {
@@ -277,8 +294,9 @@ void paintRobot(ShapeBatch &batch, const SceneRobot &robot, const ViewTransform 
     batch.disc(c, r, fill, std::max(1.0, lineWidth * 0.6), rim);
     const QColor ink = own ? style::kSlate : style::kChalk;
     if (!mainText.isEmpty()) {
-        const double size = mainText.size() > 2 ? textSize * 0.7 : textSize;
-        batch.text(c, mainText, size, ink, FontWeight::Bold, Qt::AlignHCenter | Qt::AlignVCenter);
+        const scenepainter::DiscLabel label = scenepainter::fitDiscLabel(mainText, r, textSize);
+        batch.text(c, label.text, label.size, ink, FontWeight::Bold,
+                   Qt::AlignHCenter | Qt::AlignVCenter);
     }
     // A robot playing a role keeps its id in a small badge.
     if (!robot.role.isEmpty() && robot.id >= 0) {
@@ -311,6 +329,21 @@ void paintRubberBand(ShapeBatch &batch, const SceneRect &band, const ViewTransfo
 void paintUnderlay(ShapeBatch &batch, const FieldScene &scene, const ViewTransform &view)
 {
     paintHeatmap(batch, scene, view);
+}
+
+DiscLabel fitDiscLabel(const QString &text, double radius, double textSize)
+{
+    const BundledFont &font = BundledFont::get(FontWeight::Bold);
+    const double room = radius * 1.7; // inside the rim
+    const double smallest = std::max(6.0, textSize * 0.55);
+    const auto fitted = [&](const QString &t) {
+        const double width = font.textWidth(t, textSize);
+        return width <= room ? textSize : textSize * room / width;
+    };
+    if (const double size = fitted(text); size >= smallest)
+        return {text, size};
+    const QString shortText = abbreviated(text);
+    return {shortText, std::max(std::min(fitted(shortText), textSize), 1.0)};
 }
 
 double robotRadius(const FieldScene &scene, const ViewTransform &view)

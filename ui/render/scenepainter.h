@@ -23,5 +23,15 @@ void paintScene(ShapeBatch &batch, const FieldScene &scene, const ViewTransform 
 /// small that an id no longer fits.
 double robotRadius(const FieldScene &scene, const ViewTransform &view);
 
+/// What a robot disc of radius @p radius writes for @p text (a role): the
+/// whole name if it fits at a readable size, else an abbreviation ("Striker"
+/// -> "St", "LeftWing" -> "LW"); the legend keeps the full name.
+struct DiscLabel
+{
+    QString text;
+    double size = 0; ///< pixel size
+};
+DiscLabel fitDiscLabel(const QString &text, double radius, double textSize);
+
 } // namespace scenepainter
 } // namespace sc
