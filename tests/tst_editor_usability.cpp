@@ -17,6 +17,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QToolTip>
 #include <QUndoStack>
 
 using namespace sc;
@@ -39,6 +40,7 @@ private slots:
     void inspectorShowsTheSelectedVariantAndStep();
     void noStaleTextsOnANewPlan();
     void planbaseNameIsAskedOnNewAndRenamable();
+    void refusedActionSaysWhyAtThePointer();
 
 private:
     void openPaper();
@@ -451,6 +453,30 @@ void TestEditorUsability::planbaseNameIsAskedOnNewAndRenamable()
     QCOMPARE(d.document()->planbase().name, QStringLiteral("Set pieces"));
     QCOMPARE(d.document()->undoStack()->count(), steps + 1);
     QVERIFY(mWindow->windowTitle().contains(QStringLiteral("Set pieces")));
+}
+
+// Defect 12: a pass from a role that does not hold the ball is refused with
+// a not-allowed cursor and the reason at the pointer.
+void TestEditorUsability::refusedActionSaysWhyAtThePointer()
+{
+    openPaper();
+    EditorDriver d(mWindow.get());
+    d.useTool(QStringLiteral("passTool"));
+    const QPoint a = d.rolePoint(QStringLiteral("A")), b = d.rolePoint(QStringLiteral("B"));
+    QTest::mouseMove(d.canvas(), a);
+    QCOMPARE(d.canvas()->cursor().shape(), Qt::PointingHandCursor);
+    QTest::mouseMove(d.canvas(), b);
+    QCOMPARE(d.canvas()->cursor().shape(), Qt::ForbiddenCursor);
+    QTRY_VERIFY(QToolTip::isVisible());
+    QVERIFY2(QToolTip::text().contains(QStringLiteral("B does not hold the ball")),
+             qPrintable(QToolTip::text()));
+    QVERIFY(mWindow->board()->tool()->statusText().contains(QStringLiteral("only A")));
+    d.drag({b, a});
+    QCOMPARE(d.document()->undoStack()->count(), 0);
+    // Back on the ball carrier: allowed again, the reason goes.
+    QTest::mouseMove(d.canvas(), a);
+    QCOMPARE(d.canvas()->cursor().shape(), Qt::PointingHandCursor);
+    QVERIFY(!QToolTip::isVisible());
 }
 
 QTEST_MAIN(TestEditorUsability)

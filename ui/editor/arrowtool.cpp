@@ -6,6 +6,10 @@
 #include "ui/editor/plancommands.h"
 #include "ui/editor/planedit.h"
 
+#include "ui/canvas/fieldcanvas.h"
+
+#include <QToolTip>
+
 namespace sc {
 
 namespace {
@@ -57,12 +61,49 @@ bool ArrowTool::canStartAt(const QString &role) const
     return false;
 }
 
+QCursor ArrowTool::cursor() const
+{
+    return mRefusal.isEmpty() ? Qt::PointingHandCursor : Qt::ForbiddenCursor;
+}
+
+void ArrowTool::updateRefusal(const CanvasMouseEvent &event)
+{
+    QString reason;
+    const QString role = board()->roleAt(event.field);
+    const bool byCarrier = mKind == Kind::Pass || mKind == Kind::Dribble || mKind == Kind::Goalshot;
+    if (mSource.isEmpty() && byCarrier && !role.isEmpty() && !canStartAt(role)) {
+        const QString holder = board()->ballHolder();
+        reason = holder.isEmpty()
+                     ? tr("%1 does not hold the ball: place a ball carrier first.").arg(role)
+                 : mKind == Kind::Pass ? tr("%1 does not hold the ball: only %2 can pass "
+                                            "here.")
+                                             .arg(role, holder)
+                 : mKind == Kind::Dribble ? tr("%1 does not hold the ball: only %2 can "
+                                               "dribble here.")
+                                                .arg(role, holder)
+                                          : tr("%1 does not hold the ball: only %2 can "
+                                               "shoot here.")
+                                                .arg(role, holder);
+    }
+    if (reason == mRefusal)
+        return;
+    mRefusal = reason;
+    FieldCanvas *canvas = board()->canvas();
+    if (board()->isActive() && board()->tool() == this)
+        canvas->setCursor(cursor());
+    if (reason.isEmpty())
+        QToolTip::hideText();
+    else
+        QToolTip::showText(canvas->mapToGlobal(event.widgetPos.toPoint()), reason, canvas);
+}
+
 void ArrowTool::mousePressed(const CanvasMouseEvent &event)
 {
     if (event.button != Qt::LeftButton)
         return;
     const QString role = board()->roleAt(event.field);
     mSource = canStartAt(role) ? role : QString();
+    updateRefusal(event);
     mPointer = event.field;
     updateStatus();
     board()->refresh();
@@ -73,6 +114,7 @@ void ArrowTool::mouseMoved(const CanvasMouseEvent &event)
     mPointer = event.field;
     mHoverRole = board()->roleAt(event.field);
     mHoverRegion = event.region;
+    updateRefusal(event);
     updateStatus();
     board()->refresh();
 }
@@ -162,6 +204,7 @@ bool ArrowTool::commit(const QString &source, const CanvasMouseEvent &event)
 void ArrowTool::cancel()
 {
     mSource.clear();
+    mRefusal.clear();
     updateStatus();
 }
 
@@ -197,6 +240,8 @@ void ArrowTool::updateStatus()
 {
     if (!board()->plan())
         return setStatusText(tr("Select a plan to draw on it."));
+    if (!mRefusal.isEmpty())
+        return setStatusText(mRefusal);
     const QString holder = board()->ballHolder();
     if (!mSource.isEmpty()) {
         switch (mKind) {

@@ -36,7 +36,9 @@ public:
     void activate() override { updateStatus(); }
     void cancel() override;
     void decorate(FieldScene &scene) const override;
-    QCursor cursor() const override { return Qt::PointingHandCursor; }
+    QCursor cursor() const override;
+    /// Why a press at the pointer would be refused; empty if it would not.
+    QString refusal() const { return mRefusal; }
 
 private:
     bool canStartAt(const QString &role) const;
@@ -45,8 +47,12 @@ private:
     /// Adds the element from @p source to where @p event points; false if not valid there.
     bool commit(const QString &source, const CanvasMouseEvent &event);
     void updateStatus();
+    /// Not-allowed cursor and the reason at the pointer when the hovered
+    /// role cannot start this action.
+    void updateRefusal(const CanvasMouseEvent &event);
 
     Kind mKind;
+    QString mRefusal;
     QString mSource;
     QString mHoverRole;
     int mHoverRegion = 0;
