@@ -7,6 +7,7 @@
 #include "ui/editor/filecontroller.h"
 #include "ui/editor/inspector.h"
 #include "ui/editor/palette.h"
+#include "ui/editor/problemspanel.h"
 #include "ui/editor/stepstrip.h"
 #include "ui/render/scenelayout.h"
 
@@ -18,6 +19,7 @@
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QToolTip>
+#include <QTreeWidgetItemIterator>
 #include <QUndoStack>
 
 using namespace sc;
@@ -41,6 +43,7 @@ private slots:
     void noStaleTextsOnANewPlan();
     void planbaseNameIsAskedOnNewAndRenamable();
     void refusedActionSaysWhyAtThePointer();
+    void longProblemsWrap();
 
 private:
     void openPaper();
@@ -477,6 +480,33 @@ void TestEditorUsability::refusedActionSaysWhyAtThePointer()
     QTest::mouseMove(d.canvas(), a);
     QCOMPARE(d.canvas()->cursor().shape(), Qt::PointingHandCursor);
     QVERIFY(!QToolTip::isVisible());
+}
+
+// Defect 10: a long problem is wrapped onto more lines (rows of their own
+// height), not cut with an ellipsis, and its tooltip has the whole text.
+void TestEditorUsability::longProblemsWrap()
+{
+    ProblemsPanel *problems = mWindow->problemsPanel();
+    Diagnostic diagnostic;
+    diagnostic.file = QStringLiteral("team.planbase.xml");
+    diagnostic.line = 12;
+    diagnostic.column = 3;
+    diagnostic.message = QStringLiteral("element <ballcarrier> of plan 'left-wing-cross' names "
+                                        "region 99, but a field has only the regions 1 to 80");
+    problems->addLoadDiagnostics(QStringLiteral("/tmp/team.planbase.xml"), {diagnostic});
+    problems->parentWidget()->resize(240, 400);
+    problems->resize(220, 300);
+    QCoreApplication::processEvents();
+    QTreeWidgetItem *item = nullptr;
+    for (QTreeWidgetItemIterator it(problems); *it; ++it)
+        if ((*it)->text(0) == diagnostic.toString())
+            item = *it;
+    QVERIFY(item);
+    QCOMPARE(item->toolTip(0), diagnostic.toString());
+    const int lineHeight = problems->fontMetrics().height();
+    QTRY_VERIFY2(problems->visualItemRect(item).height() >= 2 * lineHeight,
+                 qPrintable(QString::number(problems->visualItemRect(item).height())));
+    QCOMPARE(problems->textElideMode(), Qt::ElideNone);
 }
 
 QTEST_MAIN(TestEditorUsability)

@@ -7,6 +7,7 @@
 
 #include <QFileInfo>
 #include <QHeaderView>
+#include <QStyledItemDelegate>
 #include <QTimer>
 
 #include "engine/planbasevalidator.h"
@@ -19,6 +20,29 @@ enum Role
 {
     DocumentRole = Qt::UserRole + 1,
     PathRole
+};
+
+// A tree row's height for its text wrapped at the column's width: the
+// default delegate measures the text unwrapped, so long rows stayed one line.
+class WrappingDelegate : public QStyledItemDelegate
+{
+public:
+    explicit WrappingDelegate(QTreeView *view) : QStyledItemDelegate(view), mView(view) {}
+
+    QSize sizeHint(const QStyleOptionViewItem &option, const QModelIndex &index) const override
+    {
+        int depth = mView->rootIsDecorated() ? 1 : 0;
+        for (QModelIndex p = index.parent(); p.isValid(); p = p.parent())
+            ++depth;
+        QStyleOptionViewItem wrapped = option;
+        const int width = mView->columnWidth(index.column()) - depth * mView->indentation();
+        wrapped.rect = QRect(0, 0, std::max(60, width), 1); // valid: the style wraps
+        wrapped.features |= QStyleOptionViewItem::WrapText;
+        return QStyledItemDelegate::sizeHint(wrapped, index);
+    }
+
+private:
+    QTreeView *mView;
 };
 
 } // namespace
@@ -35,6 +59,7 @@ ProblemsPanel::ProblemsPanel(DocumentManager *manager, QWidget *parent)
     header()->setStretchLastSection(true);
     header()->setSectionResizeMode(QHeaderView::Stretch);
     setTextElideMode(Qt::ElideNone);
+    setItemDelegate(new WrappingDelegate(this));
     for (int i = 0; i < manager->documentCount(); ++i)
         watch(manager->document(i));
     connect(manager, &DocumentManager::documentAdded, this, &ProblemsPanel::watch);
