@@ -17,6 +17,7 @@ add_library(sc_editor STATIC
     editormode.h
     elementtext.cpp elementtext.h
     filecontroller.cpp filecontroller.h
+    formfocus.cpp formfocus.h
     inspector.cpp inspector.h
     mainwindow.cpp mainwindow.h
     painttool.cpp painttool.h

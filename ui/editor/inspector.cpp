@@ -4,11 +4,11 @@
 #include "ui/editor/documentcommands.h"
 #include "ui/editor/documentmanager.h"
 #include "ui/editor/elementtext.h"
+#include "ui/editor/formfocus.h"
 #include "ui/editor/planbasedocument.h"
 #include "ui/editor/plancommands.h"
 #include "ui/editor/planedit.h"
 
-#include <QApplication>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -16,7 +16,6 @@
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QSpinBox>
-#include <QTextCursor>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
@@ -41,60 +40,6 @@ QPlainTextEdit *descriptionEditor(const QString &text, std::function<void(const 
         QObject::connect(edit, &QPlainTextEdit::textChanged, edit,
                          [edit, apply] { apply(edit->toPlainText()); });
     return edit;
-}
-
-// Where the keyboard was in the form before a rebuild: the field's row and
-// the text cursor, so that typing goes on in the new widgets (a rebuild
-// deletes the focused widget, and keys would reach the tool shortcuts).
-struct FormFocus
-{
-    int row = -1;
-    int cursor = -1;
-};
-
-QWidget *fieldAt(QFormLayout *form, int row)
-{
-    QLayoutItem *item = form->itemAt(row, QFormLayout::FieldRole);
-    return item ? item->widget() : nullptr;
-}
-
-FormFocus formFocus(QFormLayout *form)
-{
-    QWidget *focus = QApplication::focusWidget();
-    for (int row = 0; focus && row < form->rowCount(); ++row) {
-        QWidget *field = fieldAt(form, row);
-        if (!field || (field != focus && !field->isAncestorOf(focus)))
-            continue;
-        if (auto *line = qobject_cast<QLineEdit *>(focus))
-            return {row, line->cursorPosition()};
-        if (auto *text = qobject_cast<QPlainTextEdit *>(focus))
-            return {row, text->textCursor().position()};
-        return {row, -1};
-    }
-    return {};
-}
-
-void restoreFormFocus(QFormLayout *form, const FormFocus &focus)
-{
-    QWidget *field = focus.row >= 0 ? fieldAt(form, focus.row) : nullptr;
-    if (!field)
-        return;
-    // The layout shows new fields later; a hidden widget takes no focus.
-    field->show();
-    if (field->focusPolicy() == Qt::NoFocus)
-        for (auto *child : field->findChildren<QWidget *>())
-            if (child->focusPolicy() != Qt::NoFocus) {
-                field = child;
-                break;
-            }
-    field->setFocus(Qt::OtherFocusReason);
-    if (auto *line = qobject_cast<QLineEdit *>(field); line && focus.cursor >= 0)
-        line->setCursorPosition(focus.cursor);
-    if (auto *text = qobject_cast<QPlainTextEdit *>(field); text && focus.cursor >= 0) {
-        QTextCursor cursor = text->textCursor();
-        cursor.setPosition(std::min(focus.cursor, int(text->toPlainText().size())));
-        text->setTextCursor(cursor);
-    }
 }
 
 } // namespace
