@@ -23,6 +23,7 @@ add_library(sc_editor STATIC
     elementtext.cpp elementtext.h
     executionpanel.cpp executionpanel.h
     filecontroller.cpp filecontroller.h
+    formfocus.cpp formfocus.h
     inspector.cpp inspector.h
     learningchart.cpp learningchart.h
     learningpanel.cpp learningpanel.h

@@ -5,6 +5,7 @@
 #include "ui/editor/documentcommands.h"
 #include "ui/editor/documentmanager.h"
 #include "ui/editor/elementtext.h"
+#include "ui/editor/formfocus.h"
 #include "ui/editor/planbasedocument.h"
 #include "ui/editor/plancommands.h"
 #include "ui/editor/planedit.h"
@@ -125,9 +126,14 @@ void Inspector::clearForm()
 
 void Inspector::rebuild()
 {
+    // Only a rebuild of the same element keeps the keyboard in its field.
+    const bool samePath = mBuiltPath == mPath && mBuiltDocument == mDocument;
+    const FormFocus focus = samePath ? formFocus(mForm) : FormFocus{};
     clearForm();
     mHeading->clear();
     updateEstimate();
+    mBuiltPath = mPath;
+    mBuiltDocument = mDocument;
     if (!mDocument)
         return;
     if (mPath.plan < 0 || mPath.plan >= mDocument->planCount())
@@ -136,8 +142,13 @@ void Inspector::rebuild()
         buildConditionForm();
     else if (mPath.action >= 0)
         buildActionForm();
+    else if (mPath.variant >= 0)
+        buildVariantForm();
+    else if (mPath.step >= 0)
+        buildStepForm();
     else
         buildPlanForm();
+    restoreFormFocus(mForm, focus);
 }
 
 void Inspector::buildPlanbaseForm()
@@ -186,16 +197,52 @@ void Inspector::buildPlanForm()
     description->setObjectName(QStringLiteral("planDescription"));
     mForm->addRow(tr("Name"), name);
     mForm->addRow(tr("Description"), description);
-    if (mPath.variant >= 0 || mPath.step >= 0) {
-        const bool variant = mPath.variant >= 0;
-        mHeading->setText(
-            variant ? tr("Variant %1 of \u201c%2\u201d").arg(mPath.variant + 1).arg(plan.name)
-                    : tr("Step %1 of \u201c%2\u201d").arg(mPath.step + 1).arg(plan.name));
-    }
     auto *summary =
         new QLabel(tr("%n variant(s)", nullptr, int(plan.variants.size())) + QStringLiteral(", ") +
                    tr("%n step(s)", nullptr, int(plan.steps.size())));
     mForm->addRow(tr("Contents"), summary);
+}
+
+void Inspector::addListRow(const QString &label, const QString &objectName,
+                           const QStringList &lines)
+{
+    QStringList escaped;
+    for (const QString &line : lines)
+        escaped << line.toHtmlEscaped();
+    auto *list = new QLabel(escaped.isEmpty() ? tr("<i>none</i>") : escaped.join(u"<br>"));
+    list->setObjectName(objectName);
+    list->setTextFormat(Qt::RichText);
+    list->setWordWrap(true);
+    list->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    mForm->addRow(label, list);
+}
+
+void Inspector::buildVariantForm()
+{
+    const Plan &plan = mDocument->plan(mPath.plan);
+    mHeading->setText(tr("Variant %1 of \u201c%2\u201d").arg(mPath.variant + 1).arg(plan.name));
+    QStringList conditions;
+    for (const Condition &c : plan.variants.at(mPath.variant).conditions)
+        conditions << describeCondition(c);
+    addListRow(tr("Conditions"), QStringLiteral("variantConditions"), conditions);
+    mForm->addRow(QString(), new QLabel(tr("Select a condition on the board or in the "
+                                           "elements list to edit it.")));
+}
+
+void Inspector::buildStepForm()
+{
+    const Plan &plan = mDocument->plan(mPath.plan);
+    const Step &step = plan.steps.at(mPath.step);
+    mHeading->setText(tr("Step %1 of \u201c%2\u201d").arg(mPath.step + 1).arg(plan.name));
+    QStringList conditions, actions;
+    for (const Condition &c : step.conditions)
+        conditions << describeCondition(c);
+    for (const Action &a : step.actions)
+        actions << describeAction(a);
+    if (mPath.step == 0)
+        conditions = {tr("those of the variant")};
+    addListRow(tr("Conditions"), QStringLiteral("stepConditions"), conditions);
+    addListRow(tr("Actions"), QStringLiteral("stepActions"), actions);
 }
 
 QWidget *Inspector::roleEditor(const QString &role, std::function<void(const QString &)> apply)
@@ -225,19 +272,38 @@ QWidget *Inspector::roleEditor(const QString &role, std::function<void(const QSt
 QWidget *Inspector::regionsEditor(const RegionSet &regions,
                                   std::function<void(const RegionSet &)> apply)
 {
+    auto *box = new QWidget;
+    auto *layout = new QVBoxLayout(box);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(2);
     auto *edit = new QLineEdit(regions.toString());
     edit->setObjectName(QStringLiteral("regionsEdit"));
-    edit->setToolTip(
-        tr("Region numbers 1\u201380, e.g. \u201c23 24 33\u201d or \u201c58-60\u201d"));
-    connect(edit, &QLineEdit::textEdited, this, [edit, apply](const QString &text) {
-        QString error;
-        const auto parsed = RegionSet::parse(text, &error);
-        edit->setStyleSheet(parsed ? QString() : QStringLiteral("color: #c0392b"));
-        edit->setToolTip(parsed ? QString() : error);
+    edit->setToolTip(tr("Region numbers 1\u201380, e.g. \u201c23 24 33\u201d or "
+                        "\u201c58-60\u201d; Enter applies"));
+    auto *error = new QLabel;
+    error->setObjectName(QStringLiteral("regionsError"));
+    error->setWordWrap(true);
+    error->setStyleSheet(QStringLiteral("color: #c0392b"));
+    error->hide();
+    layout->addWidget(edit);
+    layout->addWidget(error);
+    auto showError = [edit, error](const QString &text) {
+        edit->setStyleSheet(text.isEmpty() ? QString() : QStringLiteral("color: #c0392b"));
+        error->setText(text);
+        error->setVisible(!text.isEmpty());
+    };
+    // Half-typed values never reach the plan: Enter or leaving the field
+    // applies, and only a valid, non-empty set.
+    connect(edit, &QLineEdit::editingFinished, this, [edit, apply, showError] {
+        QString message;
+        const auto parsed = RegionSet::parse(edit->text(), &message);
+        if (parsed && parsed->isEmpty())
+            message = tr("At least one region");
+        showError(parsed && !parsed->isEmpty() ? QString() : message);
         if (parsed && !parsed->isEmpty())
             apply(*parsed);
     });
-    return edit;
+    return box;
 }
 
 QWidget *Inspector::regionEditor(int region, std::function<void(int)> apply)
@@ -292,11 +358,10 @@ void Inspector::buildConditionForm()
                       next.role = role;
                       pushCondition(next, k);
                   }));
-    mForm->addRow(tr("Regions"),
-                  regionsEditor(assign.regions, [=, this, k = key()](const RegionSet &r) {
+    mForm->addRow(tr("Regions"), regionsEditor(assign.regions, [=, this](const RegionSet &r) {
                       T next = std::get<T>(planedit::conditionAt(mDocument->planbase(), mPath));
                       next.regions = r;
-                      pushCondition(next, k);
+                      pushCondition(next, 0); // each applied value is one step
                   }));
 }
 ,
@@ -358,11 +423,10 @@ void Inspector::buildConditionForm()
     auto current = [this] {
         return std::get<T>(planedit::conditionAt(mDocument->planbase(), mPath));
     };
-    mForm->addRow(tr("Regions"),
-                  regionsEditor(count.regions, [=, this, k = key()](const RegionSet &r) {
+    mForm->addRow(tr("Regions"), regionsEditor(count.regions, [=, this](const RegionSet &r) {
                       auto next = current();
                       next.regions = r;
-                      pushCondition(next, k);
+                      pushCondition(next, 0); // each applied value is one step
                   }));
     auto *min = new QSpinBox;
     min->setRange(0, 11);

@@ -38,6 +38,10 @@ private:
     void clearForm();
     void buildPlanbaseForm();
     void buildPlanForm();
+    void buildVariantForm();
+    void buildStepForm();
+    /// A read-only list of what a variant or step holds, one line each.
+    void addListRow(const QString &label, const QString &objectName, const QStringList &lines);
     void buildConditionForm();
     void buildActionForm();
     void updateEstimate();
@@ -50,6 +54,8 @@ private:
     DocumentManager *mManager;
     QPointer<PlanbaseDocument> mDocument;
     ElementPath mPath;
+    ElementPath mBuiltPath; ///< what the form shows, to keep the focus across rebuilds
+    QPointer<PlanbaseDocument> mBuiltDocument;
     QLabel *mHeading;
     QFormLayout *mForm;
     bool mApplying = false; ///< our own edit is going through: keep the widgets

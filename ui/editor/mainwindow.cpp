@@ -29,6 +29,7 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -64,9 +65,10 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
     mPalettes->addWidget(mPalette);
     mPalettes->addWidget(mSituationPalette);
     mThumbnails = std::make_unique<ThumbnailRenderer>();
-    mSteps->setThumbnailRenderer([this](const Planbase &planbase, int plan, int step, QSize size) {
-        return mThumbnails->render(planbase, plan, step, size);
-    });
+    mSteps->setThumbnailRenderer(
+        [this](const Planbase &planbase, int plan, int variant, int step, QSize size) {
+            return mThumbnails->render(planbase, plan, variant, step, size);
+        });
 
     createFileMenu();
     createEditMenu();
@@ -96,6 +98,9 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
     QDockWidget *treeDock =
         addPanel(tr("Planbases"), QStringLiteral("planbasesDock"), mTree, Qt::LeftDockWidgetArea);
     addPanel(tr("Palette"), QStringLiteral("paletteDock"), mPalettes, Qt::LeftDockWidgetArea);
+    // The form's rows change with the selection; they must not widen the
+    // dock and so move the board beside it.
+    mInspector->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     QDockWidget *inspectorDock = addPanel(tr("Inspector"), QStringLiteral("inspectorDock"),
                                           mInspector, Qt::RightDockWidgetArea);
     mInspectorDock = inspectorDock;
@@ -314,7 +319,13 @@ void MainWindow::createFileMenu()
         return action;
     };
     add(tr("&New planbase"), QKeySequence::New, tr("Start an empty planbase"), [this] {
-        mFiles->newDocument();
+        // The name goes into the file and the playbook's footers: ask for it.
+        bool ok = false;
+        const QString name = QInputDialog::getText(
+            this, tr("New planbase"), tr("Name of the planbase (the Inspector renames it later):"),
+            QLineEdit::Normal, tr("New planbase"), &ok);
+        if (ok)
+            mFiles->newDocument(name);
     })->setObjectName(QStringLiteral("newAction"));
     add(tr("&Open\u2026"), QKeySequence::Open, tr("Open one or more planbases"), [this] {
         mFiles->open(QFileDialog::getOpenFileNames(this, tr("Open planbases"), QString(),

@@ -3,6 +3,7 @@
 
 #include "ui/render/arrowpainter.h"
 #include "ui/render/boardpainter.h"
+#include "ui/render/bundledfont.h"
 #include "ui/render/overlaypainter.h"
 #include "ui/render/renderstyle.h"
 #include "ui/render/shapebatch.h"
@@ -210,8 +211,17 @@ void paintHoverCell(ShapeBatch &batch, const FieldScene &scene, const ViewTransf
     if (scene.hoverCell < 1 || scene.hoverCell > kRegionCount)
         return;
     const QRectF r = regionRect(scene.field, view, scene.hoverCell);
-    batch.rect(r, withAlpha(style::kChalk, 0.08), 0, m.lineWidth * 0.8,
-               withAlpha(style::kChalk, 0.7));
+    if (scene.hoverCellMark == SceneCellMark::Plain)
+        return batch.rect(r, withAlpha(style::kChalk, 0.08), 0, m.lineWidth * 0.8,
+                          withAlpha(style::kChalk, 0.7));
+    // Add or remove: a tinted cell with a plus or minus in its corner.
+    const bool add = scene.hoverCellMark == SceneCellMark::Add;
+    const QColor tint = add ? style::kAddMark : style::kRemoveMark;
+    batch.rect(r, withAlpha(tint, 0.18), 0, m.lineWidth * 1.2, withAlpha(tint, 0.9));
+    const double size = m.numberSize * 1.6;
+    batch.text(r.topLeft() + QPointF(size * 0.6, size * 0.6),
+               add ? QStringLiteral("+") : QStringLiteral("\u2212"), size, tint, FontWeight::Bold,
+               Qt::AlignHCenter | Qt::AlignVCenter);
 }
 
 void paintConstraints(ShapeBatch &batch, const FieldScene &scene, const ViewTransform &view,
@@ -232,6 +242,22 @@ void paintConstraints(ShapeBatch &batch, const FieldScene &scene, const ViewTran
         batch.ring(center, r, w, withAlpha(color, 0.75), c.dashed ? w * 3 + 3 : 0,
                    c.dashed ? w * 2.5 + 2 : 0);
     }
+}
+
+QString abbreviated(const QString &text)
+{
+    // Initials of words or capitals ("LeftWing", "left wing" -> "LW"), else
+    // the first two letters.
+    QString initials;
+    for (int i = 0; i < text.size(); ++i) {
+        const bool wordStart = i == 0 || text[i - 1].isSpace() || text[i - 1] == u'-' ||
+                               text[i - 1] == u'_' || (text[i].isUpper() && text[i - 1].isLower());
+        if (wordStart && text[i].isLetterOrNumber())
+            initials += text[i].toUpper();
+    }
+    if (initials.size() >= 2)
+        return initials.left(3);
+    return text.left(2);
 }
 
 void paintRobot(ShapeBatch &batch, const SceneRobot &robot, const ViewTransform &view, double r,
@@ -268,8 +294,9 @@ void paintRobot(ShapeBatch &batch, const SceneRobot &robot, const ViewTransform 
     batch.disc(c, r, fill, std::max(1.0, lineWidth * 0.6), rim);
     const QColor ink = own ? style::kSlate : style::kChalk;
     if (!mainText.isEmpty()) {
-        const double size = mainText.size() > 2 ? textSize * 0.7 : textSize;
-        batch.text(c, mainText, size, ink, FontWeight::Bold, Qt::AlignHCenter | Qt::AlignVCenter);
+        const scenepainter::DiscLabel label = scenepainter::fitDiscLabel(mainText, r, textSize);
+        batch.text(c, label.text, label.size, ink, FontWeight::Bold,
+                   Qt::AlignHCenter | Qt::AlignVCenter);
     }
     // A robot playing a role keeps its id in a small badge.
     if (!robot.role.isEmpty() && robot.id >= 0) {
@@ -302,6 +329,21 @@ void paintRubberBand(ShapeBatch &batch, const SceneRect &band, const ViewTransfo
 void paintUnderlay(ShapeBatch &batch, const FieldScene &scene, const ViewTransform &view)
 {
     paintHeatmap(batch, scene, view);
+}
+
+DiscLabel fitDiscLabel(const QString &text, double radius, double textSize)
+{
+    const BundledFont &font = BundledFont::get(FontWeight::Bold);
+    const double room = radius * 1.7; // inside the rim
+    const double smallest = std::max(6.0, textSize * 0.55);
+    const auto fitted = [&](const QString &t) {
+        const double width = font.textWidth(t, textSize);
+        return width <= room ? textSize : textSize * room / width;
+    };
+    if (const double size = fitted(text); size >= smallest)
+        return {text, size};
+    const QString shortText = abbreviated(text);
+    return {shortText, std::max(std::min(fitted(shortText), textSize), 1.0)};
 }
 
 double robotRadius(const FieldScene &scene, const ViewTransform &view)

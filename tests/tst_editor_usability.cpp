@@ -1,0 +1,513 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// What trips a coach up the first time (issue 8): each test drives the real
+// window the way the coach did when the defect showed.
+#include "editordriver.h"
+
+#include "ui/editor/elementtext.h"
+#include "ui/editor/filecontroller.h"
+#include "ui/editor/inspector.h"
+#include "ui/editor/palette.h"
+#include "ui/editor/problemspanel.h"
+#include "ui/editor/stepstrip.h"
+#include "ui/render/scenelayout.h"
+
+#include <QApplication>
+#include <QInputDialog>
+#include <QLabel>
+#include <QListWidget>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <QToolTip>
+#include <QTreeWidgetItemIterator>
+#include <QUndoStack>
+
+using namespace sc;
+using namespace sc::test;
+
+class TestEditorUsability : public QObject
+{
+    Q_OBJECT
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+    void init();
+    void cleanup();
+    void typingAfterTabDoesNotSwitchTools();
+    void regionsApplyOnEnterOnlyWhenValid();
+    void paletteHighlightsTheActiveTool();
+    void deletingNothingAddsNoUndoStep();
+    void redoAllShowsThePlanAgain();
+    void paintStrokeFromTheOwnCellAdds();
+    void boardStaysPutWhenTheLegendAppears();
+    void inspectorShowsTheSelectedVariantAndStep();
+    void noStaleTextsOnANewPlan();
+    void planbaseNameIsAskedOnNewAndRenamable();
+    void refusedActionSaysWhyAtThePointer();
+    void longProblemsWrap();
+
+private:
+    void openPaper();
+    void openOffense();
+    /// Types @p text where a coach's keystrokes go: the focus widget.
+    void typeAtFocus(const QString &text);
+    std::unique_ptr<QTemporaryDir> mDir;
+    std::unique_ptr<MainWindow> mWindow;
+};
+
+void TestEditorUsability::init()
+{
+    mDir = std::make_unique<QTemporaryDir>();
+    mWindow = std::make_unique<MainWindow>(nullptr, mDir->filePath(QStringLiteral("recovery")));
+    mWindow->resize(1400, 900);
+    mWindow->show();
+    QVERIFY(QTest::qWaitForWindowExposed(mWindow.get()));
+    mWindow->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(mWindow.get()));
+}
+
+void TestEditorUsability::cleanup()
+{
+    for (int i = 0; i < mWindow->documentManager()->documentCount(); ++i)
+        mWindow->documentManager()->document(i)->undoStack()->setClean();
+    mWindow.reset();
+    mDir.reset();
+}
+
+void TestEditorUsability::openPaper()
+{
+    QCOMPARE(
+        mWindow->openFiles({QStringLiteral(SC_SOURCE_DIR "/planbases/paper-fig6.planbase.xml")}),
+        1);
+    QCoreApplication::processEvents();
+}
+
+void TestEditorUsability::openOffense()
+{
+    QCOMPARE(
+        mWindow->openFiles({QStringLiteral(SC_SOURCE_DIR "/planbases/ssl-offense.planbase.xml")}),
+        1);
+    QCoreApplication::processEvents();
+}
+
+void TestEditorUsability::typeAtFocus(const QString &text)
+{
+    for (const QChar c : text) {
+        QWidget *target = QApplication::focusWidget();
+        QTest::keyClick(target ? target : mWindow.get(), c.toLatin1());
+        QCoreApplication::processEvents();
+    }
+}
+
+// Defect 2: rename a plan, Tab, type: the text goes into the description,
+// never to the tools.
+void TestEditorUsability::typingAfterTabDoesNotSwitchTools()
+{
+    openPaper();
+    EditorDriver d(mWindow.get());
+    mWindow->documentManager()->setCurrentPath(ElementPath::ofPlan(1));
+    QCoreApplication::processEvents();
+    auto *name = d.field<QLineEdit>(QStringLiteral("planName"));
+    QVERIFY(name);
+    name->setFocus();
+    name->selectAll();
+    QTest::keyClicks(name, QStringLiteral("Direct"));
+    QTest::keyClick(name, Qt::Key_Tab);
+    QCoreApplication::processEvents();
+    QCOMPARE(d.document()->plan(1).name, QStringLiteral("Direct"));
+    typeAtFocus(QStringLiteral("d"));
+    QCOMPARE(mWindow->board()->tool()->objectName(), QStringLiteral("selectTool"));
+    QVERIFY2(d.document()->plan(1).description.contains(QLatin1Char('d')),
+             qPrintable(d.document()->plan(1).description));
+    // The letter keys still pick tools once the board has the keys.
+    d.canvas()->setFocus();
+    typeAtFocus(QStringLiteral("d"));
+    QCOMPARE(mWindow->board()->tool()->objectName(), QStringLiteral("dribbleTool"));
+}
+
+// Defect 3: typing into a role's regions changes nothing until Enter, and an
+// invalid value is refused with the error shown beside the field.
+void TestEditorUsability::regionsApplyOnEnterOnlyWhenValid()
+{
+    openPaper();
+    EditorDriver d(mWindow.get());
+    PlanbaseDocument *document = d.document();
+    QUndoStack *stack = document->undoStack();
+    // Plan A, variant 1, A has the ball in 35 36 45 46.
+    const ElementPath path = ElementPath::ofVariantCondition(0, 0, 0);
+    mWindow->documentManager()->setCurrentPath(path);
+    QCoreApplication::processEvents();
+    const Condition before = planedit::conditionAt(document->planbase(), path);
+    auto *edit = d.field<QLineEdit>(QStringLiteral("regionsEdit"));
+    QVERIFY(edit);
+    edit->setFocus();
+    edit->selectAll();
+    QTest::keyClicks(edit, QStringLiteral("6-8 16-18 99 abc"));
+    QCOMPARE(stack->count(), 0);
+    QTest::keyClick(edit, Qt::Key_Return);
+    QCoreApplication::processEvents();
+    QCOMPARE(stack->count(), 0);
+    QCOMPARE(planedit::conditionAt(document->planbase(), path), before);
+    auto *error = d.field<QLabel>(QStringLiteral("regionsError"));
+    QVERIFY(error);
+    QVERIFY(error->isVisible());
+    QVERIFY2(error->text().contains(QStringLiteral("99")), qPrintable(error->text()));
+
+    // A valid value: one undo step on Enter, and the error goes.
+    edit->selectAll();
+    QTest::keyClicks(edit, QStringLiteral("6-8 16-18"));
+    QCOMPARE(stack->count(), 0);
+    QTest::keyClick(edit, Qt::Key_Return);
+    QCoreApplication::processEvents();
+    QCOMPARE(stack->count(), 1);
+    QCOMPARE(std::get<BallCarrierCondition>(planedit::conditionAt(document->planbase(), path))
+                 .regions.toString(),
+             QStringLiteral("6-8 16-18"));
+    QVERIFY(!d.field<QLabel>(QStringLiteral("regionsError"))->isVisible());
+    // Focus leaving the field applies too, still as one step per edit.
+    edit = d.field<QLineEdit>(QStringLiteral("regionsEdit"));
+    edit->setFocus();
+    edit->selectAll();
+    QTest::keyClicks(edit, QStringLiteral("6 7"));
+    d.canvas()->setFocus();
+    QCoreApplication::processEvents();
+    QCOMPARE(stack->count(), 2);
+    QCOMPARE(std::get<BallCarrierCondition>(planedit::conditionAt(document->planbase(), path))
+                 .regions.toString(),
+             QStringLiteral("6 7"));
+}
+
+// Defect 1: the palette highlights the tool just picked, not the one before.
+void TestEditorUsability::paletteHighlightsTheActiveTool()
+{
+    openPaper();
+    QListWidget *list = mWindow->palette()->list();
+    auto pick = [&](const QString &tool) {
+        for (int i = 0; i < list->count(); ++i)
+            if (list->item(i)->data(Qt::UserRole).toString() == tool) {
+                const QRect rect = list->visualItemRect(list->item(i));
+                QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, rect.center());
+                return;
+            }
+        QFAIL(qPrintable(tool));
+    };
+    auto highlighted = [&] {
+        const auto selected = list->selectedItems();
+        return selected.size() == 1 ? selected.front()->data(Qt::UserRole).toString() : QString();
+    };
+    pick(QStringLiteral("passTool"));
+    QCOMPARE(mWindow->board()->tool()->objectName(), QStringLiteral("passTool"));
+    QCOMPARE(highlighted(), QStringLiteral("passTool"));
+    pick(QStringLiteral("ballCarrierTool"));
+    QCOMPARE(mWindow->board()->tool()->objectName(), QStringLiteral("ballCarrierTool"));
+    QCOMPARE(highlighted(), QStringLiteral("ballCarrierTool"));
+    // The toolbar or a key picks a tool: the palette follows.
+    EditorDriver d(mWindow.get());
+    d.useTool(QStringLiteral("dribbleTool"));
+    QCOMPARE(highlighted(), QStringLiteral("dribbleTool"));
+    d.useTool(QStringLiteral("selectTool"));
+    QCOMPARE(highlighted(), QString());
+}
+
+// Defect 5: Delete on a role that the step does not name (it stands where
+// the earlier steps left it) changes nothing, so History stays as it was.
+void TestEditorUsability::deletingNothingAddsNoUndoStep()
+{
+    openPaper();
+    EditorDriver d(mWindow.get());
+    // Plan A, step 3 names only B; A stands where step 2 left it.
+    mWindow->documentManager()->setCurrentPath(ElementPath::ofStep(0, 2));
+    QCoreApplication::processEvents();
+    const QPoint a = d.rolePoint(QStringLiteral("A"));
+    QVERIFY(a.x() >= 0);
+    d.useTool(QStringLiteral("deleteTool"));
+    QTest::mouseMove(d.canvas(), a);
+    QVERIFY2(mWindow->board()->tool()->statusText().contains(QStringLiteral("earlier")),
+             qPrintable(mWindow->board()->tool()->statusText()));
+    d.click(a);
+    d.click(a);
+    QCOMPARE(d.document()->undoStack()->count(), 0);
+    // B is named in step 3: deleting it is one step.
+    d.click(d.rolePoint(QStringLiteral("B")));
+    QCOMPARE(d.document()->undoStack()->count(), 1);
+    // The inspector's no-op edits do not count either: a value set to itself.
+    mWindow->documentManager()->setCurrentPath(ElementPath::ofVariantCondition(0, 0, 0));
+    QCoreApplication::processEvents();
+    d.typeLine(QStringLiteral("regionsEdit"), QStringLiteral("35 36 45 46"));
+    QCOMPARE(d.document()->undoStack()->count(), 1);
+}
+
+// Defect 6: Undo all back to the opened planbase, Redo all: the plan is on
+// the board again.
+void TestEditorUsability::redoAllShowsThePlanAgain()
+{
+    mWindow->fileController()->newDocument();
+    QCoreApplication::processEvents();
+    EditorDriver d(mWindow.get());
+    d.trigger(QStringLiteral("addPlanAction"));
+    d.useTool(QStringLiteral("ballCarrierTool"));
+    d.clickRegion(35);
+    d.useTool(QStringLiteral("playerTool"));
+    d.clickRegion(38);
+    QUndoStack *stack = d.document()->undoStack();
+    const int steps = stack->count();
+    QVERIFY(steps >= 3);
+    stack->setIndex(0); // History: click "<opened>"
+    QCoreApplication::processEvents();
+    QCOMPARE(d.document()->planCount(), 0);
+    QVERIFY(!mWindow->board()->plan());
+    stack->setIndex(steps); // History: click the last entry
+    QCoreApplication::processEvents();
+    QVERIFY(mWindow->board()->plan());
+    QCOMPARE(mWindow->documentManager()->currentPath().plan, 0);
+    QVERIFY(d.rolePoint(QStringLiteral("A")).x() >= 0);
+    QVERIFY(d.rolePoint(QStringLiteral("B")).x() >= 0);
+    // Undo one by one and redo the same way: the same.
+    while (stack->canUndo())
+        d.trigger(QStringLiteral("undoAction"));
+    while (stack->canRedo())
+        d.trigger(QStringLiteral("redoAction"));
+    QCoreApplication::processEvents();
+    QVERIFY(d.rolePoint(QStringLiteral("B")).x() >= 0);
+}
+
+// Defect 4: the README's gesture, R and a drag that starts on A's own cell,
+// widens A; right-drag or Alt removes; the mode shows before the press.
+void TestEditorUsability::paintStrokeFromTheOwnCellAdds()
+{
+    mWindow->fileController()->newDocument();
+    QCoreApplication::processEvents();
+    EditorDriver d(mWindow.get());
+    d.trigger(QStringLiteral("addPlanAction"));
+    d.useTool(QStringLiteral("ballCarrierTool"));
+    d.clickRegion(35);
+    d.useTool(QStringLiteral("paintTool"));
+    auto regions = [&] {
+        return std::get<BallCarrierCondition>(d.document()->plan(0).variants[0].conditions[0])
+            .regions.toString();
+    };
+    QUndoStack *stack = d.document()->undoStack();
+    const int before = stack->count();
+    // Before the press: the hover cell and the cursor say "add".
+    QTest::mouseMove(d.canvas(), d.regionPoint(45));
+    QTest::mouseMove(d.canvas(), d.regionPoint(35));
+    QCOMPARE(d.canvas()->scene().hoverCell, 35);
+    QCOMPARE(d.canvas()->scene().hoverCellMark, SceneCellMark::Add);
+    const QCursor addCursor = d.canvas()->cursor();
+    d.paint({35, 36, 46});
+    QCOMPARE(regions(), QStringLiteral("35 36 46"));
+    QCOMPARE(stack->count(), before + 1);
+    // A click on a cell of the set does not take it away either.
+    d.clickRegion(36);
+    QCOMPARE(regions(), QStringLiteral("35 36 46"));
+    QCOMPARE(stack->count(), before + 1);
+
+    // Alt held: the hover and the cursor say "remove" before the press.
+    QTest::mouseMove(d.canvas(), d.regionPoint(46));
+    QTest::keyPress(d.canvas(), Qt::Key_Alt, Qt::AltModifier);
+    QCOMPARE(d.canvas()->scene().hoverCellMark, SceneCellMark::Remove);
+    QVERIFY(d.canvas()->cursor().pixmap().toImage() != addCursor.pixmap().toImage());
+    QTest::keyRelease(d.canvas(), Qt::Key_Alt, {});
+    QCOMPARE(d.canvas()->scene().hoverCellMark, SceneCellMark::Add);
+    d.drag({d.regionPoint(46)}, Qt::AltModifier);
+    QCOMPARE(regions(), QStringLiteral("35 36"));
+    // Right-drag removes too, one undo step per stroke.
+    const int count = stack->count();
+    QTest::mouseMove(d.canvas(), d.regionPoint(36));
+    QTest::mousePress(d.canvas(), Qt::RightButton, {}, d.regionPoint(36));
+    QTest::mouseMove(d.canvas(), d.regionPoint(35));
+    QTest::mouseRelease(d.canvas(), Qt::RightButton, {}, d.regionPoint(35));
+    // The set never becomes empty: 35 stays.
+    QCOMPARE(regions(), QStringLiteral("35"));
+    QCOMPARE(stack->count(), count + 1);
+}
+
+// Defect 7: the first role adds the legend; the field must not move, or a
+// click aimed before lands in the wrong row.
+void TestEditorUsability::boardStaysPutWhenTheLegendAppears()
+{
+    mWindow->fileController()->newDocument();
+    QCoreApplication::processEvents();
+    EditorDriver d(mWindow.get());
+    d.trigger(QStringLiteral("addPlanAction"));
+    QCoreApplication::processEvents();
+    QVERIFY(d.canvas()->scene().legend.empty());
+    const FieldScene before = d.canvas()->scene();
+    const QSize canvasBefore = d.canvas()->size();
+    const QPoint aimed = d.regionPoint(25);
+    d.useTool(QStringLiteral("ballCarrierTool"));
+    d.clickRegion(35);
+    const FieldScene after = d.canvas()->scene();
+    QCOMPARE(after.legend.size(), size_t(1));
+    // The Inspector's new form does not widen its dock and squeeze the board.
+    QCOMPARE(d.canvas()->size(), canvasBefore);
+    QCOMPARE(d.regionPoint(25), aimed);
+    // The same canvas fits both boards alike (the docks beside it may move
+    // in the offscreen test; the board must not move by itself).
+    const QSizeF size(d.canvas()->size());
+    const Vec2 center = mWindow->board()->field().regionCenter(25);
+    for (const QSizeF viewport : {size, QSizeF(800, 600), QSizeF(1200, 500)}) {
+        const QPointF was = fitSceneView(before, viewport).fieldToView(center);
+        const QPointF is = fitSceneView(after, viewport).fieldToView(center);
+        QVERIFY2((was - is).manhattanLength() < 0.5, qPrintable(QStringLiteral("%1,%2 -> %3,%4")
+                                                                    .arg(was.x())
+                                                                    .arg(was.y())
+                                                                    .arg(is.x())
+                                                                    .arg(is.y())));
+    }
+}
+
+// Defect 8: a selected variant or step shows its own contents, not the
+// plan's name and description; the step thumbnails draw the variant.
+void TestEditorUsability::inspectorShowsTheSelectedVariantAndStep()
+{
+    openOffense();
+    EditorDriver d(mWindow.get());
+    std::vector<int> drawnVariants;
+    mWindow->stepStrip()->setThumbnailRenderer(
+        [&drawnVariants](const Planbase &, int, int variant, int, QSize size) {
+            drawnVariants.push_back(variant);
+            QImage image(size, QImage::Format_ARGB32);
+            image.fill(Qt::darkGreen);
+            return image;
+        });
+    const Plan &plan = d.document()->plan(0); // left-wing-cross: two variants
+    QCOMPARE(plan.variants.size(), size_t(2));
+    drawnVariants.clear();
+    mWindow->documentManager()->setCurrentPath(ElementPath::ofVariant(0, 1));
+    QCoreApplication::processEvents();
+    QVERIFY(!d.field<QLineEdit>(QStringLiteral("planName")));
+    QVERIFY(!d.field<QPlainTextEdit>(QStringLiteral("planDescription")));
+    auto *conditions = d.field<QLabel>(QStringLiteral("variantConditions"));
+    QVERIFY(conditions);
+    for (const Condition &c : plan.variants[1].conditions)
+        QVERIFY2(conditions->text().contains(describeCondition(c).toHtmlEscaped()),
+                 qPrintable(describeCondition(c)));
+    QCOMPARE(drawnVariants, std::vector<int>(plan.steps.size(), 1));
+
+    mWindow->documentManager()->setCurrentPath(ElementPath::ofStep(0, 1));
+    QCoreApplication::processEvents();
+    QVERIFY(!d.field<QLineEdit>(QStringLiteral("planName")));
+    auto *stepConditions = d.field<QLabel>(QStringLiteral("stepConditions"));
+    auto *stepActions = d.field<QLabel>(QStringLiteral("stepActions"));
+    QVERIFY(stepConditions && stepActions);
+    for (const Condition &c : plan.steps[1].conditions)
+        QVERIFY(stepConditions->text().contains(describeCondition(c).toHtmlEscaped()));
+    for (const Action &a : plan.steps[1].actions)
+        QVERIFY(stepActions->text().contains(describeAction(a).toHtmlEscaped()));
+    // The plan itself still has its name and description.
+    mWindow->documentManager()->setCurrentPath(ElementPath::ofPlan(0));
+    QCoreApplication::processEvents();
+    QVERIFY(d.field<QLineEdit>(QStringLiteral("planName")));
+}
+
+// Defect 9: a new plan's board and status bar say nothing about what is not
+// there: no "step 1 of 1:" with nothing after it, no role of another plan.
+void TestEditorUsability::noStaleTextsOnANewPlan()
+{
+    openPaper();
+    EditorDriver d(mWindow.get());
+    d.useTool(QStringLiteral("selectTool"));
+    QTest::mouseMove(d.canvas(), d.rolePoint(QStringLiteral("A")));
+    QVERIFY(mWindow->board()->tool()->statusText().contains(QStringLiteral("role A")));
+    d.trigger(QStringLiteral("addPlanAction"));
+    QCoreApplication::processEvents();
+    QVERIFY(mWindow->board()->plan());
+    QVERIFY(mWindow->board()->plan()->steps[0].actions.empty());
+    const QString status = mWindow->board()->tool()->statusText();
+    QVERIFY2(!status.contains(QStringLiteral("role A")), qPrintable(status));
+    const QString subtitle = d.canvas()->scene().subtitle;
+    QVERIFY2(!subtitle.contains(QStringLiteral(":")), qPrintable(subtitle));
+    QVERIFY2(subtitle.startsWith(QStringLiteral("step 1 of 1")), qPrintable(subtitle));
+}
+
+// Defect 9: New asks for the planbase's name (it goes into files and
+// playbook footers), and the Inspector renames it later.
+void TestEditorUsability::planbaseNameIsAskedOnNewAndRenamable()
+{
+    EditorDriver d(mWindow.get());
+    bool asked = false;
+    QTimer::singleShot(0, this, [&asked] {
+        auto *dialog = qobject_cast<QInputDialog *>(QApplication::activeModalWidget());
+        QVERIFY(dialog);
+        asked = true;
+        dialog->setTextValue(QStringLiteral("Kick-off drills"));
+        dialog->accept();
+    });
+    d.trigger(QStringLiteral("newAction"));
+    QVERIFY(asked);
+    QVERIFY(d.document());
+    QCOMPARE(d.document()->planbase().name, QStringLiteral("Kick-off drills"));
+    QVERIFY(mWindow->windowTitle().contains(QStringLiteral("Kick-off drills")));
+    // Cancel: no new planbase.
+    const int count = mWindow->documentManager()->documentCount();
+    QTimer::singleShot(0, this, [] {
+        if (auto *dialog = qobject_cast<QInputDialog *>(QApplication::activeModalWidget()))
+            dialog->reject();
+    });
+    d.trigger(QStringLiteral("newAction"));
+    QCOMPARE(mWindow->documentManager()->documentCount(), count);
+    // The Inspector of the planbase renames it, as one undo step.
+    d.trigger(QStringLiteral("addPlanAction"));
+    mWindow->documentManager()->setCurrentPath(ElementPath{});
+    QCoreApplication::processEvents();
+    const int steps = d.document()->undoStack()->count();
+    d.typeLine(QStringLiteral("planbaseName"), QStringLiteral("Set pieces"));
+    QCoreApplication::processEvents();
+    QCOMPARE(d.document()->planbase().name, QStringLiteral("Set pieces"));
+    QCOMPARE(d.document()->undoStack()->count(), steps + 1);
+    QVERIFY(mWindow->windowTitle().contains(QStringLiteral("Set pieces")));
+}
+
+// Defect 12: a pass from a role that does not hold the ball is refused with
+// a not-allowed cursor and the reason at the pointer.
+void TestEditorUsability::refusedActionSaysWhyAtThePointer()
+{
+    openPaper();
+    EditorDriver d(mWindow.get());
+    d.useTool(QStringLiteral("passTool"));
+    const QPoint a = d.rolePoint(QStringLiteral("A")), b = d.rolePoint(QStringLiteral("B"));
+    QTest::mouseMove(d.canvas(), a);
+    QCOMPARE(d.canvas()->cursor().shape(), Qt::PointingHandCursor);
+    QTest::mouseMove(d.canvas(), b);
+    QCOMPARE(d.canvas()->cursor().shape(), Qt::ForbiddenCursor);
+    QTRY_VERIFY(QToolTip::isVisible());
+    QVERIFY2(QToolTip::text().contains(QStringLiteral("B does not hold the ball")),
+             qPrintable(QToolTip::text()));
+    QVERIFY(mWindow->board()->tool()->statusText().contains(QStringLiteral("only A")));
+    d.drag({b, a});
+    QCOMPARE(d.document()->undoStack()->count(), 0);
+    // Back on the ball carrier: allowed again, the reason goes.
+    QTest::mouseMove(d.canvas(), a);
+    QCOMPARE(d.canvas()->cursor().shape(), Qt::PointingHandCursor);
+    QVERIFY(!QToolTip::isVisible());
+}
+
+// Defect 10: a long problem is wrapped onto more lines (rows of their own
+// height), not cut with an ellipsis, and its tooltip has the whole text.
+void TestEditorUsability::longProblemsWrap()
+{
+    ProblemsPanel *problems = mWindow->problemsPanel();
+    Diagnostic diagnostic;
+    diagnostic.file = QStringLiteral("team.planbase.xml");
+    diagnostic.line = 12;
+    diagnostic.column = 3;
+    diagnostic.message = QStringLiteral("element <ballcarrier> of plan 'left-wing-cross' names "
+                                        "region 99, but a field has only the regions 1 to 80");
+    problems->addLoadDiagnostics(QStringLiteral("/tmp/team.planbase.xml"), {diagnostic});
+    problems->parentWidget()->resize(240, 400);
+    problems->resize(220, 300);
+    QCoreApplication::processEvents();
+    QTreeWidgetItem *item = nullptr;
+    for (QTreeWidgetItemIterator it(problems); *it; ++it)
+        if ((*it)->text(0) == diagnostic.toString())
+            item = *it;
+    QVERIFY(item);
+    QCOMPARE(item->toolTip(0), diagnostic.toString());
+    const int lineHeight = problems->fontMetrics().height();
+    QTRY_VERIFY2(problems->visualItemRect(item).height() >= 2 * lineHeight,
+                 qPrintable(QString::number(problems->visualItemRect(item).height())));
+    QCOMPARE(problems->textElideMode(), Qt::ElideNone);
+}
+
+QTEST_MAIN(TestEditorUsability)
+#include "tst_editor_usability.moc"
