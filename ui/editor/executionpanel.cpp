@@ -48,8 +48,13 @@ ExecutionPanel::ExecutionPanel(CoachSession *session, QWidget *parent)
     mPlayback = new QVariantAnimation(this);
     mPlayback->setEasingCurve(QEasingCurve::Linear);
     connect(mPlayback, &QVariantAnimation::valueChanged, this, [this](const QVariant &v) {
-        const double t = v.toDouble();
+        // The planbase may have been edited under a running playback.
         const int steps = stepCount();
+        if (steps == 0) {
+            stopPlayback();
+            return;
+        }
+        const double t = std::clamp(v.toDouble(), 0.0, double(steps));
         const int step = std::min(steps, int(t) + 1);
         const Plan &plan = mSession->planbase().plans[std::size_t(mPlan)];
         mStatus->setText(tr("Step %1 of %2: %3")
