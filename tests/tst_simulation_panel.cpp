@@ -23,11 +23,13 @@
 #include "ui/editor/planedit.h"
 #include "ui/editor/planestimateview.h"
 #include "ui/editor/planstatustree.h"
+#include "ui/editor/situationcommands.h"
 #include "ui/editor/situationcontroller.h"
 #include "ui/editor/situationdocument.h"
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QHeaderView>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
@@ -81,6 +83,7 @@ private slots:
     void learningCurvesCancelAndMatchSimulate();
     void estimateWhileEditing();
     void invalidPlanbaseIsSaidNotCrashed();
+    void sortingAndTheBallCarrierLine();
     void panelAndMapSnapshots();
 
 private:
@@ -467,6 +470,28 @@ void TestSimulationPanel::invalidPlanbaseIsSaidNotCrashed()
     doc->undoStack()->undo();
     QVERIFY(session()->report().valid);
     QCOMPARE(probabilityShown(QStringLiteral("A")), QStringLiteral("0.333"));
+}
+
+void TestSimulationPanel::sortingAndTheBallCarrierLine()
+{
+    // A click on the Probability header sorts each group, highest first.
+    QTreeWidgetItem *applicable = tree()->groupItem(CoachSession::Group::Applicable);
+    const QRect header = tree()->header()->rect();
+    const int x = tree()->header()->sectionViewportPosition(PlanStatusTree::ProbabilityColumn) + 10;
+    QTest::mouseClick(tree()->header()->viewport(), Qt::LeftButton, {},
+                      QPoint(x, header.height() / 2));
+    QCOMPARE(applicable->child(0)->text(PlanStatusTree::PlanColumn), QStringLiteral("B"));
+    QTest::mouseClick(tree()->header()->viewport(), Qt::LeftButton, {},
+                      QPoint(x, header.height() / 2));
+    QCOMPARE(applicable->child(0)->text(PlanStatusTree::PlanColumn), QStringLiteral("A"));
+    // The panel says who holds the ball, and by which rule.
+    QCOMPARE(panel()->ballCarrierLabel()->text(),
+             QStringLiteral("robot 2 (nearest the ball, within 200 mm)"));
+    situations()->push(new SetBallCarrier(situations()->document(), 3));
+    QCOMPARE(panel()->ballCarrierLabel()->text(), QStringLiteral("robot 3 (set explicitly)"));
+    situations()->document()->undoStack()->undo();
+    QCOMPARE(panel()->ballCarrierLabel()->text(),
+             QStringLiteral("robot 2 (nearest the ball, within 200 mm)"));
 }
 
 void TestSimulationPanel::panelAndMapSnapshots()
