@@ -35,7 +35,7 @@ start() {
 shot() { import -window root -crop 1400x900+0+0 +repage "$out/$1"; }
 
 # The board of a 1400x900 window with the default dock layout (pixels).
-L=287 T=147.5 CW=73.6 CH=61.3
+L=287 T=137 CW=73.6 CH=61.3
 rx() { awk -v r="$1" -v l=$L -v w=$CW 'BEGIN { printf "%d", l + ((r - 1) % 10 + 0.5) * w }'; }
 ry() { awk -v r="$1" -v t=$T -v h=$CH 'BEGIN { printf "%d", t + (int((r - 1) / 10) + 0.5) * h }'; }
 at() { xdotool mousemove "$(rx "$1")" "$(ry "$1")"; sleep 0.2; }
@@ -58,7 +58,9 @@ start "$root/planbases/ssl-offense.planbase.xml"
 shot strategist-browse.png
 
 # A first plan: new planbase, new plan, name it.
-key ctrl+n; key ctrl+shift+n
+key ctrl+n; sleep 0.5; xdotool type --delay 30 "Wing play"; key Return  # File ▸ New asks for the name
+sleep 0.5; xdotool mousemove 700 760 click 1 # the window again has the keyboard
+key ctrl+shift+n
 xdotool mousemove 1267 116 click --repeat 3 1; key ctrl+a
 xdotool type --delay 30 wing-pass; key Return
 xdotool mousemove 1267 170 click 1
@@ -67,16 +69,16 @@ click_region 80
 # Variant: ball carrier A in 23 24 33, B in 36 37 46 47, pass line free, opponents zone.
 key c; click_region 24; key r; drag_regions 23 33
 key p; click_region 36; key r; drag_regions 37 47 46
-key l; drag_xy 507 321 728 381
+key l; drag_xy 507 311 728 371
 key o; drag_regions 38 49
 # Step 1: A dribbles to 34, B moves to 47 (caught half way).
-key d; drag_xy 507 321 "$(rx 34)" "$(ry 34)"
-key m; xdotool mousemove 728 381; sleep 0.2; xdotool mousedown 1
-xdotool mousemove 760 400; sleep 0.2; at 47; sleep 0.3
+key d; drag_xy 507 311 "$(rx 34)" "$(ry 34)"
+key m; xdotool mousemove 728 371; sleep 0.2; xdotool mousedown 1
+xdotool mousemove 760 390; sleep 0.2; at 47; sleep 0.3
 shot strategist-draw-move.png
 xdotool mouseup 1; sleep 0.5
 # Step 2: A passes to B (caught before the release).
-key ctrl+t; key s; at 34; xdotool mousedown 1; xdotool mousemove 620 370; sleep 0.2; at 47
+key ctrl+t; key s; at 34; xdotool mousedown 1; xdotool mousemove 620 360; sleep 0.2; at 47
 xdotool mousemove_relative 2 0; sleep 0.3
 shot strategist-draw-pass.png
 xdotool mouseup 1; sleep 0.5
