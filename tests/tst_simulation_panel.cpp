@@ -84,6 +84,7 @@ private slots:
     void estimateWhileEditing();
     void invalidPlanbaseIsSaidNotCrashed();
     void sortingAndTheBallCarrierLine();
+    void exhaustedBudgetIsShown();
     void panelAndMapSnapshots();
 
 private:
@@ -492,6 +493,23 @@ void TestSimulationPanel::sortingAndTheBallCarrierLine()
     situations()->document()->undoStack()->undo();
     QCOMPARE(panel()->ballCarrierLabel()->text(),
              QStringLiteral("robot 2 (nearest the ball, within 200 mm)"));
+}
+
+void TestSimulationPanel::exhaustedBudgetIsShown()
+{
+    // A budget too small for even two roles: both plans give up, and say so.
+    CheckOptions tight;
+    tight.nodeBudget = 1;
+    session()->setCheckOptions(tight);
+    QTreeWidgetItem *a = tree()->planItem(planIndex(QStringLiteral("A")));
+    QCOMPARE(a->parent(), tree()->groupItem(CoachSession::Group::NotConsistent));
+    QVERIFY(session()->report().rows[std::size_t(planIndex(QStringLiteral("A")))].budgetExhausted);
+    QCOMPARE(a->child(0)->text(0),
+             QStringLiteral("the search gave up at its node budget (1) this cycle: counted as not "
+                            "applicable"));
+    session()->setCheckOptions(CheckOptions{});
+    QCOMPARE(a->parent(), tree()->groupItem(CoachSession::Group::Applicable));
+    QCOMPARE(a->childCount(), 0);
 }
 
 void TestSimulationPanel::panelAndMapSnapshots()

@@ -18,11 +18,17 @@ void CoachSession::setPlanbase(const Planbase &planbase)
     mPlanbase = planbase;
     mCoach.reset();
     if (validatePlanbase(mPlanbase).empty()) {
-        mCoach = std::make_unique<Coach>(mPlanbase);
+        mCoach = std::make_unique<Coach>(mPlanbase, mCheckOptions);
         mCoach->setMemory(mMemory);
         mCoach->setFactors(mFactors);
     }
     refresh();
+}
+
+void CoachSession::setCheckOptions(CheckOptions options)
+{
+    mCheckOptions = options;
+    setPlanbase(Planbase(mPlanbase));
 }
 
 void CoachSession::setSituation(const Situation &situation)
@@ -151,7 +157,8 @@ void CoachSession::refresh()
     timer.start();
     const World world = mCoach->prepare(mSituation);
     const std::vector<int> &possible = mCoach->possiblyApplicable(world);
-    mCoach->applicable(world, mApplicable);
+    CheckStats stats;
+    mCoach->applicable(world, mApplicable, &stats);
     mCoach->assess(mApplicable, r.assessed);
     const std::vector<PlanExplanation> why = explainNotApplicable(*mCoach, world, mApplicable);
 
@@ -169,6 +176,8 @@ void CoachSession::refresh()
     }
     for (const PlanExplanation &e : why)
         r.rows[std::size_t(e.plan)].why = e;
+    for (int p : stats.exhaustedPlans)
+        r.rows[std::size_t(p)].budgetExhausted = true;
     r.engineNanoseconds = timer.nsecsElapsed();
     mReport = std::move(r);
     emit reportChanged();

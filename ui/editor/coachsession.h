@@ -40,6 +40,9 @@ public:
         int assessment = -1; ///< index into Report::assessed when applicable
         Binding binding;     ///< role -> robot id when applicable
         PlanExplanation why; ///< when not applicable
+        /// The consistency check gave up at its node budget this cycle
+        /// (CheckOptions::nodeBudget): counted as not applicable.
+        bool budgetExhausted = false;
     };
 
     struct Report
@@ -65,6 +68,9 @@ public:
 
     /// Rebuilds the Coach; with problems in @p planbase none runs until it is valid.
     void setPlanbase(const Planbase &planbase);
+    /// How the Coach searches (pruning, node budget); rebuilds it.
+    void setCheckOptions(CheckOptions options);
+    CheckOptions checkOptions() const { return mCheckOptions; }
     void setSituation(const Situation &situation);
     const Situation &situation() const { return mSituation; }
     const Report &report() const { return mReport; }
@@ -110,6 +116,7 @@ private:
     void refresh();
 
     Planbase mPlanbase;
+    CheckOptions mCheckOptions;
     std::unique_ptr<Coach> mCoach;
     Situation mSituation;
     Report mReport;

@@ -263,6 +263,10 @@ void PlanStatusTree::fillNotApplicable(QTreeWidgetItem *item, const CoachSession
     // One line per variant: the first condition no binding satisfies.
     const auto &variants = row.why.variants;
     QStringList lines;
+    if (row.budgetExhausted)
+        lines << tr("the search gave up at its node budget (%1) this cycle: counted as not "
+                    "applicable")
+                     .arg(mSession->checkOptions().nodeBudget);
     for (const VariantExplanation &v : variants)
         lines << tr("variant %1: %2").arg(v.variant + 1).arg(v.text);
     item->setToolTip(PlanColumn, lines.join(QLatin1Char('\n')));
