@@ -47,14 +47,10 @@ int run(const Command &self, const QStringList &args, Io &io)
         QStringLiteral("N"));
     parser.addOption(budgetOption);
     MemoryOptions memory;
-    memory.addTo(parser, true);
-    addPlanbaseAndSituation(parser);
-    if (const int code = parseArguments(parser, self, args, io, 2, 2); code >= 0)
+    Factors factors;
+    if (const int code = memory.parse(parser, self, args, io, factors); code >= 0)
         return code;
     QString error;
-    const std::optional<Factors> factors = memory.factors(parser, &error);
-    if (!factors)
-        return usageError(self, error, io);
     CheckOptions options;
     if (parser.isSet(budgetOption)) {
         const auto n =
@@ -68,7 +64,7 @@ int run(const Command &self, const QStringList &args, Io &io)
     if (!session)
         return InvalidInput;
     Coach &coach = *session->coach;
-    coach.setFactors(*factors);
+    coach.setFactors(factors);
 
     CheckStats stats;
     const auto assessed = coach.assess(coach.applicable(session->world, &stats));

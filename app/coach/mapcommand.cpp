@@ -91,14 +91,10 @@ int run(const Command &self, const QStringList &args, Io &io)
                                   QStringLiteral("WxH"));
     parser.addOptions({json, output, size});
     MemoryOptions memory;
-    memory.addTo(parser, true);
-    addPlanbaseAndSituation(parser);
-    if (const int code = parseArguments(parser, self, args, io, 2, 2); code >= 0)
+    Factors factors;
+    if (const int code = memory.parse(parser, self, args, io, factors); code >= 0)
         return code;
     QString error;
-    const std::optional<Factors> factors = memory.factors(parser, &error);
-    if (!factors)
-        return usageError(self, error, io);
     if (parser.isSet(output) &&
         QFileInfo(parser.value(output)).suffix().compare(u"png", Qt::CaseInsensitive) != 0)
         return usageError(self, QStringLiteral("--output must name a .png file"), io);
@@ -116,7 +112,7 @@ int run(const Command &self, const QStringList &args, Io &io)
     if (!session)
         return InvalidInput;
     Coach &coach = *session->coach;
-    coach.setFactors(*factors);
+    coach.setFactors(factors);
     const std::optional<CoachMap> map = computeCoachMap(coach, session->situation, &error);
     if (!map) {
         io.err << "coach map: " << pos[1] << ": " << error << '\n';
@@ -138,8 +134,9 @@ int run(const Command &self, const QStringList &args, Io &io)
     }
     printMap(coach, *map, io);
     if (parser.isSet(output))
-        io.out << "\n" << parser.value(output) << ": " << imageSize.width() << 'x'
-               << imageSize.height() << '\n';
+        io.out << "\n"
+               << parser.value(output) << ": " << imageSize.width() << 'x' << imageSize.height()
+               << '\n';
     return Done;
 }
 

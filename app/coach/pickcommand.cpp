@@ -22,14 +22,10 @@ int run(const Command &self, const QStringList &args, Io &io)
     parser.addOption(json);
     parser.addOption(seedOption);
     MemoryOptions memory;
-    memory.addTo(parser, true);
-    addPlanbaseAndSituation(parser);
-    if (const int code = parseArguments(parser, self, args, io, 2, 2); code >= 0)
+    Factors factors;
+    if (const int code = memory.parse(parser, self, args, io, factors); code >= 0)
         return code;
     QString error;
-    const std::optional<Factors> factors = memory.factors(parser, &error);
-    if (!factors)
-        return usageError(self, error, io);
     std::uint64_t seed =
         QRandomGenerator::system()->generate64() >> 11; // fits a JSON number exactly
     if (parser.isSet(seedOption)) {
@@ -43,7 +39,7 @@ int run(const Command &self, const QStringList &args, Io &io)
     if (!session)
         return InvalidInput;
     Coach &coach = *session->coach;
-    coach.setFactors(*factors);
+    coach.setFactors(factors);
 
     const auto assessed = coach.assess(coach.applicable(session->world));
     Rng rng(seed);

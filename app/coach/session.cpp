@@ -63,4 +63,19 @@ std::optional<Factors> MemoryOptions::factors(const QCommandLineParser &parser,
     return f;
 }
 
+int MemoryOptions::parse(QCommandLineParser &parser, const Command &self, const QStringList &args,
+                         Io &io, Factors &factors)
+{
+    addTo(parser, true);
+    addPlanbaseAndSituation(parser);
+    if (const int code = parseArguments(parser, self, args, io, 2, 2); code >= 0)
+        return code;
+    QString error;
+    const std::optional<Factors> given = this->factors(parser, &error);
+    if (!given)
+        return usageError(self, error, io);
+    factors = *given;
+    return -1;
+}
+
 } // namespace sc::cli

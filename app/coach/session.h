@@ -48,6 +48,12 @@ struct MemoryOptions
     void addTo(QCommandLineParser &parser, bool withFactors);
     /// The factors given; nullopt, with @p error set, when one is malformed.
     std::optional<Factors> factors(const QCommandLineParser &parser, QString *error) const;
+    /// What `assess`, `pick` and `map` share: adds these options (with the
+    /// factors) and PLANBASE SITUATION, parses @p args and reads the
+    /// factors. Returns an exit code to return at once (help, usage error),
+    /// or -1 with @p factors set.
+    int parse(QCommandLineParser &parser, const Command &self, const QStringList &args, Io &io,
+              Factors &factors);
 };
 
 } // namespace sc::cli
