@@ -85,6 +85,7 @@ private slots:
     void invalidPlanbaseIsSaidNotCrashed();
     void sortingAndTheBallCarrierLine();
     void exhaustedBudgetIsShown();
+    void staleStepPathShowsThePlan();
     void panelAndMapSnapshots();
 
 private:
@@ -510,6 +511,19 @@ void TestSimulationPanel::exhaustedBudgetIsShown()
     session()->setCheckOptions(CheckOptions{});
     QCOMPARE(a->parent(), tree()->groupItem(CoachSession::Group::Applicable));
     QCOMPARE(a->childCount(), 0);
+}
+
+void TestSimulationPanel::staleStepPathShowsThePlan()
+{
+    // A path to a step or variant an edit has removed: the Inspector shows
+    // the plan instead of reading past the end.
+    mWindow->setMode(EditorMode::Plan);
+    mWindow->documentManager()->setCurrentPath(ElementPath::ofStep(0, 99));
+    QCoreApplication::processEvents();
+    QVERIFY(mWindow->findChild<QLineEdit *>(QStringLiteral("planName")));
+    mWindow->documentManager()->setCurrentPath(ElementPath::ofVariant(0, 7));
+    QCoreApplication::processEvents();
+    QVERIFY(mWindow->findChild<QLineEdit *>(QStringLiteral("planName")));
 }
 
 void TestSimulationPanel::panelAndMapSnapshots()

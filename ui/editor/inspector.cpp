@@ -142,9 +142,10 @@ void Inspector::rebuild()
         buildConditionForm();
     else if (mPath.action >= 0)
         buildActionForm();
-    else if (mPath.variant >= 0)
+    // A path whose variant or step an edit has just removed shows the plan.
+    else if (mPath.variant >= 0 && mPath.variant < int(mDocument->plan(mPath.plan).variants.size()))
         buildVariantForm();
-    else if (mPath.step >= 0)
+    else if (mPath.step >= 0 && mPath.step < int(mDocument->plan(mPath.plan).steps.size()))
         buildStepForm();
     else
         buildPlanForm();
@@ -222,7 +223,7 @@ void Inspector::buildVariantForm()
     const Plan &plan = mDocument->plan(mPath.plan);
     mHeading->setText(tr("Variant %1 of \u201c%2\u201d").arg(mPath.variant + 1).arg(plan.name));
     QStringList conditions;
-    for (const Condition &c : plan.variants.at(mPath.variant).conditions)
+    for (const Condition &c : plan.variants[std::size_t(mPath.variant)].conditions)
         conditions << describeCondition(c);
     addListRow(tr("Conditions"), QStringLiteral("variantConditions"), conditions);
     mForm->addRow(QString(), new QLabel(tr("Select a condition on the board or in the "
@@ -232,7 +233,7 @@ void Inspector::buildVariantForm()
 void Inspector::buildStepForm()
 {
     const Plan &plan = mDocument->plan(mPath.plan);
-    const Step &step = plan.steps.at(mPath.step);
+    const Step &step = plan.steps[std::size_t(mPath.step)];
     mHeading->setText(tr("Step %1 of \u201c%2\u201d").arg(mPath.step + 1).arg(plan.name));
     QStringList conditions, actions;
     for (const Condition &c : step.conditions)
