@@ -1,11 +1,18 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The coach command end to end, through exactly the contract's surface.
+#include "processrun.h"
+
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
+
 #include <QTest>
+
+using sc::test::ProcessRun;
+using sc::test::runProcess;
+using sc::test::writeTestFile;
 
 class TestCli : public QObject
 {
@@ -28,13 +35,7 @@ private slots:
     void simulate();
 
 private:
-    struct Run
-    {
-        int code = -1;
-        QByteArray out;
-        QByteArray err;
-        QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
-    };
+    using Run = ProcessRun;
     Run coach(const QStringList &args) const;
     QString source(const QString &relative) const
     {
@@ -52,24 +53,12 @@ private:
 
 TestCli::Run TestCli::coach(const QStringList &args) const
 {
-    QProcess p;
-    p.start(QStringLiteral(COACH_BINARY), args);
-    Run r;
-    if (!p.waitForFinished(60000))
-        return r;
-    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
+    return runProcess(QStringLiteral(COACH_BINARY), args);
 }
 
 QString TestCli::writeTemp(const QString &name, const QByteArray &data)
 {
-    const QString path = mDir.filePath(name);
-    QFile f(path);
-    if (!f.open(QIODevice::WriteOnly) || f.write(data) != data.size())
-        qFatal("cannot write %s", qPrintable(path));
-    return path;
+    return writeTestFile(mDir.filePath(name), data);
 }
 
 void TestCli::initTestCase()

@@ -3,16 +3,22 @@
 // directory through the LD_PRELOAD shim tests/faultinject/failwrite.c (no
 // privileges needed), a really full tmpfs where a user namespace allows
 // one, concurrent learners, and stale or held locks.
+#include "processrun.h"
 #include <QDir>
 #include <QFile>
 #include <QLockFile>
 #include <QProcess>
 #include <QRegularExpression>
 #include <QTemporaryDir>
+
 #include <QTest>
 
 #include <sys/stat.h>
 #include <unistd.h>
+
+using sc::test::ProcessRun;
+using sc::test::runProcess;
+using sc::test::writeTestFile;
 
 class TestFaults : public QObject
 {
@@ -31,12 +37,7 @@ private slots:
     void staleLockIsTakenOver();
 
 private:
-    struct Run
-    {
-        int code = -1;
-        QByteArray out;
-        QByteArray err;
-    };
+    using Run = ProcessRun;
     Run run(const QString &program, const QStringList &args, const QStringList &faults = {}) const;
     Run learn(const QString &memory, const QStringList &faults = {},
               const QStringList &extra = {}) const;
@@ -54,22 +55,13 @@ private:
 TestFaults::Run TestFaults::run(const QString &program, const QStringList &args,
                                 const QStringList &faults) const
 {
-    QProcess p;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     if (!faults.isEmpty()) {
         env.insert(QStringLiteral("LD_PRELOAD"), QStringLiteral(FAILWRITE_LIBRARY));
         for (const QString &f : faults)
             env.insert(f.section(QLatin1Char('='), 0, 0), f.section(QLatin1Char('='), 1));
     }
-    p.setProcessEnvironment(env);
-    p.start(program, args);
-    Run r;
-    if (!p.waitForFinished(60000))
-        return r;
-    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
+    return runProcess(program, args, env);
 }
 
 TestFaults::Run TestFaults::learn(const QString &memory, const QStringList &faults,
@@ -85,12 +77,7 @@ TestFaults::Run TestFaults::learn(const QString &memory, const QStringList &faul
 
 QString TestFaults::writeFile(const QString &name, const QByteArray &data) const
 {
-    const QString path = mDir.filePath(name);
-    QDir().mkpath(QFileInfo(path).path());
-    QFile f(path);
-    if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate) || f.write(data) != data.size())
-        qFatal("cannot write %s", qPrintable(path));
-    return path;
+    return writeTestFile(mDir.filePath(name), data);
 }
 
 QByteArray TestFaults::readFile(const QString &path)

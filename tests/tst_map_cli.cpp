@@ -7,6 +7,7 @@
 #include "ui/render/coachmapscene.h"
 #include "ui/render/scenelayout.h"
 
+#include "processrun.h"
 #include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -14,9 +15,11 @@
 #include <QProcess>
 #include <QSet>
 #include <QTemporaryDir>
+
 #include <QTest>
 
 using namespace sc;
+using namespace sc::test;
 
 class TestMapCli : public QObject
 {
@@ -29,13 +32,7 @@ private slots:
     void drawsTheMap();
 
 private:
-    struct Run
-    {
-        int code = -1;
-        QByteArray out;
-        QByteArray err;
-        QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
-    };
+    using Run = ProcessRun;
     Run coach(const QStringList &args) const;
     static QString source(const char *relative)
     {
@@ -53,28 +50,16 @@ private:
 
 TestMapCli::Run TestMapCli::coach(const QStringList &args) const
 {
-    QProcess p;
+    // No display of any kind: the map is drawn offscreen.
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     for (const char *name : {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"})
         env.remove(QString::fromLatin1(name));
-    p.setProcessEnvironment(env);
-    p.start(QStringLiteral(COACH_BINARY), QStringList{QStringLiteral("map")} + args);
-    Run r;
-    if (!p.waitForFinished(60000))
-        return r;
-    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
+    return runProcess(QStringLiteral(COACH_BINARY), QStringList{QStringLiteral("map")} + args, env);
 }
 
 QString TestMapCli::writeTemp(const QString &name, const QByteArray &data) const
 {
-    const QString path = mDir.filePath(name);
-    QFile f(path);
-    if (!f.open(QIODevice::WriteOnly) || f.write(data) != data.size())
-        qFatal("cannot write %s", qPrintable(path));
-    return path;
+    return writeTestFile(mDir.filePath(name), data);
 }
 
 void TestMapCli::initTestCase()
