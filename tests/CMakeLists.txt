@@ -15,6 +15,8 @@ endfunction()
 sc_add_test(tst_regions SOURCES tst_regions.cpp LIBS sc::engine)
 sc_add_test(tst_consistency SOURCES tst_consistency.cpp testplans.h LIBS sc::engine)
 sc_add_test(tst_coach SOURCES tst_coach.cpp testplans.h LIBS sc::engine)
+# Properties on random planbases, situations and outcomes against a brute force.
+sc_add_test(tst_properties SOURCES tst_properties.cpp testplans.h LIBS sc::engine)
 sc_add_test(tst_explain SOURCES tst_explain.cpp testplans.h LIBS sc::engine)
 sc_add_test(tst_coachmap SOURCES tst_coachmap.cpp testplans.h LIBS sc::engine)
 sc_add_test(tst_executor SOURCES tst_executor.cpp testplans.h LIBS sc::engine)
