@@ -17,6 +17,11 @@ sc_add_test(tst_consistency SOURCES tst_consistency.cpp testplans.h LIBS sc::eng
 sc_add_test(tst_coach SOURCES tst_coach.cpp testplans.h LIBS sc::engine)
 # Properties on random planbases, situations and outcomes against a brute force.
 sc_add_test(tst_properties SOURCES tst_properties.cpp testplans.h LIBS sc::engine)
+# The engine's const parts from several threads (also the TSan leg).
+sc_add_test(tst_threads SOURCES tst_threads.cpp LIBS sc::engine)
+# 10 million cycles and 1 million learn updates with flat memory.
+sc_add_test(tst_soak SOURCES tst_soak.cpp LIBS sc::engine)
+set_tests_properties(tst_soak PROPERTIES LABELS soak)
 sc_add_test(tst_explain SOURCES tst_explain.cpp testplans.h LIBS sc::engine)
 sc_add_test(tst_coachmap SOURCES tst_coachmap.cpp testplans.h LIBS sc::engine)
 sc_add_test(tst_executor SOURCES tst_executor.cpp testplans.h LIBS sc::engine)
@@ -102,7 +107,7 @@ endif()
 enable_language(C)
 add_library(sc_failwrite MODULE faultinject/failwrite.c)
 target_link_libraries(sc_failwrite PRIVATE ${CMAKE_DL_LIBS})
-sc_add_test(tst_faults SOURCES tst_faults.cpp)
+sc_add_test(tst_faults SOURCES tst_faults.cpp LIBS sc::engine)
 target_compile_definitions(tst_faults PRIVATE
     COACH_BINARY="$<TARGET_FILE:coach>"
     PLANBASEGEN_BINARY="$<TARGET_FILE:sc-planbasegen>"

@@ -1,0 +1,168 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The engine's const parts from several threads at once, as the headers
+// promise (Coach, ConsistencyChecker, explanations, the Coach map,
+// PlanTimeline, the readers and writers): every thread must get exactly
+// what one thread alone gets. Built with -fsanitize=thread in the TSan leg
+// (scripts/test-tsan.sh), where a data race fails the run.
+#include "engine/coach.h"
+#include "engine/coachmap.h"
+#include "engine/explanation.h"
+#include "engine/memoryio.h"
+#include "engine/planbasereader.h"
+#include "engine/planbasewriter.h"
+#include "engine/plantimeline.h"
+#include "engine/situationio.h"
+
+#include <QDir>
+#include <QTest>
+
+#include <thread>
+
+using namespace sc;
+
+class TestThreads : public QObject
+{
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void oneCoachManyThreads();
+    void readersAndWritersAreReentrant();
+
+private:
+    std::optional<Planbase> mPlanbase;
+    std::vector<Situation> mSituations;
+    std::vector<QByteArray> mFiles;
+};
+
+namespace {
+
+constexpr int kThreads = 4;
+constexpr int kRounds = 300;
+
+/// Everything a selection cycle and its explanations produce, as text, so
+/// that two runs compare with one QCOMPARE and a failure shows the difference.
+QString cycleReport(const Coach &coach, const Situation &situation)
+{
+    const World w = coach.prepare(situation);
+    const auto applicable = coach.applicable(w);
+    QString out;
+    for (const PlanAssessment &pa : coach.assess(applicable)) {
+        out += QStringLiteral("%1/%2 %3;")
+                   .arg(pa.applicable.plan)
+                   .arg(pa.applicable.variant)
+                   .arg(pa.probability, 0, 'g', 17);
+        for (const auto &[role, id] : coach.bindingOf(pa.applicable, w).asKeyValueRange())
+            out += role + QLatin1Char('=') + QString::number(id) + QLatin1Char(' ');
+    }
+    for (const PlanExplanation &e : explainNotApplicable(coach, w, applicable))
+        for (const VariantExplanation &v : e.variants)
+            out += QStringLiteral("|%1.%2:%3").arg(e.plan).arg(v.variant).arg(v.text);
+    QString error;
+    if (const auto map = computeCoachMap(coach, situation, &error))
+        for (const CoachMapCell &cell : map->cells)
+            out += QStringLiteral(" %1:%2").arg(cell.top).arg(cell.probability, 0, 'g', 17);
+    for (int p = 0; p < int(coach.planbase().plans.size()); p += 5) {
+        const PlanTimeline timeline(coach.planbase().plans[std::size_t(p)],
+                                    coach.planbase().effectiveField());
+        for (const auto &role : timeline.at(timeline.stepCount() / 2.0).roles)
+            if (role.position)
+                out += QStringLiteral("@%1,%2").arg(role.position->x()).arg(role.position->y());
+    }
+    return out;
+}
+
+/// Situation @p i moved a little, differently in every round.
+Situation jittered(const std::vector<Situation> &situations, int round)
+{
+    Situation s = situations[std::size_t(round) % situations.size()];
+    Rng rng{std::uint64_t(round)};
+    for (Robot &r : s.opponents) {
+        r.position += Vec2(rng.uniform() * 400 - 200, rng.uniform() * 400 - 200);
+        r.givenRegion = 0;
+    }
+    return s;
+}
+
+} // namespace
+
+void TestThreads::initTestCase()
+{
+    const QString dir = QStringLiteral(SC_SOURCE_DIR "/planbases/");
+    const auto read = readPlanbaseFile(dir + QStringLiteral("ssl-offense.planbase.xml"));
+    QVERIFY(read.planbase);
+    mPlanbase = read.planbase;
+    for (const QFileInfo &fi : QDir(dir + QStringLiteral("situations"))
+                                   .entryInfoList({QStringLiteral("*.situation.xml")})) {
+        const auto s = readSituationFile(fi.filePath());
+        QVERIFY(s.situation);
+        mSituations.push_back(*s.situation);
+        QFile f(fi.filePath());
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        mFiles.push_back(f.readAll());
+    }
+    QVERIFY(mSituations.size() >= 8);
+}
+
+void TestThreads::oneCoachManyThreads()
+{
+    Coach coach(*mPlanbase);
+    // A memory with some history, so that the experts read real records.
+    for (int i = 0; i < 200; ++i)
+        coach.learn(i % int(mPlanbase->plans.size()),
+                    i % 3 ? Outcome::success() : Outcome::failed(1, 1));
+    const Coach &shared = coach; // from here on nobody writes to it
+
+    std::vector<std::vector<QString>> got(kThreads);
+    std::vector<std::thread> threads;
+    for (int t = 0; t < kThreads; ++t)
+        threads.emplace_back([&, t] {
+            for (int round = t; round < kRounds; round += kThreads)
+                got[std::size_t(t)].push_back(cycleReport(shared, jittered(mSituations, round)));
+        });
+    for (std::thread &th : threads)
+        th.join();
+
+    int checked = 0;
+    for (int t = 0; t < kThreads; ++t)
+        for (std::size_t i = 0; i < got[std::size_t(t)].size(); ++i) {
+            const int round = t + int(i) * kThreads;
+            QCOMPARE(got[std::size_t(t)][i], cycleReport(shared, jittered(mSituations, round)));
+            ++checked;
+        }
+    QCOMPARE(checked, kRounds);
+}
+
+void TestThreads::readersAndWritersAreReentrant()
+{
+    const QByteArray planbaseText = writePlanbase(*mPlanbase);
+    Coach coach(*mPlanbase);
+    for (int i = 0; i < 50; ++i)
+        coach.learn(i % int(mPlanbase->plans.size()), Outcome::success());
+    const QByteArray memoryText = writeMemory(coach.memory());
+
+    std::atomic<int> failures{0};
+    std::vector<std::thread> threads;
+    for (int t = 0; t < kThreads; ++t)
+        threads.emplace_back([&] {
+            for (int round = 0; round < 20; ++round) {
+                const auto pb = readPlanbase(planbaseText, QStringLiteral("p.planbase.xml"));
+                if (!pb.planbase || writePlanbase(*pb.planbase) != planbaseText)
+                    ++failures;
+                const auto m = readMemory(memoryText, QStringLiteral("m.memory.xml"));
+                if (!m.memory || writeMemory(*m.memory) != memoryText)
+                    ++failures;
+                for (const QByteArray &file : mFiles) {
+                    const auto s = readSituation(file, QStringLiteral("s.situation.xml"));
+                    if (!s.situation ||
+                        readSituation(writeSituation(*s.situation), {}).situation != s.situation)
+                        ++failures;
+                }
+            }
+        });
+    for (std::thread &th : threads)
+        th.join();
+    QCOMPARE(failures.load(), 0);
+}
+
+QTEST_GUILESS_MAIN(TestThreads)
+#include "tst_threads.moc"
