@@ -2,14 +2,20 @@
 // Fault injection on the real binaries: a full disk and a read-only
 // directory through the LD_PRELOAD shim tests/faultinject/failwrite.c (no
 // privileges needed), a really full tmpfs where a user namespace allows
-// one, concurrent learners, and stale or held locks.
+// one, concurrent learners, stale or held locks, and kill -9 amid a save.
+#include "engine/memoryio.h"
 #include "processrun.h"
+
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QLockFile>
 #include <QProcess>
+#include <QRandomGenerator>
 #include <QRegularExpression>
+#include <QSet>
 #include <QTemporaryDir>
+#include <QThread>
 
 #include <QTest>
 
@@ -35,6 +41,8 @@ private slots:
     void concurrentLearners();
     void heldLockTimesOut();
     void staleLockIsTakenOver();
+    void killDuringSave();
+    void killAtRandomMoments();
 
 private:
     using Run = ProcessRun;
@@ -131,7 +139,7 @@ void TestFaults::learnOnFullDisk()
     QFETCH(QStringList, faults);
     const QString dir =
         QStringLiteral("full-%1")
-            .arg(QTest::currentDataTag())
+            .arg(QLatin1String(QTest::currentDataTag()))
             .replace(QRegularExpression(QStringLiteral("[^a-z0-9-]")), QStringLiteral("-"));
     const QByteArray original = memoryWithRecords(records);
     QCOMPARE(original.size() > 16 * 1024, records > 10);
@@ -144,7 +152,8 @@ void TestFaults::learnOnFullDisk()
     QVERIFY2(!r.err.contains("Unknown error"), r.err.constData());
     QCOMPARE(readFile(memory), original);
     // No temporary file and no lock is left behind.
-    QCOMPARE(QDir(mDir.filePath(dir)).entryList(QDir::Files), QStringList{"m.memory.xml"});
+    QCOMPARE(QDir(mDir.filePath(dir)).entryList(QDir::Files),
+             QStringList{QStringLiteral("m.memory.xml")});
 
     // The same learn on a disk with room succeeds and is readable.
     const Run ok = learn(memory);
@@ -161,7 +170,7 @@ void TestFaults::lockOnFullDisk()
     QVERIFY2(r.err.contains("m.memory.xml.lock: No space left on device"), r.err.constData());
     QCOMPARE(readFile(memory), original);
     QCOMPARE(QDir(mDir.filePath(QStringLiteral("lockfull"))).entryList(QDir::Files),
-             QStringList{"m.memory.xml"});
+             QStringList{QStringLiteral("m.memory.xml")});
 }
 
 // A real full file system where one can be had without privileges: a small
@@ -210,7 +219,7 @@ void TestFaults::learnInReadOnlyDirectory()
     QVERIFY2(r.err.contains((memory + QStringLiteral(": error: ")).toUtf8()), r.err.constData());
     QVERIFY2(r.err.contains("Permission denied"), r.err.constData());
     QCOMPARE(readFile(memory), original);
-    QCOMPARE(QDir(dir).entryList(QDir::Files), QStringList{"m.memory.xml"});
+    QCOMPARE(QDir(dir).entryList(QDir::Files), QStringList{QStringLiteral("m.memory.xml")});
 }
 
 void TestFaults::saveInReadOnlyDirectory()
@@ -249,7 +258,7 @@ void TestFaults::planbaseOnFullDisk()
         QCOMPARE(readFile(planbase), QByteArray("old"));
     }
     QCOMPARE(QDir(mDir.filePath(QStringLiteral("pbfull"))).entryList(QDir::Files),
-             QStringList{"p.planbase.xml"});
+             QStringList{QStringLiteral("p.planbase.xml")});
 }
 
 void TestFaults::concurrentLearners()
@@ -318,6 +327,98 @@ void TestFaults::staleLockIsTakenOver()
     QVERIFY2(r.code == 0, r.err.constData());
     QVERIFY(readFile(memory).contains("key=\"A\" success=\"1\""));
     QVERIFY(!QFile::exists(memory + QStringLiteral(".lock")));
+}
+
+/// kill -9 amid the write of a memory and of a planbase (a slow disk from
+/// the shim, so that the kill lands while the new file is half written):
+/// the old file stays byte for byte, no temporary file is left, and the
+/// next `coach learn` takes over the dead process's lock.
+void TestFaults::killDuringSave()
+{
+    const QByteArray original = memoryWithRecords(2000); // about 140 KB: 35 slow writes
+    const QString memory = writeFile(QStringLiteral("killed/m.memory.xml"), original);
+    const QString planbase = writeFile(QStringLiteral("killed/p.planbase.xml"), "old");
+    const QString mark = mDir.filePath(QStringLiteral("save-started"));
+    QRandomGenerator rng(7);
+    for (int round = 0; round < 6; ++round) {
+        const bool learning = round % 2 == 0;
+        QFile::remove(mark);
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("LD_PRELOAD"), QStringLiteral(FAILWRITE_LIBRARY));
+        env.insert(QStringLiteral("SC_SLOW_WRITE"), QStringLiteral("3000"));
+        env.insert(QStringLiteral("SC_SLOW_WRITE_MARK"), mark);
+        env.insert(QStringLiteral("SC_FAIL_SKIP"),
+                   QStringLiteral(".lock")); // the save, not the lock
+        QProcess p;
+        p.setProcessEnvironment(env);
+        if (learning)
+            p.start(QStringLiteral(COACH_BINARY),
+                    {QStringLiteral("learn"), memory, QStringLiteral("--planbase"), fig6(),
+                     QStringLiteral("--plan"), QStringLiteral("A"), QStringLiteral("--outcome"),
+                     QStringLiteral("success")});
+        else
+            p.start(QStringLiteral(PLANBASEGEN_BINARY),
+                    {QStringLiteral("--plans"), QStringLiteral("400"), QStringLiteral("--output"),
+                     planbase});
+        QVERIFY(p.waitForStarted());
+        QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(mark), 30000);
+        QThread::msleep(rng.bounded(60));
+        QCOMPARE(p.state(), QProcess::Running); // still saving: the kill lands mid-write
+        p.kill();                               // SIGKILL
+        QVERIFY(p.waitForFinished());
+        QCOMPARE(p.exitStatus(), QProcess::CrashExit);
+        QCOMPARE(readFile(memory), original);
+        QCOMPARE(readFile(planbase), QByteArray("old"));
+    }
+    const QStringList left = QDir(mDir.filePath(QStringLiteral("killed"))).entryList(QDir::Files);
+    const QSet<QString> expected{QStringLiteral("m.memory.xml"),
+                                 QStringLiteral("m.memory.xml.lock"),
+                                 QStringLiteral("p.planbase.xml")};
+    for (const QString &f : left)
+        QVERIFY2(expected.contains(f), qPrintable(left.join(QLatin1Char(' '))));
+    QCOMPARE(learn(memory).code, 0);
+    QVERIFY(readFile(memory).contains("key=\"A\" success=\"1\" failure=\"0\""));
+    QVERIFY(!QFile::exists(memory + QStringLiteral(".lock")));
+}
+
+/// kill -9 at any moment of a run of `coach learn`, on a normal disk: the
+/// memory is always whole, either before or after the update, and no
+/// update that was reported is lost.
+void TestFaults::killAtRandomMoments()
+{
+    const QString memory =
+        writeFile(QStringLiteral("random-kill/m.memory.xml"), memoryWithRecords(5000));
+    QElapsedTimer timer;
+    timer.start();
+    QCOMPARE(learn(memory).code, 0);
+    const int runMs = int(qMax<qint64>(timer.elapsed(), 5));
+    int counted = 1, killed = 0;
+    QRandomGenerator rng(11);
+    for (int round = 0; round < 30; ++round) {
+        QProcess p;
+        p.start(QStringLiteral(COACH_BINARY),
+                {QStringLiteral("learn"), memory, QStringLiteral("--planbase"), fig6(),
+                 QStringLiteral("--plan"), QStringLiteral("A"), QStringLiteral("--outcome"),
+                 QStringLiteral("success")});
+        QVERIFY(p.waitForStarted());
+        QThread::msleep(rng.bounded(runMs + 1));
+        p.kill();
+        QVERIFY(p.waitForFinished());
+        const bool finished = p.exitStatus() == QProcess::NormalExit && p.exitCode() == 0;
+        killed += !finished;
+        const auto read = sc::readMemoryFile(memory);
+        QVERIFY2(
+            read.memory,
+            qPrintable(read.diagnostics.empty() ? QString() : read.diagnostics.front().toString()));
+        const qint64 successes =
+            read.memory->record(QStringLiteral("standard"), QStringLiteral("A")).success;
+        // Committed or not, but never torn and never lost once reported.
+        QVERIFY(successes == counted || (successes == counted + 1));
+        if (finished)
+            QCOMPARE(successes, counted + 1);
+        counted = int(successes);
+    }
+    QVERIFY2(killed > 0, "no run was killed: the delays are too long");
 }
 
 QTEST_GUILESS_MAIN(TestFaults)

@@ -12,6 +12,12 @@
 //   SC_FAIL_SKIP=TEXT       files whose path contains TEXT are left alone
 //   SC_FAIL_CREATE_IN=DIR   creating a file directly in DIR fails with EACCES,
 //                           as in a read-only directory (root ignores modes)
+//   SC_SLOW_WRITE=US        no fault, but a slow disk: each write moves at
+//                           most 4 KiB (a short write, which callers must
+//                           handle) and first sleeps US microseconds, so
+//                           that a test can kill the process amid a save
+//   SC_SLOW_WRITE_MARK=PATH that file is created when the first slow write
+//                           starts: the save is under way
 #define _GNU_SOURCE
 #include <dlfcn.h>
 #include <errno.h>
@@ -78,8 +84,27 @@ static long long allowance(int fd, long long size)
 
 #define NEXT(name) ((__typeof__(&name))dlsym(RTLD_NEXT, #name))
 
+/// With SC_SLOW_WRITE: waits, says once that a save is under way, and
+/// returns how much of @p size this write may move.
+static long long slowDown(int fd, long long size)
+{
+    const long long us = envNumber("SC_SLOW_WRITE");
+    if (us < 0 || !isTarget(fd))
+        return size;
+    static int marked;
+    const char *mark = getenv("SC_SLOW_WRITE_MARK");
+    if (mark && *mark && !__atomic_exchange_n(&marked, 1, __ATOMIC_SEQ_CST)) {
+        const int m = NEXT(open)(mark, O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
+        if (m >= 0)
+            close(m);
+    }
+    usleep((useconds_t)us);
+    return size < 4096 ? size : 4096;
+}
+
 ssize_t write(int fd, const void *buf, size_t count)
 {
+    count = (size_t)slowDown(fd, (long long)count);
     const long long n = allowance(fd, (long long)count);
     if (n < 0) {
         errno = failErrno();
@@ -90,6 +115,7 @@ ssize_t write(int fd, const void *buf, size_t count)
 
 ssize_t pwrite(int fd, const void *buf, size_t count, off_t offset)
 {
+    count = (size_t)slowDown(fd, (long long)count);
     const long long n = allowance(fd, (long long)count);
     if (n < 0) {
         errno = failErrno();
@@ -105,6 +131,8 @@ ssize_t pwrite64(int fd, const void *buf, size_t count, off_t offset)
 
 ssize_t writev(int fd, const struct iovec *iov, int iovcnt)
 {
+    if (envNumber("SC_SLOW_WRITE") >= 0 && iovcnt > 0 && isTarget(fd))
+        return write(fd, iov[0].iov_base, iov[0].iov_len); // a short write
     long long total = 0;
     for (int i = 0; i < iovcnt; ++i)
         total += (long long)iov[i].iov_len;
