@@ -36,6 +36,15 @@ struct PlanAssessment
 /// The Coach (paper §4): finds the possibly applicable plans by the ball
 /// carrier's region, proves the applicable ones, assesses them with experts,
 /// draws one and learns from how it went.
+///
+/// Thread safety: every const member may run from several threads at once
+/// on one Coach (tests/tst_threads.cpp checks it under ThreadSanitizer),
+/// each thread with its own output vectors and its own Rng. learn(),
+/// setMemory(), setFactors() and the non-const memory() write: they need
+/// the Coach to themselves, so a team's loop either learns on the thread
+/// that selects or guards the Coach with a lock that const readers take
+/// too. A memory file shared between processes is updated through
+/// updateMemoryFile() (engine/memorystore.h), which locks it.
 class Coach
 {
 public:

@@ -26,6 +26,8 @@ MemoryReadResult readMemoryFile(const QString &path);
 /// names, records with unique keys and whole counts >= 0.
 MemoryReadResult readMemory(const QByteArray &data, const QString &fileName);
 /// The memory as canonical XML, experts and records sorted by name and key.
+/// Reentrant, like the readers. To update a file that other processes or
+/// threads may update too, use updateMemoryFile() (engine/memorystore.h).
 QByteArray writeMemory(const CoachMemory &memory);
 
 } // namespace sc

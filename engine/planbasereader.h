@@ -21,6 +21,9 @@ struct PlanbaseReadResult
     Diagnostics diagnostics;
 };
 
+/// Readers and writers of every document are reentrant: any number of
+/// threads may read and write different documents at once.
+
 /// Reads and validates a `*.planbase.xml` file; diagnostics name @p path.
 PlanbaseReadResult readPlanbaseFile(const QString &path);
 /// Reads and validates planbase XML; @p fileName is used in diagnostics.

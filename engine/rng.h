@@ -8,6 +8,8 @@ namespace sc {
 /// xoshiro256** seeded through SplitMix64: the same seed gives the same
 /// sequence on every platform and compiler, which the standard library's
 /// distributions do not promise.
+///
+/// Thread safety: none; give each thread its own Rng (seed them apart).
 class Rng
 {
 public:

@@ -18,7 +18,8 @@ struct SituationReadResult
     Diagnostics diagnostics;
 };
 
-/// Reads a `*.situation.xml` file (contract section 3); diagnostics name @p path.
+/// Reads a `*.situation.xml` file (contract section 3); diagnostics name
+/// @p path. Reentrant, as every reader and writer of the engine is.
 SituationReadResult readSituationFile(const QString &path);
 /// Reads situation XML; @p fileName is used in diagnostics. Robot ids are
 /// whole numbers >= 0, unique within a team; a robot stands at x/y or in a
