@@ -26,6 +26,20 @@ if(SC_BUILD_FUZZERS)
                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
     add_link_options(-fsanitize=address,undefined)
 endif()
+# Sanitizers on everything built (scripts/test-sanitizers.sh), e.g.
+# -DSC_SANITIZE=address,undefined. SC_SANITIZE_RECOVER lists the checks that
+# report and go on (so that a suppressions file can silence known ones);
+# every other check aborts at its first finding.
+set(SC_SANITIZE "" CACHE STRING "Build with -fsanitize=<list> (e.g. address,undefined)")
+set(SC_SANITIZE_RECOVER "" CACHE STRING "Checks of SC_SANITIZE that report and continue")
+if(SC_SANITIZE)
+    add_compile_options(-fsanitize=${SC_SANITIZE} -fno-sanitize-recover=all
+                        -fno-omit-frame-pointer)
+    if(SC_SANITIZE_RECOVER)
+        add_compile_options(-fsanitize-recover=${SC_SANITIZE_RECOVER})
+    endif()
+    add_link_options(-fsanitize=${SC_SANITIZE})
+endif()
 include(CTest)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui)

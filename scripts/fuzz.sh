@@ -1,38 +1,58 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Fuzz the four readers with libFuzzer (clang 14, ASan + UBSan), each for a
-# bounded time, seeded from planbases/ and tests/data/. Inputs that crash
-# are written to build/fuzz/crashes/; keep them as regression files in
+# Fuzz the readers with libFuzzer (clang 14, ASan + UBSan), each for a
+# bounded time, seeded from planbases/ and tests/data/, as many targets at
+# once as there are cores. Inputs that crash are written to
+# build/fuzz/crashes/; keep them as regression files in
 # tests/data/fuzz/TARGET/ (they are replayed first on every run).
 #   scripts/fuzz.sh [SECONDS_PER_TARGET]      # default 60
 #   scripts/fuzz.sh 3600                      # a longer campaign
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 seconds="${1:-60}"
-build="$root/build/fuzz"
-CXX="${CXX:-clang++-14}" CC="${CC:-clang-14}" cmake -S "$root" -B "$build" -G Ninja \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=OFF -DSC_BUILD_GUI=OFF \
-    -DSC_BUILD_FUZZERS=ON -DCMAKE_CXX_COMPILER_LAUNCHER=ccache >/dev/null
-targets=(planbase situation memory opponent)
+
+SC_PACKAGES+=(clang-14 libclang-rt-14-dev)
+sc_install_dependencies
+build="$SC_ROOT/build/fuzz"
+CXX=clang++-14 CC=clang-14 sc_configure "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DBUILD_TESTING=OFF -DSC_BUILD_GUI=OFF -DSC_BUILD_FUZZERS=ON >/dev/null
+mapfile -t targets < <(sed -n 's/^foreach(target \(.*\))$/\1/p' "$SC_ROOT/tests/fuzz/CMakeLists.txt" | tr ' ' '\n')
 cmake --build "$build" --target "${targets[@]/#/fuzz_}"
-mkdir -p "$build/crashes"
-status=0
-for t in "${targets[@]}"; do
-    corpus="$build/corpus/$t"
+mkdir -p "$build/crashes" "$build/logs"
+
+# fuzz_one TARGET: seed its corpus, replay its regressions, fuzz.
+fuzz_one() {
+    local t="$1" corpus="$build/corpus/$1" pattern
     mkdir -p "$corpus"
     case "$t" in
-        planbase) seeds=$(find "$root/planbases" "$root/tests/data" -name '*.planbase.xml') ;;
-        situation) seeds=$(find "$root/planbases" "$root/tests/data" -name '*.situation.xml') ;;
-        memory) seeds=$(find "$root/planbases" "$root/tests/data" -name '*.memory.xml') ;;
-        opponent) seeds=$(find "$root/planbases" "$root/tests/data" -name '*.opponent.xml') ;;
+        log) pattern='*.log*' ;;
+        *) pattern="*.$t.xml" ;;
     esac
-    for s in $seeds; do cp -f "$s" "$corpus/"; done
-    regressions="$root/tests/data/fuzz/$t"
-    dirs=("$corpus")
-    [ -d "$regressions" ] && dirs+=("$regressions")
-    echo "== fuzz_$t for ${seconds}s"
+    find "$SC_ROOT/planbases" "$SC_ROOT/tests/data" -name "$pattern" -type f \
+        -exec cp -f {} "$corpus/" \;
+    local dirs=("$corpus")
+    [ -d "$SC_ROOT/tests/data/fuzz/$t" ] && dirs+=("$SC_ROOT/tests/data/fuzz/$t")
     ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
         "$build/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -max_len=65536 \
-        -artifact_prefix="$build/crashes/$t-" "${dirs[@]}" || status=1
+        -artifact_prefix="$build/crashes/$t-" "${dirs[@]}" >"$build/logs/$t.log" 2>&1
+}
+
+jobs="$(nproc)"
+for t in "${targets[@]}"; do
+    while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || true; done
+    echo "== fuzz_$t for ${seconds}s"
+    rm -f "$build/logs/$t.status"
+    (set +e; fuzz_one "$t"; echo $? >"$build/logs/$t.status") &
+done
+wait
+status=0
+for t in "${targets[@]}"; do
+    if [ "$(cat "$build/logs/$t.status" 2>/dev/null)" = 0 ]; then
+        tail -n 1 "$build/logs/$t.log" | sed "s/^/fuzz_$t: /"
+    else
+        status=1
+        echo "fuzz_$t FAILED; its log:" >&2
+        tail -n 60 "$build/logs/$t.log" >&2
+    fi
 done
 exit $status

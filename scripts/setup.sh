@@ -31,9 +31,15 @@ sc_install_dependencies() {
     "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
-# sc_configure BUILD_DIR [CMAKE_ARGS...]
+# sc_configure BUILD_DIR [CMAKE_ARGS...]: a Release build unless the
+# arguments say otherwise; ccache when it is installed; SC_CMAKE_ARGS (a
+# string) adds arguments of your own.
 sc_configure() {
     local dir="$1"
     shift
-    cmake -S "$SC_ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@"
+    local extra=()
+    command -v ccache >/dev/null 2>&1 && extra+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+    # shellcheck disable=SC2206 # word splitting is the point
+    extra+=(${SC_CMAKE_ARGS:-})
+    cmake -S "$SC_ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" "${extra[@]}"
 }

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The sanitizer and Debug leg: the whole suite built with clang 14 as a
+# Debug build (Qt's and our assertions on) with AddressSanitizer, leak
+# detection and UndefinedBehaviorSanitizer, float-cast-overflow and the
+# integer checks included, then run through ctest. Any finding fails the
+# run; tests/sanitizers/*.supp list the findings in system libraries we
+# cannot fix (each with its reason).
+#   scripts/test-sanitizers.sh [CTEST_ARGS...]
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
+
+SC_PACKAGES+=(clang-14 libclang-rt-14-dev)
+sc_install_dependencies
+build="$SC_ROOT/build/sanitizers"
+supp="$SC_ROOT/tests/sanitizers"
+CXX=clang++-14 CC=clang-14 sc_configure "$build" -DCMAKE_BUILD_TYPE=Debug -DBUILD_TESTING=ON \
+    -DSC_SANITIZE="address,undefined,float-divide-by-zero,integer" \
+    -DSC_SANITIZE_RECOVER="integer"
+cmake --build "$build"
+export QT_QPA_PLATFORM=offscreen
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
+export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=$supp/ubsan.supp"
+# The soak's ten million cycles would take an hour here; a tenth of a
+# million still runs every path with leak detection on.
+export SC_SOAK_CYCLES="${SC_SOAK_CYCLES:-100000}"
+ctest --test-dir "$build" --output-on-failure "$@"
