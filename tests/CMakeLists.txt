@@ -30,6 +30,11 @@ sc_add_test(tst_cli SOURCES tst_cli.cpp)
 target_compile_definitions(tst_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>"
     PLANBASEGEN_BINARY="$<TARGET_FILE:sc-planbasegen>")
 add_dependencies(tst_cli coach sc-planbasegen)
+# A lean coach: no OpenGL, OSMesa, LLVM or Qt Gui unless it draws.
+sc_add_test(tst_lean SOURCES tst_lean.cpp)
+target_compile_definitions(tst_lean PRIVATE COACH_BINARY="$<TARGET_FILE:coach>"
+    COACH_RENDER_BINARY="$<TARGET_FILE:coach-render>")
+add_dependencies(tst_lean coach coach-render)
 
 # The engine's documents: readers, writers, validator, hostile input.
 sc_add_test(tst_planbaseio SOURCES tst_planbaseio.cpp LIBS sc::engine)

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "commands.h"
+#include "drawing.h"
 #include "imageoutput.h"
 #include "inputs.h"
 #include "session.h"
 
 #include "engine/coachmap.h"
-#include "ui/render/renderjobs.h"
 
 #include <QFileInfo>
 #include <QJsonArray>
@@ -119,13 +119,9 @@ int run(const Command &self, const QStringList &args, Io &io)
         return InvalidInput;
     }
     if (parser.isSet(output)) {
-        preferFastShaderCompile();
-        const QImage image = renderCoachMapImage(coach.planbase(), *map, imageSize, &error);
-        if (image.isNull()) {
-            io.err << "coach map: " << error << '\n';
-            return InvalidInput;
-        }
-        if (const int code = writePng(image, parser.value(output), self.name, io); code != Done)
+        if (const int code = drawing().writeCoachMapPng(coach.planbase(), *map, imageSize,
+                                                        parser.value(output), self.name, io);
+            code != Done)
             return code;
     }
     if (parser.isSet(json)) {

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "commands.h"
+#include "drawing.h"
 #include "imageoutput.h"
 #include "inputs.h"
 
 #include "engine/coach.h"
-#include "ui/render/renderjobs.h"
 
 #include <QFileInfo>
 
@@ -93,11 +93,10 @@ int run(const Command &self, const QStringList &args, Io &io)
         return InvalidInput;
 
     if (parser.isSet(playbook)) {
-        QString error;
-        if (!writePlaybookPdf(*planbase, parser.value(playbook), &error)) {
-            io.err << "coach render: " << error << '\n';
-            return InvalidInput;
-        }
+        if (const int code =
+                drawing().writePlaybookPdf(*planbase, parser.value(playbook), self.name, io);
+            code != Done)
+            return code;
         io.out << parser.value(playbook) << ": " << planbase->plans.size() << " page(s)\n";
         return Done;
     }
@@ -127,17 +126,15 @@ int run(const Command &self, const QStringList &args, Io &io)
                    << "; drawing its robots without a binding\n";
     }
 
-    // Not for the playbook, which draws hundreds of frames.
-    preferFastShaderCompile();
-    QString error;
-    const QImage image =
-        renderPlanImage(*planbase, planIndex, stepNumber, world ? &*world : nullptr, imageSize,
-                        bound ? &bound->second : nullptr, bound ? bound->first : 0, &error);
-    if (image.isNull()) {
-        io.err << "coach render: " << error << '\n';
-        return InvalidInput;
-    }
-    if (const int code = writePng(image, parser.value(output), self.name, io); code != Done)
+    const PlanPicture picture{*planbase,
+                              planIndex,
+                              stepNumber,
+                              world ? &*world : nullptr,
+                              bound ? &bound->second : nullptr,
+                              bound ? bound->first : 0,
+                              imageSize};
+    if (const int code = drawing().writePlanPng(picture, parser.value(output), self.name, io);
+        code != Done)
         return code;
     io.out << parser.value(output) << ": " << parser.value(plan);
     if (stepNumber)

@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// coach-render's half of `coach render` and `coach map --output`: the
+// field renderer behind the Drawing hooks.
+#include "renderdrawing.h"
+
+#include "engine/savefile.h"
+#include "ui/render/renderjobs.h"
+
+#include <QBuffer>
+#include <QImage>
+
+namespace sc::cli {
+
+namespace {
+
+constexpr int kPngQuality = 80;
+
+/// Writes @p image atomically as PNG; on failure says so on stderr as
+/// "coach COMMAND: cannot write PATH: WHY" and returns InvalidInput.
+int writePng(const QImage &image, const QString &path, const QString &command, Io &io)
+{
+    // Encoded in memory, then saved atomically: a full disk is reported in
+    // words and never leaves half a PNG behind.
+    QBuffer buffer;
+    buffer.open(QIODevice::WriteOnly);
+    // Quality 80 is zlib level 1 in Qt's PNG writer: some 20 ms less per
+    // run for files about an eighth larger.
+    if (!image.save(&buffer, "PNG", kPngQuality)) {
+        io.err << "coach " << command << ": " << path
+               << ": error: cannot encode the picture as PNG\n";
+        return InvalidInput;
+    }
+    QString error;
+    if (!writeFileAtomically(path, buffer.data(), &error)) {
+        io.err << error << '\n';
+        return InvalidInput;
+    }
+    return Done;
+}
+
+/// One frame, drawn once: llvmpipe's time goes into compiling the shaders,
+/// not into running them. Without LLVM's optimisation passes a first run on
+/// a machine (no Mesa shader cache yet) is 0.1-0.17 s shorter, for the same
+/// pixels. A GALLIVM_PERF of the user's own wins. Not for the playbook,
+/// which draws hundreds of frames.
+void preferFastShaderCompile()
+{
+    if (!qEnvironmentVariableIsSet("GALLIVM_PERF"))
+        qputenv("GALLIVM_PERF", "nopt");
+}
+
+int writePlanPng(const PlanPicture &p, const QString &path, const QString &command, Io &io)
+{
+    preferFastShaderCompile();
+    QString error;
+    const QImage image = renderPlanImage(p.planbase, p.plan, p.step, p.situation, p.size, p.binding,
+                                         p.variant, &error);
+    if (image.isNull()) {
+        io.err << "coach " << command << ": " << error << '\n';
+        return InvalidInput;
+    }
+    return writePng(image, path, command, io);
+}
+
+int writeCoachMapPng(const Planbase &planbase, const CoachMap &map, QSize size, const QString &path,
+                     const QString &command, Io &io)
+{
+    preferFastShaderCompile();
+    QString error;
+    const QImage image = renderCoachMapImage(planbase, map, size, &error);
+    if (image.isNull()) {
+        io.err << "coach " << command << ": " << error << '\n';
+        return InvalidInput;
+    }
+    return writePng(image, path, command, io);
+}
+
+int writePlaybook(const Planbase &planbase, const QString &path, const QString &command, Io &io)
+{
+    QString error;
+    if (!writePlaybookPdf(planbase, path, &error)) {
+        io.err << "coach " << command << ": " << error << '\n';
+        return InvalidInput;
+    }
+    return Done;
+}
+
+} // namespace
+
+void installFieldRenderer()
+{
+    installDrawing(Drawing{writePlanPng, writeCoachMapPng, writePlaybook});
+}
+
+} // namespace sc::cli
