@@ -35,6 +35,7 @@ add_library(sc_engine STATIC
     simulator.cpp simulator.h
     situation.cpp situation.h
     situationio.cpp situationio.h
+    version.cpp version.h
     world.cpp world.h
     xmldocumentreader.cpp xmldocumentreader.h
     xmldocumentwriter.cpp xmldocumentwriter.h
@@ -46,3 +47,11 @@ target_link_libraries(sc_engine
     PUBLIC Qt6::Core Eigen3::Eigen
     PRIVATE sc::warnings)
 target_compile_definitions(sc_engine PUBLIC QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII)
+
+# The version and the git commit, for `coach --version` and the About box.
+include(${PROJECT_SOURCE_DIR}/cmake/GitCommit.cmake)
+if(NOT DEFINED SC_GIT_COMMIT)
+    sc_git_commit(SC_GIT_COMMIT ${PROJECT_SOURCE_DIR})
+endif()
+configure_file(buildinfo.h.in ${CMAKE_CURRENT_BINARY_DIR}/buildinfo/buildinfo.h @ONLY)
+target_include_directories(sc_engine PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/buildinfo)

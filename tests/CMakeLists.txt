@@ -28,7 +28,7 @@ target_link_libraries(sc-planbasegen PRIVATE sc::engine sc::warnings)
 
 sc_add_test(tst_cli SOURCES tst_cli.cpp)
 target_compile_definitions(tst_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>"
-    PLANBASEGEN_BINARY="$<TARGET_FILE:sc-planbasegen>")
+    PLANBASEGEN_BINARY="$<TARGET_FILE:sc-planbasegen>" SC_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(tst_cli coach sc-planbasegen)
 # A lean coach: no OpenGL, OSMesa, LLVM or Qt Gui unless it draws.
 sc_add_test(tst_lean SOURCES tst_lean.cpp)
@@ -58,6 +58,9 @@ if(SC_BUILD_GUI AND TARGET sc::editor)
     sc_add_test(tst_editor_situationfiles SOURCES tst_editor_situationfiles.cpp
         situationfixture.h editordriver.h LIBS sc::editor)
     # The Simulation panel: the Coach on a situation, through the real window.
+    # The About box: version, commit and formats.
+    sc_add_test(tst_editor_about SOURCES tst_editor_about.cpp LIBS sc::editor)
+    target_compile_definitions(tst_editor_about PRIVATE SC_PROJECT_VERSION="${PROJECT_VERSION}")
     sc_add_test(tst_simulation_panel SOURCES tst_simulation_panel.cpp editordriver.h
         LIBS sc::editor)
     target_compile_definitions(tst_simulation_panel PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
@@ -112,3 +115,9 @@ target_compile_definitions(tst_faults PRIVATE
     FAILWRITE_LIBRARY="$<TARGET_FILE:sc_failwrite>")
 add_dependencies(tst_faults coach sc-planbasegen sc_failwrite)
 set_tests_properties(tst_faults PROPERTIES TIMEOUT 900)
+
+# The commit `coach --version` shows: a checkout's `git describe`, and
+# "unknown" for a tree that is no checkout of its own (a tarball).
+add_test(NAME tst_git_commit COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/git_commit
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/package/gitcommit_test.cmake)

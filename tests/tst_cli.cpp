@@ -6,6 +6,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 
 #include <QTest>
@@ -20,6 +21,7 @@ class TestCli : public QObject
 private slots:
     void initTestCase();
     void helpAndUsage();
+    void version();
     void validate();
     void applicableJson();
     void applicableExplain();
@@ -92,6 +94,22 @@ void TestCli::helpAndUsage()
                     QStringLiteral("x")})
                  .code,
              2);
+}
+
+// The release, the commit it was built from, the formats it reads.
+void TestCli::version()
+{
+    const Run v = coach({QStringLiteral("--version")});
+    QCOMPARE(v.code, 0);
+    const QStringList lines = QString::fromUtf8(v.out).split(u'\n', Qt::SkipEmptyParts);
+    QCOMPARE(lines.size(), 4);
+    QCOMPARE(lines[0], QStringLiteral("coach " SC_PROJECT_VERSION));
+    // `git describe --always --dirty` of a checkout, "unknown" from a tarball.
+    static const QRegularExpression commit(
+        QStringLiteral("^commit: (unknown|([\\w.-]+-g)?[0-9a-f]{7,40}(-dirty)?)$"));
+    QVERIFY2(commit.match(lines[1]).hasMatch(), qPrintable(lines[1]));
+    QCOMPARE(lines[2], QStringLiteral("planbase format: 1"));
+    QCOMPARE(lines[3], QStringLiteral("memory format: 1"));
 }
 
 void TestCli::validate()

@@ -21,7 +21,6 @@ add_library(sc_coach_cli STATIC
     simulatecommand.cpp
     validatecommand.cpp
 )
-target_compile_definitions(sc_coach_cli PRIVATE SC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sc_coach_cli PUBLIC sc::engine PRIVATE sc::warnings)
 
 set(SC_COACH_RENDER_DIR ${CMAKE_INSTALL_LIBEXECDIR}/strategist-coach)

@@ -3,6 +3,10 @@
 
 #include "command.h"
 
+#include "engine/memory.h"
+#include "engine/planbase.h"
+#include "engine/version.h"
+
 #include <QCoreApplication>
 #include <QFile>
 
@@ -19,6 +23,14 @@ void printOverview(QTextStream &out)
         out << "  " << c.name.leftJustified(11) << c.summary << '\n';
     out << "\nRun 'coach COMMAND --help' for a command's arguments.\n"
            "Exit status: 0 done, 1 invalid input, 2 usage error.\n";
+}
+
+void printVersion(QTextStream &out)
+{
+    out << "coach " << versionString() << '\n'
+        << "commit: " << gitCommit() << '\n'
+        << "planbase format: " << Planbase::kFormat << '\n'
+        << "memory format: " << CoachMemory::kFormat << '\n';
 }
 
 /// The SC_COACH_MAPS diagnostic (coachmain.h): on its way out, a copy of
@@ -49,7 +61,7 @@ int runCommand(QStringList args, Io &io)
         return Done;
     }
     if (name == u"--version") {
-        io.out << "coach " << QCoreApplication::applicationVersion() << '\n';
+        printVersion(io.out);
         return Done;
     }
     for (const Command &c : commands())
@@ -66,7 +78,7 @@ int runCoach()
 {
     const MapsAtExit maps;
     QCoreApplication::setApplicationName(QStringLiteral("coach"));
-    QCoreApplication::setApplicationVersion(QStringLiteral(SC_VERSION));
+    QCoreApplication::setApplicationVersion(versionString());
     QTextStream out(stdout);
     QTextStream err(stderr);
     Io io{out, err};

@@ -4,7 +4,6 @@ if(NOT TARGET sc::editor)
 endif()
 qt_add_executable(strategist WIN32 MACOSX_BUNDLE main.cpp)
 target_link_libraries(strategist PRIVATE sc::editor sc::warnings)
-target_compile_definitions(strategist PRIVATE SC_VERSION="${PROJECT_VERSION}")
 
 install(TARGETS strategist
     BUNDLE DESTINATION .

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The Strategist: draw offensive plays on the 8x10 board.
+#include "engine/version.h"
 #include "ui/editor/mainwindow.h"
 
 #include <QApplication>
@@ -13,7 +14,7 @@ int main(int argc, char *argv[])
     QApplication::setApplicationName(QStringLiteral("strategist"));
     QApplication::setApplicationDisplayName(QStringLiteral("Strategist"));
     QApplication::setOrganizationName(QStringLiteral("strategist-coach"));
-    QApplication::setApplicationVersion(QStringLiteral(SC_VERSION));
+    QApplication::setApplicationVersion(sc::versionWithCommit());
     QApplication::setDesktopFileName(QStringLiteral("strategist"));
     // Installed with the .desktop file into the hicolor theme.
     QApplication::setWindowIcon(QIcon::fromTheme(QStringLiteral("strategist")));

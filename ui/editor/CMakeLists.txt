@@ -6,6 +6,7 @@ if(NOT TARGET sc::canvas)
     return()
 endif()
 add_library(sc_editor STATIC
+    aboutbox.cpp aboutbox.h
     abstracttool.cpp abstracttool.h
     arrowtool.cpp arrowtool.h
     boardcontroller.cpp boardcontroller.h

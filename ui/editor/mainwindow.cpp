@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/editor/mainwindow.h"
+#include "ui/editor/aboutbox.h"
 
 #include "ui/canvas/fieldcanvas.h"
 #include "ui/editor/abstracttool.h"
@@ -91,6 +92,7 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
     createToolBars();
     createStepShortcuts();
     connectSituation();
+    addHelpMenu(this);
 
     // The step strip runs under the board only; the side panels take the full height.
     setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
