@@ -35,6 +35,7 @@ add_library(sc_engine STATIC
     simulator.cpp simulator.h
     situation.cpp situation.h
     situationio.cpp situationio.h
+    teamcoach.cpp teamcoach.h
     version.cpp version.h
     world.cpp world.h
     xmldocumentreader.cpp xmldocumentreader.h
@@ -42,11 +43,20 @@ add_library(sc_engine STATIC
     xmlsource.cpp xmlsource.h
 )
 add_library(sc::engine ALIAS sc_engine)
-target_include_directories(sc_engine PUBLIC ${PROJECT_SOURCE_DIR})
+# Installed as StrategistCoach::engine (docs/embedding.md): headers under
+# include/strategist-coach/engine/, included as "engine/coach.h" here and there.
+set_target_properties(sc_engine PROPERTIES
+    EXPORT_NAME engine
+    OUTPUT_NAME strategist-coach-engine)
+target_include_directories(sc_engine PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/strategist-coach>)
 target_link_libraries(sc_engine
     PUBLIC Qt6::Core Eigen3::Eigen
-    PRIVATE sc::warnings)
-target_compile_definitions(sc_engine PUBLIC QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII)
+    PRIVATE $<BUILD_INTERFACE:sc::warnings>)
+# The project's own string discipline; a team's code is not held to it.
+target_compile_definitions(sc_engine PUBLIC
+    $<BUILD_INTERFACE:QT_NO_CAST_FROM_ASCII> $<BUILD_INTERFACE:QT_NO_CAST_TO_ASCII>)
 
 # The version and the git commit, for `coach --version` and the About box.
 include(${PROJECT_SOURCE_DIR}/cmake/GitCommit.cmake)
@@ -55,3 +65,27 @@ if(NOT DEFINED SC_GIT_COMMIT)
 endif()
 configure_file(buildinfo.h.in ${CMAKE_CURRENT_BINARY_DIR}/buildinfo/buildinfo.h @ONLY)
 target_include_directories(sc_engine PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/buildinfo)
+
+# The CMake package for a team's project: find_package(StrategistCoach 0.1)
+# and StrategistCoach::engine. A static library: the agent is one binary
+# with nothing of ours to install beside it, only Qt Core to link.
+include(CMakePackageConfigHelpers)
+set(SC_CMAKE_PACKAGE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/StrategistCoach)
+get_target_property(sc_engine_sources sc_engine SOURCES)
+set(sc_engine_headers ${sc_engine_sources})
+list(FILTER sc_engine_headers INCLUDE REGEX "\\.h$")
+install(TARGETS sc_engine EXPORT StrategistCoachTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT Development)
+install(FILES ${sc_engine_headers}
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/strategist-coach/engine COMPONENT Development)
+install(EXPORT StrategistCoachTargets NAMESPACE StrategistCoach::
+    DESTINATION ${SC_CMAKE_PACKAGE_DIR} COMPONENT Development)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/StrategistCoachConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/StrategistCoachConfig.cmake
+    INSTALL_DESTINATION ${SC_CMAKE_PACKAGE_DIR})
+# 0.x: a minor release may change the API, so 0.1 accepts 0.1.* only.
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/StrategistCoachConfigVersion.cmake
+    VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/StrategistCoachConfig.cmake
+    ${CMAKE_CURRENT_BINARY_DIR}/StrategistCoachConfigVersion.cmake
+    DESTINATION ${SC_CMAKE_PACKAGE_DIR} COMPONENT Development)

@@ -16,6 +16,7 @@ sc_add_test(tst_regions SOURCES tst_regions.cpp LIBS sc::engine)
 sc_add_test(tst_consistency SOURCES tst_consistency.cpp testplans.h LIBS sc::engine)
 sc_add_test(tst_coach SOURCES tst_coach.cpp testplans.h LIBS sc::engine)
 sc_add_test(tst_explain SOURCES tst_explain.cpp testplans.h LIBS sc::engine)
+sc_add_test(tst_teamcoach SOURCES tst_teamcoach.cpp LIBS sc::engine)
 sc_add_test(tst_coachmap SOURCES tst_coachmap.cpp testplans.h LIBS sc::engine)
 sc_add_test(tst_executor SOURCES tst_executor.cpp testplans.h LIBS sc::engine)
 sc_add_test(tst_simulator SOURCES tst_simulator.cpp testplans.h LIBS sc::engine)
@@ -121,3 +122,13 @@ set_tests_properties(tst_faults PROPERTIES TIMEOUT 900)
 add_test(NAME tst_git_commit COMMAND ${CMAKE_COMMAND}
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/git_commit
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package/gitcommit_test.cmake)
+
+# The packages (label "package"): the engine's CMake package, installed
+# into a temporary prefix and used by examples/embed.
+add_test(NAME tst_embed_package COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/embed_package
+    -DCXX=${CMAKE_CXX_COMPILER} -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/package/embed_test.cmake)
+set_tests_properties(tst_embed_package PROPERTIES LABELS package TIMEOUT 300)
