@@ -44,10 +44,14 @@ target_compile_options(sc_warnings INTERFACE -Wall -Wextra -Wpedantic)
 add_library(sc::warnings ALIAS sc_warnings)
 
 include(GNUInstallDirs)
+# Everything but the engine's CMake package (component Development) is
+# what a user installs (cmake/Packaging.cmake).
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME Runtime)
 
 add_subdirectory(engine)
 add_subdirectory(ui)
 add_subdirectory(app)
+add_subdirectory(resources)
 if(BUILD_TESTING)
     add_subdirectory(tests)
 endif()
@@ -56,3 +60,7 @@ if(SC_BUILD_FUZZERS)
 endif()
 
 install(DIRECTORY planbases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/strategist-coach/planbases)
+install(FILES README.md COPYING docs/formats.md docs/embedding.md
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/strategist-coach)
+
+include(cmake/Packaging.cmake)

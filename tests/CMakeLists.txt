@@ -132,3 +132,12 @@ add_test(NAME tst_embed_package COMMAND ${CMAKE_COMMAND}
     -DGENERATOR=${CMAKE_GENERATOR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package/embed_test.cmake)
 set_tests_properties(tst_embed_package PROPERTIES LABELS package TIMEOUT 300)
+# The Debian package, unpacked with dpkg -x (needs cpack, dpkg-dev, file).
+find_program(SC_DPKG_SHLIBDEPS dpkg-shlibdeps)
+if(SC_BUILD_GUI AND SC_DPKG_SHLIBDEPS)
+    add_test(NAME tst_deb_package COMMAND ${CMAKE_COMMAND}
+        -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/deb_package
+        -DCPACK=${CMAKE_CPACK_COMMAND}
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.cmake)
+    set_tests_properties(tst_deb_package PROPERTIES LABELS package TIMEOUT 300)
+endif()

@@ -4,6 +4,7 @@
 # tree), run its agent loop on a bundled planbase and check what it says.
 #   cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DCXX=... [-DLAUNCHER=...]
 #         -DGENERATOR=... -P embed_test.cmake
+cmake_policy(VERSION 3.25)
 function(run)
     execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
     if(NOT rc EQUAL 0)

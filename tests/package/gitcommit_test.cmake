@@ -2,6 +2,7 @@
 # cmake -DSOURCE_DIR=... -DWORK_DIR=... -P gitcommit_test.cmake
 # sc_git_commit() on the project (a checkout, when it has .git) and on a
 # copy of cmake/ in a plain directory, which stands for a release tarball.
+cmake_policy(VERSION 3.25)
 include(${SOURCE_DIR}/cmake/GitCommit.cmake)
 
 file(REMOVE_RECURSE ${WORK_DIR})

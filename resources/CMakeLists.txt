@@ -1,0 +1,42 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# What makes the programs install like any other: the MIME types of the
+# documents, the AppStream metainfo and the man pages. (The desktop entry
+# and the icon are installed with the Strategist, app/strategist.)
+
+install(FILES strategist-coach-mime.xml
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages RENAME strategist-coach.xml)
+
+configure_file(invalid.example.strategist.metainfo.xml.in
+    ${CMAKE_CURRENT_BINARY_DIR}/invalid.example.strategist.metainfo.xml @ONLY)
+if(SC_BUILD_GUI)
+    install(FILES ${CMAKE_CURRENT_BINARY_DIR}/invalid.example.strategist.metainfo.xml
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
+endif()
+
+# coach(1) and strategist(1) from man/manpages.txt, with coach's commands
+# read from the built program; compressed as Debian wants them.
+set(SC_MAN_DIR ${CMAKE_CURRENT_BINARY_DIR}/man)
+set(SC_MAN_PAGES ${SC_MAN_DIR}/coach.1 ${SC_MAN_DIR}/strategist.1)
+find_program(SC_GZIP gzip)
+set(sc_man_outputs ${SC_MAN_PAGES})
+set(sc_man_compress)
+if(SC_GZIP)
+    set(sc_man_outputs ${SC_MAN_DIR}/coach.1.gz ${SC_MAN_DIR}/strategist.1.gz)
+    set(sc_man_compress COMMAND ${SC_GZIP} -9nkf ${SC_MAN_PAGES})
+endif()
+add_custom_command(OUTPUT ${sc_man_outputs}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${SC_MAN_DIR}
+    COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/man/manpages.txt
+            -DCOACH=$<TARGET_FILE:coach> -DOUT_DIR=${SC_MAN_DIR} -DVERSION=${PROJECT_VERSION}
+            -P ${PROJECT_SOURCE_DIR}/cmake/ManPages.cmake
+    ${sc_man_compress}
+    DEPENDS man/manpages.txt ${PROJECT_SOURCE_DIR}/cmake/ManPages.cmake coach coach-render
+    COMMENT "Writing the man pages coach.1 and strategist.1"
+    VERBATIM)
+add_custom_target(man-pages ALL DEPENDS ${sc_man_outputs})
+list(GET sc_man_outputs 0 sc_coach_man)
+install(FILES ${sc_coach_man} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+if(SC_BUILD_GUI)
+    list(GET sc_man_outputs 1 sc_strategist_man)
+    install(FILES ${sc_strategist_man} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+endif()
