@@ -70,3 +70,9 @@ for run in $(seq 10); do
     echo -n " $(( ($(date +%s%N) - start) / 1000000 ))"
 done
 echo
+echo
+echo "== coach validate as a whole process: wall time, CPU and peak RSS of 20 runs"
+for run in $(seq 20); do
+    /usr/bin/time -f "%e s wall, %U+%S s CPU, %M KiB peak RSS" \
+        "$coach" validate "$SC_ROOT/planbases/ssl-offense.planbase.xml" 2>&1 >/dev/null
+done
