@@ -13,6 +13,11 @@ if(SC_BUILD_GUI)
         DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
 endif()
 
+# A sanitizer build (SC_BUILD_FUZZERS) is for the fuzz targets, not to
+# install: it would run an instrumented coach for the man pages.
+if(SC_BUILD_FUZZERS)
+    return()
+endif()
 # coach(1) and strategist(1) from man/manpages.txt, with coach's commands
 # read from the built program; compressed as Debian wants them.
 set(SC_MAN_DIR ${CMAKE_CURRENT_BINARY_DIR}/man)
