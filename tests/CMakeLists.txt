@@ -23,6 +23,7 @@ sc_add_test(tst_threads SOURCES tst_threads.cpp LIBS sc::engine)
 sc_add_test(tst_soak SOURCES tst_soak.cpp LIBS sc::engine)
 set_tests_properties(tst_soak PROPERTIES LABELS soak)
 sc_add_test(tst_explain SOURCES tst_explain.cpp testplans.h LIBS sc::engine)
+sc_add_test(tst_teamcoach SOURCES tst_teamcoach.cpp LIBS sc::engine)
 sc_add_test(tst_coachmap SOURCES tst_coachmap.cpp testplans.h LIBS sc::engine)
 sc_add_test(tst_executor SOURCES tst_executor.cpp testplans.h LIBS sc::engine)
 sc_add_test(tst_simulator SOURCES tst_simulator.cpp testplans.h LIBS sc::engine)
@@ -35,8 +36,13 @@ target_link_libraries(sc-planbasegen PRIVATE sc::engine sc::warnings)
 
 sc_add_test(tst_cli SOURCES tst_cli.cpp)
 target_compile_definitions(tst_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>"
-    PLANBASEGEN_BINARY="$<TARGET_FILE:sc-planbasegen>")
+    PLANBASEGEN_BINARY="$<TARGET_FILE:sc-planbasegen>" SC_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(tst_cli coach sc-planbasegen)
+# A lean coach: no OpenGL, OSMesa, LLVM or Qt Gui unless it draws.
+sc_add_test(tst_lean SOURCES tst_lean.cpp)
+target_compile_definitions(tst_lean PRIVATE COACH_BINARY="$<TARGET_FILE:coach>"
+    COACH_RENDER_BINARY="$<TARGET_FILE:coach-render>")
+add_dependencies(tst_lean coach coach-render)
 
 # The engine's documents: readers, writers, validator, hostile input.
 sc_add_test(tst_planbaseio SOURCES tst_planbaseio.cpp LIBS sc::engine)
@@ -60,6 +66,9 @@ if(SC_BUILD_GUI AND TARGET sc::editor)
     sc_add_test(tst_editor_situationfiles SOURCES tst_editor_situationfiles.cpp
         situationfixture.h editordriver.h LIBS sc::editor)
     # The Simulation panel: the Coach on a situation, through the real window.
+    # The About box: version, commit and formats.
+    sc_add_test(tst_editor_about SOURCES tst_editor_about.cpp LIBS sc::editor)
+    target_compile_definitions(tst_editor_about PRIVATE SC_PROJECT_VERSION="${PROJECT_VERSION}")
     sc_add_test(tst_simulation_panel SOURCES tst_simulation_panel.cpp editordriver.h
         LIBS sc::editor)
     target_compile_definitions(tst_simulation_panel PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
@@ -114,3 +123,28 @@ target_compile_definitions(tst_faults PRIVATE
     FAILWRITE_LIBRARY="$<TARGET_FILE:sc_failwrite>")
 add_dependencies(tst_faults coach sc-planbasegen sc_failwrite)
 set_tests_properties(tst_faults PROPERTIES TIMEOUT 900)
+
+# The commit `coach --version` shows: a checkout's `git describe`, and
+# "unknown" for a tree that is no checkout of its own (a tarball).
+add_test(NAME tst_git_commit COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/git_commit
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/package/gitcommit_test.cmake)
+
+# The packages (label "package"): the engine's CMake package, installed
+# into a temporary prefix and used by examples/embed.
+add_test(NAME tst_embed_package COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/embed_package
+    -DCXX=${CMAKE_CXX_COMPILER} -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/package/embed_test.cmake)
+set_tests_properties(tst_embed_package PROPERTIES LABELS package TIMEOUT 300)
+# The Debian package, unpacked with dpkg -x (needs cpack, dpkg-dev, file).
+find_program(SC_DPKG_SHLIBDEPS dpkg-shlibdeps)
+if(SC_BUILD_GUI AND SC_DPKG_SHLIBDEPS)
+    add_test(NAME tst_deb_package COMMAND ${CMAKE_COMMAND}
+        -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/deb_package
+        -DCPACK=${CMAKE_CPACK_COMMAND}
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.cmake)
+    set_tests_properties(tst_deb_package PROPERTIES LABELS package TIMEOUT 300)
+endif()
