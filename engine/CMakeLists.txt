@@ -38,6 +38,7 @@ add_library(sc_engine STATIC
     teamcoach.cpp teamcoach.h
     version.cpp version.h
     world.cpp world.h
+    wrapping.h
     xmldocumentreader.cpp xmldocumentreader.h
     xmldocumentwriter.cpp xmldocumentwriter.h
     xmlsource.cpp xmlsource.h

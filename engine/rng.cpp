@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/rng.h"
 
+#include "engine/wrapping.h"
+
 namespace sc {
 
 namespace {
 
-std::uint64_t splitMix64(std::uint64_t &x)
+SC_WRAPS_AROUND std::uint64_t splitMix64(std::uint64_t &x)
 {
     std::uint64_t z = (x += 0x9e3779b97f4a7c15ull);
     z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
@@ -13,7 +15,7 @@ std::uint64_t splitMix64(std::uint64_t &x)
     return z ^ (z >> 31);
 }
 
-std::uint64_t rotl(std::uint64_t x, int k)
+SC_WRAPS_AROUND std::uint64_t rotl(std::uint64_t x, int k)
 {
     return (x << k) | (x >> (64 - k));
 }
@@ -26,7 +28,7 @@ Rng::Rng(std::uint64_t seed)
         s = splitMix64(seed);
 }
 
-std::uint64_t Rng::next()
+SC_WRAPS_AROUND std::uint64_t Rng::next()
 {
     const std::uint64_t result = rotl(mState[1] * 5, 7) * 9;
     const std::uint64_t t = mState[1] << 17;

@@ -2,6 +2,7 @@
 #include "engine/xmlsource.h"
 
 #include "engine/messagetext.h"
+#include "engine/wrapping.h"
 
 #include <QStringConverter>
 #include <QStringDecoder>
@@ -42,7 +43,7 @@ struct Finding
 
 /// Validates UTF-8 and refuses the characters XML forbids, in one pass. The
 /// fast path takes eight ASCII bytes at a time that hold no control byte.
-Finding scanUtf8(QByteArrayView bytes)
+SC_WRAPS_AROUND Finding scanUtf8(QByteArrayView bytes)
 {
     const auto *u = reinterpret_cast<const uchar *>(bytes.data());
     const qsizetype n = bytes.size();

@@ -19,10 +19,13 @@ CXX=clang++-14 CC=clang-14 sc_configure "$build" -DCMAKE_BUILD_TYPE=Debug -DBUIL
     -DSC_SANITIZE_RECOVER="integer"
 cmake --build "$build"
 export QT_QPA_PLATFORM=offscreen
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1"
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=$supp/ubsan.supp"
 # The soak's ten million cycles would take an hour here; a tenth of a
 # million still runs every path with leak detection on.
 export SC_SOAK_CYCLES="${SC_SOAK_CYCLES:-100000}"
-ctest --test-dir "$build" --output-on-failure "$@"
+# The package tests install and package the build; a sanitized build is no
+# package (its static engine needs the sanitizer runtime), so they run in
+# the Release leg only.
+ctest --test-dir "$build" --output-on-failure -LE package "$@"

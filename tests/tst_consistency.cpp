@@ -320,11 +320,8 @@ void TestConsistency::pruningAgreesWithPlainSearch()
          passLineFree("A", "B", 300), passLineFree("B", "C", 300), freeRole("C", 400),
          opponents("9 10 19 20", 0, 3)},
         &cp);
-    std::uint64_t seed = 12345;
-    auto rnd = [&seed](double lo, double hi) {
-        seed = seed * 6364136223846793005ull + 1442695040888963407ull;
-        return lo + (hi - lo) * double(seed >> 11) * 0x1.0p-53;
-    };
+    Rng rng(12345);
+    auto rnd = [&rng](double lo, double hi) { return lo + (hi - lo) * rng.uniform(); };
     int consistent = 0;
     for (int trial = 0; trial < 400; ++trial) {
         std::vector<Robot> own, opp;

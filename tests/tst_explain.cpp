@@ -2,6 +2,7 @@
 // Why a plan is not applicable (contract §9): the first condition k such
 // that conditions 1..k have no consistent binding, and its words.
 #include "engine/explanation.h"
+#include "engine/wrapping.h"
 #include "testplans.h"
 
 #include <QTest>
@@ -326,7 +327,7 @@ private:
 struct Random
 {
     std::uint64_t state;
-    std::uint64_t next()
+    SC_WRAPS_AROUND std::uint64_t next()
     {
         state = state * 6364136223846793005ull + 1442695040888963407ull;
         return state >> 33;

@@ -14,6 +14,15 @@
 
 #include <malloc.h>
 
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SC_HAS_ASAN 1
+#endif
+#endif
+#ifndef SC_HAS_ASAN
+#define SC_HAS_ASAN 0
+#endif
+
 using namespace sc;
 
 class TestSoak : public QObject
@@ -116,7 +125,13 @@ void TestSoak::flatMemoryOverMillionsOfCycles()
     // Flat: the tables hold one record per key the planbase can produce,
     // all of them met during the warm-up; nothing else accumulates.
     QVERIFY2(end.heap <= warm.heap + 64 * 1024, "the heap grew");
+#if defined(__SANITIZE_ADDRESS__) || SC_HAS_ASAN
+    // AddressSanitizer keeps freed blocks in quarantine and has a heap of
+    // its own: its resident set says nothing; it checks leaks at exit instead.
+    qInfo("AddressSanitizer: the resident set is not compared, leak detection runs at exit");
+#else
     QVERIFY2(end.resident <= warm.resident + 1024 * 1024, "the resident set grew");
+#endif
 }
 
 QTEST_GUILESS_MAIN(TestSoak)
