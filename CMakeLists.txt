@@ -46,6 +46,7 @@ add_library(sc::warnings ALIAS sc_warnings)
 include(GNUInstallDirs)
 
 add_subdirectory(engine)
+add_subdirectory(ssl)
 add_subdirectory(ui)
 add_subdirectory(app)
 if(BUILD_TESTING)

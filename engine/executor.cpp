@@ -97,6 +97,13 @@ Executor::Event Executor::completed()
     return finish(Outcome::success(), Event::Succeeded);
 }
 
+Executor::Event Executor::goalScored()
+{
+    if (isFinished())
+        return Event::None;
+    return finish(Outcome::success(), Event::Succeeded);
+}
+
 Executor::Event Executor::abort()
 {
     if (isFinished())

@@ -34,8 +34,8 @@ struct GoalOpportunityRule
 ///   conditions hold and never aborts the plan.
 /// - It stops with a goal opportunity when GoalOpportunityRule holds while
 ///   the current step has no goalshot of its own.
-/// - The agent reports a failed action (actionFailed) and the completion of
-///   the last step (completed()).
+/// - The agent reports a failed action (actionFailed), the completion of
+///   the last step (completed()) and a goal scored for us (goalScored()).
 class Executor
 {
 public:
@@ -60,6 +60,9 @@ public:
     /// The actions of the current step are done; ends the plan with success
     /// when it is the last step, otherwise changes nothing.
     Event completed();
+    /// A goal was scored for us while the plan ran: ends it with success,
+    /// whichever step it had reached (the live Coach sees the score change).
+    Event goalScored();
     /// Ends the plan now as aborted after the last completed step (for
     /// time-outs and interruptions decided by the agent).
     Event abort();

@@ -9,6 +9,7 @@ SC_PACKAGES=(
     cmake g++ pkgconf ninja-build
     qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-charts-dev
     libeigen3-dev libosmesa6-dev libgl-dev
+    protobuf-compiler libprotobuf-dev zlib1g-dev
 )
 
 sc_install_dependencies() {

@@ -107,3 +107,7 @@ target_compile_definitions(tst_faults PRIVATE
     FAILWRITE_LIBRARY="$<TARGET_FILE:sc_failwrite>")
 add_dependencies(tst_faults coach sc-planbasegen sc_failwrite)
 set_tests_properties(tst_faults PROPERTIES TIMEOUT 900)
+
+# The SSL connection: our .proto files against hand-computed bytes, the log
+# reader on synthetic and broken logs, the world model and the replay.
+sc_add_test(tst_ssl_wire SOURCES tst_ssl_wire.cpp LIBS sc::ssl)

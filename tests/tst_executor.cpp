@@ -15,6 +15,7 @@ private slots:
     void waitsForTheBallCarrier();
     void abortsWhenOthersAreNotReady();
     void failedAction();
+    void goalScoredIsSuccess();
     void goalOpportunity();
     void noOpportunityWhenTheLaneIsBlocked();
     void stepBindsNewRole();
@@ -109,6 +110,21 @@ void TestExecutor::failedAction()
     QCOMPARE(coach.memory().record(QStringLiteral("pass"), QStringLiteral("pass")), (Record{0, 1}));
     QCOMPARE(coach.memory().record(QStringLiteral("dribble"), QStringLiteral("dribble")),
              (Record{1, 0}));
+}
+
+void TestExecutor::goalScoredIsSuccess()
+{
+    Coach coach(paperFig5());
+    Executor x = start(coach, 0, at(35, 38, 1));
+    QCOMPARE(x.feed(at(45, 38, 1)), Executor::Event::Advanced);
+    // A goal for us at step 2 of 3: a success, counted for every step.
+    QCOMPARE(x.goalScored(), Executor::Event::Succeeded);
+    QCOMPARE(*x.outcome(), Outcome::success());
+    QCOMPARE(coach.memory().record(QStringLiteral("standard"), QStringLiteral("A")),
+             (Record{1, 0}));
+    QCOMPARE(coach.memory().record(QStringLiteral("goalshot"), QStringLiteral("goalshot")),
+             (Record{1, 0}));
+    QCOMPARE(x.goalScored(), Executor::Event::None); // once finished, nothing more
 }
 
 void TestExecutor::goalOpportunity()

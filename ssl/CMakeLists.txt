@@ -1,0 +1,26 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The Coach in a real SSL game: the league's vision and referee messages
+# (our own .proto files, same wire format), log files, the world model and
+# the live Coach cycle. Sits between the engine (which knows nothing of
+# protobuf or networks) and the apps.
+find_package(Protobuf REQUIRED)
+find_package(ZLIB REQUIRED)
+
+add_subdirectory(proto)
+
+add_library(sc_ssl STATIC
+    bytesource.cpp bytesource.h
+    logformat.h
+    logreader.cpp logreader.h
+    logwriter.cpp logwriter.h
+    refereestate.cpp refereestate.h
+    visionmerger.cpp visionmerger.h
+    worldmodel.cpp worldmodel.h
+    livecoach.cpp livecoach.h
+    replay.cpp replay.h
+)
+add_library(sc::ssl ALIAS sc_ssl)
+target_include_directories(sc_ssl PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sc_ssl
+    PUBLIC sc::engine sc_ssl_proto
+    PRIVATE ZLIB::ZLIB sc::warnings)

@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ssl/livecoach.h"
+
+namespace sc::ssl {
+
+LiveCoach::LiveCoach(Coach &coach, TeamColor ours, LiveCoachOptions options)
+    : mCoach(coach), mOurs(ours), mOptions(options), mRng(options.seed),
+      mCounts(coach.planbase().plans.size())
+{
+}
+
+Binding LiveCoach::binding() const
+{
+    return mExecutor ? mExecutor->binding(mWorld) : Binding{};
+}
+
+void LiveCoach::end(Executor::Event event)
+{
+    if (event == Executor::Event::None || !mExecutor || !mExecutor->isFinished())
+        return;
+    PlanCounts &c = mCounts[mExecutor->plan()];
+    if (mExecutor->outcome()->isSuccess())
+        ++c.succeeded;
+    else
+        ++c.failed;
+    mDecision.finished = mExecutor->outcome();
+    mExecutor.reset();
+}
+
+const Decision &LiveCoach::update(double t, const Situation &situation,
+                                  const std::optional<RefereeState> &referee)
+{
+    mDecision.finished.reset();
+    mWorld = mCoach.prepare(situation);
+    mDecision.ballCarrier.reset();
+    if (mWorld.ballCarrier >= 0)
+        mDecision.ballCarrier = mWorld.ownIds[mWorld.ballCarrier];
+    mDecision.command.reset();
+    if (referee)
+        mDecision.command = referee->command;
+    mDecision.running = referee && referee->isRunning();
+
+    // A goal for us ends the plan under way with success; the referee's
+    // stop that follows it then finds nothing to abort.
+    if (referee) {
+        const std::uint32_t score = referee->team(mOurs).score;
+        if (mExecutor && mOurScore && score > *mOurScore)
+            end(mExecutor->goalScored());
+        mOurScore = score;
+    }
+    if (mExecutor && !mDecision.running)
+        end(mExecutor->abort());
+    if (mExecutor && t - mStepSince > mOptions.stepTimeout)
+        end(mExecutor->abort());
+
+    mDecision.applicable.clear();
+    if (mDecision.running) {
+        mCoach.applicable(mWorld, mApplicable);
+        for (const ApplicablePlan &a : mApplicable) {
+            mDecision.applicable.push_back(a.plan);
+            ++mCounts[a.plan].applicable;
+        }
+        runPlan(t);
+    }
+    mDecision.plan = mExecutor ? mExecutor->plan() : -1;
+    mDecision.step = mExecutor ? mExecutor->currentStep() : 0;
+    return mDecision;
+}
+
+void LiveCoach::runPlan(double t)
+{
+    if (mExecutor) {
+        const Executor::Event event = mExecutor->feed(mWorld);
+        if (event == Executor::Event::Advanced)
+            mStepSince = t;
+        end(event);
+        return; // a new plan is picked on the next frame
+    }
+    if (mDecision.finished)
+        return;
+    mCoach.assess(mApplicable, mAssessed);
+    const int chosen = Coach::draw(mAssessed, mRng);
+    if (chosen < 0)
+        return;
+    mExecutor.emplace(mCoach, mAssessed[chosen].applicable, mOptions.goalOpportunity);
+    ++mCounts[mExecutor->plan()].picked;
+    mStepSince = t;
+}
+
+} // namespace sc::ssl

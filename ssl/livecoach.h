@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "engine/coach.h"
+#include "engine/executor.h"
+#include "engine/rng.h"
+#include "ssl/refereestate.h"
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace sc::ssl {
+
+/// What the Coach decided for one frame.
+struct Decision
+{
+    bool running = false;            ///< the referee lets the ball be played
+    std::optional<int> command;      ///< the referee command; none before the first message
+    std::optional<int> ballCarrier;  ///< own robot id by the 200 mm rule
+    std::vector<int> applicable;     ///< plan indices in planbase order; empty while idle
+    int plan = -1;                   ///< the plan under way, -1 for none
+    int step = 0;                    ///< its current step, 1-based
+    std::optional<Outcome> finished; ///< set on the frame a plan ended
+
+    /// Whether a timeline line is due: the command, the ball carrier, the
+    /// applicable set, the plan or the step differ.
+    bool differsFrom(const Decision &o) const
+    {
+        return command != o.command || ballCarrier != o.ballCarrier || applicable != o.applicable ||
+               plan != o.plan || step != o.step;
+    }
+};
+
+struct LiveCoachOptions
+{
+    /// A plan whose current step has lasted this long (s) is aborted: its
+    /// next step's conditions did not come about in time.
+    double stepTimeout = 10;
+    std::uint64_t seed = 0; ///< of the draws, so that a replay is repeatable
+    GoalOpportunityRule goalOpportunity;
+};
+
+/// How often a plan was applicable (frames), picked and ended each way.
+struct PlanCounts
+{
+    std::int64_t applicable = 0;
+    std::int64_t picked = 0;
+    std::int64_t succeeded = 0; ///< success or goal opportunity
+    std::int64_t failed = 0;    ///< aborted or failed
+};
+
+/// The Coach's cycle in a running game, one call per merged vision frame:
+/// while the referee command is NORMAL_START or FORCE_START it finds the
+/// applicable plans, picks one when none runs (Coach::assess and
+/// Coach::draw) and executes it with the engine's Executor: a step
+/// advances when the next step's conditions hold; the plan aborts when the
+/// Executor says so, when a step outlasts LiveCoachOptions::stepTimeout or
+/// when the referee stops play; it succeeds when our score goes up or a
+/// goal opportunity arises. Every outcome is learnt into the Coach's memory.
+/// Otherwise it idles.
+class LiveCoach
+{
+public:
+    LiveCoach(Coach &coach, TeamColor ours, LiveCoachOptions options = {});
+
+    /// @p t in seconds (any origin, increasing).
+    const Decision &update(double t, const Situation &situation,
+                           const std::optional<RefereeState> &referee);
+
+    const Decision &decision() const { return mDecision; }
+    const std::vector<PlanCounts> &counts() const { return mCounts; }
+    const Coach &coach() const { return mCoach; }
+    const World &world() const { return mWorld; }
+    /// Role names to robot ids of the plan under way (empty when none).
+    Binding binding() const;
+
+private:
+    void end(Executor::Event event);
+    void runPlan(double t);
+
+    Coach &mCoach;
+    TeamColor mOurs;
+    LiveCoachOptions mOptions;
+    Rng mRng;
+    World mWorld;
+    std::vector<ApplicablePlan> mApplicable;
+    std::vector<PlanAssessment> mAssessed;
+    std::optional<Executor> mExecutor;
+    double mStepSince = 0;
+    std::optional<std::uint32_t> mOurScore;
+    Decision mDecision;
+    std::vector<PlanCounts> mCounts;
+};
+
+} // namespace sc::ssl

@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ssl/refereestate.h"
+
+#include "ssl_referee.pb.h"
+
+namespace sc::ssl {
+
+std::optional<TeamColor> parseTeamColor(QStringView text)
+{
+    if (text == u"yellow")
+        return TeamColor::Yellow;
+    if (text == u"blue")
+        return TeamColor::Blue;
+    return std::nullopt;
+}
+
+std::optional<RefereeState> RefereeState::parse(QByteArrayView payload)
+{
+    // One message object per thread, reused: parsing allocates nothing new
+    // once it has grown to the size of a typical message.
+    thread_local referee::Referee message;
+    if (!message.ParseFromArray(payload.data(), int(payload.size())) || !message.has_command() ||
+        !message.has_stage() || !message.has_yellow() || !message.has_blue())
+        return std::nullopt;
+    RefereeState s;
+    s.command = message.command();
+    s.commandCounter = message.command_counter();
+    s.stage = message.stage();
+    s.yellow = {QString::fromStdString(message.yellow().name()), message.yellow().score()};
+    s.blue = {QString::fromStdString(message.blue().name()), message.blue().score()};
+    if (message.has_blue_team_on_positive_half())
+        s.blueOnPositiveHalf = message.blue_team_on_positive_half();
+    return s;
+}
+
+QString RefereeState::commandName(int command)
+{
+    if (!referee::Referee::Command_IsValid(command))
+        return QString::number(command);
+    return QString::fromStdString(
+        referee::Referee::Command_Name(referee::Referee::Command(command)));
+}
+
+bool RefereeState::ownGoalOnPositiveX(TeamColor ours) const
+{
+    // Without the field both teams are taken to keep the side they were
+    // drawn on: our goal at -x.
+    if (!blueOnPositiveHalf)
+        return false;
+    return ours == TeamColor::Blue ? *blueOnPositiveHalf : !*blueOnPositiveHalf;
+}
+
+} // namespace sc::ssl

@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ssl/replay.h"
+
+namespace sc::ssl {
+
+Replay::Replay(Coach &coach, TeamColor ours, LiveCoachOptions options)
+    : mWorld(ours), mLive(coach, ours, options)
+{
+}
+
+bool Replay::open(const QString &path, QString *error)
+{
+    return mReader.open(path, error);
+}
+
+void Replay::run(Window window, const std::function<bool(const ReplayFrame &)> &onFrame)
+{
+    LogRecord record;
+    std::optional<std::int64_t> first;
+    bool goOn = true;
+    while (goOn && mReader.next(record)) {
+        if (!first)
+            first = record.timestampNs;
+        const double t = double(record.timestampNs - *first) * 1e-9;
+        if (t > window.to && record.type != int(LogMessageType::Index2021))
+            break;
+        goOn = feed(record, t, window, onFrame);
+    }
+    // Records the reader found broken are bad too; a record read past the
+    // window is not counted.
+    mCounts.bad += mReader.bad();
+    mCounts.records = mCounts.visionFrames + mCounts.referee + mCounts.skipped + mCounts.bad;
+}
+
+bool Replay::feed(const LogRecord &record, double t, Window window,
+                  const std::function<bool(const ReplayFrame &)> &onFrame)
+{
+    switch (LogMessageType(record.type)) {
+    case LogMessageType::Vision2014:
+        break;
+    case LogMessageType::Referee2013:
+        if (mWorld.feedReferee(record.payload) == WorldModel::Input::Bad)
+            ++mCounts.bad;
+        else
+            ++mCounts.referee;
+        return true;
+    case LogMessageType::Blank:
+    case LogMessageType::Unknown:
+    case LogMessageType::Vision2010:
+    case LogMessageType::Tracker2020:
+    case LogMessageType::Index2021:
+        ++mCounts.skipped;
+        return true;
+    default:
+        ++mCounts.bad;
+        return true;
+    }
+    const WorldModel::Input in = mWorld.feedVision(record.payload);
+    if (in == WorldModel::Input::Bad) {
+        ++mCounts.bad;
+        return true;
+    }
+    ++mCounts.visionFrames;
+    if (in != WorldModel::Input::NewFrame || t < window.from)
+        return true;
+    ++mCounts.mergedFrames;
+    const Decision &d = mLive.update(t, mWorld.situation(), mWorld.referee());
+    return onFrame({t, mWorld.situation(), mWorld.referee(), d});
+}
+
+} // namespace sc::ssl

@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "ssl/livecoach.h"
+#include "ssl/logreader.h"
+#include "ssl/worldmodel.h"
+
+#include <functional>
+#include <limits>
+
+namespace sc::ssl {
+
+/// What a replay counted, record by record: records = visionFrames +
+/// referee + skipped + bad.
+struct ReplayCounts
+{
+    std::int64_t records = 0;
+    std::int64_t visionFrames = 0; ///< good vision 2014 records
+    std::int64_t referee = 0;      ///< good referee records
+    std::int64_t skipped = 0;      ///< records of a known type the Coach does not use
+    std::int64_t bad = 0;          ///< unknown type, unparsable payload, broken record
+    std::int64_t mergedFrames = 0; ///< frames the Coach ran on
+};
+
+/// One merged frame of the replay, as the Coach saw it.
+struct ReplayFrame
+{
+    double t = 0; ///< s since the first record of the log
+    const Situation &situation;
+    const std::optional<RefereeState> &referee;
+    const Decision &decision;
+};
+
+/// The live Coach over a log file, as fast as the file reads: records
+/// feed a WorldModel; each merged frame within [from, to] goes through the
+/// LiveCoach and to the caller.
+class Replay
+{
+public:
+    Replay(Coach &coach, TeamColor ours, LiveCoachOptions options = {});
+
+    /// Opens the log; false with @p error (a sentence) when it is not one.
+    bool open(const QString &path, QString *error);
+
+    struct Window
+    {
+        double from = 0;
+        double to = std::numeric_limits<double>::infinity();
+    };
+    /// Runs to the end of the log or of the window, or until @p onFrame
+    /// returns false.
+    void run(Window window, const std::function<bool(const ReplayFrame &)> &onFrame);
+
+    const ReplayCounts &counts() const { return mCounts; }
+    const LogReader &reader() const { return mReader; }
+    const LiveCoach &liveCoach() const { return mLive; }
+    const WorldModel &world() const { return mWorld; }
+
+private:
+    bool feed(const LogRecord &record, double t, Window window,
+              const std::function<bool(const ReplayFrame &)> &onFrame);
+
+    LogReader mReader;
+    WorldModel mWorld;
+    LiveCoach mLive;
+    ReplayCounts mCounts;
+};
+
+} // namespace sc::ssl

@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "engine/field.h"
+
+#include <QByteArrayView>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace sc::ssl {
+
+/// One robot as the cameras saw it, in vision coordinates (mm).
+struct SeenRobot
+{
+    int id = 0;
+    Vec2 position = Vec2::Zero();
+    float confidence = 0;
+};
+
+/// The detections of every live camera joined into one picture.
+struct MergedFrame
+{
+    double tCapture = 0; ///< newest capture time among the cameras, s
+    std::optional<Vec2> ball;
+    std::vector<SeenRobot> yellow;
+    std::vector<SeenRobot> blue;
+    int cameras = 0; ///< cameras that contributed
+};
+
+/// Merges the per-camera `SSL_WrapperPacket`s of ssl-vision (or a
+/// simulator) into frames.
+///
+/// Each camera's latest detections are kept. A merged frame is complete
+/// when every live camera has reported since the last one, or when a
+/// camera reports twice (another camera is late or gone). A camera whose
+/// capture time is more than staleAfter behind the newest is dropped. A
+/// robot seen by several cameras is taken from the most confident
+/// detection; the ball is the most confident ball candidate of all.
+///
+/// A packet that does not parse, or holds a NaN, an infinity, a
+/// coordinate beyond Field::kMaxSize, a camera id past kMaxCameras, more
+/// than kMaxRobots robots of a team or a geometry outside the engine's
+/// field limits is bad: it changes nothing.
+class VisionMerger
+{
+public:
+    enum class Result
+    {
+        Bad,
+        Nothing,  ///< good, no new frame (more cameras to come, or geometry only)
+        NewFrame, ///< frame() holds a new merged frame
+    };
+
+    static constexpr int kMaxCameras = 32;
+    static constexpr int kMaxRobots = 64; ///< per team and packet
+    double staleAfter = 0.5;              ///< s of capture time
+    /// Capture time going back by more than this (s) restarts the merge.
+    static constexpr double kClockJump = 10;
+
+    VisionMerger();
+    ~VisionMerger();
+
+    Result feed(QByteArrayView payload);
+
+    const MergedFrame &frame() const { return mFrame; }
+    /// From the latest geometry packet; none before the first.
+    const std::optional<Field> &field() const { return mField; }
+    std::int64_t geometryPackets() const { return mGeometryPackets; }
+
+private:
+    struct Camera;
+    struct Packet;
+    bool takeGeometry();
+    Result takeDetection();
+    bool complete() const;
+    void merge();
+
+    std::unique_ptr<Packet> mPacket; ///< parsed message, reused
+    std::vector<Camera> mCameras;
+    std::uint64_t mPending = 0; ///< cameras (by index) reported since the last frame
+    double mNewest = -1e300;
+    MergedFrame mFrame;
+    std::optional<Field> mField;
+    std::int64_t mGeometryPackets = 0;
+};
+
+} // namespace sc::ssl
