@@ -27,6 +27,25 @@ void LiveCoach::end(Executor::Event event)
     mExecutor.reset();
 }
 
+void LiveCoach::noteBinding()
+{
+    mBoundIds.clear();
+    for (int index : mExecutor->robotOfRole())
+        mBoundIds.push_back(index >= 0 ? mWorld.ownIds[index] : -1);
+}
+
+bool LiveCoach::bindingIntact() const
+{
+    const std::vector<int> &robots = mExecutor->robotOfRole();
+    for (std::size_t role = 0; role < robots.size(); ++role) {
+        const int index = robots[role];
+        if (index >= 0 &&
+            (index >= int(mWorld.ownIds.size()) || mWorld.ownIds[index] != mBoundIds[role]))
+            return false;
+    }
+    return true;
+}
+
 const Decision &LiveCoach::update(double t, const Situation &situation,
                                   const std::optional<RefereeState> &referee)
 {
@@ -50,7 +69,7 @@ const Decision &LiveCoach::update(double t, const Situation &situation,
     }
     if (mExecutor && !mDecision.running)
         end(mExecutor->abort());
-    if (mExecutor && t - mStepSince > mOptions.stepTimeout)
+    if (mExecutor && (t - mStepSince > mOptions.stepTimeout || !bindingIntact()))
         end(mExecutor->abort());
 
     mDecision.applicable.clear();
@@ -71,8 +90,10 @@ void LiveCoach::runPlan(double t)
 {
     if (mExecutor) {
         const Executor::Event event = mExecutor->feed(mWorld);
-        if (event == Executor::Event::Advanced)
+        if (event == Executor::Event::Advanced) {
             mStepSince = t;
+            noteBinding(); // the step may have bound a new role
+        }
         end(event);
         return; // a new plan is picked on the next frame
     }
@@ -85,6 +106,7 @@ void LiveCoach::runPlan(double t)
     mExecutor.emplace(mCoach, mAssessed[chosen].applicable, mOptions.goalOpportunity);
     ++mCounts[mExecutor->plan()].picked;
     mStepSince = t;
+    noteBinding();
 }
 
 } // namespace sc::ssl

@@ -56,7 +56,9 @@ struct PlanCounts
 /// Coach::draw) and executes it with the engine's Executor: a step
 /// advances when the next step's conditions hold; the plan aborts when the
 /// Executor says so, when a step outlasts LiveCoachOptions::stepTimeout or
-/// when the referee stops play; it succeeds when our score goes up or a
+/// when the referee stops play or when a robot bound to a role is no longer
+/// seen (the Executor binds roles to robot indices, which shift then); it
+/// succeeds when our score goes up or a
 /// goal opportunity arises. Every outcome is learnt into the Coach's memory.
 /// Otherwise it idles.
 class LiveCoach
@@ -78,6 +80,9 @@ public:
 private:
     void end(Executor::Event event);
     void runPlan(double t);
+    /// Remembers which robot ids the roles are bound to.
+    void noteBinding();
+    bool bindingIntact() const;
 
     Coach &mCoach;
     TeamColor mOurs;
@@ -87,6 +92,7 @@ private:
     std::vector<ApplicablePlan> mApplicable;
     std::vector<PlanAssessment> mAssessed;
     std::optional<Executor> mExecutor;
+    std::vector<int> mBoundIds; ///< robot id per role, -1 when unbound
     double mStepSince = 0;
     std::optional<std::uint32_t> mOurScore;
     Decision mDecision;

@@ -134,6 +134,14 @@ VisionMerger::Result VisionMerger::takeDetection()
     int index = 0;
     while (index < int(mCameras.size()) && mCameras[index].id != d.camera_id())
         ++index;
+    const std::uint64_t bit = std::uint64_t(1) << index;
+    // A packet of the next capture (a camera reporting again, or a later
+    // capture time) closes the frame under way first, so that a frame
+    // never mixes two captures of a camera.
+    const bool closesPending =
+        mPending && ((mPending & bit) || d.t_capture() > mPendingNewest + kSameCapture);
+    if (closesPending)
+        merge();
     if (index == int(mCameras.size()))
         mCameras.push_back({d.camera_id(), 0, {}, {}, {}});
     Camera &c = mCameras[index];
@@ -144,11 +152,11 @@ VisionMerger::Result VisionMerger::takeDetection()
     for (const auto &b : d.balls())
         c.balls.push_back({0, Vec2(b.x(), b.y()), b.confidence()});
     mNewest = std::max(mNewest, c.tCapture);
-
-    const std::uint64_t bit = std::uint64_t(1) << index;
-    const bool repeated = mPending & bit;
-    mPending |= bit;
-    if (!repeated && !complete())
+    mPendingNewest = closesPending || !mPending ? c.tCapture : std::max(mPendingNewest, c.tCapture);
+    mPending = closesPending ? bit : mPending | bit;
+    if (closesPending)
+        return Result::NewFrame;
+    if (!complete())
         return Result::Nothing;
     merge();
     mPending = 0;

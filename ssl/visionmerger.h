@@ -34,8 +34,10 @@ struct MergedFrame
 /// simulator) into frames.
 ///
 /// Each camera's latest detections are kept. A merged frame is complete
-/// when every live camera has reported since the last one, or when a
-/// camera reports twice (another camera is late or gone). A camera whose
+/// when every live camera has reported since the last one; a packet of a
+/// later capture (a camera that reports again, or a capture time more than
+/// kSameCapture newer) closes the frame under way before it is taken in,
+/// so the cameras of a synchronised source (grSim) stay in one frame. A camera whose
 /// capture time is more than staleAfter behind the newest is dropped. A
 /// robot seen by several cameras is taken from the most confident
 /// detection; the ball is the most confident ball candidate of all.
@@ -59,6 +61,8 @@ public:
     double staleAfter = 0.5;              ///< s of capture time
     /// Capture time going back by more than this (s) restarts the merge.
     static constexpr double kClockJump = 10;
+    /// Captures closer than this (s) belong to the same frame.
+    static constexpr double kSameCapture = 0.004;
 
     VisionMerger();
     ~VisionMerger();
@@ -82,6 +86,7 @@ private:
     std::vector<Camera> mCameras;
     std::uint64_t mPending = 0; ///< cameras (by index) reported since the last frame
     double mNewest = -1e300;
+    double mPendingNewest = -1e300; ///< newest capture time in the frame under way
     MergedFrame mFrame;
     std::optional<Field> mField;
     std::int64_t mGeometryPackets = 0;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ssl/worldmodel.h"
 
+#include <algorithm>
+
 namespace sc::ssl {
 
 namespace {
@@ -10,6 +12,9 @@ void toRobots(const std::vector<SeenRobot> &seen, double sign, std::vector<Robot
     out.clear();
     for (const SeenRobot &s : seen)
         out.push_back({s.id, s.position * sign, 0});
+    // By id, so that a robot keeps its index from frame to frame while the
+    // same robots are seen (the Executor binds roles to indices).
+    std::sort(out.begin(), out.end(), [](const Robot &a, const Robot &b) { return a.id < b.id; });
 }
 
 } // namespace

@@ -18,7 +18,7 @@ namespace sc::ssl {
 /// the one the geometry packets give (regions are relative to it); before
 /// the first geometry the situation names no field and the planbase's
 /// applies. The ball carrier is left to the engine's 200 mm rule
-/// (Situation::ballCarrierIndex()).
+/// (Situation::ballCarrierIndex()). Robots are listed by id.
 class WorldModel
 {
 public:

@@ -111,3 +111,10 @@ set_tests_properties(tst_faults PROPERTIES TIMEOUT 900)
 # The SSL connection: our .proto files against hand-computed bytes, the log
 # reader on synthetic and broken logs, the world model and the replay.
 sc_add_test(tst_ssl_wire SOURCES tst_ssl_wire.cpp LIBS sc::ssl)
+# Synthetic SSL logs (a scripted game) for the replay tests and benchmarks.
+add_library(sc_loggen STATIC loggen/syntheticgame.cpp loggen/syntheticgame.h)
+target_include_directories(sc_loggen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/loggen)
+target_link_libraries(sc_loggen PUBLIC sc::ssl PRIVATE sc::warnings)
+qt_add_executable(sc-loggen loggen/main.cpp)
+set_target_properties(sc-loggen PROPERTIES MACOSX_BUNDLE OFF)
+target_link_libraries(sc-loggen PRIVATE sc_loggen sc::warnings)

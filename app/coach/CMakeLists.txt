@@ -13,6 +13,8 @@ qt_add_executable(coach
     learncommand.cpp
     mapcommand.cpp
     pickcommand.cpp
+    replaycommand.cpp
+    replaytimeline.cpp replaytimeline.h
     rendercommand.cpp
     simulatecommand.cpp
     validatecommand.cpp
@@ -20,4 +22,5 @@ qt_add_executable(coach
 set_target_properties(coach PROPERTIES MACOSX_BUNDLE OFF)
 target_compile_definitions(coach PRIVATE SC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(coach PRIVATE sc::engine sc::render sc::warnings)
+target_link_libraries(coach PRIVATE sc::ssl)
 install(TARGETS coach RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

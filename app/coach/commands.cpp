@@ -7,7 +7,7 @@ const std::vector<Command> &commands()
 {
     static const std::vector<Command> all{
         validateCommand(), applicableCommand(), assessCommand(), pickCommand(), learnCommand(),
-        benchCommand(),    simulateCommand(),   renderCommand(), mapCommand(),
+        benchCommand(),    simulateCommand(),   renderCommand(), mapCommand(),  replayCommand(),
     };
     return all;
 }

@@ -14,5 +14,6 @@ Command benchCommand();
 Command simulateCommand();
 Command renderCommand();
 Command mapCommand();
+Command replayCommand();
 
 } // namespace sc::cli

@@ -1,0 +1,180 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "commands.h"
+#include "inputs.h"
+#include "replaytimeline.h"
+
+#include "engine/savefile.h"
+#include "engine/situationio.h"
+
+#include <cmath>
+
+namespace sc::cli {
+
+namespace {
+
+struct ReplayOptions
+{
+    QCommandLineOption team{QStringLiteral("team"), QStringLiteral("Our colour: blue or yellow."),
+                            QStringLiteral("COLOR")};
+    QCommandLineOption planbase{QStringLiteral("planbase"), QStringLiteral("The planbase."),
+                                QStringLiteral("P")};
+    QCommandLineOption from{QStringLiteral("from"),
+                            QStringLiteral("Start at S seconds after the first record."),
+                            QStringLiteral("S")};
+    QCommandLineOption to{QStringLiteral("to"),
+                          QStringLiteral("Stop at S seconds after the first record."),
+                          QStringLiteral("S")};
+    QCommandLineOption json{QStringLiteral("json"), QStringLiteral("Write JSON lines.")};
+    QCommandLineOption situationAt{
+        QStringLiteral("situation-at"),
+        QStringLiteral("Write the first frame at or after T seconds as a situation file."),
+        QStringLiteral("T")};
+    QCommandLineOption output{QStringLiteral("output"),
+                              QStringLiteral("With --situation-at: the file (default stdout)."),
+                              QStringLiteral("FILE")};
+    QCommandLineOption seed{QStringLiteral("seed"),
+                            QStringLiteral("Seed of the Coach's draws (default 0)."),
+                            QStringLiteral("N")};
+    QCommandLineOption stepTimeout{
+        QStringLiteral("step-timeout"),
+        QStringLiteral("Abort a plan whose step lasts longer than S seconds (default 10)."),
+        QStringLiteral("S")};
+    QCommandLineOption memory{QStringLiteral("memory"),
+                              QStringLiteral("Coach memory file (missing = empty); read, not "
+                                             "written: the replay learns in memory only."),
+                              QStringLiteral("M")};
+};
+
+std::optional<double> seconds(const QCommandLineParser &parser, const QCommandLineOption &o,
+                              QString *error)
+{
+    bool ok = false;
+    const double v = parser.value(o).toDouble(&ok);
+    if (!ok || !std::isfinite(v) || v < 0) {
+        *error = QStringLiteral("--%1 takes seconds (a number >= 0), not '%2'")
+                     .arg(o.names().constFirst(), parser.value(o));
+        return std::nullopt;
+    }
+    return v;
+}
+
+/// Reads the numbers of the options; nullopt with @p error on a bad one.
+std::optional<ssl::LiveCoachOptions> coachOptions(const QCommandLineParser &parser,
+                                                  const ReplayOptions &o, QString *error)
+{
+    ssl::LiveCoachOptions live;
+    if (parser.isSet(o.seed)) {
+        const auto seed = parseSeed(parser.value(o.seed), error);
+        if (!seed)
+            return std::nullopt;
+        live.seed = *seed;
+    }
+    if (parser.isSet(o.stepTimeout)) {
+        const auto s = seconds(parser, o.stepTimeout, error);
+        if (!s)
+            return std::nullopt;
+        live.stepTimeout = *s;
+    }
+    return live;
+}
+
+int writeSituationAt(ssl::Replay &replay, double at, const QString &log, const QString &output,
+                     Io &io)
+{
+    std::optional<Situation> found;
+    replay.run({at, std::numeric_limits<double>::infinity()}, [&](const ssl::ReplayFrame &f) {
+        found = f.situation;
+        return false;
+    });
+    if (!found) {
+        io.err << log << ": error: no vision frame at or after " << at << " s\n";
+        return InvalidInput;
+    }
+    const QByteArray xml = writeSituation(*found);
+    if (output.isEmpty()) {
+        io.out << QString::fromUtf8(xml);
+        return Done;
+    }
+    QString error;
+    if (!writeFileAtomically(output, xml, &error)) {
+        io.err << output << ": error: " << error << '\n';
+        return InvalidInput;
+    }
+    return Done;
+}
+
+int run(const Command &self, const QStringList &args, Io &io)
+{
+    QCommandLineParser parser;
+    const ReplayOptions o;
+    for (const auto &option : {o.team, o.planbase, o.memory, o.from, o.to, o.json, o.situationAt,
+                               o.output, o.seed, o.stepTimeout})
+        parser.addOption(option);
+    parser.addPositionalArgument(QStringLiteral("LOG"),
+                                 QStringLiteral("An SSL_LOG_FILE (gzip when it ends in gz)."));
+    if (const int code = parseArguments(parser, self, args, io, 1, 1); code >= 0)
+        return code;
+    const std::optional<ssl::TeamColor> team = ssl::parseTeamColor(parser.value(o.team));
+    if (!team)
+        return usageError(self, QStringLiteral("--team blue or --team yellow is required"), io);
+    if (!parser.isSet(o.planbase))
+        return usageError(self, QStringLiteral("--planbase is required"), io);
+    QString error;
+    ssl::Replay::Window window;
+    // --situation-at T starts the replay at T, like --from T.
+    const std::pair<const QCommandLineOption *, double *> times[] = {
+        {&o.from, &window.from}, {&o.to, &window.to}, {&o.situationAt, &window.from}};
+    for (const auto &[option, into] : times) {
+        if (!parser.isSet(*option))
+            continue;
+        const auto s = seconds(parser, *option, &error);
+        if (!s)
+            return usageError(self, error, io);
+        *into = *s;
+    }
+    const auto live = coachOptions(parser, o, &error);
+    if (!live)
+        return usageError(self, error, io);
+
+    std::optional<Planbase> planbase = loadPlanbase(parser.value(o.planbase), io);
+    const QString memoryPath = parser.value(o.memory);
+    std::optional<CoachMemory> memory =
+        memoryPath.isEmpty() ? CoachMemory{} : loadMemory(memoryPath, io);
+    if (!planbase || !memory)
+        return InvalidInput;
+    Coach coach(std::move(*planbase));
+    coach.setMemory(std::move(*memory));
+    ssl::Replay replay(coach, *team, *live);
+    const QString log = parser.positionalArguments().constFirst();
+    if (!replay.open(log, &error)) {
+        io.err << log << ":1:1: error: " << error << '\n';
+        return InvalidInput;
+    }
+    if (parser.isSet(o.situationAt))
+        return writeSituationAt(replay, window.from, log, parser.value(o.output), io);
+
+    ReplayTimeline timeline(coach.planbase(), parser.isSet(o.json), io);
+    replay.run(window, [&](const ssl::ReplayFrame &f) {
+        timeline.frame(f);
+        return true;
+    });
+    timeline.summary(replay);
+    for (const QString &problem : replay.reader().problems())
+        io.err << log << ": warning: " << problem << '\n';
+    return Done;
+}
+
+} // namespace
+
+Command replayCommand()
+{
+    Command c{QStringLiteral("replay"),
+              QStringLiteral("LOG --team blue|yellow --planbase P [--memory M] [--from S] "
+                             "[--to S] [--json] [--situation-at T [--output FILE]]"),
+              QStringLiteral("Run the Coach over a recorded SSL game and write its timeline."),
+              {}};
+    c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
+    return c;
+}
+
+} // namespace sc::cli

@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "replaytimeline.h"
+
+namespace sc::cli {
+
+QString jsonString(const QString &text)
+{
+    QString s;
+    s.reserve(text.size() + 2);
+    s += u'"';
+    for (const QChar c : text) {
+        if (c == u'"' || c == u'\\') {
+            s += u'\\';
+            s += c;
+        } else if (c.unicode() < 0x20) {
+            s += QStringLiteral("\\u%1").arg(c.unicode(), 4, 16, QChar(u'0'));
+        } else {
+            s += c;
+        }
+    }
+    s += u'"';
+    return s;
+}
+
+QString jsonSeconds(double t)
+{
+    QString s = QString::number(t, 'f', 3);
+    while (s.endsWith(u'0') && !s.endsWith(u".0"))
+        s.chop(1);
+    return s;
+}
+
+QString ReplayTimeline::planName(int plan) const
+{
+    return mPlanbase.plans[plan].name;
+}
+
+void ReplayTimeline::frame(const ssl::ReplayFrame &frame)
+{
+    const ssl::Decision &d = frame.decision;
+    if (mLast && !d.differsFrom(*mLast))
+        return;
+    mLast = d;
+    const QString command = d.command ? ssl::RefereeState::commandName(*d.command) : QString();
+    const QString carrier = d.ballCarrier ? QString::number(*d.ballCarrier) : QString();
+    QStringList names;
+    for (int p : d.applicable)
+        names.append(mJson ? jsonString(planName(p)) : planName(p));
+    if (!mJson) {
+        mIo.out << jsonSeconds(frame.t) << "  " << (d.command ? command : QStringLiteral("-"))
+                << "  carrier " << (d.ballCarrier ? carrier : QStringLiteral("none"))
+                << "  applicable: "
+                << (names.isEmpty() ? QStringLiteral("none") : names.join(u", ")) << "  plan: "
+                << (d.plan >= 0 ? QStringLiteral("%1 step %2").arg(planName(d.plan)).arg(d.step)
+                                : QStringLiteral("none"))
+                << '\n';
+        return;
+    }
+    mIo.out << "{\"t\": " << jsonSeconds(frame.t)
+            << ", \"command\": " << (d.command ? jsonString(command) : QStringLiteral("null"))
+            << ", \"ballcarrier\": " << (d.ballCarrier ? carrier : QStringLiteral("null"))
+            << ", \"applicable\": [" << names.join(u", ") << "], \"plan\": "
+            << (d.plan >= 0 ? jsonString(planName(d.plan)) : QStringLiteral("null"))
+            << ", \"step\": " << (d.plan >= 0 ? QString::number(d.step) : QStringLiteral("null"))
+            << "}\n";
+}
+
+void ReplayTimeline::summary(const ssl::Replay &replay)
+{
+    const ssl::ReplayCounts &c = replay.counts();
+    const auto &counts = replay.liveCoach().counts();
+    QStringList plans;
+    for (int p = 0; p < int(counts.size()); ++p) {
+        const ssl::PlanCounts &n = counts[p];
+        if (n.applicable == 0 && n.picked == 0)
+            continue;
+        if (mJson)
+            plans.append(QStringLiteral("%1: {\"applicable\": %2, \"picked\": %3, \"succeeded\": "
+                                        "%4, \"failed\": %5}")
+                             .arg(jsonString(planName(p)))
+                             .arg(n.applicable)
+                             .arg(n.picked)
+                             .arg(n.succeeded)
+                             .arg(n.failed));
+        else
+            plans.append(QStringLiteral("  %1: applicable in %2 frames, picked %3, succeeded %4, "
+                                        "failed %5")
+                             .arg(planName(p))
+                             .arg(n.applicable)
+                             .arg(n.picked)
+                             .arg(n.succeeded)
+                             .arg(n.failed));
+    }
+    if (!mJson) {
+        mIo.out << "records " << c.records << ", vision " << c.visionFrames << ", referee "
+                << c.referee << ", skipped " << c.skipped << ", bad " << c.bad << ", frames "
+                << c.mergedFrames << '\n';
+        for (const QString &line : plans)
+            mIo.out << line << '\n';
+        return;
+    }
+    mIo.out << "{\"summary\": {\"records\": " << c.records
+            << ", \"vision_frames\": " << c.visionFrames << ", \"referee\": " << c.referee
+            << ", \"skipped\": " << c.skipped << ", \"bad\": " << c.bad
+            << ", \"frames\": " << c.mergedFrames << ", \"plans\": {" << plans.join(u", ")
+            << "}}}\n";
+}
+
+} // namespace sc::cli

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "command.h"
+
+#include "ssl/replay.h"
+
+namespace sc::cli {
+
+/// The lines `coach replay` writes (contract §10): one per change of the
+/// command, the ball carrier, the applicable set, the plan or the step,
+/// and a summary; JSON objects with their keys in the contract's order, or
+/// text.
+class ReplayTimeline
+{
+public:
+    ReplayTimeline(const Planbase &planbase, bool json, Io &io)
+        : mPlanbase(planbase), mJson(json), mIo(io)
+    {
+    }
+
+    /// Writes a line when the frame's decision differs from the last one written.
+    void frame(const ssl::ReplayFrame &frame);
+    void summary(const ssl::Replay &replay);
+
+private:
+    QString planName(int plan) const;
+
+    const Planbase &mPlanbase;
+    bool mJson;
+    Io &mIo;
+    std::optional<ssl::Decision> mLast;
+};
+
+/// @p text as a JSON string literal.
+QString jsonString(const QString &text);
+/// Seconds with at most three decimals and at least one: 5.0, 1.016.
+QString jsonSeconds(double t);
+
+} // namespace sc::cli
