@@ -91,11 +91,13 @@ bool LogReader::next(LogRecord &record)
             return true;
         }
         if (size > logformat::kMaxPayload) {
-            problem(offset, QStringLiteral("record size %1 larger than any datagram").arg(size));
-            if (mSource->skip(size) < size) {
-                problem(offset, QStringLiteral("the file ends inside the record"));
-                mEnded = true;
-            }
+            // Never loaded: skipped (a compressed file's size is unknown).
+            const bool whole = mSource->skip(size) == size;
+            problem(offset,
+                    QStringLiteral("record size %1 larger than any datagram%2")
+                        .arg(size)
+                        .arg(whole ? QString() : QStringLiteral("; the file ends inside it")));
+            mEnded = !whole;
             continue;
         }
         record.payload.resize(size);

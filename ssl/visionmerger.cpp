@@ -154,10 +154,10 @@ VisionMerger::Result VisionMerger::takeDetection()
     mNewest = std::max(mNewest, c.tCapture);
     mPendingNewest = closesPending || !mPending ? c.tCapture : std::max(mPendingNewest, c.tCapture);
     mPending = closesPending ? bit : mPending | bit;
-    if (closesPending)
-        return Result::NewFrame;
     if (!complete())
-        return Result::Nothing;
+        return closesPending ? Result::NewFrame : Result::Nothing;
+    // Complete with this packet (the other cameras are stale): the newer
+    // frame replaces the one just closed.
     merge();
     mPending = 0;
     return Result::NewFrame;
