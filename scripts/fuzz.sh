@@ -13,7 +13,7 @@ build="$root/build/fuzz"
 CXX="${CXX:-clang++-14}" CC="${CC:-clang-14}" cmake -S "$root" -B "$build" -G Ninja \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=OFF -DSC_BUILD_GUI=OFF \
     -DSC_BUILD_FUZZERS=ON -DCMAKE_CXX_COMPILER_LAUNCHER=ccache >/dev/null
-targets=(planbase situation memory opponent)
+targets=(planbase situation memory opponent ssllog)
 cmake --build "$build" --target "${targets[@]/#/fuzz_}"
 mkdir -p "$build/crashes"
 status=0

@@ -15,7 +15,13 @@ class PlainSource final : public ByteSource
 {
 public:
     explicit PlainSource(const QString &path) : mFile(path) {}
-    bool open() { return mFile.open(QIODevice::ReadOnly); }
+    bool open()
+    {
+        if (!mFile.open(QIODevice::ReadOnly))
+            return false;
+        mSize = mFile.size(); // once: size() asks the system every time
+        return true;
+    }
     QString openError() const { return mFile.errorString(); }
 
     std::int64_t read(char *data, std::int64_t size) override
@@ -33,12 +39,13 @@ public:
         mFile.seek(mFile.pos() + n);
         return n;
     }
-    std::int64_t remaining() const override { return mFile.size() - mFile.pos(); }
+    std::int64_t remaining() const override { return mSize - mFile.pos(); }
     std::int64_t position() const override { return mFile.pos(); }
     QString error() const override { return mError; }
 
 private:
     QFile mFile;
+    std::int64_t mSize = 0;
     QString mError;
 };
 
@@ -84,7 +91,38 @@ private:
     QString mError;
 };
 
+class MemorySource final : public ByteSource
+{
+public:
+    explicit MemorySource(QByteArray bytes) : mBytes(std::move(bytes)) {}
+    std::int64_t read(char *data, std::int64_t size) override
+    {
+        const std::int64_t n = std::min(size, remaining());
+        std::copy_n(mBytes.constData() + mPosition, n, data);
+        mPosition += n;
+        return n;
+    }
+    std::int64_t skip(std::int64_t size) override
+    {
+        const std::int64_t n = std::min(size, remaining());
+        mPosition += n;
+        return n;
+    }
+    std::int64_t remaining() const override { return mBytes.size() - mPosition; }
+    std::int64_t position() const override { return mPosition; }
+    QString error() const override { return {}; }
+
+private:
+    QByteArray mBytes;
+    std::int64_t mPosition = 0;
+};
+
 } // namespace
+
+std::unique_ptr<ByteSource> ByteSource::fromBytes(QByteArray bytes)
+{
+    return std::make_unique<MemorySource>(std::move(bytes));
+}
 
 std::int64_t ByteSource::skip(std::int64_t size)
 {

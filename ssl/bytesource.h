@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <QByteArray>
 #include <QString>
 
 #include <cstdint>
@@ -29,6 +30,8 @@ public:
     /// A gzip reader when @p path ends in "gz", a plain one otherwise;
     /// null with @p error set when the file cannot be opened.
     static std::unique_ptr<ByteSource> open(const QString &path, QString *error);
+    /// Bytes already in memory (the fuzz target, tests).
+    static std::unique_ptr<ByteSource> fromBytes(QByteArray bytes);
 };
 
 } // namespace sc::ssl

@@ -20,9 +20,13 @@ std::int32_t bigEndian32(const char *p)
 
 bool LogReader::open(const QString &path, QString *error)
 {
-    mSource = ByteSource::open(path, error);
-    if (!mSource)
-        return false;
+    std::unique_ptr<ByteSource> source = ByteSource::open(path, error);
+    return source && open(std::move(source), error);
+}
+
+bool LogReader::open(std::unique_ptr<ByteSource> source, QString *error)
+{
+    mSource = std::move(source);
     char header[logformat::kHeaderSize];
     const std::int64_t n = mSource->read(header, sizeof header);
     if (n < std::int64_t(logformat::kMagic.size()) ||

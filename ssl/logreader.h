@@ -39,6 +39,8 @@ public:
     /// Opens @p path and checks the header. On failure returns false and
     /// sets @p error to a sentence (the caller prefixes `FILE:1:1: error: `).
     bool open(const QString &path, QString *error);
+    /// The same over any source (bytes in memory for the fuzz target).
+    bool open(std::unique_ptr<ByteSource> source, QString *error);
 
     /// The next good record; false at the end of the file.
     bool next(LogRecord &record);

@@ -65,6 +65,7 @@ private slots:
     void roundTrip_data();
     void roundTrip();
     void index();
+    void fromMemory();
     void notALog_data();
     void notALog();
     void brokenRecords_data();
@@ -154,6 +155,25 @@ void TestSslLog::index()
     QVERIFY(!b.indexed);
     QCOMPARE(b.records.size(), std::size_t(2));
     QCOMPARE(b.bad, 1);
+}
+
+void TestSslLog::fromMemory()
+{
+    LogReader reader;
+    QString error;
+    QVERIFY(reader.open(
+        ByteSource::fromBytes(goodStart() + LogWriter::recordHeader(9, 3, 2) + "xy"), &error));
+    LogRecord record;
+    QVERIFY(reader.next(record));
+    QCOMPARE(record.payload, QByteArray("abc"));
+    QVERIFY(reader.next(record));
+    QCOMPARE(record.timestampNs, 9);
+    QCOMPARE(record.payload, QByteArray("xy"));
+    QVERIFY(!reader.next(record));
+    QCOMPARE(reader.bad(), 0);
+    LogReader refused;
+    QVERIFY(!refused.open(ByteSource::fromBytes("SSL_LOG"), &error));
+    QVERIFY(error.contains(u"no SSL_LOG_FILE header"));
 }
 
 void TestSslLog::notALog_data()

@@ -6,3 +6,7 @@ foreach(target planbase situation memory opponent)
     target_link_libraries(fuzz_${target} PRIVATE sc::engine sc::warnings)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# The SSL log reader with the world model and the live Coach behind it.
+add_executable(fuzz_ssllog fuzz_ssllog.cpp fuzzcommon.h)
+target_link_libraries(fuzz_ssllog PRIVATE sc::ssl sc::warnings)
+target_link_options(fuzz_ssllog PRIVATE -fsanitize=fuzzer)
