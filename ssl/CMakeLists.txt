@@ -5,6 +5,7 @@
 # protobuf or networks) and the apps.
 find_package(Protobuf REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Network)
 
 add_subdirectory(proto)
 
@@ -18,9 +19,10 @@ add_library(sc_ssl STATIC
     worldmodel.cpp worldmodel.h
     livecoach.cpp livecoach.h
     replay.cpp replay.h
+    livesession.cpp livesession.h
 )
 add_library(sc::ssl ALIAS sc_ssl)
 target_include_directories(sc_ssl PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sc_ssl
-    PUBLIC sc::engine sc_ssl_proto
+    PUBLIC sc::engine sc_ssl_proto Qt6::Network
     PRIVATE ZLIB::ZLIB sc::warnings)

@@ -11,6 +11,7 @@ qt_add_executable(coach
     assesscommand.cpp
     benchcommand.cpp
     learncommand.cpp
+    livecommand.cpp
     mapcommand.cpp
     pickcommand.cpp
     replaycommand.cpp

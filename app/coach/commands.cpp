@@ -6,8 +6,9 @@ namespace sc::cli {
 const std::vector<Command> &commands()
 {
     static const std::vector<Command> all{
-        validateCommand(), applicableCommand(), assessCommand(), pickCommand(), learnCommand(),
-        benchCommand(),    simulateCommand(),   renderCommand(), mapCommand(),  replayCommand(),
+        validateCommand(), applicableCommand(), assessCommand(),   pickCommand(),
+        learnCommand(),    benchCommand(),      simulateCommand(), renderCommand(),
+        mapCommand(),      replayCommand(),     liveCommand(),
     };
     return all;
 }

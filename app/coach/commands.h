@@ -15,5 +15,6 @@ Command simulateCommand();
 Command renderCommand();
 Command mapCommand();
 Command replayCommand();
+Command liveCommand();
 
 } // namespace sc::cli

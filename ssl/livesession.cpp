@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ssl/livesession.h"
+
+namespace sc::ssl {
+
+std::optional<Endpoint> Endpoint::parse(const QString &text, QString *error)
+{
+    const qsizetype colon = text.lastIndexOf(u':');
+    bool ok = false;
+    const uint port = colon > 0 ? text.mid(colon + 1).toUInt(&ok) : 0;
+    Endpoint e{QHostAddress(text.left(colon)), quint16(port)};
+    if (!ok || port == 0 || port > 65535 || e.address.isNull()) {
+        *error = QStringLiteral("'%1' is not ADDRESS:PORT (e.g. 224.5.23.2:10006)").arg(text);
+        return std::nullopt;
+    }
+    return e;
+}
+
+LiveSession::LiveSession(Coach &coach, TeamColor ours, LiveCoachOptions options)
+    : mWorld(ours), mLive(coach, ours, options)
+{
+    connect(&mVision, &QUdpSocket::readyRead, this, &LiveSession::readVision);
+    connect(&mReferee, &QUdpSocket::readyRead, this, &LiveSession::readReferee);
+}
+
+bool LiveSession::bind(QUdpSocket &socket, const Endpoint &at, QString *error)
+{
+    const bool multicast = at.address.isMulticast();
+    const QHostAddress local = multicast ? QHostAddress(QHostAddress::AnyIPv4) : at.address;
+    if (!socket.bind(local, at.port, QUdpSocket::ShareAddress | QUdpSocket::ReuseAddressHint) ||
+        (multicast && !socket.joinMulticastGroup(at.address))) {
+        *error = QStringLiteral("cannot listen on %1: %2").arg(at.toString(), socket.errorString());
+        return false;
+    }
+    return true;
+}
+
+bool LiveSession::listen(const Endpoint &vision, const Endpoint &referee, QString *error)
+{
+    if (!bind(mVision, vision, error) || !bind(mReferee, referee, error))
+        return false;
+    mClock.start();
+    return true;
+}
+
+void LiveSession::readVision()
+{
+    while (mVision.hasPendingDatagrams()) {
+        const qint64 size = mVision.pendingDatagramSize();
+        mDatagram.resize(size < 0 ? 0 : size);
+        if (mVision.readDatagram(mDatagram.data(), mDatagram.size()) < 0)
+            continue;
+        const WorldModel::Input in = mWorld.feedVision(mDatagram);
+        if (in == WorldModel::Input::Bad) {
+            ++mCounts.bad;
+            continue;
+        }
+        ++mCounts.visionFrames;
+        if (in != WorldModel::Input::NewFrame)
+            continue;
+        ++mCounts.mergedFrames;
+        const double t = double(mClock.nsecsElapsed()) * 1e-9;
+        const Decision &d = mLive.update(t, mWorld.situation(), mWorld.referee());
+        if (onFrame)
+            onFrame({t, mWorld.situation(), mWorld.referee(), d});
+    }
+}
+
+void LiveSession::readReferee()
+{
+    while (mReferee.hasPendingDatagrams()) {
+        const qint64 size = mReferee.pendingDatagramSize();
+        mDatagram.resize(size < 0 ? 0 : size);
+        if (mReferee.readDatagram(mDatagram.data(), mDatagram.size()) < 0)
+            continue;
+        if (mWorld.feedReferee(mDatagram) == WorldModel::Input::Bad)
+            ++mCounts.bad;
+        else
+            ++mCounts.referee;
+    }
+}
+
+} // namespace sc::ssl

@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "ssl/livecoach.h"
+#include "ssl/replay.h"
+#include "ssl/worldmodel.h"
+
+#include <QElapsedTimer>
+#include <QHostAddress>
+#include <QObject>
+#include <QUdpSocket>
+
+#include <functional>
+#include <optional>
+
+namespace sc::ssl {
+
+/// An address and a port, "224.5.23.2:10006" or "127.0.0.1:10006".
+struct Endpoint
+{
+    QHostAddress address;
+    quint16 port = 0;
+
+    /// Nullopt, with @p error set, for anything else.
+    static std::optional<Endpoint> parse(const QString &text, QString *error);
+    QString toString() const { return QStringLiteral("%1:%2").arg(address.toString()).arg(port); }
+};
+
+/// The live Coach in a game: vision and referee datagrams (one message per
+/// datagram, multicast groups joined, unicast addresses bound) into a
+/// WorldModel, and every merged frame through the LiveCoach, on the Qt
+/// event loop of the calling thread. Bad datagrams are counted and dropped.
+class LiveSession : public QObject
+{
+    Q_OBJECT
+public:
+    LiveSession(Coach &coach, TeamColor ours, LiveCoachOptions options = {});
+
+    /// Binds both sockets; false with @p error when one cannot be bound.
+    bool listen(const Endpoint &vision, const Endpoint &referee, QString *error);
+
+    /// Called for every merged frame, t in seconds since listen().
+    std::function<void(const ReplayFrame &)> onFrame;
+
+    /// Datagrams by kind: visionFrames, referee and bad (records unused).
+    const ReplayCounts &counts() const { return mCounts; }
+    const LiveCoach &liveCoach() const { return mLive; }
+
+private:
+    bool bind(QUdpSocket &socket, const Endpoint &at, QString *error);
+    void readVision();
+    void readReferee();
+
+    WorldModel mWorld;
+    LiveCoach mLive;
+    ReplayCounts mCounts;
+    QUdpSocket mVision;
+    QUdpSocket mReferee;
+    QElapsedTimer mClock;
+    QByteArray mDatagram;
+};
+
+} // namespace sc::ssl

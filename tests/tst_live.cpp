@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// coach live driven by a fake vision and referee sender on 127.0.0.1: the
+// scripted game of sc-loggen, sent at twice its speed, gives the same
+// decision lines as coach replay over the same packets, and the memory
+// learnt is saved.
+#include "processrun.h"
+#include "syntheticgame.h"
+
+#include "engine/memoryio.h"
+#include "ssl/logreader.h"
+
+#include <QElapsedTimer>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QThread>
+#include <QUdpSocket>
+
+using namespace sc;
+using namespace sc::test;
+
+namespace {
+
+const QString kPlanbase = QStringLiteral(SC_TEST_DATA_DIR "/ssl/replay.planbase.xml");
+
+quint16 freePort()
+{
+    QUdpSocket s;
+    if (!s.bind(QHostAddress::LocalHost, 0))
+        qFatal("no free UDP port");
+    return s.localPort();
+}
+
+/// The lines without their times, and without those before the first
+/// referee message (live, a vision packet may overtake it).
+QStringList decisions(const QByteArray &out)
+{
+    QStringList lines;
+    for (const QByteArray &line : out.split('\n')) {
+        if (line.isEmpty() || line.startsWith("{\"summary\""))
+            continue;
+        const qsizetype comma = line.indexOf(',');
+        const QString rest = QString::fromUtf8(line.mid(comma + 1));
+        if (!rest.startsWith(u" \"command\": null"))
+            lines.append(rest);
+    }
+    return lines;
+}
+
+/// Sends every vision and referee record of @p log to the two ports at
+/// @p speed times the speed it was recorded at.
+void sendLog(const QString &log, quint16 vision, quint16 referee, double speed)
+{
+    ssl::LogReader reader;
+    QString error;
+    if (!reader.open(log, &error))
+        qFatal("%s", qPrintable(error));
+    QUdpSocket socket;
+    QElapsedTimer clock;
+    clock.start();
+    ssl::LogRecord r;
+    std::optional<std::int64_t> first;
+    while (reader.next(r)) {
+        if (!first)
+            first = r.timestampNs;
+        const auto due = qint64(double(r.timestampNs - *first) / speed);
+        const qint64 wait = due - clock.nsecsElapsed();
+        if (wait > 0)
+            QThread::usleep(wait / 1000);
+        const quint16 port = r.type == 4 ? vision : referee;
+        socket.writeDatagram(r.payload, QHostAddress::LocalHost, port);
+    }
+}
+
+} // namespace
+
+class TestLive : public QObject
+{
+    Q_OBJECT
+private slots:
+    void scriptedGameAsTheReplay();
+    void usageErrors_data();
+    void usageErrors();
+};
+
+void TestLive::scriptedGameAsTheReplay()
+{
+    QTemporaryDir dir;
+    const QString log = dir.filePath(QStringLiteral("game.log"));
+    QString error;
+    QVERIFY(loggen::writeSyntheticGame(log, {}, &error));
+    const QString memory = dir.filePath(QStringLiteral("live.memory.xml"));
+    const quint16 vision = freePort();
+    const quint16 referee = freePort();
+
+    QProcess live;
+    live.start(QStringLiteral(COACH_BINARY),
+               {QStringLiteral("live"), QStringLiteral("--team"), QStringLiteral("blue"),
+                QStringLiteral("--planbase"), kPlanbase, QStringLiteral("--vision"),
+                QStringLiteral("127.0.0.1:%1").arg(vision), QStringLiteral("--referee"),
+                QStringLiteral("127.0.0.1:%1").arg(referee), QStringLiteral("--memory"), memory,
+                QStringLiteral("--duration"), QStringLiteral("9")});
+    live.setReadChannel(QProcess::StandardError);
+    QByteArray err;
+    while (!err.contains("listening") && live.waitForReadyRead(10000))
+        err += live.readAllStandardError();
+    QVERIFY2(err.contains("listening"), err.constData());
+    sendLog(log, vision, referee, 2.0); // 6.5 s
+    QVERIFY(live.waitForFinished(20000));
+    QCOMPARE(live.exitCode(), 0);
+    const QByteArray out = live.readAllStandardOutput();
+
+    const ProcessRun replay =
+        runProcess(QStringLiteral(COACH_BINARY),
+                   {QStringLiteral("replay"), log, QStringLiteral("--team"), QStringLiteral("blue"),
+                    QStringLiteral("--planbase"), kPlanbase, QStringLiteral("--json")});
+    QCOMPARE(replay.code, 0);
+    QCOMPARE(decisions(out), decisions(replay.out));
+    QCOMPARE(decisions(out).size(), 16);
+
+    // The success (the goal) and the abort, saved as they happened.
+    const MemoryReadResult saved = readMemoryFile(memory);
+    QVERIFY(saved.memory);
+    QCOMPARE(saved.memory->record(QStringLiteral("standard"), QStringLiteral("wing-cross")),
+             (Record{1, 1}));
+}
+
+void TestLive::usageErrors_data()
+{
+    QTest::addColumn<QStringList>("args");
+    const QStringList base{QStringLiteral("live"), QStringLiteral("--team"), QStringLiteral("blue"),
+                           QStringLiteral("--planbase"), kPlanbase};
+    QTest::newRow("no team") << QStringList{QStringLiteral("live"), QStringLiteral("--planbase"),
+                                            kPlanbase};
+    QTest::newRow("no port") << base + QStringList{QStringLiteral("--vision"),
+                                                   QStringLiteral("127.0.0.1")};
+    QTest::newRow("bad address") << base + QStringList{QStringLiteral("--referee"),
+                                                       QStringLiteral("nowhere:10003")};
+    QTest::newRow("port 70000") << base + QStringList{QStringLiteral("--decisions"),
+                                                      QStringLiteral("127.0.0.1:70000")};
+    QTest::newRow("bad duration") << base + QStringList{QStringLiteral("--duration"),
+                                                        QStringLiteral("-1")};
+}
+
+void TestLive::usageErrors()
+{
+    QFETCH(QStringList, args);
+    QCOMPARE(runProcess(QStringLiteral(COACH_BINARY), args).code, 2);
+}
+
+QTEST_GUILESS_MAIN(TestLive)
+#include "tst_live.moc"
