@@ -32,6 +32,13 @@ void Replay::run(Window window, const std::function<bool(const ReplayFrame &)> &
     mCounts.records = mCounts.visionFrames + mCounts.referee + mCounts.skipped + mCounts.bad;
 }
 
+void Replay::bad(const LogRecord &record, const QString &text)
+{
+    ++mCounts.bad;
+    if (mProblems.size() < LogReader::kMaxProblems)
+        mProblems.append(QStringLiteral("offset %1: %2").arg(record.offset).arg(text));
+}
+
 bool Replay::feed(const LogRecord &record, double t, Window window,
                   const std::function<bool(const ReplayFrame &)> &onFrame)
 {
@@ -40,7 +47,8 @@ bool Replay::feed(const LogRecord &record, double t, Window window,
         break;
     case LogMessageType::Referee2013:
         if (mWorld.feedReferee(record.payload) == WorldModel::Input::Bad)
-            ++mCounts.bad;
+            bad(record, QStringLiteral("a referee message that does not parse or lacks "
+                                       "its command, stage or teams"));
         else
             ++mCounts.referee;
         return true;
@@ -52,12 +60,13 @@ bool Replay::feed(const LogRecord &record, double t, Window window,
         ++mCounts.skipped;
         return true;
     default:
-        ++mCounts.bad;
+        bad(record, QStringLiteral("unknown record type %1").arg(record.type));
         return true;
     }
     const WorldModel::Input in = mWorld.feedVision(record.payload);
     if (in == WorldModel::Input::Bad) {
-        ++mCounts.bad;
+        bad(record, QStringLiteral("a vision packet that does not parse or holds impossible "
+                                   "values"));
         return true;
     }
     ++mCounts.visionFrames;

@@ -52,6 +52,9 @@ public:
     void run(Window window, const std::function<bool(const ReplayFrame &)> &onFrame);
 
     const ReplayCounts &counts() const { return mCounts; }
+    /// One line per bad record ("offset N: ..."), the reader's and the
+    /// replay's, the first LogReader::kMaxProblems of each.
+    QStringList problems() const { return mReader.problems() + mProblems; }
     const LogReader &reader() const { return mReader; }
     const LiveCoach &liveCoach() const { return mLive; }
     const WorldModel &world() const { return mWorld; }
@@ -60,7 +63,10 @@ private:
     bool feed(const LogRecord &record, double t, Window window,
               const std::function<bool(const ReplayFrame &)> &onFrame);
 
+    void bad(const LogRecord &record, const QString &text);
+
     LogReader mReader;
+    QStringList mProblems;
     WorldModel mWorld;
     LiveCoach mLive;
     ReplayCounts mCounts;

@@ -305,6 +305,9 @@ void TestReplay::badRecordsAreCountedAndSkipped()
     QCOMPARE(t.lines.size(), std::size_t(1));
     QCOMPARE(t.lines[0].second, QStringLiteral("FORCE_START 5 [] null null"));
     QVERIFY2(t.err.contains("beyond the end of the file"), t.err.constData());
+    QVERIFY2(t.err.contains(": a vision packet that does not parse"), t.err.constData());
+    QVERIFY(t.err.contains("unknown record type 99"));
+    QVERIFY(t.err.contains("a referee message that does not parse"));
 }
 
 void TestReplay::notALogExitsOne()

@@ -159,7 +159,7 @@ int run(const Command &self, const QStringList &args, Io &io)
         return true;
     });
     timeline.summary(replay);
-    for (const QString &problem : replay.reader().problems())
+    for (const QString &problem : replay.problems())
         io.err << log << ": warning: " << problem << '\n';
     return Done;
 }
