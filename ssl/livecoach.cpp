@@ -9,11 +9,6 @@ LiveCoach::LiveCoach(Coach &coach, TeamColor ours, LiveCoachOptions options)
 {
 }
 
-Binding LiveCoach::binding() const
-{
-    return mExecutor ? mExecutor->binding(mWorld) : Binding{};
-}
-
 void LiveCoach::end(Executor::Event event)
 {
     if (event == Executor::Event::None || !mExecutor || !mExecutor->isFinished())
@@ -27,11 +22,22 @@ void LiveCoach::end(Executor::Event event)
     mExecutor.reset();
 }
 
-void LiveCoach::noteBinding()
+void LiveCoach::noteBinding(const Situation &situation)
 {
     mBoundIds.clear();
     for (int index : mExecutor->robotOfRole())
         mBoundIds.push_back(index >= 0 ? mWorld.ownIds[index] : -1);
+    mDecision.binding = mExecutor->binding(mWorld);
+    mDecision.variant = mVariant + 1;
+    // Where the current step's actions go, as the engine plays the plan.
+    const PlanTimeline timeline(mCoach.planbase().plans[mExecutor->plan()], mWorld.field, mVariant,
+                                &situation, &mDecision.binding);
+    mDecision.actions.clear();
+    const auto [first, last] = timeline.actionRange(mExecutor->currentStep());
+    for (int i = first; i < last; ++i) {
+        const PlanTimeline::ActionSpan &a = timeline.actions()[i];
+        mDecision.actions.push_back({a.kind, a.role, mDecision.binding.value(a.role, -1), a.to});
+    }
 }
 
 bool LiveCoach::bindingIntact() const
@@ -79,20 +85,25 @@ const Decision &LiveCoach::update(double t, const Situation &situation,
             mDecision.applicable.push_back(a.plan);
             ++mCounts[a.plan].applicable;
         }
-        runPlan(t);
+        runPlan(t, situation);
     }
     mDecision.plan = mExecutor ? mExecutor->plan() : -1;
     mDecision.step = mExecutor ? mExecutor->currentStep() : 0;
+    if (!mExecutor) {
+        mDecision.variant = 0;
+        mDecision.binding.clear();
+        mDecision.actions.clear();
+    }
     return mDecision;
 }
 
-void LiveCoach::runPlan(double t)
+void LiveCoach::runPlan(double t, const Situation &situation)
 {
     if (mExecutor) {
         const Executor::Event event = mExecutor->feed(mWorld);
         if (event == Executor::Event::Advanced) {
             mStepSince = t;
-            noteBinding(); // the step may have bound a new role
+            noteBinding(situation); // the step may have bound a new role
         }
         end(event);
         return; // a new plan is picked on the next frame
@@ -104,9 +115,10 @@ void LiveCoach::runPlan(double t)
     if (chosen < 0)
         return;
     mExecutor.emplace(mCoach, mAssessed[chosen].applicable, mOptions.goalOpportunity);
+    mVariant = mAssessed[chosen].applicable.variant;
     ++mCounts[mExecutor->plan()].picked;
     mStepSince = t;
-    noteBinding();
+    noteBinding(situation);
 }
 
 } // namespace sc::ssl

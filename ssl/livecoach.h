@@ -3,6 +3,7 @@
 
 #include "engine/coach.h"
 #include "engine/executor.h"
+#include "engine/plantimeline.h"
 #include "engine/rng.h"
 #include "ssl/refereestate.h"
 
@@ -12,15 +13,29 @@
 
 namespace sc::ssl {
 
+/// One action of the current step, for the team's software.
+struct PlannedAction
+{
+    ActionKind kind = ActionKind::Move;
+    QString role;
+    int robot = -1;             ///< the robot id bound to the role, -1 if none
+    std::optional<Vec2> target; ///< where it goes, planbase coordinates (mm)
+};
+
 /// What the Coach decided for one frame.
 struct Decision
 {
-    bool running = false;            ///< the referee lets the ball be played
-    std::optional<int> command;      ///< the referee command; none before the first message
-    std::optional<int> ballCarrier;  ///< own robot id by the 200 mm rule
-    std::vector<int> applicable;     ///< plan indices in planbase order; empty while idle
-    int plan = -1;                   ///< the plan under way, -1 for none
-    int step = 0;                    ///< its current step, 1-based
+    bool running = false;           ///< the referee lets the ball be played
+    std::optional<int> command;     ///< the referee command; none before the first message
+    std::optional<int> ballCarrier; ///< own robot id by the 200 mm rule
+    std::vector<int> applicable;    ///< plan indices in planbase order; empty while idle
+    int plan = -1;                  ///< the plan under way, -1 for none
+    int step = 0;                   ///< its current step, 1-based
+    int variant = 0;                ///< the plan's consistent variant, 1-based
+    Binding binding;                ///< role -> robot id of the plan under way
+    /// The current step's actions, from the engine's PlanTimeline of the
+    /// plan as bound (set when the plan starts or its step advances).
+    std::vector<PlannedAction> actions;
     std::optional<Outcome> finished; ///< set on the frame a plan ended
 
     /// Whether a timeline line is due: the command, the ball carrier, the
@@ -74,14 +89,12 @@ public:
     const std::vector<PlanCounts> &counts() const { return mCounts; }
     const Coach &coach() const { return mCoach; }
     const World &world() const { return mWorld; }
-    /// Role names to robot ids of the plan under way (empty when none).
-    Binding binding() const;
 
 private:
     void end(Executor::Event event);
-    void runPlan(double t);
+    void runPlan(double t, const Situation &situation);
     /// Remembers which robot ids the roles are bound to.
-    void noteBinding();
+    void noteBinding(const Situation &situation);
     bool bindingIntact() const;
 
     Coach &mCoach;
@@ -92,6 +105,7 @@ private:
     std::vector<ApplicablePlan> mApplicable;
     std::vector<PlanAssessment> mAssessed;
     std::optional<Executor> mExecutor;
+    int mVariant = 0;           ///< 0-based, of the plan under way
     std::vector<int> mBoundIds; ///< robot id per role, -1 when unbound
     double mStepSince = 0;
     std::optional<std::uint32_t> mOurScore;

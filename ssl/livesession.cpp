@@ -62,7 +62,7 @@ void LiveSession::readVision()
         const double t = double(mClock.nsecsElapsed()) * 1e-9;
         const Decision &d = mLive.update(t, mWorld.situation(), mWorld.referee());
         if (onFrame)
-            onFrame({t, mWorld.situation(), mWorld.referee(), d});
+            onFrame({t, mWorld.situation(), mWorld.referee(), d, mWorld.isTurned()});
     }
 }
 

@@ -74,7 +74,7 @@ bool Replay::feed(const LogRecord &record, double t, Window window,
         return true;
     ++mCounts.mergedFrames;
     const Decision &d = mLive.update(t, mWorld.situation(), mWorld.referee());
-    return onFrame({t, mWorld.situation(), mWorld.referee(), d});
+    return onFrame({t, mWorld.situation(), mWorld.referee(), d, mWorld.isTurned()});
 }
 
 } // namespace sc::ssl

@@ -29,6 +29,9 @@ struct ReplayFrame
     const Situation &situation;
     const std::optional<RefereeState> &referee;
     const Decision &decision;
+    /// Whether the world was turned by 180° (our goal on +x): vision
+    /// coordinates are the planbase's times -1 then.
+    bool turned = false;
 };
 
 /// The live Coach over a log file, as fast as the file reads: records

@@ -126,3 +126,7 @@ add_dependencies(tst_replay coach)
 sc_add_test(tst_live SOURCES tst_live.cpp processrun.h LIBS sc_loggen)
 target_compile_definitions(tst_live PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
 add_dependencies(tst_live coach)
+# The live Coach's cost per datagram for docs/performance.md; run by hand, never by ctest.
+qt_add_executable(bench_live bench/bench_live.cpp)
+set_target_properties(bench_live PROPERTIES MACOSX_BUNDLE OFF)
+target_link_libraries(bench_live PRIVATE sc_loggen sc::warnings)

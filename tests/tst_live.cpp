@@ -39,7 +39,9 @@ QStringList decisions(const QByteArray &out)
         if (line.isEmpty() || line.startsWith("{\"summary\""))
             continue;
         const qsizetype comma = line.indexOf(',');
-        const QString rest = QString::fromUtf8(line.mid(comma + 1));
+        QString rest = QString::fromUtf8(line.mid(comma + 1));
+        if (const qsizetype details = rest.indexOf(u", \"variant\""); details >= 0)
+            rest = rest.left(details) + u'}'; // keys that only the live lines carry
         if (!rest.startsWith(u" \"command\": null"))
             lines.append(rest);
     }
@@ -116,6 +118,13 @@ void TestLive::scriptedGameAsTheReplay()
     QCOMPARE(replay.code, 0);
     QCOMPARE(decisions(out), decisions(replay.out));
     QCOMPARE(decisions(out).size(), 16);
+    // What the team's software gets: the binding and each action's target,
+    // in vision coordinates (this cycle has blue's goal on +x: the cross goes
+    // to region 39's centre turned, (-3150, -375)).
+    QVERIFY2(out.contains(R"("plan": "wing-cross", "step": 2, "variant": 2, )"
+                          R"("binding": {"A": 5, "B": 3}, "actions": [{"action": "pass", )"
+                          R"("role": "A", "robot": 5, "target": [-3150, -375]}]})"),
+             out.constData());
 
     // The success (the goal) and the abort, saved as they happened.
     const MemoryReadResult saved = readMemoryFile(memory);

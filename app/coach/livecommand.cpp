@@ -109,6 +109,7 @@ int run(const Command &self, const QStringList &args, Io &io)
     QTextStream bufferStream(&buffer);
     Io lineIo{toStdout ? io.out : bufferStream, io.err};
     ReplayTimeline timeline(coach.planbase(), true, lineIo);
+    timeline.setDetails(true);
     QUdpSocket out;
     session.onFrame = [&](const ssl::ReplayFrame &f) {
         timeline.frame(f);

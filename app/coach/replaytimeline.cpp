@@ -35,6 +35,33 @@ QString ReplayTimeline::planName(int plan) const
     return mPlanbase.plans[plan].name;
 }
 
+QString ReplayTimeline::details(const ssl::ReplayFrame &frame) const
+{
+    const ssl::Decision &d = frame.decision;
+    if (!mDetails || d.plan < 0)
+        return {};
+    QStringList binding;
+    for (auto it = d.binding.cbegin(); it != d.binding.cend(); ++it)
+        binding.append(QStringLiteral("%1: %2").arg(jsonString(it.key())).arg(it.value()));
+    QStringList actions;
+    const double sign = frame.turned ? -1 : 1;
+    for (const ssl::PlannedAction &a : d.actions) {
+        QString target = QStringLiteral("null");
+        if (a.target)
+            target = QStringLiteral("[%1, %2]")
+                         .arg(QString::number(a.target->x() * sign, 'f', 0),
+                              QString::number(a.target->y() * sign, 'f', 0));
+        actions.append(QStringLiteral("{\"action\": %1, \"role\": %2, \"robot\": %3, "
+                                      "\"target\": %4}")
+                           .arg(jsonString(actionKindName(a.kind)), jsonString(a.role))
+                           .arg(a.robot)
+                           .arg(target));
+    }
+    return QStringLiteral(", \"variant\": %1, \"binding\": {%2}, \"actions\": [%3]")
+        .arg(d.variant)
+        .arg(binding.join(u", "), actions.join(u", "));
+}
+
 void ReplayTimeline::frame(const ssl::ReplayFrame &frame)
 {
     const ssl::Decision &d = frame.decision;
@@ -62,7 +89,7 @@ void ReplayTimeline::frame(const ssl::ReplayFrame &frame)
             << ", \"applicable\": [" << names.join(u", ") << "], \"plan\": "
             << (d.plan >= 0 ? jsonString(planName(d.plan)) : QStringLiteral("null"))
             << ", \"step\": " << (d.plan >= 0 ? QString::number(d.step) : QStringLiteral("null"))
-            << "}\n";
+            << details(frame) << "}\n";
 }
 
 void ReplayTimeline::summary(const ssl::Replay &replay)

@@ -19,15 +19,20 @@ public:
     {
     }
 
+    /// Adds "variant", "binding" and the current step's "actions" (with
+    /// their targets in vision coordinates, mm) to every JSON line with a plan.
+    void setDetails(bool details) { mDetails = details; }
     /// Writes a line when the frame's decision differs from the last one written.
     void frame(const ssl::ReplayFrame &frame);
     void summary(const ssl::Replay &replay);
 
 private:
     QString planName(int plan) const;
+    QString details(const ssl::ReplayFrame &frame) const;
 
     const Planbase &mPlanbase;
     bool mJson;
+    bool mDetails = false;
     Io &mIo;
     std::optional<ssl::Decision> mLast;
 };
