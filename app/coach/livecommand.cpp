@@ -54,7 +54,21 @@ void sendLines(QString &buffer, QUdpSocket &socket, const ssl::Endpoint &to)
     buffer.clear();
 }
 
-int run(const Command &self, const QStringList &args, Io &io)
+/// The command line, checked.
+struct LiveArgs
+{
+    ssl::TeamColor team = ssl::TeamColor::Blue;
+    ssl::Endpoint vision;
+    ssl::Endpoint referee;
+    std::optional<ssl::Endpoint> decisions; ///< none: stdout
+    ssl::LiveCoachOptions live;
+    double duration = -1; ///< s; -1: until killed
+    QString planbase;
+    QString memory;
+};
+
+/// Parses @p args into @p a; returns an exit code to return at once, or -1.
+int parse(const Command &self, const QStringList &args, Io &io, LiveArgs &a)
 {
     QCommandLineParser parser;
     const LiveOptions o;
@@ -68,69 +82,86 @@ int run(const Command &self, const QStringList &args, Io &io)
         return usageError(self, QStringLiteral("--team blue or --team yellow is required"), io);
     if (!parser.isSet(o.planbase))
         return usageError(self, QStringLiteral("--planbase is required"), io);
+    a.team = *team;
+    a.planbase = parser.value(o.planbase);
+    a.memory = parser.value(o.memory);
     QString error;
     const auto vision = ssl::Endpoint::parse(parser.value(o.vision), &error);
     const auto referee = vision ? ssl::Endpoint::parse(parser.value(o.referee), &error) : vision;
-    const bool toStdout = parser.value(o.decisions) == u"-";
-    const auto decisions =
-        toStdout || !referee ? referee : ssl::Endpoint::parse(parser.value(o.decisions), &error);
-    if (!decisions)
+    if (!referee)
         return usageError(self, error, io);
-    ssl::LiveCoachOptions live;
+    a.vision = *vision;
+    a.referee = *referee;
+    if (parser.value(o.decisions) != u"-") {
+        a.decisions = ssl::Endpoint::parse(parser.value(o.decisions), &error);
+        if (!a.decisions)
+            return usageError(self, error, io);
+    }
     if (parser.isSet(o.seed)) {
         const auto seed = parseSeed(parser.value(o.seed), &error);
         if (!seed)
             return usageError(self, error, io);
-        live.seed = *seed;
+        a.live.seed = *seed;
     }
-    double duration = -1;
     if (parser.isSet(o.duration)) {
         bool ok = false;
-        duration = parser.value(o.duration).toDouble(&ok);
-        if (!ok || !std::isfinite(duration) || duration <= 0)
+        a.duration = parser.value(o.duration).toDouble(&ok);
+        if (!ok || !std::isfinite(a.duration) || a.duration <= 0)
             return usageError(self, QStringLiteral("--duration takes seconds > 0"), io);
     }
+    return -1;
+}
 
-    std::optional<Planbase> planbase = loadPlanbase(parser.value(o.planbase), io);
-    const QString memoryPath = parser.value(o.memory);
-    std::optional<CoachMemory> memory =
-        memoryPath.isEmpty() ? CoachMemory{} : loadMemory(memoryPath, io);
-    if (!planbase || !memory)
-        return InvalidInput;
-    Coach coach(std::move(*planbase));
-    coach.setMemory(std::move(*memory));
-    ssl::LiveSession session(coach, *team, live);
-    if (!session.listen(*vision, *referee, &error)) {
+/// Listens and writes decisions until the duration is over or the process is killed.
+int serve(Coach &coach, const LiveArgs &a, Io &io)
+{
+    QString error;
+    ssl::LiveSession session(coach, a.team, a.live);
+    if (!session.listen(a.vision, a.referee, &error)) {
         io.err << "coach live: error: " << error << '\n';
         return InvalidInput;
     }
-
     QString buffer;
     QTextStream bufferStream(&buffer);
-    Io lineIo{toStdout ? io.out : bufferStream, io.err};
+    Io lineIo{a.decisions ? bufferStream : io.out, io.err};
     ReplayTimeline timeline(coach.planbase(), true, lineIo);
     timeline.setDetails(true);
     QUdpSocket out;
     session.onFrame = [&](const ssl::ReplayFrame &f) {
         timeline.frame(f);
         lineIo.out.flush();
-        if (!toStdout)
-            sendLines(buffer, out, *decisions);
-        if (f.decision.finished && !memoryPath.isEmpty() &&
-            !writeFileAtomically(memoryPath, writeMemory(coach.memory()), &error))
-            io.err << memoryPath << ": error: " << error << '\n';
+        if (a.decisions)
+            sendLines(buffer, out, *a.decisions);
+        if (f.decision.finished && !a.memory.isEmpty() &&
+            !writeFileAtomically(a.memory, writeMemory(coach.memory()), &error))
+            io.err << a.memory << ": error: " << error << '\n';
     };
-    io.err << "coach live: listening for vision on " << vision->toString() << " and referee on "
-           << referee->toString() << '\n';
+    io.err << "coach live: listening for vision on " << a.vision.toString() << " and referee on "
+           << a.referee.toString() << '\n';
     io.err.flush();
-    if (duration > 0)
-        QTimer::singleShot(int(duration * 1000), QCoreApplication::instance(),
+    if (a.duration > 0)
+        QTimer::singleShot(int(a.duration * 1000), QCoreApplication::instance(),
                            &QCoreApplication::quit);
     QCoreApplication::exec();
-    io.err << "coach live: " << session.counts().visionFrames << " vision and "
-           << session.counts().referee << " referee datagrams, " << session.counts().bad << " bad, "
-           << session.counts().mergedFrames << " frames\n";
+    const ssl::ReplayCounts &n = session.counts();
+    io.err << "coach live: " << n.visionFrames << " vision and " << n.referee
+           << " referee datagrams, " << n.bad << " bad, " << n.mergedFrames << " frames\n";
     return Done;
+}
+
+int run(const Command &self, const QStringList &args, Io &io)
+{
+    LiveArgs a;
+    if (const int code = parse(self, args, io, a); code >= 0)
+        return code;
+    std::optional<Planbase> planbase = loadPlanbase(a.planbase, io);
+    std::optional<CoachMemory> memory =
+        a.memory.isEmpty() ? CoachMemory{} : loadMemory(a.memory, io);
+    if (!planbase || !memory)
+        return InvalidInput;
+    Coach coach(std::move(*planbase));
+    coach.setMemory(std::move(*memory));
+    return serve(coach, a, io);
 }
 
 } // namespace
