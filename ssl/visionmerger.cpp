@@ -39,12 +39,27 @@ bool saneRobots(const google::protobuf::RepeatedPtrField<vision::DetectionRobot>
 }
 
 void copyRobots(const google::protobuf::RepeatedPtrField<vision::DetectionRobot> &robots,
-                std::vector<SeenRobot> &out)
+                double seen, std::vector<SeenRobot> &out)
 {
     out.clear();
     for (const auto &r : robots)
         if (r.has_robot_id()) // a robot without a pattern id is nobody we can bind
-            out.push_back({int(r.robot_id()), Vec2(r.x(), r.y()), r.confidence()});
+            out.push_back({int(r.robot_id()), Vec2(r.x(), r.y()), r.confidence(), seen});
+}
+
+/// Adds the robots of @p before that @p now lacks and that were seen since @p since.
+void keepLost(std::vector<SeenRobot> &now, const std::vector<SeenRobot> &before, double since)
+{
+    const std::size_t current = now.size();
+    for (const SeenRobot &b : before) {
+        if (b.seen < since)
+            continue;
+        bool found = false;
+        for (std::size_t i = 0; i < current && !found; ++i)
+            found = now[i].id == b.id;
+        if (!found)
+            now.push_back(b);
+    }
 }
 
 /// The most confident detection of each robot id, over all cameras.
@@ -130,6 +145,8 @@ VisionMerger::Result VisionMerger::takeDetection()
         mCameras.clear();
         mPending = 0;
         mNewest = d.t_capture();
+        mFrame = {};
+        mPrevious = {};
     }
     int index = 0;
     while (index < int(mCameras.size()) && mCameras[index].id != d.camera_id())
@@ -146,11 +163,11 @@ VisionMerger::Result VisionMerger::takeDetection()
         mCameras.push_back({d.camera_id(), 0, {}, {}, {}});
     Camera &c = mCameras[index];
     c.tCapture = d.t_capture();
-    copyRobots(d.robots_yellow(), c.yellow);
-    copyRobots(d.robots_blue(), c.blue);
+    copyRobots(d.robots_yellow(), c.tCapture, c.yellow);
+    copyRobots(d.robots_blue(), c.tCapture, c.blue);
     c.balls.clear();
     for (const auto &b : d.balls())
-        c.balls.push_back({0, Vec2(b.x(), b.y()), b.confidence()});
+        c.balls.push_back({0, Vec2(b.x(), b.y()), b.confidence(), c.tCapture});
     mNewest = std::max(mNewest, c.tCapture);
     mPendingNewest = closesPending || !mPending ? c.tCapture : std::max(mPendingNewest, c.tCapture);
     mPending = closesPending ? bit : mPending | bit;
@@ -175,6 +192,7 @@ bool VisionMerger::complete() const
 
 void VisionMerger::merge()
 {
+    std::swap(mPrevious, mFrame); // both keep their vectors' storage
     mFrame.tCapture = mNewest;
     mFrame.yellow.clear();
     mFrame.blue.clear();
@@ -191,8 +209,21 @@ void VisionMerger::merge()
             if (b.confidence > bestBall) {
                 bestBall = b.confidence;
                 mFrame.ball = b.position;
+                mFrame.ballSeen = b.seen;
             }
         }
+    }
+    holdLost();
+}
+
+void VisionMerger::holdLost()
+{
+    const double since = mNewest - holdFor;
+    keepLost(mFrame.yellow, mPrevious.yellow, since);
+    keepLost(mFrame.blue, mPrevious.blue, since);
+    if (!mFrame.ball && mPrevious.ball && mPrevious.ballSeen >= since) {
+        mFrame.ball = mPrevious.ball;
+        mFrame.ballSeen = mPrevious.ballSeen;
     }
 }
 

@@ -18,6 +18,7 @@ struct SeenRobot
     int id = 0;
     Vec2 position = Vec2::Zero();
     float confidence = 0;
+    double seen = 0; ///< capture time of the detection, s
 };
 
 /// The detections of every live camera joined into one picture.
@@ -25,6 +26,7 @@ struct MergedFrame
 {
     double tCapture = 0; ///< newest capture time among the cameras, s
     std::optional<Vec2> ball;
+    double ballSeen = 0; ///< capture time of the ball's detection, s
     std::vector<SeenRobot> yellow;
     std::vector<SeenRobot> blue;
     int cameras = 0; ///< cameras that contributed
@@ -40,7 +42,10 @@ struct MergedFrame
 /// so the cameras of a synchronised source (grSim) stay in one frame. A camera whose
 /// capture time is more than staleAfter behind the newest is dropped. A
 /// robot seen by several cameras is taken from the most confident
-/// detection; the ball is the most confident ball candidate of all.
+/// detection; the ball is the most confident ball candidate of all. A
+/// robot or the ball that no camera sees any more stays where it was last
+/// seen for holdFor (occluded by a robot, the ball under a dribbler), so
+/// that one lost detection does not end a plan.
 ///
 /// A packet that does not parse, or holds a NaN, an infinity, a
 /// coordinate beyond Field::kMaxSize, a camera id past kMaxCameras, more
@@ -59,6 +64,7 @@ public:
     static constexpr int kMaxCameras = 32;
     static constexpr int kMaxRobots = 64; ///< per team and packet
     double staleAfter = 0.5;              ///< s of capture time
+    double holdFor = 0.25;                ///< s a lost robot or ball is kept
     /// Capture time going back by more than this (s) restarts the merge.
     static constexpr double kClockJump = 10;
     /// Captures closer than this (s) belong to the same frame.
@@ -81,6 +87,7 @@ private:
     Result takeDetection();
     bool complete() const;
     void merge();
+    void holdLost();
 
     std::unique_ptr<Packet> mPacket; ///< parsed message, reused
     std::vector<Camera> mCameras;
@@ -88,6 +95,7 @@ private:
     double mNewest = -1e300;
     double mPendingNewest = -1e300; ///< newest capture time in the frame under way
     MergedFrame mFrame;
+    MergedFrame mPrevious; ///< the frame before, for what the cameras lost
     std::optional<Field> mField;
     std::int64_t mGeometryPackets = 0;
 };

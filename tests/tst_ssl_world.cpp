@@ -42,6 +42,8 @@ private slots:
     void camerasMergeByConfidence();
     void staleCameraIsDropped();
     void synchronisedCamerasStayInOneFrame();
+    void lostRobotsAndBallAreHeldBriefly();
+    void clockGoingBackStartsAfresh();
     void geometrySetsTheField();
     void badPackets_data();
     void badPackets();
@@ -112,6 +114,36 @@ void TestSslWorld::synchronisedCamerasStayInOneFrame()
         QCOMPARE(r.position, Vec2(50, 0));
     QCOMPARE(m.feed(camera(0, 0.033, {{1, Vec2(60, 0)}})), R::Nothing);
     QCOMPARE(m.feed(camera(1, 0.033, {{2, Vec2(60, 0)}})), R::NewFrame);
+}
+
+void TestSslWorld::lostRobotsAndBallAreHeldBriefly()
+{
+    VisionMerger m;
+    m.feed(camera(0, 1.0, {{1, Vec2(0, 0)}, {2, Vec2(500, 0)}}, {Vec2(90, 0)}, {0.9f}));
+    // Robot 2 and the ball are hidden for 0.2 s: kept where they were.
+    m.feed(camera(0, 1.2, {{1, Vec2(10, 0)}}));
+    QCOMPARE(m.frame().blue.size(), std::size_t(2));
+    QCOMPARE(m.frame().blue[1].position, Vec2(500, 0));
+    QCOMPARE(*m.frame().ball, Vec2(90, 0));
+    // After 0.3 s they are gone.
+    m.feed(camera(0, 1.3, {{1, Vec2(20, 0)}}));
+    QCOMPARE(m.frame().blue.size(), std::size_t(1));
+    QVERIFY(!m.frame().ball);
+    // Seen again: back at once.
+    m.feed(camera(0, 1.32, {{1, Vec2(20, 0)}, {2, Vec2(600, 0)}}));
+    QCOMPARE(m.frame().blue.size(), std::size_t(2));
+}
+
+void TestSslWorld::clockGoingBackStartsAfresh()
+{
+    VisionMerger m;
+    m.feed(camera(0, 500.0, {{1, Vec2(0, 0)}, {2, Vec2(500, 0)}}));
+    // A simulator restarted: its clock begins again at 0.
+    QCOMPARE(m.feed(camera(0, 0.0, {{3, Vec2(0, 0)}})), VisionMerger::Result::NewFrame);
+    QCOMPARE(m.frame().blue.size(), std::size_t(1));
+    QCOMPARE(m.frame().blue[0].id, 3);
+    m.feed(camera(0, 0.016, {{3, Vec2(0, 0)}}));
+    QCOMPARE(m.frame().blue.size(), std::size_t(1));
 }
 
 void TestSslWorld::geometrySetsTheField()
