@@ -9,6 +9,7 @@
 #include "engine/memoryio.h"
 #include "ssl/logreader.h"
 
+#include <QDir>
 #include <QElapsedTimer>
 #include <QTemporaryDir>
 #include <QTest>
@@ -80,6 +81,7 @@ class TestLive : public QObject
     Q_OBJECT
 private slots:
     void scriptedGameAsTheReplay();
+    void oneMemoryPerOpponent();
     void usageErrors_data();
     void usageErrors();
 };
@@ -133,6 +135,44 @@ void TestLive::scriptedGameAsTheReplay()
              (Record{1, 1}));
 }
 
+void TestLive::oneMemoryPerOpponent()
+{
+    QTemporaryDir dir;
+    const QString log = dir.filePath(QStringLiteral("game.log"));
+    QString error;
+    QVERIFY(loggen::writeSyntheticGame(log, {}, &error));
+    const QString memories = dir.filePath(QStringLiteral("memories"));
+    QVERIFY(QDir().mkpath(memories));
+    // What the Coach knew of this opponent before: one failure of the plan.
+    const QString known = memories + QStringLiteral("/Synthetic_Yellow.memory.xml");
+    writeTestFile(known,
+                  R"(<coachmemory format="1"><expert name="standard">)"
+                  R"(<record key="wing-cross" success="0" failure="1"/></expert></coachmemory>)");
+    const quint16 vision = freePort();
+    const quint16 referee = freePort();
+    QProcess live;
+    live.setReadChannel(QProcess::StandardError);
+    live.start(QStringLiteral(COACH_BINARY),
+               {QStringLiteral("live"), QStringLiteral("--team"), QStringLiteral("blue"),
+                QStringLiteral("--planbase"), kPlanbase, QStringLiteral("--vision"),
+                QStringLiteral("127.0.0.1:%1").arg(vision), QStringLiteral("--referee"),
+                QStringLiteral("127.0.0.1:%1").arg(referee), QStringLiteral("--memory-dir"),
+                memories, QStringLiteral("--duration"), QStringLiteral("6")});
+    QByteArray err;
+    while (!err.contains("listening") && live.waitForReadyRead(10000))
+        err += live.readAllStandardError();
+    QVERIFY2(err.contains("listening"), err.constData());
+    sendLog(log, vision, referee, 4.0); // 3.25 s
+    QVERIFY(live.waitForFinished(20000));
+    err += live.readAllStandardError();
+    QVERIFY2(err.contains("playing Synthetic Yellow"), err.constData());
+    const MemoryReadResult saved = readMemoryFile(known);
+    QVERIFY(saved.memory);
+    // The old failure, then this game's success and abort.
+    QCOMPARE(saved.memory->record(QStringLiteral("standard"), QStringLiteral("wing-cross")),
+             (Record{1, 2}));
+}
+
 void TestLive::usageErrors_data()
 {
     QTest::addColumn<QStringList>("args");
@@ -146,6 +186,9 @@ void TestLive::usageErrors_data()
                                                        QStringLiteral("nowhere:10003")};
     QTest::newRow("port 70000") << base + QStringList{QStringLiteral("--decisions"),
                                                       QStringLiteral("127.0.0.1:70000")};
+    QTest::newRow("memory and memory-dir")
+        << base + QStringList{QStringLiteral("--memory"), QStringLiteral("m.xml"),
+                              QStringLiteral("--memory-dir"), QStringLiteral(".")};
     QTest::newRow("bad duration") << base + QStringList{QStringLiteral("--duration"),
                                                         QStringLiteral("-1")};
 }

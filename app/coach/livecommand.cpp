@@ -8,6 +8,7 @@
 #include "ssl/livesession.h"
 
 #include <QCoreApplication>
+#include <QDir>
 #include <QTimer>
 
 #include <cmath>
@@ -32,6 +33,11 @@ struct LiveOptions
                               QStringLiteral("Coach memory file (missing = empty); saved "
                                              "atomically after every outcome."),
                               QStringLiteral("M")};
+    QCommandLineOption memoryDir{
+        QStringLiteral("memory-dir"),
+        QStringLiteral("One memory per opponent: DIR/NAME.memory.xml, NAME the opponent's team "
+                       "name from the referee; saved atomically after every outcome."),
+        QStringLiteral("DIR")};
     QCommandLineOption decisions{
         QStringLiteral("decisions"),
         QStringLiteral("Where the decision lines go: - (stdout, default) or ADDR:PORT (UDP)."),
@@ -65,6 +71,57 @@ struct LiveArgs
     double duration = -1; ///< s; -1: until killed
     QString planbase;
     QString memory;
+    QString memoryDir;
+};
+
+/// The memory file of an opponent in @p dir: its name with anything but
+/// letters, digits, '-' and '_' made '_' ("unknown" when it has none).
+QString opponentMemoryPath(const QString &dir, const QString &name)
+{
+    QString file;
+    for (const QChar c : name)
+        file += c.isLetterOrNumber() || c == u'-' || c == u'_' ? c : QChar(u'_');
+    if (file.isEmpty())
+        file = QStringLiteral("unknown");
+    return QDir(dir).filePath(file + QStringLiteral(".memory.xml"));
+}
+
+/// Which memory file the Coach learns into, following the opponent's name.
+struct MemoryFile
+{
+    QString path;     ///< empty: none is kept
+    QString dir;      ///< --memory-dir, or empty
+    QString opponent; ///< whose memory is loaded
+    bool named = false;
+
+    /// With --memory-dir, loads the memory of a new opponent into @p coach.
+    void follow(const ssl::ReplayFrame &f, ssl::TeamColor ours, Coach &coach, Io &io)
+    {
+        if (dir.isEmpty() || !f.referee)
+            return;
+        const QString name =
+            f.referee
+                ->team(ours == ssl::TeamColor::Blue ? ssl::TeamColor::Yellow : ssl::TeamColor::Blue)
+                .name;
+        if (named && name == opponent)
+            return;
+        named = true;
+        opponent = name;
+        path = opponentMemoryPath(dir, name);
+        const MemoryReadResult read = readMemoryFile(path);
+        for (const Diagnostic &d : read.diagnostics)
+            io.err << d.toString() << '\n';
+        coach.setMemory(read.memory.value_or(CoachMemory{}));
+        io.err << "coach live: playing "
+               << (name.isEmpty() ? QStringLiteral("an unnamed team") : name) << ", memory " << path
+               << '\n';
+    }
+    void save(const Coach &coach, Io &io) const
+    {
+        QString error;
+        if (!path.isEmpty() && !writeFileAtomically(path, writeMemory(coach.memory()), &error))
+            io.err << path << ": error: " << error << '\n';
+    }
 };
 
 /// Parses @p args into @p a; returns an exit code to return at once, or -1.
@@ -72,8 +129,8 @@ int parse(const Command &self, const QStringList &args, Io &io, LiveArgs &a)
 {
     QCommandLineParser parser;
     const LiveOptions o;
-    for (const auto &option :
-         {o.team, o.planbase, o.vision, o.referee, o.memory, o.decisions, o.duration, o.seed})
+    for (const auto &option : {o.team, o.planbase, o.vision, o.referee, o.memory, o.memoryDir,
+                               o.decisions, o.duration, o.seed})
         parser.addOption(option);
     if (const int code = parseArguments(parser, self, args, io, 0, 0); code >= 0)
         return code;
@@ -85,6 +142,9 @@ int parse(const Command &self, const QStringList &args, Io &io, LiveArgs &a)
     a.team = *team;
     a.planbase = parser.value(o.planbase);
     a.memory = parser.value(o.memory);
+    a.memoryDir = parser.value(o.memoryDir);
+    if (!a.memory.isEmpty() && !a.memoryDir.isEmpty())
+        return usageError(self, QStringLiteral("--memory and --memory-dir exclude each other"), io);
     QString error;
     const auto vision = ssl::Endpoint::parse(parser.value(o.vision), &error);
     const auto referee = vision ? ssl::Endpoint::parse(parser.value(o.referee), &error) : vision;
@@ -127,14 +187,17 @@ int serve(Coach &coach, const LiveArgs &a, Io &io)
     ReplayTimeline timeline(coach.planbase(), true, lineIo);
     timeline.setDetails(true);
     QUdpSocket out;
+    MemoryFile memory;
+    memory.path = a.memory;
+    memory.dir = a.memoryDir;
     session.onFrame = [&](const ssl::ReplayFrame &f) {
+        memory.follow(f, a.team, coach, io);
         timeline.frame(f);
         lineIo.out.flush();
         if (a.decisions)
             sendLines(buffer, out, *a.decisions);
-        if (f.decision.finished && !a.memory.isEmpty() &&
-            !writeFileAtomically(a.memory, writeMemory(coach.memory()), &error))
-            io.err << a.memory << ": error: " << error << '\n';
+        if (f.decision.finished)
+            memory.save(coach, io);
     };
     io.err << "coach live: listening for vision on " << a.vision.toString() << " and referee on "
            << a.referee.toString() << '\n';
@@ -169,9 +232,10 @@ int run(const Command &self, const QStringList &args, Io &io)
 Command liveCommand()
 {
     Command c{QStringLiteral("live"),
-              QStringLiteral("--team blue|yellow --planbase P [--vision ADDR:PORT] "
-                             "[--referee ADDR:PORT] [--memory M] [--decisions ADDR:PORT|-] "
-                             "[--duration S]"),
+              QStringLiteral(
+                  "--team blue|yellow --planbase P [--vision ADDR:PORT] "
+                  "[--referee ADDR:PORT] [--memory M | --memory-dir DIR] [--decisions ADDR:PORT|-] "
+                  "[--duration S]"),
               QStringLiteral("Run the Coach on a game's vision and referee packets."),
               {}};
     c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
