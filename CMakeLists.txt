@@ -63,6 +63,7 @@ include(GNUInstallDirs)
 set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME Runtime)
 
 add_subdirectory(engine)
+add_subdirectory(ssl)
 add_subdirectory(ui)
 add_subdirectory(app)
 add_subdirectory(resources)

@@ -16,7 +16,7 @@ sc_install_dependencies
 build="$SC_ROOT/build/fuzz"
 CXX=clang++-14 CC=clang-14 sc_configure "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DBUILD_TESTING=OFF -DSC_BUILD_GUI=OFF -DSC_BUILD_FUZZERS=ON >/dev/null
-mapfile -t targets < <(sed -n 's/^foreach(target \(.*\))$/\1/p' "$SC_ROOT/tests/fuzz/CMakeLists.txt" | tr ' ' '\n')
+targets=(planbase situation memory opponent ssllog) # tests/fuzz/fuzz_TARGET.cpp
 cmake --build "$build" --target "${targets[@]/#/fuzz_}"
 mkdir -p "$build/crashes" "$build/logs"
 
@@ -25,7 +25,7 @@ fuzz_one() {
     local t="$1" corpus="$build/corpus/$1" pattern
     mkdir -p "$corpus"
     case "$t" in
-        log) pattern='*.log*' ;;
+        ssllog) pattern='*.log*' ;;
         *) pattern="*.$t.xml" ;;
     esac
     find "$SC_ROOT/planbases" "$SC_ROOT/tests/data" -name "$pattern" -type f \

@@ -10,6 +10,7 @@ SC_PACKAGES=(
     qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-charts-dev
     libeigen3-dev libosmesa6-dev libgl-dev
     dpkg-dev file time shared-mime-info
+    protobuf-compiler libprotobuf-dev zlib1g-dev
 )
 
 sc_install_dependencies() {

@@ -124,6 +124,29 @@ target_compile_definitions(tst_faults PRIVATE
 add_dependencies(tst_faults coach sc-planbasegen sc_failwrite)
 set_tests_properties(tst_faults PROPERTIES TIMEOUT 900)
 
+# The SSL connection: our .proto files against hand-computed bytes, the log
+# reader on synthetic and broken logs, the world model and the replay.
+sc_add_test(tst_ssl_wire SOURCES tst_ssl_wire.cpp LIBS sc::ssl)
+# Synthetic SSL logs (a scripted game) for the replay tests and benchmarks.
+add_library(sc_loggen STATIC loggen/syntheticgame.cpp loggen/syntheticgame.h)
+target_include_directories(sc_loggen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/loggen)
+target_link_libraries(sc_loggen PUBLIC sc::ssl PRIVATE sc::warnings)
+qt_add_executable(sc-loggen loggen/main.cpp)
+set_target_properties(sc-loggen PROPERTIES MACOSX_BUNDLE OFF)
+target_link_libraries(sc-loggen PRIVATE sc_loggen sc::warnings)
+sc_add_test(tst_ssl_log SOURCES tst_ssl_log.cpp LIBS sc::ssl)
+sc_add_test(tst_ssl_world SOURCES tst_ssl_world.cpp LIBS sc_loggen)
+sc_add_test(tst_replay SOURCES tst_replay.cpp processrun.h LIBS sc_loggen)
+target_compile_definitions(tst_replay PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
+add_dependencies(tst_replay coach)
+sc_add_test(tst_live SOURCES tst_live.cpp processrun.h LIBS sc_loggen)
+target_compile_definitions(tst_live PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
+add_dependencies(tst_live coach)
+# The live Coach's cost per datagram for docs/performance.md; run by hand, never by ctest.
+qt_add_executable(bench_live bench/bench_live.cpp)
+set_target_properties(bench_live PROPERTIES MACOSX_BUNDLE OFF)
+target_link_libraries(bench_live PRIVATE sc_loggen sc::warnings)
+
 # The commit `coach --version` shows: a checkout's `git describe`, and
 # "unknown" for a tree that is no checkout of its own (a tarball).
 add_test(NAME tst_git_commit COMMAND ${CMAKE_COMMAND}

@@ -15,13 +15,18 @@ add_library(sc_coach_cli STATIC
     assesscommand.cpp
     benchcommand.cpp
     learncommand.cpp
+    livecommand.cpp
     mapcommand.cpp
     pickcommand.cpp
+    replaycommand.cpp
+    replaytimeline.cpp replaytimeline.h
     rendercommand.cpp
     simulatecommand.cpp
     validatecommand.cpp
 )
 target_link_libraries(sc_coach_cli PUBLIC sc::engine PRIVATE sc::warnings)
+# replay and live: the SSL log, vision and referee (protobuf, Qt Network; no drawing).
+target_link_libraries(sc_coach_cli PUBLIC sc::ssl)
 
 set(SC_COACH_RENDER_DIR ${CMAKE_INSTALL_LIBEXECDIR}/strategist-coach)
 file(RELATIVE_PATH SC_COACH_RENDER_RELATIVE

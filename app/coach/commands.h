@@ -14,5 +14,7 @@ Command benchCommand();
 Command simulateCommand();
 Command renderCommand();
 Command mapCommand();
+Command replayCommand();
+Command liveCommand();
 
 } // namespace sc::cli

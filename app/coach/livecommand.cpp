@@ -1,0 +1,245 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "commands.h"
+#include "inputs.h"
+#include "replaytimeline.h"
+
+#include "engine/memoryio.h"
+#include "engine/savefile.h"
+#include "ssl/livesession.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QTimer>
+
+#include <cmath>
+
+namespace sc::cli {
+
+namespace {
+
+struct LiveOptions
+{
+    QCommandLineOption team{QStringLiteral("team"), QStringLiteral("Our colour: blue or yellow."),
+                            QStringLiteral("COLOR")};
+    QCommandLineOption planbase{QStringLiteral("planbase"), QStringLiteral("The planbase."),
+                                QStringLiteral("P")};
+    QCommandLineOption vision{QStringLiteral("vision"),
+                              QStringLiteral("Vision address (default 224.5.23.2:10006)."),
+                              QStringLiteral("ADDR:PORT"), QStringLiteral("224.5.23.2:10006")};
+    QCommandLineOption referee{QStringLiteral("referee"),
+                               QStringLiteral("Referee address (default 224.5.23.1:10003)."),
+                               QStringLiteral("ADDR:PORT"), QStringLiteral("224.5.23.1:10003")};
+    QCommandLineOption memory{QStringLiteral("memory"),
+                              QStringLiteral("Coach memory file (missing = empty); saved "
+                                             "atomically after every outcome."),
+                              QStringLiteral("M")};
+    QCommandLineOption memoryDir{
+        QStringLiteral("memory-dir"),
+        QStringLiteral("One memory per opponent: DIR/NAME.memory.xml, NAME the opponent's team "
+                       "name from the referee; saved atomically after every outcome."),
+        QStringLiteral("DIR")};
+    QCommandLineOption decisions{
+        QStringLiteral("decisions"),
+        QStringLiteral("Where the decision lines go: - (stdout, default) or ADDR:PORT (UDP)."),
+        QStringLiteral("ADDR:PORT|-"), QStringLiteral("-")};
+    QCommandLineOption duration{QStringLiteral("duration"),
+                                QStringLiteral("Stop after S seconds (default: run until killed)."),
+                                QStringLiteral("S")};
+    QCommandLineOption seed{QStringLiteral("seed"),
+                            QStringLiteral("Seed of the Coach's draws (default 0)."),
+                            QStringLiteral("N")};
+};
+
+/// Sends what the timeline wrote, one datagram per line.
+void sendLines(QString &buffer, QUdpSocket &socket, const ssl::Endpoint &to)
+{
+    for (const QStringView line : QStringView(buffer).split(u'\n', Qt::SkipEmptyParts)) {
+        const QByteArray bytes = line.toUtf8();
+        socket.writeDatagram(bytes, to.address, to.port);
+    }
+    buffer.clear();
+}
+
+/// The command line, checked.
+struct LiveArgs
+{
+    ssl::TeamColor team = ssl::TeamColor::Blue;
+    ssl::Endpoint vision;
+    ssl::Endpoint referee;
+    std::optional<ssl::Endpoint> decisions; ///< none: stdout
+    ssl::LiveCoachOptions live;
+    double duration = -1; ///< s; -1: until killed
+    QString planbase;
+    QString memory;
+    QString memoryDir;
+};
+
+/// The memory file of an opponent in @p dir: its name with anything but
+/// letters, digits, '-' and '_' made '_' ("unknown" when it has none).
+QString opponentMemoryPath(const QString &dir, const QString &name)
+{
+    QString file;
+    for (const QChar c : name)
+        file += c.isLetterOrNumber() || c == u'-' || c == u'_' ? c : QChar(u'_');
+    if (file.isEmpty())
+        file = QStringLiteral("unknown");
+    return QDir(dir).filePath(file + QStringLiteral(".memory.xml"));
+}
+
+/// Which memory file the Coach learns into, following the opponent's name.
+struct MemoryFile
+{
+    QString path;     ///< empty: none is kept
+    QString dir;      ///< --memory-dir, or empty
+    QString opponent; ///< whose memory is loaded
+    bool named = false;
+
+    /// With --memory-dir, loads the memory of a new opponent into @p coach.
+    void follow(const ssl::ReplayFrame &f, ssl::TeamColor ours, Coach &coach, Io &io)
+    {
+        if (dir.isEmpty() || !f.referee)
+            return;
+        const QString name =
+            f.referee
+                ->team(ours == ssl::TeamColor::Blue ? ssl::TeamColor::Yellow : ssl::TeamColor::Blue)
+                .name;
+        if (named && name == opponent)
+            return;
+        named = true;
+        opponent = name;
+        path = opponentMemoryPath(dir, name);
+        const MemoryReadResult read = readMemoryFile(path);
+        for (const Diagnostic &d : read.diagnostics)
+            io.err << d.toString() << '\n';
+        coach.setMemory(read.memory.value_or(CoachMemory{}));
+        io.err << "coach live: playing "
+               << (name.isEmpty() ? QStringLiteral("an unnamed team") : name) << ", memory " << path
+               << '\n';
+    }
+    void save(const Coach &coach, Io &io) const
+    {
+        QString error;
+        if (!path.isEmpty() && !writeFileAtomically(path, writeMemory(coach.memory()), &error))
+            io.err << path << ": error: " << error << '\n';
+    }
+};
+
+/// Parses @p args into @p a; returns an exit code to return at once, or -1.
+int parse(const Command &self, const QStringList &args, Io &io, LiveArgs &a)
+{
+    QCommandLineParser parser;
+    const LiveOptions o;
+    for (const auto &option : {o.team, o.planbase, o.vision, o.referee, o.memory, o.memoryDir,
+                               o.decisions, o.duration, o.seed})
+        parser.addOption(option);
+    if (const int code = parseArguments(parser, self, args, io, 0, 0); code >= 0)
+        return code;
+    const std::optional<ssl::TeamColor> team = ssl::parseTeamColor(parser.value(o.team));
+    if (!team)
+        return usageError(self, QStringLiteral("--team blue or --team yellow is required"), io);
+    if (!parser.isSet(o.planbase))
+        return usageError(self, QStringLiteral("--planbase is required"), io);
+    a.team = *team;
+    a.planbase = parser.value(o.planbase);
+    a.memory = parser.value(o.memory);
+    a.memoryDir = parser.value(o.memoryDir);
+    if (!a.memory.isEmpty() && !a.memoryDir.isEmpty())
+        return usageError(self, QStringLiteral("--memory and --memory-dir exclude each other"), io);
+    QString error;
+    const auto vision = ssl::Endpoint::parse(parser.value(o.vision), &error);
+    const auto referee = vision ? ssl::Endpoint::parse(parser.value(o.referee), &error) : vision;
+    if (!referee)
+        return usageError(self, error, io);
+    a.vision = *vision;
+    a.referee = *referee;
+    if (parser.value(o.decisions) != u"-") {
+        a.decisions = ssl::Endpoint::parse(parser.value(o.decisions), &error);
+        if (!a.decisions)
+            return usageError(self, error, io);
+    }
+    if (parser.isSet(o.seed)) {
+        const auto seed = parseSeed(parser.value(o.seed), &error);
+        if (!seed)
+            return usageError(self, error, io);
+        a.live.seed = *seed;
+    }
+    if (parser.isSet(o.duration)) {
+        bool ok = false;
+        a.duration = parser.value(o.duration).toDouble(&ok);
+        if (!ok || !std::isfinite(a.duration) || a.duration <= 0)
+            return usageError(self, QStringLiteral("--duration takes seconds > 0"), io);
+    }
+    return -1;
+}
+
+/// Listens and writes decisions until the duration is over or the process is killed.
+int serve(Coach &coach, const LiveArgs &a, Io &io)
+{
+    QString error;
+    ssl::LiveSession session(coach, a.team, a.live);
+    if (!session.listen(a.vision, a.referee, &error)) {
+        io.err << "coach live: error: " << error << '\n';
+        return InvalidInput;
+    }
+    QString buffer;
+    QTextStream bufferStream(&buffer);
+    Io lineIo{a.decisions ? bufferStream : io.out, io.err};
+    ReplayTimeline timeline(coach.planbase(), true, lineIo);
+    timeline.setDetails(true);
+    QUdpSocket out;
+    MemoryFile memory;
+    memory.path = a.memory;
+    memory.dir = a.memoryDir;
+    session.onFrame = [&](const ssl::ReplayFrame &f) {
+        memory.follow(f, a.team, coach, io);
+        timeline.frame(f);
+        lineIo.out.flush();
+        if (a.decisions)
+            sendLines(buffer, out, *a.decisions);
+        if (f.decision.finished)
+            memory.save(coach, io);
+    };
+    io.err << "coach live: listening for vision on " << a.vision.toString() << " and referee on "
+           << a.referee.toString() << '\n';
+    io.err.flush();
+    if (a.duration > 0)
+        QTimer::singleShot(int(a.duration * 1000), QCoreApplication::instance(),
+                           &QCoreApplication::quit);
+    QCoreApplication::exec();
+    const ssl::ReplayCounts &n = session.counts();
+    io.err << "coach live: " << n.visionFrames << " vision and " << n.referee
+           << " referee datagrams, " << n.bad << " bad, " << n.mergedFrames << " frames\n";
+    return Done;
+}
+
+int run(const Command &self, const QStringList &args, Io &io)
+{
+    LiveArgs a;
+    if (const int code = parse(self, args, io, a); code >= 0)
+        return code;
+    std::optional<Planbase> planbase = loadPlanbase(a.planbase, io);
+    std::optional<CoachMemory> memory =
+        a.memory.isEmpty() ? CoachMemory{} : loadMemory(a.memory, io);
+    if (!planbase || !memory)
+        return InvalidInput;
+    Coach coach(std::move(*planbase));
+    coach.setMemory(std::move(*memory));
+    return serve(coach, a, io);
+}
+
+} // namespace
+
+Command liveCommand()
+{
+    Command c{QStringLiteral("live"),
+              QStringLiteral(
+                  "--team blue|yellow --planbase P [--vision ADDR:PORT] "
+                  "[--referee ADDR:PORT] [--memory M | --memory-dir DIR] [--decisions ADDR:PORT|-] "
+                  "[--duration S]"),
+              QStringLiteral("Run the Coach on a game's vision and referee packets."),
+              {}};
+    c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
+    return c;
+}
+
+} // namespace sc::cli
