@@ -2,12 +2,15 @@
 # The Coach engine and the planbase model: Qt6::Core and Eigen only.
 add_library(sc_engine STATIC
     action.cpp action.h
+    actioncontext.cpp actioncontext.h
     beta22.cpp beta22.h
+    betasampling.cpp betasampling.h
     binding.h
     alldifferent.cpp alldifferent.h
     cliquebound.cpp cliquebound.h
     coach.cpp coach.h
     coachmap.cpp coachmap.h
+    coachoptions.cpp coachoptions.h
     compiledplan.cpp compiledplan.h
     consistency.cpp consistency.h
     condition.cpp condition.h
@@ -35,6 +38,7 @@ add_library(sc_engine STATIC
     simulator.cpp simulator.h
     situation.cpp situation.h
     situationio.cpp situationio.h
+    thompsonsampler.cpp thompsonsampler.h
     world.cpp world.h
     xmldocumentreader.cpp xmldocumentreader.h
     xmldocumentwriter.cpp xmldocumentwriter.h

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/coach.h"
 
+#include "engine/plantimeline.h"
+#include "engine/thompsonsampler.h"
+
 namespace sc {
 
 Coach::Coach(Planbase planbase, CheckOptions options)
@@ -44,6 +47,9 @@ void Coach::applicable(const World &world, std::vector<ApplicablePlan> &out,
             if (r == CheckResult::Consistent) {
                 a.plan = p;
                 a.variant = v;
+                a.contexts.reset();
+                if (mOptions.context)
+                    a.contexts = std::make_shared<const ActionContexts>(contextsOf(a, world));
                 ++n;
                 break;
             }
@@ -79,7 +85,8 @@ void Coach::assess(const std::vector<ApplicablePlan> &plans, std::vector<PlanAss
         const CompiledPlan &cp = mCompiled[plans[i].plan];
         a.score = 1;
         for (std::size_t e = 0; e < mExperts.size(); ++e) {
-            a.experts[e] = mExperts[e]->assess(plan, cp, mMemory, mFactors);
+            a.experts[e] =
+                mExperts[e]->assess(plan, cp, mMemory, mOptions.factors, plans[i].contexts.get());
             a.score *= a.experts[e];
         }
         total += a.score;
@@ -102,8 +109,49 @@ std::vector<double> Coach::assessPlan(const Plan &plan) const
     counts.actionCounts = CompiledPlan::countActions(plan);
     std::vector<double> values;
     for (const auto &e : mExperts)
-        values.push_back(e->assess(plan, counts, mMemory, mFactors));
+        values.push_back(e->assess(plan, counts, mMemory, mOptions.factors));
     return values;
+}
+
+int Coach::choose(const std::vector<PlanAssessment> &assessments, Rng &rng) const
+{
+    if (assessments.empty())
+        return -1;
+    switch (mOptions.selection) {
+    case SelectionRule::Proportional:
+        break;
+    case SelectionRule::GreedyMode:
+        return bestScore(assessments);
+    case SelectionRule::Thompson:
+        return ThompsonSampler(*this, assessments).choose(rng);
+    }
+    return draw(assessments, rng);
+}
+
+int Coach::bestScore(const std::vector<PlanAssessment> &assessments)
+{
+    int best = assessments.empty() ? -1 : 0;
+    for (int i = 1; i < int(assessments.size()); ++i)
+        if (assessments[std::size_t(i)].score > assessments[std::size_t(best)].score)
+            best = i;
+    return best;
+}
+
+void Coach::estimateSelection(std::vector<PlanAssessment> &assessments) const
+{
+    if (assessments.empty() || mOptions.selection == SelectionRule::Proportional)
+        return;
+    if (mOptions.selection == SelectionRule::GreedyMode) {
+        const int best = bestScore(assessments);
+        for (int i = 0; i < int(assessments.size()); ++i)
+            assessments[std::size_t(i)].probability = i == best ? 1 : 0;
+        return;
+    }
+    Rng rng(mOptions.sampleSeed);
+    const std::vector<double> p =
+        ThompsonSampler(*this, assessments).estimate(std::max(1, mOptions.samples), rng);
+    for (std::size_t i = 0; i < assessments.size(); ++i)
+        assessments[i].probability = p[i];
 }
 
 int Coach::draw(const std::vector<PlanAssessment> &assessments, Rng &rng)
@@ -138,7 +186,28 @@ Binding Coach::bindingOf(const ApplicablePlan &plan, const World &world) const
 
 void Coach::learn(int plan, const Outcome &outcome)
 {
-    learnOutcome(mExperts, mPlanbase.plans[plan], outcome, mMemory);
+    learnOutcome(mExperts, mPlanbase.plans[plan], outcome, mMemory, {nullptr, mOptions.discount});
+}
+
+void Coach::learn(const ApplicablePlan &plan, const Outcome &outcome)
+{
+    learnOutcome(mExperts, mPlanbase.plans[plan.plan], outcome, mMemory,
+                 {plan.contexts.get(), mOptions.discount});
+}
+
+ActionContexts Coach::contextsOf(const ApplicablePlan &plan, const World &world) const
+{
+    // The timeline places bound roles at their robots: a situation with the
+    // world's own robots where the world has them, the carrier explicit.
+    Situation s;
+    for (std::size_t i = 0; i < world.ownIds.size(); ++i)
+        s.own.push_back({world.ownIds[i], world.ownPositions[i], world.ownRegions[i]});
+    if (world.ballCarrier >= 0)
+        s.ballCarrierId = world.ownIds[std::size_t(world.ballCarrier)];
+    const Binding binding = bindingOf(plan, world);
+    const Plan &p = mPlanbase.plans[std::size_t(plan.plan)];
+    const PlanTimeline timeline(p, world.field, plan.variant, &s, &binding);
+    return actionContextsOf(p, timeline);
 }
 
 } // namespace sc

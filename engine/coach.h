@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "engine/actioncontext.h"
 #include "engine/binding.h"
+#include "engine/coachoptions.h"
 #include "engine/compiledplan.h"
 #include "engine/consistency.h"
 #include "engine/expert.h"
@@ -22,6 +24,8 @@ struct ApplicablePlan
     int plan = -1;                ///< index into the planbase
     int variant = -1;             ///< 0-based index of the first consistent variant
     std::vector<int> robotOfRole; ///< robot index per plan role, -1 when unbound
+    /// With CoachOptions::context: where each action plays; null otherwise.
+    std::shared_ptr<const ActionContexts> contexts;
 };
 
 /// An applicable plan as the experts see it.
@@ -49,8 +53,11 @@ public:
     const CoachMemory &memory() const { return mMemory; }
     CoachMemory &memory() { return mMemory; }
     void setMemory(CoachMemory memory) { mMemory = std::move(memory); }
-    Factors factors() const { return mFactors; }
-    void setFactors(Factors factors) { mFactors = factors; }
+    Factors factors() const { return mOptions.factors; }
+    void setFactors(Factors factors) { mOptions.factors = factors; }
+    /// How the Coach assesses, chooses and learns; the default is the paper.
+    const CoachOptions &options() const { return mOptions; }
+    void setOptions(const CoachOptions &options) { mOptions = options; }
 
     World prepare(const Situation &situation) const
     {
@@ -83,6 +90,16 @@ public:
     /// the current memory and factors; same order as experts().
     std::vector<double> assessPlan(const Plan &plan) const;
 
+    /// Chooses one assessment by options().selection; -1 if empty.
+    /// Proportional takes one rng.uniform() number exactly as draw() does;
+    /// greedy-mode takes none; thompson one Beta variate per record.
+    int choose(const std::vector<PlanAssessment> &assessments, Rng &rng) const;
+    /// Sets each assessment's probability to its chance of being chosen
+    /// under options().selection: unchanged for proportional; 1 for the
+    /// greedy choice, 0 for the rest; for thompson an estimate from
+    /// options().samples draws seeded with options().sampleSeed.
+    void estimateSelection(std::vector<PlanAssessment> &assessments) const;
+
     /// Draws one assessment in proportion to its probability; -1 if empty.
     /// It takes one rng.uniform() number u and returns drawAt(u).
     static int draw(const std::vector<PlanAssessment> &assessments, Rng &rng);
@@ -90,11 +107,20 @@ public:
     /// that sum plus its own) holds @p u in [0, 1); -1 if empty.
     static int drawAt(const std::vector<PlanAssessment> &assessments, double u);
 
+    /// The assessment with the highest score, the first on a tie; -1 if empty.
+    static int bestScore(const std::vector<PlanAssessment> &assessments);
+
     /// Role names to robot ids, for reports.
     Binding bindingOf(const ApplicablePlan &plan, const World &world) const;
 
-    /// Counts an execution outcome into the memory through every expert.
+    /// Counts an execution outcome into the memory through every expert
+    /// (with options().discount; kind-wide records only).
     void learn(int plan, const Outcome &outcome);
+    /// The same, and into the context records of @p plan when it has them.
+    void learn(const ApplicablePlan &plan, const Outcome &outcome);
+
+    /// Where the actions of @p plan play in @p world (actioncontext.h).
+    ActionContexts contextsOf(const ApplicablePlan &plan, const World &world) const;
 
 private:
     Planbase mPlanbase;
@@ -104,7 +130,7 @@ private:
     std::vector<std::unique_ptr<Expert>> mExperts;
     ConsistencyChecker mChecker;
     CoachMemory mMemory;
-    Factors mFactors;
+    CoachOptions mOptions;
 };
 
 } // namespace sc

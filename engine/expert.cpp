@@ -5,72 +5,145 @@
 #include "engine/memory.h"
 #include "engine/planbase.h"
 
+#include <algorithm>
+
 namespace sc {
 
+double Expert::estimate(const RecordUse &use, const CoachMemory &memory, Factors factors) const
+{
+    const Record kindWide = memory.record(name(), use.key);
+    if (use.context.isEmpty())
+        return Beta22(kindWide, factors).mode();
+    return blendedEstimate(memory.record(name(), use.context), kindWide, factors);
+}
+
 double Expert::assess(const Plan &plan, const CompiledPlan &compiled, const CoachMemory &memory,
-                      Factors factors) const
+                      Factors factors, const ActionContexts *contexts) const
 {
     double value = 1;
-    const QString table = name();
-    for (const RecordUse &use : recordsFor(plan, compiled)) {
-        const double estimate = Beta22(memory.record(table, use.key), factors).mode();
+    for (const RecordUse &use : recordsFor(plan, compiled, contexts)) {
+        const double e = estimate(use, memory, factors);
         for (int i = 0; i < use.uses; ++i)
-            value *= estimate;
+            value *= e;
     }
     return value;
 }
 
-std::vector<RecordUse> ActionExpert::recordsFor(const Plan &, const CompiledPlan &compiled) const
+std::vector<RecordUse> ActionExpert::recordsFor(const Plan &plan, const CompiledPlan &compiled,
+                                                const ActionContexts *contexts) const
 {
     const int uses = compiled.actionCounts[int(mKind)];
     if (uses == 0)
         return {};
-    return {{name(), uses}};
+    if (!contexts)
+        return {{name(), uses, {}}};
+    std::vector<RecordUse> out; // one use per distinct context, in order of play
+    for (std::size_t s = 0; s < plan.steps.size() && s < contexts->size(); ++s) {
+        const auto &actions = plan.steps[s].actions;
+        for (std::size_t a = 0; a < actions.size() && a < (*contexts)[s].size(); ++a) {
+            if (actionKind(actions[a]) != mKind)
+                continue;
+            const QString &context = (*contexts)[s][a];
+            auto same = std::find_if(out.begin(), out.end(),
+                                     [&](const RecordUse &u) { return u.context == context; });
+            if (same != out.end())
+                ++same->uses;
+            else
+                out.push_back({name(), 1, context});
+        }
+    }
+    return out;
 }
 
-void ActionExpert::learn(const Plan &plan, const Outcome &outcome, CoachMemory &memory) const
+namespace {
+
+/// The records one outcome updates, each discounted once, when first touched.
+class RecordUpdater
+{
+public:
+    RecordUpdater(CoachMemory &memory, const QString &table, double discount)
+        : mMemory(memory), mTable(table), mDiscount(discount)
+    {
+    }
+    Record &operator()(const QString &key)
+    {
+        Record &r = mMemory.recordRef(mTable, key);
+        if (std::find(mTouched.begin(), mTouched.end(), key) == mTouched.end()) {
+            mTouched.push_back(key);
+            r.discount(mDiscount);
+        }
+        return r;
+    }
+
+private:
+    CoachMemory &mMemory;
+    const QString &mTable;
+    double mDiscount;
+    std::vector<QString> mTouched;
+};
+
+/// Steps 1..n of the plan whose actions count a success (contract §5).
+int lastSuccessStep(const Plan &plan, const Outcome &outcome)
 {
     const int steps = int(plan.steps.size());
-    int lastSuccessStep = steps; // steps 1..lastSuccessStep count as successes
     switch (outcome.kind) {
     case Outcome::Kind::Success:
-        break;
+        return steps;
     case Outcome::Kind::GoalOpportunity:
-        lastSuccessStep = outcome.step > 0 ? outcome.step : steps;
-        break;
+        return outcome.step > 0 ? outcome.step : steps;
     case Outcome::Kind::Failed:
-        lastSuccessStep = outcome.step - 1;
-        break;
+        return outcome.step - 1;
     case Outcome::Kind::Aborted:
-        lastSuccessStep = outcome.step;
-        break;
+        return outcome.step;
     }
-    Record *record = nullptr;
-    auto rec = [&]() -> Record & {
-        if (!record)
-            record = &memory.recordRef(name(), name());
-        return *record;
+    return steps;
+}
+
+} // namespace
+
+void ActionExpert::learn(const Plan &plan, const Outcome &outcome, CoachMemory &memory,
+                         const LearnOptions &options) const
+{
+    const int steps = int(plan.steps.size());
+    const QString table = name();
+    RecordUpdater update(memory, table, options.discount);
+    // The context of action a of step s, empty when there is none.
+    auto context = [&](int s, int a) -> QString {
+        if (!options.contexts || s >= int(options.contexts->size()) ||
+            a >= int((*options.contexts)[std::size_t(s)].size()))
+            return {};
+        return (*options.contexts)[std::size_t(s)][std::size_t(a)];
     };
-    for (int s = 0; s < std::min(lastSuccessStep, steps); ++s)
-        for (const Action &a : plan.steps[s].actions)
-            if (actionKind(a) == mKind)
-                Record::countOne(rec().success);
+    auto count = [&](int s, int a, bool success) {
+        Record::countOne(success ? update(table).success : update(table).failure);
+        if (const QString c = context(s, a); !c.isEmpty())
+            Record::countOne(success ? update(c).success : update(c).failure);
+    };
+    for (int s = 0; s < std::min(lastSuccessStep(plan, outcome), steps); ++s) {
+        const auto &actions = plan.steps[std::size_t(s)].actions;
+        for (int a = 0; a < int(actions.size()); ++a)
+            if (actionKind(actions[std::size_t(a)]) == mKind)
+                count(s, a, true);
+    }
     if (outcome.kind == Outcome::Kind::Failed && outcome.step >= 1 && outcome.step <= steps) {
         const auto &actions = plan.steps[outcome.step - 1].actions;
         if (outcome.action >= 1 && outcome.action <= int(actions.size()) &&
             actionKind(actions[outcome.action - 1]) == mKind)
-            Record::countOne(rec().failure);
+            count(outcome.step - 1, outcome.action - 1, false);
     }
 }
 
-std::vector<RecordUse> StandardExpert::recordsFor(const Plan &plan, const CompiledPlan &) const
+std::vector<RecordUse> StandardExpert::recordsFor(const Plan &plan, const CompiledPlan &,
+                                                  const ActionContexts *) const
 {
-    return {{plan.name, 1}};
+    return {{plan.name, 1, {}}};
 }
 
-void StandardExpert::learn(const Plan &plan, const Outcome &outcome, CoachMemory &memory) const
+void StandardExpert::learn(const Plan &plan, const Outcome &outcome, CoachMemory &memory,
+                           const LearnOptions &options) const
 {
     Record &r = memory.recordRef(name(), plan.name);
+    r.discount(options.discount);
     if (outcome.isSuccess())
         Record::countOne(r.success);
     else
@@ -88,10 +161,10 @@ std::vector<std::unique_ptr<Expert>> makeStandardExperts()
 }
 
 void learnOutcome(const std::vector<std::unique_ptr<Expert>> &experts, const Plan &plan,
-                  const Outcome &outcome, CoachMemory &memory)
+                  const Outcome &outcome, CoachMemory &memory, const LearnOptions &options)
 {
     for (const auto &e : experts)
-        e->learn(plan, outcome, memory);
+        e->learn(plan, outcome, memory, options);
 }
 
 } // namespace sc

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "engine/action.h"
+#include "engine/actioncontext.h"
 #include "engine/beta22.h"
 #include "engine/outcome.h"
 
@@ -17,11 +18,22 @@ struct CompiledPlan;
 class CoachMemory;
 
 /// One use of an expert record by a plan: which record, how often (the
-/// expert's value is the product of `uses` estimates).
+/// expert's value is the product of `uses` estimates). With context-aware
+/// records, `context` names the context record that backs off to `key`
+/// (blendedEstimate()); empty otherwise.
 struct RecordUse
 {
     QString key;
     int uses = 0;
+    QString context;
+};
+
+/// How an outcome is counted: into the context records too (when given),
+/// and with forgetting (CoachOptions::discount).
+struct LearnOptions
+{
+    const ActionContexts *contexts = nullptr;
+    double discount = 1;
 };
 
 /// An expert assesses one aspect of a plan from the outcomes it has seen
@@ -33,18 +45,24 @@ public:
     virtual ~Expert() = default;
 
     virtual QString name() const = 0;
-    /// The records the expert reads for @p plan.
-    virtual std::vector<RecordUse> recordsFor(const Plan &plan,
-                                              const CompiledPlan &compiled) const = 0;
-    /// The product of the Beta 2-2 modes of recordsFor(); 1 when there are none.
+    /// The records the expert reads for @p plan; with @p contexts, one use per
+    /// distinct context of the plan's actions.
+    virtual std::vector<RecordUse> recordsFor(const Plan &plan, const CompiledPlan &compiled,
+                                              const ActionContexts *contexts = nullptr) const = 0;
+    /// The product of the Beta 2-2 modes of recordsFor() (blended with their
+    /// context records when @p contexts is given); 1 when there are none.
     double assess(const Plan &plan, const CompiledPlan &compiled, const CoachMemory &memory,
-                  Factors factors) const;
+                  Factors factors, const ActionContexts *contexts = nullptr) const;
+    /// The estimate of one record use: the mode, or the blended estimate.
+    double estimate(const RecordUse &use, const CoachMemory &memory, Factors factors) const;
     /// Counts the outcome into the expert's table.
-    virtual void learn(const Plan &plan, const Outcome &outcome, CoachMemory &memory) const = 0;
+    virtual void learn(const Plan &plan, const Outcome &outcome, CoachMemory &memory,
+                       const LearnOptions &options = {}) const = 0;
 };
 
 /// Dribble, Pass and Goalshot: every action of the kind shares one record,
-/// keyed by the kind's name (contract §5, version 1).
+/// keyed by the kind's name (contract §5, version 1); with context-aware
+/// records each action also has a record keyed by where it plays.
 class ActionExpert final : public Expert
 {
 public:
@@ -52,9 +70,10 @@ public:
 
     QString name() const override { return actionKindName(mKind); }
     ActionKind kind() const { return mKind; }
-    std::vector<RecordUse> recordsFor(const Plan &plan,
-                                      const CompiledPlan &compiled) const override;
-    void learn(const Plan &plan, const Outcome &outcome, CoachMemory &memory) const override;
+    std::vector<RecordUse> recordsFor(const Plan &plan, const CompiledPlan &compiled,
+                                      const ActionContexts *contexts = nullptr) const override;
+    void learn(const Plan &plan, const Outcome &outcome, CoachMemory &memory,
+               const LearnOptions &options = {}) const override;
 
 private:
     ActionKind mKind;
@@ -65,9 +84,10 @@ class StandardExpert final : public Expert
 {
 public:
     QString name() const override { return QStringLiteral("standard"); }
-    std::vector<RecordUse> recordsFor(const Plan &plan,
-                                      const CompiledPlan &compiled) const override;
-    void learn(const Plan &plan, const Outcome &outcome, CoachMemory &memory) const override;
+    std::vector<RecordUse> recordsFor(const Plan &plan, const CompiledPlan &compiled,
+                                      const ActionContexts *contexts = nullptr) const override;
+    void learn(const Plan &plan, const Outcome &outcome, CoachMemory &memory,
+               const LearnOptions &options = {}) const override;
 };
 
 /// The four experts of the paper, in the order the reports list them:
@@ -77,6 +97,6 @@ std::vector<std::unique_ptr<Expert>> makeStandardExperts();
 /// Applies @p outcome to @p memory through every expert: what `coach learn`
 /// and the executor both do.
 void learnOutcome(const std::vector<std::unique_ptr<Expert>> &experts, const Plan &plan,
-                  const Outcome &outcome, CoachMemory &memory);
+                  const Outcome &outcome, CoachMemory &memory, const LearnOptions &options = {});
 
 } // namespace sc

@@ -4,24 +4,44 @@
 #include <QMap>
 #include <QString>
 
+#include <algorithm>
+#include <cmath>
+
 namespace sc {
 
 /// Observed outcomes of one expert record.
+///
+/// Counts are doubles: whole numbers (exact up to 2^53, past kMaxCount)
+/// unless forgetting (CoachOptions::discount < 1) has scaled them, which is
+/// the only way a count becomes fractional. Without forgetting every count
+/// stays a whole number and a memory is written exactly as format 1.
 struct Record
 {
     /// The largest count a memory holds (10^15, exact in a double): readers
     /// reject larger ones, learning stops counting there (countOne), so a
     /// count can never overflow and a memory always stays readable.
-    static constexpr qint64 kMaxCount = 1'000'000'000'000'000;
+    static constexpr double kMaxCount = 1e15;
     /// Counts one more outcome, saturating at kMaxCount.
-    static void countOne(qint64 &count)
+    static void countOne(double &count)
     {
         if (count < kMaxCount)
-            ++count;
+            count = std::min(count + 1, kMaxCount);
+    }
+    /// Forgetting: scales both counts by @p discount (1 leaves them as they are).
+    void discount(double factor)
+    {
+        if (factor != 1) {
+            success *= factor;
+            failure *= factor;
+        }
+    }
+    bool isWhole() const
+    {
+        return success == std::trunc(success) && failure == std::trunc(failure);
     }
 
-    qint64 success = 0;
-    qint64 failure = 0;
+    double success = 0;
+    double failure = 0;
     bool operator==(const Record &) const = default;
 };
 
@@ -30,7 +50,12 @@ struct Record
 class CoachMemory
 {
 public:
+    /// Format 1: whole counts, kind-wide keys only (contract §4). Format 2
+    /// adds context keys and fractional counts; writeMemory() uses it only
+    /// when the memory holds one of them, so a format-1 memory round-trips
+    /// byte for byte.
     static constexpr int kFormat = 1;
+    static constexpr int kContextFormat = 2;
 
     Record record(const QString &expert, const QString &key) const;
     Record &recordRef(const QString &expert, const QString &key) { return mTables[expert][key]; }

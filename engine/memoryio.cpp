@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/memoryio.h"
 
+#include "engine/actioncontext.h"
 #include "engine/messagetext.h"
 #include "engine/xmldocumentreader.h"
 #include "engine/xmldocumentwriter.h"
@@ -32,7 +33,45 @@ bool checkName(XmlDocumentReader &r, const QString &name, QStringView what,
     return true;
 }
 
-void readExpert(XmlDocumentReader &r, CoachMemory &memory, QHash<QString, qint64> &experts)
+/// One count: a whole number in format 1; in format 2 any number, as
+/// forgetting leaves fractions.
+bool readCount(XmlDocumentReader &r, QStringView name, double *out, int format)
+{
+    if (format >= CoachMemory::kContextFormat)
+        return r.readNumber(name, out, kRequired, 0, Record::kMaxCount);
+    qint64 whole = 0;
+    if (!r.readInteger(name, &whole, kRequired, 0, qint64(Record::kMaxCount)))
+        return false;
+    *out = double(whole);
+    return true;
+}
+
+/// A context key (holding '@') in an action expert's table must be one of
+/// the forms of actioncontext.h, of that expert's kind, in format 2.
+bool checkContextKey(XmlDocumentReader &r, const QString &expert, const QString &key, int format)
+{
+    const bool actionExpert = expert == u"dribble" || expert == u"pass" || expert == u"goalshot";
+    if (!actionExpert || !ContextKey::looksLike(key))
+        return true;
+    if (format < CoachMemory::kContextFormat) {
+        r.error(QStringLiteral("record %1 in expert %2 is a context record, which needs "
+                               "<coachmemory format=\"2\">")
+                    .arg(quoted(key), quoted(expert)));
+        return false;
+    }
+    const auto parsed = ContextKey::parse(key);
+    if (!parsed || actionKindName(parsed->kind) != expert) {
+        r.error(QStringLiteral("record key %1 in expert %2: expected %3 with regions 1-80")
+                    .arg(quoted(key), quoted(expert),
+                         expert == u"pass" ? QStringLiteral("'pass@FROM>TO'")
+                                           : QStringLiteral("'%1@REGION'").arg(expert)));
+        return false;
+    }
+    return true;
+}
+
+void readExpert(XmlDocumentReader &r, CoachMemory &memory, QHash<QString, qint64> &experts,
+                int format)
 {
     r.checkAttributes({u"name"});
     QString expert;
@@ -44,17 +83,29 @@ void readExpert(XmlDocumentReader &r, CoachMemory &memory, QHash<QString, qint64
         QString key;
         Record record;
         const bool keyed = r.readString(u"key", &key, kRequired);
-        const bool success =
-            r.readInteger(u"success", &record.success, kRequired, 0, Record::kMaxCount);
-        const bool failure =
-            r.readInteger(u"failure", &record.failure, kRequired, 0, Record::kMaxCount);
+        const bool success = readCount(r, u"success", &record.success, format);
+        const bool failure = readCount(r, u"failure", &record.failure, format);
         if (keyed &&
             checkName(r, key, u"record", keys,
                       QStringLiteral(" in expert %1").arg(quoted(expert))) &&
-            success && failure && named)
+            checkContextKey(r, expert, key, format) && success && failure && named)
             memory.recordRef(expert, key) = record;
         r.readEmptyElement();
     });
+}
+
+/// Format 1 (contract §4) or 2 (context records, fractional counts).
+int readFormat(XmlDocumentReader &r)
+{
+    QString text;
+    if (!r.readString(u"format", &text, kRequired))
+        return CoachMemory::kFormat;
+    if (text == QString::number(CoachMemory::kContextFormat))
+        return CoachMemory::kContextFormat;
+    if (text != QString::number(CoachMemory::kFormat))
+        r.error(QStringLiteral("unsupported format %1 (this version reads formats 1 and 2)")
+                    .arg(quoted(text)));
+    return CoachMemory::kFormat;
 }
 
 } // namespace
@@ -67,9 +118,9 @@ MemoryReadResult readMemory(const QByteArray &data, const QString &fileName)
             if (!r.readRootElement(u"coachmemory"))
                 return memory;
             r.checkAttributes({u"format"});
-            r.checkFormat(CoachMemory::kFormat, kRequired);
+            const int format = readFormat(r);
             QHash<QString, qint64> experts;
-            r.readChildren(u"expert", [&] { readExpert(r, memory, experts); });
+            r.readChildren(u"expert", [&] { readExpert(r, memory, experts, format); });
             r.finish();
             return memory;
         });
@@ -89,11 +140,22 @@ MemoryReadResult readMemoryFile(const QString &path)
     return result;
 }
 
+int memoryFormat(const CoachMemory &memory)
+{
+    if (hasContextRecords(memory))
+        return CoachMemory::kContextFormat;
+    for (const auto &table : memory.tables())
+        for (const Record &record : table)
+            if (!record.isWhole())
+                return CoachMemory::kContextFormat;
+    return CoachMemory::kFormat;
+}
+
 QByteArray writeMemory(const CoachMemory &memory)
 {
     XmlDocumentWriter w;
     w.startElement(QStringLiteral("coachmemory"));
-    w.attribute(QStringLiteral("format"), CoachMemory::kFormat);
+    w.attribute(QStringLiteral("format"), memoryFormat(memory));
     for (auto expert = memory.tables().cbegin(); expert != memory.tables().cend(); ++expert) {
         if (expert->isEmpty()) // would read back as no expert at all
             continue;

@@ -23,8 +23,12 @@ struct MemoryReadResult
 /// read, or is corrupt, is an error. Diagnostics name @p path.
 MemoryReadResult readMemoryFile(const QString &path);
 /// Reads coach memory XML: `<coachmemory format="1">`, experts with unique
-/// names, records with unique keys and whole counts >= 0.
+/// names, records with unique keys and whole counts >= 0; or format 2,
+/// which also allows context keys (actioncontext.h) in the dribble, pass
+/// and goalshot tables and fractional counts.
 MemoryReadResult readMemory(const QByteArray &data, const QString &fileName);
+/// 2 when @p memory holds a context record or a fractional count, else 1.
+int memoryFormat(const CoachMemory &memory);
 /// The memory as canonical XML, experts and records sorted by name and key.
 QByteArray writeMemory(const CoachMemory &memory);
 

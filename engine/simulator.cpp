@@ -40,13 +40,39 @@ Simulator::Simulator(Coach &coach, const Situation &situation, OpponentProfile o
         const Binding binding = mCoach.bindingOf(a, mWorld);
         const PlanTimeline timeline(mCoach.planbase().plans[a.plan], mWorld.field, a.variant,
                                     &situation, &binding);
-        std::vector<Play> plays;
-        for (const PlanTimeline::ActionSpan &span : timeline.actions())
-            plays.push_back({span.step, span.action + 1, span.kind,
-                             mOpponent.successFor(span.kind, span.targetRegion)});
-        mPlays.push_back(std::move(plays));
-        mTrueProbability.push_back(planSuccessProbability(timeline, mOpponent));
+        mSpans.push_back(timeline.actions());
     }
+    mBefore = against(mOpponent);
+}
+
+Simulator::Against Simulator::against(const OpponentProfile &opponent) const
+{
+    Against out;
+    for (const auto &spans : mSpans) {
+        std::vector<Play> plays;
+        double p = 1; // as planSuccessProbability() multiplies, in order of play
+        for (const PlanTimeline::ActionSpan &span : spans) {
+            const double success = opponent.successFor(span.kind, span.targetRegion);
+            plays.push_back({span.step, span.action + 1, span.kind, success});
+            p *= success;
+        }
+        out.plays.push_back(std::move(plays));
+        out.trueProbability.push_back(p);
+    }
+    return out;
+}
+
+double Simulator::Against::best() const
+{
+    return trueProbability.empty()
+               ? 0
+               : *std::max_element(trueProbability.begin(), trueProbability.end());
+}
+
+void Simulator::setSwitch(OpponentProfile profile, int atEpisode)
+{
+    mAfter = against(profile);
+    mSwitchAt = atEpisode;
 }
 
 double planSuccessProbability(const PlanTimeline &timeline, const OpponentProfile &opponent)
@@ -73,9 +99,33 @@ std::vector<double> SimulationReport::curve(int parts) const
     return rates;
 }
 
-Outcome Simulator::play(int i, Rng &rng) const
+double SimulationReport::rateOver(int begin, int end) const
 {
-    for (const Play &play : mPlays[i])
+    begin = std::max(begin, 0);
+    end = std::min(end, int(outcomes.size()));
+    int successes = 0;
+    for (int e = begin; e < end; ++e)
+        successes += outcomes[std::size_t(e)];
+    return end > begin ? double(successes) / (end - begin) : 0;
+}
+
+int SimulationReport::episodesToReach(double target, int from, int window) const
+{
+    int successes = 0;
+    for (int e = std::max(from, 0); e < int(outcomes.size()); ++e) {
+        successes += outcomes[std::size_t(e)];
+        if (e - window >= from)
+            successes -= outcomes[std::size_t(e - window)];
+        if (e - from + 1 >= window && successes >= target * window - 1e-9)
+            return e - from + 1;
+    }
+    return -1;
+}
+
+Outcome Simulator::play(int i, Rng &rng, bool switched) const
+{
+    const Against &opponent = switched && mAfter ? *mAfter : mBefore;
+    for (const Play &play : opponent.plays[std::size_t(i)])
         if (play.kind != ActionKind::Move && !(rng.uniform() < play.probability))
             return Outcome::failed(play.step, play.action);
     return Outcome::success();
@@ -113,13 +163,13 @@ void updateWeight(std::vector<double> &weights, int chosen, bool success)
 } // namespace
 
 int Simulator::choose(SimulationPolicy policy, Rng &rng, const std::vector<double> &weights,
-                      std::vector<PlanAssessment> &assessed) const
+                      std::vector<PlanAssessment> &assessed, bool switched) const
 {
     const int n = int(mApplicable.size());
     switch (policy) {
     case SimulationPolicy::Coach:
         mCoach.assess(mApplicable, assessed);
-        return Coach::draw(assessed, rng);
+        return mCoach.choose(assessed, rng);
     case SimulationPolicy::Uniform:
         return std::min(n - 1, int(rng.uniform() * n));
     case SimulationPolicy::Weights:
@@ -127,8 +177,9 @@ int Simulator::choose(SimulationPolicy policy, Rng &rng, const std::vector<doubl
     case SimulationPolicy::Oracle:
         break;
     }
-    return int(std::max_element(mTrueProbability.begin(), mTrueProbability.end()) -
-               mTrueProbability.begin());
+    // The oracle knows the opponent, and when it changes.
+    const std::vector<double> &truth = (switched && mAfter ? *mAfter : mBefore).trueProbability;
+    return int(std::max_element(truth.begin(), truth.end()) - truth.begin());
 }
 
 SimulationReport Simulator::run(SimulationPolicy policy, int episodes, std::uint64_t seed,
@@ -138,9 +189,21 @@ SimulationReport Simulator::run(SimulationPolicy policy, int episodes, std::uint
     report.policy = policy;
     const int n = int(mApplicable.size());
     for (int i = 0; i < n; ++i)
-        report.plans.push_back({mApplicable[i].plan, mTrueProbability[i], 0, 0});
-    if (n > 0)
-        report.oracleRate = *std::max_element(mTrueProbability.begin(), mTrueProbability.end());
+        report.plans.push_back(
+            {mApplicable[i].plan, mBefore.trueProbability[std::size_t(i)], 0, 0});
+    report.oracleRate = mBefore.best();
+    if (mAfter) {
+        report.switchAt = mSwitchAt;
+        report.oracleRateAfter = mAfter->best();
+    }
+    // Context records need where the actions play: the options may have
+    // changed since the simulator was made.
+    for (ApplicablePlan &a : mApplicable) {
+        if (!mCoach.options().context)
+            a.contexts.reset();
+        else if (!a.contexts)
+            a.contexts = std::make_shared<const ActionContexts>(mCoach.contextsOf(a, mWorld));
+    }
     constexpr int kWindows = 5;
     if (n == 0 || episodes <= 0) {
         report.episodes = std::max(episodes, 0);
@@ -157,11 +220,12 @@ SimulationReport Simulator::run(SimulationPolicy policy, int episodes, std::uint
             report.cancelled = true;
             break;
         }
-        const int chosen = choose(policy, rng, weights, assessed);
-        const Outcome outcome = play(chosen, rng);
+        const bool switched = mAfter && e >= mSwitchAt;
+        const int chosen = choose(policy, rng, weights, assessed, switched);
+        const Outcome outcome = play(chosen, rng, switched);
         const bool success = outcome.isSuccess();
         if (policy == SimulationPolicy::Coach)
-            mCoach.learn(mApplicable[std::size_t(chosen)].plan, outcome);
+            mCoach.learn(mApplicable[std::size_t(chosen)], outcome);
         if (policy == SimulationPolicy::Weights)
             updateWeight(weights, chosen, success);
         report.successes += success;

@@ -44,7 +44,17 @@ struct SimulationReport
     /// One entry per episode played: 1 success, 0 failure.
     std::vector<std::uint8_t> outcomes;
     bool cancelled = false; ///< the run stopped early; episodes counts those played
+    /// With a switching opponent: the episode (0-based) from which the second
+    /// profile plays, and the best true rate against it; -1 and 0 without.
+    int switchAt = -1;
+    double oracleRateAfter = 0;
     double successRate() const { return episodes ? double(successes) / episodes : 0; }
+    /// The success rate over episodes [@p begin, @p end) (clamped to those played).
+    double rateOver(int begin, int end) const;
+    /// Episodes played from @p from until the success rate over the last
+    /// @p window of them (all at or after @p from) first reaches @p target;
+    /// -1 if it never does.
+    int episodesToReach(double target, int from = 0, int window = 20) const;
     /// Success rates over @p parts consecutive, equal parts of the episodes
     /// played (fewer parts when there are fewer episodes).
     std::vector<double> curve(int parts) const;
@@ -72,10 +82,15 @@ public:
 
     const std::vector<ApplicablePlan> &applicable() const { return mApplicable; }
     /// The chance that every action of applicable plan @p i succeeds.
-    double trueProbability(int i) const { return mTrueProbability[i]; }
+    double trueProbability(int i) const { return mBefore.trueProbability[std::size_t(i)]; }
 
-    /// One episode of applicable plan @p i: its outcome.
-    Outcome play(int i, Rng &rng) const;
+    /// One episode of applicable plan @p i: its outcome (against the
+    /// switched-to opponent when @p switched).
+    Outcome play(int i, Rng &rng, bool switched = false) const;
+    /// From episode @p atEpisode (0-based) on, the opponent is @p profile:
+    /// an opponent that changes (`coach simulate --switch-to P --switch-at N`).
+    void setSwitch(OpponentProfile profile, int atEpisode);
+
     /// Plays @p episodes episodes. @p progress, if given, is called every
     /// @p progressEvery episodes and may stop the run.
     SimulationReport run(SimulationPolicy policy, int episodes, std::uint64_t seed,
@@ -83,7 +98,7 @@ public:
 
 private:
     int choose(SimulationPolicy policy, Rng &rng, const std::vector<double> &weights,
-               std::vector<PlanAssessment> &assessed) const;
+               std::vector<PlanAssessment> &assessed, bool switched) const;
 
     /// One action of an applicable plan as the simulated opponent sees it.
     struct Play
@@ -93,13 +108,23 @@ private:
         ActionKind kind = ActionKind::Move;
         double probability = 1;
     };
+    /// The plays and true probabilities of every applicable plan against one opponent.
+    struct Against
+    {
+        std::vector<std::vector<Play>> plays; ///< per applicable plan, in order of play
+        std::vector<double> trueProbability;
+        double best() const;
+    };
+    Against against(const OpponentProfile &opponent) const;
 
     Coach &mCoach;
     World mWorld;
     OpponentProfile mOpponent;
     std::vector<ApplicablePlan> mApplicable;
-    std::vector<std::vector<Play>> mPlays; ///< per applicable plan, in order of play
-    std::vector<double> mTrueProbability;
+    std::vector<std::vector<PlanTimeline::ActionSpan>> mSpans; ///< per applicable plan
+    Against mBefore;
+    std::optional<Against> mAfter; ///< the switched-to opponent
+    int mSwitchAt = -1;
 };
 
 } // namespace sc

@@ -19,6 +19,7 @@ sc_add_test(tst_explain SOURCES tst_explain.cpp testplans.h LIBS sc::engine)
 sc_add_test(tst_coachmap SOURCES tst_coachmap.cpp testplans.h LIBS sc::engine)
 sc_add_test(tst_executor SOURCES tst_executor.cpp testplans.h LIBS sc::engine)
 sc_add_test(tst_simulator SOURCES tst_simulator.cpp testplans.h LIBS sc::engine)
+sc_add_test(tst_adaptive SOURCES tst_adaptive.cpp testplans.h LIBS sc::engine)
 sc_add_test(tst_plantimeline SOURCES tst_plantimeline.cpp tst_render_fixtures.h LIBS sc::engine)
 
 # Synthetic planbases for benchmarks (scripts/bench.sh) and tests.

@@ -475,7 +475,7 @@ void TestPlanbaseIo::corruptMemoryIsAnError_data()
                                << QStringLiteral("not well-formed XML: premature end of document");
     QTest::newRow("wrong format") << QByteArray("<coachmemory format=\"7\"/>")
                                   << QStringLiteral(
-                                         "unsupported format '7' (this version reads format 1)");
+                                         "unsupported format '7' (this version reads formats 1 and 2)");
     QTest::newRow("fractional count")
         << QByteArray("<coachmemory format=\"1\"><expert name=\"pass\"><record key=\"pass\" "
                       "success=\"0.5\" failure=\"1\"/></expert></coachmemory>")

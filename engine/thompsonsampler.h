@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "engine/beta22.h"
+
+#include <vector>
+
+namespace sc {
+
+class Coach;
+class Rng;
+struct PlanAssessment;
+
+/// Thompson sampling over assessed plans (SelectionRule::Thompson).
+///
+/// One draw samples every record the plans read once from its Beta 2-2
+/// distribution Beta(fs*s + 2, ff*f + 2), whose mode (fs*s + 1) /
+/// (fs*s + ff*f + 2) is the paper's estimate (contract §5); a record two
+/// plans share gets one sample, as it stands for one unknown success rate.
+/// A context record use samples its context and its kind-wide record and
+/// blends the samples with the back-off weight (contextWeight()). A plan's
+/// sampled score is the product of its samples, one per use; the plan with
+/// the best sampled score is chosen (the first on a tie).
+class ThompsonSampler
+{
+public:
+    /// Reads the records from @p coach's memory, factors and experts.
+    ThompsonSampler(const Coach &coach, const std::vector<PlanAssessment> &assessments);
+
+    /// One draw: the index of the chosen assessment; -1 if there is none.
+    int choose(Rng &rng);
+    /// The share of @p samples draws each assessment wins.
+    std::vector<double> estimate(int samples, Rng &rng);
+
+private:
+    struct Term
+    {
+        int record = -1;   ///< into mRecords
+        int context = -1;  ///< into mRecords, -1 without context
+        double weight = 0; ///< of the context sample
+        int uses = 1;
+    };
+    int indexOf(const QString &table, const QString &key, const Coach &coach);
+
+    std::vector<Beta22> mRecords;
+    std::vector<std::pair<QString, QString>> mKeys; ///< table, key per record
+    std::vector<std::vector<Term>> mPlans;
+    std::vector<double> mSamples;
+};
+
+} // namespace sc

@@ -1,0 +1,482 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The adaptive options (issue 9): Beta sampling, the selection rules,
+// context records and their back-off, forgetting, memory format 2 and the
+// switching opponent. Statistics use fixed seeds: they are deterministic.
+#include "engine/actioncontext.h"
+#include "engine/betasampling.h"
+#include "engine/coach.h"
+#include "engine/memoryio.h"
+#include "engine/simulator.h"
+#include "engine/thompsonsampler.h"
+#include "testplans.h"
+
+#include <QTest>
+
+#include <cmath>
+
+using namespace sc;
+using namespace sc::test;
+
+class TestAdaptive : public QObject
+{
+    Q_OBJECT
+private slots:
+    void gammaMoments_data();
+    void gammaMoments();
+    void betaMeanAndMode();
+    void samplingIsPlatformIndependent();
+    void selectionRuleNames();
+    void proportionalIsTheDraw();
+    void greedyModeTakesTheBestScore();
+    void thompsonMatchesTheExactProbability();
+    void thompsonDrawsMatchTheEstimate();
+    void contextKeys();
+    void backOffValues();
+    void contextRecordsAreLearnt();
+    void contextChangesTheAssessment();
+    void discountOneIsTodaysCounts();
+    void discountScalesAtEachUpdate();
+    void memoryFormat1RoundTrips();
+    void memoryFormat2RoundTrips();
+    void switchingOpponent();
+};
+
+namespace {
+
+Situation fig5Situation()
+{
+    Situation s;
+    s.own = {robotIn(1, 35), robotIn(2, 38), robotIn(3, 61)};
+    s.opponents = {robotIn(1, 10)};
+    s.ball = s.own[0].position;
+    return s;
+}
+
+std::vector<PlanAssessment> assessed(const Coach &coach)
+{
+    const World w = coach.prepare(fig5Situation());
+    return coach.assess(coach.applicable(w));
+}
+
+/// Beta(2, 2)'s distribution function.
+double beta22Cdf(double z)
+{
+    return z <= 0 ? 0 : z >= 1 ? 1 : 3 * z * z - 2 * z * z * z;
+}
+
+} // namespace
+
+void TestAdaptive::gammaMoments_data()
+{
+    QTest::addColumn<double>("shape");
+    QTest::newRow("0.5") << 0.5;
+    QTest::newRow("1") << 1.0;
+    QTest::newRow("2") << 2.0;
+    QTest::newRow("7.5") << 7.5;
+    QTest::newRow("300") << 300.0;
+}
+
+void TestAdaptive::gammaMoments()
+{
+    // Gamma(k, 1): mean k, variance k. 40000 draws: the mean's standard
+    // error is sqrt(k / 40000); 4 of them bound it.
+    QFETCH(double, shape);
+    Rng rng(7);
+    constexpr int n = 40000;
+    double sum = 0;
+    double sum2 = 0;
+    for (int i = 0; i < n; ++i) {
+        const double x = sampleGamma(shape, rng);
+        QVERIFY(x > 0 && std::isfinite(x));
+        sum += x;
+        sum2 += x * x;
+    }
+    const double mean = sum / n;
+    const double variance = sum2 / n - mean * mean;
+    QVERIFY2(std::abs(mean - shape) < 4 * std::sqrt(shape / n), qPrintable(QString::number(mean)));
+    QVERIFY2(std::abs(variance / shape - 1) < 0.05, qPrintable(QString::number(variance)));
+}
+
+void TestAdaptive::betaMeanAndMode()
+{
+    // Beta(s + 2, f + 2) of a record with 5 successes and 1 failure: mean
+    // 7/10, mode (s + 1) / (s + f + 2) = 6/8, the paper's estimate.
+    const Beta22 beta(Record{5, 1});
+    QCOMPARE(beta.mode(), 0.75);
+    Rng rng(11);
+    constexpr int n = 40000;
+    constexpr int bins = 20;
+    std::vector<int> histogram(bins, 0);
+    double sum = 0;
+    for (int i = 0; i < n; ++i) {
+        const double x = sampleBeta(beta.alpha(), beta.beta(), rng);
+        QVERIFY(x > 0 && x < 1);
+        sum += x;
+        ++histogram[std::size_t(std::min(bins - 1, int(x * bins)))];
+    }
+    // sd of Beta(7, 3) is 0.138: 4 standard errors of the mean are 0.003.
+    QVERIFY2(std::abs(sum / n - 0.7) < 0.003, qPrintable(QString::number(sum / n)));
+    // Every bin holds what the distribution function says, within 5 sigma.
+    for (int b = 0; b < bins; ++b) {
+        const double p = beta.cdf((b + 1.0) / bins) - beta.cdf(double(b) / bins);
+        const double expected = n * p;
+        QVERIFY2(std::abs(histogram[std::size_t(b)] - expected) <=
+                     5 * std::sqrt(expected * (1 - p)) + 1,
+                 qPrintable(QStringLiteral("bin %1: %2, expected %3")
+                                .arg(b)
+                                .arg(histogram[std::size_t(b)])
+                                .arg(expected)));
+    }
+    const int top = int(std::max_element(histogram.begin(), histogram.end()) - histogram.begin());
+    QCOMPARE(top, int(0.75 * bins)); // the bin [0.75, 0.8) holds the mode's neighbourhood
+}
+
+void TestAdaptive::samplingIsPlatformIndependent()
+{
+    // Fixed outputs on the project's Rng: a change to the sampler, or a
+    // platform whose arithmetic differs, shows here.
+    Rng rng(1);
+    const double a = sampleBeta(2, 2, rng);
+    const double b = sampleBeta(3, 5, rng);
+    const double g = sampleGamma(2.5, rng);
+    Rng again(1);
+    QCOMPARE(sampleBeta(2, 2, again), a);
+    QCOMPARE(sampleBeta(3, 5, again), b);
+    QCOMPARE(sampleGamma(2.5, again), g);
+    QCOMPARE(QString::number(a, 'f', 12), QStringLiteral("0.874894312147"));
+    QCOMPARE(QString::number(b, 'f', 12), QStringLiteral("0.262633144230"));
+    QCOMPARE(QString::number(g, 'f', 12), QStringLiteral("2.997410471054"));
+}
+
+void TestAdaptive::selectionRuleNames()
+{
+    for (auto r : {SelectionRule::Proportional, SelectionRule::Thompson, SelectionRule::GreedyMode})
+        QCOMPARE(parseSelectionRule(selectionRuleName(r)), r);
+    QCOMPARE(selectionRuleName(SelectionRule::GreedyMode), QStringLiteral("greedy-mode"));
+    QVERIFY(!parseSelectionRule(u"Thompson"));
+    QVERIFY(CoachOptions().isPaper());
+    QVERIFY(!CoachOptions::adaptive().isPaper());
+}
+
+void TestAdaptive::proportionalIsTheDraw()
+{
+    Coach coach(paperFig5());
+    coach.learn(1, Outcome::failed(1, 1));
+    const auto a = assessed(coach);
+    Rng r1(42);
+    Rng r2(42);
+    for (int i = 0; i < 200; ++i)
+        QCOMPARE(coach.choose(a, r1), Coach::draw(a, r2));
+    auto shown = a;
+    coach.estimateSelection(shown);
+    for (std::size_t i = 0; i < a.size(); ++i)
+        QCOMPARE(shown[i].probability, a[i].probability);
+}
+
+void TestAdaptive::greedyModeTakesTheBestScore()
+{
+    Coach coach(paperFig5());
+    CoachOptions o;
+    o.selection = SelectionRule::GreedyMode;
+    coach.setOptions(o);
+    auto a = assessed(coach); // B's score 0.125 beats A's 0.0625
+    Rng rng(3);
+    for (int i = 0; i < 50; ++i)
+        QCOMPARE(coach.choose(a, rng), 1);
+    coach.estimateSelection(a);
+    QCOMPARE(a[0].probability, 0.0);
+    QCOMPARE(a[1].probability, 1.0);
+    coach.learn(1, Outcome::failed(1, 1));
+    coach.learn(0, Outcome::success());
+    a = assessed(coach);
+    QCOMPARE(coach.choose(a, rng), 0);
+}
+
+void TestAdaptive::thompsonMatchesTheExactProbability()
+{
+    // Empty memory: A = d p g sA, B = p g sB, every record Beta(2, 2),
+    // p and g shared. A wins iff d * sA > sB:
+    // P = integral of f(x) f(y) F(xy), f(x) = 6x(1-x), by the midpoint rule.
+    double exact = 0;
+    constexpr int grid = 400;
+    for (int i = 0; i < grid; ++i)
+        for (int j = 0; j < grid; ++j) {
+            const double x = (i + 0.5) / grid;
+            const double y = (j + 0.5) / grid;
+            exact += 36 * x * (1 - x) * y * (1 - y) * beta22Cdf(x * y);
+        }
+    exact /= double(grid) * grid;
+    Coach coach(paperFig5());
+    CoachOptions o;
+    o.selection = SelectionRule::Thompson;
+    o.samples = 20000;
+    coach.setOptions(o);
+    auto a = assessed(coach);
+    coach.estimateSelection(a);
+    // The estimate's standard error is sqrt(p(1-p)/20000) < 0.0036.
+    const double se = std::sqrt(exact * (1 - exact) / o.samples);
+    QVERIFY2(std::abs(a[0].probability - exact) < 4 * se,
+             qPrintable(QStringLiteral("%1 vs %2").arg(a[0].probability).arg(exact)));
+    QCOMPARE(a[0].probability + a[1].probability, 1.0);
+    // Seeded: the same estimate again.
+    auto again = assessed(coach);
+    coach.estimateSelection(again);
+    QCOMPARE(again[0].probability, a[0].probability);
+}
+
+void TestAdaptive::thompsonDrawsMatchTheEstimate()
+{
+    Coach coach(paperFig5());
+    coach.memory().recordRef(QStringLiteral("standard"), QStringLiteral("A")) = {6, 1};
+    coach.memory().recordRef(QStringLiteral("standard"), QStringLiteral("B")) = {1, 6};
+    CoachOptions o;
+    o.selection = SelectionRule::Thompson;
+    o.samples = 4000;
+    coach.setOptions(o);
+    auto a = assessed(coach);
+    coach.estimateSelection(a);
+    QVERIFY2(a[0].probability > 0.6 && a[0].probability < 0.85, // P(d > ~0.37)
+             qPrintable(QString::number(a[0].probability)));
+    // choose() is the rule the estimate counts: frequencies agree (chi-square, 1 df, < 10.8).
+    Rng rng(99);
+    constexpr int n = 4000;
+    int wins = 0;
+    for (int i = 0; i < n; ++i)
+        wins += coach.choose(a, rng) == 0;
+    const double p = a[0].probability;
+    const double chi2 =
+        std::pow(wins - n * p, 2) / (n * p) + std::pow((n - wins) - n * (1 - p), 2) / (n * (1 - p));
+    QVERIFY2(chi2 < 2 * 10.8, qPrintable(QString::number(chi2))); // two estimates' noise
+}
+
+void TestAdaptive::contextKeys()
+{
+    QCOMPARE((ContextKey{ActionKind::Pass, 34, 38}.toString()), QStringLiteral("pass@34>38"));
+    QCOMPARE((ContextKey{ActionKind::Dribble, 0, 45}.toString()), QStringLiteral("dribble@45"));
+    const auto k = ContextKey::parse(u"goalshot@80");
+    QVERIFY(k);
+    QCOMPARE(k->kind, ActionKind::Goalshot);
+    QCOMPARE(k->target, 80);
+    for (const char *bad : {"goalshot@81", "pass@38", "pass@1>0", "move@3", "dribble@+3",
+                            "dribble@", "dribble", "dribble@3@4", "pass@3>4>5"})
+        QVERIFY2(!ContextKey::parse(QString::fromLatin1(bad)), bad);
+
+    Coach coach(paperFig5());
+    CoachOptions o;
+    o.context = true;
+    coach.setOptions(o);
+    const auto plans = coach.applicable(coach.prepare(fig5Situation()));
+    QCOMPARE(plans.size(), std::size_t(2));
+    QVERIFY(plans[0].contexts);
+    // A: dribble 35 -> 45, pass from 45 to B in 38, B shoots from 38.
+    QCOMPARE(*plans[0].contexts, (ActionContexts{{QStringLiteral("dribble@45")},
+                                                 {QStringLiteral("pass@45>38")},
+                                                 {QStringLiteral("goalshot@38")}}));
+    QCOMPARE(*plans[1].contexts,
+             (ActionContexts{{QStringLiteral("pass@35>38")}, {QStringLiteral("goalshot@38")}}));
+    coach.setOptions({});
+    QVERIFY(!coach.applicable(coach.prepare(fig5Situation()))[0].contexts);
+}
+
+void TestAdaptive::backOffValues()
+{
+    // w = n / (n + 4).
+    QCOMPARE(contextWeight(Record{}, {}), 0.0);
+    QCOMPARE(contextWeight(Record{3, 1}, {}), 0.5);
+    QCOMPARE(contextWeight(Record{1, 0}, {}), 0.2);
+    QCOMPARE(contextWeight(Record{1, 1}, {2, 1}), 3.0 / 7);
+    // No context observation: exactly the kind-wide estimate.
+    QCOMPARE(blendedEstimate(Record{}, Record{1, 3}, {}), 2.0 / 6);
+    // 0.5 * 4/6 + 0.5 * 2/6 = 0.5.
+    QCOMPARE(blendedEstimate(Record{3, 1}, Record{1, 3}, {}), 0.5);
+    // 0.2 * 2/3 + 0.8 * 1/2 = 8/15.
+    QVERIFY(std::abs(blendedEstimate(Record{1, 0}, Record{}, {}) - 8.0 / 15) < 1e-15);
+    // Many observations: the context dominates. 0.96 * 0.1 + 0.04 * 0.9.
+    QVERIFY(std::abs(blendedEstimate(Record{9, 87}, Record{89, 9}, {}) -
+                     (96.0 / 100 * 10.0 / 98 + 4.0 / 100 * 90.0 / 100)) < 1e-15);
+}
+
+void TestAdaptive::contextRecordsAreLearnt()
+{
+    Coach coach(paperFig5());
+    CoachOptions o;
+    o.context = true;
+    coach.setOptions(o);
+    const auto plans = coach.applicable(coach.prepare(fig5Situation()));
+    coach.learn(plans[0], Outcome::failed(2, 1)); // A: dribble ok, pass failed
+    coach.learn(plans[1], Outcome::success());
+    const CoachMemory &m = coach.memory();
+    const auto rec = [&](const char *t, const char *k) {
+        return m.record(QString::fromLatin1(t), QString::fromLatin1(k));
+    };
+    QCOMPARE(rec("dribble", "dribble"), (Record{1, 0}));
+    QCOMPARE(rec("dribble", "dribble@45"), (Record{1, 0}));
+    QCOMPARE(rec("pass", "pass"), (Record{1, 1}));
+    QCOMPARE(rec("pass", "pass@45>38"), (Record{0, 1}));
+    QCOMPARE(rec("pass", "pass@35>38"), (Record{1, 0}));
+    QCOMPARE(rec("goalshot", "goalshot@38"), (Record{1, 0}));
+    QCOMPARE(rec("standard", "A"), (Record{0, 1}));
+    // The kind-wide records are what the paper's Coach counts.
+    Coach paper(paperFig5());
+    paper.learn(0, Outcome::failed(2, 1));
+    paper.learn(1, Outcome::success());
+    for (const char *t : {"dribble", "pass", "goalshot"})
+        QCOMPARE(rec(t, t), paper.memory().record(QString::fromLatin1(t), QString::fromLatin1(t)));
+    QVERIFY(hasContextRecords(m));
+    QVERIFY(!hasContextRecords(paper.memory()));
+}
+
+void TestAdaptive::contextChangesTheAssessment()
+{
+    Coach coach(paperFig5());
+    coach.memory().recordRef(QStringLiteral("pass"), QStringLiteral("pass")) = {1, 1};
+    coach.memory().recordRef(QStringLiteral("pass"), QStringLiteral("pass@35>38")) = {0, 4};
+    const auto paper = assessed(coach);
+    QCOMPARE(paper[1].experts[1], 0.5); // kind-wide: 2/4
+    CoachOptions o;
+    o.context = true;
+    coach.setOptions(o);
+    const auto withContext = assessed(coach);
+    // B's pass: w = 4/8; 0.5 * 1/6 + 0.5 * 2/4 = 1/3.
+    QVERIFY(std::abs(withContext[1].experts[1] - 1.0 / 3) < 1e-15);
+    // A's pass (45 > 38) has no observation: the kind-wide estimate.
+    QCOMPARE(withContext[0].experts[1], 0.5);
+}
+
+void TestAdaptive::discountOneIsTodaysCounts()
+{
+    Coach paper(paperFig5());
+    Coach one(paperFig5());
+    CoachOptions o;
+    o.discount = 1;
+    one.setOptions(o);
+    const auto plans = one.applicable(one.prepare(fig5Situation()));
+    const Outcome outcomes[] = {Outcome::success(), Outcome::failed(1, 1), Outcome::aborted(1),
+                                Outcome::goalOpportunity(1), Outcome::failed(2, 1)};
+    for (int i = 0; i < 40; ++i) {
+        const Outcome &out = outcomes[i % 5];
+        const int plan = i % 2;
+        paper.learn(plan, out);
+        one.learn(plans[std::size_t(plan)], out);
+    }
+    QCOMPARE(one.memory(), paper.memory());
+    QCOMPARE(writeMemory(one.memory()), writeMemory(paper.memory()));
+    QVERIFY(writeMemory(one.memory()).contains("format=\"1\""));
+    // Saturation at 10^15 holds as before.
+    double c = Record::kMaxCount - 1;
+    Record::countOne(c);
+    Record::countOne(c);
+    QCOMPARE(c, Record::kMaxCount);
+}
+
+void TestAdaptive::discountScalesAtEachUpdate()
+{
+    Coach coach(paperFig5());
+    CoachOptions o;
+    o.discount = 0.5;
+    coach.setOptions(o);
+    coach.learn(1, Outcome::success());    // pass 1/0
+    coach.learn(1, Outcome::success());    // 0.5 + 1
+    coach.learn(1, Outcome::failed(1, 1)); // 0.75/0 then failure 1
+    QCOMPARE(coach.memory().record(QStringLiteral("pass"), QStringLiteral("pass")),
+             (Record{0.75, 1}));
+    // Goalshot was not played by the last outcome: not discounted then.
+    QCOMPARE(coach.memory().record(QStringLiteral("goalshot"), QStringLiteral("goalshot")),
+             (Record{1.5, 0}));
+    QCOMPARE(coach.memory().record(QStringLiteral("standard"), QStringLiteral("B")),
+             (Record{0.75, 1}));
+    // Two passes in one plan: the record is discounted once per outcome.
+    Planbase pb = paperFig5();
+    pb.plans[1].steps.insert(pb.plans[1].steps.begin(), Step{{}, {pass("A", "B")}});
+    Coach twice(pb);
+    twice.setOptions(o);
+    twice.learn(1, Outcome::success());
+    twice.learn(1, Outcome::success());
+    QCOMPARE(twice.memory().record(QStringLiteral("pass"), QStringLiteral("pass")), (Record{3, 0}));
+    const QByteArray written = writeMemory(coach.memory());
+    QVERIFY(written.contains("format=\"2\""));
+    QVERIFY(written.contains("success=\"0.75\""));
+}
+
+void TestAdaptive::memoryFormat1RoundTrips()
+{
+    const QByteArray v1 = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+                          "<coachmemory format=\"1\">\n"
+                          "  <expert name=\"pass\">\n"
+                          "    <record key=\"pass\" success=\"3\" failure=\"1000000000000000\"/>\n"
+                          "  </expert>\n"
+                          "  <expert name=\"standard\">\n"
+                          "    <record key=\"odd@name\" success=\"0\" failure=\"1\"/>\n"
+                          "  </expert>\n"
+                          "</coachmemory>\n";
+    const MemoryReadResult read = readMemory(v1, QStringLiteral("v1.memory.xml"));
+    QVERIFY(read.memory);
+    QCOMPARE(read.memory->record(QStringLiteral("pass"), QStringLiteral("pass")),
+             (Record{3, 1e15}));
+    QVERIFY(!hasContextRecords(*read.memory)); // a plan name may hold '@'
+    QCOMPARE(memoryFormat(*read.memory), 1);
+    QCOMPARE(writeMemory(*read.memory), v1);
+}
+
+void TestAdaptive::memoryFormat2RoundTrips()
+{
+    CoachMemory m;
+    m.recordRef(QStringLiteral("pass"), QStringLiteral("pass")) = {2, 1};
+    m.recordRef(QStringLiteral("pass"), QStringLiteral("pass@34>38")) = {2, 0};
+    m.recordRef(QStringLiteral("dribble"), QStringLiteral("dribble@45")) = {0.25, 1.5};
+    const QByteArray written = writeMemory(m);
+    QVERIFY(written.contains("<coachmemory format=\"2\">"));
+    QVERIFY(written.contains("key=\"pass@34&gt;38\""));
+    const MemoryReadResult read = readMemory(written, QStringLiteral("v2.memory.xml"));
+    QVERIFY2(read.memory,
+             read.diagnostics.empty() ? "" : qPrintable(read.diagnostics[0].toString()));
+    QCOMPARE(*read.memory, m);
+    QCOMPARE(writeMemory(*read.memory), written);
+}
+
+void TestAdaptive::switchingOpponent()
+{
+    // Fig. 5 plus C: A shoots at once from 35.
+    Planbase pb = paperFig5();
+    pb.plans.push_back({QStringLiteral("C"), {}, {Variant{{ballcarrier("A", "34-36")}}}, {}});
+    pb.plans.back().steps.push_back({{}, {goalshot("A")}});
+    OpponentProfile first; // B (pass, shot from 38) at 0.81, C at 0.1
+    first.rules = {{ActionKind::Goalshot, RegionSet::parse(u"35"), 0.1},
+                   {ActionKind::Goalshot, std::nullopt, 0.9},
+                   {ActionKind::Pass, std::nullopt, 0.9},
+                   {ActionKind::Dribble, std::nullopt, 0.1}};
+    OpponentProfile second = first; // passes cut out: C best at 0.9
+    second.rules[0].success = 0.9;
+    second.rules[2].success = 0.1;
+    Coach coach(pb);
+    Simulator sim(coach, fig5Situation(), first);
+    sim.setSwitch(second, 300);
+    const SimulationReport r = sim.run(SimulationPolicy::Oracle, 600, 5);
+    QCOMPARE(r.switchAt, 300);
+    QCOMPARE(r.oracleRate, 0.9 * 0.9);
+    QCOMPARE(r.oracleRateAfter, 0.9);
+    QCOMPARE(r.plans[1].chosen, 300); // the oracle follows the switch
+    QCOMPARE(r.plans[2].chosen, 300);
+    QVERIFY(std::abs(r.rateOver(0, 300) - 0.81) < 0.07);
+    QVERIFY(std::abs(r.rateOver(300, 600) - 0.9) < 0.06);
+    // The Coach notices: with forgetting it moves to C after the switch.
+    Coach learner(pb);
+    CoachOptions o = CoachOptions::adaptive();
+    learner.setOptions(o);
+    Simulator adaptive(learner, fig5Situation(), first);
+    adaptive.setSwitch(second, 300);
+    const SimulationReport a = adaptive.run(SimulationPolicy::Coach, 600, 5);
+    QVERIFY2(a.rateOver(500, 600) > 0.7, qPrintable(QString::number(a.rateOver(500, 600))));
+    QVERIFY(a.episodesToReach(0.9 * 0.9, 300) > 0);
+    // Moving rates: a run of outcomes with a known answer.
+    SimulationReport h;
+    h.outcomes = {0, 0, 1, 1, 1, 1, 0, 1};
+    QCOMPARE(h.episodesToReach(0.75, 0, 4), 5); // episodes 2-5: 1 1 1 1... first at 5 (0 1 1 1)
+    QCOMPARE(h.episodesToReach(1.0, 0, 4), 6);
+    QCOMPARE(h.episodesToReach(1.0, 3, 2), 2);
+    QCOMPARE(h.episodesToReach(1.1, 0, 4), -1);
+    QCOMPARE(h.rateOver(4, 8), 0.75);
+}
+
+QTEST_GUILESS_MAIN(TestAdaptive)
+#include "tst_adaptive.moc"
