@@ -28,6 +28,7 @@ std::optional<CoachMap> computeCoachMap(const Coach &coach, const Situation &sit
         cell.region = region;
         coach.applicable(world, plans);
         coach.assess(plans, cell.plans);
+        coach.estimateSelection(cell.plans); // the options' rule; the paper's: unchanged
         for (const PlanAssessment &a : cell.plans) {
             if (cell.top < 0 || a.probability > cell.probability) {
                 cell.top = a.applicable.plan;

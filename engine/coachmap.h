@@ -29,8 +29,9 @@ struct CoachMap
 };
 
 /// For each region: the ball carrier and the ball moved to the region's centre, everything else
-/// fixed, assessed exactly as Coach::assess does. nullopt (with @p error) when the situation has
-/// no ball carrier.
+/// fixed, assessed exactly as Coach::assess does, with the probabilities of
+/// the coach's selection rule (Coach::estimateSelection). nullopt (with @p error) when the
+/// situation has no ball carrier.
 std::optional<CoachMap> computeCoachMap(const Coach &coach, const Situation &situation,
                                         QString *error);
 

@@ -11,23 +11,34 @@ namespace {
 
 /// Every record the experts read for the plan, with its Beta 2-2
 /// distribution: what a coach looks at to see how sure the Coach is.
-QJsonArray recordsJson(const Coach &coach, int planIndex)
+QJsonArray recordsJson(const Coach &coach, int planIndex, const ActionContexts *contexts)
 {
     QJsonArray records;
     const Plan &plan = coach.planbase().plans[planIndex];
     for (const auto &expert : coach.experts()) {
-        for (const RecordUse &use : expert->recordsFor(plan, coach.compiled(planIndex))) {
+        for (const RecordUse &use : expert->recordsFor(plan, coach.compiled(planIndex), contexts)) {
             const Record r = coach.memory().record(expert->name(), use.key);
             const Beta22 beta(r, coach.factors());
             const auto [lo, hi] = beta.credibleInterval(0.9);
-            records.append(QJsonObject{{QStringLiteral("expert"), expert->name()},
-                                       {QStringLiteral("key"), use.key},
-                                       {QStringLiteral("uses"), use.uses},
-                                       {QStringLiteral("success"), r.success},
-                                       {QStringLiteral("failure"), r.failure},
-                                       {QStringLiteral("mode"), beta.mode()},
-                                       {QStringLiteral("mean"), beta.mean()},
-                                       {QStringLiteral("interval90"), QJsonArray{lo, hi}}});
+            QJsonObject o{{QStringLiteral("expert"), expert->name()},
+                          {QStringLiteral("key"), use.key},
+                          {QStringLiteral("uses"), use.uses},
+                          {QStringLiteral("success"), countJson(r.success)},
+                          {QStringLiteral("failure"), countJson(r.failure)},
+                          {QStringLiteral("mode"), beta.mode()},
+                          {QStringLiteral("mean"), beta.mean()},
+                          {QStringLiteral("interval90"), QJsonArray{lo, hi}}};
+            if (!use.context.isEmpty()) { // the context record and its back-off
+                const Record c = coach.memory().record(expert->name(), use.context);
+                o.insert(QStringLiteral("context"),
+                         QJsonObject{{QStringLiteral("key"), use.context},
+                                     {QStringLiteral("success"), countJson(c.success)},
+                                     {QStringLiteral("failure"), countJson(c.failure)},
+                                     {QStringLiteral("weight"), contextWeight(c, coach.factors())},
+                                     {QStringLiteral("estimate"),
+                                      expert->estimate(use, coach.memory(), coach.factors())}});
+            }
+            records.append(o);
         }
     }
     return records;
@@ -47,8 +58,8 @@ int run(const Command &self, const QStringList &args, Io &io)
         QStringLiteral("N"));
     parser.addOption(budgetOption);
     MemoryOptions memory;
-    Factors factors;
-    if (const int code = memory.parse(parser, self, args, io, factors); code >= 0)
+    CoachOptions coachOptions;
+    if (const int code = memory.parse(parser, self, args, io, coachOptions); code >= 0)
         return code;
     QString error;
     CheckOptions options;
@@ -64,10 +75,11 @@ int run(const Command &self, const QStringList &args, Io &io)
     if (!session)
         return InvalidInput;
     Coach &coach = *session->coach;
-    coach.setFactors(factors);
+    coach.setOptions(coachOptions);
 
     CheckStats stats;
-    const auto assessed = coach.assess(coach.applicable(session->world, &stats));
+    auto assessed = coach.assess(coach.applicable(session->world, &stats));
+    coach.estimateSelection(assessed);
     QStringList exhausted; // plans the search budget gave up on
     for (int p : stats.exhaustedPlans)
         exhausted << coach.planbase().plans[p].name;
@@ -79,16 +91,21 @@ int run(const Command &self, const QStringList &args, Io &io)
             for (std::size_t e = 0; e < coach.experts().size(); ++e)
                 experts.insert(coach.experts()[e]->name(), a.experts[e]);
             o.insert(QStringLiteral("experts"), experts);
-            o.insert(QStringLiteral("records"), recordsJson(coach, a.applicable.plan));
+            o.insert(QStringLiteral("records"),
+                     recordsJson(coach, a.applicable.plan, a.applicable.contexts.get()));
             o.insert(QStringLiteral("score"), a.score);
             o.insert(QStringLiteral("probability"), a.probability);
             list.append(o);
         }
-        printJson({{QStringLiteral("plans"), list},
-                   {QStringLiteral("budget_exhausted"), QJsonArray::fromStringList(exhausted)}},
-                  io);
+        QJsonObject result{
+            {QStringLiteral("plans"), list},
+            {QStringLiteral("budget_exhausted"), QJsonArray::fromStringList(exhausted)}};
+        session->addSelectionJson(result);
+        printJson(result, io);
         return Done;
     }
+    if (const QString how = session->selectionText(); !how.isEmpty())
+        io.out << how << '\n';
     if (!exhausted.isEmpty())
         io.out << "search budget exhausted, counted not applicable: "
                << exhausted.join(QStringLiteral(", ")) << '\n';
@@ -122,7 +139,8 @@ Command assessCommand()
     Command c{
         QStringLiteral("assess"),
         QStringLiteral("PLANBASE SITUATION [--memory M] [--success-factor F] [--failure-factor F] "
-                       "[--node-budget N] [--json]"),
+                       "[--selection proportional|thompson|greedy-mode] [--context] "
+                       "[--discount G] [--samples N] [--adaptive] [--node-budget N] [--json]"),
         QStringLiteral(
             "Show the experts' values, scores and probabilities of the applicable plans."),
         {}};

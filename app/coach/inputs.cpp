@@ -5,6 +5,7 @@
 #include "engine/planbasereader.h"
 #include "engine/situationio.h"
 #include "engine/world.h"
+#include "engine/xmldocumentwriter.h"
 
 #include <QJsonDocument>
 
@@ -118,6 +119,18 @@ QJsonValue ballCarrierJson(const World &world)
 void printJson(const QJsonObject &object, Io &io)
 {
     io.out << QJsonDocument(object).toJson(QJsonDocument::Indented);
+}
+
+QJsonValue countJson(double count)
+{
+    if (count == std::trunc(count) && std::abs(count) <= 9e15)
+        return QJsonValue(qint64(count));
+    return QJsonValue(count);
+}
+
+QString countText(double count)
+{
+    return XmlDocumentWriter::formatNumber(count);
 }
 
 } // namespace sc::cli

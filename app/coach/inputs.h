@@ -41,6 +41,11 @@ QJsonObject bindingJson(const Binding &binding);
 QString bindingText(const Binding &binding);
 /// {"id": 3, "region": 34} or null when no own robot holds the ball.
 QJsonValue ballCarrierJson(const World &world);
+/// A record count: a whole number as an integer (as format 1 has them),
+/// a fraction left by forgetting as a number.
+QJsonValue countJson(double count);
+/// The same as text: "3", "1000000000000000", "0.75".
+QString countText(double count);
 
 /// Writes a JSON document followed by a newline.
 void printJson(const QJsonObject &object, Io &io);

@@ -2,7 +2,9 @@
 #include "commands.h"
 #include "inputs.h"
 
+#include "engine/actioncontext.h"
 #include "engine/expert.h"
+#include "engine/memoryio.h"
 #include "engine/memorystore.h"
 
 #include <QJsonArray>
@@ -106,6 +108,17 @@ int run(const Command &self, const QStringList &args, Io &io)
         return InvalidInput;
     }
 
+    // Context records are counted by where each action played, which needs
+    // a situation: `coach learn` cannot keep them in step, so it refuses.
+    if (const MemoryReadResult current = readMemoryFile(memoryPath);
+        current.memory && hasContextRecords(*current.memory)) {
+        io.err << "coach learn: " << memoryPath
+               << ": error: the memory holds context records (format 2), which coach learn "
+                  "cannot update without a situation; learn it through coach simulate or the "
+                  "Strategist with context records on\n";
+        return InvalidInput;
+    }
+
     // Read, learn and write under the memory's lock: no concurrent learner
     // loses an update.
     CoachMemory before;
@@ -134,11 +147,12 @@ int run(const Command &self, const QStringList &args, Io &io)
                 continue;
             changed.append(QJsonObject{{QStringLiteral("expert"), t.key()},
                                        {QStringLiteral("key"), r.key()},
-                                       {QStringLiteral("success"), r->success},
-                                       {QStringLiteral("failure"), r->failure}});
+                                       {QStringLiteral("success"), countJson(r->success)},
+                                       {QStringLiteral("failure"), countJson(r->failure)}});
             if (!parser.isSet(json))
-                io.out << t.key() << '/' << r.key() << ": " << old.success << '/' << old.failure
-                       << " -> " << r->success << '/' << r->failure << " (success/failure)\n";
+                io.out << t.key() << '/' << r.key() << ": " << countText(old.success) << '/'
+                       << countText(old.failure) << " -> " << countText(r->success) << '/'
+                       << countText(r->failure) << " (success/failure)\n";
         }
     }
     if (parser.isSet(json))

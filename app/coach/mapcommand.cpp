@@ -91,8 +91,8 @@ int run(const Command &self, const QStringList &args, Io &io)
                                   QStringLiteral("WxH"));
     parser.addOptions({json, output, size});
     MemoryOptions memory;
-    Factors factors;
-    if (const int code = memory.parse(parser, self, args, io, factors); code >= 0)
+    CoachOptions coachOptions;
+    if (const int code = memory.parse(parser, self, args, io, coachOptions); code >= 0)
         return code;
     QString error;
     if (parser.isSet(output) &&
@@ -112,7 +112,7 @@ int run(const Command &self, const QStringList &args, Io &io)
     if (!session)
         return InvalidInput;
     Coach &coach = *session->coach;
-    coach.setFactors(factors);
+    coach.setOptions(coachOptions);
     const std::optional<CoachMap> map = computeCoachMap(coach, session->situation, &error);
     if (!map) {
         io.err << "coach map: " << pos[1] << ": " << error << '\n';
@@ -129,9 +129,13 @@ int run(const Command &self, const QStringList &args, Io &io)
             return code;
     }
     if (parser.isSet(json)) {
-        printJson(mapJson(coach, *map), io);
+        QJsonObject result = mapJson(coach, *map);
+        session->addSelectionJson(result);
+        printJson(result, io);
         return Done;
     }
+    if (const QString how = session->selectionText(); !how.isEmpty())
+        io.out << how << '\n';
     printMap(coach, *map, io);
     if (parser.isSet(output))
         io.out << "\n"
@@ -146,7 +150,9 @@ Command mapCommand()
 {
     Command c{QStringLiteral("map"),
               QStringLiteral("PLANBASE SITUATION [--memory M] [--success-factor F] "
-                             "[--failure-factor F] [--json] [--output FILE.png] [--size WxH]"),
+                             "[--failure-factor F] [--selection proportional|thompson|greedy-mode] "
+                             "[--context] [--discount G] [--samples N] [--adaptive] [--json] "
+                             "[--output FILE.png] [--size WxH]"),
               QStringLiteral("Show, region by region, which plan the Coach would most likely "
                              "pick with the ball there."),
               {}};

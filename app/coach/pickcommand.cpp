@@ -22,8 +22,8 @@ int run(const Command &self, const QStringList &args, Io &io)
     parser.addOption(json);
     parser.addOption(seedOption);
     MemoryOptions memory;
-    Factors factors;
-    if (const int code = memory.parse(parser, self, args, io, factors); code >= 0)
+    CoachOptions coachOptions;
+    if (const int code = memory.parse(parser, self, args, io, coachOptions); code >= 0)
         return code;
     QString error;
     std::uint64_t seed =
@@ -39,11 +39,12 @@ int run(const Command &self, const QStringList &args, Io &io)
     if (!session)
         return InvalidInput;
     Coach &coach = *session->coach;
-    coach.setFactors(factors);
+    coach.setOptions(coachOptions);
 
-    const auto assessed = coach.assess(coach.applicable(session->world));
+    auto assessed = coach.assess(coach.applicable(session->world));
     Rng rng(seed);
-    const int chosen = Coach::draw(assessed, rng);
+    const int chosen = coach.choose(assessed, rng);
+    coach.estimateSelection(assessed); // after the pick: it draws from its own seed
     if (parser.isSet(json)) {
         QJsonObject o;
         if (chosen < 0) {
@@ -57,6 +58,7 @@ int run(const Command &self, const QStringList &args, Io &io)
                                              ? QJsonValue(qint64(seed))
                                              : QJsonValue(QString::number(seed)));
         o.insert(QStringLiteral("applicable"), int(assessed.size()));
+        session->addSelectionJson(o);
         printJson(o, io);
         return Done;
     }
@@ -69,6 +71,8 @@ int run(const Command &self, const QStringList &args, Io &io)
            << bindingText(coach.bindingOf(a.applicable, session->world)) << "), probability "
            << QString::number(a.probability, 'f', 4) << ", one of " << assessed.size()
            << " applicable plan(s), seed " << seed << '\n';
+    if (const QString how = session->selectionText(); !how.isEmpty())
+        io.out << how << '\n';
     return Done;
 }
 
@@ -77,8 +81,11 @@ int run(const Command &self, const QStringList &args, Io &io)
 Command pickCommand()
 {
     Command c{QStringLiteral("pick"),
-              QStringLiteral("PLANBASE SITUATION [--memory M] [--seed N] [--json]"),
-              QStringLiteral("Draw one applicable plan in proportion to its probability."),
+              QStringLiteral("PLANBASE SITUATION [--memory M] [--seed N] "
+                             "[--selection proportional|thompson|greedy-mode] [--context] "
+                             "[--discount G] [--samples N] [--adaptive] [--json]"),
+              QStringLiteral("Draw one applicable plan in proportion to its probability (or by "
+                             "the --selection rule)."),
               {}};
     c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
     return c;

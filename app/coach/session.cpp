@@ -33,13 +33,85 @@ QJsonObject Session::applicableJson(const ApplicablePlan &plan) const
             {QStringLiteral("binding"), bindingJson(coach->bindingOf(plan, world))}};
 }
 
+void Session::addSelectionJson(QJsonObject &object) const
+{
+    const CoachOptions &o = coach->options();
+    if (o.isPaper())
+        return;
+    object.insert(QStringLiteral("selection"), selectionRuleName(o.selection));
+    object.insert(QStringLiteral("context"), o.context);
+    object.insert(QStringLiteral("discount"), o.discount);
+    if (o.selection == SelectionRule::Thompson)
+        object.insert(QStringLiteral("samples"), o.samples);
+}
+
+QString Session::selectionText() const
+{
+    const CoachOptions &o = coach->options();
+    if (o.isPaper())
+        return {};
+    QString text = QStringLiteral("selection %1").arg(selectionRuleName(o.selection));
+    if (o.context)
+        text += QStringLiteral(", context records");
+    if (o.discount != 1)
+        text += QStringLiteral(", discount %1").arg(o.discount);
+    if (o.selection == SelectionRule::Thompson)
+        text += QStringLiteral("; probabilities estimated from %1 Thompson draws").arg(o.samples);
+    return text;
+}
+
 void MemoryOptions::addTo(QCommandLineParser &parser, bool withFactors)
 {
     parser.addOption(memory);
     if (withFactors) {
         parser.addOption(successFactor);
         parser.addOption(failureFactor);
+        for (const auto &o : {selection, context, discount, samples, adaptive})
+            parser.addOption(o);
     }
+}
+
+std::optional<CoachOptions> MemoryOptions::options(const QCommandLineParser &parser,
+                                                   QString *error) const
+{
+    const std::optional<Factors> f = factors(parser, error);
+    if (!f)
+        return std::nullopt;
+    CoachOptions o = parser.isSet(adaptive) ? CoachOptions::adaptive() : CoachOptions{};
+    o.factors = *f;
+    if (parser.isSet(selection)) {
+        const auto rule = parseSelectionRule(parser.value(selection));
+        if (!rule) {
+            *error = QStringLiteral("--selection takes proportional, thompson or greedy-mode, "
+                                    "not '%1'")
+                         .arg(parser.value(selection));
+            return std::nullopt;
+        }
+        o.selection = *rule;
+    }
+    if (parser.isSet(context))
+        o.context = true;
+    if (parser.isSet(discount)) {
+        bool ok = false;
+        const double g = parser.value(discount).toDouble(&ok);
+        if (!ok || !(g > 0 && g <= 1)) {
+            *error = QStringLiteral("--discount takes a number G with 0 < G <= 1, not '%1'")
+                         .arg(parser.value(discount));
+            return std::nullopt;
+        }
+        o.discount = g;
+    }
+    if (parser.isSet(samples)) {
+        const auto n = parseCount(parser.value(samples), QStringLiteral("samples"), 1, error);
+        if (!n)
+            return std::nullopt;
+        if (*n > 10'000'000) {
+            *error = QStringLiteral("--samples takes at most 10000000");
+            return std::nullopt;
+        }
+        o.samples = int(*n);
+    }
+    return o;
 }
 
 std::optional<Factors> MemoryOptions::factors(const QCommandLineParser &parser,
@@ -64,17 +136,17 @@ std::optional<Factors> MemoryOptions::factors(const QCommandLineParser &parser,
 }
 
 int MemoryOptions::parse(QCommandLineParser &parser, const Command &self, const QStringList &args,
-                         Io &io, Factors &factors)
+                         Io &io, CoachOptions &options)
 {
     addTo(parser, true);
     addPlanbaseAndSituation(parser);
     if (const int code = parseArguments(parser, self, args, io, 2, 2); code >= 0)
         return code;
     QString error;
-    const std::optional<Factors> given = this->factors(parser, &error);
+    const std::optional<CoachOptions> given = this->options(parser, &error);
     if (!given)
         return usageError(self, error, io);
-    factors = *given;
+    options = *given;
     return -1;
 }
 

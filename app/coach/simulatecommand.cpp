@@ -12,6 +12,20 @@ namespace sc::cli {
 
 namespace {
 
+/// How fast the policy learns (--stats): the adaptation benchmark's numbers.
+QJsonObject learningJson(const SimulationReport &report)
+{
+    constexpr int kWindow = 20;
+    const int end = report.episodes;
+    QJsonObject o{{QStringLiteral("last100_rate"), report.rateOver(end - 100, end)},
+                  {QStringLiteral("episodes_to_90"),
+                   report.episodesToReach(0.9 * report.oracleRate, 0, kWindow)}};
+    if (report.switchAt >= 0)
+        o.insert(QStringLiteral("recovery"),
+                 report.episodesToReach(0.9 * report.oracleRateAfter, report.switchAt, kWindow));
+    return o;
+}
+
 int run(const Command &self, const QStringList &args, Io &io)
 {
     QCommandLineParser parser;
@@ -29,7 +43,22 @@ int run(const Command &self, const QStringList &args, Io &io)
         QStringLiteral("POLICY"));
     const QCommandLineOption json(QStringLiteral("json"),
                                   QStringLiteral("Print the result as JSON."));
-    for (const auto &o : {opponentOption, episodesOption, seedOption, policyOption, json})
+    const QCommandLineOption switchToOption(
+        QStringLiteral("switch-to"),
+        QStringLiteral("An opponent that changes: from episode --switch-at on, PROFILE plays."),
+        QStringLiteral("PROFILE"));
+    const QCommandLineOption switchAtOption(
+        QStringLiteral("switch-at"),
+        QStringLiteral("Episodes played against --opponent before --switch-to takes over "
+                       "(default: half of --episodes)."),
+        QStringLiteral("N"));
+    const QCommandLineOption statsOption(
+        QStringLiteral("stats"),
+        QStringLiteral("Also report how fast the policy learns: the rate over the last 100 "
+                       "episodes, episodes until a 20-episode moving rate reaches 0.9 x the "
+                       "oracle's, and after a switch the episodes to recover."));
+    for (const auto &o : {opponentOption, episodesOption, seedOption, policyOption, json,
+                          switchToOption, switchAtOption, statsOption})
         parser.addOption(o);
     MemoryOptions memory;
     memory.addTo(parser, true);
@@ -66,19 +95,39 @@ int run(const Command &self, const QStringList &args, Io &io)
                 io);
         policy = *p;
     }
-    const std::optional<Factors> factors = memory.factors(parser, &error);
-    if (!factors)
+    const std::optional<CoachOptions> options = memory.options(parser, &error);
+    if (!options)
         return usageError(self, error, io);
+    if (parser.isSet(switchAtOption) && !parser.isSet(switchToOption))
+        return usageError(self, QStringLiteral("--switch-at needs --switch-to"), io);
+    qint64 switchAt = episodes / 2;
+    if (parser.isSet(switchAtOption)) {
+        const auto n =
+            parseCount(parser.value(switchAtOption), QStringLiteral("switch-at"), 0, &error);
+        if (!n)
+            return usageError(self, error, io);
+        switchAt = std::min(*n, episodes);
+    }
     const QStringList pos = parser.positionalArguments();
     const auto session = Session::open(pos[0], pos[1], parser.value(memory.memory), io);
     OpponentReadResult opponent = readOpponentFile(parser.value(opponentOption));
     for (const Diagnostic &d : opponent.diagnostics)
         io.err << d.toString() << '\n';
+    OpponentReadResult switchTo;
+    if (parser.isSet(switchToOption)) {
+        switchTo = readOpponentFile(parser.value(switchToOption));
+        for (const Diagnostic &d : switchTo.diagnostics)
+            io.err << d.toString() << '\n';
+        if (!switchTo.profile)
+            return InvalidInput;
+    }
     if (!session || !opponent.profile)
         return InvalidInput;
-    session->coach->setFactors(*factors);
+    session->coach->setOptions(*options);
 
     Simulator simulator(*session->coach, session->situation, std::move(*opponent.profile));
+    if (switchTo.profile)
+        simulator.setSwitch(std::move(*switchTo.profile), int(switchAt));
     const SimulationReport report = simulator.run(policy, int(episodes), seed);
     const Planbase &pb = session->coach->planbase();
     if (parser.isSet(json)) {
@@ -91,14 +140,22 @@ int run(const Command &self, const QStringList &args, Io &io)
                                      {QStringLiteral("true_probability"), p.trueProbability},
                                      {QStringLiteral("chosen"), p.chosen},
                                      {QStringLiteral("successes"), p.successes}});
-        printJson({{QStringLiteral("episodes"), report.episodes},
-                   {QStringLiteral("policy"), policyName(report.policy)},
-                   {QStringLiteral("successes"), report.successes},
-                   {QStringLiteral("success_rate"), report.successRate()},
-                   {QStringLiteral("oracle_rate"), report.oracleRate},
-                   {QStringLiteral("windows"), windows},
-                   {QStringLiteral("plans"), plans}},
-                  io);
+        QJsonObject result{{QStringLiteral("episodes"), report.episodes},
+                           {QStringLiteral("policy"), policyName(report.policy)},
+                           {QStringLiteral("successes"), report.successes},
+                           {QStringLiteral("success_rate"), report.successRate()},
+                           {QStringLiteral("oracle_rate"), report.oracleRate},
+                           {QStringLiteral("windows"), windows},
+                           {QStringLiteral("plans"), plans}};
+        if (report.policy == SimulationPolicy::Coach)
+            session->addSelectionJson(result);
+        if (report.switchAt >= 0) {
+            result.insert(QStringLiteral("switch_at"), report.switchAt);
+            result.insert(QStringLiteral("oracle_rate_after"), report.oracleRateAfter);
+        }
+        if (parser.isSet(statsOption))
+            result.insert(QStringLiteral("learning"), learningJson(report));
+        printJson(result, io);
         return Done;
     }
     if (report.plans.empty()) {
@@ -115,6 +172,24 @@ int run(const Command &self, const QStringList &args, Io &io)
     for (const auto &p : report.plans)
         io.out << pb.plans[p.plan].name << "  " << QString::number(p.trueProbability, 'f', 3)
                << "  " << p.chosen << "  " << p.successes << '\n';
+    if (report.switchAt >= 0)
+        io.out << "\nopponent switched after " << report.switchAt
+               << " episodes; best plan's true rate then "
+               << QString::number(report.oracleRateAfter, 'f', 3) << '\n';
+    if (report.policy == SimulationPolicy::Coach)
+        if (const QString how = session->selectionText(); !how.isEmpty())
+            io.out << how << '\n';
+    if (parser.isSet(statsOption)) {
+        const QJsonObject l = learningJson(report);
+        io.out << "\nrate over the last 100 episodes "
+               << QString::number(l.value(QStringLiteral("last100_rate")).toDouble(), 'f', 3)
+               << "; episodes to 0.9 x oracle "
+               << l.value(QStringLiteral("episodes_to_90")).toInt();
+        if (report.switchAt >= 0)
+            io.out << "; after the switch, episodes to recover "
+                   << l.value(QStringLiteral("recovery")).toInt();
+        io.out << " (-1: never)\n";
+    }
     return Done;
 }
 
@@ -124,7 +199,10 @@ Command simulateCommand()
 {
     Command c{QStringLiteral("simulate"),
               QStringLiteral("PLANBASE SITUATION --opponent PROFILE [--episodes N] [--seed S] "
-                             "[--policy coach|uniform|weights|oracle] [--memory M] [--json]"),
+                             "[--policy coach|uniform|weights|oracle] [--memory M] "
+                             "[--selection proportional|thompson|greedy-mode] [--context] "
+                             "[--discount G] [--adaptive] [--switch-to PROFILE [--switch-at N]] "
+                             "[--stats] [--json]"),
               QStringLiteral("Play executions against a simulated opponent, learning as it goes."),
               {}};
     c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
