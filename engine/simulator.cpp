@@ -109,6 +109,16 @@ double SimulationReport::rateOver(int begin, int end) const
     return end > begin ? double(successes) / (end - begin) : 0;
 }
 
+double SimulationReport::expectedRateOver(int begin, int end) const
+{
+    begin = std::max(begin, 0);
+    end = std::min(end, int(chosenProbabilities.size()));
+    double sum = 0;
+    for (int e = begin; e < end; ++e)
+        sum += chosenProbabilities[std::size_t(e)];
+    return end > begin ? sum / (end - begin) : 0;
+}
+
 int SimulationReport::episodesToReach(double target, int from, int window) const
 {
     int successes = 0;
@@ -215,6 +225,8 @@ SimulationReport Simulator::run(SimulationPolicy policy, int episodes, std::uint
     std::vector<double> weights(std::size_t(n), 1.0);
     std::vector<PlanAssessment> assessed;
     report.outcomes.reserve(std::size_t(episodes));
+    if (mRecordChosen)
+        report.chosenProbabilities.reserve(std::size_t(episodes));
     for (int e = 0; e < episodes; ++e) {
         if (progress && progressEvery > 0 && e % progressEvery == 0 && e > 0 && !progress(e)) {
             report.cancelled = true;
@@ -232,6 +244,9 @@ SimulationReport Simulator::run(SimulationPolicy policy, int episodes, std::uint
         ++report.plans[std::size_t(chosen)].chosen;
         report.plans[std::size_t(chosen)].successes += success;
         report.outcomes.push_back(success);
+        if (mRecordChosen)
+            report.chosenProbabilities.push_back(
+                (switched ? *mAfter : mBefore).trueProbability[std::size_t(chosen)]);
     }
     report.episodes = int(report.outcomes.size());
     // The five windows of contract §7 are over the episodes asked for.

@@ -43,6 +43,11 @@ struct SimulationReport
     std::vector<PlanStats> plans; ///< the applicable plans, in planbase order
     /// One entry per episode played: 1 success, 0 failure.
     std::vector<std::uint8_t> outcomes;
+    /// One entry per episode played: the true success probability of the
+    /// plan chosen (against the opponent of that episode). Its mean is the
+    /// policy's expected rate, free of the outcomes' coin flips. Empty
+    /// unless Simulator::setRecordChosen(true): 8 bytes an episode.
+    std::vector<double> chosenProbabilities;
     bool cancelled = false; ///< the run stopped early; episodes counts those played
     /// With a switching opponent: the episode (0-based) from which the second
     /// profile plays, and the best true rate against it; -1 and 0 without.
@@ -51,6 +56,8 @@ struct SimulationReport
     double successRate() const { return episodes ? double(successes) / episodes : 0; }
     /// The success rate over episodes [@p begin, @p end) (clamped to those played).
     double rateOver(int begin, int end) const;
+    /// The mean of chosenProbabilities over [@p begin, @p end).
+    double expectedRateOver(int begin, int end) const;
     /// Episodes played from @p from until the success rate over the last
     /// @p window of them (all at or after @p from) first reaches @p target;
     /// -1 if it never does.
@@ -90,6 +97,8 @@ public:
     /// From episode @p atEpisode (0-based) on, the opponent is @p profile:
     /// an opponent that changes (`coach simulate --switch-to P --switch-at N`).
     void setSwitch(OpponentProfile profile, int atEpisode);
+    /// Whether run() fills SimulationReport::chosenProbabilities.
+    void setRecordChosen(bool record) { mRecordChosen = record; }
 
     /// Plays @p episodes episodes. @p progress, if given, is called every
     /// @p progressEvery episodes and may stop the run.
@@ -125,6 +134,7 @@ private:
     Against mBefore;
     std::optional<Against> mAfter; ///< the switched-to opponent
     int mSwitchAt = -1;
+    bool mRecordChosen = false;
 };
 
 } // namespace sc

@@ -8,7 +8,7 @@ SC_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 SC_PACKAGES=(
     cmake g++ pkgconf ninja-build
     qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-charts-dev
-    libeigen3-dev libosmesa6-dev libgl-dev
+    libeigen3-dev libosmesa6-dev libgl-dev jq
 )
 
 sc_install_dependencies() {

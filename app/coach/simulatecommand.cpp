@@ -12,12 +12,28 @@ namespace sc::cli {
 
 namespace {
 
+/// The command line of `coach simulate`, read and checked.
+struct SimulateArgs
+{
+    qint64 episodes = 500;
+    std::uint64_t seed = 1;
+    qint64 runs = 1;
+    SimulationPolicy policy = SimulationPolicy::Coach;
+    CoachOptions options;
+    qint64 switchAt = -1;
+    bool stats = false;
+    bool json = false;
+};
+
 /// How fast the policy learns (--stats): the adaptation benchmark's numbers.
+/// `*_expected` are the chosen plans' true probabilities, free of the
+/// outcomes' coin flips.
 QJsonObject learningJson(const SimulationReport &report)
 {
     constexpr int kWindow = 20;
     const int end = report.episodes;
     QJsonObject o{{QStringLiteral("last100_rate"), report.rateOver(end - 100, end)},
+                  {QStringLiteral("last100_expected"), report.expectedRateOver(end - 100, end)},
                   {QStringLiteral("episodes_to_90"),
                    report.episodesToReach(0.9 * report.oracleRate, 0, kWindow)}};
     if (report.switchAt >= 0)
@@ -26,142 +42,43 @@ QJsonObject learningJson(const SimulationReport &report)
     return o;
 }
 
-int run(const Command &self, const QStringList &args, Io &io)
+QJsonObject reportJson(const SimulationReport &report, const Session &session,
+                       const SimulateArgs &args)
 {
-    QCommandLineParser parser;
-    const QCommandLineOption opponentOption(QStringLiteral("opponent"),
-                                            QStringLiteral("The simulated opponent profile."),
-                                            QStringLiteral("PROFILE"));
-    const QCommandLineOption episodesOption(QStringLiteral("episodes"),
-                                            QStringLiteral("Executions to play (default 500)."),
-                                            QStringLiteral("N"));
-    const QCommandLineOption seedOption(QStringLiteral("seed"),
-                                        QStringLiteral("Seed of the simulation (default 1)."),
-                                        QStringLiteral("S"));
-    const QCommandLineOption policyOption(
-        QStringLiteral("policy"), QStringLiteral("coach (default), uniform, weights or oracle."),
-        QStringLiteral("POLICY"));
-    const QCommandLineOption json(QStringLiteral("json"),
-                                  QStringLiteral("Print the result as JSON."));
-    const QCommandLineOption switchToOption(
-        QStringLiteral("switch-to"),
-        QStringLiteral("An opponent that changes: from episode --switch-at on, PROFILE plays."),
-        QStringLiteral("PROFILE"));
-    const QCommandLineOption switchAtOption(
-        QStringLiteral("switch-at"),
-        QStringLiteral("Episodes played against --opponent before --switch-to takes over "
-                       "(default: half of --episodes)."),
-        QStringLiteral("N"));
-    const QCommandLineOption statsOption(
-        QStringLiteral("stats"),
-        QStringLiteral("Also report how fast the policy learns: the rate over the last 100 "
-                       "episodes, episodes until a 20-episode moving rate reaches 0.9 x the "
-                       "oracle's, and after a switch the episodes to recover."));
-    for (const auto &o : {opponentOption, episodesOption, seedOption, policyOption, json,
-                          switchToOption, switchAtOption, statsOption})
-        parser.addOption(o);
-    MemoryOptions memory;
-    memory.addTo(parser, true);
-    addPlanbaseAndSituation(parser, QStringLiteral("The situation every episode starts from."));
-    if (const int code = parseArguments(parser, self, args, io, 2, 2); code >= 0)
-        return code;
-    if (!parser.isSet(opponentOption))
-        return usageError(self, QStringLiteral("--opponent is required"), io);
-    QString error;
-    qint64 episodes = 500;
-    if (parser.isSet(episodesOption)) {
-        const auto n =
-            parseCount(parser.value(episodesOption), QStringLiteral("episodes"), 1, &error);
-        if (!n || *n > 100'000'000)
-            return usageError(self,
-                              n ? QStringLiteral("--episodes takes at most 100000000") : error, io);
-        episodes = *n;
+    const Planbase &pb = session.coach->planbase();
+    QJsonArray windows;
+    for (double w : report.windows)
+        windows.append(w);
+    QJsonArray plans;
+    for (const auto &p : report.plans)
+        plans.append(QJsonObject{{QStringLiteral("plan"), pb.plans[p.plan].name},
+                                 {QStringLiteral("true_probability"), p.trueProbability},
+                                 {QStringLiteral("chosen"), p.chosen},
+                                 {QStringLiteral("successes"), p.successes}});
+    QJsonObject result{{QStringLiteral("episodes"), report.episodes},
+                       {QStringLiteral("policy"), policyName(report.policy)},
+                       {QStringLiteral("successes"), report.successes},
+                       {QStringLiteral("success_rate"), report.successRate()},
+                       {QStringLiteral("oracle_rate"), report.oracleRate},
+                       {QStringLiteral("windows"), windows},
+                       {QStringLiteral("plans"), plans}};
+    if (report.policy == SimulationPolicy::Coach)
+        session.addSelectionJson(result);
+    if (report.switchAt >= 0) {
+        result.insert(QStringLiteral("switch_at"), report.switchAt);
+        result.insert(QStringLiteral("oracle_rate_after"), report.oracleRateAfter);
     }
-    std::uint64_t seed = 1;
-    if (parser.isSet(seedOption)) {
-        const auto given = parseSeed(parser.value(seedOption), &error);
-        if (!given)
-            return usageError(self, error, io);
-        seed = *given;
-    }
-    SimulationPolicy policy = SimulationPolicy::Coach;
-    if (parser.isSet(policyOption)) {
-        const auto p = parsePolicy(parser.value(policyOption));
-        if (!p)
-            return usageError(
-                self,
-                QStringLiteral("--policy takes coach, uniform, weights or oracle, not '%1'")
-                    .arg(parser.value(policyOption)),
-                io);
-        policy = *p;
-    }
-    const std::optional<CoachOptions> options = memory.options(parser, &error);
-    if (!options)
-        return usageError(self, error, io);
-    if (parser.isSet(switchAtOption) && !parser.isSet(switchToOption))
-        return usageError(self, QStringLiteral("--switch-at needs --switch-to"), io);
-    qint64 switchAt = episodes / 2;
-    if (parser.isSet(switchAtOption)) {
-        const auto n =
-            parseCount(parser.value(switchAtOption), QStringLiteral("switch-at"), 0, &error);
-        if (!n)
-            return usageError(self, error, io);
-        switchAt = std::min(*n, episodes);
-    }
-    const QStringList pos = parser.positionalArguments();
-    const auto session = Session::open(pos[0], pos[1], parser.value(memory.memory), io);
-    OpponentReadResult opponent = readOpponentFile(parser.value(opponentOption));
-    for (const Diagnostic &d : opponent.diagnostics)
-        io.err << d.toString() << '\n';
-    OpponentReadResult switchTo;
-    if (parser.isSet(switchToOption)) {
-        switchTo = readOpponentFile(parser.value(switchToOption));
-        for (const Diagnostic &d : switchTo.diagnostics)
-            io.err << d.toString() << '\n';
-        if (!switchTo.profile)
-            return InvalidInput;
-    }
-    if (!session || !opponent.profile)
-        return InvalidInput;
-    session->coach->setOptions(*options);
+    if (args.stats)
+        result.insert(QStringLiteral("learning"), learningJson(report));
+    if (args.runs > 1)
+        result.insert(QStringLiteral("seed"), QString::number(args.seed));
+    return result;
+}
 
-    Simulator simulator(*session->coach, session->situation, std::move(*opponent.profile));
-    if (switchTo.profile)
-        simulator.setSwitch(std::move(*switchTo.profile), int(switchAt));
-    const SimulationReport report = simulator.run(policy, int(episodes), seed);
-    const Planbase &pb = session->coach->planbase();
-    if (parser.isSet(json)) {
-        QJsonArray windows;
-        for (double w : report.windows)
-            windows.append(w);
-        QJsonArray plans;
-        for (const auto &p : report.plans)
-            plans.append(QJsonObject{{QStringLiteral("plan"), pb.plans[p.plan].name},
-                                     {QStringLiteral("true_probability"), p.trueProbability},
-                                     {QStringLiteral("chosen"), p.chosen},
-                                     {QStringLiteral("successes"), p.successes}});
-        QJsonObject result{{QStringLiteral("episodes"), report.episodes},
-                           {QStringLiteral("policy"), policyName(report.policy)},
-                           {QStringLiteral("successes"), report.successes},
-                           {QStringLiteral("success_rate"), report.successRate()},
-                           {QStringLiteral("oracle_rate"), report.oracleRate},
-                           {QStringLiteral("windows"), windows},
-                           {QStringLiteral("plans"), plans}};
-        if (report.policy == SimulationPolicy::Coach)
-            session->addSelectionJson(result);
-        if (report.switchAt >= 0) {
-            result.insert(QStringLiteral("switch_at"), report.switchAt);
-            result.insert(QStringLiteral("oracle_rate_after"), report.oracleRateAfter);
-        }
-        if (parser.isSet(statsOption))
-            result.insert(QStringLiteral("learning"), learningJson(report));
-        printJson(result, io);
-        return Done;
-    }
-    if (report.plans.empty()) {
-        io.out << "no applicable plan in this situation: nothing to simulate\n";
-        return Done;
-    }
+void printReport(const SimulationReport &report, const Session &session, const SimulateArgs &args,
+                 Io &io)
+{
+    const Planbase &pb = session.coach->planbase();
     io.out << report.episodes << " episodes, policy " << policyName(report.policy) << ": "
            << report.successes << " successes, rate "
            << QString::number(report.successRate(), 'f', 3) << " (best plan's true rate "
@@ -177,19 +94,161 @@ int run(const Command &self, const QStringList &args, Io &io)
                << " episodes; best plan's true rate then "
                << QString::number(report.oracleRateAfter, 'f', 3) << '\n';
     if (report.policy == SimulationPolicy::Coach)
-        if (const QString how = session->selectionText(); !how.isEmpty())
+        if (const QString how = session.selectionText(); !how.isEmpty())
             io.out << how << '\n';
-    if (parser.isSet(statsOption)) {
-        const QJsonObject l = learningJson(report);
-        io.out << "\nrate over the last 100 episodes "
-               << QString::number(l.value(QStringLiteral("last100_rate")).toDouble(), 'f', 3)
-               << "; episodes to 0.9 x oracle "
-               << l.value(QStringLiteral("episodes_to_90")).toInt();
-        if (report.switchAt >= 0)
-            io.out << "; after the switch, episodes to recover "
-                   << l.value(QStringLiteral("recovery")).toInt();
-        io.out << " (-1: never)\n";
+    if (!args.stats)
+        return;
+    const QJsonObject l = learningJson(report);
+    io.out << "\nrate over the last 100 episodes "
+           << QString::number(l.value(QStringLiteral("last100_rate")).toDouble(), 'f', 3)
+           << " (expected "
+           << QString::number(l.value(QStringLiteral("last100_expected")).toDouble(), 'f', 3)
+           << "); episodes to 0.9 x oracle " << l.value(QStringLiteral("episodes_to_90")).toInt();
+    if (report.switchAt >= 0)
+        io.out << "; after the switch, episodes to recover "
+               << l.value(QStringLiteral("recovery")).toInt();
+    io.out << " (-1: never)\n";
+}
+
+/// Reads the numbers of the command line; an error message, or empty.
+QString readArgs(const QCommandLineParser &parser, const MemoryOptions &memory,
+                 const QCommandLineOption (&o)[5], SimulateArgs &args)
+{
+    const auto &[episodes, seed, policy, switchAt, runs] = o;
+    QString error;
+    if (parser.isSet(episodes)) {
+        const auto n = parseCount(parser.value(episodes), QStringLiteral("episodes"), 1, &error);
+        if (!n || *n > 100'000'000)
+            return n ? QStringLiteral("--episodes takes at most 100000000") : error;
+        args.episodes = *n;
     }
+    if (parser.isSet(seed)) {
+        const auto given = parseSeed(parser.value(seed), &error);
+        if (!given)
+            return error;
+        args.seed = *given;
+    }
+    if (parser.isSet(policy)) {
+        const auto p = parsePolicy(parser.value(policy));
+        if (!p)
+            return QStringLiteral("--policy takes coach, uniform, weights or oracle, not '%1'")
+                .arg(parser.value(policy));
+        args.policy = *p;
+    }
+    if (parser.isSet(runs)) {
+        const auto n = parseCount(parser.value(runs), QStringLiteral("runs"), 1, &error);
+        if (!n || *n > 10'000)
+            return n ? QStringLiteral("--runs takes at most 10000") : error;
+        args.runs = *n;
+    }
+    const std::optional<CoachOptions> options = memory.options(parser, &error);
+    if (!options)
+        return error;
+    args.options = *options;
+    if (parser.isSet(switchAt)) {
+        const auto n = parseCount(parser.value(switchAt), QStringLiteral("switch-at"), 0, &error);
+        if (!n)
+            return error;
+        args.switchAt = std::min(*n, args.episodes);
+    }
+    return {};
+}
+
+int run(const Command &self, const QStringList &args, Io &io)
+{
+    QCommandLineParser parser;
+    const QCommandLineOption opponentOption(QStringLiteral("opponent"),
+                                            QStringLiteral("The simulated opponent profile."),
+                                            QStringLiteral("PROFILE"));
+    const QCommandLineOption numbers[5] = {
+        {QStringLiteral("episodes"), QStringLiteral("Executions to play (default 500)."),
+         QStringLiteral("N")},
+        {QStringLiteral("seed"), QStringLiteral("Seed of the simulation (default 1)."),
+         QStringLiteral("S")},
+        {QStringLiteral("policy"), QStringLiteral("coach (default), uniform, weights or oracle."),
+         QStringLiteral("POLICY")},
+        {QStringLiteral("switch-at"),
+         QStringLiteral("Episodes played against --opponent before --switch-to takes over "
+                        "(default: half of --episodes)."),
+         QStringLiteral("N")},
+        {QStringLiteral("runs"),
+         QStringLiteral("Independent runs with seeds S, S+1, ..., each from the starting memory "
+                        "(default 1); with --json a list of their reports."),
+         QStringLiteral("K")}};
+    const QCommandLineOption json(QStringLiteral("json"),
+                                  QStringLiteral("Print the result as JSON."));
+    const QCommandLineOption switchTo(
+        QStringLiteral("switch-to"),
+        QStringLiteral("An opponent that changes: from episode --switch-at on, PROFILE plays."),
+        QStringLiteral("PROFILE"));
+    const QCommandLineOption stats(
+        QStringLiteral("stats"),
+        QStringLiteral("Also report how fast the policy learns: the rate over the last 100 "
+                       "episodes, episodes until a 20-episode moving rate reaches 0.9 x the "
+                       "oracle's, and after a switch the episodes to recover."));
+    for (const auto &o : {opponentOption, json, switchTo, stats})
+        parser.addOption(o);
+    for (const auto &o : numbers)
+        parser.addOption(o);
+    MemoryOptions memory;
+    memory.addTo(parser, true);
+    addPlanbaseAndSituation(parser, QStringLiteral("The situation every episode starts from."));
+    if (const int code = parseArguments(parser, self, args, io, 2, 2); code >= 0)
+        return code;
+    if (!parser.isSet(opponentOption))
+        return usageError(self, QStringLiteral("--opponent is required"), io);
+    if (parser.isSet(numbers[3]) && !parser.isSet(switchTo))
+        return usageError(self, QStringLiteral("--switch-at needs --switch-to"), io);
+    SimulateArgs a;
+    if (const QString error = readArgs(parser, memory, numbers, a); !error.isEmpty())
+        return usageError(self, error, io);
+    a.stats = parser.isSet(stats);
+    a.json = parser.isSet(json);
+    if (parser.isSet(switchTo) && a.switchAt < 0)
+        a.switchAt = a.episodes / 2;
+
+    const QStringList pos = parser.positionalArguments();
+    const auto session = Session::open(pos[0], pos[1], parser.value(memory.memory), io);
+    std::vector<OpponentReadResult> profiles{readOpponentFile(parser.value(opponentOption))};
+    if (parser.isSet(switchTo))
+        profiles.push_back(readOpponentFile(parser.value(switchTo)));
+    bool profilesOk = true;
+    for (const OpponentReadResult &p : profiles) {
+        for (const Diagnostic &d : p.diagnostics)
+            io.err << d.toString() << '\n';
+        profilesOk = profilesOk && p.profile;
+    }
+    if (!session || !profilesOk)
+        return InvalidInput;
+    session->coach->setOptions(a.options);
+
+    Simulator simulator(*session->coach, session->situation, std::move(*profiles[0].profile));
+    if (profiles.size() > 1)
+        simulator.setSwitch(std::move(*profiles[1].profile), int(a.switchAt));
+    simulator.setRecordChosen(a.stats);
+    const CoachMemory start = session->coach->memory();
+    QJsonArray reports;
+    const std::uint64_t firstSeed = a.seed;
+    for (qint64 r = 0; r < a.runs; ++r, ++a.seed) {
+        session->coach->setMemory(start);
+        const SimulationReport report = simulator.run(a.policy, int(a.episodes), a.seed);
+        if (a.json)
+            reports.append(reportJson(report, *session, a));
+        else if (report.plans.empty())
+            io.out << "no applicable plan in this situation: nothing to simulate\n";
+        else
+            printReport(report, *session, a, io);
+        if (report.plans.empty())
+            break;
+        if (!a.json && r + 1 < a.runs)
+            io.out << "\n-- seed " << a.seed + 1 << '\n';
+    }
+    if (a.json)
+        printJson(a.runs > 1
+                      ? QJsonObject{{QStringLiteral("runs"), reports},
+                                    {QStringLiteral("first_seed"), QString::number(firstSeed)}}
+                      : reports.first().toObject(),
+                  io);
     return Done;
 }
 
@@ -202,7 +261,7 @@ Command simulateCommand()
                              "[--policy coach|uniform|weights|oracle] [--memory M] "
                              "[--selection proportional|thompson|greedy-mode] [--context] "
                              "[--discount G] [--adaptive] [--switch-to PROFILE [--switch-at N]] "
-                             "[--stats] [--json]"),
+                             "[--runs K] [--stats] [--json]"),
               QStringLiteral("Play executions against a simulated opponent, learning as it goes."),
               {}};
     c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };

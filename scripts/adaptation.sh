@@ -1,0 +1,166 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The adaptation benchmark (docs/adaptation.md): how fast each selection
+# policy finds what works against a simulated opponent, and how it copes
+# when the opponent changes. Plays ssl-offense in four situations against
+# every bundled opponent, SEEDS seeds x EPISODES episodes per policy, and
+# writes the tables into docs/adaptation.md (between its table markers).
+#   scripts/adaptation.sh            # 20 seeds, 500 episodes, 2 jobs
+#   SEEDS=5 JOBS=4 scripts/adaptation.sh
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
+
+build="$SC_ROOT/build/test"
+coach="${COACH:-$build/app/coach/coach}"
+if [[ ! -x "$coach" ]]; then
+    sc_configure "$build" -DBUILD_TESTING=ON
+    cmake --build "$build" --target coach
+fi
+command -v jq >/dev/null || { echo "adaptation.sh needs jq (apt-get install jq)" >&2; exit 1; }
+seeds="${SEEDS:-20}"
+episodes="${EPISODES:-500}"
+jobs="${JOBS:-2}"
+doc="${DOC:-$SC_ROOT/docs/adaptation.md}"
+pb="$SC_ROOT/planbases/ssl-offense.planbase.xml"
+sit="$SC_ROOT/planbases/situations"
+opp="$SC_ROOT/planbases/opponents"
+situations=(left-wing-attack counter-attack edge-of-box central-buildup)
+opponents=(weak-keeper tight-marking high-press near-post-keeper zonal-wings)
+# name|flags: the policies compared. "paper" is `coach simulate` as the
+# contract has it; the others add the adaptive options.
+policies=(
+    "paper|--policy coach"
+    "greedy-mode|--selection greedy-mode"
+    "thompson|--selection thompson"
+    "context|--context"
+    "thompson+context|--selection thompson --context"
+    "thompson+discount0.95|--selection thompson --discount 0.95"
+    "thompson+context+discount0.98|--selection thompson --context --discount 0.98"
+    "thompson+context+discount0.95|--selection thompson --context --discount 0.95"
+    "weights|--policy weights"
+    "uniform|--policy uniform"
+    "oracle|--policy oracle"
+)
+# Switches: FROM>TO, the opponent changing half-way.
+switches=(weak-keeper\>tight-marking tight-marking\>high-press high-press\>near-post-keeper
+          near-post-keeper\>weak-keeper)
+switchPolicies=(paper thompson thompson+context thompson+discount0.95
+                thompson+context+discount0.98 thompson+context+discount0.95 weights oracle)
+
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+
+# One job per line: KIND NAME SITUATION OPPONENT SWITCH FLAGS...; each job
+# plays every seed (--runs).
+{
+    for p in "${policies[@]}"; do
+        for s in "${situations[@]}"; do
+            for o in "${opponents[@]}"; do
+                echo "plain ${p%%|*} $s $o - ${p#*|}"
+            done
+        done
+    done
+    for name in "${switchPolicies[@]}"; do
+        for p in "${policies[@]}"; do [[ "${p%%|*}" == "$name" ]] && flags="${p#*|}"; done
+        for s in "${situations[@]}"; do
+            for sw in "${switches[@]}"; do
+                echo "switch $name $s ${sw%%>*} ${sw#*>} $flags"
+            done
+        done
+    done
+} >"$work/jobs"
+
+runJob() {
+    read -r kind name s o to flags <<<"$1"
+    local extra=()
+    [[ "$kind" == switch ]] && extra=(--switch-to "$opp/$to.opponent.xml" --switch-at $((episodes / 2)))
+    # shellcheck disable=SC2086
+    "$coach" simulate "$pb" "$sit/$s.situation.xml" --opponent "$opp/$o.opponent.xml" \
+        --episodes "$episodes" --seed 1 --runs "$seeds" --stats --json "${extra[@]}" $flags |
+        jq -r --arg k "$kind" --arg n "$name" --arg s "$s" --arg o "$o" --arg t "$to" \
+            '(.runs // [.])[] | [$k, $n, $s, $o, $t, .oracle_rate, (.oracle_rate_after // 0),
+              .learning.last100_rate, .learning.episodes_to_90, (.learning.recovery // 0),
+              .learning.last100_expected] | @tsv'
+}
+export -f runJob
+export coach pb sit opp episodes seeds
+start=$SECONDS
+xargs -P "$jobs" -I{} bash -c 'runJob "$@"' _ {} <"$work/jobs" >"$work/results.tsv"
+echo "$(wc -l <"$work/results.tsv") runs in $((SECONDS - start)) s" >&2
+
+# Aggregate: per case the mean over seeds; "never" (-1) counts as EPISODES.
+tables="$(awk -F'\t' -v E="$episodes" -v seeds="$seeds" -v order="$(printf '%s ' "${policies[@]%%|*}")" \
+    -v sorder="$(printf '%s ' "${switchPolicies[@]}")" '
+function never(x) { return x < 0 ? E : x }
+$1 == "plain" {
+    c = $2 SUBSEP $3 SUBSEP $4
+    ratio[c] += ($6 > 0 ? $11 / $6 : 0) / seeds; real[c] += ($6 > 0 ? $8 / $6 : 0) / seeds
+    reach[c] += never($9) / seeds
+    if ($9 < 0 || $9 > 150) late[c] = 1
+    cases[$3 SUBSEP $4] = 1
+}
+$1 == "switch" {
+    c = $2 SUBSEP $3 SUBSEP $4 ">" $5
+    sratio[c] += ($7 > 0 ? $11 / $7 : 0) / seeds; rec[c] += never($10) / seeds
+    if ($10 < 0 || $10 > 100) slow[c] = 1
+    scases[$3 SUBSEP $4 ">" $5] = 1
+}
+END {
+    n = split(order, pol, " ")
+    print "| policy | last 100 / oracle: mean | worst case | cases >= 0.95 | realised successes / oracle | mean episodes to 0.9 x oracle | cases reaching it within 150 |"
+    print "| --- | ---: | ---: | ---: | ---: | ---: | ---: |"
+    for (i = 1; i <= n; ++i) {
+        p = pol[i]; sum = 0; worst = 9; good = 0; k = 0; rs = 0; fast = 0; rl = 0
+        for (cs in cases) {
+            c = p SUBSEP cs; ++k; sum += ratio[c]; rs += reach[c]; rl += real[c]
+            if (ratio[c] < worst) worst = ratio[c]
+            if (ratio[c] >= 0.95) ++good
+            if (!(c in late)) ++fast
+        }
+        printf "| %s | %.3f | %.3f | %d/%d | %.3f | %.0f | %d/%d |\n", p, sum / k, worst, good, k, rl / k, rs / k, fast, k
+    }
+    print ""
+    print "Against a switching opponent (the opponent changes after half the episodes; rates against the new opponent):"
+    print ""
+    print "| policy | last 100 / new oracle: mean | worst case | mean episodes to recover 0.9 x new oracle | cases recovering within 100 |"
+    print "| --- | ---: | ---: | ---: | ---: |"
+    n = split(sorder, spol, " ")
+    for (i = 1; i <= n; ++i) {
+        p = spol[i]; sum = 0; worst = 9; k = 0; rs = 0; fast = 0
+        for (cs in scases) {
+            c = p SUBSEP cs; ++k; sum += sratio[c]; rs += rec[c]
+            if (sratio[c] < worst) worst = sratio[c]
+            if (!(c in slow)) ++fast
+        }
+        printf "| %s | %.3f | %.3f | %.0f | %d/%d |\n", p, sum / k, worst, rs / k, fast, k
+    }
+    print ""
+    print "Per case, last 100 / oracle (mean over seeds):"
+    print ""
+    printf "| situation | opponent |"
+    m = split(order, pol, " ")
+    for (i = 1; i <= m; ++i) printf " %s |", pol[i]
+    print ""
+    printf "| --- | --- |"
+    for (i = 1; i <= m; ++i) printf " ---: |"
+    print ""
+    for (cs in cases) {
+        split(cs, parts, SUBSEP)
+        line = "| " parts[1] " | " parts[2] " |"
+        for (i = 1; i <= m; ++i) line = line sprintf(" %.2f |", ratio[pol[i] SUBSEP cs])
+        print line | "sort"
+    }
+    close("sort")
+}' "$work/results.tsv")"
+
+header="Measured by \`scripts/adaptation.sh\` ($(date -u +%Y-%m-%d), $seeds seeds x $episodes episodes, $(nproc) cores):"
+printf '%s\n\n%s\n' "$header" "$tables"
+if [[ -f "$doc" ]] && grep -q '<!-- table:begin -->' "$doc"; then
+    {
+        sed -n '1,/<!-- table:begin -->/p' "$doc"
+        printf '%s\n\n%s\n' "$header" "$tables"
+        sed -n '/<!-- table:end -->/,$p' "$doc"
+    } >"$work/doc.md"
+    cp "$work/doc.md" "$doc"
+    echo "wrote $doc" >&2
+fi
