@@ -31,6 +31,9 @@ sc_add_test(tst_cli SOURCES tst_cli.cpp)
 target_compile_definitions(tst_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>"
     PLANBASEGEN_BINARY="$<TARGET_FILE:sc-planbasegen>")
 add_dependencies(tst_cli coach sc-planbasegen)
+sc_add_test(tst_adaptive_cli SOURCES tst_adaptive_cli.cpp processrun.h)
+target_compile_definitions(tst_adaptive_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
+add_dependencies(tst_adaptive_cli coach)
 
 # The engine's documents: readers, writers, validator, hostile input.
 sc_add_test(tst_planbaseio SOURCES tst_planbaseio.cpp LIBS sc::engine)
