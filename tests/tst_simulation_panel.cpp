@@ -23,12 +23,14 @@
 #include "ui/editor/planedit.h"
 #include "ui/editor/planestimateview.h"
 #include "ui/editor/planstatustree.h"
+#include "ui/editor/selectionoptionsrow.h"
 #include "ui/editor/situationcommands.h"
 #include "ui/editor/situationcontroller.h"
 #include "ui/editor/situationdocument.h"
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QHeaderView>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -81,6 +83,7 @@ private slots:
     void certaintyOfARecord();
     void coachMapOnTheField();
     void learningCurvesCancelAndMatchSimulate();
+    void thompsonShowsSampledEstimates();
     void estimateWhileEditing();
     void invalidPlanbaseIsSaidNotCrashed();
     void sortingAndTheBallCarrierLine();
@@ -434,6 +437,72 @@ void TestSimulationPanel::learningCurvesCancelAndMatchSimulate()
     QCOMPARE(reports[0].policy, SimulationPolicy::Coach);
     QCOMPARE(reports[0].successes, json.value(QStringLiteral("successes")).toInt());
     QCOMPARE(reports[0].episodes, 400);
+}
+
+void TestSimulationPanel::thompsonShowsSampledEstimates()
+{
+    // The paper's probabilities first: 1/3 and 2/3, no note.
+    QCOMPARE(probabilityShown(QStringLiteral("A")), QStringLiteral("0.333"));
+    QLabel *note = panel()->selectionNote();
+    QVERIFY(note->isHidden());
+    auto *rule = panel()->findChild<QComboBox *>(QStringLiteral("selectionRuleBox"));
+    QVERIFY(rule);
+    rule->setFocus();
+    QTest::keyClick(rule, Qt::Key_Down); // Proportional -> Thompson
+    QCOMPARE(session()->options().selection, SelectionRule::Thompson);
+    // The shown chances are the engine's Thompson estimates, and say so.
+    Coach coach(session()->planbase());
+    coach.setOptions(session()->options());
+    auto assessed = coach.assess(coach.applicable(coach.prepare(session()->situation())));
+    coach.estimateSelection(assessed);
+    QCOMPARE(probabilityShown(QStringLiteral("A")),
+             QString::number(assessed[0].probability, 'f', 3));
+    QVERIFY(probabilityShown(QStringLiteral("A")) != QStringLiteral("0.333"));
+    QVERIFY(note->isVisible());
+    QCOMPARE(note->text(), QStringLiteral("Probabilities: Thompson estimates from 1000 draws"));
+    // A pick follows the rule.
+    clickButton(QStringLiteral("pickButton"));
+    auto *pickLabel = panel()->execution()->findChild<QLabel *>(QStringLiteral("pickLabel"));
+    QVERIFY(pickLabel);
+    QVERIFY2(pickLabel->text().contains(QStringLiteral("one Thompson draw")),
+             qPrintable(pickLabel->text()));
+
+    // Context and discount from the row; the learning curves use them all.
+    QTest::mouseClick(panel()->findChild<QCheckBox *>(QStringLiteral("contextBox")),
+                      Qt::LeftButton);
+    auto *discount = panel()->findChild<QDoubleSpinBox *>(QStringLiteral("discountBox"));
+    discount->setFocus();
+    discount->selectAll();
+    QTest::keyClicks(discount, QStringLiteral("0.95"));
+    QTest::keyClick(discount, Qt::Key_Enter);
+    QVERIFY(session()->options().context);
+    QCOMPARE(session()->options().discount, 0.95);
+    QVERIFY(panel()->minimumSizeHint().width() <= 330);
+
+    QVERIFY(panel()->selectProfile(kWeakKeeper));
+    LearningPanel *learning = panel()->learning();
+    panel()->tabs()->setCurrentWidget(learning);
+    learning->episodesBox()->setValue(300);
+    learning->seedBox()->setValue(5);
+    QSignalSpy done(learning, &LearningPanel::runFinished);
+    QTest::mouseClick(learning->findChild<QPushButton *>(QStringLiteral("learningRunButton")),
+                      Qt::LeftButton);
+    QVERIFY(done.wait(20000));
+    const auto &reports = learning->currentRun()->reports();
+    QVERIFY(!reports.empty());
+    QProcess simulate;
+    simulate.start(QStringLiteral(COACH_BINARY),
+                   {QStringLiteral("simulate"), kFig6, kFig6Situation, QStringLiteral("--opponent"),
+                    kWeakKeeper, QStringLiteral("--episodes"), QStringLiteral("300"),
+                    QStringLiteral("--seed"), QStringLiteral("5"), QStringLiteral("--selection"),
+                    QStringLiteral("thompson"), QStringLiteral("--context"),
+                    QStringLiteral("--discount"), QStringLiteral("0.95"),
+                    QStringLiteral("--json")});
+    QVERIFY(simulate.waitForFinished(30000));
+    const QJsonObject json = QJsonDocument::fromJson(simulate.readAllStandardOutput()).object();
+    QCOMPARE(json.value(QStringLiteral("selection")).toString(), QStringLiteral("thompson"));
+    QCOMPARE(reports[0].policy, SimulationPolicy::Coach);
+    QCOMPARE(reports[0].successes, json.value(QStringLiteral("successes")).toInt());
 }
 
 void TestSimulationPanel::estimateWhileEditing()

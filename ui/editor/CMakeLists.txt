@@ -42,6 +42,7 @@ add_library(sc_editor STATIC
     planstatustree.cpp planstatustree.h
     problemspanel.cpp problemspanel.h
     recoverymanager.cpp recoverymanager.h
+    selectionoptionsrow.cpp selectionoptionsrow.h
     selecttool.cpp selecttool.h
     situationactions.cpp situationactions.h
     situationcommands.cpp situationcommands.h

@@ -7,6 +7,7 @@
 #include "ui/editor/learningpanel.h"
 #include "ui/editor/memorypanel.h"
 #include "ui/editor/planstatustree.h"
+#include "ui/editor/selectionoptionsrow.h"
 #include "ui/editor/situationcontroller.h"
 
 #include <QComboBox>
@@ -80,6 +81,11 @@ QWidget *CoachPanel::buildHeader()
     mProfile->addItem(tr("Open\u2026"), QStringLiteral("?"));
     connect(mProfile, &QComboBox::activated, this, &CoachPanel::profileActivated);
     form->addRow(tr("Opponent profile:"), mProfile);
+    mSelection = new SelectionOptionsRow;
+    mSelection->setOptions(mSession->options());
+    connect(mSelection, &SelectionOptionsRow::edited, this,
+            [this] { mSession->setOptions(mSelection->options(mSession->options())); });
+    form->addRow(mSelection); // the whole width: the dock stays narrow
     mCarrier = new QLabel;
     mCarrier->setObjectName(QStringLiteral("ballCarrierLabel"));
     mCarrier->setWordWrap(true);
@@ -89,9 +95,14 @@ QWidget *CoachPanel::buildHeader()
     mTiming->setEnabled(false);
     // Texts that change with every move must not resize the dock (and so the
     // board under the pointer): they take the width they are given.
-    for (QLabel *label : {mCarrier, mTiming})
+    mSelectionNote = new QLabel;
+    mSelectionNote->setObjectName(QStringLiteral("selectionNote"));
+    mSelectionNote->setWordWrap(true);
+    mSelectionNote->hide(); // the paper's probabilities need no note
+    for (QLabel *label : {mCarrier, mTiming, mSelectionNote})
         label->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     form->addRow(QString(), mTiming);
+    form->addRow(QString(), mSelectionNote);
     return box;
 }
 
@@ -168,6 +179,21 @@ void CoachPanel::updateHeader()
     mTiming->setText(tr("%1 applicable \u00b7 engine %2 \u00b5s")
                          .arg(r.assessed.size())
                          .arg(double(r.engineNanoseconds) / 1000.0, 0, 'f', 1));
+    const CoachOptions &o = mSession->options();
+    mSelection->setOptions(o);
+    switch (o.selection) {
+    case SelectionRule::Proportional:
+        mSelectionNote->setText(QString());
+        break;
+    case SelectionRule::Thompson:
+        mSelectionNote->setText(
+            tr("Probabilities: Thompson estimates from %1 draws").arg(o.samples));
+        break;
+    case SelectionRule::GreedyMode:
+        mSelectionNote->setText(tr("Probabilities: greedy-mode always takes the best score"));
+        break;
+    }
+    mSelectionNote->setVisible(!mSelectionNote->text().isEmpty());
 }
 
 void CoachPanel::updateOverlay()

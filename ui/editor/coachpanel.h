@@ -18,6 +18,7 @@ class ExecutionPanel;
 class LearningPanel;
 class MemoryPanel;
 class PlanStatusTree;
+class SelectionOptionsRow;
 class SituationController;
 
 /// The Simulation panel ("what would the Coach pick here, and why?"): the
@@ -40,6 +41,9 @@ public:
     QLabel *ballCarrierLabel() const { return mCarrier; }
     QComboBox *profileBox() const { return mProfile; }
     CoachMapTab *mapTab() const { return mMap; }
+    SelectionOptionsRow *selectionOptions() const { return mSelection; }
+    /// How the probabilities shown were made when not by the paper's rule.
+    QLabel *selectionNote() const { return mSelectionNote; }
 
     /// Lists the `*.opponent.xml` profiles of @p directory in the profile box.
     void setProfileDirectory(const QString &directory);
@@ -56,6 +60,8 @@ private:
     QPointer<SituationController> mSituations;
     QTabWidget *mTabs = nullptr;
     PlanStatusTree *mTree = nullptr;
+    SelectionOptionsRow *mSelection = nullptr;
+    QLabel *mSelectionNote = nullptr;
     ExecutionPanel *mExecution = nullptr;
     MemoryPanel *mMemory = nullptr;
     LearningPanel *mLearning = nullptr;

@@ -7,6 +7,8 @@
 
 #include <QElapsedTimer>
 
+#include <algorithm>
+
 namespace sc {
 
 CoachSession::CoachSession(QObject *parent) : QObject(parent) {}
@@ -20,7 +22,7 @@ void CoachSession::setPlanbase(const Planbase &planbase)
     if (validatePlanbase(mPlanbase).empty()) {
         mCoach = std::make_unique<Coach>(mPlanbase, mCheckOptions);
         mCoach->setMemory(mMemory);
-        mCoach->setFactors(mFactors);
+        mCoach->setOptions(mOptions);
     }
     refresh();
 }
@@ -49,9 +51,16 @@ void CoachSession::setMemory(CoachMemory memory)
 
 void CoachSession::setFactors(Factors factors)
 {
-    mFactors = factors;
+    CoachOptions o = mOptions;
+    o.factors = factors;
+    setOptions(o);
+}
+
+void CoachSession::setOptions(const CoachOptions &options)
+{
+    mOptions = options;
     if (mCoach)
-        mCoach->setFactors(factors);
+        mCoach->setOptions(options);
     refresh();
 }
 
@@ -97,8 +106,13 @@ CoachSession::Pick CoachSession::pick(std::uint64_t seed) const
     Pick p;
     p.seed = seed;
     Rng rng(seed);
-    p.u = rng.uniform(); // the one number Coach::draw() takes
-    p.assessment = Coach::drawAt(mReport.assessed, p.u);
+    if (!mCoach || mOptions.selection == SelectionRule::Proportional) {
+        p.u = rng.uniform(); // the one number Coach::draw() takes
+        p.assessment = Coach::drawAt(mReport.assessed, p.u);
+        return p;
+    }
+    p.u = -1;
+    p.assessment = mCoach->choose(mReport.assessed, rng); // as `coach pick --selection`
     return p;
 }
 
@@ -134,7 +148,14 @@ void CoachSession::learn(int plan, const Outcome &outcome)
 {
     if (!mCoach || plan < 0 || plan >= int(mPlanbase.plans.size()))
         return;
-    mCoach->learn(plan, outcome);
+    const auto &assessed = mReport.assessed;
+    const auto a = std::find_if(assessed.begin(), assessed.end(), [plan](const PlanAssessment &x) {
+        return x.applicable.plan == plan;
+    });
+    if (a != assessed.end())
+        mCoach->learn(a->applicable, outcome); // where its actions played: context records
+    else
+        mCoach->learn(plan, outcome);
     mMemory = mCoach->memory();
     mMemoryModified = true;
     emit memoryChanged();
@@ -160,6 +181,7 @@ void CoachSession::refresh()
     CheckStats stats;
     mCoach->applicable(world, mApplicable, &stats);
     mCoach->assess(mApplicable, r.assessed);
+    mCoach->estimateSelection(r.assessed); // the rule's chances; the paper's: unchanged
     const std::vector<PlanExplanation> why = explainNotApplicable(*mCoach, world, mApplicable);
 
     const int plans = int(mPlanbase.plans.size());

@@ -59,7 +59,9 @@ public:
     struct Pick
     {
         std::uint64_t seed = 0;
-        double u = 0;        ///< the random number drawn, in [0, 1)
+        /// The random number drawn, in [0, 1), for the proportional rule;
+        /// -1 for the other rules, which draw no single number.
+        double u = 0;
         int assessment = -1; ///< index into Report::assessed, -1 if none applicable
     };
 
@@ -80,8 +82,12 @@ public:
 
     const CoachMemory &memory() const { return mMemory; }
     void setMemory(CoachMemory memory);
-    Factors factors() const { return mFactors; }
+    Factors factors() const { return mOptions.factors; }
     void setFactors(Factors factors);
+    /// How the Coach assesses, chooses and learns (the factors included);
+    /// the report's probabilities are those of its selection rule.
+    const CoachOptions &options() const { return mOptions; }
+    void setOptions(const CoachOptions &options);
 
     /// The opponent the memory belongs to (one memory file per opponent).
     QString opponentName() const { return mOpponentName; }
@@ -104,7 +110,9 @@ public:
     /// profile, learnt into the memory: `coach simulate --policy coach`
     /// on this memory, with the same seed.
     SimulationReport runEpisodes(int episodes, std::uint64_t seed);
-    /// Counts @p outcome of @p plan into the memory through the engine's learning.
+    /// Counts @p outcome of @p plan into the memory through the engine's
+    /// learning (into its context records too when they are on and the
+    /// plan is applicable).
     void learn(int plan, const Outcome &outcome);
 
 signals:
@@ -122,7 +130,7 @@ private:
     Report mReport;
     CoachMemory mMemory;
     bool mMemoryModified = false;
-    Factors mFactors;
+    CoachOptions mOptions;
     QString mOpponentName;
     std::optional<OpponentProfile> mProfile;
     std::vector<ApplicablePlan> mApplicable; ///< reused between refreshes

@@ -201,6 +201,20 @@ void ExecutionPanel::pick()
         mPickLabel->setText(tr("Seed %1: no plan is applicable here.").arg(p.seed));
         return;
     }
+    if (p.u < 0) { // Thompson or greedy: no single number decides
+        const int plan = assessed[std::size_t(p.assessment)].applicable.plan;
+        mPickLabel->setText(
+            tr("Seed %1: %2 → <b>%3</b> (chance %4)")
+                .arg(p.seed)
+                .arg(mSession->options().selection == SelectionRule::Thompson
+                         ? tr("one Thompson draw")
+                         : tr("the best score"))
+                .arg(mSession->planbase().plans[std::size_t(plan)].name.toHtmlEscaped())
+                .arg(assessed[std::size_t(p.assessment)].probability, 0, 'f', 3));
+        mSeed->setValue(mSeed->value() + 1);
+        emit picked(plan);
+        return;
+    }
     // Every plan's interval of [0, 1): the draw lands where u falls.
     QStringList intervals;
     double low = 0;

@@ -115,7 +115,7 @@ bool LearningPanel::start()
     in.profile = *mSession->profile();
     if (mFromMemory->isChecked())
         in.memory = mSession->memory();
-    in.factors = mSession->factors();
+    in.options = mSession->options();
     for (QCheckBox *box : mPolicyBoxes)
         if (box->isChecked())
             in.policies.push_back(SimulationPolicy(box->property("policy").toInt()));

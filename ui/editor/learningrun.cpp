@@ -29,7 +29,7 @@ void LearningRun::run()
         // A Coach of its own: the GUI's stays untouched by the simulation.
         Coach coach(mInput.planbase);
         coach.setMemory(mInput.memory);
-        coach.setFactors(mInput.factors);
+        coach.setOptions(mInput.options);
         Simulator simulator(coach, mInput.situation, mInput.profile);
         const auto progress = [&](int done) {
             emit this->progress(before + done, total);

@@ -27,8 +27,8 @@ public:
         Planbase planbase; ///< must be valid
         Situation situation;
         OpponentProfile profile;
-        CoachMemory memory; ///< what the coach policy starts from
-        Factors factors;
+        CoachMemory memory;   ///< what the coach policy starts from
+        CoachOptions options; ///< the coach policy's: factors, selection, context, discount
         std::vector<SimulationPolicy> policies;
         int episodes = 500;
         std::uint64_t seed = 1;

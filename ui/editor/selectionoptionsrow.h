@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "engine/coachoptions.h"
+
+#include <QWidget>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+
+namespace sc {
+
+/// A compact row of the adaptive options (CoachOptions): the selection
+/// rule, context-aware records and the discount. It only edits the options;
+/// the Simulation panel hands them to the CoachSession.
+class SelectionOptionsRow : public QWidget
+{
+    Q_OBJECT
+public:
+    explicit SelectionOptionsRow(QWidget *parent = nullptr);
+
+    /// The rule, context and discount shown; factors and samples from @p base.
+    CoachOptions options(const CoachOptions &base) const;
+    void setOptions(const CoachOptions &options);
+
+signals:
+    /// The coach changed one of the controls.
+    void edited();
+
+private:
+    QComboBox *mRule;
+    QCheckBox *mContext;
+    QDoubleSpinBox *mDiscount;
+};
+
+} // namespace sc
