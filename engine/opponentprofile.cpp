@@ -7,12 +7,13 @@
 
 namespace sc {
 
-double OpponentProfile::successFor(ActionKind kind, int targetRegion) const
+double OpponentProfile::successFor(ActionKind kind, int targetRegion, int fromRegion) const
 {
     if (kind == ActionKind::Move)
         return 1;
     for (const Rule &rule : rules)
-        if (rule.kind == kind && (!rule.regions || rule.regions->contains(targetRegion)))
+        if (rule.kind == kind && (!rule.regions || rule.regions->contains(targetRegion)) &&
+            (!rule.from || (fromRegion > 0 && rule.from->contains(fromRegion))))
             return rule.success;
     return kDefaultSuccess;
 }
@@ -23,7 +24,7 @@ using Presence = XmlDocumentReader::Presence;
 
 void readRule(XmlDocumentReader &r, OpponentProfile &profile)
 {
-    r.checkAttributes({u"kind", u"regions", u"success"});
+    r.checkAttributes({u"kind", u"regions", u"success", u"from"});
     OpponentProfile::Rule rule;
     bool ok = true;
     QString kind;
@@ -49,6 +50,13 @@ void readRule(XmlDocumentReader &r, OpponentProfile &profile)
         RegionSet regions;
         if (r.readRegions(u"regions", &regions, Presence::Required))
             rule.regions = regions;
+        else
+            ok = false;
+    }
+    if (r.hasAttribute(u"from")) {
+        RegionSet from;
+        if (r.readRegions(u"from", &from, Presence::Required))
+            rule.from = from;
         else
             ok = false;
     }
@@ -101,6 +109,8 @@ QByteArray writeOpponent(const OpponentProfile &profile)
         if (rule.regions)
             w.attribute(QStringLiteral("regions"), rule.regions->toString());
         w.attribute(QStringLiteral("success"), rule.success);
+        if (rule.from)
+            w.attribute(QStringLiteral("from"), rule.from->toString());
     }
     return w.finish();
 }

@@ -22,6 +22,10 @@ struct OpponentProfile
         ActionKind kind = ActionKind::Pass;
         std::optional<RegionSet> regions; ///< nullopt: every region
         double success = 0.5;
+        /// Where the actor stands when the action starts (the passer for a
+        /// pass, the dribbler or shooter); nullopt: anywhere. An extension
+        /// of contract §7 that a profile without it never notices.
+        std::optional<RegionSet> from = std::nullopt;
         bool operator==(const Rule &) const = default;
     };
 
@@ -31,9 +35,10 @@ struct OpponentProfile
     std::vector<Rule> rules; ///< in document order
 
     /// The success of the first rule, in document order, whose kind is
-    /// @p kind and whose regions (if any) contain @p targetRegion; 0.5 when
-    /// none matches. A move always succeeds (1).
-    double successFor(ActionKind kind, int targetRegion) const;
+    /// @p kind, whose regions (if any) contain @p targetRegion and whose
+    /// `from` (if any) contains @p fromRegion; 0.5 when none matches. A move
+    /// always succeeds (1).
+    double successFor(ActionKind kind, int targetRegion, int fromRegion = 0) const;
     bool operator==(const OpponentProfile &) const = default;
 };
 
@@ -47,7 +52,7 @@ struct OpponentReadResult
 /// Reads a `*.opponent.xml` file; diagnostics name @p path.
 OpponentReadResult readOpponentFile(const QString &path);
 /// Reads opponent XML: `<opponent [name]>` with `<rule kind [regions]
-/// success/>`, kind one of dribble, pass, goalshot and success in [0, 1].
+/// success [from]/>`, kind one of dribble, pass, goalshot and success in [0, 1].
 OpponentReadResult readOpponent(const QByteArray &data, const QString &fileName);
 /// The profile as canonical XML, rules in their order.
 QByteArray writeOpponent(const OpponentProfile &profile);

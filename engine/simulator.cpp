@@ -52,7 +52,8 @@ Simulator::Against Simulator::against(const OpponentProfile &opponent) const
         std::vector<Play> plays;
         double p = 1; // as planSuccessProbability() multiplies, in order of play
         for (const PlanTimeline::ActionSpan &span : spans) {
-            const double success = opponent.successFor(span.kind, span.targetRegion);
+            const double success =
+                opponent.successFor(span.kind, span.targetRegion, span.fromRegion);
             plays.push_back({span.step, span.action + 1, span.kind, success});
             p *= success;
         }
@@ -79,7 +80,7 @@ double planSuccessProbability(const PlanTimeline &timeline, const OpponentProfil
 {
     double p = 1;
     for (const PlanTimeline::ActionSpan &span : timeline.actions())
-        p *= opponent.successFor(span.kind, span.targetRegion);
+        p *= opponent.successFor(span.kind, span.targetRegion, span.fromRegion);
     return p;
 }
 

@@ -6,6 +6,7 @@
 #include "engine/betasampling.h"
 #include "engine/coach.h"
 #include "engine/memoryio.h"
+#include "engine/opponentprofile.h"
 #include "engine/simulator.h"
 #include "engine/thompsonsampler.h"
 #include "testplans.h"
@@ -39,6 +40,7 @@ private slots:
     void memoryFormat1RoundTrips();
     void memoryFormat2RoundTrips();
     void switchingOpponent();
+    void opponentRuleFrom();
 };
 
 namespace {
@@ -476,6 +478,36 @@ void TestAdaptive::switchingOpponent()
     QCOMPARE(h.episodesToReach(1.0, 3, 2), 2);
     QCOMPARE(h.episodesToReach(1.1, 0, 4), -1);
     QCOMPARE(h.rateOver(4, 8), 0.75);
+}
+
+void TestAdaptive::opponentRuleFrom()
+{
+    // `from`: where the actor stands. Passes from 35 are cut out, others not.
+    const QByteArray xml = "<opponent name=\"passer-press\">\n"
+                           "  <rule kind=\"pass\" regions=\"38\" success=\"0.1\" from=\"35\"/>\n"
+                           "  <rule kind=\"pass\" success=\"0.9\"/>\n"
+                           "</opponent>\n";
+    const OpponentReadResult read = readOpponent(xml, QStringLiteral("p.opponent.xml"));
+    QVERIFY(read.profile);
+    const OpponentProfile &p = *read.profile;
+    QCOMPARE(p.successFor(ActionKind::Pass, 38, 35), 0.1);
+    QCOMPARE(p.successFor(ActionKind::Pass, 38, 45), 0.9);
+    QCOMPARE(p.successFor(ActionKind::Pass, 38), 0.9); // from unknown: the rule does not apply
+    QCOMPARE(readOpponent(writeOpponent(p), QStringLiteral("again")).profile, read.profile);
+    QVERIFY(writeOpponent(p).contains("from=\"35\""));
+    // In Fig. 5 both plans pass to B in 38: A from 45, B from 35.
+    Coach coach(paperFig5());
+    const Simulator sim(coach, fig5Situation(), p);
+    QCOMPARE(sim.trueProbability(0), 0.5 * 0.9 * 0.5); // dribble and shot: no rule, 0.5
+    QCOMPARE(sim.trueProbability(1), 0.1 * 0.5);
+    const OpponentReadResult bad =
+        readOpponent("<opponent><rule kind=\"pass\" from=\"0-3\" success=\"1\"/></opponent>",
+                     QStringLiteral("bad.opponent.xml"));
+    QVERIFY(!bad.profile);
+    QCOMPARE(bad.diagnostics.size(), std::size_t(1));
+    QVERIFY2(
+        bad.diagnostics[0].toString().startsWith(QStringLiteral("bad.opponent.xml:1:11: error:")),
+        qPrintable(bad.diagnostics[0].toString()));
 }
 
 QTEST_GUILESS_MAIN(TestAdaptive)

@@ -82,8 +82,8 @@ void CertaintyChart::showRecord(const QString &key, const Record &record, Factor
     }
     chart->setTitle(tr("%1: %2 succeeded, %3 failed \u00b7 mode %4 \u00b7 90% in [%5, %6]")
                         .arg(key)
-                        .arg(record.success)
-                        .arg(record.failure)
+                        .arg(Record::countText(record.success))
+                        .arg(Record::countText(record.failure))
                         .arg(mMode, 0, 'f', 3)
                         .arg(mInterval.first, 0, 'f', 2)
                         .arg(mInterval.second, 0, 'f', 2));

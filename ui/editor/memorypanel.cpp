@@ -204,8 +204,8 @@ void MemoryPanel::refreshTable()
             const auto [lo, hi] = beta.credibleInterval(0.9);
             mTable->setItem(row, ExpertColumn, cell(t.key()));
             mTable->setItem(row, KeyColumn, cell(r.key()));
-            mTable->setItem(row, SuccessColumn, cell(QString::number(r.value().success), true));
-            mTable->setItem(row, FailureColumn, cell(QString::number(r.value().failure), true));
+            mTable->setItem(row, SuccessColumn, cell(Record::countText(r.value().success), true));
+            mTable->setItem(row, FailureColumn, cell(Record::countText(r.value().failure), true));
             mTable->setItem(row, ModeColumn, cell(QString::number(beta.mode(), 'f', 3), true));
             mTable->setItem(
                 row, IntervalColumn,

@@ -54,7 +54,8 @@ void PlanEstimateView::showPlan(const Plan *plan, const Field &field, int varian
             actions << QStringLiteral("%1 in %2: %3")
                            .arg(actionKindName(a.kind))
                            .arg(a.targetRegion)
-                           .arg(profile->successFor(a.kind, a.targetRegion), 0, 'f', 2);
+                           .arg(profile->successFor(a.kind, a.targetRegion, a.fromRegion), 0, 'f',
+                                2);
     setText(tr("<b>True chance against %1</b> %2 (%3)<br>")
                 .arg(profile->name.toHtmlEscaped())
                 .arg(mTrue, 0, 'f', 4)

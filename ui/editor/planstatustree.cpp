@@ -241,8 +241,8 @@ void PlanStatusTree::fillApplicable(QTreeWidgetItem *item, const CoachSession::P
             lines << tr("%1 \u00d7%2: success %3, failure %4, Beta 2-2 mode %5")
                          .arg(use.key)
                          .arg(use.uses)
-                         .arg(r.success)
-                         .arg(r.failure)
+                         .arg(Record::countText(r.success))
+                         .arg(Record::countText(r.failure))
                          .arg(Beta22(r, mSession->factors()).mode(), 0, 'f', 3);
         }
         item->setToolTip(column, lines.isEmpty() ? tr("no %1 action: 1").arg(expert.name())
