@@ -39,6 +39,14 @@ struct Record
     {
         return success == std::trunc(success) && failure == std::trunc(failure);
     }
+    /// A count for people: "3", "1000000000000000", or two decimals ("0.75")
+    /// for a fraction left by forgetting.
+    static QString countText(double count)
+    {
+        if (count == std::trunc(count) && count <= kMaxCount)
+            return QString::number(qint64(count));
+        return QString::number(count, 'f', 2);
+    }
 
     double success = 0;
     double failure = 0;
