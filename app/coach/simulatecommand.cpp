@@ -154,6 +154,35 @@ QString readArgs(const QCommandLineParser &parser, const MemoryOptions &memory,
     return {};
 }
 
+/// Plays --runs runs with seeds S, S+1, ..., each from the starting
+/// memory, and prints their reports (with --json a list past one run).
+void playRuns(Simulator &simulator, Session &session, SimulateArgs a, Io &io)
+{
+    const CoachMemory start = session.coach->memory();
+    QJsonArray reports;
+    const std::uint64_t firstSeed = a.seed;
+    for (qint64 r = 0; r < a.runs; ++r, ++a.seed) {
+        session.coach->setMemory(start);
+        const SimulationReport report = simulator.run(a.policy, int(a.episodes), a.seed);
+        if (a.json)
+            reports.append(reportJson(report, session, a));
+        else if (report.plans.empty())
+            io.out << "no applicable plan in this situation: nothing to simulate\n";
+        else
+            printReport(report, session, a, io);
+        if (report.plans.empty())
+            break;
+        if (!a.json && r + 1 < a.runs)
+            io.out << "\n-- seed " << a.seed + 1 << '\n';
+    }
+    if (a.json)
+        printJson(a.runs > 1
+                      ? QJsonObject{{QStringLiteral("runs"), reports},
+                                    {QStringLiteral("first_seed"), QString::number(firstSeed)}}
+                      : reports.first().toObject(),
+                  io);
+}
+
 int run(const Command &self, const QStringList &args, Io &io)
 {
     QCommandLineParser parser;
@@ -226,29 +255,7 @@ int run(const Command &self, const QStringList &args, Io &io)
     if (profiles.size() > 1)
         simulator.setSwitch(std::move(*profiles[1].profile), int(a.switchAt));
     simulator.setRecordChosen(a.stats);
-    const CoachMemory start = session->coach->memory();
-    QJsonArray reports;
-    const std::uint64_t firstSeed = a.seed;
-    for (qint64 r = 0; r < a.runs; ++r, ++a.seed) {
-        session->coach->setMemory(start);
-        const SimulationReport report = simulator.run(a.policy, int(a.episodes), a.seed);
-        if (a.json)
-            reports.append(reportJson(report, *session, a));
-        else if (report.plans.empty())
-            io.out << "no applicable plan in this situation: nothing to simulate\n";
-        else
-            printReport(report, *session, a, io);
-        if (report.plans.empty())
-            break;
-        if (!a.json && r + 1 < a.runs)
-            io.out << "\n-- seed " << a.seed + 1 << '\n';
-    }
-    if (a.json)
-        printJson(a.runs > 1
-                      ? QJsonObject{{QStringLiteral("runs"), reports},
-                                    {QStringLiteral("first_seed"), QString::number(firstSeed)}}
-                      : reports.first().toObject(),
-                  io);
+    playRuns(simulator, *session, a, io);
     return Done;
 }
 
