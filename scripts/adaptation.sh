@@ -12,9 +12,10 @@ source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 
 build="$SC_ROOT/build/test"
 coach="${COACH:-$build/app/coach/coach}"
-if [[ ! -x "$coach" ]]; then
+plot="$build/tests/sc-adaptationplot"
+if [[ ! -x "$coach" || ! -x "$plot" ]]; then
     sc_configure "$build" -DBUILD_TESTING=ON
-    cmake --build "$build" --target coach
+    cmake --build "$build" --target coach sc-adaptationplot
 fi
 command -v jq >/dev/null || { echo "adaptation.sh needs jq (apt-get install jq)" >&2; exit 1; }
 seeds="${SEEDS:-20}"
@@ -164,3 +165,12 @@ if [[ -f "$doc" ]] && grep -q '<!-- table:begin -->' "$doc"; then
     cp "$work/doc.md" "$doc"
     echo "wrote $doc" >&2
 fi
+
+# The learning curves, averaged over every case and seed (the switching
+# panel: each opponent switching to the next in the list).
+join() { local IFS=,; echo "$*"; }
+QT_QPA_PLATFORM="${QT_QPA_PLATFORM:-offscreen}" "$plot" "$pb" \
+    --situations "$(join "${situations[@]/#/$sit/}" | sed 's/,/.situation.xml,/g').situation.xml" \
+    --opponents "$(join "${opponents[@]/#/$opp/}" | sed 's/,/.opponent.xml,/g').opponent.xml" \
+    --seeds "$seeds" --episodes "$episodes" --output "${PLOT:-$SC_ROOT/docs/images/adaptation-curves.png}"
+echo "wrote ${PLOT:-$SC_ROOT/docs/images/adaptation-curves.png}" >&2

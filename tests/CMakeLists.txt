@@ -26,6 +26,10 @@ sc_add_test(tst_plantimeline SOURCES tst_plantimeline.cpp tst_render_fixtures.h 
 qt_add_executable(sc-planbasegen bench/planbasegen.cpp)
 set_target_properties(sc-planbasegen PROPERTIES MACOSX_BUNDLE OFF)
 target_link_libraries(sc-planbasegen PRIVATE sc::engine sc::warnings)
+# The learning curves of docs/adaptation.md (scripts/adaptation.sh).
+qt_add_executable(sc-adaptationplot bench/adaptationplot.cpp)
+set_target_properties(sc-adaptationplot PROPERTIES MACOSX_BUNDLE OFF)
+target_link_libraries(sc-adaptationplot PRIVATE sc::engine Qt6::Gui sc::warnings)
 
 sc_add_test(tst_cli SOURCES tst_cli.cpp)
 target_compile_definitions(tst_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>"
