@@ -27,12 +27,17 @@ sc_add_test(tst_teamcoach SOURCES tst_teamcoach.cpp LIBS sc::engine)
 sc_add_test(tst_coachmap SOURCES tst_coachmap.cpp testplans.h LIBS sc::engine)
 sc_add_test(tst_executor SOURCES tst_executor.cpp testplans.h LIBS sc::engine)
 sc_add_test(tst_simulator SOURCES tst_simulator.cpp testplans.h LIBS sc::engine)
+sc_add_test(tst_adaptive SOURCES tst_adaptive.cpp testplans.h LIBS sc::engine)
 sc_add_test(tst_plantimeline SOURCES tst_plantimeline.cpp tst_render_fixtures.h LIBS sc::engine)
 
 # Synthetic planbases for benchmarks (scripts/bench.sh) and tests.
 qt_add_executable(sc-planbasegen bench/planbasegen.cpp)
 set_target_properties(sc-planbasegen PROPERTIES MACOSX_BUNDLE OFF)
 target_link_libraries(sc-planbasegen PRIVATE sc::engine sc::warnings)
+# The learning curves of docs/adaptation.md (scripts/adaptation.sh).
+qt_add_executable(sc-adaptationplot bench/adaptationplot.cpp)
+set_target_properties(sc-adaptationplot PROPERTIES MACOSX_BUNDLE OFF)
+target_link_libraries(sc-adaptationplot PRIVATE sc::engine Qt6::Gui sc::warnings)
 
 sc_add_test(tst_cli SOURCES tst_cli.cpp)
 target_compile_definitions(tst_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>"
@@ -43,6 +48,9 @@ sc_add_test(tst_lean SOURCES tst_lean.cpp)
 target_compile_definitions(tst_lean PRIVATE COACH_BINARY="$<TARGET_FILE:coach>"
     COACH_RENDER_BINARY="$<TARGET_FILE:coach-render>")
 add_dependencies(tst_lean coach coach-render)
+sc_add_test(tst_adaptive_cli SOURCES tst_adaptive_cli.cpp processrun.h)
+target_compile_definitions(tst_adaptive_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
+add_dependencies(tst_adaptive_cli coach)
 
 # The engine's documents: readers, writers, validator, hostile input.
 sc_add_test(tst_planbaseio SOURCES tst_planbaseio.cpp LIBS sc::engine)
