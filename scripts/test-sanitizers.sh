@@ -28,4 +28,14 @@ export SC_SOAK_CYCLES="${SC_SOAK_CYCLES:-100000}"
 # The package tests install and package the build; a sanitized build is no
 # package (its static engine needs the sanitizer runtime), so they run in
 # the Release leg only.
-ctest --test-dir "$build" --output-on-failure -LE package "$@"
+# Two at a time: these suites share no files or settings. The widget tests
+# share the Strategist's settings, so they run one by one.
+ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -LE 'package|widgets' "$@"
+# The Strategist's widget tests with ASan and UBSan but no leak detection:
+# LeakSanitizer cannot unwind through Debian's Qt (built without frame
+# pointers), and what it reports there are Qt's own objects (text
+# documents, brushes, graphics items) with no frame of ours to tell a leak
+# from Qt's caches kept until exit. Our allocations are leak-checked by
+# every other suite, the engine's and the CLI's above all.
+ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}" \
+    ctest --test-dir "$build" --output-on-failure -L widgets "$@"

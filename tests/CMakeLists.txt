@@ -85,6 +85,12 @@ if(SC_BUILD_GUI AND TARGET sc::editor)
     qt_add_executable(bench_panel bench/bench_panel.cpp)
     set_target_properties(bench_panel PROPERTIES MACOSX_BUNDLE OFF)
     target_link_libraries(bench_panel PRIVATE sc::editor sc::warnings)
+    # Label "widgets": the Strategist through QtWidgets. The sanitizer leg
+    # runs them without leak detection (scripts/test-sanitizers.sh says why).
+    set_tests_properties(tst_editor_browser tst_editor_draw tst_editor_draw_hidpi
+        tst_editor_panels tst_editor_usability tst_editor_snapshot tst_editor_recovery
+        tst_editor_situation tst_editor_situationfiles tst_editor_about tst_simulation_panel
+        PROPERTIES LABELS widgets)
 endif()
 # The field renderer through OSMesa: parts, promises and snapshot goldens.
 sc_add_test(tst_render SOURCES tst_render.cpp tst_render_fixtures.h LIBS sc::render)
@@ -116,6 +122,10 @@ if(SC_BUILD_GUI)
             COMMAND ${SC_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:tst_render_canvas>)
         set_tests_properties(tst_render_canvas_xcb PROPERTIES
             ENVIRONMENT "QT_QPA_PLATFORM=xcb;SC_CANVAS_EXPECT_GL=1" TIMEOUT 300)
+        # The X11 path dlopens and unloads Mesa's DRI driver, whose allocations
+        # LeakSanitizer then sees from an unknown module: "widgets" (no leak
+        # detection in the sanitizer leg) like the Strategist's tests.
+        set_tests_properties(tst_render_canvas_xcb PROPERTIES LABELS widgets)
     endif()
 endif()
 # Fault injection: a full disk and a read-only directory through an

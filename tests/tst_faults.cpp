@@ -345,7 +345,9 @@ void TestFaults::killDuringSave()
         QFile::remove(mark);
         QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
         env.insert(QStringLiteral("LD_PRELOAD"), QStringLiteral(FAILWRITE_LIBRARY));
-        env.insert(QStringLiteral("SC_SLOW_WRITE"), QStringLiteral("3000"));
+        // 20 ms a 4 KiB write: the save takes some 0.7 s, far longer than it
+        // takes to see the mark and sleep, even on a loaded machine.
+        env.insert(QStringLiteral("SC_SLOW_WRITE"), QStringLiteral("20000"));
         env.insert(QStringLiteral("SC_SLOW_WRITE_MARK"), mark);
         env.insert(QStringLiteral("SC_FAIL_SKIP"),
                    QStringLiteral(".lock")); // the save, not the lock
@@ -358,7 +360,7 @@ void TestFaults::killDuringSave()
                      QStringLiteral("success")});
         else
             p.start(QStringLiteral(PLANBASEGEN_BINARY),
-                    {QStringLiteral("--plans"), QStringLiteral("400"), QStringLiteral("--output"),
+                    {QStringLiteral("--plans"), QStringLiteral("150"), QStringLiteral("--output"),
                      planbase});
         QVERIFY(p.waitForStarted());
         QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(mark), 30000);
