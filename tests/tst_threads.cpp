@@ -4,6 +4,11 @@
 // PlanTimeline, the readers and writers): every thread must get exactly
 // what one thread alone gets. Built with -fsanitize=thread in the TSan leg
 // (scripts/test-tsan.sh), where a data race fails the run.
+//
+// A plain program, not a QtTest: QTest::qExec starts a watchdog thread
+// that synchronises with the main thread inside libQt6Core and libQt6Test,
+// which are not instrumented, so TSan reports a race there now and then
+// (reliably on one core). Nothing here needs QtTest's machinery.
 #include "engine/coach.h"
 #include "engine/coachmap.h"
 #include "engine/explanation.h"
@@ -14,30 +19,43 @@
 #include "engine/situationio.h"
 
 #include <QDir>
-#include <QTest>
+#include <QCoreApplication>
+#include <QFile>
+
+#include <cstdio>
 
 #include <thread>
 
 using namespace sc;
 
-class TestThreads : public QObject
-{
-    Q_OBJECT
-private slots:
-    void initTestCase();
-    void oneCoachManyThreads();
-    void readersAndWritersAreReentrant();
-
-private:
-    std::optional<Planbase> mPlanbase;
-    std::vector<Situation> mSituations;
-    std::vector<QByteArray> mFiles;
-};
-
 namespace {
 
 constexpr int kThreads = 4;
 constexpr int kRounds = 300;
+
+int gFailures = 0;
+
+/// QVERIFY's and QCOMPARE's job, for a program without QtTest: report and
+/// count, and let the caller decide whether it can go on.
+bool check(bool ok, const char *what, int line, const QString &detail = {})
+{
+    if (!ok) {
+        ++gFailures;
+        std::fprintf(stderr, "FAIL: tst_threads.cpp:%d: %s%s%s\n", line, what,
+                     detail.isEmpty() ? "" : "\n  ", qPrintable(detail));
+    }
+    return ok;
+}
+#define CHECK(cond) check(bool(cond), #cond, __LINE__)
+#define CHECK_EQUAL(a, b) check((a) == (b), #a " == " #b, __LINE__, \
+                                QStringLiteral("got: %1\n  expected: %2").arg(a).arg(b))
+
+struct Fixture
+{
+    std::optional<Planbase> planbase;
+    std::vector<Situation> situations;
+    std::vector<QByteArray> files;
+};
 
 /// Everything a selection cycle and its explanations produce, as text, so
 /// that two runs compare with one QCOMPARE and a failure shows the difference.
@@ -83,32 +101,31 @@ Situation jittered(const std::vector<Situation> &situations, int round)
     return s;
 }
 
-} // namespace
-
-void TestThreads::initTestCase()
+bool load(Fixture &fx)
 {
     const QString dir = QStringLiteral(SC_SOURCE_DIR "/planbases/");
     const auto read = readPlanbaseFile(dir + QStringLiteral("ssl-offense.planbase.xml"));
-    QVERIFY(read.planbase);
-    mPlanbase = read.planbase;
+    if (!CHECK(read.planbase))
+        return false;
+    fx.planbase = read.planbase;
     for (const QFileInfo &fi : QDir(dir + QStringLiteral("situations"))
                                    .entryInfoList({QStringLiteral("*.situation.xml")})) {
         const auto s = readSituationFile(fi.filePath());
-        QVERIFY(s.situation);
-        mSituations.push_back(*s.situation);
         QFile f(fi.filePath());
-        QVERIFY(f.open(QIODevice::ReadOnly));
-        mFiles.push_back(f.readAll());
+        if (!CHECK(s.situation) || !CHECK(f.open(QIODevice::ReadOnly)))
+            return false;
+        fx.situations.push_back(*s.situation);
+        fx.files.push_back(f.readAll());
     }
-    QVERIFY(mSituations.size() >= 8);
+    return CHECK(fx.situations.size() >= 8);
 }
 
-void TestThreads::oneCoachManyThreads()
+void oneCoachManyThreads(const Fixture &fx)
 {
-    Coach coach(*mPlanbase);
+    Coach coach(*fx.planbase);
     // A memory with some history, so that the experts read real records.
     for (int i = 0; i < 200; ++i)
-        coach.learn(i % int(mPlanbase->plans.size()),
+        coach.learn(i % int(fx.planbase->plans.size()),
                     i % 3 ? Outcome::success() : Outcome::failed(1, 1));
     const Coach &shared = coach; // from here on nobody writes to it
 
@@ -117,7 +134,7 @@ void TestThreads::oneCoachManyThreads()
     for (int t = 0; t < kThreads; ++t)
         threads.emplace_back([&, t] {
             for (int round = t; round < kRounds; round += kThreads)
-                got[std::size_t(t)].push_back(cycleReport(shared, jittered(mSituations, round)));
+                got[std::size_t(t)].push_back(cycleReport(shared, jittered(fx.situations, round)));
         });
     for (std::thread &th : threads)
         th.join();
@@ -126,18 +143,20 @@ void TestThreads::oneCoachManyThreads()
     for (int t = 0; t < kThreads; ++t)
         for (std::size_t i = 0; i < got[std::size_t(t)].size(); ++i) {
             const int round = t + int(i) * kThreads;
-            QCOMPARE(got[std::size_t(t)][i], cycleReport(shared, jittered(mSituations, round)));
+            if (!CHECK_EQUAL(got[std::size_t(t)][i],
+                             cycleReport(shared, jittered(fx.situations, round))))
+                return;
             ++checked;
         }
-    QCOMPARE(checked, kRounds);
+    CHECK_EQUAL(checked, kRounds);
 }
 
-void TestThreads::readersAndWritersAreReentrant()
+void readersAndWritersAreReentrant(const Fixture &fx)
 {
-    const QByteArray planbaseText = writePlanbase(*mPlanbase);
-    Coach coach(*mPlanbase);
+    const QByteArray planbaseText = writePlanbase(*fx.planbase);
+    Coach coach(*fx.planbase);
     for (int i = 0; i < 50; ++i)
-        coach.learn(i % int(mPlanbase->plans.size()), Outcome::success());
+        coach.learn(i % int(fx.planbase->plans.size()), Outcome::success());
     const QByteArray memoryText = writeMemory(coach.memory());
 
     std::atomic<int> failures{0};
@@ -151,7 +170,7 @@ void TestThreads::readersAndWritersAreReentrant()
                 const auto m = readMemory(memoryText, QStringLiteral("m.memory.xml"));
                 if (!m.memory || writeMemory(*m.memory) != memoryText)
                     ++failures;
-                for (const QByteArray &file : mFiles) {
+                for (const QByteArray &file : fx.files) {
                     const auto s = readSituation(file, QStringLiteral("s.situation.xml"));
                     if (!s.situation ||
                         readSituation(writeSituation(*s.situation), {}).situation != s.situation)
@@ -161,8 +180,20 @@ void TestThreads::readersAndWritersAreReentrant()
         });
     for (std::thread &th : threads)
         th.join();
-    QCOMPARE(failures.load(), 0);
+    CHECK_EQUAL(failures.load(), 0);
 }
 
-QTEST_GUILESS_MAIN(TestThreads)
-#include "tst_threads.moc"
+} // namespace
+
+int main(int argc, char **argv)
+{
+    QCoreApplication app(argc, argv);
+    Fixture fx;
+    if (load(fx)) {
+        oneCoachManyThreads(fx);
+        readersAndWritersAreReentrant(fx);
+    }
+    std::printf("tst_threads: %s (%d failure%s)\n", gFailures ? "FAILED" : "passed", gFailures,
+                gFailures == 1 ? "" : "s");
+    return gFailures ? 1 : 0;
+}
