@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Fuzz the readers with libFuzzer (clang 14, ASan + UBSan), each for a
-# bounded time, seeded from planbases/ and tests/data/, as many targets at
-# once as there are cores. Inputs that crash are written to
+# bounded time, seeded from planbases/ and tests/data/, all targets at
+# once (SC_FUZZ_JOBS=N: N at a time). Inputs that crash are written to
 # build/fuzz/crashes/; keep them as regression files in
 # tests/data/fuzz/TARGET/ (they are replayed first on every run).
 #   scripts/fuzz.sh [SECONDS_PER_TARGET]      # default 60
-#   scripts/fuzz.sh 3600                      # a longer campaign
+#   SC_FUZZ_JOBS=2 scripts/fuzz.sh 3600       # a longer campaign, 2 at a time
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 seconds="${1:-60}"
@@ -37,7 +37,11 @@ fuzz_one() {
         -artifact_prefix="$build/crashes/$t-" "${dirs[@]}" >"$build/logs/$t.log" 2>&1
 }
 
-jobs="$(nproc)"
+# All targets at once, whatever the number of cores: each runs for its
+# wall-clock minute (a fixed CI time), sharing the cores; on 2 cores each
+# gets about 2/5 of one. SC_FUZZ_JOBS=N runs N at a time instead, for a
+# longer campaign with a core per target.
+jobs="${SC_FUZZ_JOBS:-${#targets[@]}}"
 for t in "${targets[@]}"; do
     while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || true; done
     echo "== fuzz_$t for ${seconds}s"

@@ -17,7 +17,7 @@ supp="$SC_ROOT/tests/sanitizers"
 CXX=clang++-14 CC=clang-14 sc_configure "$build" -DCMAKE_BUILD_TYPE=Debug -DBUILD_TESTING=ON \
     -DSC_SANITIZE="address,undefined,float-divide-by-zero,integer" \
     -DSC_SANITIZE_RECOVER="integer"
-cmake --build "$build"
+cmake --build "$build" --target sc-tests
 export QT_QPA_PLATFORM=offscreen
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1"
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
@@ -28,8 +28,8 @@ export SC_SOAK_CYCLES="${SC_SOAK_CYCLES:-100000}"
 # The package tests install and package the build; a sanitized build is no
 # package (its static engine needs the sanitizer runtime), so they run in
 # the Release leg only.
-# Two at a time: these suites share no files or settings. The widget tests
-# share the Strategist's settings, so they run one by one.
+# As many at a time as there are cores: every test has a home of its own
+# (sc_test_home in tests/CMakeLists.txt), so none shares files or settings.
 ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -LE 'package|widgets' "$@"
 # The Strategist's widget tests with ASan and UBSan but no leak detection:
 # LeakSanitizer cannot unwind through Debian's Qt (built without frame
@@ -38,4 +38,4 @@ ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -LE 'package|widgets
 # from Qt's caches kept until exit. Our allocations are leak-checked by
 # every other suite, the engine's and the CLI's above all.
 ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}" \
-    ctest --test-dir "$build" --output-on-failure -L widgets "$@"
+    ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -L widgets "$@"

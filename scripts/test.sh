@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Build everything with tests (Release) and run the whole suite through
-# ctest under the offscreen platform:  scripts/test.sh [CTEST_ARGS...]
+# ctest under the offscreen platform, a suite per core (each test has a home
+# of its own, tests/CMakeLists.txt):  scripts/test.sh [CTEST_ARGS...]
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 
@@ -10,4 +11,4 @@ build="$SC_ROOT/build/test"
 sc_configure "$build" -DBUILD_TESTING=ON
 cmake --build "$build"
 export QT_QPA_PLATFORM=offscreen
-ctest --test-dir "$build" --output-on-failure "$@"
+ctest --test-dir "$build" --output-on-failure -j "$(nproc)" "$@"

@@ -1,4 +1,21 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
+# Every test gets a home of its own: the Strategist's settings, recovery
+# files and recent-file list (QSettings, QStandardPaths, also in QtTest's
+# test mode, which lives under $HOME/.qttest) never leak from one test into
+# another, so the whole suite runs in parallel (ctest -j).
+function(sc_test_home test)
+    set(home ${CMAKE_CURRENT_BINARY_DIR}/home/${test})
+    file(MAKE_DIRECTORY ${home})
+    set_property(TEST ${test} APPEND PROPERTY ENVIRONMENT
+        HOME=${home} XDG_CONFIG_HOME=${home}/.config XDG_DATA_HOME=${home}/.local/share
+        XDG_CACHE_HOME=${home}/.cache XDG_STATE_HOME=${home}/.local/state)
+endfunction()
+
+# Everything ctest runs, so that a leg that only tests (the sanitizer leg)
+# builds no benchmark or application it does not need: `cmake --build B
+# --target sc-tests`.
+add_custom_target(sc-tests)
+
 # One Qt Test executable per area; every test runs under the offscreen platform.
 function(sc_add_test name)
     cmake_parse_arguments(ARG "GUI" "" "SOURCES;LIBS" ${ARGN})
@@ -10,6 +27,8 @@ function(sc_add_test name)
     set_target_properties(${name} PROPERTIES MACOSX_BUNDLE OFF)
     add_test(NAME ${name} COMMAND ${name})
     set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
+    sc_test_home(${name})
+    add_dependencies(sc-tests ${name})
 endfunction()
 
 sc_add_test(tst_regions SOURCES tst_regions.cpp LIBS sc::engine)
@@ -64,6 +83,7 @@ if(SC_BUILD_GUI AND TARGET sc::editor)
     add_test(NAME tst_editor_draw_hidpi COMMAND tst_editor_draw)
     set_tests_properties(tst_editor_draw_hidpi PROPERTIES
         ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_SCALE_FACTOR=2" TIMEOUT 300)
+    sc_test_home(tst_editor_draw_hidpi)
     sc_add_test(tst_editor_panels SOURCES tst_editor_panels.cpp editordriver.h LIBS sc::editor)
     sc_add_test(tst_editor_usability SOURCES tst_editor_usability.cpp editordriver.h
                 LIBS sc::editor)
@@ -122,6 +142,7 @@ if(SC_BUILD_GUI)
             COMMAND ${SC_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:tst_render_canvas>)
         set_tests_properties(tst_render_canvas_xcb PROPERTIES
             ENVIRONMENT "QT_QPA_PLATFORM=xcb;SC_CANVAS_EXPECT_GL=1" TIMEOUT 300)
+        sc_test_home(tst_render_canvas_xcb)
         # The X11 path dlopens and unloads Mesa's DRI driver, whose allocations
         # LeakSanitizer then sees from an unknown module: "widgets" (no leak
         # detection in the sanitizer leg) like the Strategist's tests.
@@ -179,7 +200,10 @@ add_test(NAME tst_embed_package COMMAND ${CMAKE_COMMAND}
     -DCXX=${CMAKE_CXX_COMPILER} -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
     -DGENERATOR=${CMAKE_GENERATOR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package/embed_test.cmake)
-set_tests_properties(tst_embed_package PROPERTIES LABELS package TIMEOUT 300)
+# Both package tests install from the build tree (install_manifest.txt,
+# _CPack_Packages): one at a time.
+set_tests_properties(tst_embed_package PROPERTIES LABELS package TIMEOUT 300
+    RESOURCE_LOCK install-from-build-tree)
 # The Debian package, unpacked with dpkg -x (needs cpack, dpkg-dev, file).
 find_program(SC_DPKG_SHLIBDEPS dpkg-shlibdeps)
 if(SC_BUILD_GUI AND SC_DPKG_SHLIBDEPS)
@@ -187,5 +211,6 @@ if(SC_BUILD_GUI AND SC_DPKG_SHLIBDEPS)
         -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/deb_package
         -DCPACK=${CMAKE_CPACK_COMMAND}
         -P ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.cmake)
-    set_tests_properties(tst_deb_package PROPERTIES LABELS package TIMEOUT 300)
+    set_tests_properties(tst_deb_package PROPERTIES LABELS package TIMEOUT 300
+        RESOURCE_LOCK install-from-build-tree)
 endif()
