@@ -52,6 +52,21 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 qt_standard_project_setup()
 
+# Precompiled headers: nearly all of a file's compile time here is parsing
+# Qt's, Eigen's and the standard headers, the same in every file of a
+# library. sc_precompile(TARGET <header>...) precompiles them once per
+# library (system headers only: editing a project header rebuilds no more
+# than it did). Off for include-what-you-use checks of our own files.
+option(SC_PRECOMPILE_HEADERS "Precompile the system headers each library parses" ON)
+set(SC_PCH_STD <algorithm> <array> <cmath> <cstdint> <functional> <memory> <optional>
+    <utility> <variant> <vector> <QByteArray> <QHash> <QList> <QMap> <QString> <QStringList>)
+set(SC_PCH_CORE ${SC_PCH_STD} <Eigen/Core>)
+function(sc_precompile target)
+    if(SC_PRECOMPILE_HEADERS)
+        target_precompile_headers(${target} PRIVATE ${SC_PCH_CORE} ${ARGN})
+    endif()
+endfunction()
+
 # Warnings per target, never through CMAKE_CXX_FLAGS.
 add_library(sc_warnings INTERFACE)
 target_compile_options(sc_warnings INTERFACE -Wall -Wextra -Wpedantic)

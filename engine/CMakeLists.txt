@@ -48,6 +48,7 @@ add_library(sc_engine STATIC
     xmlsource.cpp xmlsource.h
 )
 add_library(sc::engine ALIAS sc_engine)
+sc_precompile(sc_engine <QVarLengthArray> <QXmlStreamReader> <QXmlStreamWriter>)
 # Installed as StrategistCoach::engine (docs/embedding.md): headers under
 # include/strategist-coach/engine/, included as "engine/coach.h" here and there.
 set_target_properties(sc_engine PROPERTIES

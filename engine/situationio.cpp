@@ -15,7 +15,6 @@ namespace {
 
 using Presence = XmlDocumentReader::Presence;
 constexpr Presence kRequired = Presence::Required;
-constexpr Presence kOptional = Presence::Optional;
 
 class SituationParser
 {

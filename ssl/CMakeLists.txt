@@ -22,6 +22,7 @@ add_library(sc_ssl STATIC
     livesession.cpp livesession.h
 )
 add_library(sc::ssl ALIAS sc_ssl)
+sc_precompile(sc_ssl <google/protobuf/message.h> <google/protobuf/repeated_field.h> <QObject>)
 target_include_directories(sc_ssl PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sc_ssl
     PUBLIC sc::engine sc_ssl_proto Qt6::Network

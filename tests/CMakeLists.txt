@@ -16,14 +16,46 @@ endfunction()
 # --target sc-tests`.
 add_custom_target(sc-tests)
 
+# The tests' precompiled headers: one per set of libraries a test links
+# (QtTest's headers depend on which Qt modules are linked), compiled once by
+# a host target with nothing but the definitions every test has, and reused
+# by each test of the set. A test's own definitions (COACH_BINARY, ...) do
+# not appear in these headers, which is what reuse requires.
+function(sc_test_precompiled test libs)
+    if(NOT SC_PRECOMPILE_HEADERS)
+        return()
+    endif()
+    string(MAKE_C_IDENTIFIER "sc_test_pch_${libs}" host)
+    if(NOT TARGET ${host})
+        file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${host}.cpp
+             CONTENT "// SPDX-License-Identifier: GPL-3.0-or-later\n")
+        add_library(${host} OBJECT ${CMAKE_CURRENT_BINARY_DIR}/${host}.cpp)
+        sc_test_target_setup(${host} "${libs}")
+        set(widgets)
+        if("${libs}" MATCHES "editor")
+            set(widgets <QApplication> <QLabel> <QLineEdit> <QListWidget> <QSpinBox>
+                <QTreeWidget> <QUndoStack>)
+        endif()
+        target_precompile_headers(${host} PRIVATE ${SC_PCH_STD} <QTest> <QDir> <QFile>
+            <QJsonArray> <QJsonDocument> <QJsonObject> <QProcess> <QRegularExpression>
+            <QSignalSpy> <QTemporaryDir> ${widgets})
+    endif()
+    target_precompile_headers(${test} REUSE_FROM ${host})
+endfunction()
+
+function(sc_test_target_setup target libs)
+    target_link_libraries(${target} PRIVATE Qt6::Test sc::warnings ${libs})
+    target_compile_definitions(${target} PRIVATE
+        SC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        SC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+endfunction()
+
 # One Qt Test executable per area; every test runs under the offscreen platform.
 function(sc_add_test name)
     cmake_parse_arguments(ARG "GUI" "" "SOURCES;LIBS" ${ARGN})
     qt_add_executable(${name} ${ARG_SOURCES})
-    target_link_libraries(${name} PRIVATE Qt6::Test sc::warnings ${ARG_LIBS})
-    target_compile_definitions(${name} PRIVATE
-        SC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-        SC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+    sc_test_target_setup(${name} "${ARG_LIBS}")
+    sc_test_precompiled(${name} "${ARG_LIBS}")
     set_target_properties(${name} PROPERTIES MACOSX_BUNDLE OFF)
     add_test(NAME ${name} COMMAND ${name})
     set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)

@@ -115,7 +115,7 @@ void TestEditorSituationFiles::planOverlayDrawsTheBoundPlan()
     QVERIFY(canvas()->scene().subtitle.startsWith(QStringLiteral("step 1 of")));
 
     // Without a binding: no consistent variant, said on the board.
-    overlay = PlanOverlay{plan, 0, {}, std::nullopt, std::nullopt};
+    overlay = PlanOverlay{plan, 0, {}, std::nullopt, std::nullopt, std::nullopt};
     controller()->setPlanOverlay(overlay);
     QVERIFY(canvas()->scene().subtitle.contains(QStringLiteral("no consistent variant")));
     controller()->setPlanOverlay(std::nullopt);

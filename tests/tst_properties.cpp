@@ -281,7 +281,7 @@ void TestProperties::applicableIsConsistentAndFirst()
         std::vector<ApplicablePlan> expected;
         for (int p = 0; p < int(t.planbase.plans.size()); ++p)
             if (const int v = firstConsistentVariant(t.planbase.plans[std::size_t(p)], w); v >= 0)
-                expected.push_back({p, v, {}});
+                expected.push_back({p, v, {}, nullptr});
         for (const auto *got : {&a, &b, &c}) {
             QCOMPARE(got->size(), expected.size());
             for (std::size_t i = 0; i < expected.size(); ++i) {

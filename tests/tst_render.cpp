@@ -127,7 +127,7 @@ void TestRender::longRoleNamesFitTheDisc()
 {
     const BundledFont &font = BundledFont::get(FontWeight::Bold);
     const double radius = 14, size = 14.7;
-    for (const QString name : {QStringLiteral("A"), QStringLiteral("B2"), QStringLiteral("Striker"),
+    for (const QString &name : {QStringLiteral("A"), QStringLiteral("B2"), QStringLiteral("Striker"),
                                QStringLiteral("LeftWing"), QStringLiteral("Goalkeeper"),
                                QStringLiteral("left wing back")}) {
         const scenepainter::DiscLabel label = scenepainter::fitDiscLabel(name, radius, size);

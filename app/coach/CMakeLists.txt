@@ -25,6 +25,8 @@ add_library(sc_coach_cli STATIC
     validatecommand.cpp
 )
 target_link_libraries(sc_coach_cli PUBLIC sc::engine PRIVATE sc::warnings)
+sc_precompile(sc_coach_cli <QCoreApplication> <QDir> <QFile> <QFileInfo> <QJsonArray>
+    <QJsonDocument> <QJsonObject>)
 # replay and live: the SSL log, vision and referee (protobuf, Qt Network; no drawing).
 target_link_libraries(sc_coach_cli PUBLIC sc::ssl)
 

@@ -9,5 +9,11 @@ add_library(sc_ssl_proto STATIC
     ssl_referee.proto
 )
 protobuf_generate(TARGET sc_ssl_proto LANGUAGE cpp)
+if(SC_PRECOMPILE_HEADERS)
+    target_precompile_headers(sc_ssl_proto PRIVATE <google/protobuf/message.h>
+        <google/protobuf/generated_message_reflection.h> <google/protobuf/extension_set.h>
+        <google/protobuf/io/coded_stream.h> <google/protobuf/wire_format.h>
+        <google/protobuf/reflection_ops.h> <google/protobuf/descriptor.h>)
+endif()
 target_include_directories(sc_ssl_proto PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(sc_ssl_proto PUBLIC protobuf::libprotobuf)

@@ -58,6 +58,10 @@ add_library(sc_editor STATIC
     zonetool.cpp zonetool.h
 )
 add_library(sc::editor ALIAS sc_editor)
+sc_precompile(sc_editor <QAction> <QComboBox> <QCoreApplication> <QDir> <QFileDialog>
+    <QFileInfo> <QFormLayout> <QHBoxLayout> <QHeaderView> <QKeyEvent> <QLabel>
+    <QMessageBox> <QObject> <QPainter> <QPointer> <QTreeWidget> <QUndoStack>
+    <QVBoxLayout> <QWidget>)
 target_link_libraries(sc_editor
     PUBLIC sc::engine sc::render sc::canvas Qt6::Widgets Qt6::Charts
     PRIVATE sc::warnings)

@@ -40,6 +40,7 @@ add_library(sc_render STATIC
     viewtransform.cpp viewtransform.h
 )
 add_library(sc::render ALIAS sc_render)
+sc_precompile(sc_render <QColor> <QImage> <QPainter> <QPointF> <QRectF> <QSizeF>)
 target_link_libraries(sc_render
     PUBLIC sc::engine Qt6::Gui
     PRIVATE sc::warnings PkgConfig::OSMesa)
