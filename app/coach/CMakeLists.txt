@@ -1,8 +1,10 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# The coach command line. Every command but drawing is sc_coach_cli: Qt Core
-# and the engine. `coach` is that alone, so validate, assess, pick, ... never
-# load OpenGL, OSMesa or LLVM; coach-render adds the field renderer, and
-# `coach` runs it (exec) for the command lines that draw.
+# The coach command line. Every command but drawing and SSL is sc_coach_cli:
+# Qt Core and the engine. `coach` is that alone, so validate, assess, pick,
+# ... never load OpenGL, OSMesa, LLVM, protobuf or Qt Network. Two helper
+# programs add what the rest need, and `coach` runs them (exec) for those
+# command lines (Command::program): coach-render the field renderer (render,
+# map --output), coach-ssl the SSL connection (replay, live).
 add_library(sc_coach_cli STATIC
     coachmain.cpp coachmain.h
     command.cpp command.h
@@ -11,38 +13,47 @@ add_library(sc_coach_cli STATIC
     imageoutput.cpp imageoutput.h
     inputs.cpp inputs.h
     session.cpp session.h
+    sslcommands.cpp sslcommands.h
     applicablecommand.cpp
     assesscommand.cpp
     benchcommand.cpp
     learncommand.cpp
-    livecommand.cpp
     mapcommand.cpp
     pickcommand.cpp
-    replaycommand.cpp
-    replaytimeline.cpp replaytimeline.h
     rendercommand.cpp
     simulatecommand.cpp
     validatecommand.cpp
 )
 target_link_libraries(sc_coach_cli PUBLIC sc::engine PRIVATE sc::warnings)
-# replay and live: the SSL log, vision and referee (protobuf, Qt Network; no drawing).
-target_link_libraries(sc_coach_cli PUBLIC sc::ssl)
 
-set(SC_COACH_RENDER_DIR ${CMAKE_INSTALL_LIBEXECDIR}/strategist-coach)
-file(RELATIVE_PATH SC_COACH_RENDER_RELATIVE
+set(SC_COACH_LIBEXEC_DIR ${CMAKE_INSTALL_LIBEXECDIR}/strategist-coach)
+file(RELATIVE_PATH SC_COACH_LIBEXEC_RELATIVE
     ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
-    ${CMAKE_INSTALL_PREFIX}/${SC_COACH_RENDER_DIR})
+    ${CMAKE_INSTALL_PREFIX}/${SC_COACH_LIBEXEC_DIR})
 
-qt_add_executable(coach main.cpp renderprocess.cpp renderprocess.h)
+qt_add_executable(coach main.cpp helperprogram.cpp helperprogram.h)
 set_target_properties(coach PROPERTIES MACOSX_BUNDLE OFF)
-target_compile_definitions(coach PRIVATE SC_COACH_RENDER_RELATIVE="${SC_COACH_RENDER_RELATIVE}")
+target_compile_definitions(coach PRIVATE
+    SC_COACH_LIBEXEC_RELATIVE="${SC_COACH_LIBEXEC_RELATIVE}")
 target_link_libraries(coach PRIVATE sc_coach_cli sc::warnings)
 
 qt_add_executable(coach-render rendermain.cpp renderdrawing.cpp renderdrawing.h)
 set_target_properties(coach-render PROPERTIES MACOSX_BUNDLE OFF)
 target_link_libraries(coach-render PRIVATE sc_coach_cli sc::render sc::warnings)
-# `coach render` needs it: building coach builds both.
-add_dependencies(coach coach-render)
+
+# replay and live: SSL logs, vision and referee (protobuf, zlib, Qt Network).
+qt_add_executable(coach-ssl sslmain.cpp
+    livecommand.cpp
+    replaycommand.cpp
+    replaytimeline.cpp replaytimeline.h
+    sslcoachoptions.cpp sslcoachoptions.h
+    sslruns.h)
+set_target_properties(coach-ssl PROPERTIES MACOSX_BUNDLE OFF)
+target_link_libraries(coach-ssl PRIVATE sc_coach_cli sc::ssl sc::warnings)
+
+# `coach render`, `coach replay` and `coach live` need them: building coach
+# builds all three.
+add_dependencies(coach coach-render coach-ssl)
 
 install(TARGETS coach RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS coach-render RUNTIME DESTINATION ${SC_COACH_RENDER_DIR})
+install(TARGETS coach-render coach-ssl RUNTIME DESTINATION ${SC_COACH_LIBEXEC_DIR})

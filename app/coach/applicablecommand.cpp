@@ -105,6 +105,7 @@ Command applicableCommand()
         QStringLiteral("applicable"),
         QStringLiteral("PLANBASE SITUATION [--explain] [--json]"),
         QStringLiteral("List the possibly applicable and the applicable plans in a situation."),
+        {},
         {}};
     c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
     return c;

@@ -143,6 +143,7 @@ Command assessCommand()
                        "[--discount G] [--samples N] [--adaptive] [--node-budget N] [--json]"),
         QStringLiteral(
             "Show the experts' values, scores and probabilities of the applicable plans."),
+        {},
         {}};
     c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
     return c;

@@ -255,6 +255,7 @@ Command benchCommand()
             "[--json]"),
         QStringLiteral(
             "Time whole selection cycles (possibly applicable, applicable, assessment, pick)."),
+        {},
         {}};
     c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
     return c;

@@ -32,10 +32,20 @@ struct Command
     QString synopsis; ///< e.g. "PLANBASE SITUATION [--json]"
     QString summary;
     std::function<int(const QStringList &args, Io &io)> run;
+    /// The helper program that runs the command line @p args (after the
+    /// command name) in place of `coach`, because it links what `coach`
+    /// leaves out: kRenderProgram for drawing (drawing.h), kSslProgram for
+    /// SSL (sslcommands.h). Empty, or no function: `coach` runs it itself.
+    std::function<QString(const QStringList &args)> program;
 };
 
 /// Every command, in the order `coach --help` lists them.
 const std::vector<Command> &commands();
+
+/// The helper program of the command line @p args (without the program
+/// name: the command, then its arguments), or empty when `coach` runs it
+/// itself or knows no such command.
+QString helperProgram(const QStringList &args);
 
 /// Parses @p args (without the program and command names) with the
 /// options the command set up. Handles --help. Returns -1 to go on, or

@@ -13,4 +13,14 @@ const std::vector<Command> &commands()
     return all;
 }
 
+QString helperProgram(const QStringList &args)
+{
+    if (args.isEmpty())
+        return {};
+    for (const Command &c : commands())
+        if (c.name == args.constFirst())
+            return c.program ? c.program(args.mid(1)) : QString();
+    return {};
+}
+
 } // namespace sc::cli

@@ -28,12 +28,15 @@ struct PlanPicture
     QSize size;
 };
 
+/// The helper program that draws: `coach` with the field renderer.
+inline constexpr char kRenderProgram[] = "coach-render";
+
 /// What the drawing commands (`render`, `map --output`) ask of the field
 /// renderer. The renderer brings OpenGL, OSMesa and LLVM with it, so only
 /// coach-render links it and installs these (renderdrawing.cpp); `coach`
-/// hands every command line that draws to coach-render (drawsPicture()) and
-/// stays with Qt Core and the engine. Each returns an exit code and says
-/// what went wrong on io.err as "coach COMMAND: ...".
+/// hands every command line that draws to coach-render (Command::program)
+/// and stays with Qt Core and the engine. Each returns an exit code and
+/// says what went wrong on io.err as "coach COMMAND: ...".
 struct Drawing
 {
     std::function<int(const PlanPicture &, const QString &path, const QString &command, Io &)>
@@ -49,9 +52,5 @@ struct Drawing
 /// drawing command, which main() never does), each says so and fails.
 const Drawing &drawing();
 void installDrawing(Drawing drawing);
-
-/// True when the command line (without the program name) draws: `render`,
-/// or `map` with --output. Those run in coach-render.
-bool drawsPicture(const QStringList &args);
 
 } // namespace sc::cli

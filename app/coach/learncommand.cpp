@@ -174,6 +174,7 @@ Command learnCommand()
                        "success|goal-opportunity|failed|aborted "
                        "[--step K] [--action J] [--lock-timeout SECONDS]"),
         QStringLiteral("Count an execution outcome into a coach memory, in place and atomically."),
+        {},
         {}};
     c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
     return c;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "commands.h"
-#include "inputs.h"
 #include "replaytimeline.h"
+#include "sslcoachoptions.h"
+#include "sslruns.h"
 
 #include "engine/memoryio.h"
 #include "engine/savefile.h"
@@ -19,20 +19,13 @@ namespace {
 
 struct LiveOptions
 {
-    QCommandLineOption team{QStringLiteral("team"), QStringLiteral("Our colour: blue or yellow."),
-                            QStringLiteral("COLOR")};
-    QCommandLineOption planbase{QStringLiteral("planbase"), QStringLiteral("The planbase."),
-                                QStringLiteral("P")};
+    SslCoachOptions coach{QStringLiteral("saved atomically after every outcome.")};
     QCommandLineOption vision{QStringLiteral("vision"),
                               QStringLiteral("Vision address (default 224.5.23.2:10006)."),
                               QStringLiteral("ADDR:PORT"), QStringLiteral("224.5.23.2:10006")};
     QCommandLineOption referee{QStringLiteral("referee"),
                                QStringLiteral("Referee address (default 224.5.23.1:10003)."),
                                QStringLiteral("ADDR:PORT"), QStringLiteral("224.5.23.1:10003")};
-    QCommandLineOption memory{QStringLiteral("memory"),
-                              QStringLiteral("Coach memory file (missing = empty); saved "
-                                             "atomically after every outcome."),
-                              QStringLiteral("M")};
     QCommandLineOption memoryDir{
         QStringLiteral("memory-dir"),
         QStringLiteral("One memory per opponent: DIR/NAME.memory.xml, NAME the opponent's team "
@@ -45,9 +38,6 @@ struct LiveOptions
     QCommandLineOption duration{QStringLiteral("duration"),
                                 QStringLiteral("Stop after S seconds (default: run until killed)."),
                                 QStringLiteral("S")};
-    QCommandLineOption seed{QStringLiteral("seed"),
-                            QStringLiteral("Seed of the Coach's draws (default 0)."),
-                            QStringLiteral("N")};
 };
 
 /// Sends what the timeline wrote, one datagram per line.
@@ -63,14 +53,12 @@ void sendLines(QString &buffer, QUdpSocket &socket, const ssl::Endpoint &to)
 /// The command line, checked.
 struct LiveArgs
 {
-    ssl::TeamColor team = ssl::TeamColor::Blue;
+    SslCoachArgs coach;
     ssl::Endpoint vision;
     ssl::Endpoint referee;
     std::optional<ssl::Endpoint> decisions; ///< none: stdout
     ssl::LiveCoachOptions live;
     double duration = -1; ///< s; -1: until killed
-    QString planbase;
-    QString memory;
     QString memoryDir;
 };
 
@@ -129,21 +117,15 @@ int parse(const Command &self, const QStringList &args, Io &io, LiveArgs &a)
 {
     QCommandLineParser parser;
     const LiveOptions o;
-    for (const auto &option : {o.team, o.planbase, o.vision, o.referee, o.memory, o.memoryDir,
-                               o.decisions, o.duration, o.seed})
+    for (const auto &option : {o.coach.team, o.coach.planbase, o.vision, o.referee, o.coach.memory,
+                               o.memoryDir, o.decisions, o.duration, o.coach.seed})
         parser.addOption(option);
     if (const int code = parseArguments(parser, self, args, io, 0, 0); code >= 0)
         return code;
-    const std::optional<ssl::TeamColor> team = ssl::parseTeamColor(parser.value(o.team));
-    if (!team)
-        return usageError(self, QStringLiteral("--team blue or --team yellow is required"), io);
-    if (!parser.isSet(o.planbase))
-        return usageError(self, QStringLiteral("--planbase is required"), io);
-    a.team = *team;
-    a.planbase = parser.value(o.planbase);
-    a.memory = parser.value(o.memory);
+    if (const int code = readCoachArgs(parser, o.coach, self, io, a.coach); code >= 0)
+        return code;
     a.memoryDir = parser.value(o.memoryDir);
-    if (!a.memory.isEmpty() && !a.memoryDir.isEmpty())
+    if (!a.coach.memory.isEmpty() && !a.memoryDir.isEmpty())
         return usageError(self, QStringLiteral("--memory and --memory-dir exclude each other"), io);
     QString error;
     const auto vision = ssl::Endpoint::parse(parser.value(o.vision), &error);
@@ -157,12 +139,8 @@ int parse(const Command &self, const QStringList &args, Io &io, LiveArgs &a)
         if (!a.decisions)
             return usageError(self, error, io);
     }
-    if (parser.isSet(o.seed)) {
-        const auto seed = parseSeed(parser.value(o.seed), &error);
-        if (!seed)
-            return usageError(self, error, io);
-        a.live.seed = *seed;
-    }
+    if (!readSeed(parser, o.coach, a.live, &error))
+        return usageError(self, error, io);
     if (parser.isSet(o.duration)) {
         bool ok = false;
         a.duration = parser.value(o.duration).toDouble(&ok);
@@ -176,7 +154,7 @@ int parse(const Command &self, const QStringList &args, Io &io, LiveArgs &a)
 int serve(Coach &coach, const LiveArgs &a, Io &io)
 {
     QString error;
-    ssl::LiveSession session(coach, a.team, a.live);
+    ssl::LiveSession session(coach, a.coach.team, a.live);
     if (!session.listen(a.vision, a.referee, &error)) {
         io.err << "coach live: error: " << error << '\n';
         return InvalidInput;
@@ -188,10 +166,10 @@ int serve(Coach &coach, const LiveArgs &a, Io &io)
     timeline.setDetails(true);
     QUdpSocket out;
     MemoryFile memory;
-    memory.path = a.memory;
+    memory.path = a.coach.memory;
     memory.dir = a.memoryDir;
     session.onFrame = [&](const ssl::ReplayFrame &f) {
-        memory.follow(f, a.team, coach, io);
+        memory.follow(f, a.coach.team, coach, io);
         timeline.frame(f);
         lineIo.out.flush();
         if (a.decisions)
@@ -212,34 +190,17 @@ int serve(Coach &coach, const LiveArgs &a, Io &io)
     return Done;
 }
 
-int run(const Command &self, const QStringList &args, Io &io)
+} // namespace
+
+int runLive(const Command &self, const QStringList &args, Io &io)
 {
     LiveArgs a;
     if (const int code = parse(self, args, io, a); code >= 0)
         return code;
-    std::optional<Planbase> planbase = loadPlanbase(a.planbase, io);
-    std::optional<CoachMemory> memory =
-        a.memory.isEmpty() ? CoachMemory{} : loadMemory(a.memory, io);
-    if (!planbase || !memory)
+    const std::unique_ptr<Coach> coach = loadCoach(a.coach, io);
+    if (!coach)
         return InvalidInput;
-    Coach coach(std::move(*planbase));
-    coach.setMemory(std::move(*memory));
-    return serve(coach, a, io);
-}
-
-} // namespace
-
-Command liveCommand()
-{
-    Command c{QStringLiteral("live"),
-              QStringLiteral(
-                  "--team blue|yellow --planbase P [--vision ADDR:PORT] "
-                  "[--referee ADDR:PORT] [--memory M | --memory-dir DIR] [--decisions ADDR:PORT|-] "
-                  "[--duration S]"),
-              QStringLiteral("Run the Coach on a game's vision and referee packets."),
-              {}};
-    c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
-    return c;
+    return serve(*coach, a, io);
 }
 
 } // namespace sc::cli

@@ -1,16 +1,18 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // coach: the Coach engine on the command line (contract §6), with Qt Core
-// and the engine only. Command lines that draw run in coach-render.
+// and the engine only. Command lines that draw run in coach-render, the
+// SSL ones (replay, live) in coach-ssl: Command::program says which.
 #include "coachmain.h"
-#include "drawing.h"
-#include "renderprocess.h"
+#include "command.h"
+#include "helperprogram.h"
 
 #include <QCoreApplication>
 
 int main(int argc, char *argv[])
 {
     const QCoreApplication app(argc, argv);
-    if (sc::cli::drawsPicture(QCoreApplication::arguments().mid(1)))
-        return sc::cli::execCoachRender(argv);
+    const QString helper = sc::cli::helperProgram(QCoreApplication::arguments().mid(1));
+    if (!helper.isEmpty())
+        return sc::cli::execHelper(helper, argv);
     return sc::cli::runCoach();
 }

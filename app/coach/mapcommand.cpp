@@ -140,6 +140,19 @@ int run(const Command &self, const QStringList &args, Io &io)
     return Done;
 }
 
+/// True when the command line draws (--output): then it runs in coach-render.
+bool draws(const QStringList &args)
+{
+    // As QCommandLineParser reads options: "--output", "-output", "--output=F".
+    for (const QString &arg : args) {
+        if (arg == u"--")
+            return false;
+        if (arg.startsWith(u"--output") || arg.startsWith(u"-output"))
+            return true;
+    }
+    return false;
+}
+
 } // namespace
 
 Command mapCommand()
@@ -151,8 +164,12 @@ Command mapCommand()
                              "[--output FILE.png] [--size WxH]"),
               QStringLiteral("Show, region by region, which plan the Coach would most likely "
                              "pick with the ball there."),
+              {},
               {}};
     c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
+    c.program = [](const QStringList &args) {
+        return draws(args) ? QString::fromLatin1(kRenderProgram) : QString();
+    };
     return c;
 }
 

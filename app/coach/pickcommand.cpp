@@ -86,6 +86,7 @@ Command pickCommand()
                              "[--discount G] [--samples N] [--adaptive] [--json]"),
               QStringLiteral("Draw one applicable plan in proportion to its probability (or by "
                              "the --selection rule)."),
+              {},
               {}};
     c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
     return c;

@@ -154,8 +154,10 @@ Command renderCommand()
                              "[--size WxH] | PLANBASE --playbook FILE.pdf"),
               QStringLiteral("Draw a plan, or the board at one of its steps, without any display; "
                              "or write a printable playbook."),
+              {},
               {}};
     c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
+    c.program = [](const QStringList &) { return QString::fromLatin1(kRenderProgram); };
     return c;
 }
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "commands.h"
-#include "inputs.h"
 #include "replaytimeline.h"
+#include "sslcoachoptions.h"
+#include "sslruns.h"
 
 #include "engine/savefile.h"
 #include "engine/situationio.h"
@@ -14,10 +14,7 @@ namespace {
 
 struct ReplayOptions
 {
-    QCommandLineOption team{QStringLiteral("team"), QStringLiteral("Our colour: blue or yellow."),
-                            QStringLiteral("COLOR")};
-    QCommandLineOption planbase{QStringLiteral("planbase"), QStringLiteral("The planbase."),
-                                QStringLiteral("P")};
+    SslCoachOptions coach{QStringLiteral("read, not written: the replay learns in memory only.")};
     QCommandLineOption from{QStringLiteral("from"),
                             QStringLiteral("Start at S seconds after the first record."),
                             QStringLiteral("S")};
@@ -32,17 +29,10 @@ struct ReplayOptions
     QCommandLineOption output{QStringLiteral("output"),
                               QStringLiteral("With --situation-at: the file (default stdout)."),
                               QStringLiteral("FILE")};
-    QCommandLineOption seed{QStringLiteral("seed"),
-                            QStringLiteral("Seed of the Coach's draws (default 0)."),
-                            QStringLiteral("N")};
     QCommandLineOption stepTimeout{
         QStringLiteral("step-timeout"),
         QStringLiteral("Abort a plan whose step lasts longer than S seconds (default 10)."),
         QStringLiteral("S")};
-    QCommandLineOption memory{QStringLiteral("memory"),
-                              QStringLiteral("Coach memory file (missing = empty); read, not "
-                                             "written: the replay learns in memory only."),
-                              QStringLiteral("M")};
 };
 
 std::optional<double> seconds(const QCommandLineParser &parser, const QCommandLineOption &o,
@@ -63,12 +53,8 @@ std::optional<ssl::LiveCoachOptions> coachOptions(const QCommandLineParser &pars
                                                   const ReplayOptions &o, QString *error)
 {
     ssl::LiveCoachOptions live;
-    if (parser.isSet(o.seed)) {
-        const auto seed = parseSeed(parser.value(o.seed), error);
-        if (!seed)
-            return std::nullopt;
-        live.seed = *seed;
-    }
+    if (!readSeed(parser, o.coach, live, error))
+        return std::nullopt;
     if (parser.isSet(o.stepTimeout)) {
         const auto s = seconds(parser, o.stepTimeout, error);
         if (!s)
@@ -103,22 +89,22 @@ int writeSituationAt(ssl::Replay &replay, double at, const QString &log, const Q
     return Done;
 }
 
-int run(const Command &self, const QStringList &args, Io &io)
+} // namespace
+
+int runReplay(const Command &self, const QStringList &args, Io &io)
 {
     QCommandLineParser parser;
     const ReplayOptions o;
-    for (const auto &option : {o.team, o.planbase, o.memory, o.from, o.to, o.json, o.situationAt,
-                               o.output, o.seed, o.stepTimeout})
+    for (const auto &option : {o.coach.team, o.coach.planbase, o.coach.memory, o.from, o.to, o.json,
+                               o.situationAt, o.output, o.coach.seed, o.stepTimeout})
         parser.addOption(option);
     parser.addPositionalArgument(QStringLiteral("LOG"),
                                  QStringLiteral("An SSL_LOG_FILE (gzip when it ends in gz)."));
     if (const int code = parseArguments(parser, self, args, io, 1, 1); code >= 0)
         return code;
-    const std::optional<ssl::TeamColor> team = ssl::parseTeamColor(parser.value(o.team));
-    if (!team)
-        return usageError(self, QStringLiteral("--team blue or --team yellow is required"), io);
-    if (!parser.isSet(o.planbase))
-        return usageError(self, QStringLiteral("--planbase is required"), io);
+    SslCoachArgs coachArgs;
+    if (const int code = readCoachArgs(parser, o.coach, self, io, coachArgs); code >= 0)
+        return code;
     QString error;
     ssl::Replay::Window window;
     // --situation-at T starts the replay at T, like --from T.
@@ -136,15 +122,10 @@ int run(const Command &self, const QStringList &args, Io &io)
     if (!live)
         return usageError(self, error, io);
 
-    std::optional<Planbase> planbase = loadPlanbase(parser.value(o.planbase), io);
-    const QString memoryPath = parser.value(o.memory);
-    std::optional<CoachMemory> memory =
-        memoryPath.isEmpty() ? CoachMemory{} : loadMemory(memoryPath, io);
-    if (!planbase || !memory)
+    const std::unique_ptr<Coach> coach = loadCoach(coachArgs, io);
+    if (!coach)
         return InvalidInput;
-    Coach coach(std::move(*planbase));
-    coach.setMemory(std::move(*memory));
-    ssl::Replay replay(coach, *team, *live);
+    ssl::Replay replay(*coach, coachArgs.team, *live);
     const QString log = parser.positionalArguments().constFirst();
     if (!replay.open(log, &error)) {
         io.err << log << ":1:1: error: " << error << '\n';
@@ -153,7 +134,7 @@ int run(const Command &self, const QStringList &args, Io &io)
     if (parser.isSet(o.situationAt))
         return writeSituationAt(replay, window.from, log, parser.value(o.output), io);
 
-    ReplayTimeline timeline(coach.planbase(), parser.isSet(o.json), io);
+    ReplayTimeline timeline(coach->planbase(), parser.isSet(o.json), io);
     replay.run(window, [&](const ssl::ReplayFrame &f) {
         timeline.frame(f);
         return true;
@@ -162,19 +143,6 @@ int run(const Command &self, const QStringList &args, Io &io)
     for (const QString &problem : replay.problems())
         io.err << log << ": warning: " << problem << '\n';
     return Done;
-}
-
-} // namespace
-
-Command replayCommand()
-{
-    Command c{QStringLiteral("replay"),
-              QStringLiteral("LOG --team blue|yellow --planbase P [--memory M] [--from S] "
-                             "[--to S] [--json] [--situation-at T [--output FILE]]"),
-              QStringLiteral("Run the Coach over a recorded SSL game and write its timeline."),
-              {}};
-    c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
-    return c;
 }
 
 } // namespace sc::cli

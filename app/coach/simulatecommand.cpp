@@ -270,6 +270,7 @@ Command simulateCommand()
                              "[--discount G] [--adaptive] [--switch-to PROFILE [--switch-at N]] "
                              "[--runs K] [--stats] [--json]"),
               QStringLiteral("Play executions against a simulated opponent, learning as it goes."),
+              {},
               {}};
     c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
     return c;

@@ -70,6 +70,7 @@ Command validateCommand()
     Command c{QStringLiteral("validate"),
               QStringLiteral("PLANBASE... [--json]"),
               QStringLiteral("Load and check planbases; print a summary per file."),
+              {},
               {}};
     c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
     return c;

@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "command.h"
+
+#include "engine/coach.h"
+#include "ssl/livecoach.h"
+
+#include <QCommandLineOption>
+
+#include <memory>
+
+namespace sc::cli {
+
+/// The options `coach replay` and `coach live` both take: our colour, the
+/// planbase, the memory and the seed. Each command adds them to its parser
+/// where its --help lists them.
+struct SslCoachOptions
+{
+    /// @p memoryUse ends the --memory help: what the command does with it.
+    explicit SslCoachOptions(const QString &memoryUse);
+
+    QCommandLineOption team{QStringLiteral("team"), QStringLiteral("Our colour: blue or yellow."),
+                            QStringLiteral("COLOR")};
+    QCommandLineOption planbase{QStringLiteral("planbase"), QStringLiteral("The planbase."),
+                                QStringLiteral("P")};
+    QCommandLineOption memory;
+    QCommandLineOption seed{QStringLiteral("seed"),
+                            QStringLiteral("Seed of the Coach's draws (default 0)."),
+                            QStringLiteral("N")};
+};
+
+/// What they say, checked.
+struct SslCoachArgs
+{
+    ssl::TeamColor team = ssl::TeamColor::Blue;
+    QString planbase;
+    QString memory; ///< empty: none
+};
+
+/// Reads --team and --planbase (both required) and --memory into @p a.
+/// Returns the exit code to return at once, or -1 to go on.
+int readCoachArgs(const QCommandLineParser &parser, const SslCoachOptions &o, const Command &self,
+                  Io &io, SslCoachArgs &a);
+
+/// Reads --seed into @p live; false, with @p error, on a bad one.
+bool readSeed(const QCommandLineParser &parser, const SslCoachOptions &o,
+              ssl::LiveCoachOptions &live, QString *error);
+
+/// The Coach on the planbase, with the memory (missing file = empty);
+/// null when either cannot be read, after saying why on io.err.
+std::unique_ptr<Coach> loadCoach(const SslCoachArgs &a, Io &io);
+
+} // namespace sc::cli

@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `coach replay` and `coach live` as the command table lists them; what
+// they do is in coach-ssl (replaycommand.cpp, livecommand.cpp).
+#include "sslcommands.h"
+
+#include "commands.h"
+
+namespace sc::cli {
+
+namespace {
+
+int speaksNoSsl(const Command &self, const QStringList &, Io &io)
+{
+    io.err << "coach " << self.name << ": this program does not speak SSL; " << self.name
+           << " runs in " << kSslProgram << '\n';
+    return InvalidInput;
+}
+
+SslCommands &installed()
+{
+    static SslCommands c{speaksNoSsl, speaksNoSsl};
+    return c;
+}
+
+/// A command that runs in coach-ssl, as @p run (of the installed ones) does.
+Command sslCommand(QString name, QString synopsis, QString summary,
+                   SslCommands::Run SslCommands::*run)
+{
+    Command c{std::move(name), std::move(synopsis), std::move(summary), {}, {}};
+    c.run = [c, run](const QStringList &args, Io &io) { return (installed().*run)(c, args, io); };
+    c.program = [](const QStringList &) { return QString::fromLatin1(kSslProgram); };
+    return c;
+}
+
+} // namespace
+
+const SslCommands &sslCommands()
+{
+    return installed();
+}
+
+void installSslCommands(SslCommands commands)
+{
+    installed() = std::move(commands);
+}
+
+Command replayCommand()
+{
+    return sslCommand(
+        QStringLiteral("replay"),
+        QStringLiteral("LOG --team blue|yellow --planbase P [--memory M] [--from S] "
+                       "[--to S] [--json] [--situation-at T [--output FILE]]"),
+        QStringLiteral("Run the Coach over a recorded SSL game and write its timeline."),
+        &SslCommands::replay);
+}
+
+Command liveCommand()
+{
+    return sslCommand(QStringLiteral("live"),
+                      QStringLiteral("--team blue|yellow --planbase P [--vision ADDR:PORT] "
+                                     "[--referee ADDR:PORT] [--memory M | --memory-dir DIR] "
+                                     "[--decisions ADDR:PORT|-] [--duration S]"),
+                      QStringLiteral("Run the Coach on a game's vision and referee packets."),
+                      &SslCommands::live);
+}
+
+} // namespace sc::cli
