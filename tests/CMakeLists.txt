@@ -43,11 +43,13 @@ sc_add_test(tst_cli SOURCES tst_cli.cpp)
 target_compile_definitions(tst_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>"
     PLANBASEGEN_BINARY="$<TARGET_FILE:sc-planbasegen>" SC_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(tst_cli coach sc-planbasegen)
-# A lean coach: no OpenGL, OSMesa, LLVM or Qt Gui unless it draws.
+# A lean coach: no OpenGL, OSMesa, LLVM or Qt Gui unless it draws, no
+# protobuf or Qt Network unless it speaks SSL.
 sc_add_test(tst_lean SOURCES tst_lean.cpp)
 target_compile_definitions(tst_lean PRIVATE COACH_BINARY="$<TARGET_FILE:coach>"
-    COACH_RENDER_BINARY="$<TARGET_FILE:coach-render>")
-add_dependencies(tst_lean coach coach-render)
+    COACH_RENDER_BINARY="$<TARGET_FILE:coach-render>"
+    COACH_SSL_BINARY="$<TARGET_FILE:coach-ssl>")
+add_dependencies(tst_lean coach coach-render coach-ssl)
 sc_add_test(tst_adaptive_cli SOURCES tst_adaptive_cli.cpp processrun.h)
 target_compile_definitions(tst_adaptive_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
 add_dependencies(tst_adaptive_cli coach)

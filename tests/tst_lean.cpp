@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// A lean `coach`: the commands that do not draw never link nor load
-// OpenGL, OSMesa, LLVM or Qt Gui (issue 12), and the ones that draw run in
-// coach-render with their arguments, output and exit code unchanged.
+// A lean `coach`: the commands that neither draw nor speak SSL never link
+// nor load OpenGL, OSMesa, LLVM, Qt Gui, protobuf or Qt Network (issue 12);
+// the ones that draw run in coach-render, replay and live in coach-ssl,
+// with their arguments, output and exit code unchanged.
 #include "processrun.h"
 
 #include <QRegularExpression>
@@ -16,18 +17,38 @@ namespace {
 const QRegularExpression kDrawingLibrary(
     QStringLiteral("lib(GL|OSMesa|LLVM|EGL|GLX|OpenGL|gallium|Qt6Gui)[^/\\s]*\\.so"));
 
+/// A library that only replay and live need.
+const QRegularExpression kSslLibrary(QStringLiteral("lib(protobuf|Qt6Network)[^/\\s]*\\.so"));
+
 QString source(const char *relative)
 {
     return QStringLiteral(SC_SOURCE_DIR "/") + QString::fromLatin1(relative);
 }
 
-QString drawingLibraries(const QString &text)
+/// The libraries in @p text (ldd's output, a maps file) that @p library matches.
+QString libraries(const QRegularExpression &library, const QString &text)
 {
     QStringList found;
-    for (auto it = kDrawingLibrary.globalMatch(text); it.hasNext();)
+    for (auto it = library.globalMatch(text); it.hasNext();)
         found << it.next().captured(0);
     found.removeDuplicates();
     return found.join(u' ');
+}
+
+QString drawingLibraries(const QString &text)
+{
+    return libraries(kDrawingLibrary, text);
+}
+
+QString sslLibraries(const QString &text)
+{
+    return libraries(kSslLibrary, text);
+}
+
+QString lddOf(const char *program)
+{
+    const ProcessRun ldd = runProcess(QStringLiteral("ldd"), {QString::fromLocal8Bit(program)});
+    return ldd.code == 0 ? QString::fromLocal8Bit(ldd.out) : QString();
 }
 
 } // namespace
@@ -42,8 +63,13 @@ private slots:
     void mappedLibraries();
     void drawingRunsInCoachRender_data();
     void drawingRunsInCoachRender();
+    void sslRunsInCoachSsl_data();
+    void sslRunsInCoachSsl();
+    void passesEverythingThrough_data();
     void passesEverythingThrough();
-    void missingCoachRender();
+    void staysInCoach();
+    void missingHelper_data();
+    void missingHelper();
 
 private:
     /// Runs coach with SC_COACH_MAPS; @p maps gets what it had mapped.
@@ -57,21 +83,25 @@ void TestLean::initTestCase()
     QVERIFY(mDir.isValid());
     QVERIFY(QFile::exists(QStringLiteral(COACH_BINARY)));
     QVERIFY(QFile::exists(QStringLiteral(COACH_RENDER_BINARY)));
+    QVERIFY(QFile::exists(QStringLiteral(COACH_SSL_BINARY)));
 }
 
 void TestLean::linkedLibraries()
 {
-    const ProcessRun coach = runProcess(QStringLiteral("ldd"), {QStringLiteral(COACH_BINARY)});
-    QCOMPARE(coach.code, 0);
-    QVERIFY2(coach.out.contains("libQt6Core"), coach.out.constData());
-    QVERIFY2(drawingLibraries(QString::fromLocal8Bit(coach.out)).isEmpty(),
-             qPrintable(drawingLibraries(QString::fromLocal8Bit(coach.out))));
-    // The same check finds them where they belong.
-    const ProcessRun render =
-        runProcess(QStringLiteral("ldd"), {QStringLiteral(COACH_RENDER_BINARY)});
-    QCOMPARE(render.code, 0);
-    const QString drawing = drawingLibraries(QString::fromLocal8Bit(render.out));
+    const QString coach = lddOf(COACH_BINARY);
+    QVERIFY2(coach.contains(u"libQt6Core"), qPrintable(coach));
+    QVERIFY2(drawingLibraries(coach).isEmpty(), qPrintable(drawingLibraries(coach)));
+    QVERIFY2(sslLibraries(coach).isEmpty(), qPrintable(sslLibraries(coach)));
+    // The same checks find them where they belong, and only there.
+    const QString render = lddOf(COACH_RENDER_BINARY);
+    const QString drawing = drawingLibraries(render);
     QVERIFY2(drawing.contains(u"libOSMesa") && drawing.contains(u"libQt6Gui"), qPrintable(drawing));
+    QVERIFY2(sslLibraries(render).isEmpty(), qPrintable(sslLibraries(render)));
+    const QString ssl = lddOf(COACH_SSL_BINARY);
+    QVERIFY2(sslLibraries(ssl).contains(u"libprotobuf") &&
+                 sslLibraries(ssl).contains(u"libQt6Network"),
+             qPrintable(ssl));
+    QVERIFY2(drawingLibraries(ssl).isEmpty(), qPrintable(drawingLibraries(ssl)));
 }
 
 ProcessRun TestLean::coachWithMaps(const QStringList &args, QString *maps) const
@@ -112,6 +142,7 @@ void TestLean::mappedLibraries_data()
         QStringLiteral("20")};
     QTest::newRow("map") << QStringList{QStringLiteral("map"), planbase, situation};
     QTest::newRow("help") << QStringList{QStringLiteral("--help")};
+    QTest::newRow("help replay") << QStringList{QStringLiteral("help"), QStringLiteral("replay")};
 }
 
 void TestLean::mappedLibraries()
@@ -123,6 +154,7 @@ void TestLean::mappedLibraries()
     // The copy is really the process's map: Qt Core and the program itself.
     QVERIFY2(maps.contains(u"libQt6Core") && maps.contains(u"/coach\n"), qPrintable(maps));
     QVERIFY2(drawingLibraries(maps).isEmpty(), qPrintable(drawingLibraries(maps)));
+    QVERIFY2(sslLibraries(maps).isEmpty(), qPrintable(sslLibraries(maps)));
 }
 
 void TestLean::drawingRunsInCoachRender_data()
@@ -158,50 +190,142 @@ void TestLean::drawingRunsInCoachRender()
     QVERIFY2(maps.contains(u"/coach-render\n"), qPrintable(maps));
 }
 
-// SC_COACH_RENDER names a stand-in that reports what it got.
+void TestLean::sslRunsInCoachSsl_data()
+{
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QByteArray>("out");
+    // A log with the header and no record: a replay from start to end.
+    const QString log = writeTestFile(mDir.filePath(QStringLiteral("empty.log")),
+                                      QByteArray("SSL_LOG_FILE\0\0\0\1", 16));
+    QTest::newRow("replay") << QStringList{QStringLiteral("replay"),
+                                           log,
+                                           QStringLiteral("--team"),
+                                           QStringLiteral("blue"),
+                                           QStringLiteral("--planbase"),
+                                           source("planbases/ssl-offense.planbase.xml"),
+                                           QStringLiteral("--json")}
+                            << QByteArray("{\"summary\": {\"records\": 0,");
+    QTest::newRow("replay --help")
+        << QStringList{QStringLiteral("replay"), QStringLiteral("--help")}
+        << QByteArray("Usage: coach replay LOG --team");
+    QTest::newRow("live --help") << QStringList{QStringLiteral("live"), QStringLiteral("--help")}
+                                 << QByteArray("Usage: coach live --team");
+}
+
+// replay and live through `coach`: protobuf and Qt Network in the map,
+// in coach-ssl's, and not the renderer.
+void TestLean::sslRunsInCoachSsl()
+{
+    QFETCH(QStringList, args);
+    QFETCH(QByteArray, out);
+    QString maps;
+    const ProcessRun run = coachWithMaps(args, &maps);
+    QVERIFY2(run.code == 0, run.err.constData());
+    QVERIFY2(run.out.startsWith(out), run.out.constData());
+    QVERIFY2(maps.contains(u"/coach-ssl\n"), qPrintable(maps));
+    QVERIFY2(sslLibraries(maps).contains(u"libprotobuf") &&
+                 sslLibraries(maps).contains(u"libQt6Network"),
+             qPrintable(maps));
+    QVERIFY2(drawingLibraries(maps).isEmpty(), qPrintable(drawingLibraries(maps)));
+}
+
+void TestLean::passesEverythingThrough_data()
+{
+    QTest::addColumn<QString>("variable");
+    QTest::addColumn<QStringList>("args");
+    QTest::newRow("render") << QStringLiteral("SC_COACH_RENDER")
+                            << QStringList{QStringLiteral("render"),   QStringLiteral("a b.xml"),
+                                           QStringLiteral("--plan"),   QStringLiteral("é"),
+                                           QStringLiteral("--output"), QStringLiteral("x.png")};
+    QTest::newRow("replay") << QStringLiteral("SC_COACH_SSL")
+                            << QStringList{QStringLiteral("replay"), QStringLiteral("a b.log"),
+                                           QStringLiteral("--team"), QStringLiteral("é"),
+                                           QStringLiteral("--json")};
+    QTest::newRow("live") << QStringLiteral("SC_COACH_SSL")
+                          << QStringList{QStringLiteral("live"), QStringLiteral("--help")};
+}
+
+// The variable names a stand-in that reports what it got.
 void TestLean::passesEverythingThrough()
 {
-    const QString fake = writeTestFile(mDir.filePath(QStringLiteral("fake-render")),
+    QFETCH(QString, variable);
+    QFETCH(QStringList, args);
+    const QString fake = writeTestFile(mDir.filePath(QStringLiteral("fake-helper")),
                                        "#!/bin/sh\n"
                                        "for a in \"$@\"; do echo \"arg:$a\"; done\n"
                                        "echo \"to stderr\" >&2\n"
                                        "exit 7\n");
     QVERIFY(QFile::setPermissions(fake, QFile::ReadOwner | QFile::ExeOwner));
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert(QStringLiteral("SC_COACH_RENDER"), fake);
-    const ProcessRun run =
-        runProcess(QStringLiteral(COACH_BINARY),
-                   {QStringLiteral("render"), QStringLiteral("a b.xml"), QStringLiteral("--plan"),
-                    QStringLiteral("é"), QStringLiteral("--output"), QStringLiteral("x.png")},
-                   env);
+    env.insert(variable, fake);
+    const ProcessRun run = runProcess(QStringLiteral(COACH_BINARY), args, env);
     QCOMPARE(run.code, 7);
-    QCOMPARE(run.out, QByteArray("arg:render\narg:a b.xml\narg:--plan\narg:\xc3\xa9\n"
-                                 "arg:--output\narg:x.png\n"));
+    QByteArray expected;
+    for (const QString &a : args)
+        expected += "arg:" + a.toUtf8() + '\n';
+    QCOMPARE(run.out, expected);
     QCOMPARE(run.err, QByteArray("to stderr\n"));
-    // map without --output stays in coach.
-    const ProcessRun map = runProcess(
-        QStringLiteral(COACH_BINARY),
-        {QStringLiteral("map"), source("planbases/ssl-offense.planbase.xml"),
-         source("planbases/situations/left-wing-attack.situation.xml"), QStringLiteral("--json")},
-        env);
-    QCOMPARE(map.code, 0);
-    QVERIFY(!map.out.contains("arg:"));
 }
 
-void TestLean::missingCoachRender()
+// With stand-ins for both helpers, what neither draws nor speaks SSL
+// stays in coach: map without --output, the overview, `help replay`.
+void TestLean::staysInCoach()
 {
+    const QString fake = writeTestFile(mDir.filePath(QStringLiteral("fake-any")),
+                                       "#!/bin/sh\necho \"arg:$1\"\nexit 7\n");
+    QVERIFY(QFile::setPermissions(fake, QFile::ReadOwner | QFile::ExeOwner));
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    const QString missing = mDir.filePath(QStringLiteral("no-such-coach-render"));
-    env.insert(QStringLiteral("SC_COACH_RENDER"), missing);
-    const ProcessRun run =
-        runProcess(QStringLiteral(COACH_BINARY),
-                   {QStringLiteral("render"), source("planbases/ssl-offense.planbase.xml"),
-                    QStringLiteral("--plan"), QStringLiteral("left-underlap"),
-                    QStringLiteral("--output"), mDir.filePath(QStringLiteral("x.png"))},
-                   env);
+    env.insert(QStringLiteral("SC_COACH_RENDER"), fake);
+    env.insert(QStringLiteral("SC_COACH_SSL"), fake);
+    const QStringList lines[] = {
+        {QStringLiteral("map"), source("planbases/ssl-offense.planbase.xml"),
+         source("planbases/situations/left-wing-attack.situation.xml"), QStringLiteral("--json")},
+        {QStringLiteral("--help")},
+        {QStringLiteral("help"), QStringLiteral("replay")}};
+    for (const QStringList &args : lines) {
+        const ProcessRun run = runProcess(QStringLiteral(COACH_BINARY), args, env);
+        QCOMPARE(run.code, 0);
+        QVERIFY2(!run.out.contains("arg:"), run.out.constData());
+    }
+    const ProcessRun help =
+        runProcess(QStringLiteral(COACH_BINARY), {QStringLiteral("--help")}, env);
+    QVERIFY2(help.out.contains("  replay ") && help.out.contains("  live "), help.out.constData());
+}
+
+void TestLean::missingHelper_data()
+{
+    QTest::addColumn<QString>("variable");
+    QTest::addColumn<QStringList>("args");
+    const QString planbase = source("planbases/ssl-offense.planbase.xml");
+    QTest::newRow("render") << QStringLiteral("SC_COACH_RENDER")
+                            << QStringList{QStringLiteral("render"),
+                                           planbase,
+                                           QStringLiteral("--plan"),
+                                           QStringLiteral("left-underlap"),
+                                           QStringLiteral("--output"),
+                                           mDir.filePath(QStringLiteral("x.png"))};
+    QTest::newRow("replay") << QStringLiteral("SC_COACH_SSL")
+                            << QStringList{QStringLiteral("replay"),
+                                           mDir.filePath(QStringLiteral("empty.log")),
+                                           QStringLiteral("--team"),
+                                           QStringLiteral("blue"),
+                                           QStringLiteral("--planbase"),
+                                           planbase};
+}
+
+void TestLean::missingHelper()
+{
+    QFETCH(QString, variable);
+    QFETCH(QStringList, args);
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    const QString missing = mDir.filePath(QStringLiteral("no-such-helper"));
+    env.insert(variable, missing);
+    const ProcessRun run = runProcess(QStringLiteral(COACH_BINARY), args, env);
     QCOMPARE(run.code, 1);
+    QVERIFY2(run.out.isEmpty(), run.out.constData());
     QVERIFY2(run.err.contains(("coach: cannot run " + missing).toLocal8Bit()) &&
-                 run.err.contains("No such file"),
+                 run.err.contains(("'coach " + args.constFirst() + "'").toLocal8Bit()) &&
+                 run.err.contains("No such file") && run.err.contains(variable.toLocal8Bit()),
              run.err.constData());
 }
 
