@@ -35,7 +35,7 @@ add_custom_command(OUTPUT ${sc_man_outputs}
             -DCOACH=$<TARGET_FILE:coach> -DOUT_DIR=${SC_MAN_DIR} -DVERSION=${PROJECT_VERSION}
             -P ${PROJECT_SOURCE_DIR}/cmake/ManPages.cmake
     ${sc_man_compress}
-    DEPENDS man/manpages.txt ${PROJECT_SOURCE_DIR}/cmake/ManPages.cmake coach coach-render
+    DEPENDS man/manpages.txt ${PROJECT_SOURCE_DIR}/cmake/ManPages.cmake coach coach-render coach-ssl
     COMMENT "Writing the man pages coach.1 and strategist.1"
     VERBATIM)
 add_custom_target(man-pages ALL DEPENDS ${sc_man_outputs})

@@ -2,7 +2,8 @@
 # tst_deb_package: make the Debian packages with cpack, unpack
 # strategist-coach into a temporary root with dpkg -x, check its
 # dependencies and desktop files, and run the unpacked coach on the
-# unpacked planbases (validate; render, which runs the unpacked coach-render).
+# unpacked planbases (validate; render, which runs the unpacked coach-render;
+# replay --help, which runs the unpacked coach-ssl).
 #   cmake -DBUILD_DIR=... -DWORK_DIR=... -DCPACK=... -P deb_test.cmake
 cmake_policy(VERSION 3.25)
 function(run)
@@ -40,6 +41,7 @@ expect("name STREQUAL \"strategist-coach\"" "the package is called '${name}'")
 set(root ${WORK_DIR}/root)
 run(dpkg -x ${deb} ${root})
 foreach(f bin/coach bin/strategist libexec/strategist-coach/coach-render
+          libexec/strategist-coach/coach-ssl
           share/applications/strategist.desktop share/icons/hicolor/scalable/apps/strategist.svg
           share/mime/packages/strategist-coach.xml
           share/metainfo/invalid.example.strategist.metainfo.xml
@@ -73,7 +75,8 @@ if(APPSTREAMCLI)
 endif()
 # The man page lists the commands the program has.
 run(gzip -dc ${root}/usr/share/man/man1/coach.1.gz)
-expect("out MATCHES \"\\\\.TH COACH 1\" AND out MATCHES \"coach validate\" AND out MATCHES \"coach map\""
+expect("out MATCHES \"\\\\.TH COACH 1\" AND out MATCHES \"coach validate\"
+        AND out MATCHES \"coach map\" AND out MATCHES \"coach replay\""
        "coach.1 lacks its title or commands:\n${out}")
 
 # The unpacked programs, on the unpacked planbases.
@@ -88,3 +91,5 @@ run(${CMAKE_COMMAND} -E env --unset=SC_COACH_RENDER
     ${root}/usr/bin/coach render ${root}/usr/share/strategist-coach/planbases/ssl-offense.planbase.xml
     --plan left-underlap --output ${png} --size 320x200)
 expect("EXISTS ${png}" "the unpacked coach render wrote no picture")
+run(${CMAKE_COMMAND} -E env --unset=SC_COACH_SSL ${root}/usr/bin/coach replay --help)
+expect("out MATCHES \"^Usage: coach replay LOG\"" "the unpacked coach replay --help said: ${out}")
