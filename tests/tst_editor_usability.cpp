@@ -11,7 +11,9 @@
 #include "ui/editor/stepstrip.h"
 #include "ui/render/scenelayout.h"
 
+#include <QAbstractSpinBox>
 #include <QApplication>
+#include <QComboBox>
 #include <QInputDialog>
 #include <QLabel>
 #include <QListWidget>
@@ -33,6 +35,7 @@ private slots:
     void init();
     void cleanup();
     void typingAfterTabDoesNotSwitchTools();
+    void lettersNeverLeaveATextField();
     void regionsApplyOnEnterOnlyWhenValid();
     void paletteHighlightsTheActiveTool();
     void deletingNothingAddsNoUndoStep();
@@ -122,6 +125,108 @@ void TestEditorUsability::typingAfterTabDoesNotSwitchTools()
     d.canvas()->setFocus();
     typeAtFocus(QStringLiteral("d"));
     QCOMPARE(mWindow->board()->tool()->objectName(), QStringLiteral("dribbleTool"));
+}
+
+// Defect 2, every field: whatever text field of the Inspector has the
+// keyboard (line edit, description, editable role box, spin box), a tool's
+// letter goes into it and never switches the tool.
+void TestEditorUsability::lettersNeverLeaveATextField()
+{
+    openOffense();
+    EditorDriver d(mWindow.get());
+    QUndoStack *stack = d.document()->undoStack();
+    auto isTextInput = [](QWidget *w) {
+        auto *combo = qobject_cast<QComboBox *>(w);
+        return qobject_cast<QLineEdit *>(w) || qobject_cast<QPlainTextEdit *>(w) ||
+               qobject_cast<QAbstractSpinBox *>(w) || (combo && combo->isEditable());
+    };
+    // The fields a coach types into, in Tab order.
+    auto fields = [this] {
+        QList<QWidget *> found;
+        for (QWidget *w : mWindow->inspector()->findChildren<QWidget *>()) {
+            if (!w->isVisible() || !w->isEnabled())
+                continue;
+            auto *combo = qobject_cast<QComboBox *>(w);
+            const bool inner = qobject_cast<QAbstractSpinBox *>(w->parentWidget()) ||
+                               qobject_cast<QComboBox *>(w->parentWidget());
+            if ((combo && combo->isEditable()) || qobject_cast<QAbstractSpinBox *>(w) ||
+                qobject_cast<QPlainTextEdit *>(w) || (qobject_cast<QLineEdit *>(w) && !inner))
+                found << w;
+        }
+        return found;
+    };
+    // Planbase, plan, the four kinds of condition form, two action forms.
+    const QList<ElementPath> paths = {
+        ElementPath{},
+        ElementPath::ofPlan(0),
+        ElementPath::ofVariantCondition(0, 0, 0), // ball carrier: role, regions
+        ElementPath::ofVariantCondition(0, 0, 2), // opponents: regions, at least, at most
+        ElementPath::ofVariantCondition(0, 1, 2), // free: role, radius
+        ElementPath::ofStepCondition(0, 1, 2),    // pass line free: from, to, clearance
+        ElementPath::ofAction(0, 0, 0),           // dribble: role, target
+        ElementPath::ofAction(0, 1, 0),           // pass: from, to
+    };
+    auto pathText = [](const ElementPath &p) {
+        return QStringLiteral("path %1/%2/%3/%4/%5")
+            .arg(p.plan)
+            .arg(p.variant)
+            .arg(p.step)
+            .arg(p.condition)
+            .arg(p.action);
+    };
+    int tried = 0;
+    for (const ElementPath &path : paths) {
+        mWindow->documentManager()->setCurrentPath(path);
+        QCoreApplication::processEvents();
+        QTRY_VERIFY2(!fields().isEmpty(), qPrintable(pathText(path)));
+        const int count = int(fields().size());
+        for (int i = 0; i < count; ++i) {
+            QWidget *field = fields().value(i);
+            QVERIFY2(field, qPrintable(pathText(path) + QStringLiteral(" field %1 of %2, now %3")
+                                                            .arg(i)
+                                                            .arg(count)
+                                                            .arg(fields().size())));
+            const QString what =
+                pathText(path) + QStringLiteral(" field %1 (%2)")
+                                     .arg(i)
+                                     .arg(QLatin1String(field->metaObject()->className()));
+            field->setFocus(Qt::TabFocusReason);
+            QCoreApplication::processEvents();
+            QVERIFY2(isTextInput(QApplication::focusWidget()), qPrintable(what));
+            typeAtFocus(QStringLiteral("dx"));
+            QVERIFY2(
+                mWindow->board()->tool()->objectName() == QStringLiteral("selectTool"),
+                qPrintable(what + QStringLiteral(": ") + mWindow->board()->tool()->objectName()));
+            QVERIFY2(isTextInput(QApplication::focusWidget()), qPrintable(what));
+            ++tried;
+            // Leave the field and take back whatever the letters did.
+            d.canvas()->setFocus();
+            QCoreApplication::processEvents();
+            stack->setIndex(0);
+            mWindow->documentManager()->setCurrentPath(path);
+            // The undo's rebuild is queued, and its new fields show later.
+            QTRY_COMPARE(int(fields().size()), count);
+        }
+    }
+    QVERIFY(tried >= 15);
+    // The panels' fields (Coach, Simulation, Memory, ...) alike.
+    mWindow->documentManager()->setCurrentPath(ElementPath::ofPlan(0));
+    QCoreApplication::processEvents();
+    int panelFields = 0;
+    for (QWidget *field : mWindow->findChildren<QWidget *>()) {
+        const bool inner = qobject_cast<QAbstractSpinBox *>(field->parentWidget()) ||
+                           qobject_cast<QComboBox *>(field->parentWidget());
+        if (inner || !isTextInput(field) || !field->isVisible() || !field->isEnabled() ||
+            mWindow->inspector()->isAncestorOf(field))
+            continue;
+        field->setFocus(Qt::TabFocusReason);
+        QCoreApplication::processEvents();
+        typeAtFocus(QStringLiteral("dx"));
+        QVERIFY2(mWindow->board()->tool()->objectName() == QStringLiteral("selectTool"),
+                 qPrintable(field->objectName()));
+        ++panelFields;
+    }
+    QVERIFY(panelFields >= 5);
 }
 
 // Defect 3: typing into a role's regions changes nothing until Enter, and an
