@@ -39,6 +39,7 @@ private slots:
     void regionsApplyOnEnterOnlyWhenValid();
     void paletteHighlightsTheActiveTool();
     void deletingNothingAddsNoUndoStep();
+    void noOpEditsStayOutOfHistory();
     void redoAllShowsThePlanAgain();
     void paintStrokeFromTheOwnCellAdds();
     void boardStaysPutWhenTheLegendAppears();
@@ -279,6 +280,21 @@ void TestEditorUsability::regionsApplyOnEnterOnlyWhenValid()
     QCOMPARE(std::get<BallCarrierCondition>(planedit::conditionAt(document->planbase(), path))
                  .regions.toString(),
              QStringLiteral("6 7"));
+    // An invalid value left by focus is refused the same way, the error
+    // beside the field, and nothing reaches the plan or History.
+    edit = d.field<QLineEdit>(QStringLiteral("regionsEdit"));
+    edit->setFocus();
+    edit->selectAll();
+    QTest::keyClicks(edit, QStringLiteral("6 7 abc"));
+    d.canvas()->setFocus();
+    QCoreApplication::processEvents();
+    QCOMPARE(stack->count(), 2);
+    QCOMPARE(std::get<BallCarrierCondition>(planedit::conditionAt(document->planbase(), path))
+                 .regions.toString(),
+             QStringLiteral("6 7"));
+    error = d.field<QLabel>(QStringLiteral("regionsError"));
+    QVERIFY(error && error->isVisible());
+    QVERIFY2(error->text().contains(QStringLiteral("abc")), qPrintable(error->text()));
 }
 
 // Defect 1: the palette highlights the tool just picked, not the one before.
@@ -339,6 +355,59 @@ void TestEditorUsability::deletingNothingAddsNoUndoStep()
     QCoreApplication::processEvents();
     d.typeLine(QStringLiteral("regionsEdit"), QStringLiteral("35 36 45 46"));
     QCOMPARE(d.document()->undoStack()->count(), 1);
+}
+
+// Defect 5, the other ways to change nothing: the Delete key with nothing
+// to delete (or a carried role picked), a role placed on the cell it holds,
+// a drag that ends where it began. None enters History, and the redo steps
+// stay.
+void TestEditorUsability::noOpEditsStayOutOfHistory()
+{
+    openPaper();
+    EditorDriver d(mWindow.get());
+    QUndoStack *stack = d.document()->undoStack();
+    // Plan A, step 3: A stands where step 2 left it.
+    mWindow->documentManager()->setCurrentPath(ElementPath::ofStep(0, 2));
+    QCoreApplication::processEvents();
+    d.useTool(QStringLiteral("selectTool"));
+    const QPoint a = d.rolePoint(QStringLiteral("A"));
+    d.click(a);
+    d.canvas()->setFocus();
+    QTest::keyClick(d.canvas(), Qt::Key_Delete);
+    QCoreApplication::processEvents();
+    QCOMPARE(stack->count(), 0);
+    QVERIFY(d.rolePoint(QStringLiteral("A")).x() >= 0);
+    QVERIFY2(mWindow->board()->tool()->statusText().contains(QStringLiteral("earlier")),
+             qPrintable(mWindow->board()->tool()->statusText()));
+    // Empty board, nothing picked: Delete does nothing, and says so.
+    d.clickRegion(71);
+    QTest::keyClick(d.canvas(), Qt::Key_Delete);
+    QCoreApplication::processEvents();
+    QCOMPARE(stack->count(), 0);
+
+    // A new plan: the ball carrier placed twice on the same cell is one step.
+    d.trigger(QStringLiteral("addPlanAction"));
+    QCoreApplication::processEvents();
+    d.useTool(QStringLiteral("ballCarrierTool"));
+    d.clickRegion(35);
+    const int placed = stack->count();
+    d.clickRegion(35);
+    QCOMPARE(stack->count(), placed);
+    // A drag that comes back to its start leaves nothing either.
+    d.useTool(QStringLiteral("selectTool"));
+    d.drag({d.regionPoint(35), d.regionPoint(36), d.regionPoint(35)});
+    QCOMPARE(stack->count(), placed);
+    // After an undo, a no-op keeps the step that Redo brings back.
+    d.useTool(QStringLiteral("playerTool"));
+    d.clickRegion(38);
+    QCOMPARE(stack->count(), placed + 1);
+    d.trigger(QStringLiteral("undoAction"));
+    d.useTool(QStringLiteral("ballCarrierTool"));
+    d.clickRegion(35);
+    QCOMPARE(stack->count(), placed + 1);
+    QVERIFY(stack->canRedo());
+    d.trigger(QStringLiteral("redoAction"));
+    QVERIFY(d.rolePoint(QStringLiteral("B")).x() >= 0);
 }
 
 // Defect 6: Undo all back to the opened planbase, Redo all: the plan is on

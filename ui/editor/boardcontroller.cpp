@@ -126,8 +126,9 @@ QString BoardController::ballHolder() const
 
 void BoardController::push(QUndoCommand *command)
 {
-    // An edit that changes nothing has nothing to undo: History stays as it is.
-    if (const auto *edit = dynamic_cast<const EditPlan *>(command); edit && edit->isNoOp()) {
+    // An edit that changes nothing has nothing to undo: History stays as it
+    // is, redo steps included.
+    if (changesNothing(*command)) {
         delete command;
         return;
     }

@@ -270,6 +270,17 @@ template <class Element> bool SetElement<Element>::mergeWith(const QUndoCommand 
 template class SetElement<Condition>;
 template class SetElement<Action>;
 
+bool changesNothing(const QUndoCommand &command)
+{
+    if (const auto *edit = dynamic_cast<const EditPlan *>(&command))
+        return edit->isNoOp();
+    if (const auto *set = dynamic_cast<const SetElement<Condition> *>(&command))
+        return set->isNoOp();
+    if (const auto *set = dynamic_cast<const SetElement<Action> *>(&command))
+        return set->isNoOp();
+    return false;
+}
+
 SetCondition::SetCondition(PlanbaseDocument *document, const ElementPath &path,
                            const Condition &condition, int mergeKey, const QString &text)
     : SetElement(document, path, condition, mergeKey,

@@ -152,6 +152,8 @@ public:
     void undo() override;
     int id() const override { return mMergeKey ? int(Id) : -1; }
     bool mergeWith(const QUndoCommand *other) override;
+    /// True when the element would stay as it is (the caller may drop it).
+    bool isNoOp() const { return mBefore == mAfter; }
 
 private:
     void apply(const Element &element);
@@ -183,5 +185,10 @@ public:
     SetAction(PlanbaseDocument *document, const ElementPath &path, const Action &action,
               int mergeKey = 0);
 };
+
+/// Whether @p command is a plan edit that would change nothing. Pushing one
+/// would put a step in History that undoes nothing, and would drop the
+/// steps Redo could bring back; the board does not push them.
+bool changesNothing(const QUndoCommand &command);
 
 } // namespace sc

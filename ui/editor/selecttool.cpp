@@ -8,6 +8,8 @@
 #include <QKeyEvent>
 #include <QUndoStack>
 
+#include <algorithm>
+
 namespace sc {
 
 SelectTool::SelectTool(BoardController *board)
@@ -33,6 +35,12 @@ void SelectTool::activate()
     updateStatus();
 }
 
+bool SelectTool::isCarried(const QString &role) const
+{
+    const Plan *plan = board()->plan();
+    return plan && !role.isEmpty() && !planedit::pageNamesRole(*plan, board()->page(), role);
+}
+
 int SelectTool::conditionAt(const CanvasMouseEvent &event) const
 {
     const QString role = board()->roleAt(event.field);
@@ -52,6 +60,8 @@ void SelectTool::mousePressed(const CanvasMouseEvent &event)
     mPointer = event.field;
     const int hit = conditionAt(event);
     const bool extend = event.modifiers & Qt::ShiftModifier;
+    const QString role = board()->roleAt(event.field);
+    mCarriedRole = isCarried(role) ? role : QString();
     if (hit >= 0) {
         if (extend && mSelection.count(hit)) {
             mSelection.erase(hit);
@@ -136,40 +146,62 @@ bool SelectTool::keyPressed(QKeyEvent *event)
     return AbstractTool::keyPressed(event);
 }
 
-void SelectTool::deleteSelection()
+SelectTool::Deletion SelectTool::pendingDeletion() const
 {
-    PlanbaseDocument *document = board()->document();
-    if (!document || !board()->plan())
-        return;
+    Deletion deletion;
     const BoardPage page = board()->page();
     const ElementPath current = board()->manager()->currentPath();
     std::set<int> conditions = mSelection;
     if (current.condition >= 0 && BoardPage::of(current) == page)
         conditions.insert(current.condition);
-    QUndoStack *stack = document->undoStack();
-    stack->beginMacro(tr("Delete selection"));
-    if (current.action >= 0 && BoardPage::of(current) == page && conditions.empty())
-        stack->push(new RemoveAction(document, current));
-    // Roles first by name (indices shift as they go), then zones from the back.
-    std::vector<QString> roles;
-    std::vector<int> others;
+    deletion.action = current.action >= 0 && BoardPage::of(current) == page && conditions.empty();
+    // Roles go by name (indices shift as they go), zones from the back.
     for (int index : conditions) {
         if (index >= int(board()->conditions().size()))
             continue;
         const QString role = assignedRole(board()->conditions()[index]);
         if (role.isEmpty())
-            others.push_back(index);
+            deletion.zones.push_back(index);
         else
-            roles.push_back(role);
+            deletion.roles.push_back(role);
     }
-    for (auto it = others.rbegin(); it != others.rend(); ++it)
-        stack->push(new RemoveCondition(document, page.conditionPath(*it)));
-    for (const QString &role : roles)
+    std::reverse(deletion.zones.begin(), deletion.zones.end());
+    return deletion;
+}
+
+void SelectTool::deleteSelection()
+{
+    PlanbaseDocument *document = board()->document();
+    if (!document || !board()->plan())
+        return;
+    const Deletion deletion = pendingDeletion();
+    if (!deletion.action && deletion.zones.empty() && deletion.roles.empty()) {
+        // Nothing to delete is no step in History; say why instead.
+        if (!mCarriedRole.isEmpty())
+            return setStatusText(carriedRoleText(mCarriedRole, tr("Delete")));
+        return setStatusText(tr("Nothing to delete: click a role, zone or arrow first."));
+    }
+    const BoardPage page = board()->page();
+    QUndoStack *stack = document->undoStack();
+    stack->beginMacro(tr("Delete selection"));
+    if (deletion.action)
+        stack->push(new RemoveAction(document, board()->manager()->currentPath()));
+    for (int zone : deletion.zones)
+        stack->push(new RemoveCondition(document, page.conditionPath(zone)));
+    for (const QString &role : deletion.roles)
         stack->push(new RemoveRole(document, page, role));
     stack->endMacro();
     mSelection.clear();
     board()->select(page.step == 0 ? ElementPath::ofVariant(page.plan, page.variant)
                                    : ElementPath::ofStep(page.plan, page.step));
+}
+
+QString SelectTool::carriedRoleText(const QString &role, const QString &verb) const
+{
+    return tr("Step %1 does not name role %2: it stands where the earlier steps left it. "
+              "%3 it in the step that places it.")
+        .arg(board()->page().step + 1)
+        .arg(role, verb);
 }
 
 void SelectTool::decorate(FieldScene &scene) const
@@ -206,6 +238,8 @@ void SelectTool::updateStatus()
     case Mode::Idle:
         break;
     }
+    if (!mHoverRole.isEmpty() && isCarried(mHoverRole))
+        return setStatusText(carriedRoleText(mHoverRole, tr("Select")));
     if (!mHoverRole.isEmpty())
         return setStatusText(
             tr("Click to select role %1, drag to move it by whole regions.").arg(mHoverRole));

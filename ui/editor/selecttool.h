@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <set>
+#include <vector>
 
 namespace sc {
 
@@ -38,8 +39,21 @@ private:
         Moving,
         RubberBand
     };
+    /// What Delete would remove: the selected action, zones (back to
+    /// front) and roles.
+    struct Deletion
+    {
+        bool action = false;
+        std::vector<int> zones;
+        std::vector<QString> roles;
+    };
     void updateStatus();
+    Deletion pendingDeletion() const;
     void deleteSelection();
+    /// Whether @p role is on the board only because an earlier step left it
+    /// there (the page names it nowhere).
+    bool isCarried(const QString &role) const;
+    QString carriedRoleText(const QString &role, const QString &verb) const;
     /// The page condition under the pointer: a role's assignment or a zone.
     int conditionAt(const CanvasMouseEvent &event) const;
 
@@ -51,6 +65,8 @@ private:
     std::optional<Plan> mDragStart;
     int mMergeKey = 0;
     QString mHoverRole;
+    /// The role last clicked if the page does not name it.
+    QString mCarriedRole;
     int mHoverRegion = 0;
 };
 
