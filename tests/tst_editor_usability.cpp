@@ -41,6 +41,7 @@ private slots:
     void deletingNothingAddsNoUndoStep();
     void noOpEditsStayOutOfHistory();
     void redoAllShowsThePlanAgain();
+    void redoAllShowsTheNewPlanBesideOthers();
     void paintStrokeFromTheOwnCellAdds();
     void boardStaysPutWhenTheLegendAppears();
     void inspectorShowsTheSelectedVariantAndStep();
@@ -442,6 +443,50 @@ void TestEditorUsability::redoAllShowsThePlanAgain()
         d.trigger(QStringLiteral("redoAction"));
     QCoreApplication::processEvents();
     QVERIFY(d.rolePoint(QStringLiteral("B")).x() >= 0);
+}
+
+// Defect 6 in a planbase with plans: Undo all leaves another plan on the
+// board; Redo all brings the new plan back and shows it, not the other one.
+void TestEditorUsability::redoAllShowsTheNewPlanBesideOthers()
+{
+    openPaper();
+    EditorDriver d(mWindow.get());
+    // The new plan goes after B, the last one.
+    mWindow->documentManager()->setCurrentPath(ElementPath::ofPlan(1));
+    d.trigger(QStringLiteral("addPlanAction"));
+    QCoreApplication::processEvents();
+    const int added = mWindow->documentManager()->currentPath().plan;
+    QCOMPARE(d.document()->planCount(), 3);
+    QCOMPARE(added, 2);
+    d.useTool(QStringLiteral("ballCarrierTool"));
+    d.clickRegion(23);
+    QUndoStack *stack = d.document()->undoStack();
+    const int steps = stack->count();
+    stack->setIndex(0);
+    QCoreApplication::processEvents();
+    QCOMPARE(d.document()->planCount(), 2);
+    stack->setIndex(steps);
+    QCoreApplication::processEvents();
+    QCOMPARE(mWindow->documentManager()->currentPath().plan, added);
+    QCOMPARE(mWindow->board()->plan()->name, d.document()->plan(added).name);
+    QCOMPARE(d.rolePoint(QStringLiteral("A")), d.regionPoint(23));
+    // Undo of a plan's deletion shows it again too.
+    mWindow->documentManager()->setCurrentPath(ElementPath::ofPlan(0));
+    QCoreApplication::processEvents();
+    d.trigger(QStringLiteral("deletePlanAction"));
+    QCoreApplication::processEvents();
+    QCOMPARE(d.document()->planCount(), 2);
+    d.trigger(QStringLiteral("undoAction"));
+    QCoreApplication::processEvents();
+    QCOMPARE(mWindow->documentManager()->currentPath().plan, 0);
+    QCOMPARE(mWindow->board()->plan()->name, QStringLiteral("A"));
+    // Undo of an edit to another plan than the one shown shows that plan.
+    mWindow->documentManager()->setCurrentPath(ElementPath::ofPlan(1));
+    QCoreApplication::processEvents();
+    d.trigger(QStringLiteral("undoAction")); // A placed in 23, in the new plan
+    QCoreApplication::processEvents();
+    QCOMPARE(mWindow->documentManager()->currentPath().plan, added);
+    QVERIFY(mWindow->board()->plan()->variants[0].conditions.empty());
 }
 
 // Defect 4: the README's gesture, R and a drag that starts on A's own cell,

@@ -42,13 +42,7 @@ PlanbaseDocument *DocumentManager::addDocument(std::unique_ptr<PlanbaseDocument>
     mUndoGroup->addStack(added->undoStack());
     // Undo may remove the plan or step the selection points at.
     connect(added, &PlanbaseDocument::changed, this, [this, added] { keepPathValid(added); });
-    // A plan coming back (redo of its adding, undo of its deletion) while the
-    // planbase itself is selected goes on the board: the edits that follow
-    // in History are made to it.
-    connect(added, &PlanbaseDocument::planAdded, this, [this, added](int index) {
-        if (added == mCurrent && mCurrentPath.plan < 0)
-            setCurrentPath(ElementPath::ofPlan(index));
-    });
+    followPlanEdits(added);
     emit documentAdded(added);
     setCurrent(added, added->planCount() > 0 ? ElementPath::ofPlan(0) : ElementPath{});
     return added;
@@ -79,6 +73,37 @@ void DocumentManager::setCurrent(PlanbaseDocument *document, const ElementPath &
     mCurrentPath = document ? path : ElementPath{};
     mUndoGroup->setActiveStack(document ? document->undoStack() : nullptr);
     emit currentChanged(mCurrent, mCurrentPath);
+}
+
+void DocumentManager::followPlanEdits(PlanbaseDocument *document)
+{
+    // The board shows the plan an edit is made to. Edits from the board and
+    // the Inspector are made to the shown plan already; Undo and Redo may
+    // replay edits to another one, and the coach must see them happen.
+    connect(document, &PlanbaseDocument::planAdded, this, [this, document](int index) {
+        if (document == mCurrent)
+            setCurrentPath(ElementPath::ofPlan(index));
+    });
+    // Removing a plan before the shown one keeps the same plan shown.
+    connect(document, &PlanbaseDocument::planRemoved, this, [this, document](int index) {
+        if (document == mCurrent && mCurrentPath.plan > index) {
+            ElementPath path = mCurrentPath;
+            --path.plan;
+            setCurrentPath(path);
+        }
+    });
+    connect(document, &PlanbaseDocument::planMoved, this, [this, document](int, int to) {
+        if (document == mCurrent)
+            setCurrentPath(ElementPath::ofPlan(to));
+    });
+    auto show = [this, document](int plan) {
+        if (document == mCurrent && plan >= 0 && plan != mCurrentPath.plan &&
+            plan < document->planCount())
+            setCurrentPath(ElementPath::ofPlan(plan));
+    };
+    connect(document, &PlanbaseDocument::planChanged, this, show);
+    connect(document, &PlanbaseDocument::elementChanged, this,
+            [show](const ElementPath &path) { show(path.plan); });
 }
 
 void DocumentManager::keepPathValid(PlanbaseDocument *document)

@@ -49,6 +49,7 @@ signals:
     void currentChanged(sc::PlanbaseDocument *document, const sc::ElementPath &path);
 
 private:
+    void followPlanEdits(PlanbaseDocument *document);
     void keepPathValid(PlanbaseDocument *document);
 
     std::vector<std::unique_ptr<PlanbaseDocument>> mDocuments;
