@@ -44,6 +44,7 @@ private slots:
     void redoAllShowsTheNewPlanBesideOthers();
     void paintStrokeFromTheOwnCellAdds();
     void boardStaysPutWhenTheLegendAppears();
+    void boardStaysPutWhenAPlanIsShown();
     void inspectorShowsTheSelectedVariantAndStep();
     void noStaleTextsOnANewPlan();
     void planbaseNameIsAskedOnNewAndRenamable();
@@ -573,6 +574,35 @@ void TestEditorUsability::boardStaysPutWhenTheLegendAppears()
                                                                     .arg(is.x())
                                                                     .arg(is.y())));
     }
+}
+
+// Defect 7, the title band: the board without a plan (a new planbase, the
+// planbase selected) keeps the rows a plan's title and legend take, so the
+// field does not move when the first plan is added or picked.
+void TestEditorUsability::boardStaysPutWhenAPlanIsShown()
+{
+    mWindow->fileController()->newDocument();
+    QCoreApplication::processEvents();
+    EditorDriver d(mWindow.get());
+    QVERIFY(!mWindow->board()->plan());
+    const QSize canvasBefore = d.canvas()->size();
+    const QPoint aimed = d.regionPoint(25);
+    // The empty board says what to do instead of nothing.
+    QVERIFY2(d.canvas()->scene().subtitle.contains(QStringLiteral("plan")),
+             qPrintable(d.canvas()->scene().subtitle));
+    d.trigger(QStringLiteral("addPlanAction"));
+    QCoreApplication::processEvents();
+    QVERIFY(mWindow->board()->plan());
+    QCOMPARE(d.canvas()->size(), canvasBefore);
+    QCOMPARE(d.regionPoint(25), aimed);
+    d.useTool(QStringLiteral("ballCarrierTool"));
+    d.clickRegion(25);
+    QCOMPARE(d.regionPoint(25), aimed);
+    // Back to the planbase: the field stays where it was.
+    mWindow->documentManager()->setCurrentPath(ElementPath{});
+    QCoreApplication::processEvents();
+    QVERIFY(!mWindow->board()->plan());
+    QCOMPARE(d.regionPoint(25), aimed);
 }
 
 // Defect 8: a selected variant or step shows its own contents, not the

@@ -211,6 +211,11 @@ void BoardController::rebuildScene()
     } else {
         mScene = FieldScene{};
         mScene.field = field();
+        // A title band as a plan's board has, so that the field stays put
+        // when a plan is added or picked; it says what to do.
+        mScene.title = mDocument ? mDocument->planbase().name : QString();
+        mScene.subtitle = mDocument ? tr("pick a plan in the tree, or add one (Ctrl+Shift+N)")
+                                    : tr("open a planbase, or make a new one");
     }
     // The first role's legend entry must not move the field under the pointer.
     mScene.reserveLegendRow = true;
