@@ -45,6 +45,7 @@ private slots:
     void paintStrokeFromTheOwnCellAdds();
     void boardStaysPutWhenTheLegendAppears();
     void boardStaysPutWhenAPlanIsShown();
+    void hoverGoesWhenThePointerLeaves();
     void inspectorShowsTheSelectedVariantAndStep();
     void noStaleTextsOnANewPlan();
     void planbaseNameIsAskedOnNewAndRenamable();
@@ -603,6 +604,36 @@ void TestEditorUsability::boardStaysPutWhenAPlanIsShown()
     QCoreApplication::processEvents();
     QVERIFY(!mWindow->board()->plan());
     QCOMPARE(d.regionPoint(25), aimed);
+}
+
+// Seen while checking defect 6 by hand: the pointer left the board for the
+// History panel and the hover cell stayed shaded on the board, on a cell no
+// click was aimed at any more.
+void TestEditorUsability::hoverGoesWhenThePointerLeaves()
+{
+    openPaper();
+    EditorDriver d(mWindow.get());
+    d.useTool(QStringLiteral("ballCarrierTool"));
+    QTest::mouseMove(d.canvas(), d.regionPoint(22));
+    QCOMPARE(d.canvas()->scene().hoverCell, 22);
+    QEvent leave(QEvent::Leave);
+    QCoreApplication::sendEvent(d.canvas(), &leave);
+    QCOMPARE(d.canvas()->scene().hoverCell, 0);
+    // The select tool's hovered role goes too.
+    d.useTool(QStringLiteral("selectTool"));
+    auto hoveredRobots = [&] {
+        int n = 0;
+        for (const SceneRobot &robot : d.canvas()->scene().robots)
+            n += robot.hovered ? 1 : 0;
+        return n;
+    };
+    QTest::mouseMove(d.canvas(), d.rolePoint(QStringLiteral("A")));
+    QCOMPARE(hoveredRobots(), 1);
+    QCoreApplication::sendEvent(d.canvas(), &leave);
+    QCOMPARE(hoveredRobots(), 0);
+    // Back on the board: the hover shows again.
+    QTest::mouseMove(d.canvas(), d.rolePoint(QStringLiteral("B")));
+    QCOMPARE(hoveredRobots(), 1);
 }
 
 // Defect 8: a selected variant or step shows its own contents, not the

@@ -25,6 +25,19 @@ bool osMesaForced()
                .compare(QLatin1String("osmesa"), Qt::CaseInsensitive) == 0;
 }
 
+// What the pointer marks: nothing is under it once it has left the board.
+void clearHover(FieldScene &scene)
+{
+    scene.hoverCell = 0;
+    scene.hoverCellMark = SceneCellMark::Plain;
+    for (SceneRegionShade &shade : scene.regions)
+        shade.hovered = false;
+    for (SceneRobot &robot : scene.robots)
+        robot.hovered = false;
+    for (SceneArrow &arrow : scene.arrows)
+        arrow.hovered = false;
+}
+
 } // namespace
 
 FieldCanvas::FieldCanvas(QWidget *parent) : QWidget(parent)
@@ -70,6 +83,8 @@ void FieldCanvas::setScene(const FieldScene &scene)
 {
     const bool fieldChanged = !(scene.field == mScene.field);
     mScene = scene;
+    if (!mPointerInside)
+        clearHover(mScene);
     if (mFollowWindow || fieldChanged)
         fitToWindow();
     requestFrame();
@@ -205,6 +220,7 @@ void FieldCanvas::mouseMoveEvent(QMouseEvent *event)
         mPanLast = event->position();
         return;
     }
+    mPointerInside = true;
     const CanvasMouseEvent e = mapEvent(event);
     if (mHandler)
         mHandler->mouseMoved(e);
@@ -271,6 +287,7 @@ void FieldCanvas::keyReleaseEvent(QKeyEvent *event)
 
 void FieldCanvas::leaveEvent(QEvent *event)
 {
+    mPointerInside = false;
     if (mHandler)
         mHandler->hoverLeft();
     QWidget::leaveEvent(event);

@@ -90,6 +90,8 @@ private:
     FieldScene mScene;
     ViewTransform mView;
     bool mFollowWindow = true;
+    /// False after the pointer left: the tools' hover marks are not drawn.
+    bool mPointerInside = true;
     CanvasInputHandler *mHandler = nullptr;
     GlCanvasView *mGlView = nullptr;
     std::unique_ptr<OffscreenRenderer> mOffscreen;
