@@ -46,6 +46,7 @@ private slots:
     void boardStaysPutWhenTheLegendAppears();
     void boardStaysPutWhenAPlanIsShown();
     void hoverGoesWhenThePointerLeaves();
+    void statusFollowsThePage();
     void inspectorShowsTheSelectedVariantAndStep();
     void noStaleTextsOnANewPlan();
     void planbaseNameIsAskedOnNewAndRenamable();
@@ -634,6 +635,32 @@ void TestEditorUsability::hoverGoesWhenThePointerLeaves()
     // Back on the board: the hover shows again.
     QTest::mouseMove(d.canvas(), d.rolePoint(QStringLiteral("B")));
     QCOMPARE(hoveredRobots(), 1);
+}
+
+// Seen by hand too: with the ball carrier tool, picking the planbase in the
+// tree (or a planbase without plans) kept "Click region 22 to move ball
+// carrier A there." in the status bar. Each tool's text follows the page.
+void TestEditorUsability::statusFollowsThePage()
+{
+    openPaper();
+    EditorDriver d(mWindow.get());
+    const QStringList tools = {QStringLiteral("ballCarrierTool"),  QStringLiteral("playerTool"),
+                               QStringLiteral("opponentZoneTool"), QStringLiteral("passTool"),
+                               QStringLiteral("paintTool"),        QStringLiteral("deleteTool"),
+                               QStringLiteral("selectTool")};
+    for (const QString &tool : tools) {
+        mWindow->documentManager()->setCurrentPath(ElementPath::ofPlan(0));
+        QCoreApplication::processEvents();
+        d.useTool(tool);
+        QTest::mouseMove(d.canvas(), d.regionPoint(22));
+        const QString onPlan = mWindow->board()->tool()->statusText();
+        mWindow->documentManager()->setCurrentPath(ElementPath{});
+        QCoreApplication::processEvents();
+        const QString onPlanbase = mWindow->board()->tool()->statusText();
+        QVERIFY2(onPlanbase != onPlan, qPrintable(tool + QStringLiteral(": ") + onPlan));
+        QVERIFY2(onPlanbase.contains(QStringLiteral("plan")) && !onPlanbase.contains(u'A'),
+                 qPrintable(tool + QStringLiteral(": ") + onPlanbase));
+    }
 }
 
 // Defect 8: a selected variant or step shows its own contents, not the

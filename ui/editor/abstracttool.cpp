@@ -11,6 +11,14 @@ AbstractTool::AbstractTool(const QString &name, const QString &objectName, Board
     : QObject(board), mName(name), mBoard(board)
 {
     setObjectName(objectName);
+    // Another plan, step or planbase, or an undo: what a click would do
+    // changes with it, and the status bar must not keep the old text.
+    auto follow = [this] {
+        if (mBoard->tool() == this)
+            updateStatus();
+    };
+    connect(board, &BoardController::pageChanged, this, follow);
+    connect(board, &BoardController::contentChanged, this, follow);
 }
 
 void AbstractTool::activate() {}

@@ -44,6 +44,9 @@ signals:
     void statusTextChanged(const QString &text);
 
 protected:
+    /// Says in the status bar what a click would do now. Called while the
+    /// tool is active whenever the board's page or content changes.
+    virtual void updateStatus() {}
     void setStatusText(const QString &text);
     BoardController *board() const { return mBoard; }
     /// Marks the robot, shade and hover cell of @p role / @p region as hovered.

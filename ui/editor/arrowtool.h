@@ -46,7 +46,7 @@ private:
     bool isClick() const { return mKind == Kind::Goalshot || mKind == Kind::Free; }
     /// Adds the element from @p source to where @p event points; false if not valid there.
     bool commit(const QString &source, const CanvasMouseEvent &event);
-    void updateStatus();
+    void updateStatus() override;
     /// Not-allowed cursor and the reason at the pointer when the hovered
     /// role cannot start this action.
     void updateRefusal(const CanvasMouseEvent &event);

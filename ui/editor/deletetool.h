@@ -22,7 +22,7 @@ public:
     QCursor cursor() const override { return Qt::ForbiddenCursor; }
 
 private:
-    void updateStatus();
+    void updateStatus() override;
     QString mHoverRole;
     int mHoverAction = -1;
     int mHoverZone = -1;

@@ -214,6 +214,8 @@ void PaintRegionsTool::decorate(FieldScene &scene) const
 
 void PaintRegionsTool::updateStatus()
 {
+    if (!board()->plan())
+        return setStatusText(tr("Select a plan to paint regions on it."));
     const int index = target();
     if (index < 0)
         return setStatusText(tr("Click a role or zone to paint its regions."));

@@ -39,7 +39,7 @@ private:
     int target() const;
     void paint(int region);
     RegionSet strokeResult(int region) const;
-    void updateStatus();
+    void updateStatus() override;
     /// What a press would do now; shown by the cursor and the hover cell.
     bool removing() const;
     void setRemoveHeld(bool held);

@@ -36,7 +36,7 @@ public:
     QString roleToPlace() const;
 
 private:
-    void updateStatus();
+    void updateStatus() override;
     Kind mKind;
     QString mRole;
     int mHoverRegion = 0;

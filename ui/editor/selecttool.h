@@ -47,7 +47,7 @@ private:
         std::vector<int> zones;
         std::vector<QString> roles;
     };
-    void updateStatus();
+    void updateStatus() override;
     Deletion pendingDeletion() const;
     void deleteSelection();
     /// Whether @p role is on the board only because an earlier step left it

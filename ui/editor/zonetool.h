@@ -29,7 +29,7 @@ public:
     QCursor cursor() const override { return Qt::CrossCursor; }
 
 private:
-    void updateStatus();
+    void updateStatus() override;
     Kind mKind;
     int mStart = 0;
     int mHover = 0;
