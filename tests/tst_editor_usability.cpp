@@ -40,6 +40,7 @@ private slots:
     void paletteHighlightsTheActiveTool();
     void deletingNothingAddsNoUndoStep();
     void noOpEditsStayOutOfHistory();
+    void deletingARoleInALaterStepClearsItsMarker();
     void redoAllShowsThePlanAgain();
     void redoAllShowsTheNewPlanBesideOthers();
     void paintStrokeFromTheOwnCellAdds();
@@ -412,6 +413,45 @@ void TestEditorUsability::noOpEditsStayOutOfHistory()
     QVERIFY(stack->canRedo());
     d.trigger(QStringLiteral("redoAction"));
     QVERIFY(d.rolePoint(QStringLiteral("B")).x() >= 0);
+}
+
+// Defect 5 as the README's tour meets it: add a step, delete the role that
+// no longer matters with X. Its conditions go, and its marker must show
+// that: a pale disc where the earlier steps left it, not the solid robot of
+// a role the step still names. A second click is refused with the reason.
+void TestEditorUsability::deletingARoleInALaterStepClearsItsMarker()
+{
+    openPaper();
+    EditorDriver d(mWindow.get());
+    QUndoStack *stack = d.document()->undoStack();
+    mWindow->documentManager()->setCurrentPath(ElementPath::ofStep(0, 1));
+    QCoreApplication::processEvents();
+    d.clickButton(QStringLiteral("addStepButton"));
+    QCoreApplication::processEvents();
+    QCOMPARE(mWindow->documentManager()->currentPath(), ElementPath::ofStep(0, 2));
+    auto robotOf = [&](const QString &role) -> const SceneRobot * {
+        for (const SceneRobot &robot : d.canvas()->scene().robots)
+            if (robot.role == role && !robot.ghost)
+                return &robot;
+        return nullptr;
+    };
+    // The new step names everyone where step 2 left them.
+    QVERIFY(robotOf(QStringLiteral("A")) && !robotOf(QStringLiteral("A"))->faded);
+    const int before = stack->count();
+    d.useTool(QStringLiteral("deleteTool"));
+    const QPoint a = d.rolePoint(QStringLiteral("A"));
+    d.click(a);
+    QCOMPARE(stack->count(), before + 1);
+    QVERIFY(robotOf(QStringLiteral("A")));
+    QVERIFY(robotOf(QStringLiteral("A"))->faded);
+    QVERIFY(!robotOf(QStringLiteral("B"))->faded);
+    d.click(a);
+    QCOMPARE(stack->count(), before + 1);
+    QVERIFY(mWindow->board()->tool()->statusText().contains(QStringLiteral("earlier")));
+    // Undo brings the solid marker back.
+    d.trigger(QStringLiteral("undoAction"));
+    QCoreApplication::processEvents();
+    QVERIFY(!robotOf(QStringLiteral("A"))->faded);
 }
 
 // Defect 6: Undo all back to the opened planbase, Redo all: the plan is on

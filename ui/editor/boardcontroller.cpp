@@ -208,6 +208,7 @@ void BoardController::rebuildScene()
         // The scene builder counts steps from 1.
         mScene = buildPlanScene(mDocument->planbase(), mPage.plan, mPage.step + 1, nullptr, nullptr,
                                 mPage.variant);
+        fadeCarriedRoles();
     } else {
         mScene = FieldScene{};
         mScene.field = field();
@@ -221,6 +222,18 @@ void BoardController::rebuildScene()
     mScene.reserveLegendRow = true;
     refresh();
     emit contentChanged();
+}
+
+void BoardController::fadeCarriedRoles()
+{
+    // A later step that names a role nowhere (X deleted it there) only
+    // carries it where the earlier steps left it: a pale disc, so that the
+    // delete shows, and still a role to point at (a pass to it names it).
+    if (mPage.step <= 0)
+        return;
+    for (SceneRobot &robot : mScene.robots)
+        if (!robot.role.isEmpty() && !planedit::pageNamesRole(*plan(), mPage, robot.role))
+            robot.faded = true;
 }
 
 void BoardController::decorateSelection(FieldScene &scene) const

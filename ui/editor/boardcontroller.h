@@ -78,6 +78,7 @@ signals:
 private:
     void followCurrent();
     void rebuildScene();
+    void fadeCarriedRoles();
     void decorateSelection(FieldScene &scene) const;
 
     DocumentManager *mManager;

@@ -43,6 +43,9 @@ struct SceneRobot
     bool selected = false;
     bool hovered = false;
     bool ghost = false; ///< a faint outline where the robot stood before
+    /// A role the shown step does not name (it only stands where the earlier
+    /// steps left it): a pale disc, still a robot to point at.
+    bool faded = false;
 };
 
 enum class ArrowKind

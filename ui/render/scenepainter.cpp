@@ -288,11 +288,16 @@ void paintRobot(ShapeBatch &batch, const SceneRobot &robot, const ViewTransform 
 
     // Opponents are darker discs with a chalk rim; own robots are bright
     // chalk-coloured discs with dark writing.
-    const QColor rim = own ? fill.darker(230) : withAlpha(style::kChalk, 0.85);
+    QColor rim = own ? fill.darker(230) : withAlpha(style::kChalk, 0.85);
     if (!own)
         fill = fill.darker(115);
+    QColor ink = own ? style::kSlate : style::kChalk;
+    if (robot.faded) {
+        fill = withAlpha(fill, 0.3);
+        rim = withAlpha(fill.lighter(130), 0.7);
+        ink = withAlpha(style::kChalk, 0.7);
+    }
     batch.disc(c, r, fill, std::max(1.0, lineWidth * 0.6), rim);
-    const QColor ink = own ? style::kSlate : style::kChalk;
     if (!mainText.isEmpty()) {
         const scenepainter::DiscLabel label = scenepainter::fitDiscLabel(mainText, r, textSize);
         batch.text(c, label.text, label.size, ink, FontWeight::Bold,
