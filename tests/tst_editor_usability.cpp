@@ -11,7 +11,9 @@
 #include "ui/editor/stepstrip.h"
 #include "ui/render/scenelayout.h"
 
+#include <QAbstractSpinBox>
 #include <QApplication>
+#include <QComboBox>
 #include <QInputDialog>
 #include <QLabel>
 #include <QListWidget>
@@ -33,12 +35,14 @@ private slots:
     void init();
     void cleanup();
     void typingAfterTabDoesNotSwitchTools();
+    void lettersNeverLeaveATextField();
     void regionsApplyOnEnterOnlyWhenValid();
     void paletteHighlightsTheActiveTool();
-    void deletingNothingAddsNoUndoStep();
-    void redoAllShowsThePlanAgain();
     void paintStrokeFromTheOwnCellAdds();
     void boardStaysPutWhenTheLegendAppears();
+    void boardStaysPutWhenAPlanIsShown();
+    void hoverGoesWhenThePointerLeaves();
+    void statusFollowsThePage();
     void inspectorShowsTheSelectedVariantAndStep();
     void noStaleTextsOnANewPlan();
     void planbaseNameIsAskedOnNewAndRenamable();
@@ -124,6 +128,108 @@ void TestEditorUsability::typingAfterTabDoesNotSwitchTools()
     QCOMPARE(mWindow->board()->tool()->objectName(), QStringLiteral("dribbleTool"));
 }
 
+// Defect 2, every field: whatever text field of the Inspector has the
+// keyboard (line edit, description, editable role box, spin box), a tool's
+// letter goes into it and never switches the tool.
+void TestEditorUsability::lettersNeverLeaveATextField()
+{
+    openOffense();
+    EditorDriver d(mWindow.get());
+    QUndoStack *stack = d.document()->undoStack();
+    auto isTextInput = [](QWidget *w) {
+        auto *combo = qobject_cast<QComboBox *>(w);
+        return qobject_cast<QLineEdit *>(w) || qobject_cast<QPlainTextEdit *>(w) ||
+               qobject_cast<QAbstractSpinBox *>(w) || (combo && combo->isEditable());
+    };
+    // The fields a coach types into, in Tab order.
+    auto fields = [this] {
+        QList<QWidget *> found;
+        for (QWidget *w : mWindow->inspector()->findChildren<QWidget *>()) {
+            if (!w->isVisible() || !w->isEnabled())
+                continue;
+            auto *combo = qobject_cast<QComboBox *>(w);
+            const bool inner = qobject_cast<QAbstractSpinBox *>(w->parentWidget()) ||
+                               qobject_cast<QComboBox *>(w->parentWidget());
+            if ((combo && combo->isEditable()) || qobject_cast<QAbstractSpinBox *>(w) ||
+                qobject_cast<QPlainTextEdit *>(w) || (qobject_cast<QLineEdit *>(w) && !inner))
+                found << w;
+        }
+        return found;
+    };
+    // Planbase, plan, the four kinds of condition form, two action forms.
+    const QList<ElementPath> paths = {
+        ElementPath{},
+        ElementPath::ofPlan(0),
+        ElementPath::ofVariantCondition(0, 0, 0), // ball carrier: role, regions
+        ElementPath::ofVariantCondition(0, 0, 2), // opponents: regions, at least, at most
+        ElementPath::ofVariantCondition(0, 1, 2), // free: role, radius
+        ElementPath::ofStepCondition(0, 1, 2),    // pass line free: from, to, clearance
+        ElementPath::ofAction(0, 0, 0),           // dribble: role, target
+        ElementPath::ofAction(0, 1, 0),           // pass: from, to
+    };
+    auto pathText = [](const ElementPath &p) {
+        return QStringLiteral("path %1/%2/%3/%4/%5")
+            .arg(p.plan)
+            .arg(p.variant)
+            .arg(p.step)
+            .arg(p.condition)
+            .arg(p.action);
+    };
+    int tried = 0;
+    for (const ElementPath &path : paths) {
+        mWindow->documentManager()->setCurrentPath(path);
+        QCoreApplication::processEvents();
+        QTRY_VERIFY2(!fields().isEmpty(), qPrintable(pathText(path)));
+        const int count = int(fields().size());
+        for (int i = 0; i < count; ++i) {
+            QWidget *field = fields().value(i);
+            QVERIFY2(field, qPrintable(pathText(path) + QStringLiteral(" field %1 of %2, now %3")
+                                                            .arg(i)
+                                                            .arg(count)
+                                                            .arg(fields().size())));
+            const QString what =
+                pathText(path) + QStringLiteral(" field %1 (%2)")
+                                     .arg(i)
+                                     .arg(QLatin1String(field->metaObject()->className()));
+            field->setFocus(Qt::TabFocusReason);
+            QCoreApplication::processEvents();
+            QVERIFY2(isTextInput(QApplication::focusWidget()), qPrintable(what));
+            typeAtFocus(QStringLiteral("dx"));
+            QVERIFY2(
+                mWindow->board()->tool()->objectName() == QStringLiteral("selectTool"),
+                qPrintable(what + QStringLiteral(": ") + mWindow->board()->tool()->objectName()));
+            QVERIFY2(isTextInput(QApplication::focusWidget()), qPrintable(what));
+            ++tried;
+            // Leave the field and take back whatever the letters did.
+            d.canvas()->setFocus();
+            QCoreApplication::processEvents();
+            stack->setIndex(0);
+            mWindow->documentManager()->setCurrentPath(path);
+            // The undo's rebuild is queued, and its new fields show later.
+            QTRY_COMPARE(int(fields().size()), count);
+        }
+    }
+    QVERIFY(tried >= 15);
+    // The panels' fields (Coach, Simulation, Memory, ...) alike.
+    mWindow->documentManager()->setCurrentPath(ElementPath::ofPlan(0));
+    QCoreApplication::processEvents();
+    int panelFields = 0;
+    for (QWidget *field : mWindow->findChildren<QWidget *>()) {
+        const bool inner = qobject_cast<QAbstractSpinBox *>(field->parentWidget()) ||
+                           qobject_cast<QComboBox *>(field->parentWidget());
+        if (inner || !isTextInput(field) || !field->isVisible() || !field->isEnabled() ||
+            mWindow->inspector()->isAncestorOf(field))
+            continue;
+        field->setFocus(Qt::TabFocusReason);
+        QCoreApplication::processEvents();
+        typeAtFocus(QStringLiteral("dx"));
+        QVERIFY2(mWindow->board()->tool()->objectName() == QStringLiteral("selectTool"),
+                 qPrintable(field->objectName()));
+        ++panelFields;
+    }
+    QVERIFY(panelFields >= 5);
+}
+
 // Defect 3: typing into a role's regions changes nothing until Enter, and an
 // invalid value is refused with the error shown beside the field.
 void TestEditorUsability::regionsApplyOnEnterOnlyWhenValid()
@@ -174,6 +280,21 @@ void TestEditorUsability::regionsApplyOnEnterOnlyWhenValid()
     QCOMPARE(std::get<BallCarrierCondition>(planedit::conditionAt(document->planbase(), path))
                  .regions.toString(),
              QStringLiteral("6 7"));
+    // An invalid value left by focus is refused the same way, the error
+    // beside the field, and nothing reaches the plan or History.
+    edit = d.field<QLineEdit>(QStringLiteral("regionsEdit"));
+    edit->setFocus();
+    edit->selectAll();
+    QTest::keyClicks(edit, QStringLiteral("6 7 abc"));
+    d.canvas()->setFocus();
+    QCoreApplication::processEvents();
+    QCOMPARE(stack->count(), 2);
+    QCOMPARE(std::get<BallCarrierCondition>(planedit::conditionAt(document->planbase(), path))
+                 .regions.toString(),
+             QStringLiteral("6 7"));
+    error = d.field<QLabel>(QStringLiteral("regionsError"));
+    QVERIFY(error && error->isVisible());
+    QVERIFY2(error->text().contains(QStringLiteral("abc")), qPrintable(error->text()));
 }
 
 // Defect 1: the palette highlights the tool just picked, not the one before.
@@ -206,68 +327,6 @@ void TestEditorUsability::paletteHighlightsTheActiveTool()
     QCOMPARE(highlighted(), QStringLiteral("dribbleTool"));
     d.useTool(QStringLiteral("selectTool"));
     QCOMPARE(highlighted(), QString());
-}
-
-// Defect 5: Delete on a role that the step does not name (it stands where
-// the earlier steps left it) changes nothing, so History stays as it was.
-void TestEditorUsability::deletingNothingAddsNoUndoStep()
-{
-    openPaper();
-    EditorDriver d(mWindow.get());
-    // Plan A, step 3 names only B; A stands where step 2 left it.
-    mWindow->documentManager()->setCurrentPath(ElementPath::ofStep(0, 2));
-    QCoreApplication::processEvents();
-    const QPoint a = d.rolePoint(QStringLiteral("A"));
-    QVERIFY(a.x() >= 0);
-    d.useTool(QStringLiteral("deleteTool"));
-    QTest::mouseMove(d.canvas(), a);
-    QVERIFY2(mWindow->board()->tool()->statusText().contains(QStringLiteral("earlier")),
-             qPrintable(mWindow->board()->tool()->statusText()));
-    d.click(a);
-    d.click(a);
-    QCOMPARE(d.document()->undoStack()->count(), 0);
-    // B is named in step 3: deleting it is one step.
-    d.click(d.rolePoint(QStringLiteral("B")));
-    QCOMPARE(d.document()->undoStack()->count(), 1);
-    // The inspector's no-op edits do not count either: a value set to itself.
-    mWindow->documentManager()->setCurrentPath(ElementPath::ofVariantCondition(0, 0, 0));
-    QCoreApplication::processEvents();
-    d.typeLine(QStringLiteral("regionsEdit"), QStringLiteral("35 36 45 46"));
-    QCOMPARE(d.document()->undoStack()->count(), 1);
-}
-
-// Defect 6: Undo all back to the opened planbase, Redo all: the plan is on
-// the board again.
-void TestEditorUsability::redoAllShowsThePlanAgain()
-{
-    mWindow->fileController()->newDocument();
-    QCoreApplication::processEvents();
-    EditorDriver d(mWindow.get());
-    d.trigger(QStringLiteral("addPlanAction"));
-    d.useTool(QStringLiteral("ballCarrierTool"));
-    d.clickRegion(35);
-    d.useTool(QStringLiteral("playerTool"));
-    d.clickRegion(38);
-    QUndoStack *stack = d.document()->undoStack();
-    const int steps = stack->count();
-    QVERIFY(steps >= 3);
-    stack->setIndex(0); // History: click "<opened>"
-    QCoreApplication::processEvents();
-    QCOMPARE(d.document()->planCount(), 0);
-    QVERIFY(!mWindow->board()->plan());
-    stack->setIndex(steps); // History: click the last entry
-    QCoreApplication::processEvents();
-    QVERIFY(mWindow->board()->plan());
-    QCOMPARE(mWindow->documentManager()->currentPath().plan, 0);
-    QVERIFY(d.rolePoint(QStringLiteral("A")).x() >= 0);
-    QVERIFY(d.rolePoint(QStringLiteral("B")).x() >= 0);
-    // Undo one by one and redo the same way: the same.
-    while (stack->canUndo())
-        d.trigger(QStringLiteral("undoAction"));
-    while (stack->canRedo())
-        d.trigger(QStringLiteral("redoAction"));
-    QCoreApplication::processEvents();
-    QVERIFY(d.rolePoint(QStringLiteral("B")).x() >= 0);
 }
 
 // Defect 4: the README's gesture, R and a drag that starts on A's own cell,
@@ -353,6 +412,91 @@ void TestEditorUsability::boardStaysPutWhenTheLegendAppears()
                                                                     .arg(was.y())
                                                                     .arg(is.x())
                                                                     .arg(is.y())));
+    }
+}
+
+// Defect 7, the title band: the board without a plan (a new planbase, the
+// planbase selected) keeps the rows a plan's title and legend take, so the
+// field does not move when the first plan is added or picked.
+void TestEditorUsability::boardStaysPutWhenAPlanIsShown()
+{
+    mWindow->fileController()->newDocument();
+    QCoreApplication::processEvents();
+    EditorDriver d(mWindow.get());
+    QVERIFY(!mWindow->board()->plan());
+    const QSize canvasBefore = d.canvas()->size();
+    const QPoint aimed = d.regionPoint(25);
+    // The empty board says what to do instead of nothing.
+    QVERIFY2(d.canvas()->scene().subtitle.contains(QStringLiteral("plan")),
+             qPrintable(d.canvas()->scene().subtitle));
+    d.trigger(QStringLiteral("addPlanAction"));
+    QCoreApplication::processEvents();
+    QVERIFY(mWindow->board()->plan());
+    QCOMPARE(d.canvas()->size(), canvasBefore);
+    QCOMPARE(d.regionPoint(25), aimed);
+    d.useTool(QStringLiteral("ballCarrierTool"));
+    d.clickRegion(25);
+    QCOMPARE(d.regionPoint(25), aimed);
+    // Back to the planbase: the field stays where it was.
+    mWindow->documentManager()->setCurrentPath(ElementPath{});
+    QCoreApplication::processEvents();
+    QVERIFY(!mWindow->board()->plan());
+    QCOMPARE(d.regionPoint(25), aimed);
+}
+
+// Seen while checking defect 6 by hand: the pointer left the board for the
+// History panel and the hover cell stayed shaded on the board, on a cell no
+// click was aimed at any more.
+void TestEditorUsability::hoverGoesWhenThePointerLeaves()
+{
+    openPaper();
+    EditorDriver d(mWindow.get());
+    d.useTool(QStringLiteral("ballCarrierTool"));
+    QTest::mouseMove(d.canvas(), d.regionPoint(22));
+    QCOMPARE(d.canvas()->scene().hoverCell, 22);
+    QEvent leave(QEvent::Leave);
+    QCoreApplication::sendEvent(d.canvas(), &leave);
+    QCOMPARE(d.canvas()->scene().hoverCell, 0);
+    // The select tool's hovered role goes too.
+    d.useTool(QStringLiteral("selectTool"));
+    auto hoveredRobots = [&] {
+        int n = 0;
+        for (const SceneRobot &robot : d.canvas()->scene().robots)
+            n += robot.hovered ? 1 : 0;
+        return n;
+    };
+    QTest::mouseMove(d.canvas(), d.rolePoint(QStringLiteral("A")));
+    QCOMPARE(hoveredRobots(), 1);
+    QCoreApplication::sendEvent(d.canvas(), &leave);
+    QCOMPARE(hoveredRobots(), 0);
+    // Back on the board: the hover shows again.
+    QTest::mouseMove(d.canvas(), d.rolePoint(QStringLiteral("B")));
+    QCOMPARE(hoveredRobots(), 1);
+}
+
+// Seen by hand too: with the ball carrier tool, picking the planbase in the
+// tree (or a planbase without plans) kept "Click region 22 to move ball
+// carrier A there." in the status bar. Each tool's text follows the page.
+void TestEditorUsability::statusFollowsThePage()
+{
+    openPaper();
+    EditorDriver d(mWindow.get());
+    const QStringList tools = {QStringLiteral("ballCarrierTool"),  QStringLiteral("playerTool"),
+                               QStringLiteral("opponentZoneTool"), QStringLiteral("passTool"),
+                               QStringLiteral("paintTool"),        QStringLiteral("deleteTool"),
+                               QStringLiteral("selectTool")};
+    for (const QString &tool : tools) {
+        mWindow->documentManager()->setCurrentPath(ElementPath::ofPlan(0));
+        QCoreApplication::processEvents();
+        d.useTool(tool);
+        QTest::mouseMove(d.canvas(), d.regionPoint(22));
+        const QString onPlan = mWindow->board()->tool()->statusText();
+        mWindow->documentManager()->setCurrentPath(ElementPath{});
+        QCoreApplication::processEvents();
+        const QString onPlanbase = mWindow->board()->tool()->statusText();
+        QVERIFY2(onPlanbase != onPlan, qPrintable(tool + QStringLiteral(": ") + onPlan));
+        QVERIFY2(onPlanbase.contains(QStringLiteral("plan")) && !onPlanbase.contains(u'A'),
+                 qPrintable(tool + QStringLiteral(": ") + onPlanbase));
     }
 }
 

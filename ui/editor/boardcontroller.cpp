@@ -126,8 +126,9 @@ QString BoardController::ballHolder() const
 
 void BoardController::push(QUndoCommand *command)
 {
-    // An edit that changes nothing has nothing to undo: History stays as it is.
-    if (const auto *edit = dynamic_cast<const EditPlan *>(command); edit && edit->isNoOp()) {
+    // An edit that changes nothing has nothing to undo: History stays as it
+    // is, redo steps included.
+    if (changesNothing(*command)) {
         delete command;
         return;
     }
@@ -207,14 +208,32 @@ void BoardController::rebuildScene()
         // The scene builder counts steps from 1.
         mScene = buildPlanScene(mDocument->planbase(), mPage.plan, mPage.step + 1, nullptr, nullptr,
                                 mPage.variant);
+        fadeCarriedRoles();
     } else {
         mScene = FieldScene{};
         mScene.field = field();
+        // A title band as a plan's board has, so that the field stays put
+        // when a plan is added or picked; it says what to do.
+        mScene.title = mDocument ? mDocument->planbase().name : QString();
+        mScene.subtitle = mDocument ? tr("pick a plan in the tree, or add one (Ctrl+Shift+N)")
+                                    : tr("open a planbase, or make a new one");
     }
     // The first role's legend entry must not move the field under the pointer.
     mScene.reserveLegendRow = true;
     refresh();
     emit contentChanged();
+}
+
+void BoardController::fadeCarriedRoles()
+{
+    // A later step that names a role nowhere (X deleted it there) only
+    // carries it where the earlier steps left it: a pale disc, so that the
+    // delete shows, and still a role to point at (a pass to it names it).
+    if (mPage.step <= 0)
+        return;
+    for (SceneRobot &robot : mScene.robots)
+        if (!robot.role.isEmpty() && !planedit::pageNamesRole(*plan(), mPage, robot.role))
+            robot.faded = true;
 }
 
 void BoardController::decorateSelection(FieldScene &scene) const
