@@ -17,8 +17,12 @@
 #include <QAction>
 #include <QLineEdit>
 #include <QPlainTextEdit>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QToolButton>
+#include <QUndoStack>
+
+#include <memory>
 
 namespace sc::test {
 
@@ -122,6 +126,37 @@ inline Planbase readExpected(const QString &fileName)
     if (!result.planbase)
         return {};
     return *result.planbase;
+}
+
+/// The Strategist's window for one test function, for a suite's init():
+/// a recovery directory of its own, shown, active.
+inline void showTestWindow(std::unique_ptr<QTemporaryDir> &dir, std::unique_ptr<MainWindow> &window)
+{
+    dir = std::make_unique<QTemporaryDir>();
+    window = std::make_unique<MainWindow>(nullptr, dir->filePath(QStringLiteral("recovery")));
+    window->resize(1400, 900);
+    window->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window.get()));
+    window->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window.get()));
+}
+
+/// For a suite's cleanup(): every document marked clean, so closing the
+/// window asks nothing.
+inline void closeTestWindow(std::unique_ptr<QTemporaryDir> &dir,
+                            std::unique_ptr<MainWindow> &window)
+{
+    for (int i = 0; i < window->documentManager()->documentCount(); ++i)
+        window->documentManager()->document(i)->undoStack()->setClean();
+    window.reset();
+    dir.reset();
+}
+
+/// Opens planbases/@p fileName, one of the bundled planbases.
+inline void openBundledPlanbase(MainWindow &window, const QString &fileName)
+{
+    QCOMPARE(window.openFiles({QStringLiteral(SC_SOURCE_DIR "/planbases/") + fileName}), 1);
+    QCoreApplication::processEvents();
 }
 
 } // namespace sc::test

@@ -34,29 +34,17 @@ private:
 
 void TestEditorHistory::init()
 {
-    mDir = std::make_unique<QTemporaryDir>();
-    mWindow = std::make_unique<MainWindow>(nullptr, mDir->filePath(QStringLiteral("recovery")));
-    mWindow->resize(1400, 900);
-    mWindow->show();
-    QVERIFY(QTest::qWaitForWindowExposed(mWindow.get()));
-    mWindow->activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(mWindow.get()));
+    showTestWindow(mDir, mWindow);
 }
 
 void TestEditorHistory::cleanup()
 {
-    for (int i = 0; i < mWindow->documentManager()->documentCount(); ++i)
-        mWindow->documentManager()->document(i)->undoStack()->setClean();
-    mWindow.reset();
-    mDir.reset();
+    closeTestWindow(mDir, mWindow);
 }
 
 void TestEditorHistory::openPaper()
 {
-    QCOMPARE(
-        mWindow->openFiles({QStringLiteral(SC_SOURCE_DIR "/planbases/paper-fig6.planbase.xml")}),
-        1);
-    QCoreApplication::processEvents();
+    openBundledPlanbase(*mWindow, QStringLiteral("paper-fig6.planbase.xml"));
 }
 
 // Defect 5: Delete on a role that the step does not name (it stands where

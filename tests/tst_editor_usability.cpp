@@ -60,37 +60,22 @@ private:
 
 void TestEditorUsability::init()
 {
-    mDir = std::make_unique<QTemporaryDir>();
-    mWindow = std::make_unique<MainWindow>(nullptr, mDir->filePath(QStringLiteral("recovery")));
-    mWindow->resize(1400, 900);
-    mWindow->show();
-    QVERIFY(QTest::qWaitForWindowExposed(mWindow.get()));
-    mWindow->activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(mWindow.get()));
+    showTestWindow(mDir, mWindow);
 }
 
 void TestEditorUsability::cleanup()
 {
-    for (int i = 0; i < mWindow->documentManager()->documentCount(); ++i)
-        mWindow->documentManager()->document(i)->undoStack()->setClean();
-    mWindow.reset();
-    mDir.reset();
+    closeTestWindow(mDir, mWindow);
 }
 
 void TestEditorUsability::openPaper()
 {
-    QCOMPARE(
-        mWindow->openFiles({QStringLiteral(SC_SOURCE_DIR "/planbases/paper-fig6.planbase.xml")}),
-        1);
-    QCoreApplication::processEvents();
+    openBundledPlanbase(*mWindow, QStringLiteral("paper-fig6.planbase.xml"));
 }
 
 void TestEditorUsability::openOffense()
 {
-    QCOMPARE(
-        mWindow->openFiles({QStringLiteral(SC_SOURCE_DIR "/planbases/ssl-offense.planbase.xml")}),
-        1);
-    QCoreApplication::processEvents();
+    openBundledPlanbase(*mWindow, QStringLiteral("ssl-offense.planbase.xml"));
 }
 
 void TestEditorUsability::typeAtFocus(const QString &text)
