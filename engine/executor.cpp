@@ -56,7 +56,7 @@ Executor::Event Executor::feed(const Situation &situation)
     return feed(mCoach.prepare(situation));
 }
 
-Executor::Event Executor::feed(const World &world)
+Executor::Event Executor::feed(const World &world, Violations violations)
 {
     if (isFinished())
         return Event::None;
@@ -75,7 +75,9 @@ Executor::Event Executor::feed(const World &world)
                 return Event::Advanced;
             }
             if (!ballPart.isEmpty())
-                return finish(Outcome::aborted(mStep), Event::Aborted);
+                return violations == Violations::Report
+                           ? Event::Violated
+                           : finish(Outcome::aborted(mStep), Event::Aborted);
         }
     }
     if (!currentStepShoots() && mRule.holds(world))

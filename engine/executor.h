@@ -43,6 +43,9 @@ public:
     {
         None,
         Advanced,
+        /// feed(world, Violations::Report) only: the next step's ball-carrier
+        /// conditions hold, its others do not; the plan goes on.
+        Violated,
         Aborted,
         GoalOpportunity,
         Failed,
@@ -53,8 +56,18 @@ public:
     /// must outlive the executor.
     Executor(Coach &coach, ApplicablePlan selected, GoalOpportunityRule rule = {});
 
+    /// What a violated step does: abort the plan (the paper, and every
+    /// simulated world), or only say so, for a live world, where a condition
+    /// may fail for a frame or two of vision noise and the caller decides how
+    /// long a violation is tolerated.
+    enum class Violations
+    {
+        Abort,
+        Report
+    };
+
     Event feed(const Situation &situation);
-    Event feed(const World &world);
+    Event feed(const World &world, Violations violations = Violations::Abort);
     /// Action @p action (1-based) of the current step failed.
     Event actionFailed(int action);
     /// The actions of the current step are done; ends the plan with success

@@ -100,7 +100,15 @@ const Decision &LiveCoach::update(double t, const Situation &situation,
 void LiveCoach::runPlan(double t, const Situation &situation)
 {
     if (mExecutor) {
-        const Executor::Event event = mExecutor->feed(mWorld);
+        Executor::Event event = mExecutor->feed(mWorld, Executor::Violations::Report);
+        if (event == Executor::Event::Violated) {
+            if (!mViolatedSince)
+                mViolatedSince = t;
+            if (t - *mViolatedSince < mOptions.violationTimeout)
+                return;
+            event = mExecutor->feed(mWorld); // the same world: aborts as the Executor does
+        }
+        mViolatedSince.reset();
         if (event == Executor::Event::Advanced) {
             mStepSince = t;
             noteBinding(situation); // the step may have bound a new role
@@ -118,6 +126,7 @@ void LiveCoach::runPlan(double t, const Situation &situation)
     mVariant = mAssessed[chosen].applicable.variant;
     ++mCounts[mExecutor->plan()].picked;
     mStepSince = t;
+    mViolatedSince.reset();
     noteBinding(situation);
 }
 

@@ -52,6 +52,10 @@ struct LiveCoachOptions
     /// A plan whose current step has lasted this long (s) is aborted: its
     /// next step's conditions did not come about in time.
     double stepTimeout = 10;
+    /// A plan whose next step's ball-carrier conditions hold while its other
+    /// conditions do not is aborted once that has lasted this long (s); 0
+    /// aborts on the first such frame, as the Executor does everywhere else.
+    double violationTimeout = 0;
     std::uint64_t seed = 0; ///< of the draws, so that a replay is repeatable
     GoalOpportunityRule goalOpportunity;
 };
@@ -70,7 +74,8 @@ struct PlanCounts
 /// applicable plans, picks one when none runs (Coach::assess and
 /// Coach::draw) and executes it with the engine's Executor: a step
 /// advances when the next step's conditions hold; the plan aborts when the
-/// Executor says so, when a step outlasts LiveCoachOptions::stepTimeout or
+/// Executor says so (after LiveCoachOptions::violationTimeout of violation),
+/// when a step outlasts LiveCoachOptions::stepTimeout or
 /// when the referee stops play or when a robot bound to a role is no longer
 /// seen (the Executor binds roles to robot indices, which shift then); it
 /// succeeds when our score goes up or a
@@ -108,6 +113,7 @@ private:
     int mVariant = 0;           ///< 0-based, of the plan under way
     std::vector<int> mBoundIds; ///< robot id per role, -1 when unbound
     double mStepSince = 0;
+    std::optional<double> mViolatedSince; ///< since when the next step is violated
     std::optional<std::uint32_t> mOurScore;
     Decision mDecision;
     std::vector<PlanCounts> mCounts;

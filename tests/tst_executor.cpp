@@ -14,6 +14,7 @@ private slots:
     void advancesThroughEverySteps();
     void waitsForTheBallCarrier();
     void abortsWhenOthersAreNotReady();
+    void violationsReportedWhenAsked();
     void failedAction();
     void goalScoredIsSuccess();
     void goalOpportunity();
@@ -98,6 +99,24 @@ void TestExecutor::abortsWhenOthersAreNotReady()
              (Record{1, 0}));
     QCOMPARE(coach.memory().record(QStringLiteral("standard"), QStringLiteral("A")),
              (Record{0, 1}));
+}
+
+void TestExecutor::violationsReportedWhenAsked()
+{
+    Coach coach(careful());
+    Executor x = start(coach, 0, at(35, 38, 1));
+    const Vec2 mid = (kField.regionCenter(45) + kField.regionCenter(38)) / 2;
+    // The same violation as above, reported: the plan goes on, nothing is learnt.
+    QCOMPARE(x.feed(coach.prepare(at(45, 38, 1, {mid})), Executor::Violations::Report),
+             Executor::Event::Violated);
+    QVERIFY(!x.isFinished());
+    QCOMPARE(x.currentStep(), 1);
+    QCOMPARE(coach.memory().record(QStringLiteral("standard"), QStringLiteral("A")),
+             (Record{0, 0}));
+    // The pass line clears: the step is entered as if nothing had happened.
+    QCOMPARE(x.feed(coach.prepare(at(45, 38, 1)), Executor::Violations::Report),
+             Executor::Event::Advanced);
+    QCOMPARE(x.currentStep(), 2);
 }
 
 void TestExecutor::failedAction()

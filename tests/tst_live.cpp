@@ -11,6 +11,8 @@
 
 #include <QDir>
 #include <QElapsedTimer>
+#include <QTcpServer>
+#include <QTcpSocket>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QThread>
@@ -29,6 +31,36 @@ quint16 freePort()
     if (!s.bind(QHostAddress::LocalHost, 0))
         qFatal("no free UDP port");
     return s.localPort();
+}
+
+quint16 freeTcpPort()
+{
+    QTcpServer s;
+    if (!s.listen(QHostAddress::LocalHost, 0))
+        qFatal("no free TCP port");
+    return s.serverPort();
+}
+
+/// Starts `coach live` on the two "ADDR:PORT"s with @p extra and waits until it listens.
+void startLive(QProcess &live, const QString &vision, const QString &referee,
+               const QStringList &extra)
+{
+    live.setReadChannel(QProcess::StandardError);
+    live.start(QStringLiteral(COACH_BINARY),
+               QStringList{QStringLiteral("live"), QStringLiteral("--team"), QStringLiteral("blue"),
+                           QStringLiteral("--planbase"), kPlanbase, QStringLiteral("--vision"),
+                           vision, QStringLiteral("--referee"), referee} +
+                   extra);
+    QByteArray err;
+    while (!err.contains("listening") && live.waitForReadyRead(10000))
+        err += live.readAllStandardError();
+    if (!err.contains("listening"))
+        qFatal("coach live did not start: %s", err.constData());
+}
+
+QString local(quint16 port)
+{
+    return QStringLiteral("127.0.0.1:%1").arg(port);
 }
 
 /// The lines without their times, and without those before the first
@@ -82,6 +114,8 @@ class TestLive : public QObject
 private slots:
     void scriptedGameAsTheReplay();
     void oneMemoryPerOpponent();
+    void decisionsOverTcp();
+    void multicastGroups();
     void usageErrors_data();
     void usageErrors();
 };
@@ -173,6 +207,95 @@ void TestLive::oneMemoryPerOpponent()
              (Record{1, 2}));
 }
 
+void TestLive::decisionsOverTcp()
+{
+    QTemporaryDir dir;
+    const QString log = dir.filePath(QStringLiteral("game.log"));
+    QString error;
+    QVERIFY(loggen::writeSyntheticGame(log, {}, &error));
+    const quint16 vision = freePort();
+    const quint16 referee = freePort();
+    const quint16 decisionsPort = freeTcpPort();
+    QProcess live;
+    startLive(live, local(vision), local(referee),
+              {QStringLiteral("--decisions"), QStringLiteral("tcp:127.0.0.1:%1").arg(decisionsPort),
+               QStringLiteral("--duration"), QStringLiteral("6")});
+
+    QTcpSocket first;
+    first.connectToHost(QHostAddress::LocalHost, decisionsPort);
+    QVERIFY(first.waitForConnected(5000));
+    QThread::msleep(100);               // let the Coach accept it before the game starts
+    sendLog(log, vision, referee, 4.0); // 3.25 s
+    QByteArray got;
+    while (first.waitForReadyRead(500))
+        got += first.readAll();
+    // A client that connects late gets the current decision at once.
+    QTcpSocket late;
+    late.connectToHost(QHostAddress::LocalHost, decisionsPort);
+    QVERIFY(late.waitForConnected(5000));
+    QVERIFY(late.waitForReadyRead(5000));
+    const QByteArray latest = late.readAll();
+    QVERIFY(live.waitForFinished(20000));
+    QCOMPARE(live.exitCode(), 0);
+    QCOMPARE(live.readAllStandardOutput(), QByteArray()); // nothing on stdout
+
+    const ProcessRun replay =
+        runProcess(QStringLiteral(COACH_BINARY),
+                   {QStringLiteral("replay"), log, QStringLiteral("--team"), QStringLiteral("blue"),
+                    QStringLiteral("--planbase"), kPlanbase, QStringLiteral("--json")});
+    QCOMPARE(decisions(got), decisions(replay.out));
+    const QList<QByteArray> lines = got.trimmed().split('\n');
+    QCOMPARE(latest, lines.last() + '\n');
+}
+
+void TestLive::multicastGroups()
+{
+    // The league's default: vision and referee on multicast groups. Whether
+    // this machine loops multicast back to its own sockets is checked first.
+    const quint16 vision = freePort();
+    const quint16 referee = freePort();
+    const QHostAddress visionGroup(QStringLiteral("224.5.23.2"));
+    {
+        QUdpSocket probe;
+        QVERIFY(probe.bind(QHostAddress::AnyIPv4, vision, QUdpSocket::ShareAddress));
+        if (!probe.joinMulticastGroup(visionGroup))
+            QSKIP("this machine cannot join a multicast group");
+        QUdpSocket sender;
+        sender.writeDatagram("probe", visionGroup, vision);
+        if (!probe.waitForReadyRead(2000))
+            QSKIP("this machine does not loop multicast back to its own sockets");
+    }
+    QProcess live;
+    startLive(live, QStringLiteral("224.5.23.2:%1").arg(vision),
+              QStringLiteral("224.5.23.1:%1").arg(referee),
+              {QStringLiteral("--duration"), QStringLiteral("3")});
+    QTemporaryDir dir;
+    const QString log = dir.filePath(QStringLiteral("game.log"));
+    QString error;
+    QVERIFY(loggen::writeSyntheticGame(log, {}, &error));
+    ssl::LogReader reader;
+    QVERIFY(reader.open(log, &error));
+    QUdpSocket sender;
+    ssl::LogRecord r;
+    int sent[2] = {0, 0};
+    while (reader.next(r) && sent[0] + sent[1] < 400) {
+        const bool isVision = r.type == 4;
+        sender.writeDatagram(
+            r.payload,
+            QHostAddress(isVision ? QStringLiteral("224.5.23.2") : QStringLiteral("224.5.23.1")),
+            isVision ? vision : referee);
+        ++sent[isVision ? 0 : 1];
+        QThread::usleep(200);
+    }
+    QVERIFY(live.waitForFinished(20000));
+    const QByteArray err = live.readAllStandardError();
+    QVERIFY2(err.contains(QStringLiteral("coach live: %1 vision and %2 referee datagrams, 0 bad")
+                              .arg(sent[0])
+                              .arg(sent[1])
+                              .toUtf8()),
+             err.constData());
+}
+
 void TestLive::usageErrors_data()
 {
     QTest::addColumn<QStringList>("args");
@@ -189,6 +312,12 @@ void TestLive::usageErrors_data()
     QTest::newRow("memory and memory-dir")
         << base + QStringList{QStringLiteral("--memory"), QStringLiteral("m.xml"),
                               QStringLiteral("--memory-dir"), QStringLiteral(".")};
+    QTest::newRow("decisions over smtp")
+        << base + QStringList{QStringLiteral("--decisions"), QStringLiteral("smtp:1.2.3.4:25")};
+    QTest::newRow("tcp without port")
+        << base + QStringList{QStringLiteral("--decisions"), QStringLiteral("tcp:127.0.0.1")};
+    QTest::newRow("negative step timeout")
+        << base + QStringList{QStringLiteral("--step-timeout"), QStringLiteral("-1")};
     QTest::newRow("bad duration") << base + QStringList{QStringLiteral("--duration"),
                                                         QStringLiteral("-1")};
 }

@@ -101,6 +101,9 @@ private slots:
     void sidesSwappedAndCamerasAndGzipChangeNothing();
     void theCoachLearns();
     void window();
+    void stepTimeout();
+    void violationTimeout();
+    void everyFrame();
     void situationAt();
     void badRecordsAreCountedAndSkipped();
     void notALogExitsOne();
@@ -249,6 +252,75 @@ void TestReplay::window()
     QVERIFY(t.lines.back().first <= 11);
     const QJsonObject wing = t.summary.value(u"plans").toObject().value(u"wing-cross").toObject();
     QCOMPARE(wing.value(u"picked").toInt(), 1);
+}
+
+void TestReplay::stepTimeout()
+{
+    // wing-cross's first step lasts 2.17 s in the script (2.583 to 4.75):
+    // with --step-timeout 1 it is aborted after 1 s and picked again while
+    // it applies, until its second step comes about in time.
+    const Timeline t = replayCli({mLog, QStringLiteral("--team"), QStringLiteral("blue"),
+                                  QStringLiteral("--planbase"), kPlanbase, QStringLiteral("--json"),
+                                  QStringLiteral("--step-timeout"), QStringLiteral("1")});
+    QCOMPARE(t.code, 0);
+    QCOMPARE(t.lines[3],
+             std::make_pair(2.583, QStringLiteral("NORMAL_START 5 [wing-cross] wing-cross 1")));
+    QCOMPARE(t.lines[4].second, QStringLiteral("NORMAL_START 5 [wing-cross] null null"));
+    QVERIFY2(t.lines[4].first >= 3.583 && t.lines[4].first < 3.62,
+             qPrintable(QString::number(t.lines[4].first)));
+    const QJsonObject wing = t.summary.value(u"plans").toObject().value(u"wing-cross").toObject();
+    QCOMPARE(wing.value(u"picked").toInt(), 4);
+    QCOMPARE(wing.value(u"succeeded").toInt(), 1);
+    QCOMPARE(wing.value(u"failed").toInt(), 3);
+}
+
+void TestReplay::violationTimeout()
+{
+    // At 10.75 s A reaches region 19 while B is not in 39: at once aborted,
+    // or, with --violation-timeout 0.5, half a second later.
+    const QStringList args{
+        mLog,      QStringLiteral("--team"), QStringLiteral("blue"),   QStringLiteral("--planbase"),
+        kPlanbase, QStringLiteral("--json"), QStringLiteral("--from"), QStringLiteral("9.5")};
+    const Timeline atOnce = replayCli(args);
+    const Timeline tolerant =
+        replayCli(args + QStringList{QStringLiteral("--violation-timeout"), QStringLiteral("0.5")});
+    QCOMPARE(tolerant.code, 0);
+    QCOMPARE(tolerant.lines.size(), atOnce.lines.size() + 1);
+    const auto aborted = std::make_pair(10.75, QStringLiteral("FORCE_START 5 [] null null"));
+    QCOMPARE(atOnce.lines[3], aborted);
+    QCOMPARE(tolerant.lines[3].second, QStringLiteral("FORCE_START 5 [] wing-cross 1"));
+    QCOMPARE(tolerant.lines[4].second, aborted.second);
+    QVERIFY2(tolerant.lines[4].first >= 11.25 && tolerant.lines[4].first < 11.3,
+             qPrintable(QString::number(tolerant.lines[4].first)));
+    // Aborted either way, and learnt the same.
+    QCOMPARE(tolerant.summary, atOnce.summary);
+}
+
+void TestReplay::everyFrame()
+{
+    const QStringList args{mLog,
+                           QStringLiteral("--team"),
+                           QStringLiteral("blue"),
+                           QStringLiteral("--planbase"),
+                           kPlanbase,
+                           QStringLiteral("--json"),
+                           QStringLiteral("--from"),
+                           QStringLiteral("2"),
+                           QStringLiteral("--to"),
+                           QStringLiteral("6")};
+    const Timeline changes = replayCli(args);
+    const Timeline every = replayCli(args + QStringList{QStringLiteral("--every-frame")});
+    QCOMPARE(every.code, 0);
+    // One line per merged frame the Coach ran on (60 Hz over 4 s) ...
+    QCOMPARE(qsizetype(every.lines.size()), qsizetype(every.summary.value(u"frames").toInt()));
+    QCOMPARE(every.lines.size(), std::size_t(240));
+    // ... and where the decision changes, the same lines as without it.
+    std::vector<std::pair<double, QString>> changed;
+    for (const auto &line : every.lines)
+        if (changed.empty() || changed.back().second != line.second)
+            changed.push_back(line);
+    QCOMPARE(changed, changes.lines);
+    QCOMPARE(every.summary, changes.summary);
 }
 
 void TestReplay::situationAt()

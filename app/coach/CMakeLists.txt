@@ -45,6 +45,7 @@ target_link_libraries(coach-render PRIVATE sc_coach_cli sc::render sc::warnings)
 
 # replay and live: SSL logs, vision and referee (protobuf, zlib, Qt Network).
 qt_add_executable(coach-ssl sslmain.cpp
+    decisionoutput.cpp decisionoutput.h
     livecommand.cpp
     replaycommand.cpp
     replaytimeline.cpp replaytimeline.h

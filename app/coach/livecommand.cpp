@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "decisionoutput.h"
 #include "replaytimeline.h"
 #include "sslcoachoptions.h"
 #include "sslruns.h"
@@ -33,22 +34,15 @@ struct LiveOptions
         QStringLiteral("DIR")};
     QCommandLineOption decisions{
         QStringLiteral("decisions"),
-        QStringLiteral("Where the decision lines go: - (stdout, default) or ADDR:PORT (UDP)."),
-        QStringLiteral("ADDR:PORT|-"), QStringLiteral("-")};
+        QStringLiteral("Where the decision lines go: - (stdout, default), ADDR:PORT or "
+                       "udp:ADDR:PORT (a datagram per line), tcp:ADDR:PORT (listen; every client "
+                       "gets the latest line, then each new one)."),
+        QStringLiteral("-|[udp:|tcp:]ADDR:PORT"), QStringLiteral("-")};
+    QCommandLineOption everyFrame{everyFrameOption()};
     QCommandLineOption duration{QStringLiteral("duration"),
                                 QStringLiteral("Stop after S seconds (default: run until killed)."),
                                 QStringLiteral("S")};
 };
-
-/// Sends what the timeline wrote, one datagram per line.
-void sendLines(QString &buffer, QUdpSocket &socket, const ssl::Endpoint &to)
-{
-    for (const QStringView line : QStringView(buffer).split(u'\n', Qt::SkipEmptyParts)) {
-        const QByteArray bytes = line.toUtf8();
-        socket.writeDatagram(bytes, to.address, to.port);
-    }
-    buffer.clear();
-}
 
 /// The command line, checked.
 struct LiveArgs
@@ -56,7 +50,8 @@ struct LiveArgs
     SslCoachArgs coach;
     ssl::Endpoint vision;
     ssl::Endpoint referee;
-    std::optional<ssl::Endpoint> decisions; ///< none: stdout
+    DecisionTarget decisions;
+    bool everyFrame = false;
     ssl::LiveCoachOptions live;
     double duration = -1; ///< s; -1: until killed
     QString memoryDir;
@@ -118,7 +113,8 @@ int parse(const Command &self, const QStringList &args, Io &io, LiveArgs &a)
     QCommandLineParser parser;
     const LiveOptions o;
     for (const auto &option : {o.coach.team, o.coach.planbase, o.vision, o.referee, o.coach.memory,
-                               o.memoryDir, o.decisions, o.duration, o.coach.seed})
+                               o.memoryDir, o.decisions, o.everyFrame, o.duration, o.coach.seed,
+                               o.coach.stepTimeout, o.coach.violationTimeout})
         parser.addOption(option);
     if (const int code = parseArguments(parser, self, args, io, 0, 0); code >= 0)
         return code;
@@ -134,12 +130,12 @@ int parse(const Command &self, const QStringList &args, Io &io, LiveArgs &a)
         return usageError(self, error, io);
     a.vision = *vision;
     a.referee = *referee;
-    if (parser.value(o.decisions) != u"-") {
-        a.decisions = ssl::Endpoint::parse(parser.value(o.decisions), &error);
-        if (!a.decisions)
-            return usageError(self, error, io);
-    }
-    if (!readSeed(parser, o.coach, a.live, &error))
+    const auto decisions = DecisionTarget::parse(parser.value(o.decisions), &error);
+    if (!decisions)
+        return usageError(self, error, io);
+    a.decisions = *decisions;
+    a.everyFrame = parser.isSet(o.everyFrame);
+    if (!readLiveOptions(parser, o.coach, a.live, &error))
         return usageError(self, error, io);
     if (parser.isSet(o.duration)) {
         bool ok = false;
@@ -159,26 +155,31 @@ int serve(Coach &coach, const LiveArgs &a, Io &io)
         io.err << "coach live: error: " << error << '\n';
         return InvalidInput;
     }
+    DecisionOutput out(a.decisions, io.out, io.err);
+    if (!out.open(&error)) {
+        io.err << "coach live: error: " << error << '\n';
+        return InvalidInput;
+    }
     QString buffer;
     QTextStream bufferStream(&buffer);
-    Io lineIo{a.decisions ? bufferStream : io.out, io.err};
+    Io lineIo{bufferStream, io.err};
     ReplayTimeline timeline(coach.planbase(), true, lineIo);
     timeline.setDetails(true);
-    QUdpSocket out;
+    timeline.setEveryFrame(a.everyFrame);
     MemoryFile memory;
     memory.path = a.coach.memory;
     memory.dir = a.memoryDir;
     session.onFrame = [&](const ssl::ReplayFrame &f) {
         memory.follow(f, a.coach.team, coach, io);
         timeline.frame(f);
-        lineIo.out.flush();
-        if (a.decisions)
-            sendLines(buffer, out, *a.decisions);
+        bufferStream.flush();
+        out.send(buffer);
+        buffer.clear();
         if (f.decision.finished)
             memory.save(coach, io);
     };
     io.err << "coach live: listening for vision on " << a.vision.toString() << " and referee on "
-           << a.referee.toString() << '\n';
+           << a.referee.toString() << ", decisions to " << a.decisions.toString() << '\n';
     io.err.flush();
     if (a.duration > 0)
         QTimer::singleShot(int(a.duration * 1000), QCoreApplication::instance(),

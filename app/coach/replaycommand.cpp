@@ -6,7 +6,7 @@
 #include "engine/savefile.h"
 #include "engine/situationio.h"
 
-#include <cmath>
+#include <limits>
 
 namespace sc::cli {
 
@@ -22,6 +22,7 @@ struct ReplayOptions
                           QStringLiteral("Stop at S seconds after the first record."),
                           QStringLiteral("S")};
     QCommandLineOption json{QStringLiteral("json"), QStringLiteral("Write JSON lines.")};
+    QCommandLineOption everyFrame{everyFrameOption()};
     QCommandLineOption situationAt{
         QStringLiteral("situation-at"),
         QStringLiteral("Write the first frame at or after T seconds as a situation file."),
@@ -29,40 +30,7 @@ struct ReplayOptions
     QCommandLineOption output{QStringLiteral("output"),
                               QStringLiteral("With --situation-at: the file (default stdout)."),
                               QStringLiteral("FILE")};
-    QCommandLineOption stepTimeout{
-        QStringLiteral("step-timeout"),
-        QStringLiteral("Abort a plan whose step lasts longer than S seconds (default 10)."),
-        QStringLiteral("S")};
 };
-
-std::optional<double> seconds(const QCommandLineParser &parser, const QCommandLineOption &o,
-                              QString *error)
-{
-    bool ok = false;
-    const double v = parser.value(o).toDouble(&ok);
-    if (!ok || !std::isfinite(v) || v < 0) {
-        *error = QStringLiteral("--%1 takes seconds (a number >= 0), not '%2'")
-                     .arg(o.names().constFirst(), parser.value(o));
-        return std::nullopt;
-    }
-    return v;
-}
-
-/// Reads the numbers of the options; nullopt with @p error on a bad one.
-std::optional<ssl::LiveCoachOptions> coachOptions(const QCommandLineParser &parser,
-                                                  const ReplayOptions &o, QString *error)
-{
-    ssl::LiveCoachOptions live;
-    if (!readSeed(parser, o.coach, live, error))
-        return std::nullopt;
-    if (parser.isSet(o.stepTimeout)) {
-        const auto s = seconds(parser, o.stepTimeout, error);
-        if (!s)
-            return std::nullopt;
-        live.stepTimeout = *s;
-    }
-    return live;
-}
 
 int writeSituationAt(ssl::Replay &replay, double at, const QString &log, const QString &output,
                      Io &io)
@@ -95,8 +63,9 @@ int runReplay(const Command &self, const QStringList &args, Io &io)
 {
     QCommandLineParser parser;
     const ReplayOptions o;
-    for (const auto &option : {o.coach.team, o.coach.planbase, o.coach.memory, o.from, o.to, o.json,
-                               o.situationAt, o.output, o.coach.seed, o.stepTimeout})
+    for (const auto &option :
+         {o.coach.team, o.coach.planbase, o.coach.memory, o.from, o.to, o.json, o.situationAt,
+          o.output, o.coach.seed, o.coach.stepTimeout, o.coach.violationTimeout, o.everyFrame})
         parser.addOption(option);
     parser.addPositionalArgument(QStringLiteral("LOG"),
                                  QStringLiteral("An SSL_LOG_FILE (gzip when it ends in gz)."));
@@ -113,19 +82,19 @@ int runReplay(const Command &self, const QStringList &args, Io &io)
     for (const auto &[option, into] : times) {
         if (!parser.isSet(*option))
             continue;
-        const auto s = seconds(parser, *option, &error);
+        const auto s = readSeconds(parser, *option, &error);
         if (!s)
             return usageError(self, error, io);
         *into = *s;
     }
-    const auto live = coachOptions(parser, o, &error);
-    if (!live)
+    ssl::LiveCoachOptions live;
+    if (!readLiveOptions(parser, o.coach, live, &error))
         return usageError(self, error, io);
 
     const std::unique_ptr<Coach> coach = loadCoach(coachArgs, io);
     if (!coach)
         return InvalidInput;
-    ssl::Replay replay(*coach, coachArgs.team, *live);
+    ssl::Replay replay(*coach, coachArgs.team, live);
     const QString log = parser.positionalArguments().constFirst();
     if (!replay.open(log, &error)) {
         io.err << log << ":1:1: error: " << error << '\n';
@@ -135,6 +104,7 @@ int runReplay(const Command &self, const QStringList &args, Io &io)
         return writeSituationAt(replay, window.from, log, parser.value(o.output), io);
 
     ReplayTimeline timeline(coach->planbase(), parser.isSet(o.json), io);
+    timeline.setEveryFrame(parser.isSet(o.everyFrame));
     replay.run(window, [&](const ssl::ReplayFrame &f) {
         timeline.frame(f);
         return true;

@@ -3,6 +3,13 @@
 
 namespace sc::cli {
 
+QCommandLineOption everyFrameOption()
+{
+    return {QStringLiteral("every-frame"),
+            QStringLiteral("A line for every merged frame (the applicable set frame by frame), "
+                           "not only when the decision changes.")};
+}
+
 QString jsonString(const QString &text)
 {
     QString s;
@@ -65,7 +72,7 @@ QString ReplayTimeline::details(const ssl::ReplayFrame &frame) const
 void ReplayTimeline::frame(const ssl::ReplayFrame &frame)
 {
     const ssl::Decision &d = frame.decision;
-    if (mLast && !d.differsFrom(*mLast))
+    if (!mEveryFrame && mLast && !d.differsFrom(*mLast))
         return;
     mLast = d;
     const QString command = d.command ? ssl::RefereeState::commandName(*d.command) : QString();

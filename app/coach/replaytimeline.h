@@ -5,6 +5,8 @@
 
 #include "ssl/replay.h"
 
+#include <QCommandLineOption>
+
 namespace sc::cli {
 
 /// The lines `coach replay` writes (contract §10): one per change of the
@@ -22,6 +24,10 @@ public:
     /// Adds "variant", "binding" and the current step's "actions" (with
     /// their targets in vision coordinates, mm) to every JSON line with a plan.
     void setDetails(bool details) { mDetails = details; }
+    /// Writes a line for every merged frame, not only when the decision
+    /// changes: the applicable set frame by frame, for a team's software
+    /// that wants it (--every-frame).
+    void setEveryFrame(bool everyFrame) { mEveryFrame = everyFrame; }
     /// Writes a line when the frame's decision differs from the last one written.
     void frame(const ssl::ReplayFrame &frame);
     void summary(const ssl::Replay &replay);
@@ -33,9 +39,13 @@ private:
     const Planbase &mPlanbase;
     bool mJson;
     bool mDetails = false;
+    bool mEveryFrame = false;
     Io &mIo;
     std::optional<ssl::Decision> mLast;
 };
+
+/// --every-frame, as `coach replay` and `coach live` take it.
+QCommandLineOption everyFrameOption();
 
 /// @p text as a JSON string literal.
 QString jsonString(const QString &text);

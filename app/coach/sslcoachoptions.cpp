@@ -3,6 +3,8 @@
 
 #include "inputs.h"
 
+#include <cmath>
+
 namespace sc::cli {
 
 SslCoachOptions::SslCoachOptions(const QString &memoryUse)
@@ -26,15 +28,38 @@ int readCoachArgs(const QCommandLineParser &parser, const SslCoachOptions &o, co
     return -1;
 }
 
-bool readSeed(const QCommandLineParser &parser, const SslCoachOptions &o,
-              ssl::LiveCoachOptions &live, QString *error)
+std::optional<double> readSeconds(const QCommandLineParser &parser, const QCommandLineOption &o,
+                                  QString *error)
 {
-    if (!parser.isSet(o.seed))
-        return true;
-    const auto seed = parseSeed(parser.value(o.seed), error);
-    if (!seed)
-        return false;
-    live.seed = *seed;
+    bool ok = false;
+    const double v = parser.value(o).toDouble(&ok);
+    if (!ok || !std::isfinite(v) || v < 0) {
+        *error = QStringLiteral("--%1 takes seconds (a number >= 0), not '%2'")
+                     .arg(o.names().constFirst(), parser.value(o));
+        return std::nullopt;
+    }
+    return v;
+}
+
+bool readLiveOptions(const QCommandLineParser &parser, const SslCoachOptions &o,
+                     ssl::LiveCoachOptions &live, QString *error)
+{
+    if (parser.isSet(o.seed)) {
+        const auto seed = parseSeed(parser.value(o.seed), error);
+        if (!seed)
+            return false;
+        live.seed = *seed;
+    }
+    const std::pair<const QCommandLineOption *, double *> times[] = {
+        {&o.stepTimeout, &live.stepTimeout}, {&o.violationTimeout, &live.violationTimeout}};
+    for (const auto &[option, into] : times) {
+        if (!parser.isSet(*option))
+            continue;
+        const auto s = readSeconds(parser, *option, error);
+        if (!s)
+            return false;
+        *into = *s;
+    }
     return true;
 }
 

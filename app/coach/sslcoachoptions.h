@@ -28,6 +28,15 @@ struct SslCoachOptions
     QCommandLineOption seed{QStringLiteral("seed"),
                             QStringLiteral("Seed of the Coach's draws (default 0)."),
                             QStringLiteral("N")};
+    QCommandLineOption stepTimeout{
+        QStringLiteral("step-timeout"),
+        QStringLiteral("Abort a plan whose step lasts longer than S seconds (default 10)."),
+        QStringLiteral("S")};
+    QCommandLineOption violationTimeout{
+        QStringLiteral("violation-timeout"),
+        QStringLiteral("Abort a plan once its next step has been violated for S seconds (the "
+                       "ball carrier there, the others not; default 0: at once)."),
+        QStringLiteral("S")};
 };
 
 /// What they say, checked.
@@ -43,9 +52,14 @@ struct SslCoachArgs
 int readCoachArgs(const QCommandLineParser &parser, const SslCoachOptions &o, const Command &self,
                   Io &io, SslCoachArgs &a);
 
-/// Reads --seed into @p live; false, with @p error, on a bad one.
-bool readSeed(const QCommandLineParser &parser, const SslCoachOptions &o,
-              ssl::LiveCoachOptions &live, QString *error);
+/// Reads --seed, --step-timeout and --violation-timeout into @p live; false, with @p error, on a
+/// bad one.
+bool readLiveOptions(const QCommandLineParser &parser, const SslCoachOptions &o,
+                     ssl::LiveCoachOptions &live, QString *error);
+
+/// The value of @p o as seconds >= 0; nullopt, with @p error, for anything else.
+std::optional<double> readSeconds(const QCommandLineParser &parser, const QCommandLineOption &o,
+                                  QString *error);
 
 /// The Coach on the planbase, with the memory (missing file = empty);
 /// null when either cannot be read, after saying why on io.err.
