@@ -7,11 +7,18 @@
 #include "ui/render/bundledfont.h"
 #include "ui/render/offscreenrenderer.h"
 #include "ui/render/planscene.h"
+#include "ui/render/playbookwriter.h"
 #include "ui/render/renderjobs.h"
 #include "ui/render/renderstyle.h"
 #include "ui/render/scenelayout.h"
 #include "ui/render/scenepainter.h"
+#include "ui/render/theme.h"
+#include "ui/render/vectorpainter.h"
 #include "ui/render/viewtransform.h"
+
+#include "engine/planbasereader.h"
+
+#include <QPainter>
 
 #include <QFile>
 #include <QRegularExpression>
@@ -65,6 +72,11 @@ private slots:
     void devicePixelRatioScales();
     void renderPlanImageErrors();
     void playbookPdf();
+    void playbookPanels();
+    void bundledPlaybookIsSmall();
+    void printTheme();
+    void vectorPaintingMatchesTheRenderer_data();
+    void vectorPaintingMatchesTheRenderer();
 };
 
 void TestRender::viewTransformRoundTrip()
@@ -127,9 +139,9 @@ void TestRender::longRoleNamesFitTheDisc()
 {
     const BundledFont &font = BundledFont::get(FontWeight::Bold);
     const double radius = 14, size = 14.7;
-    for (const QString &name : {QStringLiteral("A"), QStringLiteral("B2"), QStringLiteral("Striker"),
-                               QStringLiteral("LeftWing"), QStringLiteral("Goalkeeper"),
-                               QStringLiteral("left wing back")}) {
+    for (const QString &name : {QStringLiteral("A"), QStringLiteral("B2"),
+                                QStringLiteral("Striker"), QStringLiteral("LeftWing"),
+                                QStringLiteral("Goalkeeper"), QStringLiteral("left wing back")}) {
         const scenepainter::DiscLabel label = scenepainter::fitDiscLabel(name, radius, size);
         QVERIFY2(font.textWidth(label.text, label.size) <= 2 * radius * 0.9,
                  qPrintable(name + QStringLiteral(" -> ") + label.text));
@@ -344,12 +356,132 @@ void TestRender::playbookPdf()
     QVERIFY(pdf.startsWith("%PDF-"));
     // One page per plan, with the panels as images.
     const QRegularExpression page(QStringLiteral("/Type\\s*/Page[^s]"));
-    QCOMPARE(QString::fromLatin1(pdf).count(page), 2);
-    QCOMPARE(pdf.count("/Subtype /Image"), 4 + 7);
+    // The title page with the index, then one page per plan, the boards
+    // drawn as vectors: no image at all, and the text in the bundled font.
+    QCOMPARE(QString::fromLatin1(pdf).count(page), 3);
+    QCOMPARE(pdf.count("/Subtype /Image"), 0);
+    QVERIFY(pdf.contains("DejaVuSans"));
     const QString missing = dir.filePath(QStringLiteral("missing/dir/playbook.pdf"));
     QVERIFY(!writePlaybookPdf(renderfixtures::planbase(), missing, &error));
     QVERIFY2(error.startsWith(missing + QStringLiteral(": error: ")), qPrintable(error));
     QVERIFY2(error.contains(QStringLiteral("No such file or directory")), qPrintable(error));
+}
+
+void TestRender::playbookPanels()
+{
+    // Every variant's whole plan, then each step; a one-step plan has no
+    // step board repeating its one board.
+    Plan twoVariants = renderfixtures::planbase().plans[0];
+    twoVariants.variants.push_back(twoVariants.variants.front());
+    twoVariants.steps.resize(3, twoVariants.steps.front());
+    const auto panels = PlaybookWriter::panels(twoVariants);
+    QCOMPARE(panels.size(), std::size_t(2 + 3));
+    QCOMPARE(panels[0].variant, 0);
+    QCOMPARE(panels[1].variant, 1);
+    QVERIFY(!panels[0].step && !panels[1].step);
+    QCOMPARE(panels[2].step, std::optional<int>(1));
+    QCOMPARE(panels[4].step, std::optional<int>(3));
+    Plan oneStep = twoVariants;
+    oneStep.variants.resize(1);
+    oneStep.steps.resize(1);
+    QCOMPARE(PlaybookWriter::panels(oneStep).size(), std::size_t(1));
+
+    // The index pages come first, and the index names each plan's page.
+    Planbase many;
+    many.name = QStringLiteral("Many");
+    many.plans.assign(60, oneStep);
+    const PlaybookWriter writer(many, Theme::Print);
+    QCOMPARE(writer.pageCount(), 2 + 60); // 56 index rows a page
+    QCOMPARE(writer.pageOf(0), 3);
+    QCOMPARE(writer.pageOf(59), 62);
+}
+
+void TestRender::bundledPlaybookIsSmall()
+{
+    // Issue 8: 47 plans in at most 3 MB, every board sharp at any zoom.
+    const PlanbaseReadResult read =
+        readPlanbaseFile(QStringLiteral(SC_SOURCE_DIR "/planbases/ssl-offense.planbase.xml"));
+    QVERIFY(read.planbase);
+    QCOMPARE(read.planbase->plans.size(), std::size_t(47));
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("ssl-offense.pdf"));
+    QString error;
+    int pages = 0;
+    QVERIFY2(writePlaybookPdf(*read.planbase, path, &error, Theme::Print, &pages),
+             qPrintable(error));
+    QCOMPARE(pages, 48);
+    const qint64 size = QFileInfo(path).size();
+    QVERIFY2(size > 100'000 && size <= 3'000'000, qPrintable(QString::number(size)));
+}
+
+void TestRender::printTheme()
+{
+    QCOMPARE(themed(Theme::Board, style::kSlate), style::kSlate);
+    QCOMPARE(themed(Theme::Print, style::kSlate), QColor(Qt::white));
+    const QColor ink = themed(Theme::Print, style::kChalk);
+    QVERIFY(ink.lightnessF() < 0.2);
+    QCOMPARE(themed(Theme::Print, style::kChalkDim).alpha(), style::kChalkDim.alpha());
+    // Chalk colours turn dark and keep their hue.
+    const QColor role = style::roleColor(0);
+    const QColor printed = themed(Theme::Print, role);
+    QVERIFY(printed.lightnessF() < role.lightnessF());
+    QVERIFY(std::abs(printed.hslHueF() - role.hslHueF()) < 0.01);
+    QCOMPARE(parseTheme(u"print"), std::optional<Theme>(Theme::Print));
+    QCOMPARE(parseTheme(u"chalk"), std::nullopt);
+
+    // A print PNG: white around the field, dark lines, the same layout.
+    OffscreenRenderer renderer;
+    QVERIFY(renderer.isValid());
+    FieldScene scene = buildPlanScene(renderfixtures::planbase(), 0);
+    const QImage board = renderer.render(scene, QSize(480, 320)).copy();
+    scene.theme = Theme::Print;
+    const QImage print = renderer.render(scene, QSize(480, 320)).copy();
+    QCOMPARE(QColor(print.pixel(2, 2)), QColor(Qt::white));
+    QCOMPARE(QColor(board.pixel(2, 2)), style::kSlate);
+}
+
+void TestRender::vectorPaintingMatchesTheRenderer_data()
+{
+    QTest::addColumn<int>("theme");
+    QTest::addColumn<std::optional<int>>("step");
+    QTest::newRow("board, whole plan") << int(Theme::Board) << std::optional<int>();
+    QTest::newRow("print, step 2") << int(Theme::Print) << std::optional<int>(2);
+}
+
+void TestRender::vectorPaintingMatchesTheRenderer()
+{
+    // The playbook's vector boards are the renderer's boards: painted from
+    // the same shape batches, they differ from the OpenGL frame only by
+    // antialiasing and the chalk grain.
+    QFETCH(int, theme);
+    QFETCH(std::optional<int>, step);
+    OffscreenRenderer renderer;
+    QVERIFY(renderer.isValid());
+    FieldScene scene = buildPlanScene(renderfixtures::planbase(), 0, step);
+    scene.theme = Theme(theme);
+    const QSize size(640, 420);
+    const QImage gl = renderer.render(scene, size).convertToFormat(QImage::Format_RGB32);
+    QImage vector(size, QImage::Format_RGB32);
+    vector.fill(Qt::magenta); // shows through wherever the vector board left a gap
+    {
+        QPainter painter(&vector);
+        vectorpainter::paint(painter, QRectF(QPointF(0, 0), QSizeF(size)), scene, QSizeF(size));
+    }
+    double sum = 0;
+    qsizetype far = 0;
+    for (int y = 0; y < size.height(); ++y)
+        for (int x = 0; x < size.width(); ++x) {
+            const QColor a = gl.pixelColor(x, y);
+            const QColor b = vector.pixelColor(x, y);
+            const int d = std::abs(a.red() - b.red()) + std::abs(a.green() - b.green()) +
+                          std::abs(a.blue() - b.blue());
+            sum += d;
+            far += d > 200;
+        }
+    const double mean = sum / (size.width() * size.height());
+    qInfo("mean difference %.2f of 765, %lld pixels far apart", mean, qlonglong(far));
+    QVERIFY2(mean < 4, qPrintable(QString::number(mean)));
+    QVERIFY2(far < size.width() * size.height() / 200, qPrintable(QString::number(far)));
 }
 
 QTEST_MAIN(TestRender)

@@ -2,6 +2,8 @@
 // `coach render` end to end: the built binary, run with no display at all
 // (DISPLAY, WAYLAND_DISPLAY and QT_QPA_PLATFORM removed from its
 // environment), on the example planbase and situations.
+#include <QDir>
+#include <QFile>
 #include <QImage>
 #include <QProcess>
 #include <QRegularExpression>
@@ -19,6 +21,8 @@ private slots:
     void runsAreIdentical();
     void situationAndBinding();
     void playbook();
+    void animate();
+    void printTheme();
     void badArguments_data();
     void badArguments();
 
@@ -161,7 +165,46 @@ void TestRenderCli::playbook()
     QVERIFY(xml.open(QIODevice::ReadOnly));
     const int plans = int(QString::fromUtf8(xml.readAll()).count(QStringLiteral("<plan ")));
     QVERIFY(plans > 1);
-    QCOMPARE(int(text.count(QRegularExpression(QStringLiteral("/Type\\s*/Page[^s]")))), plans);
+    // The title page with the index, then a page per plan.
+    QCOMPARE(int(text.count(QRegularExpression(QStringLiteral("/Type\\s*/Page[^s]")))), plans + 1);
+    QCOMPARE(r.out,
+             QStringLiteral("%1: %2 pages (%3 plans)\n").arg(file).arg(plans + 1).arg(plans));
+}
+
+void TestRenderCli::animate()
+{
+    // left-wing-cross has 3 steps: 3 s at 4 fps, and the frame at 3 s.
+    const QString dir = out(QStringLiteral("frames"));
+    const Run r = coach({planbase(), QStringLiteral("--plan"), QStringLiteral("left-wing-cross"),
+                         QStringLiteral("--animate"), dir, QStringLiteral("--fps"),
+                         QStringLiteral("4"), QStringLiteral("--size"), QStringLiteral("320x200")});
+    QCOMPARE(r.code, 0);
+    QCOMPARE(r.out, QStringLiteral("%1: 13 frames at 4 fps\n").arg(dir));
+    const QStringList frames = QDir(dir).entryList({QStringLiteral("*.png")}, QDir::Files);
+    QCOMPARE(frames.size(), 13);
+    QCOMPARE(frames.first(), QStringLiteral("frame-0000.png"));
+    QCOMPARE(frames.last(), QStringLiteral("frame-0012.png"));
+    // The roles move: consecutive frames differ, and the first is the plan's start.
+    QImage previous;
+    for (const QString &name : frames) {
+        const QImage frame = QImage(QDir(dir).filePath(name)).convertToFormat(QImage::Format_RGB32);
+        QCOMPARE(frame.size(), QSize(320, 200));
+        if (!previous.isNull() && name != frames.last())
+            QVERIFY2(frame != previous, qPrintable(name));
+        previous = frame;
+    }
+}
+
+void TestRenderCli::printTheme()
+{
+    const QStringList plan{QStringLiteral("--plan"), QStringLiteral("left-wing-cross")};
+    const QImage board = render(plan, out(QStringLiteral("board.png")));
+    const QImage print =
+        render(plan + QStringList{QStringLiteral("--theme"), QStringLiteral("print")},
+               out(QStringLiteral("print.png")));
+    QVERIFY(!board.isNull() && !print.isNull());
+    QCOMPARE(QColor(print.pixel(3, 3)), QColor(Qt::white));
+    QVERIFY(QColor(board.pixel(3, 3)).lightnessF() < 0.2);
 }
 
 void TestRenderCli::badArguments_data()
@@ -197,6 +240,15 @@ void TestRenderCli::badArguments_data()
     QTest::newRow("no planbase") << args({"--plan", plan, "--output", png}) << 2 << "Usage";
     QTest::newRow("unknown option")
         << args({pb, "--plan", plan, "--colour", "red"}) << 2 << "Unknown option";
+    QTest::newRow("bad theme") << args({pb, "--plan", plan, "--theme", "pink", "--output", png})
+                               << 2 << "--theme takes board or print, not 'pink'";
+    QTest::newRow("animate with output")
+        << args({pb, "--plan", plan, "--animate", "frames", "--output", png}) << 2
+        << "--animate takes no --output";
+    QTest::newRow("fps without animate")
+        << args({pb, "--plan", plan, "--fps", "10", "--output", png}) << 2 << "--fps needs";
+    QTest::newRow("fps zero") << args({pb, "--plan", plan, "--animate", "frames", "--fps", "0"})
+                              << 2 << "--fps takes 1 to 120";
     QTest::newRow("playbook with plan")
         << args({pb, "--playbook", "x.pdf", "--plan", plan}) << 2 << "--playbook takes no --plan";
 }

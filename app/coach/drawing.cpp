@@ -17,9 +17,12 @@ Drawing &installed()
     static Drawing d{[](const PlanPicture &, const QString &, const QString &command, Io &io) {
                          return noRenderer(command, io);
                      },
+                     [](const PlanPicture &, const QString &, int, const QString &command, Io &io) {
+                         return noRenderer(command, io);
+                     },
                      [](const Planbase &, const CoachMap &, QSize, const QString &,
                         const QString &command, Io &io) { return noRenderer(command, io); },
-                     [](const Planbase &, const QString &, const QString &command, Io &io) {
+                     [](const Planbase &, const QString &, bool, const QString &command, Io &io) {
                          return noRenderer(command, io);
                      }};
     return d;

@@ -26,6 +26,7 @@ struct PlanPicture
     const Binding *binding = nullptr; ///< of variant `variant`, when a situation binds it
     int variant = 0;
     QSize size;
+    bool print = false; ///< the print theme (white board, dark lines) instead of the blackboard
 };
 
 /// The helper program that draws: `coach` with the field renderer.
@@ -41,10 +42,18 @@ struct Drawing
 {
     std::function<int(const PlanPicture &, const QString &path, const QString &command, Io &)>
         writePlanPng;
+    /// The plan played at @p fps as DIR/frame-0000.png, ...; also writes
+    /// "DIR: N frames at F fps" on io.out.
+    std::function<int(const PlanPicture &, const QString &dir, int fps, const QString &command,
+                      Io &)>
+        writePlanAnimation;
     std::function<int(const Planbase &, const CoachMap &, QSize, const QString &path,
                       const QString &command, Io &)>
         writeCoachMapPng;
-    std::function<int(const Planbase &, const QString &path, const QString &command, Io &)>
+    /// Also writes "PATH: N pages (M plans)" on io.out. @p print: the print
+    /// theme, the playbook's default.
+    std::function<int(const Planbase &, const QString &path, bool print, const QString &command,
+                      Io &)>
         writePlaybookPdf;
 };
 

@@ -50,7 +50,19 @@ int run(const Command &self, const QStringList &args, Io &io)
         QStringLiteral("playbook"),
         QStringLiteral("Write a printable playbook of every plan instead."),
         QStringLiteral("FILE.pdf"));
-    parser.addOptions({plan, step, situation, output, size, playbook});
+    const QCommandLineOption theme(
+        QStringLiteral("theme"),
+        QStringLiteral("board (chalk on slate, the PNG default) or print (white board, dark lines, "
+                       "little toner; the playbook's default)."),
+        QStringLiteral("NAME"));
+    const QCommandLineOption animate(
+        QStringLiteral("animate"),
+        QStringLiteral("Play the plan instead (one second a step) as DIR/frame-0000.png, ..."),
+        QStringLiteral("DIR"));
+    const QCommandLineOption fps(QStringLiteral("fps"),
+                                 QStringLiteral("With --animate: frames a second (default 25)."),
+                                 QStringLiteral("N"));
+    parser.addOptions({plan, step, situation, output, size, playbook, theme, animate, fps});
     parser.addPositionalArgument(QStringLiteral("PLANBASE"), QStringLiteral("The planbase."));
     if (const int code = parseArguments(parser, self, args, io, 1, 1); code >= 0)
         return code;
@@ -58,11 +70,21 @@ int run(const Command &self, const QStringList &args, Io &io)
 
     // Usage first, so that a typo never costs a render.
     if (parser.isSet(playbook)) {
-        for (const QCommandLineOption *o : {&plan, &step, &situation, &output, &size})
+        for (const QCommandLineOption *o :
+             {&plan, &step, &situation, &output, &size, &animate, &fps})
             if (parser.isSet(*o))
                 return usageError(
                     self, QStringLiteral("--playbook takes no --%1").arg(o->names()[0]), io);
+    } else if (parser.isSet(animate)) {
+        if (!parser.isSet(plan))
+            return usageError(self, QStringLiteral("--plan NAME is required"), io);
+        for (const QCommandLineOption *o : {&step, &output})
+            if (parser.isSet(*o))
+                return usageError(self,
+                                  QStringLiteral("--animate takes no --%1").arg(o->names()[0]), io);
     } else {
+        if (parser.isSet(fps))
+            return usageError(self, QStringLiteral("--fps needs --animate DIR"), io);
         if (!parser.isSet(plan))
             return usageError(self, QStringLiteral("--plan NAME is required"), io);
         if (!parser.isSet(output))
@@ -70,6 +92,10 @@ int run(const Command &self, const QStringList &args, Io &io)
         if (QFileInfo(parser.value(output)).suffix().compare(u"png", Qt::CaseInsensitive) != 0)
             return usageError(self, QStringLiteral("--output must name a .png file"), io);
     }
+    const QString themeName = parser.value(theme);
+    if (parser.isSet(theme) && themeName != u"board" && themeName != u"print")
+        return usageError(
+            self, QStringLiteral("--theme takes board or print, not '%1'").arg(themeName), io);
     std::optional<int> stepNumber;
     if (parser.isSet(step)) {
         bool ok = false;
@@ -79,6 +105,14 @@ int run(const Command &self, const QStringList &args, Io &io)
                 self,
                 QStringLiteral("--step takes a whole number, not '%1'").arg(parser.value(step)),
                 io);
+    }
+    int framesPerSecond = 25;
+    if (parser.isSet(fps)) {
+        bool ok = false;
+        framesPerSecond = parser.value(fps).toInt(&ok);
+        if (!ok || framesPerSecond < 1 || framesPerSecond > 120)
+            return usageError(
+                self, QStringLiteral("--fps takes 1 to 120, not '%1'").arg(parser.value(fps)), io);
     }
     QSize imageSize = kDefaultImageSize;
     if (parser.isSet(size)) {
@@ -93,12 +127,8 @@ int run(const Command &self, const QStringList &args, Io &io)
         return InvalidInput;
 
     if (parser.isSet(playbook)) {
-        if (const int code =
-                drawing().writePlaybookPdf(*planbase, parser.value(playbook), self.name, io);
-            code != Done)
-            return code;
-        io.out << parser.value(playbook) << ": " << planbase->plans.size() << " page(s)\n";
-        return Done;
+        return drawing().writePlaybookPdf(*planbase, parser.value(playbook), themeName != u"board",
+                                          self.name, io);
     }
 
     const int planIndex = planbase->indexOfPlan(parser.value(plan));
@@ -132,7 +162,11 @@ int run(const Command &self, const QStringList &args, Io &io)
                               world ? &*world : nullptr,
                               bound ? &bound->second : nullptr,
                               bound ? bound->first : 0,
-                              imageSize};
+                              imageSize,
+                              themeName == u"print"};
+    if (parser.isSet(animate))
+        return drawing().writePlanAnimation(picture, parser.value(animate), framesPerSecond,
+                                            self.name, io);
     if (const int code = drawing().writePlanPng(picture, parser.value(output), self.name, io);
         code != Done)
         return code;
@@ -149,13 +183,16 @@ int run(const Command &self, const QStringList &args, Io &io)
 
 Command renderCommand()
 {
-    Command c{QStringLiteral("render"),
-              QStringLiteral("PLANBASE --plan NAME [--step K] [--situation S] --output FILE.png "
-                             "[--size WxH] | PLANBASE --playbook FILE.pdf"),
-              QStringLiteral("Draw a plan, or the board at one of its steps, without any display; "
-                             "or write a printable playbook."),
-              {},
-              {}};
+    Command c{
+        QStringLiteral("render"),
+        QStringLiteral("PLANBASE --plan NAME [--step K] [--situation S] --output FILE.png "
+                       "[--size WxH] [--theme board|print] | PLANBASE --plan NAME --animate DIR "
+                       "[--fps N] [--situation S] [--size WxH] | PLANBASE --playbook FILE.pdf "
+                       "[--theme print|board]"),
+        QStringLiteral("Draw a plan, or the board at one of its steps, without any display; "
+                       "or write a printable playbook."),
+        {},
+        {}};
     c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
     c.program = [](const QStringList &) { return QString::fromLatin1(kRenderProgram); };
     return c;

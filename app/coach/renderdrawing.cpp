@@ -7,6 +7,7 @@
 #include "ui/render/renderjobs.h"
 
 #include <QBuffer>
+#include <QDir>
 #include <QImage>
 
 namespace sc::cli {
@@ -53,13 +54,43 @@ int writePlanPng(const PlanPicture &p, const QString &path, const QString &comma
 {
     preferFastShaderCompile();
     QString error;
-    const QImage image = renderPlanImage(p.planbase, p.plan, p.step, p.situation, p.size, p.binding,
-                                         p.variant, &error);
+    const QImage image =
+        renderPlanImage(p.planbase, p.plan, p.step, p.situation, p.size, p.binding, p.variant,
+                        &error, nullptr, p.print ? Theme::Print : Theme::Board);
     if (image.isNull()) {
         io.err << "coach " << command << ": " << error << '\n';
         return InvalidInput;
     }
     return writePng(image, path, command, io);
+}
+
+int writePlanAnimation(const PlanPicture &p, const QString &dir, int fps, const QString &command,
+                       Io &io)
+{
+    if (!QDir().mkpath(dir)) {
+        io.err << "coach " << command << ": " << dir << ": error: cannot create the directory\n";
+        return InvalidInput;
+    }
+    QString error;
+    int failed = Done;
+    const int frames = renderPlanAnimation(
+        p.planbase, p.plan, p.situation, p.binding, p.variant, p.size,
+        p.print ? Theme::Print : Theme::Board, fps,
+        [&](const QImage &image, int i) {
+            const QString path =
+                QDir(dir).filePath(QStringLiteral("frame-%1.png").arg(i, 4, 10, QChar(u'0')));
+            failed = writePng(image, path, command, io);
+            return failed == Done;
+        },
+        &error);
+    if (frames < 0) {
+        io.err << "coach " << command << ": " << error << '\n';
+        return InvalidInput;
+    }
+    if (failed != Done)
+        return failed;
+    io.out << dir << ": " << frames << " frames at " << fps << " fps\n";
+    return Done;
 }
 
 int writeCoachMapPng(const Planbase &planbase, const CoachMap &map, QSize size, const QString &path,
@@ -75,13 +106,16 @@ int writeCoachMapPng(const Planbase &planbase, const CoachMap &map, QSize size, 
     return writePng(image, path, command, io);
 }
 
-int writePlaybook(const Planbase &planbase, const QString &path, const QString &command, Io &io)
+int writePlaybook(const Planbase &planbase, const QString &path, bool print, const QString &command,
+                  Io &io)
 {
     QString error;
-    if (!writePlaybookPdf(planbase, path, &error)) {
+    int pages = 0;
+    if (!writePlaybookPdf(planbase, path, &error, print ? Theme::Print : Theme::Board, &pages)) {
         io.err << "coach " << command << ": " << error << '\n';
         return InvalidInput;
     }
+    io.out << path << ": " << pages << " pages (" << planbase.plans.size() << " plans)\n";
     return Done;
 }
 
@@ -89,7 +123,7 @@ int writePlaybook(const Planbase &planbase, const QString &path, const QString &
 
 void installFieldRenderer()
 {
-    installDrawing(Drawing{writePlanPng, writeCoachMapPng, writePlaybook});
+    installDrawing(Drawing{writePlanPng, writePlanAnimation, writeCoachMapPng, writePlaybook});
 }
 
 } // namespace sc::cli

@@ -37,6 +37,8 @@ add_library(sc_render STATIC
     shaders.cpp shaders.h
     shapebatch.cpp shapebatch.h
     situationscene.cpp situationscene.h
+    theme.cpp theme.h
+    vectorpainter.cpp vectorpainter.h
     viewtransform.cpp viewtransform.h
 )
 add_library(sc::render ALIAS sc_render)

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/render/bundledfont.h"
 
+#include <cmath>
+#include <QFont>
+
 #include <QFile>
 #include <QFontDatabase>
 #include <QTransform>
@@ -91,6 +94,20 @@ double BundledFont::textWidth(QStringView text, double pixelSize) const
     double width = 0;
     layout(text, pixelSize, &width);
     return width;
+}
+
+QRawFont BundledFont::rawFont(double pixelSize) const
+{
+    // Through the font database, where familyName() registered the same
+    // files: a raw font made from bytes has no face a PDF could embed, and
+    // Qt would write every glyph as an outline.
+    QFont font(familyName());
+    font.setBold(this == &get(FontWeight::Bold));
+    font.setHintingPreference(QFont::PreferNoHinting);
+    font.setPixelSize(std::max(1, int(std::lround(pixelSize))));
+    QRawFont raw = QRawFont::fromFont(font);
+    raw.setPixelSize(pixelSize);
+    return raw;
 }
 
 QPainterPath BundledFont::glyphPath(quint32 index, double pixelSize) const

@@ -48,6 +48,9 @@ public:
     std::vector<PlacedGlyph> layout(QStringView text, double pixelSize,
                                     double *width = nullptr) const;
     double textWidth(QStringView text, double pixelSize) const;
+    /// The font at @p pixelSize, for QPainter::drawGlyphRun (vector output
+    /// embeds it once and writes glyph numbers).
+    QRawFont rawFont(double pixelSize) const;
     /// Outline of a glyph at @p pixelSize, origin on the baseline, y down.
     QPainterPath glyphPath(quint32 index, double pixelSize) const;
 

@@ -27,6 +27,7 @@ struct BoardKey
     bool showRegionNumbers = true;
     ViewTransform view;
     double dpr = 1;
+    Theme theme = Theme::Board;
     int atlasGeneration = 0; ///< the board's glyphs point into the atlas
     bool operator==(const BoardKey &) const = default;
 };
@@ -147,7 +148,8 @@ void FieldRenderer::Private::drawBackground(const FieldScene &scene, const ViewT
     // Slate, and the playing surface a shade lighter: two clears, which
     // llvmpipe fills at memset speed where a shader pass would cost more
     // than everything else of the frame together.
-    const auto clear = [this](const QColor &c) {
+    const auto clear = [this, &scene](const QColor &original) {
+        const QColor c = themed(scene.theme, original);
         gl.ClearColor(c.redF(), c.greenF(), c.blueF(), 1.0f);
         gl.Clear(GL_COLOR_BUFFER_BIT);
     };
@@ -249,14 +251,17 @@ void FieldRenderer::render(const FieldScene &scene, const ViewTransform &view,
     d->stats = {};
 
     const SceneLayout layout = SceneLayout::compute(scene, view.viewport(), dpr);
-    BoardKey key{scene.field, scene.showGrid,       scene.showRegionNumbers, view,
-                 dpr,         d->atlas.generation()};
+    BoardKey key{scene.field, scene.showGrid, scene.showRegionNumbers, view,
+                 dpr,         scene.theme,    d->atlas.generation()};
     bool boardChanged = false;
     ShapeBatch underlay(&d->atlas, dpr);
     ShapeBatch dynamic(&d->atlas, dpr);
+    underlay.setTheme(scene.theme);
+    dynamic.setTheme(scene.theme);
     for (int attempt = 0; attempt < 2; ++attempt) {
         if (!d->boardKey || *d->boardKey != key) {
             d->board = ShapeBatch(&d->atlas, dpr);
+            d->board.setTheme(scene.theme);
             boardpainter::paintBoard(d->board, scene, view);
             boardChanged = true;
         }

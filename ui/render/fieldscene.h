@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "ui/render/theme.h"
+
 #include "engine/field.h"
 #include "engine/regionset.h"
 
@@ -152,8 +154,9 @@ struct FieldScene
     int hoverCell = 0; ///< region under the pointer, 0 = none
     SceneCellMark hoverCellMark = SceneCellMark::Plain;
 
-    double robotRadius = 125; ///< mm as drawn (larger than the real 90, for the labels)
-    double ballRadius = 50;   ///< mm as drawn
+    double robotRadius = 125;   ///< mm as drawn (larger than the real 90, for the labels)
+    Theme theme = Theme::Board; ///< how the colours are shown
+    double ballRadius = 50;     ///< mm as drawn
 };
 
 } // namespace sc

@@ -3,10 +3,10 @@
 
 #include "engine/savefile.h"
 #include "ui/render/bundledfont.h"
-#include "ui/render/offscreenrenderer.h"
 #include "ui/render/planscene.h"
 #include "ui/render/planwording.h"
 #include "ui/render/renderjobs.h"
+#include "ui/render/vectorpainter.h"
 
 #include <QBuffer>
 #include <QPageLayout>
@@ -22,7 +22,6 @@ namespace {
 
 const QColor kInk(0x1d, 0x29, 0x23);
 const QColor kMuted(0x5a, 0x66, 0x60);
-constexpr double kPanelDpi = 170;   // enough for the panels' chalk lines and numbers in print
 constexpr double kPanelScale = 1.4; // panels are drawn as on a screen this much larger
 
 QFont font(const QString &family, const QPainter &painter, double points, bool bold = false)
@@ -44,9 +43,93 @@ QString joined(const std::vector<Condition> &conditions)
 
 } // namespace
 
-PlaybookWriter::PlaybookWriter(const Planbase &planbase, OffscreenRenderer &renderer)
-    : mPlanbase(planbase), mRenderer(renderer), mFamily(BundledFont::familyName())
+/// Index rows per column and columns per index page (A4 landscape, 10 pt).
+constexpr int kIndexRowsPerColumn = 28;
+constexpr int kIndexColumns = 2;
+
+PlaybookWriter::PlaybookWriter(const Planbase &planbase, Theme theme)
+    : mPlanbase(planbase), mTheme(theme), mFamily(BundledFont::familyName()),
+      mIndexRowsPerPage(kIndexRowsPerColumn * kIndexColumns)
 {
+    const int plans = int(planbase.plans.size());
+    mIndexPages = std::max(1, (plans + mIndexRowsPerPage - 1) / mIndexRowsPerPage);
+}
+
+std::vector<PlaybookWriter::Panel> PlaybookWriter::panels(const Plan &plan)
+{
+    std::vector<Panel> out;
+    for (int v = 0; v < std::max(1, int(plan.variants.size())); ++v)
+        out.push_back({v, std::nullopt});
+    if (plan.steps.size() > 1)
+        for (int s = 1; s <= int(plan.steps.size()); ++s)
+            out.push_back({0, s});
+    return out;
+}
+
+void PlaybookWriter::paintPage(QPainter &painter, const QRectF &area, int page)
+{
+    if (page <= mIndexPages)
+        paintIndexPage(painter, area, page);
+    else
+        paintPlanPage(painter, area, page - mIndexPages - 1);
+    paintFooter(painter, area, page);
+}
+
+void PlaybookWriter::paintFooter(QPainter &painter, const QRectF &page, int number)
+{
+    painter.setFont(font(mFamily, painter, 8));
+    painter.setPen(kMuted);
+    const double footer = painter.fontMetrics().height() * 1.5;
+    painter.drawText(
+        QRectF(page.left(), page.bottom() - footer, page.width(), footer),
+        Qt::AlignRight | Qt::AlignBottom,
+        QStringLiteral("%1 \u00b7 page %2 of %3").arg(mPlanbase.name).arg(number).arg(pageCount()));
+}
+
+void PlaybookWriter::paintIndexPage(QPainter &painter, const QRectF &area, int page)
+{
+    double y = area.top();
+    if (page == 1) {
+        painter.setPen(kMuted);
+        painter.setFont(font(mFamily, painter, 11));
+        painter.drawText(QRectF(area.left(), y, area.width(), painter.fontMetrics().height()),
+                         Qt::AlignLeft | Qt::AlignVCenter, QStringLiteral("Playbook"));
+        y += painter.fontMetrics().height();
+        painter.setPen(kInk);
+        painter.setFont(font(mFamily, painter, 28, true));
+        const double title = painter.fontMetrics().height();
+        painter.drawText(QRectF(area.left(), y, area.width(), title),
+                         Qt::AlignLeft | Qt::AlignVCenter, mPlanbase.name);
+        y += title;
+        painter.setPen(kMuted);
+        painter.setFont(font(mFamily, painter, 11));
+        const int plans = int(mPlanbase.plans.size());
+        painter.drawText(QRectF(area.left(), y, area.width(), painter.fontMetrics().height()),
+                         Qt::AlignLeft | Qt::AlignVCenter,
+                         plans == 1 ? QStringLiteral("1 plan")
+                                    : QStringLiteral("%1 plans").arg(plans));
+        y += painter.fontMetrics().height() * 2;
+    }
+    painter.setFont(font(mFamily, painter, 10));
+    const double row = painter.fontMetrics().height() * 1.25;
+    const double gap = area.width() * 0.06;
+    const double columnWidth = (area.width() - gap * (kIndexColumns - 1)) / kIndexColumns;
+    const int first = (page - 1) * mIndexRowsPerPage;
+    const int last = std::min(int(mPlanbase.plans.size()), first + mIndexRowsPerPage);
+    for (int i = first; i < last; ++i) {
+        const int column = (i - first) / kIndexRowsPerColumn;
+        const QRectF line(area.left() + column * (columnWidth + gap),
+                          y + ((i - first) % kIndexRowsPerColumn) * row, columnWidth, row);
+        const QString number = QString::number(pageOf(i));
+        const double numberWidth = painter.fontMetrics().horizontalAdvance(QStringLiteral("0000"));
+        painter.setPen(kInk);
+        painter.drawText(line.adjusted(0, 0, -numberWidth, 0), Qt::AlignLeft | Qt::AlignVCenter,
+                         painter.fontMetrics().elidedText(mPlanbase.plans[std::size_t(i)].name,
+                                                          Qt::ElideRight,
+                                                          int(line.width() - numberWidth * 1.2)));
+        painter.setPen(kMuted);
+        painter.drawText(line, Qt::AlignRight | Qt::AlignVCenter, number);
+    }
 }
 
 double PlaybookWriter::paintHeader(QPainter &painter, const QRectF &page, const Plan &plan)
@@ -104,13 +187,14 @@ void PlaybookWriter::paintText(QPainter &painter, const QRectF &column, const Pl
 void PlaybookWriter::paintPanels(QPainter &painter, const QRectF &area, int planIndex)
 {
     const Plan &plan = mPlanbase.plans[std::size_t(planIndex)];
-    const int panels = int(plan.steps.size()) + 1; // the whole plan, then each step
+    const std::vector<Panel> boards = panels(plan);
+    const int count = int(boards.size());
     const double gap = area.width() * 0.02;
     // As many columns as make the panels (3:2) largest on the page.
     int columns = 1;
     double w = 0;
     for (int c = 1; c <= 4; ++c) {
-        const int rows = (panels + c - 1) / c;
+        const int rows = (count + c - 1) / c;
         const double byWidth = (area.width() - gap * (c - 1)) / c;
         const double byHeight = (area.height() - gap * (rows - 1)) / rows * 1.5;
         if (std::min(byWidth, byHeight) > w) {
@@ -120,29 +204,34 @@ void PlaybookWriter::paintPanels(QPainter &painter, const QRectF &area, int plan
     }
     const double h = w / 1.5;
     const double dpi = painter.device()->logicalDpiX();
-    for (int i = 0; i < panels; ++i) {
+    const bool variants = plan.variants.size() > 1;
+    for (int i = 0; i < count; ++i) {
+        const Panel &panel = boards[std::size_t(i)];
         const QRectF target(area.left() + (i % columns) * (w + gap),
                             area.top() + (i / columns) * (h + gap), w, h);
-        // Drawn as if on a screen kPanelScale times the printed size, so that
-        // labels keep their proportions, and with pixels for kPanelDpi.
-        const QSize logical(int(w / dpi * 96 * kPanelScale), int(h / dpi * 96 * kPanelScale));
-        const std::optional<int> step = i == 0 ? std::nullopt : std::optional<int>(i);
-        FieldScene scene = buildPlanScene(mPlanbase, planIndex, step);
-        if (i == 0) {
-            scene.title = QStringLiteral("The whole plan");
+        // Laid out as on a screen kPanelScale times the printed size, so
+        // that labels keep their proportions; drawn as vectors.
+        const QSizeF logical(w / dpi * 96 * kPanelScale, h / dpi * 96 * kPanelScale);
+        FieldScene scene =
+            buildPlanScene(mPlanbase, planIndex, panel.step, nullptr, nullptr, panel.variant);
+        scene.theme = mTheme;
+        if (!panel.step) {
+            scene.title = variants ? QStringLiteral("Variant %1").arg(panel.variant + 1)
+                                   : QStringLiteral("The whole plan");
+            if (plan.steps.size() == 1)
+                scene.subtitle = planwording::actions(plan.steps.front().actions);
         } else {
-            scene.title = QStringLiteral("Step %1").arg(i);
-            scene.subtitle = planwording::actions(plan.steps[std::size_t(i - 1)].actions);
+            scene.title = QStringLiteral("Step %1").arg(*panel.step);
+            scene.subtitle = planwording::actions(plan.steps[std::size_t(*panel.step - 1)].actions);
         }
-        const QImage image = mRenderer.render(scene, logical, kPanelDpi / 96 / kPanelScale);
-        if (!image.isNull())
-            painter.drawImage(target, image);
+        vectorpainter::paint(painter, target, scene, logical);
         painter.setPen(QPen(kMuted, 0));
+        painter.setBrush(Qt::NoBrush);
         painter.drawRect(target);
     }
 }
 
-void PlaybookWriter::paintPlanPage(QPainter &painter, const QRectF &page, int plan, int pageCount)
+void PlaybookWriter::paintPlanPage(QPainter &painter, const QRectF &page, int plan)
 {
     const Plan &p = mPlanbase.plans[std::size_t(plan)];
     const double top = paintHeader(painter, page, p);
@@ -156,15 +245,10 @@ void PlaybookWriter::paintPlanPage(QPainter &painter, const QRectF &page, int pl
                 QRectF(body.left() + textWidth + gap, body.top(), body.width() - textWidth - gap,
                        body.height()),
                 plan);
-    painter.setFont(font(mFamily, painter, 8));
-    painter.setPen(kMuted);
-    painter.drawText(
-        QRectF(page.left(), page.bottom() - footer, page.width(), footer),
-        Qt::AlignRight | Qt::AlignBottom,
-        QStringLiteral("%1 \u00b7 page %2 of %3").arg(mPlanbase.name).arg(plan + 1).arg(pageCount));
 }
 
-bool writePlaybookPdf(const Planbase &planbase, const QString &path, QString *error)
+bool writePlaybookPdf(const Planbase &planbase, const QString &path, QString *error, Theme theme,
+                      int *pages)
 {
     auto fail = [error](const QString &why) {
         if (error)
@@ -173,10 +257,6 @@ bool writePlaybookPdf(const Planbase &planbase, const QString &path, QString *er
     };
     if (planbase.plans.empty())
         return fail(QStringLiteral("the planbase has no plans"));
-    OffscreenRenderer renderer;
-    if (!renderer.isValid())
-        return fail(renderer.errorString());
-
     // The PDF is built in memory and saved atomically: a full disk is
     // reported in words and never leaves half a playbook behind.
     QBuffer file;
@@ -193,13 +273,14 @@ bool writePlaybookPdf(const Planbase &planbase, const QString &path, QString *er
             return fail(QStringLiteral("cannot start a PDF in %1").arg(path));
         painter.setRenderHint(QPainter::Antialiasing);
         painter.setRenderHint(QPainter::SmoothPixmapTransform);
-        PlaybookWriter playbook(planbase, renderer);
-        const int pages = int(planbase.plans.size());
-        for (int i = 0; i < pages; ++i) {
-            if (i > 0)
+        PlaybookWriter playbook(planbase, theme);
+        if (pages)
+            *pages = playbook.pageCount();
+        for (int page = 1; page <= playbook.pageCount(); ++page) {
+            if (page > 1)
                 writer.newPage();
-            const QRectF page(QPointF(0, 0), QSizeF(writer.width(), writer.height()));
-            playbook.paintPlanPage(painter, page, i, pages);
+            playbook.paintPage(
+                painter, QRectF(QPointF(0, 0), QSizeF(writer.width(), writer.height())), page);
         }
         painter.end();
     }

@@ -11,7 +11,7 @@ namespace sc {
 
 QImage renderPlanImage(const Planbase &planbase, int plan, std::optional<int> step,
                        const Situation *situation, QSize size, const Binding *binding,
-                       int variantIndex, QString *error, OffscreenRenderer *renderer)
+                       int variantIndex, QString *error, OffscreenRenderer *renderer, Theme theme)
 {
     auto fail = [error](const QString &why) {
         if (error)
@@ -37,11 +37,43 @@ QImage renderPlanImage(const Planbase &planbase, int plan, std::optional<int> st
     }
     if (!renderer->isValid())
         return fail(renderer->errorString());
-    const FieldScene scene = buildPlanScene(planbase, plan, step, situation, binding, variantIndex);
+    FieldScene scene = buildPlanScene(planbase, plan, step, situation, binding, variantIndex);
+    scene.theme = theme;
     QImage image = renderer->render(scene, size);
     if (image.isNull())
         return fail(renderer->errorString());
     return image;
+}
+
+int renderPlanAnimation(const Planbase &planbase, int plan, const Situation *situation,
+                        const Binding *binding, int variantIndex, QSize size, Theme theme, int fps,
+                        const std::function<bool(const QImage &, int)> &onFrame, QString *error)
+{
+    OffscreenRenderer renderer;
+    // The first frame checks the plan, the size and the renderer.
+    if (renderPlanImage(planbase, plan, std::nullopt, situation, size, binding, variantIndex, error,
+                        &renderer, theme)
+            .isNull())
+        return -1;
+    const int steps = int(planbase.plans[std::size_t(plan)].steps.size());
+    const int frames = steps * fps + 1;
+    for (int i = 0; i < frames; ++i) {
+        const double t = double(i) / fps;
+        // Step k plays during [k-1, k]; the last frame shows the last step done.
+        const int step = std::min(steps, int(t) + 1);
+        FieldScene scene =
+            buildPlanScene(planbase, plan, step, situation, binding, variantIndex, t);
+        scene.theme = theme;
+        const QImage image = renderer.render(scene, size);
+        if (image.isNull()) {
+            if (error)
+                *error = renderer.errorString();
+            return -1;
+        }
+        if (!onFrame(image, i))
+            return i + 1;
+    }
+    return frames;
 }
 
 QImage renderCoachMapImage(const Planbase &planbase, const CoachMap &map, QSize size,

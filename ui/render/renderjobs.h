@@ -5,11 +5,13 @@
 #include "engine/coachmap.h"
 #include "engine/planbase.h"
 #include "engine/situation.h"
+#include "ui/render/theme.h"
 
 #include <QImage>
 #include <QSize>
 #include <QString>
 
+#include <functional>
 #include <optional>
 
 namespace sc {
@@ -25,17 +27,30 @@ class OffscreenRenderer;
 QImage renderPlanImage(const Planbase &planbase, int plan, std::optional<int> step,
                        const Situation *situation, QSize size, const Binding *binding = nullptr,
                        int variantIndex = 0, QString *error = nullptr,
-                       OffscreenRenderer *renderer = nullptr);
+                       OffscreenRenderer *renderer = nullptr, Theme theme = Theme::Board);
+
+/// The plan played on the board (PlanTimeline::at: one second a step,
+/// roles and ball moving along the actions), frame by frame at @p fps:
+/// @p onFrame gets each frame and its number (0-based) and returns false
+/// to stop. Returns the number of frames drawn, or -1 with @p error set.
+int renderPlanAnimation(const Planbase &planbase, int plan, const Situation *situation,
+                        const Binding *binding, int variantIndex, QSize size, Theme theme, int fps,
+                        const std::function<bool(const QImage &, int)> &onFrame,
+                        QString *error = nullptr);
 
 /// The Coach map (buildCoachMapScene()) as an image, through OSMesa; a null
 /// image on failure, with the reason in @p error.
 QImage renderCoachMapImage(const Planbase &planbase, const CoachMap &map, QSize size,
                            QString *error = nullptr);
 
-/// A printable playbook of the whole planbase (A4 landscape): one page per
-/// plan with the whole plan and each of its steps as panels drawn by the
-/// same renderer, its variants' conditions and its steps listed in words.
-/// Written atomically; on failure returns false and says why in @p error.
-bool writePlaybookPdf(const Planbase &planbase, const QString &path, QString *error = nullptr);
+/// A printable playbook of the whole planbase (A4 landscape): a title page
+/// with the index of the plans and their pages, then one page per plan with
+/// its boards (each variant's whole plan, each step of a plan of more than
+/// one) as vector drawing of the same scenes the renderer draws, its
+/// variants' conditions and its steps listed in words. In the print theme
+/// unless told otherwise. Written atomically; on failure returns false and
+/// says why in @p error. @p pages receives the number of pages written.
+bool writePlaybookPdf(const Planbase &planbase, const QString &path, QString *error = nullptr,
+                      Theme theme = Theme::Print, int *pages = nullptr);
 
 } // namespace sc

@@ -10,18 +10,23 @@ namespace sc {
 
 namespace {
 
-void premultiplied(const QColor &color, float out[4])
+} // namespace
+
+void ShapeBatch::premultiplied(const QColor &original, float out[4]) const
 {
-    if (!color.isValid()) {
+    if (!original.isValid()) {
         std::fill(out, out + 4, 0.0f);
         return;
     }
+    const QColor color = themed(mTheme, original);
     const float a = color.alphaF();
     out[0] = color.redF() * a;
     out[1] = color.greenF() * a;
     out[2] = color.blueF() * a;
     out[3] = a;
 }
+
+namespace {
 
 ShapeBatch::Shape emptyShape(ShapeBatch::Kind kind)
 {
@@ -45,6 +50,8 @@ void ShapeBatch::clear()
     for (auto &shapes : mGroupShapes)
         shapes.clear();
     mGroupGlyphs.clear();
+    mSources.clear();
+    mGroupSources.clear();
     mGrouping = false;
     mAtlasOverflow = false;
 }
@@ -62,9 +69,10 @@ void ShapeBatch::endGroup()
             addShape(s, Program(p));
         mGroupShapes[p].clear();
     }
-    for (const Glyph &g : mGroupGlyphs)
-        addGlyph(g);
+    for (std::size_t i = 0; i < mGroupGlyphs.size(); ++i)
+        addGlyph(mGroupGlyphs[i], mKeepSources ? mGroupSources[i] : GlyphSource{});
     mGroupGlyphs.clear();
+    mGroupSources.clear();
 }
 
 void ShapeBatch::extendRun(Program program, int index)
@@ -85,13 +93,17 @@ void ShapeBatch::addShape(const Shape &shape, Program program)
     extendRun(program, int(mShapes.size()) - 1);
 }
 
-void ShapeBatch::addGlyph(const Glyph &glyph)
+void ShapeBatch::addGlyph(const Glyph &glyph, const GlyphSource &source)
 {
     if (mGrouping) {
         mGroupGlyphs.push_back(glyph);
+        if (mKeepSources)
+            mGroupSources.push_back(source);
         return;
     }
     mGlyphs.push_back(glyph);
+    if (mKeepSources)
+        mSources.push_back(source);
     extendRun(Program::Glyphs, int(mGlyphs.size()) - 1);
 }
 
@@ -263,7 +275,7 @@ QRectF ShapeBatch::text(const QPointF &anchor, QStringView text, double pixelSiz
         q.uv[2] = float(entry->rect.x() + entry->rect.width());
         q.uv[3] = float(entry->rect.y() + entry->rect.height());
         std::copy(rgba, rgba + 4, q.color);
-        addGlyph(q);
+        addGlyph(q, {g.index, weight, px, QPointF(std::round(x + g.x), baseline)});
     }
     const double top = baseline - font.ascent(px);
     return QRectF(x / mDpr, top / mDpr, width / mDpr, (font.ascent(px) + font.descent(px)) / mDpr);

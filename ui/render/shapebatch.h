@@ -2,6 +2,7 @@
 #pragma once
 
 #include "ui/render/bundledfont.h"
+#include "ui/render/theme.h"
 
 #include <QColor>
 #include <QPointF>
@@ -77,9 +78,27 @@ public:
         int count;
     };
 
+    /// Where a glyph quad came from, for drawing it as an outline instead
+    /// (vectorpainter.h): the glyph, its size and its pen on the baseline.
+    struct GlyphSource
+    {
+        quint32 index = 0;
+        FontWeight weight = FontWeight::Regular;
+        int pixelSize = 0; ///< device pixels
+        QPointF pen;       ///< device pixels
+    };
+
     ShapeBatch(GlyphAtlas *atlas, double devicePixelRatio);
 
     void clear();
+
+    /// Every colour added from now on is shown as @p theme shows it.
+    void setTheme(Theme theme) { mTheme = theme; }
+    Theme theme() const { return mTheme; }
+    /// Keeps a GlyphSource per glyph (glyphSources(), same order as
+    /// glyphs()); off by default, the screen does not need them.
+    void setKeepGlyphSources(bool keep) { mKeepSources = keep; }
+    const std::vector<GlyphSource> &glyphSources() const { return mSources; }
     double devicePixelRatio() const { return mDpr; }
 
     /// Within a group, what is added is drawn by program: fills and
@@ -131,8 +150,9 @@ public:
 
 private:
     void addShape(const Shape &shape, Program program);
-    void addGlyph(const Glyph &glyph);
+    void addGlyph(const Glyph &glyph, const GlyphSource &source);
     void extendRun(Program program, int index);
+    void premultiplied(const QColor &color, float out[4]) const;
     float d(double logical) const { return float(logical * mDpr); }
 
     GlyphAtlas *mAtlas;
@@ -144,6 +164,10 @@ private:
     bool mGrouping = false;
     std::vector<Shape> mGroupShapes[kProgramCount - 1]; ///< by program, glyphs apart
     std::vector<Glyph> mGroupGlyphs;
+    Theme mTheme = Theme::Board;
+    bool mKeepSources = false;
+    std::vector<GlyphSource> mSources;
+    std::vector<GlyphSource> mGroupSources;
 };
 
 } // namespace sc
