@@ -39,6 +39,7 @@ add_library(sc_editor STATIC
     planbasetree.cpp planbasetree.h
     plancommands.cpp plancommands.h
     planedit.cpp planedit.h
+    planplayer.cpp planplayer.h
     planestimateview.cpp planestimateview.h
     planstatustree.cpp planstatustree.h
     problemspanel.cpp problemspanel.h

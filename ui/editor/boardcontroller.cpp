@@ -8,6 +8,8 @@
 #include "ui/editor/plancommands.h"
 #include "ui/render/planscene.h"
 
+#include <algorithm>
+
 #include <QUndoStack>
 
 namespace sc {
@@ -204,7 +206,14 @@ void BoardController::followCurrent()
 
 void BoardController::rebuildScene()
 {
-    if (plan()) {
+    if (plan() && mPlaybackTime) {
+        // Step k plays during [k-1, k]: its actions are the highlighted ones.
+        const int steps = int(plan()->steps.size());
+        const int step = std::clamp(int(*mPlaybackTime) + 1, 1, std::max(1, steps));
+        mScene = buildPlanScene(mDocument->planbase(), mPage.plan, step, nullptr, nullptr,
+                                mPage.variant, *mPlaybackTime);
+        mScene.subtitle = tr("playing step %1 of %2").arg(step).arg(steps);
+    } else if (plan()) {
         // The scene builder counts steps from 1.
         mScene = buildPlanScene(mDocument->planbase(), mPage.plan, mPage.step + 1, nullptr, nullptr,
                                 mPage.variant);
@@ -222,6 +231,16 @@ void BoardController::rebuildScene()
     mScene.reserveLegendRow = true;
     refresh();
     emit contentChanged();
+}
+
+void BoardController::setPlaybackTime(std::optional<double> time)
+{
+    if (time == mPlaybackTime)
+        return;
+    if (time && !mPlaybackTime && mTool)
+        mTool->cancel();
+    mPlaybackTime = time;
+    rebuildScene();
 }
 
 void BoardController::fadeCarriedRoles()

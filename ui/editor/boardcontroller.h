@@ -68,6 +68,10 @@ public:
     void setActive(bool active);
     /// Rebuilds the decorated scene and hands it to the canvas.
     void refresh();
+    /// Shows the plan at playback @p time (PlanTimeline::at) instead of the
+    /// page, or the page again (nullopt). PlanPlayer drives it.
+    void setPlaybackTime(std::optional<double> time);
+    std::optional<double> playbackTime() const { return mPlaybackTime; }
 
 signals:
     void statusTextChanged(const QString &text);
@@ -85,6 +89,7 @@ private:
     FieldCanvas *mCanvas;
     QPointer<PlanbaseDocument> mDocument;
     BoardPage mPage;
+    std::optional<double> mPlaybackTime;
     FieldScene mScene;
     AbstractTool *mTool = nullptr;
     bool mActive = true;

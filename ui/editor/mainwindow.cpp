@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/editor/mainwindow.h"
+
 #include "ui/editor/aboutbox.h"
+#include "ui/editor/planplayer.h"
 
 #include "ui/canvas/fieldcanvas.h"
 #include "ui/editor/abstracttool.h"
@@ -15,6 +17,7 @@
 #include "ui/editor/planactions.h"
 #include "ui/editor/planbasedocument.h"
 #include "ui/editor/planbasetree.h"
+#include "ui/editor/planplayer.h"
 #include "ui/editor/problemspanel.h"
 #include "ui/editor/recoverymanager.h"
 #include "ui/editor/situationactions.h"
@@ -86,6 +89,17 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
     QAction *addStep = plan->addAction(tr("Add &step"), mSteps, &StepStrip::addStep);
     addStep->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
     plan->addAction(tr("Delete st&ep"), mSteps, &StepStrip::removeStep);
+    // Playing the plan on the board, from the menu or the strip's buttons.
+    mPlayer = new PlanPlayer(mBoard, this);
+    mSteps->setPlayer(mPlayer);
+    QAction *playPlan = plan->addAction(tr("Pla&y plan"), mPlayer, &PlanPlayer::togglePlay);
+    playPlan->setObjectName(QStringLiteral("playPlanAction"));
+    // F5: Ctrl+Space toggles the selection in the tree.
+    playPlan->setShortcut(QKeySequence(Qt::Key_F5));
+    connect(mPlayer, &PlanPlayer::stateChanged, playPlan, [this, playPlan] {
+        playPlan->setEnabled(mPlayer->canPlay());
+        playPlan->setText(mPlayer->isPlaying() ? tr("Pa&use plan") : tr("Pla&y plan"));
+    });
     QMenu *toolsMenu = menuBar()->addMenu(tr("&Tools"));
     toolsMenu->addActions(mTools->actions());
     createViewMenu();

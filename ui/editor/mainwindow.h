@@ -27,6 +27,7 @@ class Inspector;
 class Palette;
 class PlanActions;
 class PlanbaseTree;
+class PlanPlayer;
 class ProblemsPanel;
 class RecoveryManager;
 class SituationActions;
@@ -57,6 +58,7 @@ public:
     ElementList *elementList() const { return mElements; }
     Inspector *inspector() const { return mInspector; }
     StepStrip *stepStrip() const { return mSteps; }
+    PlanPlayer *planPlayer() const { return mPlayer; }
     ProblemsPanel *problemsPanel() const { return mProblems; }
     Palette *palette() const { return mPalette; }
     SituationController *situationController() const { return mSituation; }
@@ -107,6 +109,7 @@ private:
     ElementList *mElements;
     Inspector *mInspector;
     StepStrip *mSteps;
+    PlanPlayer *mPlayer = nullptr;
     ProblemsPanel *mProblems;
     Palette *mPalette;
     SituationController *mSituation;

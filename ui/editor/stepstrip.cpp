@@ -6,8 +6,10 @@
 #include "ui/editor/planbasedocument.h"
 #include "ui/editor/plancommands.h"
 #include "ui/editor/planedit.h"
+#include "ui/editor/planplayer.h"
 
 #include <QAbstractItemModel>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QListWidget>
 #include <QTimer>
@@ -23,7 +25,8 @@ const QSize kThumbnail(150, 100);
 
 StepStrip::StepStrip(DocumentManager *manager, QWidget *parent)
     : QWidget(parent), mManager(manager), mList(new QListWidget), mAdd(new QToolButton),
-      mRemove(new QToolButton), mRebuildTimer(new QTimer(this))
+      mRemove(new QToolButton), mPlay(new QToolButton), mNext(new QToolButton),
+      mLoop(new QToolButton), mStop(new QToolButton), mRebuildTimer(new QTimer(this))
 {
     mRebuildTimer->setSingleShot(true);
     mRebuildTimer->setInterval(100);
@@ -46,14 +49,42 @@ StepStrip::StepStrip(DocumentManager *manager, QWidget *parent)
     mRemove->setText(QStringLiteral("\u2212"));
     mRemove->setObjectName(QStringLiteral("removeStepButton"));
     mRemove->setToolTip(tr("Delete the current step"));
+    const std::pair<QToolButton *, std::pair<const char *, QString>> playButtons[] = {
+        {mPlay, {"playPlanButton", tr("Play the plan on the board, a second a step (F5)")}},
+        {mNext, {"nextStepButton", tr("Show the plan at the start of the next step")}},
+        {mLoop, {"loopPlanButton", tr("Play the plan again and again")}},
+        {mStop, {"stopPlanButton", tr("Stop playing and edit the step again")}}};
+    for (const auto &[button, what] : playButtons) {
+        button->setObjectName(QString::fromLatin1(what.first));
+        button->setToolTip(what.second);
+        button->setEnabled(false);
+    }
+    mPlay->setText(QStringLiteral("\u25b6"));
+    mNext->setText(QStringLiteral("\u25b6|"));
+    mLoop->setText(QStringLiteral("\u27f2"));
+    mLoop->setCheckable(true);
+    mStop->setText(QStringLiteral("\u25a0"));
+    // One width for play and pause, so that the steps do not shift when it toggles.
+    mPlay->setText(QStringLiteral("\u275a\u275a"));
+    const int width = mPlay->sizeHint().width();
+    for (QToolButton *button : {mPlay, mNext, mLoop, mStop})
+        button->setFixedWidth(width);
+    mPlay->setText(QStringLiteral("\u25b6"));
     auto *buttons = new QVBoxLayout;
     buttons->addWidget(mAdd);
     buttons->addWidget(mRemove);
     buttons->addStretch();
+    auto *play = new QGridLayout;
+    play->addWidget(mPlay, 0, 0);
+    play->addWidget(mNext, 0, 1);
+    play->addWidget(mLoop, 1, 0);
+    play->addWidget(mStop, 1, 1);
+    play->setRowStretch(2, 1);
     auto *layout = new QHBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
     layout->addWidget(mList, 1);
     layout->addLayout(buttons);
+    layout->addLayout(play);
 
     connect(mAdd, &QToolButton::clicked, this, &StepStrip::addStep);
     connect(mRemove, &QToolButton::clicked, this, &StepStrip::removeStep);
@@ -68,6 +99,30 @@ StepStrip::StepStrip(DocumentManager *manager, QWidget *parent)
                 rowsMoved(from, to > from ? to - 1 : to);
             });
     followCurrent();
+}
+
+void StepStrip::setPlayer(PlanPlayer *player)
+{
+    mPlayer = player;
+    connect(mPlay, &QToolButton::clicked, player, &PlanPlayer::togglePlay);
+    connect(mNext, &QToolButton::clicked, player, &PlanPlayer::stepForward);
+    connect(mLoop, &QToolButton::toggled, player, &PlanPlayer::setLoop);
+    connect(mStop, &QToolButton::clicked, player, &PlanPlayer::stop);
+    connect(player, &PlanPlayer::stateChanged, this, &StepStrip::updatePlayButtons);
+    updatePlayButtons();
+}
+
+void StepStrip::updatePlayButtons()
+{
+    const bool can = mPlayer && mPlayer->canPlay();
+    mPlay->setEnabled(can);
+    mNext->setEnabled(can);
+    mLoop->setEnabled(can);
+    mStop->setEnabled(mPlayer && mPlayer->isActive());
+    const bool playing = mPlayer && mPlayer->isPlaying();
+    mPlay->setText(playing ? QStringLiteral("\u275a\u275a") : QStringLiteral("\u25b6"));
+    mPlay->setToolTip(playing ? tr("Pause (F5)")
+                              : tr("Play the plan on the board, a second a step (F5)"));
 }
 
 void StepStrip::setThumbnailRenderer(ThumbnailRenderer renderer)
@@ -99,6 +154,7 @@ void StepStrip::followCurrent()
     mPlan = path.plan;
     mVariant = BoardPage::of(path).variant;
     rebuild();
+    updatePlayButtons();
 }
 
 void StepStrip::rebuild()

@@ -19,6 +19,8 @@ class PlanbaseDocument;
 
 /// The current plan's steps as thumbnails: click one to edit it, drag to
 /// reorder, add and remove steps.
+class PlanPlayer;
+
 class StepStrip : public QWidget
 {
     Q_OBJECT
@@ -31,6 +33,8 @@ public:
     explicit StepStrip(DocumentManager *manager, QWidget *parent = nullptr);
 
     void setThumbnailRenderer(ThumbnailRenderer renderer);
+    /// The play controls beside the steps drive @p player.
+    void setPlayer(PlanPlayer *player);
     QListWidget *list() const { return mList; }
     /// Adds a step after the current one, its conditions saying where the
     /// previous steps leave the roles.
@@ -42,6 +46,7 @@ private:
     void rebuild();
     void rowsMoved(int from, int to);
     int currentStep() const;
+    void updatePlayButtons();
 
     DocumentManager *mManager;
     QPointer<PlanbaseDocument> mDocument;
@@ -50,6 +55,11 @@ private:
     QListWidget *mList;
     QToolButton *mAdd;
     QToolButton *mRemove;
+    QToolButton *mPlay;
+    QToolButton *mNext;
+    QToolButton *mLoop;
+    QToolButton *mStop;
+    PlanPlayer *mPlayer = nullptr;
     ThumbnailRenderer mRenderer;
     QTimer *mRebuildTimer; ///< coalesces the edits of a drag into one redraw
     bool mSyncing = false;
