@@ -13,6 +13,7 @@ add_library(sc_ssl STATIC
     bytesource.cpp bytesource.h
     logformat.h
     logreader.cpp logreader.h
+    logtimeline.cpp logtimeline.h
     logwriter.cpp logwriter.h
     refereestate.cpp refereestate.h
     visionmerger.cpp visionmerger.h

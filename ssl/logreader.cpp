@@ -118,6 +118,12 @@ bool LogReader::next(LogRecord &record)
     return false;
 }
 
+bool LogReader::skipTo(std::int64_t offset)
+{
+    const std::int64_t gap = offset - mSource->position();
+    return !mEnded && gap >= 0 && mSource->skip(gap) == gap;
+}
+
 bool LogReader::readIndex(std::int64_t offset, std::int32_t size)
 {
     // Offsets (int64 each), then int64 seek-back = 16 + size, then "INDEXED".

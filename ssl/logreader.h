@@ -44,6 +44,11 @@ public:
 
     /// The next good record; false at the end of the file.
     bool next(LogRecord &record);
+    /// Moves forward to @p offset (a record header's LogRecord::offset seen
+    /// in an earlier reading of the same file), without reading the records
+    /// between: a seek in a plain file, decompressing in a gzip one. False
+    /// when @p offset is behind the reader or past the end.
+    bool skipTo(std::int64_t offset);
 
     std::int64_t records() const { return mRecords; } ///< headers read, good or bad
     std::int64_t bad() const { return mBad; }

@@ -95,6 +95,32 @@ bool setDimension(bool has, std::int32_t value, double &into)
 VisionMerger::VisionMerger() : mPacket(std::make_unique<Packet>()) {}
 VisionMerger::~VisionMerger() = default;
 
+VisionMerger::VisionMerger(const VisionMerger &other)
+    : staleAfter(other.staleAfter), holdFor(other.holdFor), mPacket(std::make_unique<Packet>()),
+      mCameras(other.mCameras), mPending(other.mPending), mNewest(other.mNewest),
+      mPendingNewest(other.mPendingNewest), mFrame(other.mFrame), mPrevious(other.mPrevious),
+      mField(other.mField), mGeometryPackets(other.mGeometryPackets)
+{
+}
+
+VisionMerger &VisionMerger::operator=(const VisionMerger &other)
+{
+    // Everything but the parse buffer, which stays this merger's own.
+    if (this != &other) {
+        staleAfter = other.staleAfter;
+        holdFor = other.holdFor;
+        mCameras = other.mCameras;
+        mPending = other.mPending;
+        mNewest = other.mNewest;
+        mPendingNewest = other.mPendingNewest;
+        mFrame = other.mFrame;
+        mPrevious = other.mPrevious;
+        mField = other.mField;
+        mGeometryPackets = other.mGeometryPackets;
+    }
+    return *this;
+}
+
 VisionMerger::Result VisionMerger::feed(QByteArrayView payload)
 {
     vision::WrapperPacket &m = mPacket->message;

@@ -72,6 +72,11 @@ public:
 
     VisionMerger();
     ~VisionMerger();
+    /// A copy carries the merge state (cameras, the frames, the field) so
+    /// that a log can be re-read from a saved point (ssl::LogTimeline); the
+    /// parse buffer is not state and each copy gets its own.
+    VisionMerger(const VisionMerger &other);
+    VisionMerger &operator=(const VisionMerger &other);
 
     Result feed(QByteArrayView payload);
 
