@@ -69,10 +69,20 @@ void CoachController::planbaseChanged()
     mSession->setPlanbase(mDocument ? mDocument->planbase() : Planbase{});
 }
 
+void CoachController::setShownSituation(std::optional<Situation> situation)
+{
+    mShown = std::move(situation);
+    situationChanged();
+}
+
 void CoachController::situationChanged()
 {
     if (!mSession)
         return;
+    if (mShown) {
+        mSession->setSituation(*mShown);
+        return;
+    }
     SituationDocument *document = mSituations ? mSituations->document() : nullptr;
     mSession->setSituation(document ? document->situation() : Situation{});
 }

@@ -1,8 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "engine/situation.h"
+
 #include <QObject>
 #include <QPointer>
+
+#include <optional>
 
 namespace sc {
 
@@ -27,6 +31,9 @@ public:
     CoachSession *session() const;
     /// The panel, created here and owned by whoever docks it.
     CoachPanel *panel() const;
+    /// Live mode: the Coach runs on @p situation (a frame of a log or of a
+    /// game) instead of the situation being edited; nullopt goes back to it.
+    void setShownSituation(std::optional<Situation> situation);
 
 private:
     void followPlanbase();
@@ -38,6 +45,7 @@ private:
     QPointer<CoachSession> mSession;
     QPointer<CoachPanel> mPanel;
     QPointer<PlanbaseDocument> mDocument;
+    std::optional<Situation> mShown;
 };
 
 } // namespace sc

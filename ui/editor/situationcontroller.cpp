@@ -100,38 +100,57 @@ void SituationController::claimUndoStack()
 
 Field SituationController::field() const
 {
-    if (mDocument && mDocument->situation().field)
-        return *mDocument->situation().field;
+    return fieldOf(mDocument ? mDocument->situation() : Situation{});
+}
+
+Field SituationController::fieldOf(const Situation &situation) const
+{
+    if (situation.field)
+        return *situation.field;
     if (PlanbaseDocument *planbase = mManager->currentDocument())
         return planbase->planbase().effectiveField();
     return Field{};
 }
 
-void SituationController::rebuildScene()
+FieldScene SituationController::sceneOf(const Situation &situation, const QString &title) const
 {
     PlanbaseDocument *planbase = mManager->currentDocument();
-    if (!mDocument) {
+    FieldScene scene;
+    if (mOverlay && planbase && mOverlay->plan >= 0 && mOverlay->plan < planbase->planCount()) {
+        const Situation &shown = mOverlay->shown ? *mOverlay->shown : situation;
+        const Binding *binding = mOverlay->binding.isEmpty() ? nullptr : &mOverlay->binding;
+        scene = buildPlanScene(planbase->planbase(), mOverlay->plan, mOverlay->step, &shown,
+                               binding, mOverlay->variant, mOverlay->time);
+    } else {
+        const Situation &shown = mOverlay && mOverlay->shown ? *mOverlay->shown : situation;
+        scene = buildSituationScene(shown, fieldOf(situation), title);
+    }
+    addMapLayer(scene);
+    return scene;
+}
+
+void SituationController::addMapLayer(FieldScene &scene) const
+{
+    if (!mMap)
+        return;
+    scene.heatmap = mMap->heatmap;
+    scene.regions.insert(scene.regions.begin(), mMap->regions.begin(), mMap->regions.end());
+    scene.legend.insert(scene.legend.end(), mMap->legend.begin(), mMap->legend.end());
+    if (!mMap->subtitle.isEmpty())
+        scene.subtitle = mMap->subtitle;
+}
+
+void SituationController::rebuildScene()
+{
+    if (mDocument) {
+        mScene = sceneOf(mDocument->situation(), mDocument->displayName());
+    } else {
         mScene = FieldScene{};
         mScene.field = field();
-    } else if (mOverlay && planbase && mOverlay->plan >= 0 &&
-               mOverlay->plan < planbase->planCount()) {
-        const Situation &shown = mOverlay->shown ? *mOverlay->shown : mDocument->situation();
-        const Binding *binding = mOverlay->binding.isEmpty() ? nullptr : &mOverlay->binding;
-        mScene = buildPlanScene(planbase->planbase(), mOverlay->plan, mOverlay->step, &shown,
-                                binding, mOverlay->variant, mOverlay->time);
-    } else {
-        const Situation &shown =
-            mOverlay && mOverlay->shown ? *mOverlay->shown : mDocument->situation();
-        mScene = buildSituationScene(shown, field(), mDocument->displayName());
-    }
-    if (mMap) {
-        mScene.heatmap = mMap->heatmap;
-        mScene.regions.insert(mScene.regions.begin(), mMap->regions.begin(), mMap->regions.end());
-        mScene.legend.insert(mScene.legend.end(), mMap->legend.begin(), mMap->legend.end());
-        if (!mMap->subtitle.isEmpty())
-            mScene.subtitle = mMap->subtitle;
+        addMapLayer(mScene);
     }
     refresh();
+    emit sceneChanged();
 }
 
 void SituationController::setMapScene(std::optional<FieldScene> map)

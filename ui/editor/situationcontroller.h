@@ -72,6 +72,12 @@ public:
 
     /// The situation's own field, else the current planbase's, else the default.
     Field field() const;
+    /// The same for any situation (a frame of Live mode).
+    Field fieldOf(const Situation &situation) const;
+    /// The scene this controller draws, for @p situation instead of the
+    /// document's: under the plan overlay and with the map layer, if any.
+    /// Live mode shows its frames through it.
+    FieldScene sceneOf(const Situation &situation, const QString &title) const;
     /// The scene as built, before the tool's decoration.
     const FieldScene &scene() const { return mScene; }
     /// The robot drawn under @p p (nearest within its drawn radius), if any.
@@ -93,9 +99,13 @@ signals:
     /// The current document's situation changed (every move of a drag too).
     void situationChanged();
     void statusTextChanged(const QString &text);
+    /// The scene was rebuilt: the situation, the overlay, the map or the
+    /// planbase changed (sceneOf() gives something else now).
+    void sceneChanged();
 
 private:
     void rebuildScene();
+    void addMapLayer(FieldScene &scene) const;
     void claimUndoStack();
 
     DocumentManager *mManager;
