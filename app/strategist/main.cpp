@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The Strategist: draw offensive plays on the 8x10 board.
 #include "engine/version.h"
+#include "ui/editor/livecontroller.h"
 #include "ui/editor/mainwindow.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QIcon>
 #include <QTimer>
+
+#include <cstdio>
 
 int main(int argc, char *argv[])
 {
@@ -24,12 +27,25 @@ int main(int argc, char *argv[])
         QApplication::translate("main", "Draw robot-soccer plays on a tactics board."));
     parser.addHelpOption();
     parser.addVersionOption();
-    parser.addPositionalArgument(QStringLiteral("planbase"),
-                                 QApplication::translate("main", "Planbases to open."),
-                                 QStringLiteral("[planbase...]"));
+    parser.addPositionalArgument(
+        QStringLiteral("files"),
+        QApplication::translate("main", "Planbases, situations (*.situation.xml) and SSL logs "
+                                        "(*.log, *.log.gz: Live mode) to open."),
+        QStringLiteral("[file...]"));
+    const QCommandLineOption team(
+        QStringLiteral("team"),
+        QApplication::translate("main", "Our colour in Live mode: blue (default) or yellow."),
+        QStringLiteral("blue|yellow"), QStringLiteral("blue"));
+    parser.addOption(team);
     parser.process(app);
+    const std::optional<sc::ssl::TeamColor> ours = sc::ssl::parseTeamColor(parser.value(team));
+    if (!ours) {
+        std::fputs("strategist: --team is blue or yellow\n", stderr);
+        return 2;
+    }
 
     sc::MainWindow window;
+    window.liveController()->setTeam(*ours);
     window.show();
     const QStringList files = parser.positionalArguments();
     // Once the window is up: first what a crash left behind, then the files asked for.

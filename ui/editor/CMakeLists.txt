@@ -29,6 +29,8 @@ add_library(sc_editor STATIC
     learningchart.cpp learningchart.h
     learningpanel.cpp learningpanel.h
     learningrun.cpp learningrun.h
+    liveactions.cpp liveactions.h
+    livecontroller.cpp livecontroller.h
     mainwindow.cpp mainwindow.h
     memorypanel.cpp memorypanel.h
     painttool.cpp painttool.h
@@ -54,6 +56,7 @@ add_library(sc_editor STATIC
     stepstrip.cpp stepstrip.h
     symbolicon.cpp symbolicon.h
     thumbnailrenderer.cpp thumbnailrenderer.h
+    timelinebar.cpp timelinebar.h
     toolmanager.cpp toolmanager.h
     zonetool.cpp zonetool.h
 )
@@ -63,5 +66,5 @@ sc_precompile(sc_editor <QAction> <QComboBox> <QCoreApplication> <QDir> <QFileDi
     <QMessageBox> <QObject> <QPainter> <QPointer> <QTreeWidget> <QUndoStack>
     <QVBoxLayout> <QWidget>)
 target_link_libraries(sc_editor
-    PUBLIC sc::engine sc::render sc::canvas Qt6::Widgets Qt6::Charts
+    PUBLIC sc::engine sc::ssl sc::render sc::canvas Qt6::Widgets Qt6::Charts
     PRIVATE sc::warnings)

@@ -3,11 +3,13 @@
 
 namespace sc {
 
-/// What the canvas edits: the plans of the planbase, or a situation to try them in.
+/// What the canvas edits: the plans of the planbase, or a situation to try
+/// them in; or what it shows: the frames of a log or a game (Live).
 enum class EditorMode
 {
     Plan,
-    Situation
+    Situation,
+    Live
 };
 
 } // namespace sc

@@ -11,6 +11,8 @@
 #include "ui/editor/elementlist.h"
 #include "ui/editor/filecontroller.h"
 #include "ui/editor/inspector.h"
+#include "ui/editor/liveactions.h"
+#include "ui/editor/livecontroller.h"
 #include "ui/editor/palette.h"
 #include "ui/editor/planactions.h"
 #include "ui/editor/planbasedocument.h"
@@ -23,6 +25,7 @@
 #include "ui/editor/situationpalette.h"
 #include "ui/editor/stepstrip.h"
 #include "ui/editor/thumbnailrenderer.h"
+#include "ui/editor/timelinebar.h"
 #include "ui/editor/toolmanager.h"
 
 #include <QAction>
@@ -55,7 +58,10 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
       mPalette(new Palette(mTools, mBoard)),
       mSituation(new SituationController(mManager, mCanvas, this)),
       mSituationActions(new SituationActions(mSituation, this, this)),
-      mSituationPalette(new SituationPalette(mSituation)), mPalettes(new QStackedWidget)
+      mSituationPalette(new SituationPalette(mSituation)),
+      mLive(new LiveController(mSituation, this)),
+      mLiveActions(new LiveActions(mLive, mSituationActions, mSituation, this, this)),
+      mPalettes(new QStackedWidget)
 {
     setObjectName(QStringLiteral("strategistMainWindow"));
     mCanvas->setObjectName(QStringLiteral("fieldCanvas"));
@@ -92,6 +98,7 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
     createToolBars();
     createStepShortcuts();
     connectSituation();
+    connectLive();
     addHelpMenu(this);
 
     // The step strip runs under the board only; the side panels take the full height.
@@ -122,6 +129,9 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
         addPanel(tr("History"), QStringLiteral("historyDock"), history, Qt::RightDockWidgetArea);
     QDockWidget *stepsDock =
         addPanel(tr("Steps"), QStringLiteral("stepsDock"), mSteps, Qt::BottomDockWidgetArea);
+    // Live mode's timeline, under the board like the steps of a plan.
+    mTimelineDock = addPanel(tr("Timeline"), QStringLiteral("timelineDock"),
+                             new TimelineBar(mLive, mLiveActions), Qt::BottomDockWidgetArea);
     mProblemsDock = addPanel(tr("Problems"), QStringLiteral("problemsDock"), mProblems,
                              Qt::RightDockWidgetArea);
     tabifyDockWidget(elementsDock, historyDock);
@@ -167,6 +177,7 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray());
     restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray());
+    mTimelineDock->setVisible(mMode == EditorMode::Live);
     updateRecentMenu();
     updateTitle();
 }
@@ -186,17 +197,27 @@ CoachPanel *MainWindow::coachPanel() const
 
 int MainWindow::openFiles(const QStringList &fileNames)
 {
-    QStringList planbases, situations;
-    for (const QString &fileName : fileNames)
-        (fileName.endsWith(QStringLiteral(".situation.xml"), Qt::CaseInsensitive) ? situations
-                                                                                  : planbases)
+    QStringList planbases, situations, logs;
+    for (const QString &fileName : fileNames) {
+        const bool log = fileName.endsWith(QStringLiteral(".log"), Qt::CaseInsensitive) ||
+                         fileName.endsWith(QStringLiteral(".log.gz"), Qt::CaseInsensitive);
+        (log                                                                        ? logs
+         : fileName.endsWith(QStringLiteral(".situation.xml"), Qt::CaseInsensitive) ? situations
+                                                                                    : planbases)
             << fileName;
+    }
     // Planbases first: a situation is shown on the current planbase's field.
     int opened = planbases.isEmpty() ? 0 : mFiles->open(planbases);
     for (const QString &fileName : situations)
         if (mSituationActions->open(fileName)) {
             ++opened;
             setMode(EditorMode::Situation);
+        }
+    // The last log is the one shown.
+    for (const QString &fileName : logs)
+        if (mLiveActions->openLog(fileName)) {
+            ++opened;
+            setMode(EditorMode::Live);
         }
     return opened;
 }
@@ -206,22 +227,31 @@ void MainWindow::setMode(EditorMode mode)
     if (mode == mMode)
         return;
     const bool situation = mode == EditorMode::Situation;
+    const bool live = mode == EditorMode::Live;
     if (situation && !mSituation->document())
         mSituationActions->newSituation();
     mMode = mode;
-    mBoard->setActive(!situation);
+    mBoard->setActive(mode == EditorMode::Plan);
     mSituation->setActive(situation);
+    mLive->setActive(live);
     // The plan tools stay as they are, for Plan mode.
     for (QAction *action : mTools->actions())
-        action->setEnabled(!situation);
-    mPalettes->setCurrentIndex(situation ? 1 : 0);
+        action->setEnabled(mode == EditorMode::Plan);
+    mPalettes->setCurrentIndex(mode == EditorMode::Plan ? 0 : 1);
+    // Nothing is dropped onto a frame: Copy as situation makes it editable.
+    mPalettes->setEnabled(!live);
     mCanvas->setFocus();
     mSituationActions->modeAction()->setChecked(situation);
+    mLiveActions->modeAction()->setChecked(live);
+    mTimelineDock->setVisible(live);
+    showLiveFrameInPanel();
     mToolStatus->setText(situation        ? mSituation->statusText()
+                         : live           ? tr("Live: the board shows the frame; Copy as "
+                                                         "situation (Ctrl+Shift+C) to edit it")
                          : mBoard->tool() ? mBoard->tool()->statusText()
                                           : QString());
-    // The Coach panel is what Situation mode is for; the inspector is for plans.
-    (situation ? mCoachDock : mInspectorDock)->raise();
+    // The Coach panel is what Situation and Live mode are for; the inspector is for plans.
+    (mode == EditorMode::Plan ? mInspectorDock : mCoachDock)->raise();
     updateTitle();
     emit modeChanged(mode);
 }
@@ -230,8 +260,11 @@ void MainWindow::connectSituation()
 {
     QMenu *menu = menuBar()->addMenu(tr("S&ituation"));
     mSituationActions->populateSituationMenu(menu);
-    connect(mSituationActions->modeAction(), &QAction::toggled, this,
-            [this](bool on) { setMode(on ? EditorMode::Situation : EditorMode::Plan); });
+    connect(mSituationActions->modeAction(), &QAction::toggled, this, [this](bool on) {
+        // Unchecked by a switch to Live mode: that switch goes on.
+        if (on || mMode == EditorMode::Situation)
+            setMode(on ? EditorMode::Situation : EditorMode::Plan);
+    });
     connect(mSituation, &SituationController::statusTextChanged, this, [this](const QString &text) {
         if (mMode == EditorMode::Situation)
             mToolStatus->setText(text);
@@ -241,6 +274,33 @@ void MainWindow::connectSituation()
     connect(mSituationActions, &SituationActions::message, this,
             [this](const QString &text) { statusBar()->showMessage(text, 4000); });
     connect(mSituationActions, &SituationActions::titleChanged, this, &MainWindow::updateTitle);
+}
+
+void MainWindow::connectLive()
+{
+    QMenu *menu = menuBar()->addMenu(tr("&Live"));
+    mLiveActions->populateLiveMenu(menu);
+    connect(mLiveActions->modeAction(), &QAction::toggled, this, [this](bool on) {
+        if (on || mMode == EditorMode::Live)
+            setMode(on ? EditorMode::Live : EditorMode::Plan);
+    });
+    connect(mLive, &LiveController::frameChanged, this, &MainWindow::showLiveFrameInPanel);
+    connect(mLive, &LiveController::sourceChanged, this, &MainWindow::updateTitle);
+    connect(mLiveActions, &LiveActions::loadFailed, this, &MainWindow::showLoadFailure);
+    connect(mLiveActions, &LiveActions::message, this,
+            [this](const QString &text) { statusBar()->showMessage(text, 4000); });
+    connect(mLiveActions, &LiveActions::situationCopied, this,
+            [this] { setMode(EditorMode::Situation); });
+}
+
+void MainWindow::showLiveFrameInPanel()
+{
+    if (mMode != EditorMode::Live) {
+        mCoach->setShownSituation(std::nullopt);
+        return;
+    }
+    const auto &frame = mLive->frame();
+    mCoach->setShownSituation(frame ? frame->situation : Situation{});
 }
 
 void MainWindow::showLoadFailure(const QString &fileName, const Diagnostics &diagnostics)
@@ -348,6 +408,8 @@ void MainWindow::createFileMenu()
     file->addSeparator();
     mSituationActions->populateFileMenu(file);
     file->addSeparator();
+    mLiveActions->populateFileMenu(file);
+    file->addSeparator();
     add(tr("&Quit"), QKeySequence::Quit, tr("Quit the Strategist"), [this] { close(); });
 }
 
@@ -367,6 +429,7 @@ void MainWindow::createViewMenu()
 {
     mViewMenu = menuBar()->addMenu(tr("&View"));
     mViewMenu->addAction(mSituationActions->modeAction());
+    mViewMenu->addAction(mLiveActions->modeAction());
     mViewMenu->addSeparator();
     QAction *fit = mViewMenu->addAction(tr("&Fit to window"), mCanvas, &FieldCanvas::fitToWindow);
     fit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
@@ -390,6 +453,7 @@ void MainWindow::createToolBars()
     mode->setObjectName(QStringLiteral("modeToolBar"));
     mode->setToolButtonStyle(Qt::ToolButtonTextOnly);
     mode->addAction(mSituationActions->modeAction());
+    mode->addAction(mLiveActions->modeAction());
     QToolBar *tools = addToolBar(tr("Tools"));
     tools->setObjectName(QStringLiteral("toolsToolBar"));
     tools->setToolButtonStyle(Qt::ToolButtonIconOnly);
@@ -442,6 +506,11 @@ void MainWindow::updateTitle()
         name = name.isEmpty() ? situation->displayName()
                               : tr("%1 \u00b7 %2").arg(situation->displayName(), name);
         modified = situation->isModified();
+    }
+    if (mMode == EditorMode::Live) {
+        const QString source = mLive->sourceName();
+        const QString live = source.isEmpty() ? tr("Live") : tr("Live \u00b7 %1").arg(source);
+        name = name.isEmpty() ? live : tr("%1 \u00b7 %2").arg(live, name);
     }
     setWindowTitle(name.isEmpty() ? tr("Strategist") : tr("%1[*] \u2014 Strategist").arg(name));
     setWindowModified(modified);

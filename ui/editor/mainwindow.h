@@ -24,6 +24,8 @@ class ElementList;
 class FieldCanvas;
 class FileController;
 class Inspector;
+class LiveActions;
+class LiveController;
 class Palette;
 class PlanActions;
 class PlanbaseTree;
@@ -64,14 +66,19 @@ public:
     CoachPanel *coachPanel() const;
     SituationActions *situationActions() const { return mSituationActions; }
     SituationPalette *situationPalette() const { return mSituationPalette; }
+    LiveController *liveController() const { return mLive; }
+    LiveActions *liveActions() const { return mLiveActions; }
 
     EditorMode mode() const { return mMode; }
     /// Plan mode: the board edits plans. Situation mode: the canvas shows the
     /// situation (a new kick-off if none is open) and its tool takes the input.
+    /// Live mode: the canvas shows the frame of a log or a game, the timeline
+    /// bar is under it and the Coach panel runs on the frame.
     void setMode(sc::EditorMode mode);
 
     /// Opens each file; failures are listed in the problems panel. A
-    /// `*.situation.xml` opens as the situation, in Situation mode.
+    /// `*.situation.xml` opens as the situation, in Situation mode; a
+    /// `*.log` or `*.log.gz` in Live mode's timeline.
     int openFiles(const QStringList &fileNames);
     /// Offers what a crashed editor left behind; true if something was restored.
     bool offerRecovery();
@@ -91,6 +98,8 @@ private:
     void createToolBars();
     void createStepShortcuts();
     void connectSituation();
+    void connectLive();
+    void showLiveFrameInPanel();
     void updateRecentMenu();
     void updateTitle();
     void showLoadFailure(const QString &fileName, const sc::Diagnostics &diagnostics);
@@ -112,6 +121,9 @@ private:
     SituationController *mSituation;
     SituationActions *mSituationActions;
     SituationPalette *mSituationPalette;
+    LiveController *mLive;
+    LiveActions *mLiveActions;
+    QDockWidget *mTimelineDock = nullptr;
     CoachController *mCoach = nullptr;
     QDockWidget *mCoachDock = nullptr;
     QDockWidget *mInspectorDock = nullptr;
