@@ -136,6 +136,9 @@ if(SC_BUILD_GUI AND TARGET sc::editor)
         LIBS sc::editor)
     target_compile_definitions(tst_simulation_panel PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
     add_dependencies(tst_simulation_panel coach)
+    # Live mode: a synthetic log (sc_loggen, below) opened and scrubbed, a game over UDP.
+    sc_add_test(tst_editor_live SOURCES tst_editor_live.cpp editordriver.h
+        LIBS "sc::editor;sc_loggen")
     # The panel's figures for docs/performance.md; run by hand, never by ctest.
     qt_add_executable(bench_panel bench/bench_panel.cpp)
     set_target_properties(bench_panel PROPERTIES MACOSX_BUNDLE OFF)
@@ -145,7 +148,7 @@ if(SC_BUILD_GUI AND TARGET sc::editor)
     set_tests_properties(tst_editor_browser tst_editor_draw tst_editor_draw_hidpi
         tst_editor_panels tst_editor_usability tst_editor_history tst_editor_snapshot
         tst_editor_recovery tst_editor_situation tst_editor_situationfiles tst_editor_about
-        tst_simulation_panel
+        tst_simulation_panel tst_editor_live
         PROPERTIES LABELS widgets)
 endif()
 # The field renderer through OSMesa: parts, promises and snapshot goldens.
