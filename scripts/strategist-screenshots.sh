@@ -107,4 +107,20 @@ for i in 1 2 3 4 5 6; do xdotool mousemove $((850 + i * 12)) $((301 - i * 10)); 
 sleep 0.3
 shot strategist-situation.png
 xdotool mouseup 1; sleep 0.3
+
+# Live mode: a synthetic game from sc-loggen (built with the tests), 4 s in
+# (Home, then four pages of 60 frames on the slider), the applicable plan
+# selected in the Coach panel and drawn over the frame.
+loggen=$build/tests/sc-loggen
+if [ -x "$loggen" ]; then
+    "$loggen" "$work/game.log" --seconds 26
+    kill -9 "$app_pid"; sleep 1
+    XDG_DATA_HOME=$work/data-live start "$root/planbases/ssl-offense.planbase.xml" "$work/game.log"
+    xdotool mousemove 520 840 click 1; sleep 0.3; key Home
+    for i in 1 2 3 4; do key Prior; done
+    xdotool mousemove 1138 257 click 1; sleep 0.6; xdotool mousemove 700 650; sleep 0.3
+    shot strategist-live.png
+else
+    echo "no $loggen: strategist-live.png not regenerated" >&2
+fi
 echo "wrote $out/strategist-*.png; the plan drawn is $work/wing-pass.planbase.xml (removed on exit)"

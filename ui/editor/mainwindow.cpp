@@ -129,9 +129,10 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
         addPanel(tr("History"), QStringLiteral("historyDock"), history, Qt::RightDockWidgetArea);
     QDockWidget *stepsDock =
         addPanel(tr("Steps"), QStringLiteral("stepsDock"), mSteps, Qt::BottomDockWidgetArea);
-    // Live mode's timeline, under the board like the steps of a plan.
+    // Live mode's timeline, under the board and the steps, the board's full width.
     mTimelineDock = addPanel(tr("Timeline"), QStringLiteral("timelineDock"),
                              new TimelineBar(mLive, mLiveActions), Qt::BottomDockWidgetArea);
+    splitDockWidget(stepsDock, mTimelineDock, Qt::Vertical);
     mProblemsDock = addPanel(tr("Problems"), QStringLiteral("problemsDock"), mProblems,
                              Qt::RightDockWidgetArea);
     tabifyDockWidget(elementsDock, historyDock);
@@ -139,7 +140,9 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
     resizeDocks({treeDock, inspectorDock}, {250, 340}, Qt::Horizontal);
     resizeDocks({inspectorDock, elementsDock, mProblemsDock}, {250, 300, 170}, Qt::Vertical);
     resizeDocks({treeDock}, {260}, Qt::Vertical);
-    resizeDocks({stepsDock}, {mSteps->sizeHint().height()}, Qt::Vertical);
+    resizeDocks({stepsDock, mTimelineDock},
+                {mSteps->sizeHint().height(), mTimelineDock->widget()->sizeHint().height()},
+                Qt::Vertical);
 
     mToolStatus = new QLabel;
     mToolStatus->setObjectName(QStringLiteral("toolStatus"));

@@ -11,6 +11,7 @@
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QToolButton>
+#include <QVBoxLayout>
 
 namespace sc {
 
@@ -37,39 +38,53 @@ TimelineBar::TimelineBar(LiveController *live, LiveActions *actions, QWidget *pa
     : QWidget(parent), mLive(live)
 {
     setObjectName(QStringLiteral("timelineBar"));
-    auto *row = new QHBoxLayout(this);
-    row->setContentsMargins(6, 2, 6, 2);
+    // Two rows, so that the slider keeps its length beside the Steps dock:
+    // the transport and the slider; then what the frame is.
+    auto *rows = new QVBoxLayout(this);
+    rows->setContentsMargins(6, 2, 6, 2);
+    rows->setSpacing(2);
+    auto *transport = new QHBoxLayout;
+    rows->addLayout(transport);
     for (QAction *a :
          {actions->previousEventAction(), actions->stepBackAction(), actions->playAction(),
           actions->stepForwardAction(), actions->nextEventAction()})
-        row->addWidget(transportButton(a));
+        transport->addWidget(transportButton(a));
     mSlider = new QSlider(Qt::Horizontal);
     mSlider->setObjectName(QStringLiteral("timelineSlider"));
     mSlider->setToolTip(tr("The log's frames: drag to scrub"));
-    row->addWidget(mSlider, 1);
+    mSlider->setMinimumWidth(120);
+    transport->addWidget(mSlider, 1);
     mTime = new QLabel;
     mTime->setObjectName(QStringLiteral("timelineTime"));
+    // Room for the longest time: the label does not jitter while playing.
     mTime->setMinimumWidth(fontMetrics().horizontalAdvance(QStringLiteral("00:00.00 / 00:00.00")));
-    row->addWidget(mTime);
+    mTime->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    transport->addWidget(mTime);
+
+    auto *about = new QHBoxLayout;
+    rows->addLayout(about);
     mReferee = new QLabel;
     mReferee->setObjectName(QStringLiteral("timelineReferee"));
-    mReferee->setMinimumWidth(
-        fontMetrics().horizontalAdvance(QStringLiteral("PREPARE_KICKOFF_YELLOW  0:0")));
-    row->addWidget(mReferee);
+    QFont bold = mReferee->font();
+    bold.setBold(true);
+    mReferee->setFont(bold);
+    about->addWidget(mReferee);
+    about->addSpacing(fontMetrics().averageCharWidth() * 3);
     mSource = new QLabel;
     mSource->setObjectName(QStringLiteral("timelineSource"));
-    row->addWidget(mSource);
+    mSource->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    about->addWidget(mSource, 1);
     mTeam = new QComboBox;
     mTeam->setObjectName(QStringLiteral("timelineTeam"));
     mTeam->setToolTip(tr("Our colour: our robots, and the side we attack (the world is turned so "
                          "that we attack +x)"));
     mTeam->addItem(tr("We are blue"), int(ssl::TeamColor::Blue));
     mTeam->addItem(tr("We are yellow"), int(ssl::TeamColor::Yellow));
-    row->addWidget(mTeam);
+    about->addWidget(mTeam);
     auto *copy = new QToolButton;
     copy->setObjectName(QStringLiteral("copyAsSituationButton"));
     copy->setDefaultAction(actions->copyAsSituationAction());
-    row->addWidget(copy);
+    about->addWidget(copy);
 
     connect(mSlider, &QSlider::valueChanged, live, &LiveController::seek);
     connect(mTeam, &QComboBox::activated, this,
@@ -112,13 +127,18 @@ void TimelineBar::frameChanged()
         return;
     }
     const ssl::RefereeState &r = *frame->referee;
-    mReferee->setText(tr("%1  %2:%3")
-                          .arg(r.commandName())
-                          .arg(r.team(mLive->team()).score)
-                          .arg(r.team(mLive->team() == ssl::TeamColor::Blue ? ssl::TeamColor::Yellow
-                                                                            : ssl::TeamColor::Blue)
-                                   .score));
-    mReferee->setToolTip(tr("Referee command; score ours:theirs%1")
+    const ssl::TeamColor ours = mLive->team();
+    const ssl::TeamColor theirs =
+        ours == ssl::TeamColor::Blue ? ssl::TeamColor::Yellow : ssl::TeamColor::Blue;
+    auto colour = [](ssl::TeamColor c) {
+        return c == ssl::TeamColor::Blue ? tr("blue") : tr("yellow");
+    };
+    mReferee->setText(tr("%1 \u00b7 %2 %3 : %4 %5")
+                          .arg(r.commandName(), colour(ours))
+                          .arg(r.team(ours).score)
+                          .arg(r.team(theirs).score)
+                          .arg(colour(theirs)));
+    mReferee->setToolTip(tr("The referee command in force and the score, ours first%1")
                              .arg(frame->turned ? tr("; the world is turned by 180\u00b0 (our goal "
                                                      "is on +x in the vision coordinates)")
                                                 : QString()));
