@@ -224,6 +224,10 @@ add_dependencies(tst_live coach)
 qt_add_executable(bench_live bench/bench_live.cpp)
 set_target_properties(bench_live PROPERTIES MACOSX_BUNDLE OFF)
 target_link_libraries(bench_live PRIVATE sc_loggen sc::warnings)
+# Live mode's scrubber on a long log (index, seeks, memory); run by hand.
+qt_add_executable(bench_timeline bench/bench_timeline.cpp)
+set_target_properties(bench_timeline PROPERTIES MACOSX_BUNDLE OFF)
+target_link_libraries(bench_timeline PRIVATE sc_loggen sc::warnings)
 
 # The commit `coach --version` shows: a checkout's `git describe`, and
 # "unknown" for a tree that is no checkout of its own (a tarball).

@@ -264,7 +264,10 @@ void TestEditorLive::panelShowsTheReplaysApplicablePlans()
 
 void TestEditorLive::gzipLogSeeksByReadingAgain()
 {
-    openLog(mGzipLog);
+    // File > Open log... from Plan mode.
+    mWindow->liveActions()->setOpenLogPrompt([this] { return mGzipLog; });
+    EditorDriver(mWindow.get()).trigger(QStringLiteral("openLogAction"));
+    QCOMPARE(mWindow->mode(), EditorMode::Live);
     QCOMPARE(live()->timeline()->frameCount(), int(mBlue.size()));
     for (int frame : {1300, 50, 700, 699, 698})
         live()->seek(frame), checkFrame(frame, mBlue);
@@ -370,9 +373,16 @@ void TestEditorLive::connectFollowsTheNewestFrame()
 {
     const quint16 vision = freePort();
     const quint16 referee = freePort();
+    // The dialog offers the league's addresses; here the prompt answers unicast ones.
+    QCOMPARE(LiveActions::defaultEndpoints().vision.toString(), QStringLiteral("224.5.23.2:10006"));
+    QCOMPARE(LiveActions::defaultEndpoints().referee.toString(),
+             QStringLiteral("224.5.23.1:10003"));
+    mWindow->liveActions()->setConnectPrompt([&] {
+        return LiveActions::Endpoints{{QHostAddress::LocalHost, vision},
+                                      {QHostAddress::LocalHost, referee}};
+    });
     mWindow->setMode(EditorMode::Live);
-    QVERIFY(mWindow->liveActions()->connectLive(
-        {{QHostAddress::LocalHost, vision}, {QHostAddress::LocalHost, referee}}));
+    EditorDriver(mWindow.get()).trigger(QStringLiteral("connectAction"));
     QVERIFY(live()->isConnected());
     QVERIFY(!live()->frame());
     QVERIFY(!bar()->slider()->isEnabled());

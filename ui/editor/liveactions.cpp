@@ -191,6 +191,7 @@ bool LiveActions::openLog(const QString &fileName)
         emit loadFailed(fileName, {Diagnostic{fileName, 1, 1, error}});
         return false;
     }
+    mMode->setChecked(true); // what the log is opened for
     const ssl::LogTimeline *log = mLive->timeline();
     emit message(tr("Opened %1: %2 frames, %3 s%4")
                      .arg(QFileInfo(fileName).fileName())
@@ -210,6 +211,7 @@ bool LiveActions::connectLive(const Endpoints &endpoints)
         emit message(error);
         return false;
     }
+    mMode->setChecked(true);
     emit message(tr("Listening: %1").arg(mLive->sourceName()));
     return true;
 }

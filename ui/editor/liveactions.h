@@ -61,9 +61,11 @@ public:
     /// The transport and the copy, for the Live menu.
     void populateLiveMenu(QMenu *menu) const;
 
-    /// Opens @p fileName in Live mode's timeline; failures go to loadFailed.
+    /// Opens @p fileName in Live mode's timeline and turns Live mode on;
+    /// failures go to loadFailed.
     bool openLog(const QString &fileName);
-    /// Listens with the current planbase's Coach; failures go to message.
+    /// Listens with the current planbase's Coach and turns Live mode on;
+    /// failures go to message.
     bool connectLive(const Endpoints &endpoints);
     /// The frame shown as a new situation, after asking about unsaved
     /// changes of the one being edited; it is unsaved. Null when there is

@@ -133,6 +133,7 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
     mTimelineDock = addPanel(tr("Timeline"), QStringLiteral("timelineDock"),
                              new TimelineBar(mLive, mLiveActions), Qt::BottomDockWidgetArea);
     splitDockWidget(stepsDock, mTimelineDock, Qt::Vertical);
+    mTimelineDock->hide(); // until Live mode: Plan mode's layout stays as it was
     mProblemsDock = addPanel(tr("Problems"), QStringLiteral("problemsDock"), mProblems,
                              Qt::RightDockWidgetArea);
     tabifyDockWidget(elementsDock, historyDock);
@@ -140,9 +141,7 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
     resizeDocks({treeDock, inspectorDock}, {250, 340}, Qt::Horizontal);
     resizeDocks({inspectorDock, elementsDock, mProblemsDock}, {250, 300, 170}, Qt::Vertical);
     resizeDocks({treeDock}, {260}, Qt::Vertical);
-    resizeDocks({stepsDock, mTimelineDock},
-                {mSteps->sizeHint().height(), mTimelineDock->widget()->sizeHint().height()},
-                Qt::Vertical);
+    resizeDocks({stepsDock}, {mSteps->sizeHint().height()}, Qt::Vertical);
 
     mToolStatus = new QLabel;
     mToolStatus->setObjectName(QStringLiteral("toolStatus"));
@@ -246,7 +245,13 @@ void MainWindow::setMode(EditorMode mode)
     mCanvas->setFocus();
     mSituationActions->modeAction()->setChecked(situation);
     mLiveActions->modeAction()->setChecked(live);
-    mTimelineDock->setVisible(live);
+    if (live) {
+        mTimelineDock->show();
+        resizeDocks({mTimelineDock}, {mTimelineDock->widget()->sizeHint().height()},
+                    Qt::Vertical);
+    } else {
+        mTimelineDock->hide();
+    }
     showLiveFrameInPanel();
     mToolStatus->setText(situation        ? mSituation->statusText()
                          : live           ? tr("Live: the board shows the frame; Copy as "
@@ -259,15 +264,20 @@ void MainWindow::setMode(EditorMode mode)
     emit modeChanged(mode);
 }
 
+void MainWindow::followModeAction(QAction *action, EditorMode mode)
+{
+    connect(action, &QAction::toggled, this, [this, mode](bool on) {
+        // Unchecked by a switch to another mode: that switch goes on.
+        if (on || mMode == mode)
+            setMode(on ? mode : EditorMode::Plan);
+    });
+}
+
 void MainWindow::connectSituation()
 {
     QMenu *menu = menuBar()->addMenu(tr("S&ituation"));
     mSituationActions->populateSituationMenu(menu);
-    connect(mSituationActions->modeAction(), &QAction::toggled, this, [this](bool on) {
-        // Unchecked by a switch to Live mode: that switch goes on.
-        if (on || mMode == EditorMode::Situation)
-            setMode(on ? EditorMode::Situation : EditorMode::Plan);
-    });
+    followModeAction(mSituationActions->modeAction(), EditorMode::Situation);
     connect(mSituation, &SituationController::statusTextChanged, this, [this](const QString &text) {
         if (mMode == EditorMode::Situation)
             mToolStatus->setText(text);
@@ -283,10 +293,7 @@ void MainWindow::connectLive()
 {
     QMenu *menu = menuBar()->addMenu(tr("&Live"));
     mLiveActions->populateLiveMenu(menu);
-    connect(mLiveActions->modeAction(), &QAction::toggled, this, [this](bool on) {
-        if (on || mMode == EditorMode::Live)
-            setMode(on ? EditorMode::Live : EditorMode::Plan);
-    });
+    followModeAction(mLiveActions->modeAction(), EditorMode::Live);
     connect(mLive, &LiveController::frameChanged, this, &MainWindow::showLiveFrameInPanel);
     connect(mLive, &LiveController::sourceChanged, this, &MainWindow::updateTitle);
     connect(mLiveActions, &LiveActions::loadFailed, this, &MainWindow::showLoadFailure);

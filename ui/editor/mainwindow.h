@@ -9,6 +9,7 @@
 
 #include <memory>
 
+class QAction;
 class QDockWidget;
 class QLabel;
 class QMenu;
@@ -97,6 +98,8 @@ private:
     void createViewMenu();
     void createToolBars();
     void createStepShortcuts();
+    /// @p action (checkable) switches to @p mode and, unchecked, back to Plan mode.
+    void followModeAction(QAction *action, sc::EditorMode mode);
     void connectSituation();
     void connectLive();
     void showLiveFrameInPanel();
