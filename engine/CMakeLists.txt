@@ -20,6 +20,7 @@ add_library(sc_engine STATIC
     expert.cpp expert.h
     field.cpp field.h
     fieldio.cpp fieldio.h
+    gamestate.cpp gamestate.h
     memory.cpp memory.h
     memoryio.cpp memoryio.h
     memorystore.cpp memorystore.h

@@ -11,15 +11,17 @@ Coach::Coach(Planbase planbase, CheckOptions options)
 {
     mCompiled.reserve(mPlanbase.plans.size());
     for (int p = 0; p < int(mPlanbase.plans.size()); ++p) {
-        mCompiled.push_back(CompiledPlan::compile(mPlanbase.plans[p]));
-        for (int r : mCompiled.back().ballCarrierRegions.toList())
-            mPlansByRegion[r].push_back(p);
+        const CompiledPlan &cp = mCompiled.emplace_back(CompiledPlan::compile(mPlanbase.plans[p]));
+        for (int s = 0; s < kGameStateCount; ++s)
+            if (cp.gameStates.contains(GameState(s)))
+                for (int r : cp.ballCarrierRegions.toList())
+                    mPlansByRegion[std::size_t(s)][std::size_t(r)].push_back(p);
     }
 }
 
 const std::vector<int> &Coach::possiblyApplicable(const World &world) const
 {
-    return mPlansByRegion[world.ballCarrierRegion()];
+    return mPlansByRegion[std::size_t(world.gameState)][std::size_t(world.ballCarrierRegion())];
 }
 
 bool Coach::variantConsistent(int plan, int variant, const World &world,

@@ -74,7 +74,8 @@ public:
     }
 
     /// Plans with a variant whose ball carrier may stand where the ball
-    /// carrier is: a table lookup built when the planbase loads.
+    /// carrier is and that may apply in the world's game state: a table
+    /// lookup (game state, region) built when the planbase loads.
     const std::vector<int> &possiblyApplicable(const World &world) const;
     /// The possibly applicable plans that have a consistent variant, in
     /// planbase order. @p out is reused to spare allocations. Each plan has
@@ -134,8 +135,8 @@ public:
 private:
     Planbase mPlanbase;
     std::vector<CompiledPlan> mCompiled;
-    std::array<std::vector<int>, kRegionCount + 1>
-        mPlansByRegion; ///< [0] stays empty: no ball carrier
+    /// [state][region]; [state][0] stays empty: no ball carrier.
+    std::array<std::array<std::vector<int>, kRegionCount + 1>, kGameStateCount> mPlansByRegion;
     std::vector<std::unique_ptr<Expert>> mExperts;
     ConsistencyChecker mChecker;
     CoachMemory mMemory;

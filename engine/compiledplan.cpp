@@ -37,6 +37,9 @@ CompiledCondition compileCondition(const Condition &c, std::vector<QString> &rol
         out.kind = K::Free;
         out.roleA = internRole(roles, f->role);
         out.distance2 = f->radius * f->radius;
+    } else if (const auto *g = std::get_if<GameStateCondition>(&c)) {
+        out.kind = K::GameState;
+        out.gameStates = g->states;
     } else {
         const bool opponents = std::holds_alternative<OpponentsCondition>(c);
         const CountCondition &n =
@@ -100,6 +103,7 @@ void selectConditions(const ConditionSet &set, int begin, int end, ConditionSet 
         return c.source >= begin && c.source < end;
     };
     out.conditions.clear();
+    out.runningOnly = false;
     for (int i = 0; i < set.assignmentEnd; ++i)
         if (inRange(set.conditions[i]))
             out.conditions.push_back(set.conditions[i]);
@@ -140,10 +144,18 @@ CompiledPlan CompiledPlan::compile(const Plan &plan)
 {
     CompiledPlan out;
     for (const Variant &v : plan.variants) {
-        out.variants.push_back(compileSet(v.conditions, out.roles));
-        for (const Condition &c : v.conditions)
+        ConditionSet &set = out.variants.emplace_back(compileSet(v.conditions, out.roles));
+        set.runningOnly = true;
+        for (const Condition &c : v.conditions) {
             if (const auto *b = std::get_if<BallCarrierCondition>(&c))
                 out.ballCarrierRegions |= b->regions;
+            if (const auto *g = std::get_if<GameStateCondition>(&c)) {
+                out.gameStates |= g->states;
+                set.runningOnly = false;
+            }
+        }
+        if (set.runningOnly)
+            out.gameStates |= GameStates::running();
     }
     for (const Step &s : plan.steps) {
         out.steps.push_back(compileSet(s.conditions, out.roles));

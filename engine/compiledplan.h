@@ -19,7 +19,8 @@ struct CompiledCondition
         PassLineFree,
         Free,
         Opponents,
-        Teammates
+        Teammates,
+        GameState
     };
 
     Kind kind = Kind::Player;
@@ -28,8 +29,9 @@ struct CompiledCondition
     RegionSet regions;
     double distance2 = 0; ///< squared clearance or radius, mm²
     int min = 0;
-    int max = -1;    ///< -1: unbounded
-    int source = -1; ///< index of the condition in its document list
+    int max = -1;          ///< -1: unbounded
+    GameStates gameStates; ///< of a GameState condition
+    int source = -1;       ///< index of the condition in its document list
 
     ConditionClass conditionClass() const
     {
@@ -54,6 +56,10 @@ struct ConditionSet
     std::vector<CompiledCondition> conditions;
     int assignmentEnd = 0; ///< conditions[0, assignmentEnd) are Assignment
     int dependentEnd = 0;  ///< conditions[assignmentEnd, dependentEnd) are Dependent
+    /// A variant without a `gamestate` condition: it holds in running play
+    /// only (checked before any condition). Never set for steps, nor by
+    /// selectConditions(): the explanation words this rule on its own.
+    bool runningOnly = false;
 
     bool isEmpty() const { return conditions.empty(); }
 };
@@ -78,6 +84,7 @@ struct CompiledPlan
     std::vector<ConditionSet> stepBallCarrierParts;
     std::array<int, 3> actionCounts{}; ///< dribble, pass, goalshot
     RegionSet ballCarrierRegions;      ///< union over the variants
+    GameStates gameStates;             ///< union over the variants (running when implicit)
 
     int roleIndex(QStringView role) const;
     /// Dribble, pass and goalshot actions of @p plan (any plan, valid or not).

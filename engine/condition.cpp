@@ -20,6 +20,7 @@ ConditionClass conditionClass(const Condition &c)
                           [](const PassLineFreeCondition &) { return ConditionClass::Dependent; },
                           [](const FreeCondition &) { return ConditionClass::Dependent; },
                           [](const CountCondition &) { return ConditionClass::Independent; },
+                          [](const GameStateCondition &) { return ConditionClass::Independent; },
                       },
                       c);
 }
@@ -34,6 +35,7 @@ QString conditionElementName(const Condition &c)
             [](const FreeCondition &) { return QStringLiteral("free"); },
             [](const OpponentsCondition &) { return QStringLiteral("opponents"); },
             [](const TeammatesCondition &) { return QStringLiteral("teammates"); },
+            [](const GameStateCondition &) { return QStringLiteral("gamestate"); },
         },
         c);
 }
@@ -49,6 +51,7 @@ std::vector<QString> conditionRoles(const Condition &c)
             },
             [](const FreeCondition &f) { return std::vector<QString>{f.role}; },
             [](const CountCondition &) { return std::vector<QString>{}; },
+            [](const GameStateCondition &) { return std::vector<QString>{}; },
         },
         c);
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "engine/gamestate.h"
 #include "engine/regionset.h"
 
 #include <QString>
@@ -74,8 +75,18 @@ struct TeammatesCondition : CountCondition
     bool operator==(const TeammatesCondition &) const = default;
 };
 
-using Condition = std::variant<BallCarrierCondition, PlayerCondition, PassLineFreeCondition,
-                               FreeCondition, OpponentsCondition, TeammatesCondition>;
+/// `gamestate is`: the game is in one of the states (running play or a set
+/// piece, from the referee command and our colour). A variant without one
+/// applies in running play only; only variants may have one (validator).
+struct GameStateCondition
+{
+    GameStates states;
+    bool operator==(const GameStateCondition &) const = default;
+};
+
+using Condition =
+    std::variant<BallCarrierCondition, PlayerCondition, PassLineFreeCondition, FreeCondition,
+                 OpponentsCondition, TeammatesCondition, GameStateCondition>;
 
 ConditionClass conditionClass(const Condition &c);
 /// The element name used in the XML documents ("ballcarrier", "player", ...).

@@ -136,6 +136,8 @@ private:
 
     bool search(bool prune)
     {
+        if (mSet.runningOnly && mWorld.gameState != GameState::Running)
+            return false; // the implicit game-state rule, before any condition
         if (prune && !independentsHold())
             return false;
         if (!collectVars())
@@ -160,7 +162,7 @@ private:
     bool independentsHold() const
     {
         for (int i = mSet.dependentEnd; i < int(mSet.conditions.size()); ++i)
-            if (!ConsistencyChecker::countHolds(mSet.conditions[i], mWorld))
+            if (!ConsistencyChecker::independentHolds(mSet.conditions[i], mWorld))
                 return false;
         return true;
     }
@@ -482,6 +484,13 @@ bool ConsistencyChecker::robotFree(const World &w, int robot, double radius2)
         if ((o - p).squaredNorm() <= radius2)
             return false;
     return true;
+}
+
+bool ConsistencyChecker::independentHolds(const CompiledCondition &c, const World &w)
+{
+    if (c.kind == Kind::GameState)
+        return c.gameStates.contains(w.gameState);
+    return countHolds(c, w);
 }
 
 bool ConsistencyChecker::countHolds(const CompiledCondition &c, const World &w)

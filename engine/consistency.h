@@ -81,6 +81,8 @@ public:
     static bool passLineFree(const World &world, int robotA, int robotB, double clearance2);
     static bool robotFree(const World &world, int robot, double radius2);
     static bool countHolds(const CompiledCondition &c, const World &world);
+    /// An Independent condition: a head count or the game state.
+    static bool independentHolds(const CompiledCondition &c, const World &world);
 
 private:
     CheckOptions mOptions;

@@ -84,6 +84,15 @@ public:
         const int n = int(mPlan.variants[std::size_t(variant)].conditions.size());
         VariantExplanation out;
         out.variant = variant;
+        if (mSet->runningOnly && mWorld.gameState != GameState::Running) {
+            // Checked before every condition (consistency.cpp), so said first.
+            out.runningOnly = true;
+            out.kind = QStringLiteral("gamestate");
+            out.text = QStringLiteral("the variant has no gamestate condition, so it applies in "
+                                      "running play only; the game state is %1")
+                           .arg(gameStateName(mWorld.gameState));
+            return out;
+        }
         if (holds(n))
             return out;
         // Adding conditions only removes bindings: the first prefix that
@@ -162,8 +171,19 @@ private:
         case Kind::Teammates:
             return countText(std::get<TeammatesCondition>(c), count(cc, mWorld.ownRegions),
                              QStringLiteral("teammate"));
+        case Kind::GameState:
+            return gameStateText(cc.gameStates);
         }
         return {};
+    }
+
+    QString gameStateText(GameStates wanted) const
+    {
+        const QString list = wanted.toString();
+        return QStringLiteral("the game state is %1, not %2%3")
+            .arg(gameStateName(mWorld.gameState),
+                 list.contains(u' ') ? QStringLiteral("one of ") : QString(),
+                 QString(list).replace(u' ', QStringLiteral(", ")));
     }
 
     static int count(const CompiledCondition &c, const std::vector<int> &regions)

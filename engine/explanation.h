@@ -17,8 +17,15 @@ struct VariantExplanation
                         ///< 0..k have no consistent binding together; -1 when the variant is
                         ///< consistent
     QString kind;       ///< element name of condition k: "ballcarrier", "player", "passlinefree",
-                        ///< "free", "opponents", "teammates"
+                        ///< "free", "opponents", "teammates", "gamestate"; also "gamestate" with
+                        ///< condition -1 when the variant has no gamestate condition and the game
+                        ///< is not running (see runningOnly)
     QString text;       ///< a sentence for a coach, without the "variant N:" prefix
+    /// No condition fails: the variant has no gamestate condition, so it
+    /// applies in running play only, and the game is in a set piece.
+    bool runningOnly = false;
+
+    bool isConsistent() const { return condition < 0 && !runningOnly; }
 };
 
 struct PlanExplanation

@@ -112,7 +112,7 @@ private:
 };
 
 constexpr QStringView kConditionElements = u"ballcarrier, player, passlinefree, free, opponents, "
-                                           u"teammates";
+                                           u"teammates, gamestate";
 constexpr QStringView kActionElements = u"dribble, pass, goalshot, move";
 
 void PlanbaseParser::read(int lastPlan)
@@ -302,6 +302,11 @@ std::optional<Condition> PlanbaseParser::readCondition()
             condition = OpponentsCondition{c};
         else
             condition = TeammatesCondition{c};
+    } else if (name == u"gamestate") {
+        r.checkAttributes({u"is"});
+        GameStateCondition c;
+        r.readGameStates(u"is", &c.states, kRequired);
+        condition = c;
     } else {
         r.unknownElement(kConditionElements);
         return std::nullopt;

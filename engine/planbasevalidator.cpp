@@ -119,8 +119,14 @@ void PlanChecker::checkVariant(int v)
     const Scope scope{v};
     const std::vector<Condition> &conditions = mPlan.variants[v].conditions;
     int ballCarriers = 0;
+    int gameStates = 0;
     for (int c = 0; c < int(conditions.size()); ++c) {
         const ElementPath path = ElementPath::ofVariantCondition(mIndex, v, c);
+        // Two would only say the intersection of their states: one says it plainly.
+        if (std::holds_alternative<GameStateCondition>(conditions[c]) && ++gameStates == 2)
+            issue(path, QStringLiteral("%1: a second gamestate condition; a variant has at most "
+                                       "one (list the states in one: is=\"a b\")")
+                            .arg(where(scope)));
         if (const auto *b = std::get_if<BallCarrierCondition>(&conditions[c]);
             b && ++ballCarriers == 2)
             issue(path,
@@ -153,8 +159,16 @@ void PlanChecker::checkStep(int s)
         issue(
             ElementPath::ofStep(mIndex, s),
             QStringLiteral("%1 has no actions (every step needs at least one)").arg(where(scope)));
-    for (int c = 0; c < int(step.conditions.size()); ++c)
-        checkCondition(step.conditions[c], ElementPath::ofStepCondition(mIndex, s, c), scope);
+    for (int c = 0; c < int(step.conditions.size()); ++c) {
+        const ElementPath path = ElementPath::ofStepCondition(mIndex, s, c);
+        // The referee's set piece ends as the ball moves, that is as the
+        // plan's first step plays: a later step could never see it.
+        if (std::holds_alternative<GameStateCondition>(step.conditions[c]))
+            issue(path, QStringLiteral("%1: a gamestate condition belongs in a variant (the steps "
+                                       "play once the ball is in play)")
+                            .arg(where(scope)));
+        checkCondition(step.conditions[c], path, scope);
+    }
     for (int a = 0; a < int(step.actions.size()); ++a)
         checkAction(step.actions[a], ElementPath::ofAction(mIndex, s, a), scope);
     for (const Condition &c : step.conditions)
@@ -188,6 +202,8 @@ void PlanChecker::checkCondition(const Condition &c, const ElementPath &path, co
         checkCount(*o, element, path, scope);
     } else if (const auto *t = std::get_if<TeammatesCondition>(&c)) {
         checkCount(*t, element, path, scope);
+    } else if (const auto *g = std::get_if<GameStateCondition>(&c); g && g->states.isEmpty()) {
+        issue(path, QStringLiteral("%1: gamestate names no game state").arg(where(scope)));
     }
 }
 

@@ -53,6 +53,10 @@ void writeCondition(XmlDocumentWriter &w, const Condition &condition)
                            w.attribute(QStringLiteral("radius"), c.radius);
                    },
                    [&](const CountCondition &c) { writeCount(w, element, c); },
+                   [&](const GameStateCondition &c) {
+                       w.emptyElement(element);
+                       w.attribute(QStringLiteral("is"), c.states.toString());
+                   },
                },
                condition);
 }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "engine/field.h"
+#include "engine/gamestate.h"
 
 #include <optional>
 #include <vector>
@@ -28,6 +29,9 @@ struct Situation
     std::vector<Robot> own;
     std::vector<Robot> opponents;
     std::optional<int> ballCarrierId; ///< explicit `<ballcarrier id>`
+    /// Running play or a set piece (`<situation gamestate>`): decides which
+    /// plans may apply (a plan without a `gamestate` condition: running only).
+    GameState gameState = GameState::Running;
 
     /// Index into `own` of the ball carrier: the explicit one, else the own
     /// robot nearest the ball if within 200 mm of it; -1 if there is none.

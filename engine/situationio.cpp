@@ -7,6 +7,7 @@
 
 #include <QHash>
 
+#include <bit>
 #include <utility>
 
 namespace sc {
@@ -36,7 +37,10 @@ void SituationParser::read()
 {
     if (!r.readRootElement(u"situation"))
         return;
-    r.checkAttributes({});
+    r.checkAttributes({u"gamestate"});
+    GameStates state;
+    if (r.readGameStates(u"gamestate", &state, XmlDocumentReader::Presence::Optional, true))
+        situation.gameState = GameState(std::countr_zero(state.bits()));
     bool field = false, ball = false, own = false, opponent = false, ballCarrier = false;
     const auto once = [&](bool &seen) {
         if (seen)
@@ -177,6 +181,8 @@ QByteArray writeSituation(const Situation &situation)
 {
     XmlDocumentWriter w;
     w.startElement(QStringLiteral("situation"));
+    if (situation.gameState != GameState::Running)
+        w.attribute(QStringLiteral("gamestate"), gameStateName(situation.gameState));
     writeFieldElement(w, situation.field);
     if (situation.ball) {
         w.emptyElement(QStringLiteral("ball"));

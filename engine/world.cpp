@@ -29,6 +29,7 @@ World World::fromSituation(const Situation &situation, const Field &fallbackFiel
     }
     const int bc = situation.ballCarrierIndex();
     w.ballCarrier = bc < int(n) ? bc : -1;
+    w.gameState = situation.gameState;
     return w;
 }
 

@@ -24,6 +24,7 @@ struct World
     std::vector<int> opponentRegions;
     std::vector<int> opponentIds; ///< for reports (who blocks a pass line)
     int ballCarrier = -1;         ///< index into own*, -1 if no own robot holds the ball
+    GameState gameState = GameState::Running;
 
     /// @p fallbackField is used when the situation names no field of its own.
     /// Own robots past kMaxOwnRobots are ignored; callers reject such

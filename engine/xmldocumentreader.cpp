@@ -7,6 +7,7 @@
 #include <QFileInfo>
 
 #include <algorithm>
+#include <bit>
 #include <climits>
 #include <cmath>
 
@@ -398,6 +399,31 @@ bool XmlDocumentReader::readRegions(QStringView name, RegionSet *out, Presence p
         return false;
     }
     *out = *regions;
+    return true;
+}
+
+bool XmlDocumentReader::readGameStates(QStringView name, GameStates *out, Presence presence,
+                                       bool single)
+{
+    const auto value = attributeValue(name, presence);
+    if (!value)
+        return false;
+    QString bad;
+    const auto states = GameStates::parse(*value, &bad);
+    if (!states) {
+        error(QStringLiteral("%1: unknown game state %2 (expected one of %3)")
+                  .arg(attributeLabel(name), quoted(bad), gameStateNames()));
+        return false;
+    }
+    const int count = std::popcount(states->bits());
+    if (count == 0 || (single && count > 1)) {
+        error(QStringLiteral("%1: expected %2, got %3")
+                  .arg(attributeLabel(name),
+                       single ? QStringLiteral("one game state") : QStringLiteral("game states"),
+                       quoted(*value)));
+        return false;
+    }
+    *out = *states;
     return true;
 }
 

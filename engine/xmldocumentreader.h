@@ -2,6 +2,7 @@
 #pragma once
 
 #include "engine/diagnostic.h"
+#include "engine/gamestate.h"
 #include "engine/regionset.h"
 #include "engine/xmlsource.h"
 
@@ -113,6 +114,9 @@ public:
                      qint64 maximum = kMaxInteger);
     bool readInteger(QStringView name, int *out, Presence presence, qint64 minimum = kAnyInteger);
     bool readRegions(QStringView name, RegionSet *out, Presence presence);
+    /// One or more game state names (gamestate.h), separated by white space
+    /// or commas; @p single allows exactly one.
+    bool readGameStates(QStringView name, GameStates *out, Presence presence, bool single = false);
     /// Checks the `format` attribute: absent is fine unless @p presence is
     /// Required; any value but @p format is reported.
     void checkFormat(int format, Presence presence);

@@ -43,6 +43,12 @@ inline Condition teammates(const char *r, int min = 0, int max = -1)
     return TeammatesCondition{{regions(r), min, max}};
 }
 
+/// `gamestate is`: @p states as in the document ("kickoff-ours direct-free-ours").
+inline Condition gameState(const char *states)
+{
+    return GameStateCondition{*GameStates::parse(QString::fromUtf8(states))};
+}
+
 inline Action dribble(const char *role, int to)
 {
     return DribbleAction{QString::fromLatin1(role), to};

@@ -33,6 +33,10 @@ private slots:
     void adversarialAgreesWithBruteForce();
     void budgetBoundsTheSearch();
     void coachReportsExhaustedPlans();
+    void gameStateCondition_data();
+    void gameStateCondition();
+    void noGameStateMeansRunningOnly();
+    void lookupIndexesGameStates();
 };
 
 namespace {
@@ -528,6 +532,98 @@ void TestConsistency::coachReportsExhaustedPlans()
     CheckStats pruned;
     QCOMPARE(Coach(pb).applicable(w, &pruned).size(), std::size_t(2));
     QVERIFY(pruned.exhaustedPlans.empty());
+}
+
+void TestConsistency::gameStateCondition_data()
+{
+    QTest::addColumn<QString>("states");
+    QTest::addColumn<int>("state");
+    QTest::addColumn<bool>("holds");
+    QTest::newRow("its state") << "direct-free-ours" << int(GameState::DirectFreeOurs) << true;
+    QTest::newRow("running play") << "direct-free-ours" << int(GameState::Running) << false;
+    QTest::newRow("their free kick")
+        << "direct-free-ours" << int(GameState::DirectFreeTheirs) << false;
+    QTest::newRow("one of a list")
+        << "kickoff-ours indirect-free-ours" << int(GameState::IndirectFreeOurs) << true;
+    QTest::newRow("running named") << "running penalty-ours" << int(GameState::Running) << true;
+}
+
+void TestConsistency::gameStateCondition()
+{
+    // An Independent condition: it holds or not whatever the binding, in
+    // both searches, wherever it stands in the variant.
+    QFETCH(QString, states);
+    QFETCH(int, state);
+    QFETCH(bool, holds);
+    const Condition g = GameStateCondition{*GameStates::parse(states)};
+    World w = worldOf({robotIn(0, 38), robotIn(1, 49)}, {}, 0);
+    w.gameState = GameState(state);
+    for (const auto &conditions :
+         {std::vector<Condition>{g, ballcarrier("A", "38"), player("B", "49")},
+          std::vector<Condition>{ballcarrier("A", "38"), player("B", "49"), g}}) {
+        CompiledPlan cp;
+        const ConditionSet set = compileVariant(conditions, &cp);
+        QVERIFY(!set.runningOnly);
+        QCOMPARE(set.conditions.back().kind, CompiledCondition::Kind::GameState);
+        for (bool prune : {false, true}) {
+            std::vector<int> robots(cp.roles.size(), -1);
+            QCOMPARE(run(set, w, robots, prune), holds);
+        }
+    }
+}
+
+void TestConsistency::noGameStateMeansRunningOnly()
+{
+    // Every plan written before set plays: it applies in running play, as
+    // it always did, and in no set piece.
+    CompiledPlan cp;
+    const ConditionSet set = compileVariant({ballcarrier("A", "38")}, &cp);
+    QVERIFY(set.runningOnly);
+    QCOMPARE(cp.gameStates, GameStates::running());
+    World w = worldOf({robotIn(0, 38)}, {}, 0);
+    for (int s = 0; s < kGameStateCount; ++s) {
+        w.gameState = GameState(s);
+        for (bool prune : {false, true}) {
+            std::vector<int> robots(cp.roles.size(), -1);
+            QCOMPARE(run(set, w, robots, prune), s == int(GameState::Running));
+        }
+    }
+    // Steps follow the play whatever the state.
+    QVERIFY(!cp.steps.front().runningOnly);
+}
+
+void TestConsistency::lookupIndexesGameStates()
+{
+    // The ball carrier's region finds set plays as it finds the others, and
+    // the game state keeps the plans of other states out of the lookup.
+    Planbase pb;
+    pb.plans = {Plan{QStringLiteral("open"),
+                     {},
+                     {Variant{{ballcarrier("A", "38")}}},
+                     {Step{{}, {goalshot("A")}}}},
+                Plan{QStringLiteral("free-kick"),
+                     {},
+                     {Variant{{gameState("direct-free-ours"), ballcarrier("A", "38 39")}}},
+                     {Step{{}, {goalshot("A")}}}},
+                Plan{QStringLiteral("both"),
+                     {},
+                     {Variant{{ballcarrier("A", "38")}},
+                      Variant{{ballcarrier("A", "38"), gameState("kickoff-ours")}}},
+                     {Step{{}, {goalshot("A")}}}}};
+    const Coach coach(pb);
+    World w = worldOf({robotIn(0, 38)}, {}, 0);
+    QCOMPARE(coach.possiblyApplicable(w), (std::vector<int>{0, 2}));
+    QCOMPARE(coach.applicable(w).size(), std::size_t(2));
+    w.gameState = GameState::DirectFreeOurs;
+    QCOMPARE(coach.possiblyApplicable(w), std::vector<int>{1});
+    QCOMPARE(coach.applicable(w).front().plan, 1);
+    w.gameState = GameState::KickoffOurs;
+    QCOMPARE(coach.possiblyApplicable(w), std::vector<int>{2});
+    const auto kickoff = coach.applicable(w);
+    QCOMPARE(kickoff.size(), std::size_t(1));
+    QCOMPARE(kickoff.front().variant, 1);
+    w.gameState = GameState::PenaltyOurs;
+    QVERIFY(coach.possiblyApplicable(w).empty());
 }
 
 QTEST_GUILESS_MAIN(TestConsistency)

@@ -2,10 +2,14 @@
 // Why a plan is not applicable (contract §9): the first condition k such
 // that conditions 1..k have no consistent binding, and its words.
 #include "engine/explanation.h"
+#include "engine/planbasereader.h"
+#include "engine/situationio.h"
 #include "engine/wrapping.h"
 #include "testplans.h"
 
 #include <QTest>
+
+#include <QDir>
 
 #include <set>
 
@@ -22,6 +26,9 @@ private slots:
     void documentOrderAndFreeRoles();
     void notApplicableInPlanbaseOrder();
     void agreesWithBruteForce();
+    void runningOnlyInASetPiece();
+    void bundledSetPlays_data();
+    void bundledSetPlays();
 };
 
 namespace {
@@ -42,6 +49,12 @@ Situation situationOf(std::vector<Robot> own, std::vector<Robot> opp, std::optio
     s.own = std::move(own);
     s.opponents = std::move(opp);
     s.ballCarrierId = carrier;
+    return s;
+}
+
+Situation inState(Situation s, GameState state)
+{
+    s.gameState = state;
     return s;
 }
 
@@ -130,6 +143,19 @@ void TestExplain::failures_data()
         << std::vector<Condition>{ballcarrier("A", "34"), teammates("34 37", 0, 1)}
         << situationOf(carrierAnd37, {}, 3) << 1 << "teammates"
         << "at most 1 teammate in 34 37, 2 there";
+    QTest::newRow("gamestate in running play")
+        << std::vector<Condition>{ballcarrier("A", "34"), gameState("direct-free-ours")}
+        << situationOf(carrierAnd37, {}, 3) << 1 << "gamestate"
+        << "the game state is running, not direct-free-ours";
+    QTest::newRow("gamestate not in the list")
+        << std::vector<Condition>{gameState("kickoff-ours penalty-ours"), ballcarrier("A", "34")}
+        << inState(situationOf(carrierAnd37, {}, 3), GameState::KickoffTheirs) << 0 << "gamestate"
+        << "the game state is kickoff-theirs, not one of kickoff-ours, penalty-ours";
+    QTest::newRow("set play, ballcarrier elsewhere")
+        << std::vector<Condition>{gameState("direct-free-ours"), ballcarrier("A", "35")}
+        << inState(situationOf(carrierAnd37, {}, 3), GameState::DirectFreeOurs) << 1
+        << "ballcarrier"
+        << "the ball carrier is not in region 35";
 }
 
 void TestExplain::failures()
@@ -428,6 +454,66 @@ void TestExplain::agreesWithBruteForce()
     // The sample reaches every kind of failure and some successes.
     QCOMPARE(kinds.size(), std::size_t(6));
     QVERIFY2(consistent > 50, qPrintable(QString::number(consistent)));
+}
+
+void TestExplain::runningOnlyInASetPiece()
+{
+    // No condition of the variant fails: the implicit rule does, and says so.
+    const Coach coach = coachOf({planOf("p", {Variant{{ballcarrier("A", "34")}}})});
+    const Situation open = situationOf({robotIn(3, 34)}, {}, 3);
+    QVERIFY(explainPlan(coach, 0, coach.prepare(open)).variants[0].isConsistent());
+    const PlanExplanation e =
+        explainPlan(coach, 0, coach.prepare(inState(open, GameState::DirectFreeOurs)));
+    const VariantExplanation &v = e.variants[0];
+    QVERIFY(v.runningOnly);
+    QVERIFY(!v.isConsistent());
+    QCOMPARE(v.condition, -1);
+    QCOMPARE(v.kind, QStringLiteral("gamestate"));
+    QCOMPARE(v.text, QStringLiteral("the variant has no gamestate condition, so it applies in "
+                                    "running play only; the game state is direct-free-ours"));
+}
+
+void TestExplain::bundledSetPlays_data()
+{
+    QTest::addColumn<QString>("path");
+    const QDir dir(QStringLiteral(SC_SOURCE_DIR "/planbases/situations/setplays"));
+    const QStringList files = dir.entryList({QStringLiteral("*.situation.xml")});
+    QVERIFY(files.size() >= 3);
+    for (const QString &f : files)
+        QTest::newRow(qPrintable(f)) << dir.filePath(f);
+}
+
+void TestExplain::bundledSetPlays()
+{
+    // Each bundled set play applies in its situation's state, and neither it
+    // nor any other set play in running play; the running-play planbase has
+    // nothing for a set piece.
+    QFETCH(QString, path);
+    const QString planbases = QStringLiteral(SC_SOURCE_DIR "/planbases/");
+    const auto setPlays = readPlanbaseFile(planbases + QStringLiteral("ssl-setplays.planbase.xml"));
+    const auto offense = readPlanbaseFile(planbases + QStringLiteral("ssl-offense.planbase.xml"));
+    const auto read = readSituationFile(path);
+    QVERIFY(setPlays.planbase && offense.planbase && read.situation);
+    QVERIFY(read.situation->gameState != GameState::Running);
+    const Coach coach(*setPlays.planbase);
+    const auto applicable = coach.applicable(coach.prepare(*read.situation));
+    QCOMPARE(applicable.size(), std::size_t(1));
+    QVERIFY(coach.possiblyApplicable(coach.prepare(*read.situation)).size() == 1);
+
+    const World running = coach.prepare(inState(*read.situation, GameState::Running));
+    QVERIFY(coach.applicable(running).empty());
+    const auto why = explainNotApplicable(coach, running, {});
+    QVERIFY(std::any_of(why.begin(), why.end(), [&](const PlanExplanation &e) {
+        return e.plan == applicable.front().plan && e.variants[0].kind == u"gamestate" &&
+               e.variants[0].condition == 0;
+    }));
+
+    const Coach open(*offense.planbase);
+    const World world = open.prepare(*read.situation);
+    QVERIFY(open.possiblyApplicable(world).empty());
+    for (const PlanExplanation &e : explainNotApplicable(open, world, {}))
+        for (const VariantExplanation &v : e.variants)
+            QVERIFY(v.runningOnly);
 }
 
 QTEST_GUILESS_MAIN(TestExplain)

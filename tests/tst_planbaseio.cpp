@@ -102,8 +102,10 @@ Planbase everyElement()
     plan.variants[0].conditions.push_back(teammates);
     plan.variants[0].conditions.push_back(opponents);
     Variant second;
-    second.conditions = {PlayerCondition{QStringLiteral("B"), RegionSet::single(80)},
-                         BallCarrierCondition{QStringLiteral("A"), RegionSet::single(1)}};
+    second.conditions = {
+        PlayerCondition{QStringLiteral("B"), RegionSet::single(80)},
+        BallCarrierCondition{QStringLiteral("A"), RegionSet::single(1)},
+        GameStateCondition{*GameStates::parse(u"kickoff-ours direct-free-theirs")}};
     plan.variants.push_back(second);
     plan.steps[2].conditions.push_back(PlayerCondition{QStringLiteral("C"), regions(u"9,10,19")});
     plan.steps[2].actions.insert(plan.steps[2].actions.begin(),
@@ -181,6 +183,8 @@ private slots:
     void bundledOpponents_data();
     void bundledOpponents();
     void situationRoundTrip();
+    void situationGameState();
+    void gameStateListIsWrittenInOrder();
     void situationRobotsByRegionUseItsField();
     void memoryRoundTrip();
     void missingMemoryIsEmpty();
@@ -355,6 +359,9 @@ void TestPlanbaseIo::bundledPlanbases()
 void TestPlanbaseIo::bundledSituations_data()
 {
     addFileRows(QStringLiteral("planbases/situations"), QStringLiteral("*.situation.xml"));
+    for (const QString &path : filesIn(QStringLiteral("planbases/situations/setplays"),
+                                       QStringLiteral("*.situation.xml")))
+        QTest::newRow(qPrintable(QStringLiteral("setplays/") + QFileInfo(path).fileName())) << path;
 }
 
 void TestPlanbaseIo::bundledSituations()
@@ -417,6 +424,45 @@ void TestPlanbaseIo::situationRoundTrip()
     QVERIFY(empty.situation && *empty.situation == Situation{});
 }
 
+void TestPlanbaseIo::situationGameState()
+{
+    // Running play is the default and is left out, so that every situation
+    // written before set plays existed reads and writes the same.
+    Situation s;
+    s.ball = Vec2(0, 0);
+    QVERIFY(!writeSituation(s).contains("gamestate"));
+    s.gameState = GameState::DirectFreeOurs;
+    const QByteArray written = writeSituation(s);
+    QVERIFY2(written.contains(R"(<situation gamestate="direct-free-ours">)"), written.constData());
+    const SituationReadResult read = readSituation(written, QStringLiteral("written"));
+    QVERIFY2(read.situation, qPrintable(diagnosticsText(read.diagnostics)));
+    QCOMPARE(read.situation->gameState, GameState::DirectFreeOurs);
+    QVERIFY(*read.situation == s);
+    for (int i = 0; i < kGameStateCount; ++i) {
+        s.gameState = GameState(i);
+        const SituationReadResult again = readSituation(writeSituation(s), QStringLiteral("w"));
+        QVERIFY(again.situation && again.situation->gameState == GameState(i));
+        QCOMPARE(parseGameState(gameStateName(GameState(i))), std::optional(GameState(i)));
+    }
+}
+
+void TestPlanbaseIo::gameStateListIsWrittenInOrder()
+{
+    // A set of states: any order and separator in, enum order out.
+    const QByteArray in = R"(<planbase format="1"><plan name="p"><variant>
+        <gamestate is="penalty-ours,direct-free-ours  kickoff-ours"/>
+        <ballcarrier role="A" regions="45"/></variant>
+        <step><actions><goalshot role="A"/></actions></step></plan></planbase>)";
+    const PlanbaseReadResult read = readPlanbase(in, QStringLiteral("in"));
+    QVERIFY2(read.planbase, qPrintable(diagnosticsText(read.diagnostics)));
+    const auto &g = std::get<GameStateCondition>(read.planbase->plans[0].variants[0].conditions[0]);
+    QVERIFY(g.states.contains(GameState::KickoffOurs) &&
+            g.states.contains(GameState::PenaltyOurs) &&
+            g.states.contains(GameState::DirectFreeOurs) && !g.states.contains(GameState::Running));
+    QVERIFY(writePlanbase(*read.planbase)
+                .contains(R"(<gamestate is="kickoff-ours direct-free-ours penalty-ours"/>)"));
+}
+
 void TestPlanbaseIo::situationRobotsByRegionUseItsField()
 {
     // The field comes after the robots; a robot given by region still
@@ -473,9 +519,9 @@ void TestPlanbaseIo::corruptMemoryIsAnError_data()
     QTest::newRow("empty") << QByteArray() << QStringLiteral("the file is empty");
     QTest::newRow("truncated") << QByteArray("<coachmemory format=\"1\">\n  <expert name=\"pass\">")
                                << QStringLiteral("not well-formed XML: premature end of document");
-    QTest::newRow("wrong format") << QByteArray("<coachmemory format=\"7\"/>")
-                                  << QStringLiteral(
-                                         "unsupported format '7' (this version reads formats 1 and 2)");
+    QTest::newRow("wrong format")
+        << QByteArray("<coachmemory format=\"7\"/>")
+        << QStringLiteral("unsupported format '7' (this version reads formats 1 and 2)");
     QTest::newRow("fractional count")
         << QByteArray("<coachmemory format=\"1\"><expert name=\"pass\"><record key=\"pass\" "
                       "success=\"0.5\" failure=\"1\"/></expert></coachmemory>")

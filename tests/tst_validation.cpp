@@ -168,7 +168,9 @@ void TestValidation::everyRuleHasAFile()
         "empty-plan-name", "unbound-role-in-variant", "unbound-role-in-step-condition",
         "unbound-role-in-action", "role-bound-in-one-variant", "pass-to-self",
         "passlinefree-to-self", "target-out-of-range", "min-greater-than-max", "negative-distance",
-        "empty-role"};
+        "empty-role",
+        // game states (set plays)
+        "unknown-game-state", "empty-game-state", "two-game-states", "game-state-in-step"};
     for (const char *rule : rules) {
         const QString path =
             QStringLiteral("%1/%2.planbase.xml").arg(invalidDir(), QLatin1StringView(rule));
@@ -177,7 +179,8 @@ void TestValidation::everyRuleHasAFile()
     for (const char *other :
          {"duplicate-robot-id.situation.xml", "robot-position.situation.xml",
           "unknown-ballcarrier.situation.xml", "format-version.memory.xml",
-          "missing-format.memory.xml", "bad-record.memory.xml", "bad-rule.opponent.xml"})
+          "missing-format.memory.xml", "bad-record.memory.xml", "bad-rule.opponent.xml",
+          "unknown-game-state.situation.xml", "two-game-states.situation.xml"})
         QVERIFY2(QFile::exists(invalidDir() + u'/' + QLatin1StringView(other)), other);
 }
 

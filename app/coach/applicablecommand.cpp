@@ -38,6 +38,8 @@ void printExplanations(const Coach &coach, const std::vector<PlanExplanation> &e
             io.out << "  " << coach.planbase().plans[p.plan].name << " variant " << v.variant + 1;
             if (v.condition >= 0)
                 io.out << ": condition " << v.condition + 1 << " (" << v.kind << "): " << v.text;
+            else if (v.runningOnly)
+                io.out << ": " << v.text;
             else
                 io.out << ": consistent";
             io.out << '\n';

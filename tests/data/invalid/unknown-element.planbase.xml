@@ -20,4 +20,4 @@
     </step>
   </plan>
 </planbase>
-<!-- expect: 6:7: unknown element <playr> in <variant> (allowed: ballcarrier, player, passlinefree, free, opponents, teammates) -->
+<!-- expect: 6:7: unknown element <playr> in <variant> (allowed: ballcarrier, player, passlinefree, free, opponents, teammates, gamestate) -->
