@@ -5,7 +5,9 @@ namespace sc {
 
 bool GoalOpportunityRule::holds(const World &world) const
 {
-    if (!enabled || world.ballCarrier < 0)
+    // A set piece not yet taken is no chance the plan made: the kicker
+    // stands where the referee put the ball.
+    if (!enabled || world.ballCarrier < 0 || world.gameState != GameState::Running)
         return false;
     const Vec2 &shooter = world.ownPositions[world.ballCarrier];
     const Vec2 goal = world.field.opponentGoal();

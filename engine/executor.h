@@ -19,6 +19,7 @@ struct GoalOpportunityRule
     double clearance = 150; ///< mm: robot radius (90) plus ball radius (21) plus margin
     int lanes = 7;
 
+    /// In running play only (World::gameState).
     bool holds(const World &world) const;
 };
 

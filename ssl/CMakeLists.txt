@@ -15,6 +15,7 @@ add_library(sc_ssl STATIC
     logreader.cpp logreader.h
     logwriter.cpp logwriter.h
     refereestate.cpp refereestate.h
+    gamestatetracker.cpp gamestatetracker.h
     visionmerger.cpp visionmerger.h
     worldmodel.cpp worldmodel.h
     livecoach.cpp livecoach.h

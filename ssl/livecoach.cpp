@@ -4,7 +4,7 @@
 namespace sc::ssl {
 
 LiveCoach::LiveCoach(Coach &coach, TeamColor ours, LiveCoachOptions options)
-    : mCoach(coach), mOurs(ours), mOptions(options), mRng(options.seed),
+    : mCoach(coach), mOurs(ours), mOptions(options), mGameState(ours), mRng(options.seed),
       mCounts(coach.planbase().plans.size())
 {
 }
@@ -63,7 +63,9 @@ const Decision &LiveCoach::update(double t, const Situation &situation,
     mDecision.command.reset();
     if (referee)
         mDecision.command = referee->command;
-    mDecision.running = referee && referee->isRunning();
+    mDecision.gameState = mGameState.update(referee, situation.ball);
+    mDecision.running = mDecision.gameState.has_value();
+    mWorld.gameState = mDecision.gameState.value_or(GameState::Running);
 
     // A goal for us ends the plan under way with success; the referee's
     // stop that follows it then finds nothing to abort.

@@ -5,6 +5,7 @@
 #include "engine/executor.h"
 #include "engine/plantimeline.h"
 #include "engine/rng.h"
+#include "ssl/gamestatetracker.h"
 #include "ssl/refereestate.h"
 
 #include <cstdint>
@@ -25,14 +26,17 @@ struct PlannedAction
 /// What the Coach decided for one frame.
 struct Decision
 {
-    bool running = false;           ///< the referee lets the ball be played
-    std::optional<int> command;     ///< the referee command; none before the first message
-    std::optional<int> ballCarrier; ///< own robot id by the 200 mm rule
-    std::vector<int> applicable;    ///< plan indices in planbase order; empty while idle
-    int plan = -1;                  ///< the plan under way, -1 for none
-    int step = 0;                   ///< its current step, 1-based
-    int variant = 0;                ///< the plan's consistent variant, 1-based
-    Binding binding;                ///< role -> robot id of the plan under way
+    /// The Coach runs: the ball is in play, or a set piece is prepared or
+    /// taken (gameState is set then).
+    bool running = false;
+    std::optional<GameState> gameState; ///< GameStateTracker's; none while play is stopped
+    std::optional<int> command;         ///< the referee command; none before the first message
+    std::optional<int> ballCarrier;     ///< own robot id by the 200 mm rule
+    std::vector<int> applicable;        ///< plan indices in planbase order; empty while idle
+    int plan = -1;                      ///< the plan under way, -1 for none
+    int step = 0;                       ///< its current step, 1-based
+    int variant = 0;                    ///< the plan's consistent variant, 1-based
+    Binding binding;                    ///< role -> robot id of the plan under way
     /// The current step's actions, from the engine's PlanTimeline of the
     /// plan as bound (set when the plan starts or its step advances).
     std::vector<PlannedAction> actions;
@@ -66,7 +70,9 @@ struct PlanCounts
 };
 
 /// The Coach's cycle in a running game, one call per merged vision frame:
-/// while the referee command is NORMAL_START or FORCE_START it finds the
+/// while the ball is in play or a set piece is prepared or taken
+/// (GameStateTracker; the world's game state decides which plans apply:
+/// set plays in set pieces, the others in running play) it finds the
 /// applicable plans, picks one when none runs (Coach::assess and
 /// Coach::draw) and executes it with the engine's Executor: a step
 /// advances when the next step's conditions hold; the plan aborts when the
@@ -100,6 +106,7 @@ private:
     Coach &mCoach;
     TeamColor mOurs;
     LiveCoachOptions mOptions;
+    GameStateTracker mGameState;
     Rng mRng;
     World mWorld;
     std::vector<ApplicablePlan> mApplicable;

@@ -70,6 +70,7 @@ int writeSituationAt(ssl::Replay &replay, double at, const QString &log, const Q
     std::optional<Situation> found;
     replay.run({at, std::numeric_limits<double>::infinity()}, [&](const ssl::ReplayFrame &f) {
         found = f.situation;
+        found->gameState = f.decision.gameState.value_or(GameState::Running);
         return false;
     });
     if (!found) {

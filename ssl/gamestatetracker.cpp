@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ssl/gamestatetracker.h"
+
+namespace sc::ssl {
+
+namespace {
+
+// Referee.Command values (protocol-facts.md §3.3).
+enum Command
+{
+    kHalt = 0,
+    kNormalStart = 2,
+    kForceStart = 3,
+    kPrepareKickoffYellow = 4,
+    kPreparePenaltyYellow = 6,
+    kDirectFreeYellow = 8,
+    kIndirectFreeYellow = 10,
+    kIndirectFreeBlue = 11
+};
+
+/// Commands 4-11 come in pairs, yellow's even, blue's odd.
+bool isOurs(int command, TeamColor ours)
+{
+    return (command % 2 == 0) == (ours == TeamColor::Yellow);
+}
+
+} // namespace
+
+std::optional<GameState> GameStateTracker::stateOf(int command, TeamColor ours,
+                                                   std::optional<GameState> prepared)
+{
+    if (command == kNormalStart)
+        return prepared.value_or(GameState::Running);
+    if (command == kForceStart)
+        return GameState::Running;
+    if (command < kPrepareKickoffYellow || command > kIndirectFreeBlue)
+        return std::nullopt;
+    const bool our = isOurs(command, ours);
+    switch ((command - kPrepareKickoffYellow) / 2 * 2 + kPrepareKickoffYellow) {
+    case kPrepareKickoffYellow:
+        return our ? GameState::KickoffOurs : GameState::KickoffTheirs;
+    case kPreparePenaltyYellow:
+        return our ? GameState::PenaltyOurs : GameState::PenaltyTheirs;
+    case kDirectFreeYellow:
+        return our ? GameState::DirectFreeOurs : GameState::DirectFreeTheirs;
+    default:
+        return our ? GameState::IndirectFreeOurs : GameState::IndirectFreeTheirs;
+    }
+}
+
+void GameStateTracker::startCommand(int command)
+{
+    mState = stateOf(command, mOurs, mPrepared);
+    const bool preparing = command >= kPrepareKickoffYellow && command < kDirectFreeYellow;
+    // Only the kick itself (NORMAL_START after a prepare, a free kick) ends
+    // when the ball moves; while preparing, the ball must not be touched.
+    mWatchBall = mState && *mState != GameState::Running && !preparing;
+    mBallAtStart.reset();
+    if (preparing)
+        mPrepared = mState;
+    else if (command != kHalt) // a halt in the middle of a prepare keeps it
+        mPrepared.reset();
+}
+
+std::optional<GameState> GameStateTracker::update(const std::optional<RefereeState> &referee,
+                                                  const std::optional<Vec2> &ball)
+{
+    if (!referee) {
+        mState.reset();
+        return mState;
+    }
+    // A new command is a new counter (the same command may come again).
+    if (referee->commandCounter != mCounter || referee->command != mCommand) {
+        mCounter = referee->commandCounter;
+        mCommand = referee->command;
+        startCommand(referee->command);
+    }
+    if (mWatchBall && ball) {
+        if (!mBallAtStart) {
+            mBallAtStart = *ball;
+        } else if ((*ball - *mBallAtStart).squaredNorm() >
+                   kBallMovedDistance * kBallMovedDistance) {
+            mState = GameState::Running;
+            mWatchBall = false;
+        }
+    }
+    return mState;
+}
+
+} // namespace sc::ssl

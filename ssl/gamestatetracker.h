@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "engine/field.h"
+#include "engine/gamestate.h"
+#include "ssl/refereestate.h"
+
+#include <cstdint>
+#include <optional>
+
+namespace sc::ssl {
+
+/// The game state (gamestate.h) the referee's commands put the game in,
+/// seen from our team, frame by frame:
+///
+/// - HALT, STOP, timeouts, ball placement, goals and no message yet: play is
+///   stopped (nullopt): the Coach idles.
+/// - PREPARE_KICKOFF_x / PREPARE_PENALTY_x: kickoff-/penalty-ours or -theirs;
+///   the NORMAL_START that follows keeps that state until the ball moves.
+/// - DIRECT_FREE_x / INDIRECT_FREE_x: direct-/indirect-free-ours or -theirs
+///   until the ball moves (the command stays while play goes on).
+/// - FORCE_START and a NORMAL_START after anything else: running.
+///
+/// "The ball moves" is the rules' "in play": more than kBallMovedDistance
+/// from where it was on the first frame of the taking command.
+class GameStateTracker
+{
+public:
+    static constexpr double kBallMovedDistance = 50; ///< mm
+
+    explicit GameStateTracker(TeamColor ours) : mOurs(ours) {}
+
+    /// @p ball in any coordinates that do not change between frames.
+    std::optional<GameState> update(const std::optional<RefereeState> &referee,
+                                    const std::optional<Vec2> &ball);
+    std::optional<GameState> state() const { return mState; }
+
+    /// The state a command starts, before the ball moves; nullopt for
+    /// those that stop play. @p prepared: the kickoff or penalty being
+    /// prepared, for NORMAL_START.
+    static std::optional<GameState> stateOf(int command, TeamColor ours,
+                                            std::optional<GameState> prepared);
+
+private:
+    void startCommand(int command);
+
+    TeamColor mOurs;
+    std::optional<std::uint32_t> mCounter;
+    int mCommand = -1;
+    std::optional<GameState> mState;
+    std::optional<GameState> mPrepared; ///< kickoff or penalty that NORMAL_START starts
+    bool mWatchBall = false;            ///< a set piece that ends when the ball moves
+    std::optional<Vec2> mBallAtStart;
+};
+
+} // namespace sc::ssl
