@@ -118,6 +118,8 @@ if(SC_BUILD_GUI AND TARGET sc::editor)
     set_tests_properties(tst_editor_draw_hidpi PROPERTIES
         ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_SCALE_FACTOR=2" TIMEOUT 300)
     sc_test_home(tst_editor_draw_hidpi)
+    sc_add_test(tst_editor_setplays SOURCES tst_editor_setplays.cpp editordriver.h situationfixture.h
+        LIBS sc::editor)
     sc_add_test(tst_editor_panels SOURCES tst_editor_panels.cpp editordriver.h LIBS sc::editor)
     sc_add_test(tst_editor_usability SOURCES tst_editor_usability.cpp editordriver.h
                 LIBS sc::editor)

@@ -25,6 +25,7 @@ add_library(sc_editor STATIC
     executionpanel.cpp executionpanel.h
     filecontroller.cpp filecontroller.h
     formfocus.cpp formfocus.h
+    gamestatetool.cpp gamestatetool.h
     inspector.cpp inspector.h
     learningchart.cpp learningchart.h
     learningpanel.cpp learningpanel.h

@@ -42,6 +42,7 @@ QString conditionTitle(const Condition &condition)
                           [](const FreeCondition &) { return tr("Free"); },
                           [](const OpponentsCondition &) { return tr("Opponents"); },
                           [](const TeammatesCondition &) { return tr("Teammates"); },
+                          [](const GameStateCondition &) { return tr("Game state"); },
                       },
                       condition);
 }

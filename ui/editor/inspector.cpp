@@ -11,9 +11,11 @@
 #include "ui/editor/planedit.h"
 #include "ui/editor/planestimateview.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPlainTextEdit>
@@ -451,10 +453,44 @@ void Inspector::buildConditionForm()
     mForm->addRow(tr("At least"), min);
     mForm->addRow(tr("At most"), max);
 }
-,
+, [&](const GameStateCondition &g) { addGameStateRows(g); },
 } // namespace sc
 ,
         condition);
+}
+
+void Inspector::addGameStateRows(const GameStateCondition &condition)
+{
+    auto *grid = new QWidget;
+    grid->setObjectName(QStringLiteral("gameStates"));
+    auto *layout = new QGridLayout(grid);
+    layout->setContentsMargins(0, 0, 0, 0);
+    // Running first, then each set piece in a row: ours, theirs.
+    for (int i = 0; i < kGameStateCount; ++i) {
+        const GameState state = GameState(i);
+        auto *box = new QCheckBox(gameStateName(state));
+        box->setObjectName(gameStateName(state));
+        box->setChecked(condition.states.contains(state));
+        layout->addWidget(box, (i + 1) / 2, i == 0 ? 0 : (i + 1) % 2);
+        connect(box, &QCheckBox::toggled, this, [this, box, state](bool on) {
+            auto next =
+                std::get<GameStateCondition>(planedit::conditionAt(mDocument->planbase(), mPath));
+            GameStates states;
+            for (int s = 0; s < kGameStateCount; ++s)
+                if (GameState(s) == state ? on : next.states.contains(GameState(s)))
+                    states.insert(GameState(s));
+            if (states.isEmpty()) { // a condition names at least one state
+                const QSignalBlocker block(box);
+                box->setChecked(true);
+                return;
+            }
+            next.states = states;
+            pushCondition(next, 0); // each click is one step
+        });
+    }
+    grid->setToolTip(tr("The variant applies in these game states only; a variant without a "
+                        "game state applies in running play"));
+    mForm->addRow(tr("Game states"), grid);
 }
 
 void Inspector::buildActionForm()

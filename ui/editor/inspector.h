@@ -44,6 +44,8 @@ private:
     void addListRow(const QString &label, const QString &objectName, const QStringList &lines);
     void buildConditionForm();
     void buildActionForm();
+    /// Check boxes for the states of a gamestate condition, ours beside theirs.
+    void addGameStateRows(const GameStateCondition &condition);
     void updateEstimate();
     QWidget *roleEditor(const QString &role, std::function<void(const QString &)> apply);
     QWidget *regionsEditor(const RegionSet &regions, std::function<void(const RegionSet &)> apply);

@@ -40,9 +40,10 @@ protected:
     }
 };
 
-const char *const kPaletteTools[] = {
-    "ballCarrierTool", "playerTool", "opponentZoneTool", "teammateZoneTool", "passTool",
-    "dribbleTool",     "moveTool",   "goalshotTool",     "passLineFreeTool", "freeTool"};
+const char *const kPaletteTools[] = {"ballCarrierTool",  "playerTool",   "opponentZoneTool",
+                                     "teammateZoneTool", "passTool",     "dribbleTool",
+                                     "moveTool",         "goalshotTool", "passLineFreeTool",
+                                     "freeTool",         "gameStateTool"};
 
 } // namespace
 

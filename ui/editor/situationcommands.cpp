@@ -168,4 +168,11 @@ void SetBallCarrier::undo()
         mDocument->setBall(mBallBefore);
 }
 
+SetGameState::SetGameState(SituationDocument *document, GameState state)
+    : mDocument(document), mBefore(document->situation().gameState), mAfter(state)
+{
+    setText(QCoreApplication::translate("sc::SituationCommands", "Game state %1")
+                .arg(gameStateName(state)));
+}
+
 } // namespace sc

@@ -112,4 +112,18 @@ private:
     std::optional<Vec2> mBallAfter;
 };
 
+/// Sets the situation's game state (running play or a set piece).
+class SetGameState : public QUndoCommand
+{
+public:
+    SetGameState(SituationDocument *document, GameState state);
+    void redo() override { mDocument->setGameState(mAfter); }
+    void undo() override { mDocument->setGameState(mBefore); }
+
+private:
+    SituationDocument *mDocument;
+    GameState mBefore;
+    GameState mAfter;
+};
+
 } // namespace sc

@@ -171,6 +171,12 @@ void SituationDocument::setBallCarrier(std::optional<int> id)
     notifyChanged();
 }
 
+void SituationDocument::setGameState(GameState state)
+{
+    mSituation.gameState = state;
+    notifyChanged();
+}
+
 void SituationDocument::notifyChanged()
 {
     if (mBatchDepth > 0) {

@@ -87,6 +87,8 @@ public:
     void setBall(std::optional<Vec2> ball);
     /// An own robot id to hold the ball explicitly, nullopt for the automatic rule.
     void setBallCarrier(std::optional<int> id);
+    /// Running play or a set piece: which plans may apply.
+    void setGameState(GameState state);
 
     /// Holds changed() back while it lives: a command that calls several
     /// mutators is announced once, when the last batch ends.

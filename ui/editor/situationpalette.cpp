@@ -2,10 +2,13 @@
 #include "ui/editor/situationpalette.h"
 
 #include "ui/canvas/fieldcanvas.h"
+#include "ui/editor/situationcommands.h"
 #include "ui/editor/situationcontroller.h"
 #include "ui/editor/situationtool.h"
 
+#include <QComboBox>
 #include <QDragEnterEvent>
+#include <QFormLayout>
 #include <QLabel>
 #include <QListWidget>
 #include <QMimeData>
@@ -61,7 +64,7 @@ const Item kItems[] = {
 } // namespace
 
 SituationPalette::SituationPalette(SituationController *controller, QWidget *parent)
-    : QWidget(parent), mController(controller), mList(new SituationList)
+    : QWidget(parent), mController(controller), mList(new SituationList), mGameState(new QComboBox)
 {
     setObjectName(QStringLiteral("situationPalette"));
     mList->setObjectName(QStringLiteral("situationPaletteList"));
@@ -82,10 +85,30 @@ SituationPalette::SituationPalette(SituationController *controller, QWidget *par
     auto *hint = new QLabel(tr("Double-click a robot to make it the ball carrier; Delete removes "
                                "the robot under the pointer."));
     hint->setWordWrap(true);
+    mGameState->setObjectName(QStringLiteral("situationGameState"));
+    mGameState->setToolTip(tr("Running play, or the set piece the referee has given: plans "
+                              "without a game state apply in running play only"));
+    for (int i = 0; i < kGameStateCount; ++i)
+        mGameState->addItem(gameStateName(GameState(i)), i);
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
     layout->addWidget(mList, 1);
+    auto *form = new QFormLayout;
+    form->addRow(tr("Game state"), mGameState);
+    layout->addLayout(form);
     layout->addWidget(hint);
+
+    connect(mGameState, &QComboBox::activated, this, [this](int index) {
+        const auto state = GameState(mGameState->itemData(index).toInt());
+        SituationDocument *document = mController->document();
+        if (document && document->situation().gameState != state)
+            mController->push(new SetGameState(document, state));
+    });
+    connect(controller, &SituationController::documentChanged, this,
+            &SituationPalette::syncGameState);
+    connect(controller, &SituationController::situationChanged, this,
+            &SituationPalette::syncGameState);
+    syncGameState();
 
     connect(mList, &QListWidget::itemClicked, this, [this](QListWidgetItem *item) {
         mController->tool()->setPlacing(Placing(item->data(Qt::UserRole).toInt()));
@@ -103,6 +126,13 @@ void SituationPalette::syncWithTool()
     for (int i = 0; i < mList->count(); ++i)
         if (mList->item(i)->data(Qt::UserRole).toInt() == placing)
             return mList->setCurrentRow(i);
+}
+
+void SituationPalette::syncGameState()
+{
+    const SituationDocument *document = mController->document();
+    mGameState->setEnabled(document != nullptr);
+    mGameState->setCurrentIndex(document ? int(document->situation().gameState) : 0);
 }
 
 void SituationPalette::acceptDropsOn(QWidget *canvas)

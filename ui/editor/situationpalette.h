@@ -3,6 +3,7 @@
 
 #include <QWidget>
 
+class QComboBox;
 class QListWidget;
 
 namespace sc {
@@ -11,7 +12,8 @@ class SituationController;
 
 /// Situation mode's palette: move, own robot, opponent robot, ball. Click
 /// an item and then the field to add one there (new robots get the lowest
-/// free id of their team), or drag the item onto the field.
+/// free id of their team), or drag the item onto the field. Below, the
+/// situation's game state: running play or a set piece.
 class SituationPalette : public QWidget
 {
     Q_OBJECT
@@ -21,6 +23,7 @@ public:
     explicit SituationPalette(SituationController *controller, QWidget *parent = nullptr);
 
     QListWidget *list() const { return mList; }
+    QComboBox *gameStateBox() const { return mGameState; }
     /// Lets items be dropped on the canvas.
     void acceptDropsOn(QWidget *canvas);
 
@@ -29,9 +32,11 @@ protected:
 
 private:
     void syncWithTool();
+    void syncGameState();
 
     SituationController *mController;
     QListWidget *mList;
+    QComboBox *mGameState;
     QWidget *mCanvas = nullptr;
 };
 

@@ -4,6 +4,7 @@
 #include "ui/editor/arrowtool.h"
 #include "ui/editor/boardcontroller.h"
 #include "ui/editor/deletetool.h"
+#include "ui/editor/gamestatetool.h"
 #include "ui/editor/painttool.h"
 #include "ui/editor/placeroletool.h"
 #include "ui/editor/selecttool.h"
@@ -32,6 +33,8 @@ QString ToolManager::help(const QString &objectName)
         {QStringLiteral("passLineFreeTool"),
          QT_TR_NOOP("Drag between two roles: the pass line must be free")},
         {QStringLiteral("freeTool"), QT_TR_NOOP("Click a role: no opponent may be near it")},
+        {QStringLiteral("gameStateTool"),
+         QT_TR_NOOP("Click the board: the variant applies in set pieces (kick-off, free kick)")},
         {QStringLiteral("paintTool"), QT_TR_NOOP("Paint the selected condition's regions")},
         {QStringLiteral("deleteTool"), QT_TR_NOOP("Click what to delete")},
     };
@@ -61,6 +64,7 @@ ToolManager::ToolManager(BoardController *board, QObject *parent)
     add(new ArrowTool(ArrowTool::Kind::PassLineFree, board), QStringLiteral("L"),
         QStringLiteral("\u2550"));
     add(new ArrowTool(ArrowTool::Kind::Free, board), QStringLiteral("F"), QStringLiteral("\u25cc"));
+    add(new GameStateTool(board), QStringLiteral("K"), QStringLiteral("\u2691"));
     add(new PaintRegionsTool(board), QStringLiteral("R"), QStringLiteral("\u25a6"));
     add(new DeleteTool(board), QStringLiteral("X"), QStringLiteral("\u2715"));
     activate(mSelect);

@@ -165,6 +165,8 @@ public:
                 mScene.legend.push_back(
                     {style::kTeammateZone,
                      QStringLiteral("teammates %1").arg(planwording::countRange(*t)), true});
+            else if (const auto *g = std::get_if<GameStateCondition>(&c))
+                mScene.legend.push_back({style::kChalk, planwording::condition(*g), false});
         }
     }
 

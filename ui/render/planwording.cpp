@@ -34,6 +34,8 @@ QString condition(const Condition &c)
         return QStringLiteral("opponents in %1: %2").arg(o->regions.toString(), countRange(*o));
     if (const auto *t = std::get_if<TeammatesCondition>(&c))
         return QStringLiteral("teammates in %1: %2").arg(t->regions.toString(), countRange(*t));
+    if (const auto *g = std::get_if<GameStateCondition>(&c))
+        return QStringLiteral("game state: %1").arg(g->states.toString());
     return {};
 }
 
