@@ -102,6 +102,7 @@ private slots:
     void theCoachLearns();
     void window();
     void situationAt();
+    void situationAtASetPieceHasItsGameState();
     void badRecordsAreCountedAndSkipped();
     void notALogExitsOne();
     void usageErrors_data();
@@ -276,6 +277,30 @@ void TestReplay::situationAt()
                     QStringLiteral("--situation-at"), QStringLiteral("99")});
     QCOMPARE(late.code, 1);
     QVERIFY(late.err.contains("no vision frame at or after 99 s"));
+}
+
+void TestReplay::situationAtASetPieceHasItsGameState()
+{
+    // At 1.5 s blue prepares its kick-off: blue's kick-off, yellow's wait.
+    for (const auto &[team, state] :
+         {std::pair{"blue", "kickoff-ours"}, std::pair{"yellow", "kickoff-theirs"}}) {
+        const ProcessRun run =
+            runProcess(QStringLiteral(COACH_BINARY),
+                       {QStringLiteral("replay"), mLog, QStringLiteral("--team"),
+                        QString::fromLatin1(team), QStringLiteral("--planbase"), kPlanbase,
+                        QStringLiteral("--situation-at"), QStringLiteral("1.5")});
+        QCOMPARE(run.code, 0);
+        QVERIFY2(run.out.contains(QByteArray("<situation gamestate=\"") + state + '"'),
+                 run.out.constData());
+    }
+    // In running play the attribute is left out, as before set plays.
+    const ProcessRun running =
+        runProcess(QStringLiteral(COACH_BINARY),
+                   {QStringLiteral("replay"), mLog, QStringLiteral("--team"),
+                    QStringLiteral("blue"), QStringLiteral("--planbase"), kPlanbase,
+                    QStringLiteral("--situation-at"), QStringLiteral("4")});
+    QCOMPARE(running.code, 0);
+    QVERIFY(running.out.contains("<situation>"));
 }
 
 void TestReplay::badRecordsAreCountedAndSkipped()
