@@ -25,6 +25,7 @@ private slots:
     void validate();
     void applicableJson();
     void applicableExplain();
+    void applicableInASetPiece();
     void assessFig6Sequence();
     void assessFactors();
     void pickIsSeeded();
@@ -228,6 +229,42 @@ void TestCli::applicableExplain()
     QVERIFY(!plain.out.contains("not applicable"));
     const Run json = coach({QStringLiteral("applicable"), pb, situation, QStringLiteral("--json")});
     QVERIFY(!json.json().contains(QStringLiteral("explanations")));
+}
+
+void TestCli::applicableInASetPiece()
+{
+    // The bundled free kick: the set play applies; the running-play plans
+    // say why not, in both forms, with no condition to point at.
+    const QString setPlays = source(QStringLiteral("planbases/ssl-setplays.planbase.xml"));
+    const QString offense = source(QStringLiteral("planbases/ssl-offense.planbase.xml"));
+    const QString freeKick =
+        source(QStringLiteral("planbases/situations/setplays/free-kick-edge-of-box.situation.xml"));
+    const Run r = coach({QStringLiteral("applicable"), setPlays, freeKick});
+    QVERIFY2(r.code == 0, r.err.constData());
+    QVERIFY2(r.out.contains("applicable: 1 plan(s)\n  free-kick-edge-of-box  variant 1  A=3 B=4\n"),
+             r.out.constData());
+    const Run text =
+        coach({QStringLiteral("applicable"), offense, freeKick, QStringLiteral("--explain")});
+    QCOMPARE(text.code, 0);
+    QVERIFY(text.out.contains("possibly applicable: 0 plan(s)\napplicable: 0 plan(s)\n"));
+    QVERIFY2(
+        text.out.contains("  left-wing-cross variant 1: the variant has no gamestate condition, "
+                          "so it applies in running play only; the game state is "
+                          "direct-free-ours\n"),
+        text.out.constData());
+    const Run json = coach({QStringLiteral("applicable"), offense, freeKick,
+                            QStringLiteral("--explain"), QStringLiteral("--json")});
+    const QJsonObject first = json.json()
+                                  .value(QStringLiteral("explanations"))
+                                  .toArray()
+                                  .first()
+                                  .toObject()
+                                  .value(QStringLiteral("variants"))
+                                  .toArray()
+                                  .first()
+                                  .toObject();
+    QVERIFY(first.value(QStringLiteral("condition")).isNull());
+    QCOMPARE(first.value(QStringLiteral("kind")).toString(), QStringLiteral("gamestate"));
 }
 
 void TestCli::assessFig6Sequence()
