@@ -56,6 +56,7 @@ void GameStateTracker::startCommand(int command)
     // when the ball moves; while preparing, the ball must not be touched.
     mWatchBall = mState && *mState != GameState::Running && !preparing;
     mBallAtStart.reset();
+    mPreparing = preparing;
     if (preparing)
         mPrepared = mState;
     else if (command != kHalt) // a halt in the middle of a prepare keeps it
@@ -67,6 +68,7 @@ std::optional<GameState> GameStateTracker::update(const std::optional<RefereeSta
 {
     if (!referee) {
         mState.reset();
+        mPreparing = false;
         return mState;
     }
     // A new command is a new counter (the same command may come again).

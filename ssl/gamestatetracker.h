@@ -34,6 +34,8 @@ public:
     std::optional<GameState> update(const std::optional<RefereeState> &referee,
                                     const std::optional<Vec2> &ball);
     std::optional<GameState> state() const { return mState; }
+    /// A kick-off or penalty is being prepared: the kick waits for NORMAL_START.
+    bool isPreparing() const { return mPreparing; }
 
     /// The state a command starts, before the ball moves; nullopt for
     /// those that stop play. @p prepared: the kickoff or penalty being
@@ -50,6 +52,7 @@ private:
     std::optional<GameState> mState;
     std::optional<GameState> mPrepared; ///< kickoff or penalty that NORMAL_START starts
     bool mWatchBall = false;            ///< a set piece that ends when the ball moves
+    bool mPreparing = false;
     std::optional<Vec2> mBallAtStart;
 };
 

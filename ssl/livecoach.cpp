@@ -66,6 +66,10 @@ const Decision &LiveCoach::update(double t, const Situation &situation,
     mDecision.gameState = mGameState.update(referee, situation.ball);
     mDecision.running = mDecision.gameState.has_value();
     mWorld.gameState = mDecision.gameState.value_or(GameState::Running);
+    // A kick-off prepared may take up to the game controller's prepare
+    // timeout: the plan's first step starts counting when the kick may be taken.
+    if (mGameState.isPreparing())
+        mStepSince = t;
 
     // A goal for us ends the plan under way with success; the referee's
     // stop that follows it then finds nothing to abort.

@@ -76,7 +76,8 @@ struct PlanCounts
 /// applicable plans, picks one when none runs (Coach::assess and
 /// Coach::draw) and executes it with the engine's Executor: a step
 /// advances when the next step's conditions hold; the plan aborts when the
-/// Executor says so, when a step outlasts LiveCoachOptions::stepTimeout or
+/// Executor says so, when a step outlasts LiveCoachOptions::stepTimeout (a
+/// kick-off or penalty being prepared does not count) or
 /// when the referee stops play or when a robot bound to a role is no longer
 /// seen (the Executor binds roles to robot indices, which shift then); it
 /// succeeds when our score goes up or a

@@ -73,6 +73,7 @@ private slots:
     void freeKickEndsWhenTheBallMoves();
     void kickoffLastsThroughNormalStart();
     void liveCoachPicksASetPlay();
+    void preparingAKickoffIsNoStepTimeout();
     void replayOfAFreeKick();
 };
 
@@ -177,6 +178,29 @@ void TestGameState::liveCoachPicksASetPlay()
         QCOMPARE(live.update(0.2, s, referee(kStop, 3)).gameState, std::nullopt);
         QVERIFY(!live.decision().running);
     }
+}
+
+void TestGameState::preparingAKickoffIsNoStepTimeout()
+{
+    // The kick-off play is picked as the kick-off is prepared; the
+    // preparation may last longer than a step may, the step's clock starts
+    // at NORMAL_START.
+    Coach coach(setPlays());
+    const int kickoffPlan = planIndex(coach, "kickoff-left-switch");
+    auto read = readSituationFile(planbaseDir() +
+                                  QStringLiteral("situations/setplays/kickoff.situation.xml"));
+    QVERIFY(read.situation && kickoffPlan >= 0);
+    LiveCoach live(coach, TeamColor::Blue, {.stepTimeout = 10});
+    QCOMPARE(live.update(0, *read.situation, referee(kPrepareKickoffBlue, 1)).plan, kickoffPlan);
+    QCOMPARE(live.update(25, *read.situation, referee(kPrepareKickoffBlue, 1)).plan, kickoffPlan);
+    const Decision &started = live.update(26, *read.situation, referee(kNormalStart, 2));
+    QCOMPARE(started.plan, kickoffPlan);
+    QCOMPARE(started.gameState, std::optional(GameState::KickoffOurs));
+    QCOMPARE(live.update(35, *read.situation, referee(kNormalStart, 2)).plan, kickoffPlan);
+    // Nothing happens after the kick-off may be taken: the step times out.
+    const Decision &late = live.update(36.5, *read.situation, referee(kNormalStart, 2));
+    QCOMPARE(late.plan, -1);
+    QVERIFY(late.finished && !late.finished->isSuccess());
 }
 
 void TestGameState::replayOfAFreeKick()
