@@ -18,6 +18,7 @@ private slots:
     void goalScoredIsSuccess();
     void goalOpportunity();
     void noOpportunityWhenTheLaneIsBlocked();
+    void noOpportunityBeforeASetPieceIsTaken();
     void stepBindsNewRole();
     void learnsLikeCoachLearn();
 };
@@ -160,6 +161,20 @@ void TestExecutor::noOpportunityWhenTheLaneIsBlocked()
     GoalOpportunityRule off;
     off.enabled = false;
     QVERIFY(!off.holds(Coach(paperFig5()).prepare(s)));
+}
+
+void TestExecutor::noOpportunityBeforeASetPieceIsTaken()
+{
+    // The kicker of a free kick stands where the referee put the ball: only
+    // in running play is a free lane a chance the plan made.
+    Situation s = at(39, 28, 1);
+    const GoalOpportunityRule rule;
+    QVERIFY(rule.holds(Coach(paperFig5()).prepare(s)));
+    for (GameState state : {GameState::DirectFreeOurs, GameState::KickoffOurs,
+                            GameState::PenaltyOurs}) {
+        s.gameState = state;
+        QVERIFY(!rule.holds(Coach(paperFig5()).prepare(s)));
+    }
 }
 
 void TestExecutor::stepBindsNewRole()
