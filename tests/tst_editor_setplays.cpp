@@ -175,6 +175,10 @@ void TestEditorSetPlays::situationHasAGameState()
     emit box->activated(index);
     QCOMPARE(situation->situation().gameState, GameState::KickoffOurs);
     QVERIFY(situation->toXml().contains(R"(gamestate="kickoff-ours")"));
+    QCoreApplication::processEvents();
+    QVERIFY2(mWindow->situationController()->scene().subtitle.endsWith(
+                 u" \u00b7 game state: kickoff-ours"),
+             qPrintable(mWindow->situationController()->scene().subtitle));
     situation->undoStack()->undo();
     QCOMPARE(situation->situation().gameState, GameState::Running);
     QCOMPARE(box->currentText(), QStringLiteral("running"));

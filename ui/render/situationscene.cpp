@@ -31,6 +31,9 @@ FieldScene buildSituationScene(const Situation &situation, const Field &field, c
     scene.field = field;
     scene.title = title;
     scene.subtitle = ballCarrierText(situation);
+    if (situation.gameState != GameState::Running) // running play is the usual case
+        scene.subtitle +=
+            QStringLiteral(" \u00b7 game state: ") + gameStateName(situation.gameState);
     const int carrier = situation.ballCarrierIndex();
     for (std::size_t i = 0; i < situation.own.size(); ++i) {
         SceneRobot r;

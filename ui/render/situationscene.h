@@ -11,7 +11,8 @@ namespace sc {
 
 /// The scene of a situation on its own: every own robot and opponent with
 /// its id, the ball, and the ball carrier marked, on @p field. The title is
-/// @p title; the subtitle says who holds the ball and why (ballCarrierText()).
+/// @p title; the subtitle says who holds the ball and why (ballCarrierText())
+/// and, in a set piece, the game state.
 FieldScene buildSituationScene(const Situation &situation, const Field &field,
                                const QString &title = {});
 
