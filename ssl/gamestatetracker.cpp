@@ -8,7 +8,6 @@ namespace {
 // Referee.Command values (protocol-facts.md §3.3).
 enum Command
 {
-    kHalt = 0,
     kNormalStart = 2,
     kForceStart = 3,
     kPrepareKickoffYellow = 4,
@@ -26,12 +25,9 @@ bool isOurs(int command, TeamColor ours)
 
 } // namespace
 
-std::optional<GameState> GameStateTracker::stateOf(int command, TeamColor ours,
-                                                   std::optional<GameState> prepared)
+std::optional<GameState> GameStateTracker::stateOf(int command, TeamColor ours)
 {
-    if (command == kNormalStart)
-        return prepared.value_or(GameState::Running);
-    if (command == kForceStart)
+    if (command == kNormalStart || command == kForceStart)
         return GameState::Running;
     if (command < kPrepareKickoffYellow || command > kIndirectFreeBlue)
         return std::nullopt;
@@ -50,17 +46,13 @@ std::optional<GameState> GameStateTracker::stateOf(int command, TeamColor ours,
 
 void GameStateTracker::startCommand(int command)
 {
-    mState = stateOf(command, mOurs, mPrepared);
-    const bool preparing = command >= kPrepareKickoffYellow && command < kDirectFreeYellow;
-    // Only the kick itself (NORMAL_START after a prepare, a free kick) ends
-    // when the ball moves; while preparing, the ball must not be touched.
-    mWatchBall = mState && *mState != GameState::Running && !preparing;
+    mState = stateOf(command, mOurs);
+    mPreparing = command >= kPrepareKickoffYellow && command < kDirectFreeYellow;
+    // A free kick is taken under its own command, which stays while play
+    // goes on: it ends as the ball moves. A kick-off or penalty is taken
+    // after NORMAL_START, which is running play as the contract has it.
+    mWatchBall = command >= kDirectFreeYellow && command <= kIndirectFreeBlue;
     mBallAtStart.reset();
-    mPreparing = preparing;
-    if (preparing)
-        mPrepared = mState;
-    else if (command != kHalt) // a halt in the middle of a prepare keeps it
-        mPrepared.reset();
 }
 
 std::optional<GameState> GameStateTracker::update(const std::optional<RefereeState> &referee,

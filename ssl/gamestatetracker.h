@@ -15,14 +15,17 @@ namespace sc::ssl {
 ///
 /// - HALT, STOP, timeouts, ball placement, goals and no message yet: play is
 ///   stopped (nullopt): the Coach idles.
-/// - PREPARE_KICKOFF_x / PREPARE_PENALTY_x: kickoff-/penalty-ours or -theirs;
-///   the NORMAL_START that follows keeps that state until the ball moves.
+/// - NORMAL_START and FORCE_START: running (contract §10: the Coach runs
+///   then, as it always did, whatever came before).
+/// - PREPARE_KICKOFF_x / PREPARE_PENALTY_x: kickoff-/penalty-ours or -theirs
+///   while the kick is prepared; a plan picked then goes on after the
+///   NORMAL_START that lets the kick be taken.
 /// - DIRECT_FREE_x / INDIRECT_FREE_x: direct-/indirect-free-ours or -theirs
-///   until the ball moves (the command stays while play goes on).
-/// - FORCE_START and a NORMAL_START after anything else: running.
+///   until the ball moves (the command stays while play goes on), then
+///   running.
 ///
 /// "The ball moves" is the rules' "in play": more than kBallMovedDistance
-/// from where it was on the first frame of the taking command.
+/// from where it was on the first frame of the free kick's command.
 class GameStateTracker
 {
 public:
@@ -38,10 +41,8 @@ public:
     bool isPreparing() const { return mPreparing; }
 
     /// The state a command starts, before the ball moves; nullopt for
-    /// those that stop play. @p prepared: the kickoff or penalty being
-    /// prepared, for NORMAL_START.
-    static std::optional<GameState> stateOf(int command, TeamColor ours,
-                                            std::optional<GameState> prepared);
+    /// those that stop play.
+    static std::optional<GameState> stateOf(int command, TeamColor ours);
 
 private:
     void startCommand(int command);
@@ -50,8 +51,7 @@ private:
     std::optional<std::uint32_t> mCounter;
     int mCommand = -1;
     std::optional<GameState> mState;
-    std::optional<GameState> mPrepared; ///< kickoff or penalty that NORMAL_START starts
-    bool mWatchBall = false;            ///< a set piece that ends when the ball moves
+    bool mWatchBall = false; ///< a set piece that ends when the ball moves
     bool mPreparing = false;
     std::optional<Vec2> mBallAtStart;
 };

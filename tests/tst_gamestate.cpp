@@ -71,7 +71,7 @@ private slots:
     void commands_data();
     void commands();
     void freeKickEndsWhenTheBallMoves();
-    void kickoffLastsThroughNormalStart();
+    void kickoffIsItsPreparation();
     void liveCoachPicksASetPlay();
     void preparingAKickoffIsNoStepTimeout();
     void replayOfAFreeKick();
@@ -135,22 +135,21 @@ void TestGameState::freeKickEndsWhenTheBallMoves()
     QCOMPARE(tracker.update(referee(kDirectFreeBlue, 6), Vec2(0, 0)), ours);
 }
 
-void TestGameState::kickoffLastsThroughNormalStart()
+void TestGameState::kickoffIsItsPreparation()
 {
     GameStateTracker tracker(TeamColor::Yellow);
     const auto ours = std::optional(GameState::KickoffOurs);
     QCOMPARE(tracker.update(referee(kPrepareKickoffYellow, 1), Vec2(0, 0)), ours);
+    QVERIFY(tracker.isPreparing());
     // Preparing, the ball may be nudged: the kick-off is not taken yet.
     QCOMPARE(tracker.update(referee(kPrepareKickoffYellow, 1), Vec2(300, 0)), ours);
     QCOMPARE(tracker.update(referee(kHalt, 2), Vec2(300, 0)), std::nullopt);
-    QCOMPARE(tracker.update(referee(kNormalStart, 3), Vec2(0, 0)), ours);
-    QCOMPARE(tracker.update(referee(kNormalStart, 3), Vec2(40, 0)), ours);
-    QCOMPARE(tracker.update(referee(kNormalStart, 3), Vec2(0, 60)),
+    QVERIFY(!tracker.isPreparing());
+    QCOMPARE(tracker.update(referee(kPrepareKickoffYellow, 3), Vec2(0, 0)), ours);
+    // NORMAL_START is running play, as contract §10 has it, ball moved or not.
+    QCOMPARE(tracker.update(referee(kNormalStart, 4), Vec2(0, 0)),
              std::optional(GameState::Running));
-    // NORMAL_START after a STOP is running play at once.
-    QCOMPARE(tracker.update(referee(kStop, 4), Vec2(0, 60)), std::nullopt);
-    QCOMPARE(tracker.update(referee(kNormalStart, 5), Vec2(0, 60)),
-             std::optional(GameState::Running));
+    QVERIFY(!tracker.isPreparing());
 }
 
 void TestGameState::liveCoachPicksASetPlay()
@@ -182,9 +181,9 @@ void TestGameState::liveCoachPicksASetPlay()
 
 void TestGameState::preparingAKickoffIsNoStepTimeout()
 {
-    // The kick-off play is picked as the kick-off is prepared; the
-    // preparation may last longer than a step may, the step's clock starts
-    // at NORMAL_START.
+    // The kick-off play is picked as the kick-off is prepared and goes on
+    // into running play; the preparation may last longer than a step may,
+    // the step's clock starts at NORMAL_START.
     Coach coach(setPlays());
     const int kickoffPlan = planIndex(coach, "kickoff-left-switch");
     auto read = readSituationFile(planbaseDir() +
@@ -195,7 +194,7 @@ void TestGameState::preparingAKickoffIsNoStepTimeout()
     QCOMPARE(live.update(25, *read.situation, referee(kPrepareKickoffBlue, 1)).plan, kickoffPlan);
     const Decision &started = live.update(26, *read.situation, referee(kNormalStart, 2));
     QCOMPARE(started.plan, kickoffPlan);
-    QCOMPARE(started.gameState, std::optional(GameState::KickoffOurs));
+    QCOMPARE(started.gameState, std::optional(GameState::Running));
     QCOMPARE(live.update(35, *read.situation, referee(kNormalStart, 2)).plan, kickoffPlan);
     // Nothing happens after the kick-off may be taken: the step times out.
     const Decision &late = live.update(36.5, *read.situation, referee(kNormalStart, 2));
