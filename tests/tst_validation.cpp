@@ -235,6 +235,14 @@ void TestValidation::issuesNameTheirElement_data()
         << planbaseOf({p}) << ElementPath::ofVariant(0, 0)
         << QStringLiteral("plan 'wing-pass', variant 1 has no ballcarrier condition (a variant "
                           "needs exactly one)");
+
+    // A model the editor could make; a document cannot say it (the reader).
+    p = wingPass();
+    p.variants[0].conditions.push_back(GameStateCondition{});
+    QTest::newRow("gamestate without states")
+        << planbaseOf({p})
+        << ElementPath::ofVariantCondition(0, 0, int(p.variants[0].conditions.size()) - 1)
+        << QStringLiteral("plan 'wing-pass', variant 1: gamestate names no game state");
 }
 
 void TestValidation::issuesNameTheirElement()

@@ -490,7 +490,7 @@ void Inspector::addGameStateRows(const GameStateCondition &condition)
     }
     grid->setToolTip(tr("The variant applies in these game states only; a variant without a "
                         "game state applies in running play"));
-    mForm->addRow(tr("Game states"), grid);
+    mForm->addRow(grid); // the heading says what they are
 }
 
 void Inspector::buildActionForm()
