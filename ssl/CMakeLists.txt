@@ -16,6 +16,7 @@ add_library(sc_ssl STATIC
     logtimeline.cpp logtimeline.h
     logwriter.cpp logwriter.h
     refereestate.cpp refereestate.h
+    gamestatetracker.cpp gamestatetracker.h
     visionmerger.cpp visionmerger.h
     worldmodel.cpp worldmodel.h
     livecoach.cpp livecoach.h

@@ -118,6 +118,8 @@ if(SC_BUILD_GUI AND TARGET sc::editor)
     set_tests_properties(tst_editor_draw_hidpi PROPERTIES
         ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_SCALE_FACTOR=2" TIMEOUT 300)
     sc_test_home(tst_editor_draw_hidpi)
+    sc_add_test(tst_editor_setplays SOURCES tst_editor_setplays.cpp editordriver.h situationfixture.h
+        LIBS sc::editor)
     sc_add_test(tst_editor_panels SOURCES tst_editor_panels.cpp editordriver.h LIBS sc::editor)
     sc_add_test(tst_editor_usability SOURCES tst_editor_usability.cpp editordriver.h
                 LIBS sc::editor)
@@ -215,6 +217,7 @@ set_target_properties(sc-loggen PROPERTIES MACOSX_BUNDLE OFF)
 target_link_libraries(sc-loggen PRIVATE sc_loggen sc::warnings)
 sc_add_test(tst_ssl_log SOURCES tst_ssl_log.cpp LIBS sc::ssl)
 sc_add_test(tst_ssl_world SOURCES tst_ssl_world.cpp LIBS sc_loggen)
+sc_add_test(tst_gamestate SOURCES tst_gamestate.cpp LIBS sc_loggen)
 sc_add_test(tst_replay SOURCES tst_replay.cpp processrun.h LIBS sc_loggen)
 target_compile_definitions(tst_replay PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
 add_dependencies(tst_replay coach)

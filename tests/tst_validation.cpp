@@ -168,7 +168,9 @@ void TestValidation::everyRuleHasAFile()
         "empty-plan-name", "unbound-role-in-variant", "unbound-role-in-step-condition",
         "unbound-role-in-action", "role-bound-in-one-variant", "pass-to-self",
         "passlinefree-to-self", "target-out-of-range", "min-greater-than-max", "negative-distance",
-        "empty-role"};
+        "empty-role",
+        // game states (set plays)
+        "unknown-game-state", "empty-game-state", "two-game-states", "game-state-in-step"};
     for (const char *rule : rules) {
         const QString path =
             QStringLiteral("%1/%2.planbase.xml").arg(invalidDir(), QLatin1StringView(rule));
@@ -177,7 +179,8 @@ void TestValidation::everyRuleHasAFile()
     for (const char *other :
          {"duplicate-robot-id.situation.xml", "robot-position.situation.xml",
           "unknown-ballcarrier.situation.xml", "format-version.memory.xml",
-          "missing-format.memory.xml", "bad-record.memory.xml", "bad-rule.opponent.xml"})
+          "missing-format.memory.xml", "bad-record.memory.xml", "bad-rule.opponent.xml",
+          "unknown-game-state.situation.xml", "two-game-states.situation.xml"})
         QVERIFY2(QFile::exists(invalidDir() + u'/' + QLatin1StringView(other)), other);
 }
 
@@ -232,6 +235,14 @@ void TestValidation::issuesNameTheirElement_data()
         << planbaseOf({p}) << ElementPath::ofVariant(0, 0)
         << QStringLiteral("plan 'wing-pass', variant 1 has no ballcarrier condition (a variant "
                           "needs exactly one)");
+
+    // A model the editor could make; a document cannot say it (the reader).
+    p = wingPass();
+    p.variants[0].conditions.push_back(GameStateCondition{});
+    QTest::newRow("gamestate without states")
+        << planbaseOf({p})
+        << ElementPath::ofVariantCondition(0, 0, int(p.variants[0].conditions.size()) - 1)
+        << QStringLiteral("plan 'wing-pass', variant 1: gamestate names no game state");
 }
 
 void TestValidation::issuesNameTheirElement()
