@@ -49,9 +49,11 @@ void GameStateTracker::startCommand(int command)
     mState = stateOf(command, mOurs);
     mPreparing = command >= kPrepareKickoffYellow && command < kDirectFreeYellow;
     // A free kick is taken under its own command, which stays while play
-    // goes on: it ends as the ball moves. A kick-off or penalty is taken
-    // after NORMAL_START, which is running play as the contract has it.
-    mWatchBall = command >= kDirectFreeYellow && command <= kIndirectFreeBlue;
+    // goes on: by the league's rule it ends as the ball moves. A kick-off or
+    // penalty is taken after NORMAL_START, which is running play as the
+    // contract has it.
+    mWatchBall =
+        mPlayOnAfterFreeKick && command >= kDirectFreeYellow && command <= kIndirectFreeBlue;
     mBallAtStart.reset();
 }
 

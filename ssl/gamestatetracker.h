@@ -21,8 +21,11 @@ namespace sc::ssl {
 ///   while the kick is prepared; a plan picked then goes on after the
 ///   NORMAL_START that lets the kick be taken.
 /// - DIRECT_FREE_x / INDIRECT_FREE_x: direct-/indirect-free-ours or -theirs
-///   until the ball moves (the command stays while play goes on), then
-///   running.
+///   for as long as the command lasts. Contract §10 has the Coach idle under
+///   any command but NORMAL_START and FORCE_START, so a plan without a
+///   gamestate condition never applies then. With @p playOnAfterFreeKick,
+///   the league's rule instead: the free kick's state until the ball moves
+///   (the command stays while play goes on), then running.
 ///
 /// "The ball moves" is the rules' "in play": more than kBallMovedDistance
 /// from where it was on the first frame of the free kick's command.
@@ -31,7 +34,10 @@ class GameStateTracker
 public:
     static constexpr double kBallMovedDistance = 50; ///< mm
 
-    explicit GameStateTracker(TeamColor ours) : mOurs(ours) {}
+    explicit GameStateTracker(TeamColor ours, bool playOnAfterFreeKick = false)
+        : mOurs(ours), mPlayOnAfterFreeKick(playOnAfterFreeKick)
+    {
+    }
 
     /// @p ball in any coordinates that do not change between frames.
     std::optional<GameState> update(const std::optional<RefereeState> &referee,
@@ -48,6 +54,7 @@ private:
     void startCommand(int command);
 
     TeamColor mOurs;
+    bool mPlayOnAfterFreeKick = false;
     std::optional<std::uint32_t> mCounter;
     int mCommand = -1;
     std::optional<GameState> mState;

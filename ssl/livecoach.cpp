@@ -4,7 +4,7 @@
 namespace sc::ssl {
 
 LiveCoach::LiveCoach(Coach &coach, TeamColor ours, LiveCoachOptions options)
-    : mCoach(coach), mOurs(ours), mOptions(options), mGameState(ours), mRng(options.seed),
+    : mCoach(coach), mOurs(ours), mOptions(options), mGameState(ours, options.playOnAfterFreeKick), mRng(options.seed),
       mCounts(coach.planbase().plans.size())
 {
 }

@@ -60,6 +60,10 @@ struct LiveCoachOptions
     /// conditions do not is aborted once that has lasted this long (s); 0
     /// aborts on the first such frame, as the Executor does everywhere else.
     double violationTimeout = 0;
+    /// Play is running once a free kick is taken (the ball moved 50 mm), as
+    /// the league's rules have it, rather than only after NORMAL_START or
+    /// FORCE_START as contract §10 does (GameStateTracker).
+    bool playOnAfterFreeKick = false;
     std::uint64_t seed = 0; ///< of the draws, so that a replay is repeatable
     GoalOpportunityRule goalOpportunity;
 };

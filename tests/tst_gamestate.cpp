@@ -120,7 +120,14 @@ void TestGameState::commands()
 
 void TestGameState::freeKickEndsWhenTheBallMoves()
 {
-    GameStateTracker tracker(TeamColor::Blue);
+    {
+        // As contract §10 has it: the free kick's state as long as its command.
+        GameStateTracker contract(TeamColor::Blue);
+        const auto ours = std::optional(GameState::DirectFreeOurs);
+        QCOMPARE(contract.update(referee(kDirectFreeBlue, 4), Vec2(1000, 500)), ours);
+        QCOMPARE(contract.update(referee(kDirectFreeBlue, 4), Vec2(3000, 500)), ours);
+    }
+    GameStateTracker tracker(TeamColor::Blue, true);
     const auto ours = std::optional(GameState::DirectFreeOurs);
     QCOMPARE(tracker.update(referee(kDirectFreeBlue, 4), Vec2(1000, 500)), ours);
     QCOMPARE(tracker.update(referee(kDirectFreeBlue, 4), Vec2(1030, 520)), ours); // jitter
@@ -238,34 +245,45 @@ void TestGameState::replayOfAFreeKick()
         }
         QVERIFY(log.close());
     }
-    Coach coach(setPlays());
-    const int freeKickPlan = planIndex(coach, "free-kick-edge-of-box");
-    Replay replay(coach, TeamColor::Blue);
-    QString error;
-    QVERIFY2(replay.open(path, &error), qPrintable(error));
-    std::vector<std::tuple<double, std::optional<GameState>, int, int>> changes;
-    replay.run({}, [&](const ReplayFrame &f) {
-        const auto now = std::tuple(f.t, f.decision.gameState, f.decision.plan, f.decision.step);
-        if (changes.empty() || std::get<1>(changes.back()) != std::get<1>(now) ||
-            std::get<2>(changes.back()) != std::get<2>(now) ||
-            std::get<3>(changes.back()) != std::get<3>(now))
-            changes.push_back(now);
-        return true;
-    });
-    // Idle in the STOP; the set play picked as the free kick is awarded
-    // (and kept: the kicker at the edge of the box is no goal opportunity
-    // while the kick waits); running play once the ball is off; the striker
-    // has it: step 2.
-    QCOMPARE(changes.size(), std::size_t(4));
-    QCOMPARE(std::get<1>(changes[0]), std::nullopt);
-    QCOMPARE(std::get<1>(changes[1]), std::optional(GameState::DirectFreeOurs));
-    QCOMPARE(std::get<2>(changes[1]), freeKickPlan);
-    QCOMPARE(std::get<3>(changes[1]), 1);
-    QVERIFY(std::get<0>(changes[1]) >= 0.5 && std::get<0>(changes[1]) < 0.6);
-    QCOMPARE(std::get<1>(changes[2]), std::optional(GameState::Running));
-    QCOMPARE(std::get<2>(changes[2]), freeKickPlan);
-    QVERIFY(std::get<0>(changes[2]) > 1.0 && std::get<0>(changes[2]) < 1.1);
-    QCOMPARE(std::get<3>(changes[3]), 2);
+    for (const bool playOn : {false, true}) {
+        Coach coach(setPlays());
+        const int freeKickPlan = planIndex(coach, "free-kick-edge-of-box");
+        LiveCoachOptions options;
+        options.playOnAfterFreeKick = playOn;
+        Replay replay(coach, TeamColor::Blue, options);
+        QString error;
+        QVERIFY2(replay.open(path, &error), qPrintable(error));
+        std::vector<std::tuple<double, std::optional<GameState>, int, int>> changes;
+        replay.run({}, [&](const ReplayFrame &f) {
+            const auto now =
+                std::tuple(f.t, f.decision.gameState, f.decision.plan, f.decision.step);
+            if (changes.empty() || std::get<1>(changes.back()) != std::get<1>(now) ||
+                std::get<2>(changes.back()) != std::get<2>(now) ||
+                std::get<3>(changes.back()) != std::get<3>(now))
+                changes.push_back(now);
+            return true;
+        });
+        // Idle in the STOP; the set play picked as the free kick is awarded
+        // (and kept: the kicker at the edge of the box is no goal opportunity
+        // while the kick waits); with play-on, running play once the ball is
+        // off (as the contract has it, the free kick's state all along); the
+        // striker has it: step 2.
+        QCOMPARE(changes.size(), std::size_t(playOn ? 4 : 3));
+        QCOMPARE(std::get<1>(changes[0]), std::nullopt);
+        QCOMPARE(std::get<1>(changes[1]), std::optional(GameState::DirectFreeOurs));
+        QCOMPARE(std::get<2>(changes[1]), freeKickPlan);
+        QCOMPARE(std::get<3>(changes[1]), 1);
+        QVERIFY(std::get<0>(changes[1]) >= 0.5 && std::get<0>(changes[1]) < 0.6);
+        if (playOn) {
+            QCOMPARE(std::get<1>(changes[2]), std::optional(GameState::Running));
+            QCOMPARE(std::get<2>(changes[2]), freeKickPlan);
+            QVERIFY(std::get<0>(changes[2]) > 1.0 && std::get<0>(changes[2]) < 1.1);
+        }
+        QCOMPARE(std::get<1>(changes.back()),
+                 std::optional(playOn ? GameState::Running : GameState::DirectFreeOurs));
+        QCOMPARE(std::get<2>(changes.back()), freeKickPlan);
+        QCOMPARE(std::get<3>(changes.back()), 2);
+    }
 }
 
 QTEST_GUILESS_MAIN(TestGameState)

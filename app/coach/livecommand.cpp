@@ -114,7 +114,7 @@ int parse(const Command &self, const QStringList &args, Io &io, LiveArgs &a)
     const LiveOptions o;
     for (const auto &option : {o.coach.team, o.coach.planbase, o.vision, o.referee, o.coach.memory,
                                o.memoryDir, o.decisions, o.everyFrame, o.duration, o.coach.seed,
-                               o.coach.stepTimeout, o.coach.violationTimeout})
+                               o.coach.stepTimeout, o.coach.violationTimeout, o.coach.playOn})
         parser.addOption(option);
     if (const int code = parseArguments(parser, self, args, io, 0, 0); code >= 0)
         return code;

@@ -64,9 +64,9 @@ int runReplay(const Command &self, const QStringList &args, Io &io)
 {
     QCommandLineParser parser;
     const ReplayOptions o;
-    for (const auto &option :
-         {o.coach.team, o.coach.planbase, o.coach.memory, o.from, o.to, o.json, o.situationAt,
-          o.output, o.coach.seed, o.coach.stepTimeout, o.coach.violationTimeout, o.everyFrame})
+    for (const auto &option : {o.coach.team, o.coach.planbase, o.coach.memory, o.from, o.to, o.json,
+                               o.situationAt, o.output, o.coach.seed, o.coach.stepTimeout,
+                               o.coach.violationTimeout, o.coach.playOn, o.everyFrame})
         parser.addOption(option);
     parser.addPositionalArgument(QStringLiteral("LOG"),
                                  QStringLiteral("An SSL_LOG_FILE (gzip when it ends in gz)."));

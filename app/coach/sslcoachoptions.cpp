@@ -50,6 +50,7 @@ bool readLiveOptions(const QCommandLineParser &parser, const SslCoachOptions &o,
             return false;
         live.seed = *seed;
     }
+    live.playOnAfterFreeKick = parser.isSet(o.playOn);
     const std::pair<const QCommandLineOption *, double *> times[] = {
         {&o.stepTimeout, &live.stepTimeout}, {&o.violationTimeout, &live.violationTimeout}};
     for (const auto &[option, into] : times) {

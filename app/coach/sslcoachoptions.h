@@ -37,6 +37,11 @@ struct SslCoachOptions
         QStringLiteral("Abort a plan once its next step has been violated for S seconds (the "
                        "ball carrier there, the others not; default 0: at once)."),
         QStringLiteral("S")};
+    QCommandLineOption playOn{
+        QStringLiteral("play-on-after-free-kick"),
+        QStringLiteral("Running play once a free kick is taken (the ball moved 50 mm), as the "
+                       "league's rules have it; by default only after NORMAL_START or "
+                       "FORCE_START (contract section 10).")};
 };
 
 /// What they say, checked.
