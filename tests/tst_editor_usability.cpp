@@ -47,6 +47,7 @@ private slots:
     void noStaleTextsOnANewPlan();
     void planbaseNameIsAskedOnNewAndRenamable();
     void refusedActionSaysWhyAtThePointer();
+    void refusedReleaseSaysWhyAtThePointer();
     void longProblemsWrap();
 
 private:
@@ -609,6 +610,43 @@ void TestEditorUsability::refusedActionSaysWhyAtThePointer()
     QTest::mouseMove(d.canvas(), a);
     QCOMPARE(d.canvas()->cursor().shape(), Qt::PointingHandCursor);
     QVERIFY(!QToolTip::isVisible());
+}
+
+// Defect 12, the other end: a pass released on open field or on its own
+// passer adds nothing; the cursor and a tooltip at the pointer say why, with
+// the very text of the rule that refused it.
+void TestEditorUsability::refusedReleaseSaysWhyAtThePointer()
+{
+    openPaper();
+    EditorDriver d(mWindow.get());
+    d.useTool(QStringLiteral("passTool"));
+    const QPoint a = d.rolePoint(QStringLiteral("A"));
+    QVERIFY(mWindow->board()->roleAt(mWindow->board()->field().regionCenter(70)).isEmpty());
+    d.drag({a, d.regionPoint(70)});
+    QCOMPARE(d.document()->undoStack()->count(), 0);
+    QCOMPARE(d.canvas()->cursor().shape(), Qt::ForbiddenCursor);
+    QTRY_VERIFY(QToolTip::isVisible());
+    QVERIFY2(QToolTip::text().contains(QStringLiteral("A pass ends on a teammate")),
+             qPrintable(QToolTip::text()));
+    QCOMPARE(mWindow->board()->tool()->statusText(), QToolTip::text());
+    // Dragged back onto the passer: refused while hovering, said at the release.
+    QTest::mouseMove(d.canvas(), a);
+    QTest::mousePress(d.canvas(), Qt::LeftButton, {}, a);
+    QTest::mouseMove(d.canvas(), d.regionPoint(70));
+    QCOMPARE(d.canvas()->cursor().shape(), Qt::PointingHandCursor);
+    QTest::mouseMove(d.canvas(), a);
+    QCOMPARE(d.canvas()->cursor().shape(), Qt::ForbiddenCursor);
+    QTest::mouseRelease(d.canvas(), Qt::LeftButton, {}, a);
+    QCOMPARE(d.document()->undoStack()->count(), 0);
+    QTRY_VERIFY(QToolTip::isVisible());
+    QVERIFY2(QToolTip::text().contains(QStringLiteral("A cannot pass to itself")),
+             qPrintable(QToolTip::text()));
+    // Away from the refused cell the reason goes and passes work again.
+    QTest::mouseMove(d.canvas(), d.regionPoint(60));
+    QCOMPARE(d.canvas()->cursor().shape(), Qt::PointingHandCursor);
+    QTRY_VERIFY(!QToolTip::isVisible());
+    d.drag({a, d.rolePoint(QStringLiteral("B"))});
+    QCOMPARE(d.document()->undoStack()->count(), 1);
 }
 
 // Defect 10: a long problem is wrapped onto more lines (rows of their own

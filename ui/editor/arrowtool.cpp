@@ -43,22 +43,62 @@ ArrowTool::ArrowTool(Kind kind, BoardController *board)
 {
 }
 
+bool ArrowTool::byCarrier() const
+{
+    return mKind == Kind::Pass || mKind == Kind::Dribble || mKind == Kind::Goalshot;
+}
+
 bool ArrowTool::canStartAt(const QString &role) const
 {
-    if (role.isEmpty() || !board()->plan())
-        return false;
+    return !role.isEmpty() && board()->plan() && startRefusal(role).isEmpty();
+}
+
+QString ArrowTool::startRefusal(const QString &role) const
+{
+    if (role.isEmpty() || !board()->plan() || !byCarrier())
+        return {};
+    // Only the ball carrier passes, dribbles and shoots.
+    const QString holder = board()->ballHolder();
+    if (role == holder)
+        return {};
+    if (holder.isEmpty())
+        return tr("%1 does not hold the ball: place a ball carrier first.").arg(role);
     switch (mKind) {
     case Kind::Pass:
+        return tr("%1 does not hold the ball: only %2 can pass here.").arg(role, holder);
     case Kind::Dribble:
-    case Kind::Goalshot:
-        // Only the ball carrier passes, dribbles and shoots.
-        return role == board()->ballHolder();
-    case Kind::Move:
-    case Kind::PassLineFree:
-    case Kind::Free:
-        return true;
+        return tr("%1 does not hold the ball: only %2 can dribble here.").arg(role, holder);
+    default:
+        return tr("%1 does not hold the ball: only %2 can shoot here.").arg(role, holder);
     }
-    return false;
+}
+
+QString ArrowTool::endRefusal(const QString &source, const CanvasMouseEvent &event) const
+{
+    const QString target = board()->roleAt(event.field);
+    switch (mKind) {
+    case Kind::Pass:
+        if (target.isEmpty())
+            return tr("A pass ends on a teammate: release on a role.");
+        if (target == source)
+            return tr("%1 cannot pass to itself: release on a teammate.").arg(source);
+        return {};
+    case Kind::PassLineFree:
+        if (target.isEmpty())
+            return tr("A pass line ends on a teammate: release on a role.");
+        if (target == source)
+            return tr("A pass line joins two roles: release on a teammate of %1.").arg(source);
+        return {};
+    case Kind::Dribble:
+    case Kind::Move:
+        if (event.region == 0)
+            return tr("%1 ends in a region: release on the field.").arg(toolName(mKind));
+        return {};
+    case Kind::Goalshot:
+    case Kind::Free:
+        return {};
+    }
+    return {};
 }
 
 QCursor ArrowTool::cursor() const
@@ -66,25 +106,18 @@ QCursor ArrowTool::cursor() const
     return mRefusal.isEmpty() ? Qt::PointingHandCursor : Qt::ForbiddenCursor;
 }
 
-void ArrowTool::updateRefusal(const CanvasMouseEvent &event)
+QString ArrowTool::hoverRefusal(const CanvasMouseEvent &event) const
 {
-    QString reason;
-    const QString role = board()->roleAt(event.field);
-    const bool byCarrier = mKind == Kind::Pass || mKind == Kind::Dribble || mKind == Kind::Goalshot;
-    if (mSource.isEmpty() && byCarrier && !role.isEmpty() && !canStartAt(role)) {
-        const QString holder = board()->ballHolder();
-        reason = holder.isEmpty()
-                     ? tr("%1 does not hold the ball: place a ball carrier first.").arg(role)
-                 : mKind == Kind::Pass ? tr("%1 does not hold the ball: only %2 can pass "
-                                            "here.")
-                                             .arg(role, holder)
-                 : mKind == Kind::Dribble ? tr("%1 does not hold the ball: only %2 can "
-                                               "dribble here.")
-                                                .arg(role, holder)
-                                          : tr("%1 does not hold the ball: only %2 can "
-                                               "shoot here.")
-                                                .arg(role, holder);
-    }
+    if (mSource.isEmpty())
+        return startRefusal(board()->roleAt(event.field));
+    // A pass on its way to the receiver crosses open field: not refused yet.
+    if (needsRoleTarget() && board()->roleAt(event.field).isEmpty())
+        return {};
+    return endRefusal(mSource, event);
+}
+
+void ArrowTool::setRefusal(const QString &reason, const CanvasMouseEvent &event)
+{
     if (reason == mRefusal)
         return;
     mRefusal = reason;
@@ -103,7 +136,8 @@ void ArrowTool::mousePressed(const CanvasMouseEvent &event)
         return;
     const QString role = board()->roleAt(event.field);
     mSource = canStartAt(role) ? role : QString();
-    updateRefusal(event);
+    mRefusedRelease = -1;
+    setRefusal(hoverRefusal(event), event);
     mPointer = event.field;
     updateStatus();
     board()->refresh();
@@ -114,7 +148,11 @@ void ArrowTool::mouseMoved(const CanvasMouseEvent &event)
     mPointer = event.field;
     mHoverRole = board()->roleAt(event.field);
     mHoverRegion = event.region;
-    updateRefusal(event);
+    // A refused release keeps its reason while the pointer stays in its cell.
+    if (mRefusedRelease != event.region) {
+        mRefusedRelease = -1;
+        setRefusal(hoverRefusal(event), event);
+    }
     updateStatus();
     board()->refresh();
 }
@@ -125,6 +163,7 @@ void ArrowTool::mouseReleased(const CanvasMouseEvent &event)
         return;
     const QString source = mSource;
     mSource.clear();
+    setRefusal({}, event);
     commit(source, event);
     updateStatus();
     board()->refresh();
@@ -154,6 +193,7 @@ void ArrowTool::dropAt(const CanvasMouseEvent &event)
     }
     if (!source.isEmpty())
         commit(source, event);
+    updateStatus();
     board()->refresh();
 }
 
@@ -164,6 +204,11 @@ bool ArrowTool::commit(const QString &source, const CanvasMouseEvent &event)
     const Plan *plan = board()->plan();
     if (!plan || page.step >= int(plan->steps.size()))
         return false;
+    if (const QString reason = endRefusal(source, event); !reason.isEmpty()) {
+        mRefusedRelease = event.region;
+        setRefusal(reason, event);
+        return false;
+    }
     auto addAction = [&](const Action &action) {
         const int index = int(plan->steps[page.step].actions.size());
         board()->push(new AddAction(board()->document(), page, action));
@@ -178,20 +223,12 @@ bool ArrowTool::commit(const QString &source, const CanvasMouseEvent &event)
     };
     switch (mKind) {
     case Kind::Pass:
-        if (target.isEmpty() || target == source)
-            return false;
         return addAction(PassAction{source, target});
     case Kind::PassLineFree:
-        if (target.isEmpty() || target == source)
-            return false;
         return addCondition(PassLineFreeCondition{source, target});
     case Kind::Dribble:
-        if (event.region == 0)
-            return false;
         return addAction(DribbleAction{source, event.region});
     case Kind::Move:
-        if (event.region == 0)
-            return false;
         return addAction(MoveAction{source, event.region});
     case Kind::Goalshot:
         return addAction(GoalshotAction{source});
@@ -201,10 +238,20 @@ bool ArrowTool::commit(const QString &source, const CanvasMouseEvent &event)
     return false;
 }
 
+void ArrowTool::hoverLeft()
+{
+    mRefusedRelease = -1;
+    setRefusal({}, {});
+    updateStatus();
+    AbstractTool::hoverLeft();
+}
+
 void ArrowTool::cancel()
 {
     mSource.clear();
     mRefusal.clear();
+    mRefusedRelease = -1;
+    QToolTip::hideText();
     updateStatus();
 }
 

@@ -35,24 +35,37 @@ public:
     void dropAt(const CanvasMouseEvent &event) override;
     void activate() override { updateStatus(); }
     void cancel() override;
+    void hoverLeft() override;
     void decorate(FieldScene &scene) const override;
     QCursor cursor() const override;
     /// Why a press at the pointer would be refused; empty if it would not.
     QString refusal() const { return mRefusal; }
 
 private:
+    /// Passes, dribbles and shots: only the ball carrier starts them.
+    bool byCarrier() const;
     bool canStartAt(const QString &role) const;
+    /// Why a press on @p role cannot start this element; empty when it can
+    /// (and beside the roles, where a press just does nothing). The one
+    /// place that refuses a start, so the reason shown is the rule applied.
+    QString startRefusal(const QString &role) const;
+    /// Why releasing a gesture from @p source at @p event adds nothing;
+    /// empty when it adds. commit() refuses through it.
+    QString endRefusal(const QString &source, const CanvasMouseEvent &event) const;
+    /// The refusal a press or release at the pointer meets now.
+    QString hoverRefusal(const CanvasMouseEvent &event) const;
     bool needsRoleTarget() const { return mKind == Kind::Pass || mKind == Kind::PassLineFree; }
     bool isClick() const { return mKind == Kind::Goalshot || mKind == Kind::Free; }
     /// Adds the element from @p source to where @p event points; false if not valid there.
     bool commit(const QString &source, const CanvasMouseEvent &event);
     void updateStatus() override;
-    /// Not-allowed cursor and the reason at the pointer when the hovered
-    /// role cannot start this action.
-    void updateRefusal(const CanvasMouseEvent &event);
+    /// Shows @p reason as a not-allowed cursor, a tooltip at the pointer
+    /// and the status text; an empty reason takes them away.
+    void setRefusal(const QString &reason, const CanvasMouseEvent &event);
 
     Kind mKind;
     QString mRefusal;
+    int mRefusedRelease = -1; ///< the cell of the last refused release, -1 if none
     QString mSource;
     QString mHoverRole;
     int mHoverRegion = 0;
