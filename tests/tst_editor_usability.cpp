@@ -14,6 +14,7 @@
 #include <QAbstractSpinBox>
 #include <QApplication>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QInputDialog>
 #include <QLabel>
 #include <QListWidget>
@@ -513,6 +514,12 @@ void TestEditorUsability::inspectorShowsTheSelectedVariantAndStep()
         QVERIFY2(conditions->text().contains(describeCondition(c).toHtmlEscaped()),
                  qPrintable(describeCondition(c)));
     QCOMPARE(drawnVariants, std::vector<int>(plan.steps.size(), 1));
+    // The hint names the panel by its title and wraps in a narrow dock.
+    auto *hint = d.field<QLabel>(QStringLiteral("variantHint"));
+    QVERIFY(hint);
+    QVERIFY(hint->wordWrap());
+    QVERIFY(hint->text().contains(mWindow->findChild<QDockWidget *>(QStringLiteral("elementsDock"))
+                                      ->windowTitle()));
 
     mWindow->documentManager()->setCurrentPath(ElementPath::ofStep(0, 1));
     QCoreApplication::processEvents();

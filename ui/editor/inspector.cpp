@@ -228,8 +228,12 @@ void Inspector::buildVariantForm()
     for (const Condition &c : plan.variants[std::size_t(mPath.variant)].conditions)
         conditions << describeCondition(c);
     addListRow(tr("Conditions"), QStringLiteral("variantConditions"), conditions);
-    mForm->addRow(QString(), new QLabel(tr("Select a condition on the board or in the "
-                                           "elements list to edit it.")));
+    // Named after the panel it points to, and wrapped: the dock may be narrow.
+    auto *hint = new QLabel(tr("Select a condition on the board or in the Conditions and "
+                               "actions panel to edit it."));
+    hint->setObjectName(QStringLiteral("variantHint"));
+    hint->setWordWrap(true);
+    mForm->addRow(QString(), hint);
 }
 
 void Inspector::buildStepForm()
