@@ -35,6 +35,7 @@ private slots:
     void recoveredAfterCrash();
     void savedWorkLeavesNothingToRecover();
     void liveEditorIsNotRecovered();
+    void newPlanbaseIsOfferedByItsName();
 };
 
 void TestEditorRecovery::recoveredAfterCrash()
@@ -117,6 +118,39 @@ void TestEditorRecovery::liveEditorIsNotRecovered()
     MainWindow second(nullptr, root);
     QVERIFY(second.recoveryManager()->pendingRecoveries().empty());
     first.documentManager()->currentDocument()->undoStack()->setClean();
+}
+
+// Issue 8, defect 9: the offer names unsaved new work by the name asked for
+// on New, not as "an unsaved new planbase".
+void TestEditorRecovery::newPlanbaseIsOfferedByItsName()
+{
+    QTemporaryDir dir;
+    const QString root = dir.filePath(QStringLiteral("recovery"));
+    {
+        MainWindow window(nullptr, root);
+        window.resize(1400, 900);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        window.fileController()->newDocument(QStringLiteral("Kick-off drills"));
+        EditorDriver d(&window);
+        // A whole plan: recovery reads the file back as strictly as Open does.
+        const Planbase paper =
+            readExpected(QStringLiteral(SC_SOURCE_DIR "/planbases/paper-fig6.planbase.xml"));
+        startPlan(d, paper.plans.at(1));
+        d.useTool(QStringLiteral("passTool"));
+        d.drag({d.rolePoint(QStringLiteral("A")), d.rolePoint(QStringLiteral("B"))});
+        finishWithGoalshot(d);
+        window.recoveryManager()->writeNow();
+        copyAsCrashedSession(window.recoveryManager()->sessionDirectory(), root);
+        d.document()->undoStack()->setClean();
+    }
+    MainWindow window(nullptr, root);
+    const auto pending = window.recoveryManager()->pendingRecoveries();
+    QCOMPARE(int(pending.size()), 1);
+    QCOMPARE(pending.front().planbaseName, QStringLiteral("Kick-off drills"));
+    QVERIFY2(RecoveryManager::describe(pending.front()).contains(QStringLiteral("Kick-off drills")),
+             qPrintable(RecoveryManager::describe(pending.front())));
+    window.recoveryManager()->discard(pending.front());
 }
 
 QTEST_MAIN(TestEditorRecovery)

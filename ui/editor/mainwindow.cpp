@@ -347,8 +347,7 @@ bool MainWindow::offerRecovery()
         return false;
     QStringList names;
     for (const auto &r : pending)
-        names << (r.originalFile.isEmpty() ? tr("an unsaved new planbase")
-                                           : QFileInfo(r.originalFile).fileName());
+        names << RecoveryManager::describe(r);
     const auto answer =
         QMessageBox::question(this, tr("Recover unsaved work?"),
                               tr("The Strategist did not close properly last time. Unsaved work "

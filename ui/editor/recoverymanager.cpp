@@ -6,6 +6,7 @@
 #include "ui/editor/planbasedocument.h"
 
 #include <QCoreApplication>
+#include <QFileInfo>
 #include <QLockFile>
 #include <QSettings>
 #include <QStandardPaths>
@@ -19,7 +20,24 @@ namespace {
 constexpr int kDefaultInterval = 5000;
 const QString kLockName = QStringLiteral("session.lock");
 const QString kIndexName = QStringLiteral("index.ini");
+
+QString recoveredName(const QString &recoveryFile)
+{
+    Diagnostics diagnostics;
+    const std::unique_ptr<PlanbaseDocument> document =
+        PlanbaseDocument::load(recoveryFile, &diagnostics);
+    return document ? document->planbase().name : QString();
+}
 } // namespace
+
+QString RecoveryManager::describe(const Recovery &recovery)
+{
+    if (!recovery.originalFile.isEmpty())
+        return QFileInfo(recovery.originalFile).fileName();
+    if (recovery.planbaseName.isEmpty())
+        return tr("an unsaved new planbase");
+    return tr("\u201c%1\u201d, a new planbase never saved").arg(recovery.planbaseName);
+}
 
 RecoveryManager::RecoveryManager(DocumentManager *manager, QObject *parent,
                                  const QString &directory)
@@ -136,7 +154,8 @@ std::vector<RecoveryManager::Recovery> RecoveryManager::pendingRecoveries() cons
         const QSettings index(QDir(dir).filePath(kIndexName), QSettings::IniFormat);
         for (const QString &file :
              QDir(dir).entryList({QStringLiteral("*.planbase.xml")}, QDir::Files, QDir::Name))
-            out.push_back({QDir(dir).filePath(file), index.value(file).toString(), dir});
+            out.push_back({QDir(dir).filePath(file), index.value(file).toString(), dir,
+                           recoveredName(QDir(dir).filePath(file))});
     }
     return out;
 }

@@ -33,7 +33,11 @@ public:
         QString recoveryFile; ///< the planbase as it was when last written
         QString originalFile; ///< where it came from; empty for a new document
         QString sessionDir;
+        QString planbaseName; ///< the recovered planbase's own name, empty if unreadable
     };
+    /// How the recovery offer names @p recovery: its file, or for work
+    /// never saved the name the coach gave the planbase.
+    static QString describe(const Recovery &recovery);
 
     explicit RecoveryManager(DocumentManager *manager, QObject *parent = nullptr,
                              const QString &directory = {});
