@@ -219,7 +219,9 @@ void PaintRegionsTool::updateStatus()
     const int index = target();
     if (index < 0)
         return setStatusText(tr("Click a role or zone to paint its regions."));
-    const QString what = describeCondition(board()->conditions()[index]);
+    // Quoted: the condition reads as a sentence ("A has the ball in 35").
+    const QString what =
+        QStringLiteral("\u201c%1\u201d").arg(describeCondition(board()->conditions()[index]));
     if (mMode == Mode::Add)
         return setStatusText(tr("Adding regions to %1; Esc undoes the stroke.").arg(what));
     if (mMode == Mode::Remove)
