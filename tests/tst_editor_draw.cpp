@@ -169,9 +169,13 @@ void TestEditorDraw::passNeedsTheBallCarrierAndARole()
     // From the ball carrier to empty grass: nothing.
     d.drag({d.rolePoint(QStringLiteral("A")), d.regionPoint(80)});
     QCOMPARE(stack->count(), before);
-    QVERIFY(mWindow->findChild<QLabel *>(QStringLiteral("toolStatus"))
-                ->text()
-                .contains(QStringLiteral("ball carrier A")));
+    auto *status = mWindow->findChild<QLabel *>(QStringLiteral("toolStatus"));
+    // The refused release says why; away from it the guidance is back.
+    QVERIFY2(status->text().contains(QStringLiteral("A pass ends on a teammate")),
+             qPrintable(status->text()));
+    QTest::mouseMove(d.canvas(), d.regionPoint(70));
+    QVERIFY2(status->text().contains(QStringLiteral("ball carrier A")),
+             qPrintable(status->text()));
     d.drag({d.rolePoint(QStringLiteral("A")), d.rolePoint(QStringLiteral("C"))});
     QCOMPARE(stack->count(), before + 1);
     QCOMPARE(d.document()->plan(0).steps[0].actions.front(),
