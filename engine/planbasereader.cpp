@@ -385,7 +385,8 @@ PlanbaseParser::locate(const std::vector<ValidationIssue> &issues)
 
 } // namespace
 
-PlanbaseReadResult readPlanbase(const QByteArray &data, const QString &fileName)
+PlanbaseReadResult readPlanbase(const QByteArray &data, const QString &fileName,
+                                PlanbaseRules rules)
 {
     auto [planbase, diagnostics] =
         readXmlDocument<Planbase>(data, fileName, [&](XmlDocumentReader &reader) {
@@ -403,17 +404,24 @@ PlanbaseReadResult readPlanbase(const QByteArray &data, const QString &fileName)
                 XmlDocumentReader again(data, fileName);
                 PlanbaseParser located(again, PlanbaseParser::Locations::Record);
                 located.read(std::max_element(issues.begin(), issues.end(), byPlan)->path.plan);
-                for (const auto &[position, message] : located.locate(issues))
-                    reader.error(position, message);
+                for (const auto &[position, message] : located.locate(issues)) {
+                    if (rules == PlanbaseRules::Enforce)
+                        reader.error(position, message);
+                    else
+                        reader.warning(position, message);
+                }
             }
             return std::move(parser.planbase);
         });
     return {std::move(planbase), std::move(diagnostics)};
 }
 
-PlanbaseReadResult readPlanbaseFile(const QString &path)
+PlanbaseReadResult readPlanbaseFile(const QString &path, PlanbaseRules rules)
 {
-    return readXmlFile<PlanbaseReadResult>(path, readPlanbase);
+    return readXmlFile<PlanbaseReadResult>(
+        path, [rules](const QByteArray &data, const QString &fileName) {
+            return readPlanbase(data, fileName, rules);
+        });
 }
 
 } // namespace sc

@@ -446,6 +446,16 @@ void XmlDocumentReader::error(SourcePosition where, const QString &message)
         mStopped = true; // finalize() says so
 }
 
+void XmlDocumentReader::warning(SourcePosition where, const QString &message)
+{
+    if (mStopped)
+        return;
+    mDiagnostics.push_back(
+        {mFileName, where.line, where.column, message, Diagnostic::Severity::Warning});
+    if (int(mDiagnostics.size()) > kMaxDiagnostics)
+        mStopped = true;
+}
+
 void XmlDocumentReader::stop(SourcePosition where, const QString &message)
 {
     if (mStopped)

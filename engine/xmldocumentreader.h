@@ -123,6 +123,8 @@ public:
 
     void error(SourcePosition where, const QString &message);
     void error(const QString &message) { error(position(), message); }
+    /// A problem that does not make the document unreadable.
+    void warning(SourcePosition where, const QString &message);
     int errorCount() const { return mErrorCount; }
     const QString &fileName() const { return mFileName; }
     Diagnostics takeDiagnostics() { return std::move(mDiagnostics); }

@@ -3,12 +3,14 @@
 // coach edits, and a later editor offers it back.
 #include "editordriver.h"
 
+#include "engine/planbasereader.h"
 #include "engine/planbasewriter.h"
 #include "ui/editor/filecontroller.h"
 #include "ui/editor/recoverymanager.h"
 
 #include <QDirIterator>
 #include <QTemporaryDir>
+#include <QTreeWidget>
 #include <QUndoStack>
 
 using namespace sc;
@@ -36,6 +38,7 @@ private slots:
     void savedWorkLeavesNothingToRecover();
     void liveEditorIsNotRecovered();
     void newPlanbaseIsOfferedByItsName();
+    void unfinishedWorkIsRecoveredAndReopens();
 };
 
 void TestEditorRecovery::recoveredAfterCrash()
@@ -151,6 +154,55 @@ void TestEditorRecovery::newPlanbaseIsOfferedByItsName()
     QVERIFY2(RecoveryManager::describe(pending.front()).contains(QStringLiteral("Kick-off drills")),
              qPrintable(RecoveryManager::describe(pending.front())));
     window.recoveryManager()->discard(pending.front());
+}
+
+// Unfinished work is work too: a plan without a ball carrier yet breaks a
+// rule of the format, but a crash or a save must not make it unreadable to
+// the editor. It opens, and the Problems panel says what is left to do.
+void TestEditorRecovery::unfinishedWorkIsRecoveredAndReopens()
+{
+    QTemporaryDir dir;
+    const QString root = dir.filePath(QStringLiteral("recovery"));
+    const QString saved = dir.filePath(QStringLiteral("unfinished.planbase.xml"));
+    QByteArray edited;
+    {
+        MainWindow window(nullptr, root);
+        window.resize(1400, 900);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        window.fileController()->newDocument(QStringLiteral("Half done"));
+        EditorDriver d(&window);
+        d.trigger(QStringLiteral("addPlanAction"));
+        QCOMPARE(d.document()->planCount(), 1);
+        edited = d.document()->toXml();
+        // The Coach could not load it: the strict reader refuses it.
+        QVERIFY(!readPlanbase(edited, QStringLiteral("x")).planbase);
+        QVERIFY(window.fileController()->saveAs(d.document(), saved));
+        d.trigger(QStringLiteral("addPlanAction")); // and more, unsaved
+        edited = d.document()->toXml();
+        window.recoveryManager()->writeNow();
+        copyAsCrashedSession(window.recoveryManager()->sessionDirectory(), root);
+        d.document()->undoStack()->setClean();
+    }
+    MainWindow window(nullptr, root);
+    const auto pending = window.recoveryManager()->pendingRecoveries();
+    QCOMPARE(int(pending.size()), 1);
+    QCOMPARE(pending.front().planbaseName, QStringLiteral("Half done"));
+    PlanbaseDocument *restored = window.recoveryManager()->restore(pending.front());
+    QVERIFY(restored);
+    QCOMPARE(restored->toXml(), edited);
+    QCOMPARE(restored->planCount(), 2);
+    restored->undoStack()->setClean();
+    // The saved file opens as well, its problems listed (a copy: the
+    // original is open already, as the restored work's file).
+    const QString copy = dir.filePath(QStringLiteral("copy.planbase.xml"));
+    QVERIFY(QFile::copy(saved, copy));
+    QCOMPARE(window.openFiles({copy}), 1);
+    QCOMPARE(window.documentManager()->currentDocument()->planCount(), 1);
+    auto *problems = window.findChild<QTreeWidget *>(QStringLiteral("problemsPanel"));
+    QVERIFY(problems);
+    QTRY_VERIFY(problems->topLevelItemCount() > 0);
+    QVERIFY(!problems->topLevelItem(0)->text(0).contains(QStringLiteral("No problems")));
 }
 
 QTEST_MAIN(TestEditorRecovery)

@@ -115,7 +115,46 @@ private slots:
     void roleBoundByAnEarlierStepIsUsable();
     void reassigningARoleOnlyRechecksIt();
     void validatePlanChecksOnePlan();
+    void reportedRulesStillRead_data();
+    void reportedRulesStillRead();
 };
+
+void TestValidation::reportedRulesStillRead_data()
+{
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<bool>("readable"); // with the rules reported, not enforced
+    QTest::newRow("a plan without a ball carrier yet") << "no-ballcarrier.planbase.xml" << true;
+    QTest::newRow("a pass to the passer") << "pass-to-self.planbase.xml" << true;
+    QTest::newRow("two plans of one name") << "duplicate-plan-name.planbase.xml" << true;
+    QTest::newRow("not XML") << "not-well-formed.planbase.xml" << false;
+    QTest::newRow("a region 81") << "region-out-of-range.planbase.xml" << false;
+}
+
+void TestValidation::reportedRulesStillRead()
+{
+    // What the editor opens (PlanbaseRules::Report): a file whose plans
+    // break a rule of validatePlanbase() reads, each rule a warning with the
+    // error's text; a file the format itself rejects stays unreadable.
+    QFETCH(QString, file);
+    QFETCH(bool, readable);
+    QFile f(invalidDir() + u'/' + file);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QByteArray data = f.readAll();
+    const PlanbaseReadResult strict = readPlanbase(data, file);
+    QVERIFY(!strict.planbase);
+    const PlanbaseReadResult lenient = readPlanbase(data, file, PlanbaseRules::Report);
+    QCOMPARE(lenient.planbase.has_value(), readable);
+    if (!readable) {
+        QCOMPARE(lenient.diagnostics, strict.diagnostics);
+        return;
+    }
+    QCOMPARE(lenient.diagnostics.size(), strict.diagnostics.size());
+    for (std::size_t i = 0; i < strict.diagnostics.size(); ++i) {
+        Diagnostic asWarning = strict.diagnostics[i];
+        asWarning.severity = Diagnostic::Severity::Warning;
+        QCOMPARE(lenient.diagnostics[i], asWarning);
+    }
+}
 
 void TestValidation::invalidFiles_data()
 {

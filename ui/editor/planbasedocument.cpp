@@ -23,7 +23,8 @@ PlanbaseDocument::~PlanbaseDocument() = default;
 std::unique_ptr<PlanbaseDocument> PlanbaseDocument::load(const QString &fileName,
                                                          Diagnostics *diagnostics)
 {
-    PlanbaseReadResult result = readPlanbaseFile(fileName);
+    // Unfinished plans open: the Problems panel lists what is left to do.
+    PlanbaseReadResult result = readPlanbaseFile(fileName, PlanbaseRules::Report);
     if (diagnostics)
         *diagnostics = result.diagnostics;
     if (!result.planbase)
