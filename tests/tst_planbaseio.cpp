@@ -2,12 +2,13 @@
 // Reading and writing the engine's documents: round trips (model -> write
 // -> read gives an equal model, and writing again the same bytes), the
 // canonical text, every bundled planbase, situation and opponent, and the
-// coach memory's missing-file rule.
+// coach memory's missing-file rule; the mirrored plan's name.
 #include "engine/expert.h"
 #include "engine/memoryio.h"
 #include "engine/opponentprofile.h"
 #include "engine/planbasereader.h"
 #include "engine/planbasewriter.h"
+#include "engine/planname.h"
 #include "engine/savefile.h"
 #include "engine/situationio.h"
 
@@ -195,6 +196,8 @@ private slots:
     void opponentSuccessFor();
     void bigPlanbase();
     void saveReplacesAtomically();
+    void mirroredPlanName_data();
+    void mirroredPlanName();
 };
 
 void TestPlanbaseIo::roundTrip_data()
@@ -685,6 +688,41 @@ void TestPlanbaseIo::saveReplacesAtomically()
     QVERIFY(!writeFileAtomically(dir.path(), "data", &error));
     QVERIFY(QFileInfo(dir.path()).isDir());
     QCOMPARE(readAll(path), QByteArray("second"));
+}
+
+void TestPlanbaseIo::mirroredPlanName_data()
+{
+    QTest::addColumn<QString>("name");
+    QTest::addColumn<QString>("mirrored");
+    QTest::newRow("side first") << "left-wing-attack"
+                                << "right-wing-attack";
+    QTest::newRow("side last") << "corner-right"
+                               << "corner-left";
+    QTest::newRow("side inside") << "cross-left-post"
+                                 << "cross-right-post";
+    QTest::newRow("both sides") << "left-to-right"
+                                << "right-to-left";
+    QTest::newRow("case kept") << "Left wing, RIGHT post"
+                               << "Right wing, LEFT post";
+    QTest::newRow("underscore and digit") << "wing_left2"
+                                          << "wing_right2";
+    QTest::newRow("not a side word") << "leftover-bright"
+                                     << "leftover-bright (mirrored)";
+    QTest::newRow("no side word") << "kickoff"
+                                  << "kickoff (mirrored)";
+    QTest::newRow("mirrored back") << "kickoff (mirrored)"
+                                   << "kickoff";
+    QTest::newRow("empty") << ""
+                           << " (mirrored)";
+}
+
+void TestPlanbaseIo::mirroredPlanName()
+{
+    QFETCH(QString, name);
+    QFETCH(QString, mirrored);
+    QCOMPARE(sc::mirroredPlanName(name), mirrored);
+    // Mirroring is its own inverse, and so is the name rule.
+    QCOMPARE(sc::mirroredPlanName(mirrored), name);
 }
 
 QTEST_GUILESS_MAIN(TestPlanbaseIo)
