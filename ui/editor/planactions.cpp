@@ -8,6 +8,8 @@
 #include "ui/editor/plancommands.h"
 #include "ui/editor/planedit.h"
 
+#include "engine/planname.h"
+
 #include <QAction>
 #include <QMenu>
 #include <QUndoStack>
@@ -33,6 +35,10 @@ PlanActions::PlanActions(DocumentManager *manager, PlanbaseTree *tree, QObject *
                    tr("Left wing \u2194 right wing: every region across the long axis"),
                    &PlanActions::doMirror);
     mMirror->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_M));
+    mMirrorAsNew = make(tr("Mirror as ne&w plan"), QStringLiteral("mirrorPlanAsNewAction"),
+                        tr("A mirrored copy of the selected plan, named for the other wing"),
+                        &PlanActions::doMirrorAsNew);
+    mMirrorAsNew->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_M));
     mAddVariant =
         make(tr("Add &variant"), QStringLiteral("addVariantAction"),
              tr("Another set of entry conditions for the plan"), &PlanActions::doAddVariant);
@@ -67,7 +73,7 @@ void PlanActions::populate(QMenu *menu) const
     menu->addSeparator();
     menu->addActions({mAddVariant, mDeleteVariant});
     menu->addSeparator();
-    menu->addAction(mMirror);
+    menu->addActions({mMirror, mMirrorAsNew});
 }
 
 void PlanActions::updateEnabled()
@@ -76,7 +82,7 @@ void PlanActions::updateEnabled()
     const ElementPath path = mManager->currentPath();
     const bool plan = document && path.plan >= 0;
     mAddPlan->setEnabled(document);
-    for (QAction *a : {mDuplicate, mRename, mDelete, mMirror, mAddVariant})
+    for (QAction *a : {mDuplicate, mRename, mDelete, mMirror, mMirrorAsNew, mAddVariant})
         a->setEnabled(plan);
     mMoveUp->setEnabled(plan && path.plan > 0);
     mMoveDown->setEnabled(plan && path.plan + 1 < document->planCount());
@@ -140,6 +146,21 @@ void PlanActions::doMirror()
     const int index = mManager->currentPath().plan;
     if (document && index >= 0)
         document->undoStack()->push(new MirrorPlan(document, index));
+}
+
+void PlanActions::doMirrorAsNew()
+{
+    PlanbaseDocument *document = mManager->currentDocument();
+    const int index = mManager->currentPath().plan;
+    if (!document || index < 0)
+        return;
+    // The other wing's play beside this one, as Duplicate places its copy.
+    Plan copy = planedit::mirrored(document->plan(index));
+    copy.name = planedit::uniquePlanName(document->planbase(), mirroredPlanName(copy.name));
+    document->undoStack()->push(new AddPlan(document, index + 1, copy,
+                                            tr("Mirror plan \u201c%1\u201d as \u201c%2\u201d")
+                                                .arg(document->plan(index).name, copy.name)));
+    mManager->setCurrent(document, ElementPath::ofPlan(index + 1));
 }
 
 void PlanActions::doAddVariant()

@@ -12,7 +12,7 @@ class DocumentManager;
 class PlanbaseTree;
 
 /// The Plan menu: add, duplicate, rename, delete and reorder plans; add and
-/// delete variants; mirror a plan. Each action pushes one undo command on
+/// delete variants; mirror a plan in place or as a new plan. Each action pushes one undo command on
 /// the current document, and is enabled only where it applies.
 class PlanActions : public QObject
 {
@@ -27,6 +27,7 @@ public:
     QAction *renamePlan() const { return mRename; }
     QAction *deletePlan() const { return mDelete; }
     QAction *mirrorPlan() const { return mMirror; }
+    QAction *mirrorPlanAsNew() const { return mMirrorAsNew; }
     QAction *addVariant() const { return mAddVariant; }
     QAction *deleteVariant() const { return mDeleteVariant; }
     QAction *movePlanUp() const { return mMoveUp; }
@@ -41,6 +42,7 @@ private:
     void doRename();
     void doDelete();
     void doMirror();
+    void doMirrorAsNew();
     void doAddVariant();
     void doDeleteVariant();
     void doMoveUp();
@@ -49,8 +51,8 @@ private:
 
     DocumentManager *mManager;
     PlanbaseTree *mTree;
-    QAction *mAddPlan, *mDuplicate, *mRename, *mDelete, *mMirror, *mAddVariant, *mDeleteVariant,
-        *mMoveUp, *mMoveDown;
+    QAction *mAddPlan, *mDuplicate, *mRename, *mDelete, *mMirror, *mMirrorAsNew, *mAddVariant,
+        *mDeleteVariant, *mMoveUp, *mMoveDown;
 };
 
 } // namespace sc
