@@ -20,6 +20,7 @@
 
 #include <QPainter>
 
+#include <QDir>
 #include <QFile>
 #include <QRegularExpression>
 #include <QSet>
@@ -365,6 +366,19 @@ void TestRender::playbookPdf()
     QVERIFY(!writePlaybookPdf(renderfixtures::planbase(), missing, &error));
     QVERIFY2(error.startsWith(missing + QStringLiteral(": error: ")), qPrintable(error));
     QVERIFY2(error.contains(QStringLiteral("No such file or directory")), qPrintable(error));
+
+    // Progress page by page, and a stop writes nothing at all.
+    std::vector<std::pair<int, int>> seen;
+    const QString stopped = dir.filePath(QStringLiteral("stopped.pdf"));
+    QVERIFY(!writePlaybookPdf(renderfixtures::planbase(), stopped, &error, Theme::Print, nullptr,
+                              [&seen](int page, int pages) {
+                                  seen.emplace_back(page, pages);
+                                  return page < 2;
+                              }));
+    QCOMPARE(seen, (std::vector<std::pair<int, int>>{{1, 3}, {2, 3}}));
+    QVERIFY2(error.contains(QStringLiteral("cancelled")), qPrintable(error));
+    QVERIFY(!QFileInfo::exists(stopped));
+    QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList{QStringLiteral("playbook.pdf")});
 }
 
 void TestRender::playbookPanels()

@@ -248,7 +248,7 @@ void PlaybookWriter::paintPlanPage(QPainter &painter, const QRectF &page, int pl
 }
 
 bool writePlaybookPdf(const Planbase &planbase, const QString &path, QString *error, Theme theme,
-                      int *pages)
+                      int *pages, const PlaybookProgress &progress)
 {
     auto fail = [error](const QString &why) {
         if (error)
@@ -281,6 +281,10 @@ bool writePlaybookPdf(const Planbase &planbase, const QString &path, QString *er
                 writer.newPage();
             playbook.paintPage(
                 painter, QRectF(QPointF(0, 0), QSizeF(writer.width(), writer.height())), page);
+            if (progress && !progress(page, playbook.pageCount())) {
+                painter.end();
+                return fail(QStringLiteral("the playbook was cancelled"));
+            }
         }
         painter.end();
     }

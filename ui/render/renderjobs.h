@@ -50,7 +50,12 @@ QImage renderCoachMapImage(const Planbase &planbase, const CoachMap &map, QSize 
 /// variants' conditions and its steps listed in words. In the print theme
 /// unless told otherwise. Written atomically; on failure returns false and
 /// says why in @p error. @p pages receives the number of pages written.
+/// @p progress, when set, hears of each page once it is drawn (1-based,
+/// and the page count) and returns false to stop: then nothing is written
+/// and the error says the playbook was cancelled.
+using PlaybookProgress = std::function<bool(int page, int pages)>;
 bool writePlaybookPdf(const Planbase &planbase, const QString &path, QString *error = nullptr,
-                      Theme theme = Theme::Print, int *pages = nullptr);
+                      Theme theme = Theme::Print, int *pages = nullptr,
+                      const PlaybookProgress &progress = {});
 
 } // namespace sc
