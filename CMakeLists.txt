@@ -44,7 +44,7 @@ include(CTest)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui)
 if(SC_BUILD_GUI)
-    find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGLWidgets OpenGL Charts)
+    find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGLWidgets OpenGL Charts Svg)
 endif()
 if(BUILD_TESTING)
     find_package(Qt6 6.4 REQUIRED COMPONENTS Test)

@@ -7,7 +7,7 @@ set -euo pipefail
 SC_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 SC_PACKAGES=(
     cmake g++ pkgconf ninja-build
-    qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-charts-dev
+    qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-charts-dev qt6-svg-dev
     libeigen3-dev libosmesa6-dev libgl-dev
     dpkg-dev file time shared-mime-info
     protobuf-compiler libprotobuf-dev zlib1g-dev

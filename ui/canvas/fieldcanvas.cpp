@@ -25,19 +25,6 @@ bool osMesaForced()
                .compare(QLatin1String("osmesa"), Qt::CaseInsensitive) == 0;
 }
 
-// What the pointer marks: nothing is under it once it has left the board.
-void clearHover(FieldScene &scene)
-{
-    scene.hoverCell = 0;
-    scene.hoverCellMark = SceneCellMark::Plain;
-    for (SceneRegionShade &shade : scene.regions)
-        shade.hovered = false;
-    for (SceneRobot &robot : scene.robots)
-        robot.hovered = false;
-    for (SceneArrow &arrow : scene.arrows)
-        arrow.hovered = false;
-}
-
 } // namespace
 
 FieldCanvas::FieldCanvas(QWidget *parent) : QWidget(parent)

@@ -9,6 +9,8 @@ add_library(sc_editor STATIC
     aboutbox.cpp aboutbox.h
     abstracttool.cpp abstracttool.h
     arrowtool.cpp arrowtool.h
+    boardimagedialog.cpp boardimagedialog.h
+    boardimagewriter.cpp boardimagewriter.h
     boardcontroller.cpp boardcontroller.h
     certaintychart.cpp certaintychart.h
     coachcontroller.cpp coachcontroller.h
@@ -23,6 +25,7 @@ add_library(sc_editor STATIC
     elementpathdata.h
     elementtext.cpp elementtext.h
     executionpanel.cpp executionpanel.h
+    exportactions.cpp exportactions.h
     filecontroller.cpp filecontroller.h
     formfocus.cpp formfocus.h
     gamestatetool.cpp gamestatetool.h
@@ -69,4 +72,4 @@ sc_precompile(sc_editor <QAction> <QComboBox> <QCoreApplication> <QDir> <QFileDi
     <QVBoxLayout> <QWidget>)
 target_link_libraries(sc_editor
     PUBLIC sc::engine sc::ssl sc::render sc::canvas Qt6::Widgets Qt6::Charts
-    PRIVATE sc::warnings)
+    PRIVATE sc::warnings Qt6::Svg)

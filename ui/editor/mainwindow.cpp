@@ -11,6 +11,7 @@
 #include "ui/editor/coachpanel.h"
 #include "ui/editor/documentmanager.h"
 #include "ui/editor/elementlist.h"
+#include "ui/editor/exportactions.h"
 #include "ui/editor/filecontroller.h"
 #include "ui/editor/inspector.h"
 #include "ui/editor/liveactions.h"
@@ -64,7 +65,7 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
       mSituationPalette(new SituationPalette(mSituation)),
       mLive(new LiveController(mSituation, this)),
       mLiveActions(new LiveActions(mLive, mSituationActions, mSituation, this, this)),
-      mPalettes(new QStackedWidget)
+      mExports(new ExportActions(mManager, mCanvas, this, this)), mPalettes(new QStackedWidget)
 {
     setObjectName(QStringLiteral("strategistMainWindow"));
     mCanvas->setObjectName(QStringLiteral("fieldCanvas"));
@@ -178,6 +179,9 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
             [this](const QString &text) { statusBar()->showMessage(text, 4000); });
     connect(mFiles, &FileController::loadFailed, this, &MainWindow::showLoadFailure);
     connect(mFiles, &FileController::saveFailed, this, &MainWindow::showSaveFailure);
+    connect(mExports, &ExportActions::saveFailed, this, &MainWindow::showSaveFailure);
+    connect(mExports, &ExportActions::message, this,
+            [this](const QString &text) { statusBar()->showMessage(text, 4000); });
     connect(mFiles, &FileController::recentFilesChanged, this, &MainWindow::updateRecentMenu);
     connect(mManager, &DocumentManager::currentChanged, this, &MainWindow::updateTitle);
     connect(mManager, &DocumentManager::documentAdded, this, [this](PlanbaseDocument *document) {
@@ -261,8 +265,7 @@ void MainWindow::setMode(EditorMode mode)
     mLiveActions->modeAction()->setChecked(live);
     if (live) {
         mTimelineDock->show();
-        resizeDocks({mTimelineDock}, {mTimelineDock->widget()->sizeHint().height()},
-                    Qt::Vertical);
+        resizeDocks({mTimelineDock}, {mTimelineDock->widget()->sizeHint().height()}, Qt::Vertical);
     } else {
         mTimelineDock->hide();
     }
@@ -426,6 +429,7 @@ void MainWindow::createFileMenu()
         tr("Save the current planbase under another name"),
         [this] { mFiles->saveAs(mManager->currentDocument()); })
         ->setObjectName(QStringLiteral("saveAsAction"));
+    mExports->populateFileMenu(file);
     add(tr("&Close"), QKeySequence::Close, tr("Close the current planbase"), [this] {
         mFiles->close(mManager->currentDocument());
     })->setObjectName(QStringLiteral("closeAction"));

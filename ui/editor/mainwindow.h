@@ -22,6 +22,7 @@ class CoachController;
 class CoachPanel;
 class DocumentManager;
 class ElementList;
+class ExportActions;
 class FieldCanvas;
 class FileController;
 class Inspector;
@@ -129,6 +130,7 @@ private:
     SituationPalette *mSituationPalette;
     LiveController *mLive;
     LiveActions *mLiveActions;
+    ExportActions *mExports;
     QDockWidget *mTimelineDock = nullptr;
     CoachController *mCoach = nullptr;
     QDockWidget *mCoachDock = nullptr;

@@ -159,4 +159,18 @@ struct FieldScene
     double ballRadius = 50;     ///< mm as drawn
 };
 
+/// What the pointer marks, cleared: nothing is under it once it has left
+/// the board, and an exported picture shows no pointer.
+inline void clearHover(FieldScene &scene)
+{
+    scene.hoverCell = 0;
+    scene.hoverCellMark = SceneCellMark::Plain;
+    for (SceneRegionShade &shade : scene.regions)
+        shade.hovered = false;
+    for (SceneRobot &robot : scene.robots)
+        robot.hovered = false;
+    for (SceneArrow &arrow : scene.arrows)
+        arrow.hovered = false;
+}
+
 } // namespace sc

@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "ui/render/fieldscene.h"
+
+#include <QSize>
+#include <QString>
+
+namespace sc {
+
+/// What *File ▸ Export ▸ Board image* writes: the format follows the
+/// file's suffix (.png or .svg).
+struct BoardImageRequest
+{
+    QString path;
+    QSize size;                 ///< logical pixels (the SVG's user units)
+    Theme theme = Theme::Board; ///< replaces the scene's own theme
+};
+
+/// Writes @p scene, the board as the canvas shows it less the pointer's
+/// hover marks, through the renderers `coach render` uses: PNG through
+/// OffscreenRenderer, SVG through vectorpainter::paint (the very shape
+/// batches the GL renderer draws) into a QSvgGenerator. Saved atomically;
+/// false with the reason in @p error on failure.
+bool writeBoardImage(FieldScene scene, const BoardImageRequest &request, QString *error);
+
+/// Whether @p path names a format writeBoardImage() knows.
+bool isBoardImageFormat(const QString &path);
+
+} // namespace sc
