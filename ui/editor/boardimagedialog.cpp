@@ -41,6 +41,7 @@ BoardImageDialog::BoardImageDialog(QSize canvasSize, const QString &suggestedPat
     setWindowTitle(tr("Export board image"));
     mPath->setObjectName(QStringLiteral("boardImagePath"));
     mPath->setToolTip(tr("A .png picture or a .svg drawing"));
+    mPath->setMinimumWidth(mPath->fontMetrics().averageCharWidth() * 48);
     auto *browse = new QPushButton(tr("Browse\u2026"));
     browse->setObjectName(QStringLiteral("boardImageBrowse"));
     auto *pathRow = new QHBoxLayout;
@@ -58,7 +59,10 @@ BoardImageDialog::BoardImageDialog(QSize canvasSize, const QString &suggestedPat
     mTheme->addItem(tr("Print (white, little toner)"), int(Theme::Print));
 
     auto *form = new QFormLayout(this);
-    form->addRow(tr("&File:"), pathRow);
+    // A label of its own: a row of a layout gets no buddy, and so no mnemonic.
+    auto *pathLabel = new QLabel(tr("&File:"));
+    pathLabel->setBuddy(mPath);
+    form->addRow(pathLabel, pathRow);
     form->addRow(tr("Size:"), mCanvasSizeBox);
     form->addRow(QString(), sizeRow);
     form->addRow(tr("&Theme:"), mTheme);
