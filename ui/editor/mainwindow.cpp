@@ -265,7 +265,8 @@ void MainWindow::setMode(EditorMode mode)
     mLiveActions->modeAction()->setChecked(live);
     if (live) {
         mTimelineDock->show();
-        resizeDocks({mTimelineDock}, {mTimelineDock->widget()->sizeHint().height()}, Qt::Vertical);
+        resizeDocks({mTimelineDock}, {mTimelineDock->widget()->sizeHint().height()},
+                    Qt::Vertical);
     } else {
         mTimelineDock->hide();
     }
