@@ -33,6 +33,7 @@ add_library(sc_engine STATIC
     planbasereader.cpp planbasereader.h
     planbasevalidator.cpp planbasevalidator.h
     planbasewriter.cpp planbasewriter.h
+    planfilter.cpp planfilter.h
     regionset.cpp regionset.h
     rng.cpp rng.h
     savefile.cpp savefile.h

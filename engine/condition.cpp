@@ -65,4 +65,17 @@ QString assignedRole(const Condition &c)
     return {};
 }
 
+const RegionSet *conditionRegions(const Condition &c)
+{
+    if (const auto *b = std::get_if<BallCarrierCondition>(&c))
+        return &b->regions;
+    if (const auto *p = std::get_if<PlayerCondition>(&c))
+        return &p->regions;
+    if (const auto *o = std::get_if<OpponentsCondition>(&c))
+        return &o->regions;
+    if (const auto *t = std::get_if<TeammatesCondition>(&c))
+        return &t->regions;
+    return nullptr;
+}
+
 } // namespace sc

@@ -95,5 +95,8 @@ QString conditionElementName(const Condition &c);
 std::vector<QString> conditionRoles(const Condition &c);
 /// The role an Assignment condition binds; empty for other classes.
 QString assignedRole(const Condition &c);
+/// The regions the condition names (ballcarrier, player, opponents,
+/// teammates); nullptr for the others.
+const RegionSet *conditionRegions(const Condition &c);
 
 } // namespace sc

@@ -6,6 +6,7 @@
 #include "engine/field.h"
 
 #include <QString>
+#include <QStringList>
 
 #include <optional>
 #include <vector>
@@ -22,17 +23,29 @@ struct Variant
 /// A plan step: the conditions to enter it (none for step 1) and its actions.
 struct Step
 {
+    /// Longest note a step may carry: a few lines on the board, not an essay.
+    static constexpr qsizetype kMaxNoteLength = 280;
+
     std::vector<Condition> conditions; ///< in document order
     std::vector<Action> actions;       ///< in document order
+    /// The coach's free text for this step, empty = none; the Coach ignores
+    /// it. Last and defaulted, so that `Step{conditions, actions}` still reads.
+    QString note = {};
     bool operator==(const Step &) const = default;
 };
 
 struct Plan
 {
+    /// Longest tag: tags are short labels shown beside the plan's name.
+    static constexpr qsizetype kMaxTagLength = 32;
+
     QString name;
     QString description;
     std::vector<Variant> variants;
     std::vector<Step> steps;
+    /// Labels for finding plans, in document order; the Coach ignores them.
+    /// Last and defaulted, so that `Plan{name, description, variants, steps}` still reads.
+    QStringList tags = {};
     bool operator==(const Plan &) const = default;
 };
 
@@ -51,6 +64,14 @@ struct Planbase
     int indexOfPlan(QStringView name) const;
     bool operator==(const Planbase &) const = default;
 };
+
+/// The tags in @p text, separated by white space (how a planbase and the
+/// Inspector write them).
+QStringList splitTags(QStringView text);
+/// Why @p tags cannot be a plan's tags ("tag 'x' appears twice"), empty if
+/// they can: every tag one word of at most Plan::kMaxTagLength characters,
+/// none twice. The validator and the Inspector share it.
+QString tagsProblem(const QStringList &tags);
 
 /// Names one element of a planbase by indices (all 0-based, -1 = not
 /// applicable). Diagnostics and editors refer to elements this way.

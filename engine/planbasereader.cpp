@@ -102,6 +102,8 @@ private:
     std::optional<Condition> readCondition();
     std::optional<Action> readAction();
     void readDescription(QString *out, bool *seen);
+    void readTags(Plan &plan);
+    void readNote(Step &step, bool *seen);
     bool readRole(QStringView attribute, QString *out);
 
     XmlDocumentReader &r;
@@ -157,6 +159,31 @@ void PlanbaseParser::readDescription(QString *out, bool *seen)
     *out = r.readText();
 }
 
+void PlanbaseParser::readTags(Plan &plan)
+{
+    const auto value = r.attributeValue(u"tags", kOptional);
+    if (!value)
+        return;
+    plan.tags = splitTags(*value);
+    // An attribute without a tag would not come back when written.
+    if (plan.tags.isEmpty())
+        r.error(QStringLiteral("attribute 'tags' of <plan> names no tag; leave it out instead"));
+}
+
+void PlanbaseParser::readNote(Step &step, bool *seen)
+{
+    if (std::exchange(*seen, true)) {
+        r.repeatedElement();
+        return;
+    }
+    r.checkAttributes({});
+    const SourcePosition at = r.position();
+    step.note = r.readText();
+    // Blank would not come back when written; the length is the validator's.
+    if (step.note.trimmed().isEmpty())
+        r.error(at, QStringLiteral("<note> is empty; leave it out instead"));
+}
+
 void PlanbaseParser::readPlan()
 {
     const int p = int(planbase.plans.size());
@@ -166,9 +193,10 @@ void PlanbaseParser::readPlan()
     if (mRecord)
         mMap.add(ElementPath::ofPlan(p), r.location());
     const int errorsBefore = r.errorCount();
-    r.checkAttributes({u"name"});
+    r.checkAttributes({u"name", u"tags"});
     r.readString(u"name", &plan.name, kRequired);
     health.tagBad = r.errorCount() > errorsBefore;
+    readTags(plan);
     bool description = false;
     while (r.readNextChild()) {
         const QStringView name = r.name();
@@ -210,9 +238,12 @@ void PlanbaseParser::readStep(Plan &plan, int p)
     r.checkAttributes({});
     bool conditions = false;
     bool actions = false;
+    bool note = false;
     while (r.readNextChild()) {
         const QStringView name = r.name();
-        if (name == u"conditions" && !conditions) {
+        if (name == u"note") {
+            readNote(step, &note);
+        } else if (name == u"conditions" && !conditions) {
             conditions = true;
             r.checkAttributes({});
             while (r.readNextChild()) {
@@ -238,7 +269,7 @@ void PlanbaseParser::readStep(Plan &plan, int p)
         } else if (name == u"conditions" || name == u"actions") {
             r.repeatedElement();
         } else {
-            r.unknownElement(u"conditions, actions");
+            r.unknownElement(u"note, conditions, actions");
         }
     }
 }

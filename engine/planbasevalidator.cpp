@@ -70,8 +70,10 @@ private:
     }
 
     void issue(const ElementPath &path, const QString &message) { mOut.push_back({path, message}); }
+    void checkTags();
     void checkVariant(int v);
     void checkStep(int s);
+    void checkNote(int s);
     void checkCondition(const Condition &c, const ElementPath &path, const Scope &scope);
     void checkAction(const Action &a, const ElementPath &path, const Scope &scope);
     /// Checks that @p role (the @p attribute of @p element) is named and bound.
@@ -108,10 +110,31 @@ void PlanChecker::run()
               QStringLiteral("%1 has no step (a plan needs at least one)").arg(label()));
     for (const Variant &variant : mPlan.variants)
         mVariantRoles.push_back(assignedRoles(variant.conditions));
+    checkTags();
     for (int v = 0; v < int(mPlan.variants.size()); ++v)
         checkVariant(v);
-    for (int s = 0; s < int(mPlan.steps.size()); ++s)
+    for (int s = 0; s < int(mPlan.steps.size()); ++s) {
         checkStep(s);
+        checkNote(s);
+    }
+}
+
+void PlanChecker::checkTags()
+{
+    const QString problem = tagsProblem(mPlan.tags);
+    if (!problem.isEmpty())
+        issue(ElementPath::ofPlan(mIndex), QStringLiteral("%1: %2").arg(label(), problem));
+}
+
+void PlanChecker::checkNote(int s)
+{
+    const QString &note = mPlan.steps[s].note;
+    if (note.size() > Step::kMaxNoteLength)
+        issue(ElementPath::ofStep(mIndex, s),
+              QStringLiteral("%1, step %2: the note has %3 characters, more than the %4 a board "
+                             "shows")
+                  .arg(label(), QString::number(s + 1), QString::number(note.size()),
+                       QString::number(Step::kMaxNoteLength)));
 }
 
 void PlanChecker::checkVariant(int v)

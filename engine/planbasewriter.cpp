@@ -85,6 +85,8 @@ void writeAction(XmlDocumentWriter &w, const Action &action)
 void writeStep(XmlDocumentWriter &w, const Step &step)
 {
     w.startElement(QStringLiteral("step"));
+    if (!step.note.isEmpty())
+        w.textElement(QStringLiteral("note"), step.note);
     if (!step.conditions.empty()) {
         w.startElement(QStringLiteral("conditions"));
         for (const Condition &c : step.conditions)
@@ -104,6 +106,8 @@ void writePlan(XmlDocumentWriter &w, const Plan &plan)
 {
     w.startElement(QStringLiteral("plan"));
     w.attribute(QStringLiteral("name"), plan.name);
+    if (!plan.tags.isEmpty())
+        w.attribute(QStringLiteral("tags"), plan.tags.join(u' '));
     if (!plan.description.isEmpty())
         w.textElement(QStringLiteral("description"), plan.description);
     for (const Variant &variant : plan.variants) {

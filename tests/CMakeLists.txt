@@ -108,6 +108,7 @@ add_dependencies(tst_adaptive_cli coach)
 # The engine's documents: readers, writers, validator, hostile input.
 sc_add_test(tst_planbaseio SOURCES tst_planbaseio.cpp LIBS sc::engine)
 sc_add_test(tst_validation SOURCES tst_validation.cpp LIBS sc::engine)
+sc_add_test(tst_planfilter SOURCES tst_planfilter.cpp LIBS sc::engine)
 sc_add_test(tst_hostile SOURCES tst_hostile.cpp LIBS sc::engine)
 # The Strategist, driven through its real widgets.
 if(SC_BUILD_GUI AND TARGET sc::editor)

@@ -89,6 +89,8 @@ Planbase everyElement()
     Plan plan = wingPass();
     plan.name = QStringLiteral("all");
     plan.description.clear();
+    plan.tags = {QStringLiteral("corner"), QStringLiteral("left"), QStringLiteral("2026")};
+    plan.steps[1].note = QStringLiteral("B waits for the ball");
     TeammatesCondition teammates;
     teammates.regions = regions(u"1-10 71-80");
     teammates.max = 0;
@@ -126,6 +128,8 @@ Planbase awkwardText()
     Plan plan = wingPass();
     plan.name = QString::fromUtf8("pass \xe2\x9a\xbd \xf0\x9d\x84\x9e & <more>");
     plan.description = QStringLiteral("\n  indented\n");
+    plan.tags = {QString::fromUtf8("\xc3\xa9quipe"), QStringLiteral("<&\"'>")};
+    plan.steps[0].note = QStringLiteral("  two\r\nlines & <markup> ]]>  ");
     pb.plans = {plan};
     return pb;
 }
@@ -226,6 +230,7 @@ void TestPlanbaseIo::canonicalText()
     pb.field = field;
     Plan p;
     p.name = QStringLiteral("p");
+    p.tags = {QStringLiteral("wing"), QStringLiteral("set-piece")};
     TeammatesCondition teammates;
     teammates.regions = regions(u"13 11 12");
     teammates.min = 2;
@@ -245,6 +250,7 @@ void TestPlanbaseIo::canonicalText()
     Step second;
     second.conditions = {BallCarrierCondition{QStringLiteral("A"), RegionSet::single(59)}};
     second.actions = {PassAction{QStringLiteral("A"), QStringLiteral("B")}};
+    second.note = QStringLiteral("B calls for it");
     p.steps = {first, second};
     pb.plans = {p};
 
@@ -252,7 +258,7 @@ void TestPlanbaseIo::canonicalText()
 <planbase name="Tiny" format="1">
   <description>Two plans &amp; more</description>
   <field length="9000" width="6000" goal-width="1200"/>
-  <plan name="p">
+  <plan name="p" tags="wing set-piece">
     <variant>
       <ballcarrier role="A" regions="58-60 68-70"/>
       <player role="B" regions="1 2"/>
@@ -267,6 +273,7 @@ void TestPlanbaseIo::canonicalText()
       </actions>
     </step>
     <step>
+      <note>B calls for it</note>
       <conditions>
         <ballcarrier role="A" regions="59"/>
       </conditions>

@@ -170,7 +170,9 @@ void TestValidation::everyRuleHasAFile()
         "passlinefree-to-self", "target-out-of-range", "min-greater-than-max", "negative-distance",
         "empty-role",
         // game states (set plays)
-        "unknown-game-state", "empty-game-state", "two-game-states", "game-state-in-step"};
+        "unknown-game-state", "empty-game-state", "two-game-states", "game-state-in-step",
+        // tags and notes
+        "empty-tags", "duplicate-tag", "long-tag", "empty-note", "repeated-note", "long-note"};
     for (const char *rule : rules) {
         const QString path =
             QStringLiteral("%1/%2.planbase.xml").arg(invalidDir(), QLatin1StringView(rule));
@@ -243,6 +245,14 @@ void TestValidation::issuesNameTheirElement_data()
         << planbaseOf({p})
         << ElementPath::ofVariantCondition(0, 0, int(p.variants[0].conditions.size()) - 1)
         << QStringLiteral("plan 'wing-pass', variant 1: gamestate names no game state");
+
+    // The Inspector splits tags at white space; a model may still hold one.
+    p = wingPass();
+    p.tags = {QStringLiteral("two words")};
+    QTest::newRow("tag with a space")
+        << planbaseOf({p}) << ElementPath::ofPlan(0)
+        << QStringLiteral("plan 'wing-pass': tag 'two words' is empty or holds white space "
+                          "(tags are single words, separated by spaces)");
 }
 
 void TestValidation::issuesNameTheirElement()

@@ -222,15 +222,7 @@ RegionSet *regionsOf(Condition &condition)
 
 const RegionSet *regionsOf(const Condition &condition)
 {
-    if (const auto *b = std::get_if<BallCarrierCondition>(&condition))
-        return &b->regions;
-    if (const auto *p = std::get_if<PlayerCondition>(&condition))
-        return &p->regions;
-    if (const auto *o = std::get_if<OpponentsCondition>(&condition))
-        return &o->regions;
-    if (const auto *t = std::get_if<TeammatesCondition>(&condition))
-        return &t->regions;
-    return nullptr;
+    return conditionRegions(condition);
 }
 
 void renameRole(Plan &plan, const QString &from, const QString &to)
