@@ -126,6 +126,8 @@ if(SC_BUILD_GUI AND TARGET sc::editor)
                 LIBS sc::editor)
     sc_add_test(tst_editor_history SOURCES tst_editor_history.cpp editordriver.h LIBS sc::editor)
     sc_add_test(tst_editor_play SOURCES tst_editor_play.cpp editordriver.h LIBS sc::editor)
+    sc_add_test(tst_editor_organise SOURCES tst_editor_organise.cpp editordriver.h
+                LIBS sc::editor)
     sc_add_test(tst_editor_snapshot SOURCES tst_editor_snapshot.cpp editordriver.h LIBS sc::editor)
     sc_add_test(tst_editor_recovery SOURCES tst_editor_recovery.cpp editordriver.h LIBS sc::editor)
     sc_add_test(tst_editor_situation SOURCES tst_editor_situation.cpp situationfixture.h
@@ -152,7 +154,7 @@ if(SC_BUILD_GUI AND TARGET sc::editor)
     set_tests_properties(tst_editor_browser tst_editor_draw tst_editor_draw_hidpi
         tst_editor_panels tst_editor_usability tst_editor_history tst_editor_play tst_editor_snapshot
         tst_editor_recovery tst_editor_situation tst_editor_situationfiles tst_editor_about
-        tst_simulation_panel tst_editor_live
+        tst_simulation_panel tst_editor_live tst_editor_organise
         PROPERTIES LABELS widgets)
 endif()
 # The field renderer through OSMesa: parts, promises and snapshot goldens.

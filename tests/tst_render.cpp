@@ -65,6 +65,8 @@ private slots:
     void longRoleNamesFitTheDisc();
     void planSceneStep();
     void planSceneWithSituation();
+    void noteIsDrawnOnTheStepBoard();
+    void playbookPrintsTheNoteUnderItsStep();
     void renderDrawsTheBoard();
     void renderIsDeterministic();
     void stepsGiveDifferentImages();
@@ -240,6 +242,54 @@ void TestRender::planSceneWithSituation()
     // The pass leaves from robot 3's position, where the dribble took it.
     QVERIFY((scene.arrows[0].from - st.own[3].position).norm() < 1e-9);
     QCOMPARE(*scene.ball, *st.ball);
+}
+
+void TestRender::noteIsDrawnOnTheStepBoard()
+{
+    Planbase pb = renderfixtures::planbase();
+    const QString note = QStringLiteral("B checks the far post, then calls for the ball");
+    pb.plans[0].steps[1].note = note;
+    QCOMPARE(buildPlanScene(pb, 0, 2).note, note);
+    // Only the step the note belongs to shows it; the whole plan none.
+    QVERIFY(buildPlanScene(pb, 0, 1).note.isEmpty());
+    QVERIFY(buildPlanScene(pb, 0).note.isEmpty());
+
+    OffscreenRenderer renderer;
+    QVERIFY(renderer.isValid());
+    const QSize size(640, 420);
+    const QImage with = renderer.render(buildPlanScene(pb, 0, 2), size);
+    pb.plans[0].steps[1].note.clear();
+    const QImage without = renderer.render(buildPlanScene(pb, 0, 2), size);
+    // The note box: in the top right quarter, paper coloured, and nowhere else.
+    qsizetype paper = 0;
+    qsizetype elsewhere = 0;
+    for (int y = 0; y < size.height(); ++y)
+        for (int x = 0; x < size.width(); ++x) {
+            if (with.pixel(x, y) == without.pixel(x, y))
+                continue;
+            const bool corner = x >= size.width() / 2 && y < size.height() / 2;
+            (corner ? paper : elsewhere) += 1;
+        }
+    QVERIFY2(paper > 2000, qPrintable(QString::number(paper)));
+    QCOMPARE(elsewhere, 0);
+}
+
+void TestRender::playbookPrintsTheNoteUnderItsStep()
+{
+    // A one-step plan has no step board: only the text can show the note.
+    Planbase pb = renderfixtures::planbase();
+    pb.plans.resize(1);
+    pb.plans[0].steps.resize(1);
+    auto page = [&] {
+        QImage image(QSize(595, 842), QImage::Format_RGB32);
+        image.fill(Qt::white);
+        QPainter painter(&image);
+        PlaybookWriter(pb, Theme::Print).paintPage(painter, QRectF(0, 0, 595, 842), 2);
+        return image;
+    };
+    const QImage without = page();
+    pb.plans[0].steps[0].note = QStringLiteral("Dribble only if the full back has stepped up");
+    QVERIFY(differingPixels(page(), without) > 200);
 }
 
 void TestRender::renderDrawsTheBoard()
@@ -446,6 +496,8 @@ void TestRender::vectorPaintingMatchesTheRenderer_data()
     QTest::addColumn<std::optional<int>>("step");
     QTest::newRow("board, whole plan") << int(Theme::Board) << std::optional<int>();
     QTest::newRow("print, step 2") << int(Theme::Print) << std::optional<int>(2);
+    // Step 1 of the second fixture plan has a note: both painters draw its box.
+    QTest::newRow("board, step 1 with a note") << int(Theme::Board) << std::optional<int>(-1);
 }
 
 void TestRender::vectorPaintingMatchesTheRenderer()
@@ -457,7 +509,10 @@ void TestRender::vectorPaintingMatchesTheRenderer()
     QFETCH(std::optional<int>, step);
     OffscreenRenderer renderer;
     QVERIFY(renderer.isValid());
-    FieldScene scene = buildPlanScene(renderfixtures::planbase(), 0, step);
+    Planbase pb = renderfixtures::planbase();
+    pb.plans[0].steps[0].note = QStringLiteral("A looks up before the dribble; B starts late");
+    FieldScene scene = buildPlanScene(pb, 0, step == -1 ? std::optional<int>(1) : step);
+    QCOMPARE(scene.note.isEmpty(), step != -1);
     scene.theme = Theme(theme);
     const QSize size(640, 420);
     const QImage gl = renderer.render(scene, size).convertToFormat(QImage::Format_RGB32);

@@ -48,6 +48,34 @@ QPlainTextEdit *descriptionEditor(const QString &text, std::function<void(const 
     return edit;
 }
 
+/// A line edit with a red error line under it, shown only with a message:
+/// a typed value that is refused says why next to the field.
+struct CheckedField
+{
+    QWidget *box = nullptr;
+    std::function<void(const QString &)> showError; ///< empty message hides it
+};
+
+CheckedField checkedField(QLineEdit *edit, const QString &errorName)
+{
+    auto *box = new QWidget;
+    auto *layout = new QVBoxLayout(box);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(2);
+    auto *error = new QLabel;
+    error->setObjectName(errorName);
+    error->setWordWrap(true);
+    error->setStyleSheet(QStringLiteral("color: #c0392b"));
+    error->hide();
+    layout->addWidget(edit);
+    layout->addWidget(error);
+    return {box, [edit, error](const QString &text) {
+                edit->setStyleSheet(text.isEmpty() ? QString() : QStringLiteral("color: #c0392b"));
+                error->setText(text);
+                error->setVisible(!text.isEmpty());
+            }};
+}
+
 } // namespace
 
 Inspector::Inspector(DocumentManager *manager, QWidget *parent)
@@ -200,6 +228,7 @@ void Inspector::buildPlanForm()
     description->setObjectName(QStringLiteral("planDescription"));
     mForm->addRow(tr("Name"), name);
     mForm->addRow(tr("Description"), description);
+    mForm->addRow(tr("Tags"), tagsEditor(plan.tags, planIndex));
     auto *summary =
         new QLabel(tr("%n variant(s)", nullptr, int(plan.variants.size())) + QStringLiteral(", ") +
                    tr("%n step(s)", nullptr, int(plan.steps.size())));
@@ -246,6 +275,45 @@ void Inspector::buildStepForm()
         conditions = {tr("those of the variant")};
     addListRow(tr("Conditions"), QStringLiteral("stepConditions"), conditions);
     addListRow(tr("Actions"), QStringLiteral("stepActions"), actions);
+    mForm->addRow(tr("Note"), noteEditor(step.note));
+}
+
+QWidget *Inspector::tagsEditor(const QStringList &tags, int planIndex)
+{
+    auto *edit = new QLineEdit(tags.join(u' '));
+    edit->setObjectName(QStringLiteral("planTags"));
+    edit->setPlaceholderText(tr("e.g. corner left-wing"));
+    edit->setToolTip(tr("Words that label the plan, separated by spaces; Enter applies"));
+    const CheckedField field = checkedField(edit, QStringLiteral("planTagsError"));
+    // Like the Name field: one undo step when typing is done, never a
+    // half-typed or refused list.
+    connect(edit, &QLineEdit::editingFinished, this,
+            [this, edit, showError = field.showError, planIndex] {
+                const QStringList wanted = splitTags(edit->text());
+                const QString problem = tagsProblem(wanted);
+                showError(problem);
+                if (problem.isEmpty() && wanted != mDocument->plan(planIndex).tags)
+                    mDocument->undoStack()->push(new SetPlanTags(mDocument, planIndex, wanted));
+            });
+    return field.box;
+}
+
+QWidget *Inspector::noteEditor(const QString &note)
+{
+    auto *edit = new QLineEdit(note);
+    edit->setObjectName(QStringLiteral("stepNote"));
+    edit->setMaxLength(int(Step::kMaxNoteLength));
+    edit->setPlaceholderText(tr("A note for the board, e.g. \u201cB calls for the ball\u201d"));
+    edit->setToolTip(tr("Shown on the board and in the playbook; Enter applies"));
+    const int planIndex = mPath.plan;
+    const int stepIndex = mPath.step;
+    connect(edit, &QLineEdit::editingFinished, this, [this, edit, planIndex, stepIndex] {
+        // Blank is no note: the file leaves the element out.
+        const QString wanted = edit->text().trimmed().isEmpty() ? QString() : edit->text();
+        if (wanted != mDocument->plan(planIndex).steps.at(std::size_t(stepIndex)).note)
+            mDocument->undoStack()->push(new SetStepNote(mDocument, planIndex, stepIndex, wanted));
+    });
+    return edit;
 }
 
 QWidget *Inspector::roleEditor(const QString &role, std::function<void(const QString &)> apply)
@@ -275,26 +343,12 @@ QWidget *Inspector::roleEditor(const QString &role, std::function<void(const QSt
 QWidget *Inspector::regionsEditor(const RegionSet &regions,
                                   std::function<void(const RegionSet &)> apply)
 {
-    auto *box = new QWidget;
-    auto *layout = new QVBoxLayout(box);
-    layout->setContentsMargins(0, 0, 0, 0);
-    layout->setSpacing(2);
     auto *edit = new QLineEdit(regions.toString());
     edit->setObjectName(QStringLiteral("regionsEdit"));
     edit->setToolTip(tr("Region numbers 1\u201380, e.g. \u201c23 24 33\u201d or "
                         "\u201c58-60\u201d; Enter applies"));
-    auto *error = new QLabel;
-    error->setObjectName(QStringLiteral("regionsError"));
-    error->setWordWrap(true);
-    error->setStyleSheet(QStringLiteral("color: #c0392b"));
-    error->hide();
-    layout->addWidget(edit);
-    layout->addWidget(error);
-    auto showError = [edit, error](const QString &text) {
-        edit->setStyleSheet(text.isEmpty() ? QString() : QStringLiteral("color: #c0392b"));
-        error->setText(text);
-        error->setVisible(!text.isEmpty());
-    };
+    const CheckedField field = checkedField(edit, QStringLiteral("regionsError"));
+    const auto showError = field.showError;
     // Half-typed values never reach the plan: Enter or leaving the field
     // applies, and only a valid, non-empty set.
     connect(edit, &QLineEdit::editingFinished, this, [edit, apply, showError] {
@@ -306,7 +360,7 @@ QWidget *Inspector::regionsEditor(const RegionSet &regions,
         if (parsed && !parsed->isEmpty())
             apply(*parsed);
     });
-    return box;
+    return field.box;
 }
 
 QWidget *Inspector::regionEditor(int region, std::function<void(int)> apply)

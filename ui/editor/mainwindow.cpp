@@ -47,6 +47,7 @@
 #include <QUndoGroup>
 #include <QUndoStack>
 #include <QUndoView>
+#include <QVBoxLayout>
 
 namespace sc {
 
@@ -118,8 +119,8 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
     // The step strip runs under the board only; the side panels take the full height.
     setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
     setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
-    QDockWidget *treeDock =
-        addPanel(tr("Planbases"), QStringLiteral("planbasesDock"), mTree, Qt::LeftDockWidgetArea);
+    QDockWidget *treeDock = addPanel(tr("Planbases"), QStringLiteral("planbasesDock"),
+                                     treeWithFilterBox(), Qt::LeftDockWidgetArea);
     addPanel(tr("Palette"), QStringLiteral("paletteDock"), mPalettes, Qt::LeftDockWidgetArea);
     // The form's rows change with the selection; they must not widen the
     // dock and so move the board beside it.
@@ -386,6 +387,17 @@ QDockWidget *MainWindow::addPanel(const QString &title, const QString &objectNam
     addDockWidget(area, dock);
     mPanelsMenu->addAction(dock->toggleViewAction());
     return dock;
+}
+
+QWidget *MainWindow::treeWithFilterBox()
+{
+    auto *panel = new QWidget;
+    auto *layout = new QVBoxLayout(panel);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(2);
+    layout->addWidget(mTree->createFilterBox(panel));
+    layout->addWidget(mTree);
+    return panel;
 }
 
 void MainWindow::createFileMenu()

@@ -93,6 +93,8 @@ protected:
     void closeEvent(QCloseEvent *event) override;
 
 private:
+    /// The plan tree under its filter box, for the Planbases panel.
+    QWidget *treeWithFilterBox();
     QDockWidget *addPanel(const QString &title, const QString &objectName, QWidget *panel,
                           Qt::DockWidgetArea area);
     void createFileMenu();

@@ -6,10 +6,17 @@
 
 #include "ui/editor/documentcommands.h"
 
+#include "engine/planfilter.h"
+#include "ui/editor/planedit.h"
+
 #include <QDropEvent>
+#include <QGuiApplication>
 #include <QHeaderView>
+#include <QLineEdit>
 #include <QPointer>
 #include <QUndoStack>
+
+#include <algorithm>
 
 namespace sc {
 
@@ -36,6 +43,10 @@ PlanbaseTree::PlanbaseTree(DocumentManager *manager, QWidget *parent)
 {
     setObjectName(QStringLiteral("planbaseTree"));
     setHeaderHidden(true);
+    // Column 0 is the editable name, column 1 the plan's tags, in grey.
+    setColumnCount(2);
+    header()->setStretchLastSection(true);
+    header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
     setSelectionMode(QAbstractItemView::SingleSelection);
     setUniformRowHeights(true);
     for (int i = 0; i < manager->documentCount(); ++i)
@@ -76,9 +87,9 @@ void PlanbaseTree::renamed(QTreeWidgetItem *item)
             Qt::QueuedConnection);
 }
 
-void PlanbaseTree::dropEvent(QDropEvent *event)
+void PlanbaseTree::dropPlan(QDropEvent *event)
 {
-    // The tree never moves items itself: a drop becomes one MovePlan command.
+    // The tree never moves items itself: a drop becomes undo commands.
     QTreeWidgetItem *dragged = currentItem();
     QTreeWidgetItem *target = itemAt(event->position().toPoint());
     event->setDropAction(Qt::IgnoreAction);
@@ -86,16 +97,33 @@ void PlanbaseTree::dropEvent(QDropEvent *event)
     if (!dragged || !target || dragged->data(0, KindRole).toInt() != PlanItem)
         return;
     PlanbaseDocument *document = documentOf(dragged);
-    if (documentOf(target) != document)
+    PlanbaseDocument *destination = documentOf(target);
+    if (!document || !destination)
         return;
     const int from = dragged->data(0, PlanRole).toInt();
-    int to = target->data(0, KindRole).toInt() == DocumentItem ? document->planCount() - 1
-                                                               : target->data(0, PlanRole).toInt();
-    if (target->data(0, KindRole).toInt() == PlanItem && dropIndicatorPosition() == BelowItem &&
-        to < from)
+    const bool onPlan = target->data(0, KindRole).toInt() == PlanItem;
+    if (destination != document) {
+        // Onto another planbase: before the plan dropped on (after it in
+        // its lower half), or at the end when dropped on the planbase.
+        int to = onPlan ? target->data(0, PlanRole).toInt() : destination->planCount();
+        if (onPlan && dropIndicatorPosition() == BelowItem)
+            ++to;
+        const bool copy = (event->modifiers() | QGuiApplication::keyboardModifiers()) &
+                          Qt::ControlModifier;
+        QMetaObject::invokeMethod(
+            this,
+            [this, document = QPointer(document), destination = QPointer(destination), from, to,
+             copy] {
+                if (document && destination && from < document->planCount())
+                    transferPlan(document, from, destination, to, copy);
+            },
+            Qt::QueuedConnection);
+        return;
+    }
+    int to = onPlan ? target->data(0, PlanRole).toInt() : document->planCount() - 1;
+    if (onPlan && dropIndicatorPosition() == BelowItem && to < from)
         ++to;
-    if (target->data(0, KindRole).toInt() == PlanItem && dropIndicatorPosition() == AboveItem &&
-        to > from)
+    if (onPlan && dropIndicatorPosition() == AboveItem && to > from)
         --to;
     if (to == from)
         return;
@@ -106,6 +134,29 @@ void PlanbaseTree::dropEvent(QDropEvent *event)
             mManager->setCurrent(document, ElementPath::ofPlan(to));
         },
         Qt::QueuedConnection);
+}
+
+void PlanbaseTree::transferPlan(PlanbaseDocument *source, int from, PlanbaseDocument *destination,
+                                int to, bool copy)
+{
+    Plan plan = source->plan(from);
+    const QString name = plan.name;
+    // Names are unique in a planbase: a clash gets "name 2".
+    plan.name = planedit::uniquePlanName(destination->planbase(), plan.name);
+    to = std::clamp(to, 0, destination->planCount());
+    const QString text = copy ? tr("Copy plan \u201c%1\u201d from \u201c%2\u201d")
+                                    .arg(name, source->displayName())
+                              : tr("Move plan \u201c%1\u201d from \u201c%2\u201d")
+                                    .arg(name, source->displayName());
+    // One undo step in each document the drop changes.
+    destination->undoStack()->push(new AddPlan(destination, to, plan, text));
+    if (!copy) {
+        auto *remove = new RemovePlan(source, from);
+        remove->setText(tr("Move plan \u201c%1\u201d to \u201c%2\u201d")
+                            .arg(name, destination->displayName()));
+        source->undoStack()->push(remove);
+    }
+    mManager->setCurrent(destination, ElementPath::ofPlan(to));
 }
 
 QTreeWidgetItem *PlanbaseTree::itemFor(const PlanbaseDocument *document,
@@ -185,11 +236,17 @@ void PlanbaseTree::rebuild(PlanbaseDocument *document)
         auto *planItem = makeItem(PlanItem, plan.name, ElementPath::ofPlan(p));
         planItem->setFlags(planItem->flags() | Qt::ItemIsEditable | Qt::ItemIsDragEnabled);
         planItem->setToolTip(0, plan.description);
+        if (!plan.tags.isEmpty()) {
+            planItem->setText(1, plan.tags.join(QStringLiteral("  ")));
+            planItem->setForeground(1, palette().brush(QPalette::Disabled, QPalette::Text));
+            planItem->setToolTip(1, tr("Tags: %1").arg(plan.tags.join(QStringLiteral(", "))));
+        }
         docItem->addChild(planItem);
         fillPlan(planItem, plan, p);
         planItem->setExpanded(p < expanded.size() ? expanded[p] : true);
     }
     docItem->setExpanded(true);
+    applyFilter(docItem, document);
     mSyncing = false;
     if (document == mManager->currentDocument())
         followCurrent();
@@ -203,6 +260,34 @@ void PlanbaseTree::fillPlan(QTreeWidgetItem *planItem, const Plan &plan, int pla
     for (int s = 0; s < int(plan.steps.size()); ++s)
         planItem->addChild(
             makeItem(StepItem, tr("Step %1").arg(s + 1), ElementPath::ofStep(planIndex, s)));
+}
+
+void PlanbaseTree::setFilter(const QString &query)
+{
+    if (query == mFilter)
+        return;
+    mFilter = query;
+    for (int d = 0; d < topLevelItemCount() && d < mManager->documentCount(); ++d)
+        applyFilter(topLevelItem(d), mManager->document(d));
+}
+
+void PlanbaseTree::applyFilter(QTreeWidgetItem *docItem, PlanbaseDocument *document)
+{
+    for (int p = 0; p < docItem->childCount() && p < document->planCount(); ++p)
+        docItem->child(p)->setHidden(!planMatchesFilter(document->plan(p), mFilter));
+}
+
+QLineEdit *PlanbaseTree::createFilterBox(QWidget *parent)
+{
+    auto *box = new QLineEdit(parent);
+    box->setObjectName(QStringLiteral("planFilter"));
+    box->setPlaceholderText(tr("Filter: name, tag, region 19, pass\u2026"));
+    box->setToolTip(tr("Shows the plans that match every word: a part of the name, description "
+                       "or a tag; a region number (\u201cregion 19\u201d or \u201c19\u201d); "
+                       "an action kind (pass, dribble, goalshot, move)"));
+    box->setClearButtonEnabled(true);
+    connect(box, &QLineEdit::textChanged, this, &PlanbaseTree::setFilter);
+    return box;
 }
 
 void PlanbaseTree::followCurrent()

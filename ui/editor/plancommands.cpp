@@ -215,6 +215,21 @@ SetPlanDescription::SetPlanDescription(PlanbaseDocument *document, int plan,
 {
 }
 
+SetPlanTags::SetPlanTags(PlanbaseDocument *document, int plan, const QStringList &tags)
+    : EditPlan(document, plan, edited(document, plan, [&](Plan &p) { p.tags = tags; }),
+               tr("Set tags of \u201c%1\u201d").arg(document->plan(plan).name))
+{
+}
+
+SetStepNote::SetStepNote(PlanbaseDocument *document, int plan, int step, const QString &note)
+    : EditPlan(document, plan,
+               edited(document, plan, [&](Plan &p) { p.steps.at(std::size_t(step)).note = note; }),
+               tr("Edit note of step %1 of \u201c%2\u201d")
+                   .arg(step + 1)
+                   .arg(document->plan(plan).name))
+{
+}
+
 namespace {
 const Condition &elementAt(const Planbase &planbase, const ElementPath &path, const Condition *)
 {

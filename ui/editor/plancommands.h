@@ -137,6 +137,20 @@ public:
     SetPlanDescription(PlanbaseDocument *document, int plan, const QString &description);
 };
 
+/// A plan's tags replaced (the Inspector's Tags field, on Enter).
+class SetPlanTags : public EditPlan
+{
+public:
+    SetPlanTags(PlanbaseDocument *document, int plan, const QStringList &tags);
+};
+
+/// A step's note replaced (the Inspector's Note field, on Enter).
+class SetStepNote : public EditPlan
+{
+public:
+    SetStepNote(PlanbaseDocument *document, int plan, int step, const QString &note);
+};
+
 /// One condition or action replaced in place (the inspector's edits, a
 /// region stroke); edits with the same merge key merge.
 template <class Element> class SetElement : public QUndoCommand

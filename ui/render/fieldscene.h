@@ -150,6 +150,9 @@ struct FieldScene
     bool reserveLegendRow = false;
     QString title;
     QString subtitle;
+    /// The coach's note on the shown step (Step::note), drawn as a small
+    /// note box in the field's top right corner; empty for none.
+    QString note;
     std::optional<SceneRect> rubberBand;
     int hoverCell = 0; ///< region under the pointer, 0 = none
     SceneCellMark hoverCellMark = SceneCellMark::Plain;

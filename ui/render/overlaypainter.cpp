@@ -47,6 +47,60 @@ void paintTitle(ShapeBatch &batch, const FieldScene &scene, const SceneLayout &l
     }
 }
 
+/// @p text in lines of at most @p maxWidth, broken at spaces and at the
+/// text's own line breaks; at most @p maxLines, the last elided if more.
+QStringList wrappedLines(const ShapeBatch &batch, const QString &text, double maxWidth,
+                         double size, int maxLines)
+{
+    QStringList lines;
+    const QStringList paragraphs = text.trimmed().split(u'\n');
+    for (const QString &paragraph : paragraphs) {
+        QString line;
+        for (const QString &word : paragraph.split(u' ', Qt::SkipEmptyParts)) {
+            const QString longer = line.isEmpty() ? word : line + u' ' + word;
+            if (line.isEmpty() || batch.textWidth(longer, size) <= maxWidth) {
+                line = longer;
+                continue;
+            }
+            lines << line;
+            line = word;
+        }
+        lines << line;
+    }
+    if (lines.size() > maxLines) {
+        lines.resize(maxLines);
+        lines.back() += QStringLiteral(" \u2026");
+    }
+    for (QString &line : lines)
+        line = batch.elided(line, maxWidth, size);
+    return lines;
+}
+
+/// The shown step's note: a small paper box in the field's top right
+/// corner, over the field (it never moves the board).
+void paintNote(ShapeBatch &batch, const FieldScene &scene, const SceneLayout &l)
+{
+    if (scene.note.trimmed().isEmpty())
+        return;
+    constexpr int kMaxLines = 5;
+    const double size = l.textSize;
+    const double pad = size * 0.6;
+    const double lineHeight = size * 1.35;
+    const double maxWidth = std::min(l.fieldArea.width() * 0.42, size * 24);
+    const QStringList lines = wrappedLines(batch, scene.note, maxWidth, size, kMaxLines);
+    double width = 0;
+    for (const QString &line : lines)
+        width = std::max(width, batch.textWidth(line, size));
+    const QRectF box(l.fieldArea.right() - pad - width - 2 * pad, l.fieldArea.top() + pad,
+                     width + 2 * pad, lineHeight * double(lines.size()) + pad);
+    batch.rect(box, withAlpha(style::kNotePaper, 0.94), size * 0.25, 1,
+               style::kNotePaper.darker(160));
+    for (int i = 0; i < int(lines.size()); ++i)
+        batch.text(QPointF(box.left() + pad, box.top() + pad / 2 + lineHeight * (i + 0.5)),
+                   lines[i], size, style::kNoteInk, FontWeight::Regular,
+                   Qt::AlignLeft | Qt::AlignVCenter);
+}
+
 void paintHeatBar(ShapeBatch &batch, const SceneHeatmap &heat, const SceneLayout::LegendItem &item,
                   const SceneLayout &l)
 {
@@ -108,6 +162,7 @@ void paintOverlays(ShapeBatch &batch, const FieldScene &scene, const SceneLayout
             .adjusted(1, 1, -1, -1); // a fitted view touches the bands; that is no overlap
     paintTitle(batch, scene, layout, onScreen);
     paintLegend(batch, scene, layout, onScreen);
+    paintNote(batch, scene, layout);
 }
 
 } // namespace sc::overlaypainter

@@ -256,6 +256,8 @@ FieldScene buildPlanScene(const Planbase &planbase, int planIndex, std::optional
     scene.ball = state.ball;
     builder.addLegend(shown, state.ballCarrier);
 
+    if (step)
+        scene.note = plan.steps[std::size_t(*step - 1)].note;
     QStringList subtitle;
     if (step) {
         // A step without actions yet says so by its number alone.

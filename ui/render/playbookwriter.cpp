@@ -181,6 +181,9 @@ void PlaybookWriter::paintText(QPainter &painter, const QRectF &column, const Pl
             text += QStringLiteral("When %1: ").arg(joined(step.conditions));
         text += planwording::actions(step.actions, QStringLiteral(", then ")) + QLatin1Char('.');
         paragraph(text, 9.5, false, kInk);
+        // The coach's note, under the step it explains.
+        if (!step.note.isEmpty())
+            paragraph(QStringLiteral("Note: %1").arg(step.note.trimmed()), 9, false, kMuted);
     }
 }
 

@@ -16,6 +16,8 @@ inline const QColor kChalkDim{0xf2, 0xf0, 0xe6, 0x70};
 inline const QColor kOwnTeam{0x6f, 0xa8, 0xdc};  ///< own robots without a role
 inline const QColor kOpponent{0xe0, 0x5a, 0x4f}; ///< opponent robots
 inline const QColor kBall{0xff, 0x9a, 0x1f};
+inline const QColor kNotePaper{0xf6, 0xe7, 0xa1}; ///< a step's note box, a sticky note on the board
+inline const QColor kNoteInk{0x2b, 0x2a, 0x22};
 inline const QColor kSelection{0xff, 0xff, 0xff};
 inline const QColor kOpponentZone{0xe0, 0x5a, 0x4f};
 inline const QColor kTeammateZone{0x6f, 0xa8, 0xdc};
