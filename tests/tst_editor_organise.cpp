@@ -116,7 +116,9 @@ void TestEditorOrganise::tagsAreEditedAsOneUndoStepAndShownInTheTree()
              (QStringList{QStringLiteral("corner"), QStringLiteral("left-wing")}));
     QCOMPARE(undo->count(), before + 1);
     const QTreeWidgetItem *item = mWindow->planbaseTree()->topLevelItem(0)->child(0);
-    QVERIFY(item->text(1).contains(u"corner") && item->text(1).contains(u"left-wing"));
+    const QString shown = item->data(0, PlanbaseTree::TagsRole).toString();
+    QVERIFY(shown.contains(u"corner") && shown.contains(u"left-wing"));
+    QCOMPARE(item->text(0), QStringLiteral("left-wing-cross")); // renaming edits the name only
 
     // The filter finds plans by tag.
     d.typeInto(d.field<QLineEdit>(QStringLiteral("planFilter")), QStringLiteral("corner"));
@@ -125,7 +127,12 @@ void TestEditorOrganise::tagsAreEditedAsOneUndoStepAndShownInTheTree()
     undo->undo();
     QCoreApplication::processEvents();
     QVERIFY(d.document()->plan(0).tags.isEmpty());
-    QVERIFY(mWindow->planbaseTree()->topLevelItem(0)->child(0)->text(1).isEmpty());
+    QVERIFY(mWindow->planbaseTree()
+                ->topLevelItem(0)
+                ->child(0)
+                ->data(0, PlanbaseTree::TagsRole)
+                .toString()
+                .isEmpty());
     QVERIFY(visiblePlans().isEmpty());
 }
 

@@ -9,7 +9,10 @@
 #include "engine/planfilter.h"
 #include "ui/editor/planedit.h"
 
+#include <QApplication>
 #include <QDropEvent>
+#include <QPainter>
+#include <QStyledItemDelegate>
 #include <QGuiApplication>
 #include <QHeaderView>
 #include <QLineEdit>
@@ -21,6 +24,51 @@
 namespace sc {
 
 namespace {
+
+/// Draws a plan's tags in grey after its name, so that the item's text
+/// stays the name alone (what renaming in place edits).
+class TagsDelegate : public QStyledItemDelegate
+{
+public:
+    using QStyledItemDelegate::QStyledItemDelegate;
+
+    void paint(QPainter *painter, const QStyleOptionViewItem &option,
+               const QModelIndex &index) const override
+    {
+        QStyledItemDelegate::paint(painter, option, index);
+        const QString tags = index.data(PlanbaseTree::TagsRole).toString();
+        if (tags.isEmpty())
+            return;
+        QStyleOptionViewItem opt = option;
+        initStyleOption(&opt, index);
+        const QStyle *style = opt.widget ? opt.widget->style() : QApplication::style();
+        const QRect text = style->subElementRect(QStyle::SE_ItemViewItemText, &opt, opt.widget);
+        const int x = text.left() + opt.fontMetrics.horizontalAdvance(opt.text) + gap(opt);
+        painter->save();
+        painter->setPen(opt.palette.color(QPalette::Disabled, QPalette::Text));
+        if (opt.state & QStyle::State_Selected)
+            painter->setPen(opt.palette.color(QPalette::HighlightedText));
+        painter->drawText(QRect(x, text.top(), std::max(0, text.right() - x), text.height()),
+                          Qt::AlignLeft | Qt::AlignVCenter,
+                          opt.fontMetrics.elidedText(tags, Qt::ElideRight, text.right() - x));
+        painter->restore();
+    }
+
+    QSize sizeHint(const QStyleOptionViewItem &option, const QModelIndex &index) const override
+    {
+        QSize size = QStyledItemDelegate::sizeHint(option, index);
+        const QString tags = index.data(PlanbaseTree::TagsRole).toString();
+        if (!tags.isEmpty())
+            size.rwidth() += gap(option) + option.fontMetrics.horizontalAdvance(tags);
+        return size;
+    }
+
+private:
+    static int gap(const QStyleOptionViewItem &option)
+    {
+        return option.fontMetrics.horizontalAdvance(QStringLiteral("  "));
+    }
+};
 
 QTreeWidgetItem *makeItem(PlanbaseTree::Kind kind, const QString &text, const ElementPath &path)
 {
@@ -43,10 +91,7 @@ PlanbaseTree::PlanbaseTree(DocumentManager *manager, QWidget *parent)
 {
     setObjectName(QStringLiteral("planbaseTree"));
     setHeaderHidden(true);
-    // Column 0 is the editable name, column 1 the plan's tags, in grey.
-    setColumnCount(2);
-    header()->setStretchLastSection(true);
-    header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+    setItemDelegate(new TagsDelegate(this));
     setSelectionMode(QAbstractItemView::SingleSelection);
     setUniformRowHeights(true);
     for (int i = 0; i < manager->documentCount(); ++i)
@@ -237,9 +282,9 @@ void PlanbaseTree::rebuild(PlanbaseDocument *document)
         planItem->setFlags(planItem->flags() | Qt::ItemIsEditable | Qt::ItemIsDragEnabled);
         planItem->setToolTip(0, plan.description);
         if (!plan.tags.isEmpty()) {
-            planItem->setText(1, plan.tags.join(QStringLiteral("  ")));
-            planItem->setForeground(1, palette().brush(QPalette::Disabled, QPalette::Text));
-            planItem->setToolTip(1, tr("Tags: %1").arg(plan.tags.join(QStringLiteral(", "))));
+            planItem->setData(0, TagsRole, plan.tags.join(QStringLiteral("  ")));
+            planItem->setToolTip(0, plan.description + QStringLiteral("\n") +
+                                        tr("Tags: %1").arg(plan.tags.join(QStringLiteral(", "))));
         }
         docItem->addChild(planItem);
         fillPlan(planItem, plan, p);

@@ -26,7 +26,8 @@ public:
         KindRole = Qt::UserRole + 1,
         PlanRole,
         VariantRole,
-        StepRole
+        StepRole,
+        TagsRole ///< a plan's tags as shown after its name, empty for none
     };
     enum Kind
     {

@@ -25,6 +25,7 @@ QImage ThumbnailRenderer::render(const Planbase &planbase, int plan, int variant
     scene.title.clear();
     scene.subtitle.clear();
     scene.legend.clear();
+    scene.note.clear(); // a note box would cover a thumbnail; the board shows it
     const qreal ratio = qGuiApp ? qGuiApp->devicePixelRatio() : 1;
     return mRenderer->render(scene, size, ratio);
 }
