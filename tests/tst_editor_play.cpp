@@ -76,7 +76,12 @@ void TestEditorPlay::buttonsFollowThePlan()
     QCoreApplication::processEvents();
     QVERIFY(button("playPlanButton"));
     QVERIFY(!button("playPlanButton")->isEnabled()); // no plan, nothing to play
+    // Nor a step to add or delete: the Plan menu's entries follow the strip.
+    for (const char *action : {"addStepAction", "deleteStepAction"})
+        QVERIFY2(!mWindow->findChild<QAction *>(QString::fromLatin1(action))->isEnabled(), action);
     openPlan(0);
+    QVERIFY(mWindow->findChild<QAction *>(QStringLiteral("addStepAction"))->isEnabled());
+    QVERIFY(mWindow->findChild<QAction *>(QStringLiteral("deleteStepAction"))->isEnabled());
     QVERIFY(button("playPlanButton")->isEnabled());
     QVERIFY(!button("stopPlanButton")->isEnabled());
     button("playPlanButton")->click();

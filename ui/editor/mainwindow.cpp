@@ -95,8 +95,18 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
     });
     plan->addSeparator();
     QAction *addStep = plan->addAction(tr("Add &step"), mSteps, &StepStrip::addStep);
+    addStep->setObjectName(QStringLiteral("addStepAction"));
     addStep->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
-    plan->addAction(tr("Delete st&ep"), mSteps, &StepStrip::removeStep);
+    QAction *deleteStep = plan->addAction(tr("Delete st&ep"), mSteps, &StepStrip::removeStep);
+    deleteStep->setObjectName(QStringLiteral("deleteStepAction"));
+    // As the strip's + and − buttons: only with a plan to add to or delete from.
+    connect(mSteps, &StepStrip::stepButtonsChanged, this,
+            [addStep, deleteStep](bool add, bool remove) {
+                addStep->setEnabled(add);
+                deleteStep->setEnabled(remove);
+            });
+    addStep->setEnabled(mSteps->canAddStep());
+    deleteStep->setEnabled(mSteps->canRemoveStep());
     // Playing the plan on the board, from the menu or the strip's buttons.
     mPlayer = new PlanPlayer(mBoard, this);
     mSteps->setPlayer(mPlayer);
@@ -266,8 +276,7 @@ void MainWindow::setMode(EditorMode mode)
     mLiveActions->modeAction()->setChecked(live);
     if (live) {
         mTimelineDock->show();
-        resizeDocks({mTimelineDock}, {mTimelineDock->widget()->sizeHint().height()},
-                    Qt::Vertical);
+        resizeDocks({mTimelineDock}, {mTimelineDock->widget()->sizeHint().height()}, Qt::Vertical);
     } else {
         mTimelineDock->hide();
     }

@@ -101,6 +101,16 @@ StepStrip::StepStrip(DocumentManager *manager, QWidget *parent)
     followCurrent();
 }
 
+bool StepStrip::canAddStep() const
+{
+    return mAdd->isEnabled();
+}
+
+bool StepStrip::canRemoveStep() const
+{
+    return mRemove->isEnabled();
+}
+
 void StepStrip::setPlayer(PlanPlayer *player)
 {
     mPlayer = player;
@@ -165,6 +175,7 @@ void StepStrip::rebuild()
     const bool havePlan = mDocument && mPlan >= 0 && mPlan < mDocument->planCount();
     mAdd->setEnabled(havePlan);
     mRemove->setEnabled(havePlan && mDocument->plan(mPlan).steps.size() > 1);
+    emit stepButtonsChanged(canAddStep(), canRemoveStep());
     if (havePlan) {
         const Plan &plan = mDocument->plan(mPlan);
         for (int s = 0; s < int(plan.steps.size()); ++s) {

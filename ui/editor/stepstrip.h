@@ -40,6 +40,13 @@ public:
     /// previous steps leave the roles.
     void addStep();
     void removeStep();
+    /// Whether there is a plan to add a step to, and a step it can spare.
+    bool canAddStep() const;
+    bool canRemoveStep() const;
+
+signals:
+    /// The + and − buttons were enabled or disabled (menus follow them).
+    void stepButtonsChanged(bool canAdd, bool canRemove);
 
 private:
     void followCurrent();
