@@ -157,6 +157,7 @@ if(SC_BUILD_GUI AND TARGET sc::editor)
         tst_editor_panels tst_editor_usability tst_editor_history tst_editor_play tst_editor_snapshot
         tst_editor_recovery tst_editor_situation tst_editor_situationfiles tst_editor_about
         tst_simulation_panel tst_editor_live tst_editor_export tst_editor_organise
+        tst_editor_setplays
         PROPERTIES LABELS widgets)
 endif()
 # The field renderer through OSMesa: parts, promises and snapshot goldens.

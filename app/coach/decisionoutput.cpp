@@ -50,6 +50,14 @@ DecisionOutput::DecisionOutput(DecisionTarget target, QTextStream &out, QTextStr
     connect(&mServer, &QTcpServer::newConnection, this, &DecisionOutput::accept);
 }
 
+DecisionOutput::~DecisionOutput()
+{
+    // The server deletes the clients' sockets after mClients is gone, and a
+    // socket says it disconnected as it goes: nobody may listen then.
+    for (QTcpSocket *client : mClients)
+        disconnect(client, nullptr, this, nullptr);
+}
+
 bool DecisionOutput::open(QString *error)
 {
     if (mTarget.kind != DecisionTarget::Kind::Tcp)

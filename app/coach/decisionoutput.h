@@ -42,6 +42,7 @@ public:
     static constexpr qint64 kMaxBacklog = 1 << 20;
 
     DecisionOutput(DecisionTarget target, QTextStream &out, QTextStream &err);
+    ~DecisionOutput() override;
 
     /// Binds the TCP listener; false with @p error when it cannot.
     bool open(QString *error);
