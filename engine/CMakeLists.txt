@@ -29,6 +29,7 @@ add_library(sc_engine STATIC
     outcome.cpp outcome.h
     passlinecache.cpp passlinecache.h
     planbase.cpp planbase.h
+    planmirror.cpp planmirror.h
     planname.cpp planname.h
     plantimeline.cpp plantimeline.h
     planbasereader.cpp planbasereader.h

@@ -4,6 +4,7 @@
 // PDF with a progress dialog that cancels), each through the real window
 // and its real dialogs.
 #include "editordriver.h"
+#include "engine/planmirror.h"
 
 #include "ui/editor/planedit.h"
 
@@ -113,7 +114,7 @@ void TestEditorExport::mirrorAsNewPlan()
     d.trigger(QStringLiteral("mirrorPlanAsNewAction"));
     QCOMPARE(d.document()->planCount(), int(before.plans.size()) + 1);
     // "right-wing-cross" is taken (plan 2): made unique as Duplicate does.
-    Plan expected = planedit::mirrored(before.plans[0]);
+    Plan expected = mirroredPlan(before.plans[0]);
     expected.name = QStringLiteral("right-wing-cross 2");
     QCOMPARE(d.document()->plan(1), expected);
     QCOMPARE(d.document()->plan(0), before.plans[0]);

@@ -7,7 +7,9 @@
 #include "engine/memoryio.h"
 #include "engine/opponentprofile.h"
 #include "engine/planbasereader.h"
+#include "engine/planbasevalidator.h"
 #include "engine/planbasewriter.h"
+#include "engine/planmirror.h"
 #include "engine/planname.h"
 #include "engine/savefile.h"
 #include "engine/situationio.h"
@@ -202,6 +204,7 @@ private slots:
     void saveReplacesAtomically();
     void mirroredPlanName_data();
     void mirroredPlanName();
+    void mirroredPlan();
 };
 
 void TestPlanbaseIo::roundTrip_data()
@@ -730,6 +733,33 @@ void TestPlanbaseIo::mirroredPlanName()
     QCOMPARE(sc::mirroredPlanName(name), mirrored);
     // Mirroring is its own inverse, and so is the name rule.
     QCOMPARE(sc::mirroredPlanName(mirrored), name);
+}
+
+void TestPlanbaseIo::mirroredPlan()
+{
+    // Row r becomes row 7 - r: the left wing's 19 is the right wing's 69.
+    QCOMPARE(mirroredRegion(19), 69);
+    QCOMPARE(mirroredRegion(1), 71);
+    QCOMPARE(mirroredRegion(45), 35);
+    QCOMPARE(mirroredRegion(0), 0); // not a region: left alone
+    const PlanbaseReadResult read =
+        readPlanbaseFile(QStringLiteral(SC_SOURCE_DIR "/planbases/ssl-offense.planbase.xml"));
+    QVERIFY(read.planbase);
+    const Plan &left =
+        read.planbase
+            ->plans[std::size_t(read.planbase->indexOfPlan(QStringLiteral("left-wing-cross")))];
+    const Plan right = sc::mirroredPlan(left);
+    QCOMPARE(right.name, left.name); // names are planname.h's business
+    QCOMPARE(*conditionRegions(right.variants[0].conditions[0]),
+             mirroredRegions(*conditionRegions(left.variants[0].conditions[0])));
+    const auto &dribble = std::get<DribbleAction>(right.steps[0].actions[0]);
+    QCOMPARE(dribble.to, mirroredRegion(std::get<DribbleAction>(left.steps[0].actions[0]).to));
+    // Twice is the plan itself, and the mirror of a valid plan is valid.
+    QCOMPARE(sc::mirroredPlan(right), left);
+    Planbase both = *read.planbase;
+    both.plans.push_back(right);
+    both.plans.back().name = sc::mirroredPlanName(left.name) + QStringLiteral(" 2");
+    QVERIFY(validatePlanbase(both).empty());
 }
 
 QTEST_GUILESS_MAIN(TestPlanbaseIo)

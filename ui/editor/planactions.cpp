@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/editor/planactions.h"
+#include "engine/planmirror.h"
 
 #include "ui/editor/documentcommands.h"
 #include "ui/editor/documentmanager.h"
@@ -155,7 +156,7 @@ void PlanActions::doMirrorAsNew()
     if (!document || index < 0)
         return;
     // The other wing's play beside this one, as Duplicate places its copy.
-    Plan copy = planedit::mirrored(document->plan(index));
+    Plan copy = mirroredPlan(document->plan(index));
     copy.name = planedit::uniquePlanName(document->planbase(), mirroredPlanName(copy.name));
     document->undoStack()->push(new AddPlan(document, index + 1, copy,
                                             tr("Mirror plan \u201c%1\u201d as \u201c%2\u201d")

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/editor/plancommands.h"
+#include "engine/planmirror.h"
 
 #include "ui/editor/elementtext.h"
 #include "ui/editor/planbasedocument.h"
@@ -200,7 +201,7 @@ RemoveVariant::RemoveVariant(PlanbaseDocument *document, int plan, int index)
 }
 
 MirrorPlan::MirrorPlan(PlanbaseDocument *document, int plan)
-    : EditPlan(document, plan, planedit::mirrored(document->plan(plan)),
+    : EditPlan(document, plan, mirroredPlan(document->plan(plan)),
                tr("Mirror plan \u201c%1\u201d").arg(document->plan(plan).name))
 {
 }
@@ -222,11 +223,10 @@ SetPlanTags::SetPlanTags(PlanbaseDocument *document, int plan, const QStringList
 }
 
 SetStepNote::SetStepNote(PlanbaseDocument *document, int plan, int step, const QString &note)
-    : EditPlan(document, plan,
-               edited(document, plan, [&](Plan &p) { p.steps.at(std::size_t(step)).note = note; }),
-               tr("Edit note of step %1 of \u201c%2\u201d")
-                   .arg(step + 1)
-                   .arg(document->plan(plan).name))
+    : EditPlan(
+          document, plan,
+          edited(document, plan, [&](Plan &p) { p.steps.at(std::size_t(step)).note = note; }),
+          tr("Edit note of step %1 of \u201c%2\u201d").arg(step + 1).arg(document->plan(plan).name))
 {
 }
 

@@ -107,21 +107,6 @@ std::optional<RegionSet> shiftedRegions(const RegionSet &regions, int rows, int 
     return out;
 }
 
-int mirroredRegion(int region)
-{
-    if (region < 1 || region > kRegionCount)
-        return region;
-    return (kRows - 1 - regionRow(region)) * kColumns + regionColumn(region) + 1;
-}
-
-RegionSet mirroredRegions(const RegionSet &regions)
-{
-    RegionSet out;
-    for (int r : regions.toList())
-        out.insert(mirroredRegion(r));
-    return out;
-}
-
 RegionSet rectangle(int cornerA, int cornerB)
 {
     RegionSet out;
@@ -134,34 +119,6 @@ RegionSet rectangle(int cornerA, int cornerB)
         for (int c = c0; c <= c1; ++c)
             out.insert(r * kColumns + c + 1);
     return out;
-}
-
-namespace {
-
-void mirrorAction(Action &a)
-{
-    if (auto *d = std::get_if<DribbleAction>(&a))
-        d->to = mirroredRegion(d->to);
-    else if (auto *m = std::get_if<MoveAction>(&a))
-        m->to = mirroredRegion(m->to);
-}
-
-} // namespace
-
-Plan mirrored(Plan plan)
-{
-    for (Variant &v : plan.variants)
-        for (Condition &c : v.conditions)
-            if (RegionSet *regions = regionsOf(c))
-                *regions = mirroredRegions(*regions);
-    for (Step &s : plan.steps) {
-        for (Condition &c : s.conditions)
-            if (RegionSet *regions = regionsOf(c))
-                *regions = mirroredRegions(*regions);
-        for (Action &a : s.actions)
-            mirrorAction(a);
-    }
-    return plan;
 }
 
 Step followingStep(const Plan &plan, int after)

@@ -49,14 +49,9 @@ QString ballHolder(const Plan &plan, const BoardPage &page);
 int shiftedRegion(int region, int rows, int columns);
 /// The set moved, or nullopt when a region would leave the grid.
 std::optional<RegionSet> shiftedRegions(const RegionSet &regions, int rows, int columns);
-/// Across the long axis: row r becomes row 7-r (left wing <-> right wing).
-int mirroredRegion(int region);
-RegionSet mirroredRegions(const RegionSet &regions);
 /// The rectangle of regions spanned by two corner regions.
 RegionSet rectangle(int cornerA, int cornerB);
 
-/// Every region and target of the plan mirrored across the long axis.
-Plan mirrored(Plan plan);
 /// A new step after step @p after whose conditions say where the previous
 /// steps leave every role: the ball's holder as the ball carrier, the others as players.
 Step followingStep(const Plan &plan, int after);
