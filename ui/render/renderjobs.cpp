@@ -9,6 +9,26 @@
 
 namespace sc {
 
+namespace {
+
+/// Why a plan's picture cannot be drawn, or empty when it can.
+QString pictureProblem(const Planbase &planbase, int plan, std::optional<int> step, QSize size)
+{
+    if (plan < 0 || plan >= int(planbase.plans.size()))
+        return QStringLiteral("no plan number %1 in the planbase").arg(plan + 1);
+    const int steps = int(planbase.plans[std::size_t(plan)].steps.size());
+    if (step && (*step < 1 || *step > steps))
+        return QStringLiteral("step %1 is out of range: plan \"%2\" has %3 step(s)")
+            .arg(*step)
+            .arg(planbase.plans[std::size_t(plan)].name)
+            .arg(steps);
+    if (size.width() < 16 || size.height() < 16)
+        return QStringLiteral("image size %1x%2 is too small").arg(size.width()).arg(size.height());
+    return {};
+}
+
+} // namespace
+
 QImage renderPlanImage(const Planbase &planbase, int plan, std::optional<int> step,
                        const Situation *situation, QSize size, const Binding *binding,
                        int variantIndex, QString *error, OffscreenRenderer *renderer, Theme theme)
@@ -18,17 +38,8 @@ QImage renderPlanImage(const Planbase &planbase, int plan, std::optional<int> st
             *error = why;
         return QImage();
     };
-    if (plan < 0 || plan >= int(planbase.plans.size()))
-        return fail(QStringLiteral("no plan number %1 in the planbase").arg(plan + 1));
-    const int steps = int(planbase.plans[std::size_t(plan)].steps.size());
-    if (step && (*step < 1 || *step > steps))
-        return fail(QStringLiteral("step %1 is out of range: plan \"%2\" has %3 step(s)")
-                        .arg(*step)
-                        .arg(planbase.plans[std::size_t(plan)].name)
-                        .arg(steps));
-    if (size.width() < 16 || size.height() < 16)
-        return fail(
-            QStringLiteral("image size %1x%2 is too small").arg(size.width()).arg(size.height()));
+    if (const QString why = pictureProblem(planbase, plan, step, size); !why.isEmpty())
+        return fail(why);
 
     std::unique_ptr<OffscreenRenderer> own;
     if (!renderer) {
@@ -49,12 +60,16 @@ int renderPlanAnimation(const Planbase &planbase, int plan, const Situation *sit
                         const Binding *binding, int variantIndex, QSize size, Theme theme, int fps,
                         const std::function<bool(const QImage &, int)> &onFrame, QString *error)
 {
-    OffscreenRenderer renderer;
-    // The first frame checks the plan, the size and the renderer.
-    if (renderPlanImage(planbase, plan, std::nullopt, situation, size, binding, variantIndex, error,
-                        &renderer, theme)
-            .isNull())
+    auto fail = [error](const QString &why) {
+        if (error)
+            *error = why;
         return -1;
+    };
+    if (const QString why = pictureProblem(planbase, plan, std::nullopt, size); !why.isEmpty())
+        return fail(why);
+    OffscreenRenderer renderer;
+    if (!renderer.isValid())
+        return fail(renderer.errorString());
     const int steps = int(planbase.plans[std::size_t(plan)].steps.size());
     const int frames = steps * fps + 1;
     for (int i = 0; i < frames; ++i) {
@@ -65,11 +80,8 @@ int renderPlanAnimation(const Planbase &planbase, int plan, const Situation *sit
             buildPlanScene(planbase, plan, step, situation, binding, variantIndex, t);
         scene.theme = theme;
         const QImage image = renderer.render(scene, size);
-        if (image.isNull()) {
-            if (error)
-                *error = renderer.errorString();
-            return -1;
-        }
+        if (image.isNull())
+            return fail(renderer.errorString());
         if (!onFrame(image, i))
             return i + 1;
     }

@@ -256,8 +256,17 @@ QRectF ShapeBatch::text(const QPointF &anchor, QStringView text, double pixelSiz
     float rgba[4];
     premultiplied(color, rgba);
     for (const PlacedGlyph &g : glyphs) {
-        if (!mAtlas)
-            break;
+        const GlyphSource source{g.index, weight, px, QPointF(std::round(x + g.x), baseline)};
+        if (!mAtlas) {
+            // Nothing to rasterise: only an outline painter (vectorpainter.h)
+            // draws this batch, from the sources and the colour.
+            if (mKeepSources) {
+                Glyph q{};
+                std::copy(rgba, rgba + 4, q.color);
+                addGlyph(q, source);
+            }
+            continue;
+        }
         const std::optional<GlyphAtlas::Entry> entry = mAtlas->glyph(weight, g.index, px);
         if (!entry) {
             mAtlasOverflow = true;
@@ -275,7 +284,7 @@ QRectF ShapeBatch::text(const QPointF &anchor, QStringView text, double pixelSiz
         q.uv[2] = float(entry->rect.x() + entry->rect.width());
         q.uv[3] = float(entry->rect.y() + entry->rect.height());
         std::copy(rgba, rgba + 4, q.color);
-        addGlyph(q, {g.index, weight, px, QPointF(std::round(x + g.x), baseline)});
+        addGlyph(q, source);
     }
     const double top = baseline - font.ascent(px);
     return QRectF(x / mDpr, top / mDpr, width / mDpr, (font.ascent(px) + font.descent(px)) / mDpr);

@@ -96,7 +96,8 @@ public:
     void setTheme(Theme theme) { mTheme = theme; }
     Theme theme() const { return mTheme; }
     /// Keeps a GlyphSource per glyph (glyphSources(), same order as
-    /// glyphs()); off by default, the screen does not need them.
+    /// glyphs()); off by default, the screen does not need them. Without an
+    /// atlas the glyphs are then kept unrasterised, for vectorpainter.h.
     void setKeepGlyphSources(bool keep) { mKeepSources = keep; }
     const std::vector<GlyphSource> &glyphSources() const { return mSources; }
     double devicePixelRatio() const { return mDpr; }

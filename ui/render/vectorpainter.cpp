@@ -2,7 +2,6 @@
 #include "ui/render/vectorpainter.h"
 
 #include "ui/render/boardpainter.h"
-#include "ui/render/glyphatlas.h"
 #include "ui/render/renderstyle.h"
 #include "ui/render/scenelayout.h"
 #include "ui/render/scenepainter.h"
@@ -276,25 +275,18 @@ void paint(QPainter &painter, const QRectF &target, const FieldScene &scene, con
         return;
     const ViewTransform view = fitSceneView(scene, logical, kLayoutRatio);
     const SceneLayout layout = SceneLayout::compute(scene, view.viewport(), kLayoutRatio);
-    GlyphAtlas atlas(2048); // the glyphs' metrics and placement, as the GL renderer's
-    ShapeBatch board(&atlas, kLayoutRatio);
-    ShapeBatch underlay(&atlas, kLayoutRatio);
-    ShapeBatch dynamic(&atlas, kLayoutRatio);
+    // No glyph atlas: the text is drawn from the glyphs' outlines, so
+    // nothing needs rasterising (the pens are the GL renderer's all the same).
+    ShapeBatch board(nullptr, kLayoutRatio);
+    ShapeBatch underlay(nullptr, kLayoutRatio);
+    ShapeBatch dynamic(nullptr, kLayoutRatio);
     for (ShapeBatch *b : {&board, &underlay, &dynamic}) {
         b->setTheme(scene.theme);
         b->setKeepGlyphSources(true);
     }
-    for (int attempt = 0; attempt < 2; ++attempt) {
-        board.clear();
-        underlay.clear();
-        dynamic.clear();
-        boardpainter::paintBoard(board, scene, view);
-        scenepainter::paintUnderlay(underlay, scene, view);
-        scenepainter::paintScene(dynamic, scene, view, layout);
-        if (!board.atlasOverflowed() && !dynamic.atlasOverflowed())
-            break;
-        atlas.clear();
-    }
+    boardpainter::paintBoard(board, scene, view);
+    scenepainter::paintUnderlay(underlay, scene, view);
+    scenepainter::paintScene(dynamic, scene, view, layout);
 
     painter.save();
     painter.setClipRect(target, Qt::IntersectClip);
