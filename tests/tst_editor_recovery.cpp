@@ -28,6 +28,14 @@ void copyAsCrashedSession(const QString &sessionDir, const QString &recoveryRoot
             QFile::copy(QDir(sessionDir).filePath(name), QDir(crashed).filePath(name));
 }
 
+/// Shows the session's window the way a coach sees it.
+bool shown(MainWindow &window)
+{
+    window.resize(1400, 900);
+    window.show();
+    return QTest::qWaitForWindowExposed(&window);
+}
+
 } // namespace
 
 class TestEditorRecovery : public QObject
@@ -51,9 +59,7 @@ void TestEditorRecovery::recoveredAfterCrash()
     QByteArray edited;
     {
         MainWindow window(nullptr, root);
-        window.resize(1400, 900);
-        window.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(shown(window));
         window.fileController()->newDocument();
         QVERIFY(
             window.fileController()->saveAs(window.documentManager()->currentDocument(), original));
@@ -131,9 +137,7 @@ void TestEditorRecovery::newPlanbaseIsOfferedByItsName()
     const QString root = dir.filePath(QStringLiteral("recovery"));
     {
         MainWindow window(nullptr, root);
-        window.resize(1400, 900);
-        window.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(shown(window));
         window.fileController()->newDocument(QStringLiteral("Kick-off drills"));
         EditorDriver d(&window);
         // A whole plan: recovery reads the file back as strictly as Open does.
@@ -167,9 +171,7 @@ void TestEditorRecovery::unfinishedWorkIsRecoveredAndReopens()
     QByteArray edited;
     {
         MainWindow window(nullptr, root);
-        window.resize(1400, 900);
-        window.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(shown(window));
         window.fileController()->newDocument(QStringLiteral("Half done"));
         EditorDriver d(&window);
         d.trigger(QStringLiteral("addPlanAction"));

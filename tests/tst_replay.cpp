@@ -103,6 +103,7 @@ private slots:
     void window();
     void stepTimeout();
     void violationTimeout();
+    void playOnAfterFreeKickOnlyChangesFreeKicks();
     void everyFrame();
     void situationAt();
     void situationAtASetPieceHasItsGameState();
@@ -295,6 +296,21 @@ void TestReplay::violationTimeout()
              qPrintable(QString::number(tolerant.lines[4].first)));
     // Aborted either way, and learnt the same.
     QCOMPARE(tolerant.summary, atOnce.summary);
+}
+
+void TestReplay::playOnAfterFreeKickOnlyChangesFreeKicks()
+{
+    // The scripted game has kick-offs and a force start but no free kick:
+    // the league's rule changes nothing there (tst_gamestate plays one).
+    const QStringList args{
+        mLog,      QStringLiteral("--team"), QStringLiteral("blue"), QStringLiteral("--planbase"),
+        kPlanbase, QStringLiteral("--json")};
+    const Timeline contract = replayCli(args);
+    const Timeline playOn =
+        replayCli(args + QStringList{QStringLiteral("--play-on-after-free-kick")});
+    QCOMPARE(playOn.code, 0);
+    QCOMPARE(playOn.lines, contract.lines);
+    QCOMPARE(playOn.summary, contract.summary);
 }
 
 void TestReplay::everyFrame()
