@@ -10,6 +10,7 @@ add_library(sc_engine STATIC
     cliquebound.cpp cliquebound.h
     coach.cpp coach.h
     coachmap.cpp coachmap.h
+    changedetector.cpp changedetector.h
     coachoptions.cpp coachoptions.h
     compiledplan.cpp compiledplan.h
     consistency.cpp consistency.h

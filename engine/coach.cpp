@@ -188,13 +188,27 @@ Binding Coach::bindingOf(const ApplicablePlan &plan, const World &world) const
 
 void Coach::learn(int plan, const Outcome &outcome)
 {
-    learnOutcome(mExperts, mPlanbase.plans[plan], outcome, mMemory, {nullptr, mOptions.discount});
+    learn(plan, outcome, nullptr);
 }
 
 void Coach::learn(const ApplicablePlan &plan, const Outcome &outcome)
 {
-    learnOutcome(mExperts, mPlanbase.plans[plan.plan], outcome, mMemory,
-                 {plan.contexts.get(), mOptions.discount});
+    learn(plan.plan, outcome, plan.contexts.get());
+}
+
+void Coach::learn(int plan, const Outcome &outcome, const ActionContexts *contexts)
+{
+    const Plan &p = mPlanbase.plans[std::size_t(plan)];
+    bool changed = false;
+    if (mOptions.detectChange) {
+        // The plan's own record, before this outcome, is what it predicted.
+        const Record own = mMemory.record(StandardExpert().name(), p.name);
+        changed = mChangeDetector.observe(p.name, Beta22(own, mOptions.factors).mode(),
+                                          own.success + own.failure, outcome.isSuccess());
+    }
+    learnOutcome(mExperts, p, outcome, mMemory, {contexts, mOptions.discount});
+    if (changed)
+        ChangeDetector::forget(mMemory);
 }
 
 ActionContexts Coach::contextsOf(const ApplicablePlan &plan, const World &world) const

@@ -3,6 +3,7 @@
 
 #include "engine/actioncontext.h"
 #include "engine/binding.h"
+#include "engine/changedetector.h"
 #include "engine/coachoptions.h"
 #include "engine/compiledplan.h"
 #include "engine/consistency.h"
@@ -133,6 +134,8 @@ public:
     ActionContexts contextsOf(const ApplicablePlan &plan, const World &world) const;
 
 private:
+    void learn(int plan, const Outcome &outcome, const ActionContexts *contexts);
+
     Planbase mPlanbase;
     std::vector<CompiledPlan> mCompiled;
     /// [state][region]; [state][0] stays empty: no ball carrier.
@@ -141,6 +144,7 @@ private:
     ConsistencyChecker mChecker;
     CoachMemory mMemory;
     CoachOptions mOptions;
+    ChangeDetector mChangeDetector;
 };
 
 } // namespace sc

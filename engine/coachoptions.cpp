@@ -29,7 +29,7 @@ CoachOptions CoachOptions::adaptive()
     CoachOptions o;
     o.selection = SelectionRule::Thompson;
     o.context = true;
-    o.discount = 0.98;
+    o.detectChange = true;
     return o;
 }
 

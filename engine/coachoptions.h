@@ -47,16 +47,21 @@ struct CoachOptions
     /// Forgetting: at each update a record's counts are first multiplied by
     /// this (0 < discount <= 1; 1 keeps every count, the paper).
     double discount = 1;
+    /// Change detection (changedetector.h): when a plan's outcomes fall far
+    /// below its record, every record is shrunk so the Coach explores again.
+    bool detectChange = false;
     /// Thompson: draws behind each shown probability, and their seed.
     int samples = kDefaultSamples;
     std::uint64_t sampleSeed = 1;
 
     /// The preset `--adaptive`: the combination the adaptation benchmark
-    /// found best (docs/adaptation.md): thompson, context, discount 0.98.
+    /// found best (docs/adaptation.md): thompson, context, change detection
+    /// (no discount).
     static CoachOptions adaptive();
     bool isPaper() const
     {
-        return selection == SelectionRule::Proportional && !context && discount == 1;
+        return selection == SelectionRule::Proportional && !context && discount == 1 &&
+               !detectChange;
     }
 };
 

@@ -119,7 +119,7 @@ Executor::Event Executor::abort()
 Executor::Event Executor::finish(Outcome outcome, Event event)
 {
     mOutcome = outcome;
-    mCoach.learn(mSelected.plan, outcome);
+    mCoach.learn(mSelected, outcome); // with its context records, if any
     return event;
 }
 

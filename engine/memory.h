@@ -68,6 +68,14 @@ public:
     Record record(const QString &expert, const QString &key) const;
     Record &recordRef(const QString &expert, const QString &key) { return mTables[expert][key]; }
     const QMap<QString, QMap<QString, Record>> &tables() const { return mTables; }
+    /// Calls @p f(Record &) on every record.
+    template<typename F>
+    void forEachRecord(F f)
+    {
+        for (auto &table : mTables)
+            for (Record &record : table)
+                f(record);
+    }
     bool isEmpty() const { return mTables.isEmpty(); }
     void clear() { mTables.clear(); }
 

@@ -38,6 +38,7 @@ policies=(
     "thompson+discount0.95|--selection thompson --discount 0.95"
     "thompson+context+discount0.98|--selection thompson --context --discount 0.98"
     "thompson+context+discount0.95|--selection thompson --context --discount 0.95"
+    "thompson+context+detect|--selection thompson --context --detect-change"
     "weights|--policy weights"
     "uniform|--policy uniform"
     "oracle|--policy oracle"
@@ -46,7 +47,8 @@ policies=(
 switches=(weak-keeper\>tight-marking tight-marking\>high-press high-press\>near-post-keeper
           near-post-keeper\>weak-keeper)
 switchPolicies=(paper thompson thompson+context thompson+discount0.95
-                thompson+context+discount0.98 thompson+context+discount0.95 weights oracle)
+                thompson+context+discount0.98 thompson+context+discount0.95
+                thompson+context+detect weights oracle)
 
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT

@@ -125,7 +125,7 @@ void LiveCoach::runPlan(double t, const Situation &situation)
     if (mDecision.finished)
         return;
     mCoach.assess(mApplicable, mAssessed);
-    const int chosen = Coach::draw(mAssessed, mRng);
+    const int chosen = mCoach.choose(mAssessed, mRng); // the paper: Coach::draw
     if (chosen < 0)
         return;
     mExecutor.emplace(mCoach, mAssessed[chosen].applicable, mOptions.goalOpportunity);

@@ -4,6 +4,7 @@
 // switching opponent. Statistics use fixed seeds: they are deterministic.
 #include "engine/actioncontext.h"
 #include "engine/betasampling.h"
+#include "engine/changedetector.h"
 #include "engine/coach.h"
 #include "engine/memoryio.h"
 #include "engine/opponentprofile.h"
@@ -40,6 +41,10 @@ private slots:
     void memoryFormat1RoundTrips();
     void memoryFormat2RoundTrips();
     void switchingOpponent();
+    void changeDetectorSums();
+    void changeDetectorForgets();
+    void coachDetectsAChange();
+    void detectionRecoversSooner();
     void opponentRuleFrom();
 };
 
@@ -478,6 +483,112 @@ void TestAdaptive::switchingOpponent()
     QCOMPARE(h.episodesToReach(1.0, 3, 2), 2);
     QCOMPARE(h.episodesToReach(1.1, 0, 4), -1);
     QCOMPARE(h.rateOver(4, 8), 0.75);
+}
+
+void TestAdaptive::changeDetectorSums()
+{
+    // p0 = 0.5 against 0.25: a failure adds log(0.75 / 0.5), a success
+    // log(0.25 / 0.5); the sum never goes below 0.
+    const double up = std::log(1.5);
+    ChangeDetector d;
+    const QString a = QStringLiteral("A");
+    QVERIFY(!d.observe(a, 0.5, 10, false));
+    QCOMPARE(d.statistic(a), up);
+    QVERIFY(!d.observe(a, 0.5, 10, true));
+    QCOMPARE(d.statistic(a), 0.0);
+    // 5 / log(1.5) = 12.3: the 13th failure in a row raises the alarm.
+    for (int i = 1; i <= 12; ++i)
+        QVERIFY2(!d.observe(a, 0.5, 10, false), qPrintable(QString::number(i)));
+    QVERIFY(std::abs(d.statistic(a) - 12 * up) < 1e-12);
+    QVERIFY(d.observe(a, 0.5, 10, false));
+    QCOMPARE(d.statistic(a), 0.0); // and starts again
+    // Each plan has its own sum.
+    QVERIFY(!d.observe(QStringLiteral("B"), 0.5, 10, false));
+    QCOMPARE(d.statistic(a), 0.0);
+    // A record with fewer than 8 observations is not trusted yet.
+    ChangeDetector young;
+    for (int i = 0; i < 100; ++i)
+        QVERIFY(!young.observe(a, 0.5, 7.5, false));
+    QCOMPARE(young.statistic(a), 0.0);
+}
+
+void TestAdaptive::changeDetectorForgets()
+{
+    CoachMemory m;
+    m.recordRef(QStringLiteral("pass"), QStringLiteral("pass")) = {30, 10};
+    m.recordRef(QStringLiteral("pass"), QStringLiteral("pass@34>38")) = {1, 0};
+    m.recordRef(QStringLiteral("standard"), QStringLiteral("A")) = {0.5, 3.5};
+    ChangeDetector::forget(m);
+    QCOMPARE(m.record(QStringLiteral("pass"), QStringLiteral("pass")), (Record{1.5, 0.5}));
+    QCOMPARE(m.record(QStringLiteral("pass"), QStringLiteral("pass@34>38")), (Record{1, 0}));
+    QCOMPARE(m.record(QStringLiteral("standard"), QStringLiteral("A")), (Record{0.25, 1.75}));
+}
+
+void TestAdaptive::coachDetectsAChange()
+{
+    // Fig. 5's plan B succeeds 20 times, then fails: its record (21 + 1) /
+    // (20 + 2) predicts ~0.95, so few failures are enough.
+    Coach detecting(paperFig5());
+    CoachOptions o;
+    o.detectChange = true;
+    detecting.setOptions(o);
+    QVERIFY(!o.isPaper());
+    Coach plain(paperFig5());
+    int alarmAt = -1;
+    for (int i = 0; i < 40 && alarmAt < 0; ++i) {
+        const Outcome out = i < 20 ? Outcome::success() : Outcome::failed(1, 1);
+        detecting.learn(1, out);
+        plain.learn(1, out);
+        if (detecting.memory() != plain.memory()) // nothing differs before the alarm
+            alarmAt = i;
+    }
+    // B's record predicts 21/22, 21/23, 21/24 at the failures; against half
+    // of it each adds log((1 - p0/2) / (1 - p0)) = 2.44, 1.83, 1.50: the
+    // third failure (episode 22) crosses 5.
+    QCOMPARE(alarmAt, 22);
+    detecting.memory().forEachRecord([](Record &r) {
+        QVERIFY(r.success + r.failure <= ChangeDetector::kKeptObservations + 1e-12);
+    });
+    // The shrunk records keep their rates: B's 20 of 23 stays 20/23.
+    const Record b = detecting.memory().record(QStringLiteral("standard"), QStringLiteral("B"));
+    QVERIFY(std::abs(b.success / (b.success + b.failure) - 20.0 / 23.0) < 1e-12);
+}
+
+void TestAdaptive::detectionRecoversSooner()
+{
+    // The switch of switchingOpponent(): with change detection Thompson +
+    // context records find C again sooner, over 10 seeds.
+    Planbase pb = paperFig5();
+    pb.plans.push_back({QStringLiteral("C"), {}, {Variant{{ballcarrier("A", "34-36")}}}, {}});
+    pb.plans.back().steps.push_back({{}, {goalshot("A")}});
+    OpponentProfile first;
+    first.rules = {{ActionKind::Goalshot, RegionSet::parse(u"35"), 0.1},
+                   {ActionKind::Goalshot, std::nullopt, 0.9},
+                   {ActionKind::Pass, std::nullopt, 0.9},
+                   {ActionKind::Dribble, std::nullopt, 0.1}};
+    OpponentProfile second = first;
+    second.rules[0].success = 0.9;
+    second.rules[2].success = 0.1;
+    auto recovery = [&](bool detect) {
+        double sum = 0;
+        for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+            Coach coach(pb);
+            CoachOptions o;
+            o.selection = SelectionRule::Thompson;
+            o.context = true;
+            o.detectChange = detect;
+            coach.setOptions(o);
+            Simulator sim(coach, fig5Situation(), first);
+            sim.setSwitch(second, 300);
+            const SimulationReport r = sim.run(SimulationPolicy::Coach, 600, seed);
+            const int e = r.episodesToReach(0.9 * 0.9, 300);
+            sum += e < 0 ? 300 : e;
+        }
+        return sum / 10;
+    };
+    const double with = recovery(true);
+    const double without = recovery(false);
+    QVERIFY2(with < 0.5 * without, qPrintable(QStringLiteral("%1 against %2").arg(with).arg(without)));
 }
 
 void TestAdaptive::opponentRuleFrom()

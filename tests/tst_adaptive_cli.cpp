@@ -80,7 +80,8 @@ void TestAdaptiveCli::helpDocumentsTheOptions()
     QCOMPARE(r.code, 0);
     for (const char *text :
          {"--selection <RULE>", "proportional", "thompson", "greedy-mode", "--context",
-          "--discount <G>", "--adaptive", "--selection thompson --context --discount 0.98"})
+          "--discount <G>", "--detect-change", "--adaptive",
+          "--selection thompson --context --detect-change"})
         QVERIFY2(r.out.contains(text), text);
     if (command == u"simulate")
         for (const char *text : {"--switch-to <PROFILE>", "--switch-at <N>", "--stats"})
@@ -343,14 +344,14 @@ void TestAdaptiveCli::adaptivePresetIsItsFlags()
     const ProcessRun preset = coach(base + QStringList{QStringLiteral("--adaptive")});
     const ProcessRun flags =
         coach(base + QStringList{QStringLiteral("--selection"), QStringLiteral("thompson"),
-                                 QStringLiteral("--context"), QStringLiteral("--discount"),
-                                 QStringLiteral("0.98")});
+                                 QStringLiteral("--context"), QStringLiteral("--detect-change")});
     QCOMPARE(preset.code, 0);
     QCOMPARE(preset.out, flags.out);
     const QJsonObject o = preset.json();
     QCOMPARE(o.value(QStringLiteral("selection")).toString(), QStringLiteral("thompson"));
     QCOMPARE(o.value(QStringLiteral("context")).toBool(), true);
-    QCOMPARE(o.value(QStringLiteral("discount")).toDouble(), 0.98);
+    QCOMPARE(o.value(QStringLiteral("discount")).toDouble(), 1.0);
+    QCOMPARE(o.value(QStringLiteral("detect_change")).toBool(), true);
     // An explicit flag overrides the preset.
     const ProcessRun greedy =
         coach(base + QStringList{QStringLiteral("--adaptive"), QStringLiteral("--selection"),

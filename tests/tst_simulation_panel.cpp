@@ -467,7 +467,7 @@ void TestSimulationPanel::thompsonShowsSampledEstimates()
     QVERIFY2(pickLabel->text().contains(QStringLiteral("one Thompson draw")),
              qPrintable(pickLabel->text()));
 
-    // Context and discount from the row; the learning curves use them all.
+    // Context, discount and change detection from the row; the learning curves use them all.
     QTest::mouseClick(panel()->findChild<QCheckBox *>(QStringLiteral("contextBox")),
                       Qt::LeftButton);
     auto *discount = panel()->findChild<QDoubleSpinBox *>(QStringLiteral("discountBox"));
@@ -475,8 +475,11 @@ void TestSimulationPanel::thompsonShowsSampledEstimates()
     discount->selectAll();
     QTest::keyClicks(discount, QStringLiteral("0.95"));
     QTest::keyClick(discount, Qt::Key_Enter);
+    QTest::mouseClick(panel()->findChild<QCheckBox *>(QStringLiteral("detectChangeBox")),
+                      Qt::LeftButton);
     QVERIFY(session()->options().context);
     QCOMPARE(session()->options().discount, 0.95);
+    QVERIFY(session()->options().detectChange);
     QVERIFY(panel()->minimumSizeHint().width() <= 330);
 
     QVERIFY(panel()->selectProfile(kWeakKeeper));
@@ -497,7 +500,7 @@ void TestSimulationPanel::thompsonShowsSampledEstimates()
                     QStringLiteral("--seed"), QStringLiteral("5"), QStringLiteral("--selection"),
                     QStringLiteral("thompson"), QStringLiteral("--context"),
                     QStringLiteral("--discount"), QStringLiteral("0.95"),
-                    QStringLiteral("--json")});
+                    QStringLiteral("--detect-change"), QStringLiteral("--json")});
     QVERIFY(simulate.waitForFinished(30000));
     const QJsonObject json = QJsonDocument::fromJson(simulate.readAllStandardOutput()).object();
     QCOMPARE(json.value(QStringLiteral("selection")).toString(), QStringLiteral("thompson"));

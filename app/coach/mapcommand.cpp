@@ -160,7 +160,7 @@ Command mapCommand()
     Command c{QStringLiteral("map"),
               QStringLiteral("PLANBASE SITUATION [--memory M] [--success-factor F] "
                              "[--failure-factor F] [--selection proportional|thompson|greedy-mode] "
-                             "[--context] [--discount G] [--samples N] [--adaptive] [--json] "
+                             "[--context] [--discount G] [--detect-change] [--samples N] [--adaptive] [--json] "
                              "[--output FILE.png] [--size WxH]"),
               QStringLiteral("Show, region by region, which plan the Coach would most likely "
                              "pick with the ball there."),

@@ -83,7 +83,7 @@ Command pickCommand()
     Command c{QStringLiteral("pick"),
               QStringLiteral("PLANBASE SITUATION [--memory M] [--seed N] "
                              "[--selection proportional|thompson|greedy-mode] [--context] "
-                             "[--discount G] [--samples N] [--adaptive] [--json]"),
+                             "[--discount G] [--detect-change] [--samples N] [--adaptive] [--json]"),
               QStringLiteral("Draw one applicable plan in proportion to its probability (or by "
                              "the --selection rule)."),
               {},

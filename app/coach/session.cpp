@@ -41,6 +41,7 @@ void Session::addSelectionJson(QJsonObject &object) const
     object.insert(QStringLiteral("selection"), selectionRuleName(o.selection));
     object.insert(QStringLiteral("context"), o.context);
     object.insert(QStringLiteral("discount"), o.discount);
+    object.insert(QStringLiteral("detect_change"), o.detectChange);
     if (o.selection == SelectionRule::Thompson)
         object.insert(QStringLiteral("samples"), o.samples);
 }
@@ -55,6 +56,8 @@ QString Session::selectionText() const
         text += QStringLiteral(", context records");
     if (o.discount != 1)
         text += QStringLiteral(", discount %1").arg(o.discount);
+    if (o.detectChange)
+        text += QStringLiteral(", change detection");
     if (o.selection == SelectionRule::Thompson)
         text += QStringLiteral("; probabilities estimated from %1 Thompson draws").arg(o.samples);
     return text;
@@ -66,7 +69,7 @@ void MemoryOptions::addTo(QCommandLineParser &parser, bool withFactors)
     if (withFactors) {
         parser.addOption(successFactor);
         parser.addOption(failureFactor);
-        for (const auto &o : {selection, context, discount, samples, adaptive})
+        for (const auto &o : {selection, context, discount, detectChange, samples, adaptive})
             parser.addOption(o);
     }
 }
@@ -91,6 +94,8 @@ std::optional<CoachOptions> MemoryOptions::options(const QCommandLineParser &par
     }
     if (parser.isSet(context))
         o.context = true;
+    if (parser.isSet(detectChange))
+        o.detectChange = true;
     if (parser.isSet(discount)) {
         bool ok = false;
         const double g = parser.value(discount).toDouble(&ok);

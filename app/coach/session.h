@@ -41,7 +41,7 @@ struct Session
 
 /// The options --memory, --success-factor and --failure-factor, and the
 /// adaptive options (CoachOptions): --selection, --context, --discount,
-/// --samples and the preset --adaptive.
+/// --detect-change, --samples and the preset --adaptive.
 struct MemoryOptions
 {
     QCommandLineOption memory{QStringLiteral("memory"),
@@ -69,6 +69,11 @@ struct MemoryOptions
         QStringLiteral("Forgetting: at each update a record's counts are multiplied by G first, "
                        "0 < G <= 1 (default 1: keep every count, the paper)."),
         QStringLiteral("G")};
+    QCommandLineOption detectChange{
+        QStringLiteral("detect-change"),
+        QStringLiteral("Change detection: when a plan's outcomes fall far below its record "
+                       "(a CUSUM test), every record is shrunk to 2 observations so the Coach "
+                       "explores again.")};
     QCommandLineOption samples{
         QStringLiteral("samples"),
         QStringLiteral("Thompson draws behind each probability shown (default %1).")
@@ -77,7 +82,7 @@ struct MemoryOptions
     QCommandLineOption adaptive{
         QStringLiteral("adaptive"),
         QStringLiteral("The preset the adaptation benchmark found best: stands for --selection "
-                       "thompson --context --discount 0.98 (explicit flags override it).")};
+                       "thompson --context --detect-change (explicit flags override it).")};
 
     /// Adds --memory and, @p withFactors, the factors and the adaptive options.
     void addTo(QCommandLineParser &parser, bool withFactors);

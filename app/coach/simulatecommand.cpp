@@ -267,7 +267,7 @@ Command simulateCommand()
               QStringLiteral("PLANBASE SITUATION --opponent PROFILE [--episodes N] [--seed S] "
                              "[--policy coach|uniform|weights|oracle] [--memory M] "
                              "[--selection proportional|thompson|greedy-mode] [--context] "
-                             "[--discount G] [--adaptive] [--switch-to PROFILE [--switch-at N]] "
+                             "[--discount G] [--detect-change] [--adaptive] [--switch-to PROFILE [--switch-at N]] "
                              "[--runs K] [--stats] [--json]"),
               QStringLiteral("Play executions against a simulated opponent, learning as it goes."),
               {},

@@ -14,6 +14,7 @@ SelectionOptionsRow::SelectionOptionsRow(QWidget *parent) : QWidget(parent)
     setObjectName(QStringLiteral("selectionOptions"));
     auto *row = new QHBoxLayout(this);
     row->setContentsMargins(0, 0, 0, 0);
+    row->setSpacing(4); // four controls in a dock 330 px wide
     mRule = new QComboBox;
     mRule->setObjectName(QStringLiteral("selectionRuleBox"));
     mRule->addItem(tr("Proportional"), int(SelectionRule::Proportional));
@@ -38,12 +39,19 @@ SelectionOptionsRow::SelectionOptionsRow(QWidget *parent) : QWidget(parent)
     mDiscount->setToolTip(tr("Forgetting: each update first multiplies a record's counts by "
                              "\u03b3 (1 keeps every count, the paper; lower follows an opponent "
                              "that changes)"));
+    mDetectChange = new QCheckBox(tr("Detect"));
+    mDetectChange->setObjectName(QStringLiteral("detectChangeBox"));
+    mDetectChange->setToolTip(tr("Change detection: when a plan does far worse than its record "
+                                 "says (a CUSUM test), every record is shrunk to 2 observations "
+                                 "and the Coach explores again"));
     row->addWidget(mRule, 1);
     row->addWidget(mContext);
     row->addWidget(mDiscount);
+    row->addWidget(mDetectChange);
     connect(mRule, &QComboBox::activated, this, &SelectionOptionsRow::edited);
     connect(mContext, &QCheckBox::toggled, this, &SelectionOptionsRow::edited);
     connect(mDiscount, &QDoubleSpinBox::valueChanged, this, &SelectionOptionsRow::edited);
+    connect(mDetectChange, &QCheckBox::toggled, this, &SelectionOptionsRow::edited);
 }
 
 CoachOptions SelectionOptionsRow::options(const CoachOptions &base) const
@@ -52,6 +60,7 @@ CoachOptions SelectionOptionsRow::options(const CoachOptions &base) const
     o.selection = SelectionRule(mRule->currentData().toInt());
     o.context = mContext->isChecked();
     o.discount = mDiscount->value();
+    o.detectChange = mDetectChange->isChecked();
     return o;
 }
 
@@ -60,6 +69,7 @@ void SelectionOptionsRow::setOptions(const CoachOptions &options)
     const QSignalBlocker a(mRule);
     const QSignalBlocker b(mContext);
     const QSignalBlocker c(mDiscount);
+    const QSignalBlocker d(mDetectChange);
     // Only what differs: resetting a control being edited would move its cursor.
     if (const int i = mRule->findData(int(options.selection)); i != mRule->currentIndex())
         mRule->setCurrentIndex(i);
@@ -67,6 +77,8 @@ void SelectionOptionsRow::setOptions(const CoachOptions &options)
         mContext->setChecked(options.context);
     if (mDiscount->value() != options.discount)
         mDiscount->setValue(options.discount);
+    if (mDetectChange->isChecked() != options.detectChange)
+        mDetectChange->setChecked(options.detectChange);
 }
 
 } // namespace sc

@@ -32,6 +32,7 @@ private:
     QComboBox *mRule;
     QCheckBox *mContext;
     QDoubleSpinBox *mDiscount;
+    QCheckBox *mDetectChange;
 };
 
 } // namespace sc
