@@ -2,15 +2,16 @@
 #include "ui/editor/abstracttool.h"
 
 #include "ui/editor/boardcontroller.h"
+#include "ui/editor/symbolicon.h"
 
 #include <QKeyEvent>
 
 namespace sc {
 
-AbstractTool::AbstractTool(const QString &name, const QString &objectName, BoardController *board)
-    : QObject(board), mName(name), mBoard(board)
+AbstractTool::AbstractTool(ToolInfo info, BoardController *board)
+    : QObject(board), mInfo(std::move(info)), mBoard(board)
 {
-    setObjectName(objectName);
+    setObjectName(mInfo.objectName);
     // Another plan, step or planbase, or an undo: what a click would do
     // changes with it, and the status bar must not keep the old text.
     auto follow = [this] {
@@ -19,6 +20,17 @@ AbstractTool::AbstractTool(const QString &name, const QString &objectName, Board
     };
     connect(board, &BoardController::pageChanged, this, follow);
     connect(board, &BoardController::contentChanged, this, follow);
+}
+
+QIcon AbstractTool::icon() const
+{
+    return symbolIcon(mInfo.iconText);
+}
+
+QString AbstractTool::toolTip() const
+{
+    return QStringLiteral("%1 (%2) \u2014 %3")
+        .arg(mInfo.name, mInfo.shortcut.toString(), mInfo.help);
 }
 
 void AbstractTool::activate() {}

@@ -6,12 +6,31 @@
 
 #include <QCursor>
 #include <QIcon>
+#include <QKeySequence>
 #include <QObject>
 #include <QString>
 
 namespace sc {
 
 class BoardController;
+
+/// What the toolbar, the palette, the key map and the tooltips show of a
+/// tool. Each tool says it of itself, so that adding a tool touches no
+/// table elsewhere.
+struct ToolInfo
+{
+    /// The tool's QObject name ("passTool"); its action is this + "Action".
+    /// Tests and the README find tools by it.
+    QString objectName;
+    QString name;
+    QKeySequence shortcut;
+    /// The one symbol its icon is drawn from (symbolIcon()).
+    QString iconText;
+    /// One line on what to do with it: tooltip and status tip.
+    QString help;
+    /// Whether the palette offers it (what can be put on the board).
+    bool inPalette = false;
+};
 
 /// A way of editing the board with the mouse (Tiled's AbstractTool): the
 /// board hands it the canvas's input while it is active; it pushes undo
@@ -21,9 +40,17 @@ class AbstractTool : public QObject, public CanvasInputHandler
 {
     Q_OBJECT
 public:
-    AbstractTool(const QString &name, const QString &objectName, BoardController *board);
+    AbstractTool(ToolInfo info, BoardController *board);
 
-    QString name() const { return mName; }
+    QString name() const { return mInfo.name; }
+    QKeySequence shortcut() const { return mInfo.shortcut; }
+    QString iconText() const { return mInfo.iconText; }
+    QIcon icon() const;
+    QString help() const { return mInfo.help; }
+    bool inPalette() const { return mInfo.inPalette; }
+    /// "Pass (S) — Drag from the ball carrier to a teammate": the
+    /// tooltip of the tool's action and palette item.
+    QString toolTip() const;
     QString statusText() const { return mStatusText; }
     virtual QCursor cursor() const { return Qt::ArrowCursor; }
 
@@ -54,7 +81,7 @@ protected:
     static void hoverCell(FieldScene &scene, int region) { scene.hoverCell = region; }
 
 private:
-    QString mName;
+    ToolInfo mInfo;
     QString mStatusText;
     BoardController *mBoard;
 };

@@ -33,13 +33,44 @@ QString toolName(ArrowTool::Kind kind)
     return {};
 }
 
-const char *const kObjectNames[] = {"passTool",     "dribbleTool",      "moveTool",
-                                    "goalshotTool", "passLineFreeTool", "freeTool"};
+struct KindInfo
+{
+    const char *objectName;
+    const char *shortcut;
+    const char16_t *iconText;
+    const char *help;
+};
+
+const KindInfo kKindInfo[] = {
+    {"passTool", "S", u"\u2192",
+     QT_TRANSLATE_NOOP("sc::ArrowTool", "Drag from the ball carrier to a teammate")},
+    {"dribbleTool", "D", u"\u219d",
+     QT_TRANSLATE_NOOP("sc::ArrowTool", "Drag from the ball carrier to a region")},
+    {"moveTool", "M", u"\u21e2",
+     QT_TRANSLATE_NOOP("sc::ArrowTool", "Drag a role to the region it runs to")},
+    {"goalshotTool", "G", u"\u21a0",
+     QT_TRANSLATE_NOOP("sc::ArrowTool", "Click the ball carrier to shoot")},
+    {"passLineFreeTool", "L", u"\u2550",
+     QT_TRANSLATE_NOOP("sc::ArrowTool", "Drag between two roles: the pass line must be free")},
+    {"freeTool", "F", u"\u25cc",
+     QT_TRANSLATE_NOOP("sc::ArrowTool", "Click a role: no opponent may be near it")},
+};
+
+ToolInfo arrowInfo(ArrowTool::Kind kind)
+{
+    const KindInfo &info = kKindInfo[int(kind)];
+    return {QString::fromLatin1(info.objectName),
+            toolName(kind),
+            QKeySequence(QString::fromLatin1(info.shortcut)),
+            QString::fromUtf16(info.iconText),
+            ArrowTool::tr(info.help),
+            true};
+}
 
 } // namespace
 
 ArrowTool::ArrowTool(Kind kind, BoardController *board)
-    : AbstractTool(toolName(kind), QString::fromLatin1(kObjectNames[int(kind)]), board), mKind(kind)
+    : AbstractTool(arrowInfo(kind), board), mKind(kind)
 {
 }
 

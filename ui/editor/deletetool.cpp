@@ -9,7 +9,9 @@
 namespace sc {
 
 DeleteTool::DeleteTool(BoardController *board)
-    : AbstractTool(tr("Delete"), QStringLiteral("deleteTool"), board)
+    : AbstractTool({QStringLiteral("deleteTool"), tr("Delete"), QKeySequence(Qt::Key_X),
+                    QStringLiteral("\u2715"), tr("Click what to delete")},
+                   board)
 {
 }
 

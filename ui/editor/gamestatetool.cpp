@@ -7,7 +7,11 @@
 namespace sc {
 
 GameStateTool::GameStateTool(BoardController *board)
-    : AbstractTool(tr("Set play"), QStringLiteral("gameStateTool"), board)
+    : AbstractTool({QStringLiteral("gameStateTool"), tr("Set play"), QKeySequence(Qt::Key_K),
+                    QStringLiteral("\u2691"),
+                    tr("Click the board: the variant applies in set pieces (kick-off, free kick)"),
+                    true},
+                   board)
 {
 }
 

@@ -48,7 +48,9 @@ QCursor markCursor(bool add)
 } // namespace
 
 PaintRegionsTool::PaintRegionsTool(BoardController *board)
-    : AbstractTool(tr("Paint regions"), QStringLiteral("paintTool"), board)
+    : AbstractTool({QStringLiteral("paintTool"), tr("Paint regions"), QKeySequence(Qt::Key_R),
+                    QStringLiteral("\u25a6"), tr("Paint the selected condition's regions")},
+                   board)
 {
 }
 

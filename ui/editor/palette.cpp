@@ -8,7 +8,6 @@
 #include "ui/editor/planedit.h"
 #include "ui/editor/toolmanager.h"
 
-#include <QAction>
 #include <QComboBox>
 #include <QDragEnterEvent>
 #include <QFormLayout>
@@ -40,11 +39,6 @@ protected:
     }
 };
 
-const char *const kPaletteTools[] = {"ballCarrierTool",  "playerTool",   "opponentZoneTool",
-                                     "teammateZoneTool", "passTool",     "dribbleTool",
-                                     "moveTool",         "goalshotTool", "passLineFreeTool",
-                                     "freeTool",         "gameStateTool"};
-
 } // namespace
 
 Palette::Palette(ToolManager *tools, BoardController *board, QWidget *parent)
@@ -57,13 +51,14 @@ Palette::Palette(ToolManager *tools, BoardController *board, QWidget *parent)
     mList->setSelectionMode(QAbstractItemView::SingleSelection);
     mList->setIconSize(QSize(22, 22));
     mList->setSpacing(1);
-    for (const char *name : kPaletteTools) {
-        AbstractTool *tool = tools->tool(QString::fromLatin1(name));
-        QAction *action = tools->actionFor(tool);
+    // The tools that put something on the board, in the toolbar's order.
+    for (const AbstractTool *tool : tools->tools()) {
+        if (!tool->inPalette())
+            continue;
         auto *item = new QListWidgetItem(
-            QStringLiteral("%1  %2").arg(action->iconText(), tool->name()), mList);
+            QStringLiteral("%1  %2").arg(tool->iconText(), tool->name()), mList);
         item->setData(Qt::UserRole, tool->objectName());
-        item->setToolTip(action->toolTip());
+        item->setToolTip(tool->toolTip());
     }
     mRole->setObjectName(QStringLiteral("paletteRole"));
     mRole->setToolTip(tr("The role the player tool places"));

@@ -7,12 +7,29 @@
 
 namespace sc {
 
+namespace {
+
+ToolInfo placeRoleInfo(PlaceRoleTool::Kind kind)
+{
+    if (kind == PlaceRoleTool::Kind::BallCarrier)
+        return {QStringLiteral("ballCarrierTool"),
+                PlaceRoleTool::tr("Ball carrier"),
+                QKeySequence(Qt::Key_C),
+                QStringLiteral("\u25c9"),
+                PlaceRoleTool::tr("Place the robot that holds the ball"),
+                true};
+    return {QStringLiteral("playerTool"),
+            PlaceRoleTool::tr("Player role"),
+            QKeySequence(Qt::Key_P),
+            QStringLiteral("\u25cb"),
+            PlaceRoleTool::tr("Place a player role"),
+            true};
+}
+
+} // namespace
+
 PlaceRoleTool::PlaceRoleTool(Kind kind, BoardController *board)
-    : AbstractTool(kind == Kind::BallCarrier ? tr("Ball carrier") : tr("Player role"),
-                   kind == Kind::BallCarrier ? QStringLiteral("ballCarrierTool")
-                                             : QStringLiteral("playerTool"),
-                   board),
-      mKind(kind)
+    : AbstractTool(placeRoleInfo(kind), board), mKind(kind)
 {
 }
 

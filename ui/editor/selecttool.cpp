@@ -13,7 +13,10 @@
 namespace sc {
 
 SelectTool::SelectTool(BoardController *board)
-    : AbstractTool(tr("Select and move"), QStringLiteral("selectTool"), board)
+    : AbstractTool({QStringLiteral("selectTool"), tr("Select and move"), QKeySequence(Qt::Key_V),
+                    QStringLiteral("\u2196"),
+                    tr("Select roles, zones and arrows; drag to move them")},
+                   board)
 {
     connect(board, &BoardController::pageChanged, this, [this] {
         mSelection.clear();

@@ -15,8 +15,9 @@ class BoardController;
 class PlaceRoleTool;
 class SelectTool;
 
-/// The board's tools, one checkable action each (with its key), and which
-/// one is active.
+/// The board's tools, one checkable action each, and which one is active.
+/// Each action shows what its tool says of itself (AbstractTool's name,
+/// shortcut, icon and help), so a new tool needs only add().
 class ToolManager : public QObject
 {
     Q_OBJECT
@@ -31,17 +32,16 @@ public:
     SelectTool *selectTool() const { return mSelect; }
     PlaceRoleTool *playerTool() const { return mPlayer; }
 
+    /// Appends @p tool (parented to the board) with a checkable action
+    /// built from the tool's own name, shortcut, icon and help.
+    void add(AbstractTool *tool);
     void activate(AbstractTool *tool);
-    /// Short help for a tool: the action's tooltip.
-    static QString help(const QString &objectName);
 
 signals:
     /// After @p tool became the board's tool (from any toolbar, key or palette).
     void toolActivated(sc::AbstractTool *tool);
 
 private:
-    void add(AbstractTool *tool, const QString &shortcut, const QString &iconText);
-
     BoardController *mBoard;
     QActionGroup *mGroup;
     std::vector<AbstractTool *> mTools;

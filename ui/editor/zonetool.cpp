@@ -7,12 +7,29 @@
 
 namespace sc {
 
+namespace {
+
+ToolInfo zoneInfo(ZoneTool::Kind kind)
+{
+    if (kind == ZoneTool::Kind::Opponents)
+        return {QStringLiteral("opponentZoneTool"),
+                ZoneTool::tr("Opponent zone"),
+                QKeySequence(Qt::Key_O),
+                QStringLiteral("\u25a8"),
+                ZoneTool::tr("Count opponents in a zone"),
+                true};
+    return {QStringLiteral("teammateZoneTool"),
+            ZoneTool::tr("Teammate zone"),
+            QKeySequence(Qt::Key_T),
+            QStringLiteral("\u25a7"),
+            ZoneTool::tr("Count teammates in a zone"),
+            true};
+}
+
+} // namespace
+
 ZoneTool::ZoneTool(Kind kind, BoardController *board)
-    : AbstractTool(kind == Kind::Opponents ? tr("Opponent zone") : tr("Teammate zone"),
-                   kind == Kind::Opponents ? QStringLiteral("opponentZoneTool")
-                                           : QStringLiteral("teammateZoneTool"),
-                   board),
-      mKind(kind)
+    : AbstractTool(zoneInfo(kind), board), mKind(kind)
 {
 }
 
