@@ -8,11 +8,11 @@ endif()
 add_library(sc_editor STATIC
     aboutbox.cpp aboutbox.h
     abstracttool.cpp abstracttool.h
-    arrowtool.cpp arrowtool.h
     boardimagedialog.cpp boardimagedialog.h
     boardimagewriter.cpp boardimagewriter.h
     boardcontroller.cpp boardcontroller.h
     certaintychart.cpp certaintychart.h
+    clickelementtool.cpp clickelementtool.h
     coachcontroller.cpp coachcontroller.h
     coachmaptab.cpp coachmaptab.h
     coachpanel.cpp coachpanel.h
@@ -20,6 +20,7 @@ add_library(sc_editor STATIC
     deletetool.cpp deletetool.h
     documentcommands.cpp documentcommands.h
     documentmanager.cpp documentmanager.h
+    dragelementtool.cpp dragelementtool.h
     editormode.h
     elementlist.cpp elementlist.h
     elementpathdata.h
@@ -50,6 +51,8 @@ add_library(sc_editor STATIC
     planstatustree.cpp planstatustree.h
     problemspanel.cpp problemspanel.h
     recoverymanager.cpp recoverymanager.h
+    roleelementkind.cpp roleelementkind.h
+    roleelementtool.cpp roleelementtool.h
     selectionoptionsrow.cpp selectionoptionsrow.h
     selecttool.cpp selecttool.h
     situationactions.cpp situationactions.h

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/editor/toolmanager.h"
 
-#include "ui/editor/arrowtool.h"
 #include "ui/editor/boardcontroller.h"
+#include "ui/editor/clickelementtool.h"
 #include "ui/editor/deletetool.h"
+#include "ui/editor/dragelementtool.h"
 #include "ui/editor/gamestatetool.h"
 #include "ui/editor/painttool.h"
 #include "ui/editor/placeroletool.h"
@@ -14,6 +15,18 @@
 #include <QActionGroup>
 
 namespace sc {
+
+namespace {
+
+/// A click tool for the kinds without a target, else a drag tool.
+AbstractTool *makeRoleElementTool(const RoleElementKind &kind, BoardController *board)
+{
+    if (kind.target == RoleElementKind::Target::None)
+        return new ClickElementTool(kind, board);
+    return new DragElementTool(kind, board);
+}
+
+} // namespace
 
 ToolManager::ToolManager(BoardController *board, QObject *parent)
     : QObject(parent), mBoard(board), mGroup(new QActionGroup(this))
@@ -26,10 +39,8 @@ ToolManager::ToolManager(BoardController *board, QObject *parent)
     add(mPlayer);
     add(new ZoneTool(ZoneTool::Kind::Opponents, board));
     add(new ZoneTool(ZoneTool::Kind::Teammates, board));
-    for (ArrowTool::Kind kind :
-         {ArrowTool::Kind::Pass, ArrowTool::Kind::Dribble, ArrowTool::Kind::Move,
-          ArrowTool::Kind::Goalshot, ArrowTool::Kind::PassLineFree, ArrowTool::Kind::Free})
-        add(new ArrowTool(kind, board));
+    for (const RoleElementKind &kind : roleElementKinds())
+        add(makeRoleElementTool(kind, board));
     add(new GameStateTool(board));
     add(new PaintRegionsTool(board));
     add(new DeleteTool(board));
