@@ -130,6 +130,8 @@ if(SC_BUILD_GUI AND TARGET sc::editor)
                 LIBS sc::editor)
     sc_add_test(tst_editor_snapshot SOURCES tst_editor_snapshot.cpp editordriver.h LIBS sc::editor)
     sc_add_test(tst_editor_recovery SOURCES tst_editor_recovery.cpp editordriver.h LIBS sc::editor)
+    # The tools describe themselves: actions, keys, tooltips and the palette.
+    sc_add_test(tst_editor_tools SOURCES tst_editor_tools.cpp editordriver.h LIBS sc::editor)
     # Mirror as a new plan; board image and playbook exports through their dialogs.
     sc_add_test(tst_editor_export SOURCES tst_editor_export.cpp editordriver.h LIBS sc::editor)
     sc_add_test(tst_editor_situation SOURCES tst_editor_situation.cpp situationfixture.h
@@ -157,7 +159,7 @@ if(SC_BUILD_GUI AND TARGET sc::editor)
         tst_editor_panels tst_editor_usability tst_editor_history tst_editor_play tst_editor_snapshot
         tst_editor_recovery tst_editor_situation tst_editor_situationfiles tst_editor_about
         tst_simulation_panel tst_editor_live tst_editor_export tst_editor_organise
-        tst_editor_setplays
+        tst_editor_setplays tst_editor_tools
         PROPERTIES LABELS widgets)
 endif()
 # The field renderer through OSMesa: parts, promises and snapshot goldens.
