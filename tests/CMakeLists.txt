@@ -90,6 +90,9 @@ qt_add_executable(sc-adaptationplot bench/adaptationplot.cpp)
 set_target_properties(sc-adaptationplot PROPERTIES MACOSX_BUNDLE OFF)
 target_link_libraries(sc-adaptationplot PRIVATE sc::engine Qt6::Gui sc::warnings)
 
+# The options the commands on PLANBASE SITUATION share, in-process.
+sc_add_test(tst_sessionoptions SOURCES tst_sessionoptions.cpp LIBS sc_coach_cli)
+target_include_directories(tst_sessionoptions PRIVATE ${PROJECT_SOURCE_DIR}/app/coach)
 sc_add_test(tst_cli SOURCES tst_cli.cpp)
 target_compile_definitions(tst_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>"
     PLANBASEGEN_BINARY="$<TARGET_FILE:sc-planbasegen>" SC_PROJECT_VERSION="${PROJECT_VERSION}")

@@ -13,6 +13,7 @@ add_library(sc_coach_cli STATIC
     imageoutput.cpp imageoutput.h
     inputs.cpp inputs.h
     session.cpp session.h
+    sessionoptions.cpp sessionoptions.h
     sslcommands.cpp sslcommands.h
     applicablecommand.cpp
     assesscommand.cpp

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "commands.h"
 #include "inputs.h"
-#include "session.h"
+#include "sessionoptions.h"
 
 #include "engine/explanation.h"
 
@@ -47,55 +47,70 @@ void printExplanations(const Coach &coach, const std::vector<PlanExplanation> &e
     }
 }
 
-int run(const Command &self, const QStringList &args, Io &io)
+/// What `applicable` found in the situation.
+struct Found
 {
-    QCommandLineParser parser;
-    const QCommandLineOption json(QStringLiteral("json"),
-                                  QStringLiteral("Print the result as JSON."));
-    const QCommandLineOption explain(
-        QStringLiteral("explain"),
-        QStringLiteral("Also say, for every plan that is not applicable, which condition of "
-                       "each variant fails."));
-    parser.addOptions({json, explain});
-    addPlanbaseAndSituation(parser);
-    if (const int code = parseArguments(parser, self, args, io, 2, 2); code >= 0)
-        return code;
-    const QStringList pos = parser.positionalArguments();
-    const auto session = Session::open(pos[0], pos[1], {}, io);
-    if (!session)
-        return InvalidInput;
+    std::size_t possible = 0;
+    std::vector<ApplicablePlan> plans;
+    std::vector<PlanExplanation> explained; ///< with --explain
+};
 
-    const Coach &coach = *session->coach;
-    const auto &possible = coach.possiblyApplicable(session->world);
-    const auto plans = coach.applicable(session->world);
-    std::vector<PlanExplanation> explained;
-    if (parser.isSet(explain))
-        explained = explainNotApplicable(coach, session->world, plans);
-    if (parser.isSet(json)) {
-        QJsonArray list;
-        for (const ApplicablePlan &p : plans)
-            list.append(session->applicableJson(p));
-        QJsonObject result{{QStringLiteral("ballcarrier"), ballCarrierJson(session->world)},
-                           {QStringLiteral("possibly_applicable"), int(possible.size())},
-                           {QStringLiteral("applicable"), list}};
-        if (parser.isSet(explain))
-            result.insert(QStringLiteral("explanations"), explanationsJson(coach, explained));
-        printJson(result, io);
-        return Done;
-    }
-    const World &w = session->world;
+void printJsonResult(const Session &session, const Found &found, bool explain, Io &io)
+{
+    QJsonArray list;
+    for (const ApplicablePlan &p : found.plans)
+        list.append(session.applicableJson(p));
+    QJsonObject result{{QStringLiteral("ballcarrier"), ballCarrierJson(session.world)},
+                       {QStringLiteral("possibly_applicable"), int(found.possible)},
+                       {QStringLiteral("applicable"), list}};
+    if (explain)
+        result.insert(QStringLiteral("explanations"),
+                      explanationsJson(*session.coach, found.explained));
+    printJson(result, io);
+}
+
+void printText(const Session &session, const Found &found, bool explain, Io &io)
+{
+    const World &w = session.world;
     if (w.ballCarrier < 0)
         io.out << "ball carrier: none (no own robot within 200 mm of the ball)\n";
     else
         io.out << "ball carrier: robot " << w.ownIds[w.ballCarrier] << " in region "
                << w.ownRegions[w.ballCarrier] << '\n';
-    io.out << "possibly applicable: " << possible.size() << " plan(s)\n"
-           << "applicable: " << plans.size() << " plan(s)\n";
-    for (const ApplicablePlan &p : plans)
-        io.out << "  " << session->planName(p) << "  variant " << p.variant + 1 << "  "
-               << bindingText(coach.bindingOf(p, w)) << '\n';
+    io.out << "possibly applicable: " << found.possible << " plan(s)\n"
+           << "applicable: " << found.plans.size() << " plan(s)\n";
+    for (const ApplicablePlan &p : found.plans)
+        io.out << "  " << session.planName(p) << "  variant " << p.variant + 1 << "  "
+               << bindingText(session.coach->bindingOf(p, w)) << '\n';
+    if (explain)
+        printExplanations(*session.coach, found.explained, io);
+}
+
+int run(const Command &self, const QStringList &args, Io &io)
+{
+    QCommandLineParser parser;
+    SessionOptions options;
+    const QCommandLineOption explain(
+        QStringLiteral("explain"),
+        QStringLiteral("Also say, for every plan that is not applicable, which condition of "
+                       "each variant fails."));
+    parser.addOptions({options.json, explain});
+    if (const int code = options.parse(parser, self, args, io); code >= 0)
+        return code;
+    const auto session = options.open(parser, io);
+    if (!session)
+        return InvalidInput;
+
+    const Coach &coach = *session->coach;
+    Found found;
+    found.possible = coach.possiblyApplicable(session->world).size();
+    found.plans = coach.applicable(session->world);
     if (parser.isSet(explain))
-        printExplanations(coach, explained, io);
+        found.explained = explainNotApplicable(coach, session->world, found.plans);
+    if (options.isJson(parser))
+        printJsonResult(*session, found, parser.isSet(explain), io);
+    else
+        printText(*session, found, parser.isSet(explain), io);
     return Done;
 }
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "commands.h"
 #include "inputs.h"
-#include "session.h"
+#include "sessionoptions.h"
 
 #include <QJsonArray>
 
@@ -44,12 +44,87 @@ QJsonArray recordsJson(const Coach &coach, int planIndex, const ActionContexts *
     return records;
 }
 
+/// The applicable plans assessed, and the plans the search budget gave up on.
+struct Assessed
+{
+    std::vector<PlanAssessment> plans;
+    QStringList exhausted;
+};
+
+Assessed assess(Coach &coach, const World &world)
+{
+    CheckStats stats;
+    Assessed out;
+    out.plans = coach.assess(coach.applicable(world, &stats));
+    coach.estimateSelection(out.plans);
+    for (int p : stats.exhaustedPlans)
+        out.exhausted << coach.planbase().plans[p].name;
+    return out;
+}
+
+void printJsonResult(const Session &session, const Assessed &assessed, Io &io)
+{
+    const Coach &coach = *session.coach;
+    QJsonArray list;
+    for (const PlanAssessment &a : assessed.plans) {
+        QJsonObject o = session.applicableJson(a.applicable);
+        QJsonObject experts;
+        for (std::size_t e = 0; e < coach.experts().size(); ++e)
+            experts.insert(coach.experts()[e]->name(), a.experts[e]);
+        o.insert(QStringLiteral("experts"), experts);
+        o.insert(QStringLiteral("records"),
+                 recordsJson(coach, a.applicable.plan, a.applicable.contexts.get()));
+        o.insert(QStringLiteral("score"), a.score);
+        o.insert(QStringLiteral("probability"), a.probability);
+        list.append(o);
+    }
+    QJsonObject result{
+        {QStringLiteral("plans"), list},
+        {QStringLiteral("budget_exhausted"), QJsonArray::fromStringList(assessed.exhausted)}};
+    session.addSelectionJson(result);
+    printJson(result, io);
+}
+
+/// One row a plan: its experts' values, score, probability and binding.
+void printTable(const Session &session, const std::vector<PlanAssessment> &assessed, Io &io)
+{
+    const Coach &coach = *session.coach;
+    int width = 4;
+    for (const PlanAssessment &a : assessed)
+        width = std::max(width, int(session.planName(a.applicable).size()));
+    io.out << QStringLiteral("plan").leftJustified(width) << "  var";
+    for (const auto &e : coach.experts())
+        io.out << "  " << e->name().rightJustified(8);
+    io.out << "     score  probability  binding\n";
+    for (const PlanAssessment &a : assessed) {
+        io.out << session.planName(a.applicable).leftJustified(width) << "  "
+               << QString::number(a.applicable.variant + 1).rightJustified(3);
+        for (double v : a.experts)
+            io.out << "  " << QString::number(v, 'f', 4).rightJustified(8);
+        io.out << "  " << QString::number(a.score, 'g', 4).rightJustified(8) << "  "
+               << QString::number(a.probability, 'f', 4).rightJustified(11) << "  "
+               << bindingText(coach.bindingOf(a.applicable, session.world)) << '\n';
+    }
+}
+
+void printText(const Session &session, const Assessed &assessed, Io &io)
+{
+    if (const QString how = session.selectionText(); !how.isEmpty())
+        io.out << how << '\n';
+    if (!assessed.exhausted.isEmpty())
+        io.out << "search budget exhausted, counted not applicable: "
+               << assessed.exhausted.join(QStringLiteral(", ")) << '\n';
+    if (assessed.plans.empty())
+        io.out << "no applicable plan\n";
+    else
+        printTable(session, assessed.plans, io);
+}
+
 int run(const Command &self, const QStringList &args, Io &io)
 {
     QCommandLineParser parser;
-    const QCommandLineOption json(QStringLiteral("json"),
-                                  QStringLiteral("Print the result as JSON."));
-    parser.addOption(json);
+    SessionOptions options;
+    parser.addOption(options.json);
     const QCommandLineOption budgetOption(
         QStringLiteral("node-budget"),
         QStringLiteral("Search budget per plan (default %1; 0: none). A plan that exhausts it "
@@ -57,78 +132,26 @@ int run(const Command &self, const QStringList &args, Io &io)
             .arg(CheckOptions::kDefaultNodeBudget),
         QStringLiteral("N"));
     parser.addOption(budgetOption);
-    MemoryOptions memory;
-    CoachOptions coachOptions;
-    if (const int code = memory.parse(parser, self, args, io, coachOptions); code >= 0)
+    options.addMemoryOptions(parser, SessionOptions::Coaching::Adaptive);
+    if (const int code = options.parse(parser, self, args, io); code >= 0)
         return code;
-    QString error;
-    CheckOptions options;
+    CheckOptions checks;
     if (parser.isSet(budgetOption)) {
+        QString error;
         const auto n =
             parseCount(parser.value(budgetOption), QStringLiteral("node-budget"), 0, &error);
         if (!n)
             return usageError(self, error, io);
-        options.nodeBudget = std::uint64_t(*n);
+        checks.nodeBudget = std::uint64_t(*n);
     }
-    const QStringList pos = parser.positionalArguments();
-    const auto session = Session::open(pos[0], pos[1], parser.value(memory.memory), io, options);
+    const auto session = options.open(parser, io, checks);
     if (!session)
         return InvalidInput;
-    Coach &coach = *session->coach;
-    coach.setOptions(coachOptions);
-
-    CheckStats stats;
-    auto assessed = coach.assess(coach.applicable(session->world, &stats));
-    coach.estimateSelection(assessed);
-    QStringList exhausted; // plans the search budget gave up on
-    for (int p : stats.exhaustedPlans)
-        exhausted << coach.planbase().plans[p].name;
-    if (parser.isSet(json)) {
-        QJsonArray list;
-        for (const PlanAssessment &a : assessed) {
-            QJsonObject o = session->applicableJson(a.applicable);
-            QJsonObject experts;
-            for (std::size_t e = 0; e < coach.experts().size(); ++e)
-                experts.insert(coach.experts()[e]->name(), a.experts[e]);
-            o.insert(QStringLiteral("experts"), experts);
-            o.insert(QStringLiteral("records"),
-                     recordsJson(coach, a.applicable.plan, a.applicable.contexts.get()));
-            o.insert(QStringLiteral("score"), a.score);
-            o.insert(QStringLiteral("probability"), a.probability);
-            list.append(o);
-        }
-        QJsonObject result{
-            {QStringLiteral("plans"), list},
-            {QStringLiteral("budget_exhausted"), QJsonArray::fromStringList(exhausted)}};
-        session->addSelectionJson(result);
-        printJson(result, io);
-        return Done;
-    }
-    if (const QString how = session->selectionText(); !how.isEmpty())
-        io.out << how << '\n';
-    if (!exhausted.isEmpty())
-        io.out << "search budget exhausted, counted not applicable: "
-               << exhausted.join(QStringLiteral(", ")) << '\n';
-    if (assessed.empty()) {
-        io.out << "no applicable plan\n";
-        return Done;
-    }
-    int width = 4;
-    for (const PlanAssessment &a : assessed)
-        width = std::max(width, int(session->planName(a.applicable).size()));
-    io.out << QStringLiteral("plan").leftJustified(width) << "  var";
-    for (const auto &e : coach.experts())
-        io.out << "  " << e->name().rightJustified(8);
-    io.out << "     score  probability  binding\n";
-    for (const PlanAssessment &a : assessed) {
-        io.out << session->planName(a.applicable).leftJustified(width) << "  "
-               << QString::number(a.applicable.variant + 1).rightJustified(3);
-        for (double v : a.experts)
-            io.out << "  " << QString::number(v, 'f', 4).rightJustified(8);
-        io.out << "  " << QString::number(a.score, 'g', 4).rightJustified(8) << "  "
-               << QString::number(a.probability, 'f', 4).rightJustified(11) << "  "
-               << bindingText(coach.bindingOf(a.applicable, session->world)) << '\n';
-    }
+    const Assessed assessed = assess(*session->coach, session->world);
+    if (options.isJson(parser))
+        printJsonResult(*session, assessed, io);
+    else
+        printText(*session, assessed, io);
     return Done;
 }
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "commands.h"
 #include "inputs.h"
-#include "session.h"
+#include "sessionoptions.h"
 
 #include "engine/coachmap.h"
 #include "engine/explanation.h"
@@ -99,11 +99,158 @@ ExtraTimings timeExplainAndMap(const Coach &coach, const Situation &situation, q
     return out;
 }
 
+/// The command line of `coach bench`, read and checked.
+struct BenchArgs
+{
+    qint64 iterations = 10000;
+    bool plain = false;
+    CheckOptions checks;
+};
+
+/// What one cycle outside the clock counts, and the timed cycles.
+struct CycleTimings
+{
+    CheckStats stats;
+    std::size_t possible = 0;
+    std::size_t applicable = 0;
+    std::vector<double> sorted; ///< each cycle's time, us, ascending
+    double mean = 0;
+    int picks = 0;
+
+    double median() const { return percentile(sorted, 0.5); }
+    double p99() const { return percentile(sorted, 0.99); }
+};
+
+/// Reads --iterations, --plain and --node-budget; an error message, or empty.
+QString readArgs(const QCommandLineParser &parser, const QCommandLineOption &iterations,
+                 const QCommandLineOption &plain, const QCommandLineOption &budget, BenchArgs &a)
+{
+    QString error;
+    if (parser.isSet(iterations)) {
+        const auto n =
+            parseCount(parser.value(iterations), QStringLiteral("iterations"), 1, &error);
+        if (!n)
+            return error;
+        a.iterations = *n;
+    }
+    a.plain = parser.isSet(plain);
+    a.checks.prune = !a.plain;
+    if (a.plain) // the paper's search, for comparison: unbounded
+        a.checks.nodeBudget = 0;
+    if (parser.isSet(budget)) {
+        const auto n = parseCount(parser.value(budget), QStringLiteral("node-budget"), 0, &error);
+        if (!n)
+            return error;
+        a.checks.nodeBudget = std::uint64_t(*n);
+    }
+    return {};
+}
+
+/// @p iterations whole selection cycles from the situation as loaded.
+CycleTimings timeCycles(const Coach &coach, const Situation &situation, qint64 iterations)
+{
+    CycleTimings out;
+    // One cycle outside the clock, to count what it does.
+    const World first = coach.prepare(situation);
+    out.possible = coach.possiblyApplicable(first).size();
+    out.applicable = coach.applicable(first, &out.stats).size();
+
+    std::vector<ApplicablePlan> plans;
+    std::vector<PlanAssessment> assessed;
+    std::vector<double> &times = out.sorted;
+    times.reserve(std::size_t(std::min<qint64>(iterations, 100'000'000)));
+    Rng rng(1);
+    for (qint64 i = 0; i < iterations; ++i) {
+        const auto t0 = Clock::now();
+        const World world = coach.prepare(situation);
+        coach.applicable(world, plans);
+        coach.assess(plans, assessed);
+        out.picks += Coach::draw(assessed, rng) >= 0;
+        const auto t1 = Clock::now();
+        times.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    }
+    std::sort(times.begin(), times.end());
+    out.mean = std::accumulate(times.begin(), times.end(), 0.0) / double(times.size());
+    return out;
+}
+
+/// Everything `coach bench` measured.
+struct Measured
+{
+    const Coach &coach;
+    const BenchArgs &args;
+    CycleTimings cycles;
+    ExtraTimings extra;
+    double loadMs = 0;
+    double rss = 0;
+};
+
+void printJsonResult(const Measured &m, Io &io)
+{
+    const CycleTimings &c = m.cycles;
+    const ExtraTimings &x = m.extra;
+    QJsonArray exhausted;
+    for (int p : c.stats.exhaustedPlans)
+        exhausted.append(m.coach.planbase().plans[p].name);
+    printJson({{QStringLiteral("iterations"), m.args.iterations},
+               {QStringLiteral("plans"), int(m.coach.planbase().plans.size())},
+               {QStringLiteral("possibly_applicable"), qint64(c.possible)},
+               {QStringLiteral("applicable"), qint64(c.applicable)},
+               {QStringLiteral("median_us"), c.median()},
+               {QStringLiteral("mean_us"), c.mean},
+               {QStringLiteral("p99_us"), c.p99()},
+               {QStringLiteral("min_us"), c.sorted.front()},
+               {QStringLiteral("max_us"), c.sorted.back()},
+               {QStringLiteral("check"),
+                m.args.plain ? QStringLiteral("plain") : QStringLiteral("pruned")},
+               {QStringLiteral("check_nodes"), qint64(c.stats.nodes)},
+               {QStringLiteral("check_evaluations"), qint64(c.stats.checks)},
+               {QStringLiteral("node_budget"), qint64(m.args.checks.nodeBudget)},
+               {QStringLiteral("budget_exhausted"), qint64(c.stats.budgetExhausted)},
+               {QStringLiteral("budget_exhausted_plans"), exhausted},
+               {QStringLiteral("load_ms"), m.loadMs},
+               {QStringLiteral("peak_rss_mib"), m.rss},
+               {QStringLiteral("picks"), c.picks},
+               {QStringLiteral("explained"), qint64(x.explained)},
+               {QStringLiteral("explain_us"), x.explain.median},
+               {QStringLiteral("explain_p99_us"), x.explain.p99},
+               {QStringLiteral("map_us"), x.mappable ? QJsonValue(x.map.median) : QJsonValue()},
+               {QStringLiteral("map_p99_us"), x.mappable ? QJsonValue(x.map.p99) : QJsonValue()}},
+              io);
+}
+
+void printText(const Measured &m, Io &io)
+{
+    const CycleTimings &c = m.cycles;
+    const ExtraTimings &x = m.extra;
+    io.out << "plans: " << m.coach.planbase().plans.size()
+           << ", possibly applicable: " << c.possible << ", applicable: " << c.applicable << " ("
+           << c.stats.nodes << " search nodes, " << c.stats.checks
+           << " geometric checks per cycle)\n";
+    if (c.stats.budgetExhausted)
+        io.out << "search budget (" << m.args.checks.nodeBudget << " per plan) exhausted by "
+               << c.stats.budgetExhausted
+               << " plan(s), counted not applicable: " << planNames(m.coach, c.stats.exhaustedPlans)
+               << '\n';
+    io.out << "selection cycle over " << m.args.iterations << " iterations: median "
+           << QString::number(c.median(), 'f', 2) << " us, mean " << QString::number(c.mean, 'f', 2)
+           << " us, p99 " << QString::number(c.p99(), 'f', 2) << " us, max "
+           << QString::number(c.sorted.back(), 'f', 2) << " us\n"
+           << "planbase load: " << QString::number(m.loadMs, 'f', 1)
+           << " ms, peak resident: " << QString::number(m.rss, 'f', 1) << " MiB\n"
+           << "explain " << x.explained << " plan(s) that are not applicable: median "
+           << QString::number(x.explain.median, 'f', 1) << " us, p99 "
+           << QString::number(x.explain.p99, 'f', 1) << " us\n";
+    if (x.mappable)
+        io.out << "coach map of " << kRegionCount << " regions: median "
+               << QString::number(x.map.median, 'f', 1) << " us, p99 "
+               << QString::number(x.map.p99, 'f', 1) << " us\n";
+}
+
 int run(const Command &self, const QStringList &args, Io &io)
 {
     QCommandLineParser parser;
-    const QCommandLineOption json(QStringLiteral("json"),
-                                  QStringLiteral("Print the figures as JSON."));
+    SessionOptions options(QStringLiteral("Print the figures as JSON."));
     const QCommandLineOption iterationsOption(
         QStringLiteral("iterations"), QStringLiteral("Selection cycles to time (default 10000)."),
         QStringLiteral("N"));
@@ -117,130 +264,27 @@ int run(const Command &self, const QStringList &args, Io &io)
                        "--plain: none unless given).")
             .arg(CheckOptions::kDefaultNodeBudget),
         QStringLiteral("N"));
-    parser.addOption(json);
-    parser.addOption(iterationsOption);
-    parser.addOption(plainOption);
-    parser.addOption(budgetOption);
-    MemoryOptions memory;
-    memory.addTo(parser, false);
-    addPlanbaseAndSituation(parser);
-    if (const int code = parseArguments(parser, self, args, io, 2, 2); code >= 0)
+    parser.addOptions({options.json, iterationsOption, plainOption, budgetOption});
+    options.addMemoryOptions(parser, SessionOptions::Coaching::MemoryOnly);
+    if (const int code = options.parse(parser, self, args, io); code >= 0)
         return code;
-    qint64 iterations = 10000;
-    if (parser.isSet(iterationsOption)) {
-        QString error;
-        const auto n =
-            parseCount(parser.value(iterationsOption), QStringLiteral("iterations"), 1, &error);
-        if (!n)
-            return usageError(self, error, io);
-        iterations = *n;
-    }
-    CheckOptions options;
-    options.prune = !parser.isSet(plainOption);
-    if (!options.prune) // the paper's search, for comparison: unbounded
-        options.nodeBudget = 0;
-    if (parser.isSet(budgetOption)) {
-        QString error;
-        const auto n =
-            parseCount(parser.value(budgetOption), QStringLiteral("node-budget"), 0, &error);
-        if (!n)
-            return usageError(self, error, io);
-        options.nodeBudget = std::uint64_t(*n);
-    }
-    const QStringList pos = parser.positionalArguments();
-    const auto session = Session::open(pos[0], pos[1], parser.value(memory.memory), io, options);
+    BenchArgs a;
+    if (const QString error = readArgs(parser, iterationsOption, plainOption, budgetOption, a);
+        !error.isEmpty())
+        return usageError(self, error, io);
+    const auto session = options.open(parser, io, a.checks);
     if (!session)
         return InvalidInput;
+
     const Coach &coach = *session->coach;
-
-    // One cycle outside the clock, to count what it does.
-    CheckStats stats;
-    const World first = coach.prepare(session->situation);
-    const std::size_t possible = coach.possiblyApplicable(first).size();
-    const std::size_t applicable = coach.applicable(first, &stats).size();
-
-    std::vector<ApplicablePlan> plans;
-    std::vector<PlanAssessment> assessed;
-    std::vector<double> times;
-    times.reserve(std::size_t(std::min<qint64>(iterations, 100'000'000)));
-    Rng rng(1);
-    int picks = 0;
-    for (qint64 i = 0; i < iterations; ++i) {
-        const auto t0 = Clock::now();
-        const World world = coach.prepare(session->situation);
-        coach.applicable(world, plans);
-        coach.assess(plans, assessed);
-        picks += Coach::draw(assessed, rng) >= 0;
-        const auto t1 = Clock::now();
-        times.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
-    }
-    std::sort(times.begin(), times.end());
-    const double mean = std::accumulate(times.begin(), times.end(), 0.0) / double(times.size());
-    const double median = percentile(times, 0.5);
-    const double p99 = percentile(times, 0.99);
-    const double loadMs = double(session->loadMicroseconds) / 1000.0;
-    const double rss = peakResidentMiB();
-    const int planCount = int(coach.planbase().plans.size());
-    QJsonArray exhausted;
-    for (int p : stats.exhaustedPlans)
-        exhausted.append(coach.planbase().plans[p].name);
-
-    const ExtraTimings extra =
-        timeExplainAndMap(coach, session->situation, std::max<qint64>(1, iterations / 10));
-    const Timing &explain = extra.explain;
-    const Timing &map = extra.map;
-    const std::size_t explained = extra.explained;
-    const bool mappable = extra.mappable;
-
-    if (parser.isSet(json)) {
-        printJson({{QStringLiteral("iterations"), iterations},
-                   {QStringLiteral("plans"), planCount},
-                   {QStringLiteral("possibly_applicable"), qint64(possible)},
-                   {QStringLiteral("applicable"), qint64(applicable)},
-                   {QStringLiteral("median_us"), median},
-                   {QStringLiteral("mean_us"), mean},
-                   {QStringLiteral("p99_us"), p99},
-                   {QStringLiteral("min_us"), times.front()},
-                   {QStringLiteral("max_us"), times.back()},
-                   {QStringLiteral("check"),
-                    parser.isSet(plainOption) ? QStringLiteral("plain") : QStringLiteral("pruned")},
-                   {QStringLiteral("check_nodes"), qint64(stats.nodes)},
-                   {QStringLiteral("check_evaluations"), qint64(stats.checks)},
-                   {QStringLiteral("node_budget"), qint64(options.nodeBudget)},
-                   {QStringLiteral("budget_exhausted"), qint64(stats.budgetExhausted)},
-                   {QStringLiteral("budget_exhausted_plans"), exhausted},
-                   {QStringLiteral("load_ms"), loadMs},
-                   {QStringLiteral("peak_rss_mib"), rss},
-                   {QStringLiteral("picks"), picks},
-                   {QStringLiteral("explained"), qint64(explained)},
-                   {QStringLiteral("explain_us"), explain.median},
-                   {QStringLiteral("explain_p99_us"), explain.p99},
-                   {QStringLiteral("map_us"), mappable ? QJsonValue(map.median) : QJsonValue()},
-                   {QStringLiteral("map_p99_us"), mappable ? QJsonValue(map.p99) : QJsonValue()}},
-                  io);
-        return Done;
-    }
-    io.out << "plans: " << planCount << ", possibly applicable: " << possible
-           << ", applicable: " << applicable << " (" << stats.nodes << " search nodes, "
-           << stats.checks << " geometric checks per cycle)\n";
-    if (stats.budgetExhausted)
-        io.out << "search budget (" << options.nodeBudget << " per plan) exhausted by "
-               << stats.budgetExhausted
-               << " plan(s), counted not applicable: " << planNames(coach, stats.exhaustedPlans)
-               << '\n';
-    io.out << "selection cycle over " << iterations << " iterations: median "
-           << QString::number(median, 'f', 2) << " us, mean " << QString::number(mean, 'f', 2)
-           << " us, p99 " << QString::number(p99, 'f', 2) << " us, max "
-           << QString::number(times.back(), 'f', 2) << " us\n"
-           << "planbase load: " << QString::number(loadMs, 'f', 1)
-           << " ms, peak resident: " << QString::number(rss, 'f', 1) << " MiB\n"
-           << "explain " << explained << " plan(s) that are not applicable: median "
-           << QString::number(explain.median, 'f', 1) << " us, p99 "
-           << QString::number(explain.p99, 'f', 1) << " us\n";
-    if (mappable)
-        io.out << "coach map of " << kRegionCount << " regions: median "
-               << QString::number(map.median, 'f', 1) << " us, p99 "
-               << QString::number(map.p99, 'f', 1) << " us\n";
+    Measured m{coach, a, timeCycles(coach, session->situation, a.iterations), {}, 0, 0};
+    m.loadMs = double(session->loadMicroseconds) / 1000.0;
+    m.rss = peakResidentMiB();
+    m.extra = timeExplainAndMap(coach, session->situation, std::max<qint64>(1, a.iterations / 10));
+    if (options.isJson(parser))
+        printJsonResult(m, io);
+    else
+        printText(m, io);
     return Done;
 }
 

@@ -3,6 +3,11 @@
 
 namespace sc::cli {
 
+QCommandLineOption jsonOption(const QString &help)
+{
+    return {QStringLiteral("json"), help};
+}
+
 int usageError(const Command &command, const QString &message, Io &io)
 {
     io.err << "coach " << command.name << ": " << message << '\n'

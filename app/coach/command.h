@@ -53,6 +53,10 @@ QString helperProgram(const QStringList &args);
 int parseArguments(QCommandLineParser &parser, const Command &command, const QStringList &args,
                    Io &io, int minPositional, int maxPositional);
 
+/// The --json option every command that prints results has; @p help is
+/// the command's own --help text for it.
+QCommandLineOption jsonOption(const QString &help = QStringLiteral("Print the result as JSON."));
+
 /// Reports a usage error for @p command and returns UsageError.
 int usageError(const Command &command, const QString &message, Io &io);
 

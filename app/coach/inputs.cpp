@@ -86,12 +86,6 @@ std::optional<std::uint64_t> parseSeed(const QString &text, QString *error)
     return seed;
 }
 
-void addPlanbaseAndSituation(QCommandLineParser &parser, const QString &situationHelp)
-{
-    parser.addPositionalArgument(QStringLiteral("PLANBASE"), QStringLiteral("The planbase."));
-    parser.addPositionalArgument(QStringLiteral("SITUATION"), situationHelp);
-}
-
 QJsonObject bindingJson(const Binding &binding)
 {
     QJsonObject o;

@@ -32,9 +32,6 @@ std::optional<qint64> parseCount(const QString &text, const QString &option, qin
 
 /// A seed: any whole number from 0 to 2^64-1.
 std::optional<std::uint64_t> parseSeed(const QString &text, QString *error);
-/// The PLANBASE and SITUATION arguments every selection command takes.
-void addPlanbaseAndSituation(QCommandLineParser &parser,
-                             const QString &situationHelp = QStringLiteral("The situation."));
 
 QJsonObject bindingJson(const Binding &binding);
 /// "A=3 B=5"

@@ -3,7 +3,7 @@
 #include "drawing.h"
 #include "imageoutput.h"
 #include "inputs.h"
-#include "session.h"
+#include "sessionoptions.h"
 
 #include "engine/coachmap.h"
 
@@ -79,64 +79,83 @@ void printMap(const Coach &coach, const CoachMap &map, Io &io)
                << (regions == 1 ? "" : "s") << ")\n";
 }
 
+/// --output and --size: the heatmap to draw, if any.
+struct Heatmap
+{
+    QString path; ///< empty: none
+    QSize size = kDefaultImageSize;
+};
+
+/// Reads --output and --size into @p heatmap; an error message, or empty.
+QString readHeatmap(const QCommandLineParser &parser, const QCommandLineOption &output,
+                    const QCommandLineOption &size, Heatmap &heatmap)
+{
+    if (parser.isSet(output) &&
+        QFileInfo(parser.value(output)).suffix().compare(u"png", Qt::CaseInsensitive) != 0)
+        return QStringLiteral("--output must name a .png file");
+    if (parser.isSet(size) && !parser.isSet(output))
+        return QStringLiteral("--size needs --output");
+    if (parser.isSet(size)) {
+        const std::optional<QSize> s = parseImageSize(parser.value(size));
+        if (!s)
+            return imageSizeError(parser.value(size));
+        heatmap.size = *s;
+    }
+    heatmap.path = parser.value(output);
+    return {};
+}
+
+void printText(const Session &session, const CoachMap &map, const Heatmap &heatmap, Io &io)
+{
+    if (const QString how = session.selectionText(); !how.isEmpty())
+        io.out << how << '\n';
+    printMap(*session.coach, map, io);
+    if (!heatmap.path.isEmpty())
+        io.out << "\n"
+               << heatmap.path << ": " << heatmap.size.width() << 'x' << heatmap.size.height()
+               << '\n';
+}
+
 int run(const Command &self, const QStringList &args, Io &io)
 {
     QCommandLineParser parser;
-    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print the map as JSON."));
+    SessionOptions options(QStringLiteral("Print the map as JSON."));
     const QCommandLineOption output(QStringLiteral("output"),
                                     QStringLiteral("Also draw the map as a heatmap PNG."),
                                     QStringLiteral("FILE.png"));
     const QCommandLineOption size(QStringLiteral("size"),
                                   QStringLiteral("Image size in pixels (default 1280x800)."),
                                   QStringLiteral("WxH"));
-    parser.addOptions({json, output, size});
-    MemoryOptions memory;
-    CoachOptions coachOptions;
-    if (const int code = memory.parse(parser, self, args, io, coachOptions); code >= 0)
+    parser.addOptions({options.json, output, size});
+    options.addMemoryOptions(parser, SessionOptions::Coaching::Adaptive);
+    if (const int code = options.parse(parser, self, args, io); code >= 0)
         return code;
-    QString error;
-    if (parser.isSet(output) &&
-        QFileInfo(parser.value(output)).suffix().compare(u"png", Qt::CaseInsensitive) != 0)
-        return usageError(self, QStringLiteral("--output must name a .png file"), io);
-    if (parser.isSet(size) && !parser.isSet(output))
-        return usageError(self, QStringLiteral("--size needs --output"), io);
-    QSize imageSize = kDefaultImageSize;
-    if (parser.isSet(size)) {
-        const std::optional<QSize> s = parseImageSize(parser.value(size));
-        if (!s)
-            return usageError(self, imageSizeError(parser.value(size)), io);
-        imageSize = *s;
-    }
-    const QStringList pos = parser.positionalArguments();
-    const auto session = Session::open(pos[0], pos[1], parser.value(memory.memory), io);
+    Heatmap heatmap;
+    if (const QString error = readHeatmap(parser, output, size, heatmap); !error.isEmpty())
+        return usageError(self, error, io);
+    const auto session = options.open(parser, io);
     if (!session)
         return InvalidInput;
-    Coach &coach = *session->coach;
-    coach.setOptions(coachOptions);
+    const Coach &coach = *session->coach;
+    QString error;
     const std::optional<CoachMap> map = computeCoachMap(coach, session->situation, &error);
     if (!map) {
-        io.err << "coach map: " << pos[1] << ": " << error << '\n';
+        io.err << "coach map: " << parser.positionalArguments()[1] << ": " << error << '\n';
         return InvalidInput;
     }
-    if (parser.isSet(output)) {
-        if (const int code = drawing().writeCoachMapPng(coach.planbase(), *map, imageSize,
-                                                        parser.value(output), self.name, io);
+    if (!heatmap.path.isEmpty()) {
+        if (const int code = drawing().writeCoachMapPng(coach.planbase(), *map, heatmap.size,
+                                                        heatmap.path, self.name, io);
             code != Done)
             return code;
     }
-    if (parser.isSet(json)) {
+    if (options.isJson(parser)) {
         QJsonObject result = mapJson(coach, *map);
         session->addSelectionJson(result);
         printJson(result, io);
-        return Done;
+    } else {
+        printText(*session, *map, heatmap, io);
     }
-    if (const QString how = session->selectionText(); !how.isEmpty())
-        io.out << how << '\n';
-    printMap(coach, *map, io);
-    if (parser.isSet(output))
-        io.out << "\n"
-               << parser.value(output) << ": " << imageSize.width() << 'x' << imageSize.height()
-               << '\n';
     return Done;
 }
 

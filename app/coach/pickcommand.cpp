@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "commands.h"
 #include "inputs.h"
-#include "session.h"
+#include "sessionoptions.h"
 
 #include <QRandomGenerator>
 
@@ -9,70 +9,87 @@ namespace sc::cli {
 
 namespace {
 
+/// The applicable plans assessed and the one drawn (-1: none).
+struct Pick
+{
+    std::vector<PlanAssessment> assessed;
+    int chosen = -1;
+};
+
+Pick pick(Coach &coach, const World &world, std::uint64_t seed)
+{
+    Pick out;
+    out.assessed = coach.assess(coach.applicable(world));
+    Rng rng(seed);
+    out.chosen = coach.choose(out.assessed, rng);
+    coach.estimateSelection(out.assessed); // after the pick: it draws from its own seed
+    return out;
+}
+
+void printJsonResult(const Session &session, const Pick &pick, std::uint64_t seed, Io &io)
+{
+    QJsonObject o;
+    if (pick.chosen < 0) {
+        o.insert(QStringLiteral("plan"), QJsonValue::Null);
+    } else {
+        o = session.applicableJson(pick.assessed[pick.chosen].applicable);
+        o.insert(QStringLiteral("probability"), pick.assessed[pick.chosen].probability);
+    }
+    // Seeds past 2^53 do not survive a JSON number: give those as text.
+    o.insert(QStringLiteral("seed"), seed <= (std::uint64_t(1) << 53)
+                                         ? QJsonValue(qint64(seed))
+                                         : QJsonValue(QString::number(seed)));
+    o.insert(QStringLiteral("applicable"), int(pick.assessed.size()));
+    session.addSelectionJson(o);
+    printJson(o, io);
+}
+
+void printText(const Session &session, const Pick &pick, std::uint64_t seed, Io &io)
+{
+    if (pick.chosen < 0) {
+        io.out << "no applicable plan\n";
+        return;
+    }
+    const PlanAssessment &a = pick.assessed[pick.chosen];
+    io.out << session.planName(a.applicable) << " (variant " << a.applicable.variant + 1 << ", "
+           << bindingText(session.coach->bindingOf(a.applicable, session.world))
+           << "), probability " << QString::number(a.probability, 'f', 4) << ", one of "
+           << pick.assessed.size() << " applicable plan(s), seed " << seed << '\n';
+    if (const QString how = session.selectionText(); !how.isEmpty())
+        io.out << how << '\n';
+}
+
 int run(const Command &self, const QStringList &args, Io &io)
 {
     QCommandLineParser parser;
-    const QCommandLineOption json(QStringLiteral("json"),
-                                  QStringLiteral("Print the result as JSON."));
+    SessionOptions options;
     const QCommandLineOption seedOption(
         QStringLiteral("seed"),
         QStringLiteral("Seed of the draw; the same seed gives the same pick "
                        "(default: a random seed, printed)."),
         QStringLiteral("N"));
-    parser.addOption(json);
+    parser.addOption(options.json);
     parser.addOption(seedOption);
-    MemoryOptions memory;
-    CoachOptions coachOptions;
-    if (const int code = memory.parse(parser, self, args, io, coachOptions); code >= 0)
+    options.addMemoryOptions(parser, SessionOptions::Coaching::Adaptive);
+    if (const int code = options.parse(parser, self, args, io); code >= 0)
         return code;
-    QString error;
     std::uint64_t seed =
         QRandomGenerator::system()->generate64() >> 11; // fits a JSON number exactly
     if (parser.isSet(seedOption)) {
+        QString error;
         const auto given = parseSeed(parser.value(seedOption), &error);
         if (!given)
             return usageError(self, error, io);
         seed = *given;
     }
-    const QStringList pos = parser.positionalArguments();
-    const auto session = Session::open(pos[0], pos[1], parser.value(memory.memory), io);
+    const auto session = options.open(parser, io);
     if (!session)
         return InvalidInput;
-    Coach &coach = *session->coach;
-    coach.setOptions(coachOptions);
-
-    auto assessed = coach.assess(coach.applicable(session->world));
-    Rng rng(seed);
-    const int chosen = coach.choose(assessed, rng);
-    coach.estimateSelection(assessed); // after the pick: it draws from its own seed
-    if (parser.isSet(json)) {
-        QJsonObject o;
-        if (chosen < 0) {
-            o.insert(QStringLiteral("plan"), QJsonValue::Null);
-        } else {
-            o = session->applicableJson(assessed[chosen].applicable);
-            o.insert(QStringLiteral("probability"), assessed[chosen].probability);
-        }
-        // Seeds past 2^53 do not survive a JSON number: give those as text.
-        o.insert(QStringLiteral("seed"), seed <= (std::uint64_t(1) << 53)
-                                             ? QJsonValue(qint64(seed))
-                                             : QJsonValue(QString::number(seed)));
-        o.insert(QStringLiteral("applicable"), int(assessed.size()));
-        session->addSelectionJson(o);
-        printJson(o, io);
-        return Done;
-    }
-    if (chosen < 0) {
-        io.out << "no applicable plan\n";
-        return Done;
-    }
-    const PlanAssessment &a = assessed[chosen];
-    io.out << session->planName(a.applicable) << " (variant " << a.applicable.variant + 1 << ", "
-           << bindingText(coach.bindingOf(a.applicable, session->world)) << "), probability "
-           << QString::number(a.probability, 'f', 4) << ", one of " << assessed.size()
-           << " applicable plan(s), seed " << seed << '\n';
-    if (const QString how = session->selectionText(); !how.isEmpty())
-        io.out << how << '\n';
+    const Pick picked = pick(*session->coach, session->world, seed);
+    if (options.isJson(parser))
+        printJsonResult(*session, picked, seed, io);
+    else
+        printText(*session, picked, seed, io);
     return Done;
 }
 

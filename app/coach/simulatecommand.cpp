@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "commands.h"
 #include "inputs.h"
-#include "session.h"
+#include "sessionoptions.h"
 
 #include "engine/opponentprofile.h"
 #include "engine/simulator.h"
@@ -19,7 +19,6 @@ struct SimulateArgs
     std::uint64_t seed = 1;
     qint64 runs = 1;
     SimulationPolicy policy = SimulationPolicy::Coach;
-    CoachOptions options;
     qint64 switchAt = -1;
     bool stats = false;
     bool json = false;
@@ -110,48 +109,129 @@ void printReport(const SimulationReport &report, const Session &session, const S
     io.out << " (-1: never)\n";
 }
 
-/// Reads the numbers of the command line; an error message, or empty.
-QString readArgs(const QCommandLineParser &parser, const MemoryOptions &memory,
-                 const QCommandLineOption (&o)[5], SimulateArgs &args)
+/// The options of `coach simulate` but the shared ones, in --help order.
+struct SimulateOptions
 {
-    const auto &[episodes, seed, policy, switchAt, runs] = o;
+    QCommandLineOption opponent{QStringLiteral("opponent"),
+                                QStringLiteral("The simulated opponent profile."),
+                                QStringLiteral("PROFILE")};
+    QCommandLineOption switchTo{
+        QStringLiteral("switch-to"),
+        QStringLiteral("An opponent that changes: from episode --switch-at on, PROFILE plays."),
+        QStringLiteral("PROFILE")};
+    QCommandLineOption stats{
+        QStringLiteral("stats"),
+        QStringLiteral("Also report how fast the policy learns: the rate over the last 100 "
+                       "episodes, episodes until a 20-episode moving rate reaches 0.9 x the "
+                       "oracle's, and after a switch the episodes to recover.")};
+    QCommandLineOption episodes{QStringLiteral("episodes"),
+                                QStringLiteral("Executions to play (default 500)."),
+                                QStringLiteral("N")};
+    QCommandLineOption seed{QStringLiteral("seed"),
+                            QStringLiteral("Seed of the simulation (default 1)."),
+                            QStringLiteral("S")};
+    QCommandLineOption policy{QStringLiteral("policy"),
+                              QStringLiteral("coach (default), uniform, weights or oracle."),
+                              QStringLiteral("POLICY")};
+    QCommandLineOption switchAt{
+        QStringLiteral("switch-at"),
+        QStringLiteral("Episodes played against --opponent before --switch-to takes over "
+                       "(default: half of --episodes)."),
+        QStringLiteral("N")};
+    QCommandLineOption runs{
+        QStringLiteral("runs"),
+        QStringLiteral("Independent runs with seeds S, S+1, ..., each from the starting memory "
+                       "(default 1); with --json a list of their reports."),
+        QStringLiteral("K")};
+
+    void addTo(QCommandLineParser &parser, SessionOptions &session) const
+    {
+        for (const auto &o :
+             {opponent, session.json, switchTo, stats, episodes, seed, policy, switchAt, runs})
+            parser.addOption(o);
+        session.addMemoryOptions(parser, SessionOptions::Coaching::Adaptive);
+    }
+};
+
+/// Reads --episodes, --seed, --policy and --runs; an error message, or empty.
+QString readNumbers(const QCommandLineParser &parser, const SimulateOptions &o, SimulateArgs &args)
+{
     QString error;
-    if (parser.isSet(episodes)) {
-        const auto n = parseCount(parser.value(episodes), QStringLiteral("episodes"), 1, &error);
+    if (parser.isSet(o.episodes)) {
+        const auto n = parseCount(parser.value(o.episodes), QStringLiteral("episodes"), 1, &error);
         if (!n || *n > 100'000'000)
             return n ? QStringLiteral("--episodes takes at most 100000000") : error;
         args.episodes = *n;
     }
-    if (parser.isSet(seed)) {
-        const auto given = parseSeed(parser.value(seed), &error);
+    if (parser.isSet(o.seed)) {
+        const auto given = parseSeed(parser.value(o.seed), &error);
         if (!given)
             return error;
         args.seed = *given;
     }
-    if (parser.isSet(policy)) {
-        const auto p = parsePolicy(parser.value(policy));
+    if (parser.isSet(o.policy)) {
+        const auto p = parsePolicy(parser.value(o.policy));
         if (!p)
             return QStringLiteral("--policy takes coach, uniform, weights or oracle, not '%1'")
-                .arg(parser.value(policy));
+                .arg(parser.value(o.policy));
         args.policy = *p;
     }
-    if (parser.isSet(runs)) {
-        const auto n = parseCount(parser.value(runs), QStringLiteral("runs"), 1, &error);
+    if (parser.isSet(o.runs)) {
+        const auto n = parseCount(parser.value(o.runs), QStringLiteral("runs"), 1, &error);
         if (!n || *n > 10'000)
             return n ? QStringLiteral("--runs takes at most 10000") : error;
         args.runs = *n;
     }
-    const std::optional<CoachOptions> options = memory.options(parser, &error);
-    if (!options)
+    return {};
+}
+
+/// Reads the command line past its parsing into @p args (the Coach's
+/// options into @p session); an error message, or empty.
+QString readArgs(const QCommandLineParser &parser, const SimulateOptions &o,
+                 SessionOptions &session, SimulateArgs &args)
+{
+    if (!parser.isSet(o.opponent))
+        return QStringLiteral("--opponent is required");
+    if (parser.isSet(o.switchAt) && !parser.isSet(o.switchTo))
+        return QStringLiteral("--switch-at needs --switch-to");
+    if (QString error = readNumbers(parser, o, args); !error.isEmpty())
         return error;
-    args.options = *options;
-    if (parser.isSet(switchAt)) {
-        const auto n = parseCount(parser.value(switchAt), QStringLiteral("switch-at"), 0, &error);
+    if (QString error = session.readCoachOptions(parser); !error.isEmpty())
+        return error;
+    if (parser.isSet(o.switchAt)) {
+        QString error;
+        const auto n = parseCount(parser.value(o.switchAt), QStringLiteral("switch-at"), 0, &error);
         if (!n)
             return error;
         args.switchAt = std::min(*n, args.episodes);
     }
+    args.stats = parser.isSet(o.stats);
+    args.json = session.isJson(parser);
+    if (parser.isSet(o.switchTo) && args.switchAt < 0)
+        args.switchAt = args.episodes / 2;
     return {};
+}
+
+/// The opponent and, with --switch-to, the one it changes into; nullopt,
+/// after printing every diagnostic, when either cannot be read.
+std::optional<std::vector<OpponentProfile>> loadProfiles(const QCommandLineParser &parser,
+                                                         const SimulateOptions &o, Io &io)
+{
+    std::vector<OpponentReadResult> read{readOpponentFile(parser.value(o.opponent))};
+    if (parser.isSet(o.switchTo))
+        read.push_back(readOpponentFile(parser.value(o.switchTo)));
+    bool ok = true;
+    for (const OpponentReadResult &p : read) {
+        for (const Diagnostic &d : p.diagnostics)
+            io.err << d.toString() << '\n';
+        ok = ok && p.profile;
+    }
+    if (!ok)
+        return std::nullopt;
+    std::vector<OpponentProfile> profiles;
+    for (OpponentReadResult &p : read)
+        profiles.push_back(std::move(*p.profile));
+    return profiles;
 }
 
 /// Plays --runs runs with seeds S, S+1, ..., each from the starting
@@ -186,74 +266,24 @@ void playRuns(Simulator &simulator, Session &session, SimulateArgs a, Io &io)
 int run(const Command &self, const QStringList &args, Io &io)
 {
     QCommandLineParser parser;
-    const QCommandLineOption opponentOption(QStringLiteral("opponent"),
-                                            QStringLiteral("The simulated opponent profile."),
-                                            QStringLiteral("PROFILE"));
-    const QCommandLineOption numbers[5] = {
-        {QStringLiteral("episodes"), QStringLiteral("Executions to play (default 500)."),
-         QStringLiteral("N")},
-        {QStringLiteral("seed"), QStringLiteral("Seed of the simulation (default 1)."),
-         QStringLiteral("S")},
-        {QStringLiteral("policy"), QStringLiteral("coach (default), uniform, weights or oracle."),
-         QStringLiteral("POLICY")},
-        {QStringLiteral("switch-at"),
-         QStringLiteral("Episodes played against --opponent before --switch-to takes over "
-                        "(default: half of --episodes)."),
-         QStringLiteral("N")},
-        {QStringLiteral("runs"),
-         QStringLiteral("Independent runs with seeds S, S+1, ..., each from the starting memory "
-                        "(default 1); with --json a list of their reports."),
-         QStringLiteral("K")}};
-    const QCommandLineOption json(QStringLiteral("json"),
-                                  QStringLiteral("Print the result as JSON."));
-    const QCommandLineOption switchTo(
-        QStringLiteral("switch-to"),
-        QStringLiteral("An opponent that changes: from episode --switch-at on, PROFILE plays."),
-        QStringLiteral("PROFILE"));
-    const QCommandLineOption stats(
-        QStringLiteral("stats"),
-        QStringLiteral("Also report how fast the policy learns: the rate over the last 100 "
-                       "episodes, episodes until a 20-episode moving rate reaches 0.9 x the "
-                       "oracle's, and after a switch the episodes to recover."));
-    for (const auto &o : {opponentOption, json, switchTo, stats})
-        parser.addOption(o);
-    for (const auto &o : numbers)
-        parser.addOption(o);
-    MemoryOptions memory;
-    memory.addTo(parser, true);
-    addPlanbaseAndSituation(parser, QStringLiteral("The situation every episode starts from."));
-    if (const int code = parseArguments(parser, self, args, io, 2, 2); code >= 0)
+    SessionOptions options;
+    const SimulateOptions o;
+    o.addTo(parser, options);
+    if (const int code = options.parsePlanbaseAndSituation(
+            parser, self, args, io, QStringLiteral("The situation every episode starts from."));
+        code >= 0)
         return code;
-    if (!parser.isSet(opponentOption))
-        return usageError(self, QStringLiteral("--opponent is required"), io);
-    if (parser.isSet(numbers[3]) && !parser.isSet(switchTo))
-        return usageError(self, QStringLiteral("--switch-at needs --switch-to"), io);
     SimulateArgs a;
-    if (const QString error = readArgs(parser, memory, numbers, a); !error.isEmpty())
+    if (const QString error = readArgs(parser, o, options, a); !error.isEmpty())
         return usageError(self, error, io);
-    a.stats = parser.isSet(stats);
-    a.json = parser.isSet(json);
-    if (parser.isSet(switchTo) && a.switchAt < 0)
-        a.switchAt = a.episodes / 2;
 
-    const QStringList pos = parser.positionalArguments();
-    const auto session = Session::open(pos[0], pos[1], parser.value(memory.memory), io);
-    std::vector<OpponentReadResult> profiles{readOpponentFile(parser.value(opponentOption))};
-    if (parser.isSet(switchTo))
-        profiles.push_back(readOpponentFile(parser.value(switchTo)));
-    bool profilesOk = true;
-    for (const OpponentReadResult &p : profiles) {
-        for (const Diagnostic &d : p.diagnostics)
-            io.err << d.toString() << '\n';
-        profilesOk = profilesOk && p.profile;
-    }
-    if (!session || !profilesOk)
+    const auto session = options.open(parser, io);
+    auto profiles = loadProfiles(parser, o, io);
+    if (!session || !profiles)
         return InvalidInput;
-    session->coach->setOptions(a.options);
-
-    Simulator simulator(*session->coach, session->situation, std::move(*profiles[0].profile));
-    if (profiles.size() > 1)
-        simulator.setSwitch(std::move(*profiles[1].profile), int(a.switchAt));
+    Simulator simulator(*session->coach, session->situation, std::move(profiles->front()));
+    if (profiles->size() > 1)
+        simulator.setSwitch(std::move(profiles->back()), int(a.switchAt));
     simulator.setRecordChosen(a.stats);
     playRuns(simulator, *session, a, io);
     return Done;
