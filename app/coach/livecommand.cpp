@@ -146,41 +146,68 @@ int parse(const Command &self, const QStringList &args, Io &io, LiveArgs &a)
     return -1;
 }
 
-/// Listens and writes decisions until the duration is over or the process is killed.
-int serve(Coach &coach, const LiveArgs &a, Io &io)
+/// Binds the vision and referee sockets and opens the decision output;
+/// false after saying why.
+bool openSockets(ssl::LiveSession &session, DecisionOutput &out, const LiveArgs &a, Io &io)
 {
     QString error;
-    ssl::LiveSession session(coach, a.coach.team, a.live);
-    if (!session.listen(a.vision, a.referee, &error)) {
+    if (!session.listen(a.vision, a.referee, &error) || !out.open(&error)) {
         io.err << "coach live: error: " << error << '\n';
-        return InvalidInput;
+        return false;
     }
-    DecisionOutput out(a.decisions, io.out, io.err);
-    if (!out.open(&error)) {
-        io.err << "coach live: error: " << error << '\n';
-        return InvalidInput;
-    }
-    QString buffer;
-    QTextStream bufferStream(&buffer);
-    Io lineIo{bufferStream, io.err};
-    ReplayTimeline timeline(coach.planbase(), true, lineIo);
-    timeline.setDetails(true);
-    timeline.setEveryFrame(a.everyFrame);
-    MemoryFile memory;
-    memory.path = a.coach.memory;
-    memory.dir = a.memoryDir;
-    session.onFrame = [&](const ssl::ReplayFrame &f) {
-        memory.follow(f, a.coach.team, coach, io);
-        timeline.frame(f);
-        bufferStream.flush();
-        out.send(buffer);
-        buffer.clear();
-        if (f.decision.finished)
-            memory.save(coach, io);
-    };
     io.err << "coach live: listening for vision on " << a.vision.toString() << " and referee on "
            << a.referee.toString() << ", decisions to " << a.decisions.toString() << '\n';
     io.err.flush();
+    return true;
+}
+
+/// Turns each merged frame into decision lines on @p out, following and
+/// saving the opponent's memory as it goes.
+class FrameWriter
+{
+public:
+    FrameWriter(Coach &coach, const LiveArgs &a, DecisionOutput &out, Io &io)
+        : mCoach(coach), mArgs(a), mOut(out), mIo(io), mBufferStream(&mBuffer),
+          mTimeline(coach.planbase(), true, mLineIo)
+    {
+        mTimeline.setDetails(true);
+        mTimeline.setEveryFrame(a.everyFrame);
+        mMemory.path = a.coach.memory;
+        mMemory.dir = a.memoryDir;
+    }
+
+    void frame(const ssl::ReplayFrame &f)
+    {
+        mMemory.follow(f, mArgs.coach.team, mCoach, mIo);
+        mTimeline.frame(f);
+        mBufferStream.flush();
+        mOut.send(mBuffer);
+        mBuffer.clear();
+        if (f.decision.finished)
+            mMemory.save(mCoach, mIo);
+    }
+
+private:
+    Coach &mCoach;
+    const LiveArgs &mArgs;
+    DecisionOutput &mOut;
+    Io &mIo;
+    QString mBuffer;
+    QTextStream mBufferStream;
+    Io mLineIo{mBufferStream, mIo.err};
+    ReplayTimeline mTimeline;
+    MemoryFile mMemory;
+};
+
+/// Listens and writes decisions until the duration is over or the process is killed.
+int serve(Coach &coach, const LiveArgs &a, Io &io)
+{
+    ssl::LiveSession session(coach, a.coach.team, a.live);
+    DecisionOutput out(a.decisions, io.out, io.err);
+    if (!openSockets(session, out, a, io))
+        return InvalidInput;
+    FrameWriter writer(coach, a, out, io);
+    session.onFrame = [&](const ssl::ReplayFrame &f) { writer.frame(f); };
     if (a.duration > 0)
         QTimer::singleShot(int(a.duration * 1000), QCoreApplication::instance(),
                            &QCoreApplication::quit);

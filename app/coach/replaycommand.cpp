@@ -21,7 +21,7 @@ struct ReplayOptions
     QCommandLineOption to{QStringLiteral("to"),
                           QStringLiteral("Stop at S seconds after the first record."),
                           QStringLiteral("S")};
-    QCommandLineOption json{QStringLiteral("json"), QStringLiteral("Write JSON lines.")};
+    QCommandLineOption json{jsonOption(QStringLiteral("Write JSON lines."))};
     QCommandLineOption everyFrame{everyFrameOption()};
     QCommandLineOption situationAt{
         QStringLiteral("situation-at"),
@@ -58,9 +58,21 @@ int writeSituationAt(ssl::Replay &replay, double at, const QString &log, const Q
     return Done;
 }
 
-} // namespace
+/// The command line, checked.
+struct ReplayArgs
+{
+    SslCoachArgs coach;
+    ssl::Replay::Window window;
+    ssl::LiveCoachOptions live;
+    QString log;
+    bool json = false;
+    bool everyFrame = false;
+    bool situationAt = false; ///< write the situation at window.from instead
+    QString output;           ///< of --situation-at; empty: stdout
+};
 
-int runReplay(const Command &self, const QStringList &args, Io &io)
+/// Parses @p args into @p a; returns an exit code to return at once, or -1.
+int parse(const Command &self, const QStringList &args, Io &io, ReplayArgs &a)
 {
     QCommandLineParser parser;
     const ReplayOptions o;
@@ -72,14 +84,12 @@ int runReplay(const Command &self, const QStringList &args, Io &io)
                                  QStringLiteral("An SSL_LOG_FILE (gzip when it ends in gz)."));
     if (const int code = parseArguments(parser, self, args, io, 1, 1); code >= 0)
         return code;
-    SslCoachArgs coachArgs;
-    if (const int code = readCoachArgs(parser, o.coach, self, io, coachArgs); code >= 0)
+    if (const int code = readCoachArgs(parser, o.coach, self, io, a.coach); code >= 0)
         return code;
     QString error;
-    ssl::Replay::Window window;
     // --situation-at T starts the replay at T, like --from T.
     const std::pair<const QCommandLineOption *, double *> times[] = {
-        {&o.from, &window.from}, {&o.to, &window.to}, {&o.situationAt, &window.from}};
+        {&o.from, &a.window.from}, {&o.to, &a.window.to}, {&o.situationAt, &a.window.from}};
     for (const auto &[option, into] : times) {
         if (!parser.isSet(*option))
             continue;
@@ -88,31 +98,44 @@ int runReplay(const Command &self, const QStringList &args, Io &io)
             return usageError(self, error, io);
         *into = *s;
     }
-    ssl::LiveCoachOptions live;
-    if (!readLiveOptions(parser, o.coach, live, &error))
+    if (!readLiveOptions(parser, o.coach, a.live, &error))
         return usageError(self, error, io);
+    a.log = parser.positionalArguments().constFirst();
+    a.json = parser.isSet(o.json);
+    a.everyFrame = parser.isSet(o.everyFrame);
+    a.situationAt = parser.isSet(o.situationAt);
+    a.output = parser.value(o.output);
+    return -1;
+}
 
-    const std::unique_ptr<Coach> coach = loadCoach(coachArgs, io);
+} // namespace
+
+int runReplay(const Command &self, const QStringList &args, Io &io)
+{
+    ReplayArgs a;
+    if (const int code = parse(self, args, io, a); code >= 0)
+        return code;
+    const std::unique_ptr<Coach> coach = loadCoach(a.coach, io);
     if (!coach)
         return InvalidInput;
-    ssl::Replay replay(*coach, coachArgs.team, live);
-    const QString log = parser.positionalArguments().constFirst();
-    if (!replay.open(log, &error)) {
-        io.err << log << ":1:1: error: " << error << '\n';
+    ssl::Replay replay(*coach, a.coach.team, a.live);
+    QString error;
+    if (!replay.open(a.log, &error)) {
+        io.err << a.log << ":1:1: error: " << error << '\n';
         return InvalidInput;
     }
-    if (parser.isSet(o.situationAt))
-        return writeSituationAt(replay, window.from, log, parser.value(o.output), io);
+    if (a.situationAt)
+        return writeSituationAt(replay, a.window.from, a.log, a.output, io);
 
-    ReplayTimeline timeline(coach->planbase(), parser.isSet(o.json), io);
-    timeline.setEveryFrame(parser.isSet(o.everyFrame));
-    replay.run(window, [&](const ssl::ReplayFrame &f) {
+    ReplayTimeline timeline(coach->planbase(), a.json, io);
+    timeline.setEveryFrame(a.everyFrame);
+    replay.run(a.window, [&](const ssl::ReplayFrame &f) {
         timeline.frame(f);
         return true;
     });
     timeline.summary(replay);
     for (const QString &problem : replay.problems())
-        io.err << log << ": warning: " << problem << '\n';
+        io.err << a.log << ": warning: " << problem << '\n';
     return Done;
 }
 

@@ -10,11 +10,46 @@ namespace sc::cli {
 
 namespace {
 
+/// Checks one file: its JSON summary, and unless @p json its line on io.out.
+QJsonObject validate(const QString &path, bool json, Io &io)
+{
+    const PlanbaseReadResult result = readPlanbaseFile(path);
+    for (const Diagnostic &d : result.diagnostics)
+        io.err << d.toString() << '\n';
+    QJsonObject summary{{QStringLiteral("file"), path},
+                        {QStringLiteral("valid"), bool(result.planbase)}};
+    if (!result.planbase) {
+        summary.insert(QStringLiteral("errors"), qint64(result.diagnostics.size()));
+        if (!json)
+            io.out << path << ": invalid, " << result.diagnostics.size() << " error(s)\n";
+        return summary;
+    }
+    const Planbase &pb = *result.planbase;
+    int variants = 0;
+    int steps = 0;
+    int actions = 0;
+    for (const Plan &p : pb.plans) {
+        variants += int(p.variants.size());
+        steps += int(p.steps.size());
+        for (const Step &s : p.steps)
+            actions += int(s.actions.size());
+    }
+    summary.insert(QStringLiteral("name"), pb.name);
+    summary.insert(QStringLiteral("plans"), int(pb.plans.size()));
+    summary.insert(QStringLiteral("variants"), variants);
+    summary.insert(QStringLiteral("steps"), steps);
+    summary.insert(QStringLiteral("actions"), actions);
+    if (!json)
+        io.out << path << ": ok, planbase '" << pb.name << "' with " << pb.plans.size()
+               << " plan(s), " << variants << " variant(s), " << steps << " step(s), " << actions
+               << " action(s)\n";
+    return summary;
+}
+
 int run(const Command &self, const QStringList &args, Io &io)
 {
     QCommandLineParser parser;
-    const QCommandLineOption json(QStringLiteral("json"),
-                                  QStringLiteral("Print the summaries as JSON."));
+    const QCommandLineOption json = jsonOption(QStringLiteral("Print the summaries as JSON."));
     parser.addOption(json);
     parser.addPositionalArgument(QStringLiteral("PLANBASE"),
                                  QStringLiteral("Planbase files to check."),
@@ -25,37 +60,8 @@ int run(const Command &self, const QStringList &args, Io &io)
     bool allValid = true;
     QJsonArray files;
     for (const QString &path : parser.positionalArguments()) {
-        const PlanbaseReadResult result = readPlanbaseFile(path);
-        for (const Diagnostic &d : result.diagnostics)
-            io.err << d.toString() << '\n';
-        QJsonObject summary{{QStringLiteral("file"), path},
-                            {QStringLiteral("valid"), bool(result.planbase)}};
-        if (!result.planbase) {
-            allValid = false;
-            summary.insert(QStringLiteral("errors"), qint64(result.diagnostics.size()));
-            if (!parser.isSet(json))
-                io.out << path << ": invalid, " << result.diagnostics.size() << " error(s)\n";
-        } else {
-            const Planbase &pb = *result.planbase;
-            int variants = 0;
-            int steps = 0;
-            int actions = 0;
-            for (const Plan &p : pb.plans) {
-                variants += int(p.variants.size());
-                steps += int(p.steps.size());
-                for (const Step &s : p.steps)
-                    actions += int(s.actions.size());
-            }
-            summary.insert(QStringLiteral("name"), pb.name);
-            summary.insert(QStringLiteral("plans"), int(pb.plans.size()));
-            summary.insert(QStringLiteral("variants"), variants);
-            summary.insert(QStringLiteral("steps"), steps);
-            summary.insert(QStringLiteral("actions"), actions);
-            if (!parser.isSet(json))
-                io.out << path << ": ok, planbase '" << pb.name << "' with " << pb.plans.size()
-                       << " plan(s), " << variants << " variant(s), " << steps << " step(s), "
-                       << actions << " action(s)\n";
-        }
+        const QJsonObject summary = validate(path, parser.isSet(json), io);
+        allValid = allValid && summary.value(QStringLiteral("valid")).toBool();
         files.append(summary);
     }
     if (parser.isSet(json))
