@@ -118,14 +118,10 @@ int run(const Command &self, const QStringList &args, Io &io)
 
 Command applicableCommand()
 {
-    Command c{
-        QStringLiteral("applicable"),
-        QStringLiteral("PLANBASE SITUATION [--explain] [--json]"),
+    return makeCommand(
+        QStringLiteral("applicable"), QStringLiteral("PLANBASE SITUATION [--explain] [--json]"),
         QStringLiteral("List the possibly applicable and the applicable plans in a situation."),
-        {},
-        {}};
-    c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
-    return c;
+        run);
 }
 
 } // namespace sc::cli

@@ -159,17 +159,14 @@ int run(const Command &self, const QStringList &args, Io &io)
 
 Command assessCommand()
 {
-    Command c{
+    return makeCommand(
         QStringLiteral("assess"),
         QStringLiteral("PLANBASE SITUATION [--memory M] [--success-factor F] [--failure-factor F] "
                        "[--selection proportional|thompson|greedy-mode] [--context] "
                        "[--discount G] [--samples N] [--adaptive] [--node-budget N] [--json]"),
         QStringLiteral(
             "Show the experts' values, scores and probabilities of the applicable plans."),
-        {},
-        {}};
-    c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
-    return c;
+        run);
 }
 
 } // namespace sc::cli

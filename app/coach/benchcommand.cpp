@@ -292,17 +292,14 @@ int run(const Command &self, const QStringList &args, Io &io)
 
 Command benchCommand()
 {
-    Command c{
+    return makeCommand(
         QStringLiteral("bench"),
         QStringLiteral(
             "PLANBASE SITUATION [--memory M] [--iterations N] [--plain] [--node-budget N] "
             "[--json]"),
         QStringLiteral(
             "Time whole selection cycles (possibly applicable, applicable, assessment, pick)."),
-        {},
-        {}};
-    c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
-    return c;
+        run);
 }
 
 } // namespace sc::cli

@@ -3,6 +3,13 @@
 
 namespace sc::cli {
 
+Command makeCommand(QString name, QString synopsis, QString summary, RunCommand run)
+{
+    Command c{std::move(name), std::move(synopsis), std::move(summary), {}, {}};
+    c.run = [c, run](const QStringList &args, Io &io) { return run(c, args, io); };
+    return c;
+}
+
 QCommandLineOption jsonOption(const QString &help)
 {
     return {QStringLiteral("json"), help};

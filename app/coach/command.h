@@ -39,6 +39,13 @@ struct Command
     std::function<QString(const QStringList &args)> program;
 };
 
+/// What runs a command: given the command itself (its name and synopsis
+/// for messages), its arguments after the command name, and where to write.
+using RunCommand = int (*)(const Command &self, const QStringList &args, Io &io);
+
+/// The command @p run runs.
+Command makeCommand(QString name, QString synopsis, QString summary, RunCommand run);
+
 /// Every command, in the order `coach --help` lists them.
 const std::vector<Command> &commands();
 

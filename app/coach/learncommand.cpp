@@ -213,16 +213,13 @@ int run(const Command &self, const QStringList &args, Io &io)
 
 Command learnCommand()
 {
-    Command c{
+    return makeCommand(
         QStringLiteral("learn"),
         QStringLiteral("MEMORY --planbase PLANBASE --plan NAME --outcome "
                        "success|goal-opportunity|failed|aborted "
                        "[--step K] [--action J] [--lock-timeout SECONDS]"),
         QStringLiteral("Count an execution outcome into a coach memory, in place and atomically."),
-        {},
-        {}};
-    c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
-    return c;
+        run);
 }
 
 } // namespace sc::cli

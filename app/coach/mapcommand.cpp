@@ -176,16 +176,15 @@ bool draws(const QStringList &args)
 
 Command mapCommand()
 {
-    Command c{QStringLiteral("map"),
-              QStringLiteral("PLANBASE SITUATION [--memory M] [--success-factor F] "
-                             "[--failure-factor F] [--selection proportional|thompson|greedy-mode] "
-                             "[--context] [--discount G] [--samples N] [--adaptive] [--json] "
-                             "[--output FILE.png] [--size WxH]"),
-              QStringLiteral("Show, region by region, which plan the Coach would most likely "
-                             "pick with the ball there."),
-              {},
-              {}};
-    c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
+    Command c = makeCommand(
+        QStringLiteral("map"),
+        QStringLiteral("PLANBASE SITUATION [--memory M] [--success-factor F] "
+                       "[--failure-factor F] [--selection proportional|thompson|greedy-mode] "
+                       "[--context] [--discount G] [--samples N] [--adaptive] [--json] "
+                       "[--output FILE.png] [--size WxH]"),
+        QStringLiteral("Show, region by region, which plan the Coach would most likely "
+                       "pick with the ball there."),
+        run);
     c.program = [](const QStringList &args) {
         return draws(args) ? QString::fromLatin1(kRenderProgram) : QString();
     };

@@ -97,16 +97,14 @@ int run(const Command &self, const QStringList &args, Io &io)
 
 Command pickCommand()
 {
-    Command c{QStringLiteral("pick"),
-              QStringLiteral("PLANBASE SITUATION [--memory M] [--seed N] "
-                             "[--selection proportional|thompson|greedy-mode] [--context] "
-                             "[--discount G] [--samples N] [--adaptive] [--json]"),
-              QStringLiteral("Draw one applicable plan in proportion to its probability (or by "
-                             "the --selection rule)."),
-              {},
-              {}};
-    c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
-    return c;
+    return makeCommand(
+        QStringLiteral("pick"),
+        QStringLiteral("PLANBASE SITUATION [--memory M] [--seed N] "
+                       "[--selection proportional|thompson|greedy-mode] [--context] "
+                       "[--discount G] [--samples N] [--adaptive] [--json]"),
+        QStringLiteral("Draw one applicable plan in proportion to its probability (or by "
+                       "the --selection rule)."),
+        run);
 }
 
 } // namespace sc::cli

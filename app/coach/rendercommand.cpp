@@ -254,7 +254,7 @@ int run(const Command &self, const QStringList &args, Io &io)
 
 Command renderCommand()
 {
-    Command c{
+    Command c = makeCommand(
         QStringLiteral("render"),
         QStringLiteral("PLANBASE --plan NAME [--step K] [--situation S] --output FILE.png "
                        "[--size WxH] [--theme board|print] | PLANBASE --plan NAME --animate DIR "
@@ -262,9 +262,7 @@ Command renderCommand()
                        "[--theme print|board]"),
         QStringLiteral("Draw a plan, or the board at one of its steps, without any display; "
                        "or write a printable playbook."),
-        {},
-        {}};
-    c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
+        run);
     c.program = [](const QStringList &) { return QString::fromLatin1(kRenderProgram); };
     return c;
 }

@@ -293,17 +293,14 @@ int run(const Command &self, const QStringList &args, Io &io)
 
 Command simulateCommand()
 {
-    Command c{QStringLiteral("simulate"),
-              QStringLiteral("PLANBASE SITUATION --opponent PROFILE [--episodes N] [--seed S] "
-                             "[--policy coach|uniform|weights|oracle] [--memory M] "
-                             "[--selection proportional|thompson|greedy-mode] [--context] "
-                             "[--discount G] [--adaptive] [--switch-to PROFILE [--switch-at N]] "
-                             "[--runs K] [--stats] [--json]"),
-              QStringLiteral("Play executions against a simulated opponent, learning as it goes."),
-              {},
-              {}};
-    c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
-    return c;
+    return makeCommand(
+        QStringLiteral("simulate"),
+        QStringLiteral("PLANBASE SITUATION --opponent PROFILE [--episodes N] [--seed S] "
+                       "[--policy coach|uniform|weights|oracle] [--memory M] "
+                       "[--selection proportional|thompson|greedy-mode] [--context] "
+                       "[--discount G] [--adaptive] [--switch-to PROFILE [--switch-at N]] "
+                       "[--runs K] [--stats] [--json]"),
+        QStringLiteral("Play executions against a simulated opponent, learning as it goes."), run);
 }
 
 } // namespace sc::cli

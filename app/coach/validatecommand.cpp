@@ -73,13 +73,8 @@ int run(const Command &self, const QStringList &args, Io &io)
 
 Command validateCommand()
 {
-    Command c{QStringLiteral("validate"),
-              QStringLiteral("PLANBASE... [--json]"),
-              QStringLiteral("Load and check planbases; print a summary per file."),
-              {},
-              {}};
-    c.run = [c](const QStringList &args, Io &io) { return run(c, args, io); };
-    return c;
+    return makeCommand(QStringLiteral("validate"), QStringLiteral("PLANBASE... [--json]"),
+                       QStringLiteral("Load and check planbases; print a summary per file."), run);
 }
 
 } // namespace sc::cli
