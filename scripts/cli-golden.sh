@@ -9,8 +9,8 @@
 #   scripts/cli-golden.sh BINDIR OUT     # runs BINDIR/coach, writes OUT/
 #   scripts/cli-golden.sh OLD NEW        # the same for two builds, then diff
 #
-# BINDIR holds coach, coach-render, coach-ssl and sc-loggen (build/test/app/coach
-# and build/test/tests, or a copy of both). Run it from the repository root:
+# BINDIR holds coach, coach-render and coach-ssl, and sc-loggen beside them
+# or in ../../tests (as build/test/app/coach does). Run it from the repository root:
 # the cases name the bundled files by relative path, so the diagnostics do
 # not depend on where the checkout is. Timings (bench) are masked.
 set -euo pipefail
@@ -30,8 +30,11 @@ record() {
     mkdir -p "$out" "$scratch" "$data"
     export SC_COACH_RENDER="$bin/coach-render" SC_COACH_SSL="$bin/coach-ssl"
     export QT_QPA_PLATFORM=offscreen
-    [[ -f $data/game.log ]] || "$bin/sc-loggen" --seconds 13 "$data/game.log" >/dev/null
-    [[ -f $data/short.log.gz ]] || "$bin/sc-loggen" --seconds 4 "$data/short.log.gz" >/dev/null
+    # The logs are made once, by whichever build comes first: both replay the same.
+    local loggen=$bin/sc-loggen
+    [[ -x $loggen ]] || loggen=$bin/../../tests/sc-loggen # a build tree's app/coach
+    [[ -f $data/game.log ]] || "$loggen" --seconds 13 "$data/game.log" >/dev/null
+    [[ -f $data/short.log.gz ]] || "$loggen" --seconds 4 "$data/short.log.gz" >/dev/null
     local mask=cat
     run() { # run NAME ARGS...: one case
         local name=$1
