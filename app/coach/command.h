@@ -39,6 +39,13 @@ struct Command
     std::function<QString(const QStringList &args)> program;
 };
 
+/// What runs a command: given the command itself (its name and synopsis
+/// for messages), its arguments after the command name, and where to write.
+using RunCommand = int (*)(const Command &self, const QStringList &args, Io &io);
+
+/// The command @p run runs.
+Command makeCommand(QString name, QString synopsis, QString summary, RunCommand run);
+
 /// Every command, in the order `coach --help` lists them.
 const std::vector<Command> &commands();
 
@@ -52,6 +59,10 @@ QString helperProgram(const QStringList &args);
 /// the exit code to return right away.
 int parseArguments(QCommandLineParser &parser, const Command &command, const QStringList &args,
                    Io &io, int minPositional, int maxPositional);
+
+/// The --json option every command that prints results has; @p help is
+/// the command's own --help text for it.
+QCommandLineOption jsonOption(const QString &help = QStringLiteral("Print the result as JSON."));
 
 /// Reports a usage error for @p command and returns UsageError.
 int usageError(const Command &command, const QString &message, Io &io);
