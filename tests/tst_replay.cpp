@@ -100,6 +100,8 @@ private slots:
     void sidesSwappedAndCamerasAndGzipChangeNothing_data();
     void sidesSwappedAndCamerasAndGzipChangeNothing();
     void theCoachLearns();
+    void theCoachLearnsContextRecords();
+    void adaptiveOptionsOnTheCommandLine();
     void window();
     void stepTimeout();
     void violationTimeout();
@@ -238,6 +240,51 @@ void TestReplay::theCoachLearns()
     QCOMPARE(coach.memory().record(QStringLiteral("pass"), QStringLiteral("pass")), (Record{1, 0}));
     QCOMPARE(coach.memory().record(QStringLiteral("dribble"), QStringLiteral("dribble")),
              (Record{2, 0}));
+}
+
+void TestReplay::theCoachLearnsContextRecords()
+{
+    // With context records the Executor counts into them too; the
+    // kind-wide records stay what the paper's Coach learns.
+    PlanbaseReadResult read = readPlanbaseFile(kPlanbase);
+    QVERIFY(read.planbase);
+    Coach coach(std::move(*read.planbase));
+    CoachOptions options;
+    options.context = true;
+    coach.setOptions(options);
+    ssl::Replay replay(coach, ssl::TeamColor::Blue);
+    QString error;
+    QVERIFY(replay.open(mLog, &error));
+    replay.run({}, [](const ssl::ReplayFrame &) { return true; });
+    QCOMPARE(coach.memory().record(QStringLiteral("pass"), QStringLiteral("pass")), (Record{1, 0}));
+    QCOMPARE(coach.memory().record(QStringLiteral("dribble"), QStringLiteral("dribble")),
+             (Record{2, 0}));
+    double passContexts = 0;
+    for (auto r = coach.memory().tables().value(QStringLiteral("pass")).cbegin();
+         r != coach.memory().tables().value(QStringLiteral("pass")).cend(); ++r)
+        if (r.key().startsWith(QStringLiteral("pass@")))
+            passContexts += r.value().success + r.value().failure;
+    QCOMPARE(passContexts, 1.0); // the one pass, by where it played
+}
+
+void TestReplay::adaptiveOptionsOnTheCommandLine()
+{
+    const QStringList base{mLog, QStringLiteral("--team"), QStringLiteral("blue"),
+                           QStringLiteral("--planbase"), kPlanbase, QStringLiteral("--json")};
+    const Timeline paper = replayCli(base);
+    const Timeline greedy =
+        replayCli(base + QStringList{QStringLiteral("--selection"), QStringLiteral("greedy-mode")});
+    const Timeline adaptive = replayCli(base + QStringList{QStringLiteral("--adaptive")});
+    QCOMPARE(greedy.code, 0);
+    QCOMPARE(adaptive.code, 0);
+    // One plan applies in the scripted game: every rule picks it.
+    QCOMPARE(greedy.lines, paper.lines);
+    QCOMPARE(adaptive.lines, paper.lines);
+    const Timeline bad =
+        replayCli(base + QStringList{QStringLiteral("--selection"), QStringLiteral("best")});
+    QCOMPARE(bad.code, 2);
+    QVERIFY2(bad.err.contains("--selection takes proportional, thompson or greedy-mode"),
+             bad.err.constData());
 }
 
 void TestReplay::window()
@@ -457,6 +504,9 @@ void TestReplay::usageErrors_data()
         pb,   QStringLiteral("--from"), QStringLiteral("soon")};
     QTest::newRow("no log") << QStringList{QStringLiteral("--team"), QStringLiteral("blue"),
                                            QStringLiteral("--planbase"), pb};
+    QTest::newRow("bad discount") << QStringList{
+        mLog, QStringLiteral("--team"),     QStringLiteral("blue"), QStringLiteral("--planbase"),
+        pb,   QStringLiteral("--discount"), QStringLiteral("2")};
 }
 
 void TestReplay::usageErrors()

@@ -116,6 +116,7 @@ int parse(const Command &self, const QStringList &args, Io &io, LiveArgs &a)
                                o.memoryDir, o.decisions, o.everyFrame, o.duration, o.coach.seed,
                                o.coach.stepTimeout, o.coach.violationTimeout, o.coach.playOn})
         parser.addOption(option);
+    o.coach.coaching.addCoachingOptions(parser);
     if (const int code = parseArguments(parser, self, args, io, 0, 0); code >= 0)
         return code;
     if (const int code = readCoachArgs(parser, o.coach, self, io, a.coach); code >= 0)

@@ -80,6 +80,7 @@ int parse(const Command &self, const QStringList &args, Io &io, ReplayArgs &a)
                                o.situationAt, o.output, o.coach.seed, o.coach.stepTimeout,
                                o.coach.violationTimeout, o.coach.playOn, o.everyFrame})
         parser.addOption(option);
+    o.coach.coaching.addCoachingOptions(parser);
     parser.addPositionalArgument(QStringLiteral("LOG"),
                                  QStringLiteral("An SSL_LOG_FILE (gzip when it ends in gz)."));
     if (const int code = parseArguments(parser, self, args, io, 1, 1); code >= 0)

@@ -54,11 +54,16 @@ void SessionOptions::addMemoryOptions(QCommandLineParser &parser, Coaching coach
     mHasMemory = true;
     if (coaching != Coaching::Adaptive)
         return;
+    addCoachingOptions(parser);
+    mHasCoaching = true;
+}
+
+void SessionOptions::addCoachingOptions(QCommandLineParser &parser) const
+{
     for (const auto &o :
          {successFactor, failureFactor, selection, context, discount, detectChange, samples,
           adaptive})
         parser.addOption(o);
-    mHasCoaching = true;
 }
 
 int SessionOptions::parsePlanbaseAndSituation(QCommandLineParser &parser, const Command &self,

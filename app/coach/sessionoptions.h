@@ -80,6 +80,17 @@ public:
     /// Adds --memory and, for Coaching::Adaptive, the factors and the
     /// adaptive options, in that order.
     void addMemoryOptions(QCommandLineParser &parser, Coaching coaching);
+    /// Adds the factors and the adaptive options alone, for `replay` and
+    /// `live`, which have a --memory of their own; read them with
+    /// readCoaching().
+    void addCoachingOptions(QCommandLineParser &parser) const;
+    /// The factors and the adaptive options addCoachingOptions() added;
+    /// nullopt, with @p error set, when one is malformed.
+    std::optional<CoachOptions> readCoaching(const QCommandLineParser &parser,
+                                             QString *error) const
+    {
+        return readAdaptive(parser, error);
+    }
 
     /// Adds PLANBASE and SITUATION (@p situationHelp), parses @p args,
     /// which must give exactly those two, and reads the Coach's options.

@@ -25,6 +25,11 @@ int readCoachArgs(const QCommandLineParser &parser, const SslCoachOptions &o, co
     a.team = *team;
     a.planbase = parser.value(o.planbase);
     a.memory = parser.value(o.memory);
+    QString error;
+    const std::optional<CoachOptions> options = o.coaching.readCoaching(parser, &error);
+    if (!options)
+        return usageError(self, error, io);
+    a.options = *options;
     return -1;
 }
 
@@ -73,6 +78,7 @@ std::unique_ptr<Coach> loadCoach(const SslCoachArgs &a, Io &io)
         return nullptr;
     auto coach = std::make_unique<Coach>(std::move(*planbase));
     coach->setMemory(std::move(*memory));
+    coach->setOptions(a.options);
     return coach;
 }
 

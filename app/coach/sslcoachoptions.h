@@ -2,6 +2,7 @@
 #pragma once
 
 #include "command.h"
+#include "sessionoptions.h"
 
 #include "engine/coach.h"
 #include "ssl/livecoach.h"
@@ -42,6 +43,9 @@ struct SslCoachOptions
         QStringLiteral("Running play once a free kick is taken (the ball moved 50 mm), as the "
                        "league's rules have it; by default only after NORMAL_START or "
                        "FORCE_START (contract section 10).")};
+    /// The factors and the adaptive options (--selection, --adaptive, ...),
+    /// as `assess` and `simulate` take them.
+    SessionOptions coaching;
 };
 
 /// What they say, checked.
@@ -50,9 +54,11 @@ struct SslCoachArgs
     ssl::TeamColor team = ssl::TeamColor::Blue;
     QString planbase;
     QString memory; ///< empty: none
+    CoachOptions options; ///< the paper's unless the adaptive options say otherwise
 };
 
-/// Reads --team and --planbase (both required) and --memory into @p a.
+/// Reads --team and --planbase (both required), --memory and the Coach's
+/// options (which the command added with coaching.addCoachingOptions()) into @p a.
 /// Returns the exit code to return at once, or -1 to go on.
 int readCoachArgs(const QCommandLineParser &parser, const SslCoachOptions &o, const Command &self,
                   Io &io, SslCoachArgs &a);
@@ -66,7 +72,7 @@ bool readLiveOptions(const QCommandLineParser &parser, const SslCoachOptions &o,
 std::optional<double> readSeconds(const QCommandLineParser &parser, const QCommandLineOption &o,
                                   QString *error);
 
-/// The Coach on the planbase, with the memory (missing file = empty);
+/// The Coach on the planbase, with the memory (missing file = empty) and the options;
 /// null when either cannot be read, after saying why on io.err.
 std::unique_ptr<Coach> loadCoach(const SslCoachArgs &a, Io &io);
 
