@@ -277,7 +277,8 @@ void TestReplay::adaptiveOptionsOnTheCommandLine()
     const Timeline adaptive = replayCli(base + QStringList{QStringLiteral("--adaptive")});
     QCOMPARE(greedy.code, 0);
     QCOMPARE(adaptive.code, 0);
-    // One plan applies in the scripted game: every rule picks it.
+    // The options are taken and the scripted game leaves the rules no
+    // different choice: the same timeline.
     QCOMPARE(greedy.lines, paper.lines);
     QCOMPARE(adaptive.lines, paper.lines);
     const Timeline bad =
