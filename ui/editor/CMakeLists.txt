@@ -17,6 +17,7 @@ add_library(sc_editor STATIC
     coachmaptab.cpp coachmaptab.h
     coachpanel.cpp coachpanel.h
     coachsession.cpp coachsession.h
+    commandid.h
     deletetool.cpp deletetool.h
     documentcommands.cpp documentcommands.h
     documentmanager.cpp documentmanager.h
@@ -41,6 +42,7 @@ add_library(sc_editor STATIC
     palette.cpp palette.h
     placeroletool.cpp placeroletool.h
     planactions.cpp planactions.h
+    planbasecommand.h
     planbasedocument.cpp planbasedocument.h
     planbasetree.cpp planbasetree.h
     plancommands.cpp plancommands.h
@@ -53,6 +55,7 @@ add_library(sc_editor STATIC
     selectionoptionsrow.cpp selectionoptionsrow.h
     selecttool.cpp selecttool.h
     situationactions.cpp situationactions.h
+    situationcommand.h
     situationcommands.cpp situationcommands.h
     situationcontroller.cpp situationcontroller.h
     situationdocument.cpp situationdocument.h

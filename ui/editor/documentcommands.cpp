@@ -15,39 +15,39 @@ QString tr(const char *text)
 } // namespace
 
 AddPlan::AddPlan(PlanbaseDocument *document, int index, Plan plan, const QString &text)
-    : mDocument(document), mIndex(index), mPlan(std::move(plan))
+    : PlanbaseCommand(document), mIndex(index), mPlan(std::move(plan))
 {
     setText(text.isEmpty() ? tr("Add plan \u201c%1\u201d").arg(mPlan.name) : text);
 }
 
 void AddPlan::redo()
 {
-    mDocument->insertPlan(mIndex, mPlan);
+    mDocument->insertPlan(editKey(), mIndex, mPlan);
 }
 
 void AddPlan::undo()
 {
-    mPlan = mDocument->takePlan(mIndex);
+    mPlan = mDocument->takePlan(editKey(), mIndex);
 }
 
 RemovePlan::RemovePlan(PlanbaseDocument *document, int index)
-    : mDocument(document), mIndex(index), mPlan(document->plan(index))
+    : PlanbaseCommand(document), mIndex(index), mPlan(document->plan(index))
 {
     setText(tr("Delete plan \u201c%1\u201d").arg(mPlan.name));
 }
 
 void RemovePlan::redo()
 {
-    mPlan = mDocument->takePlan(mIndex);
+    mPlan = mDocument->takePlan(editKey(), mIndex);
 }
 
 void RemovePlan::undo()
 {
-    mDocument->insertPlan(mIndex, mPlan);
+    mDocument->insertPlan(editKey(), mIndex, mPlan);
 }
 
 RenamePlan::RenamePlan(PlanbaseDocument *document, int index, const QString &name)
-    : mDocument(document), mIndex(index), mOld(document->plan(index).name), mNew(name)
+    : PlanbaseCommand(document), mIndex(index), mOld(document->plan(index).name), mNew(name)
 {
     setText(tr("Rename plan \u201c%1\u201d to \u201c%2\u201d").arg(mOld, mNew));
 }
@@ -66,28 +66,28 @@ void RenamePlan::apply(const QString &name)
 {
     Plan plan = mDocument->plan(mIndex);
     plan.name = name;
-    mDocument->setPlan(mIndex, std::move(plan));
+    mDocument->setPlan(editKey(), mIndex, std::move(plan));
 }
 
 MovePlan::MovePlan(PlanbaseDocument *document, int from, int to)
-    : mDocument(document), mFrom(from), mTo(to)
+    : PlanbaseCommand(document), mFrom(from), mTo(to)
 {
     setText(tr("Move plan \u201c%1\u201d").arg(document->plan(from).name));
 }
 
 void MovePlan::redo()
 {
-    mDocument->movePlan(mFrom, mTo);
+    mDocument->movePlan(editKey(), mFrom, mTo);
 }
 
 void MovePlan::undo()
 {
-    mDocument->movePlan(mTo, mFrom);
+    mDocument->movePlan(editKey(), mTo, mFrom);
 }
 
 SetPlanbaseProperties::SetPlanbaseProperties(PlanbaseDocument *document, const QString &name,
                                              const QString &description)
-    : mDocument(document), mOldName(document->planbase().name),
+    : PlanbaseCommand(document), mOldName(document->planbase().name),
       mOldDescription(document->planbase().description), mNewName(name),
       mNewDescription(description)
 {
@@ -96,12 +96,12 @@ SetPlanbaseProperties::SetPlanbaseProperties(PlanbaseDocument *document, const Q
 
 void SetPlanbaseProperties::redo()
 {
-    mDocument->setProperties(mNewName, mNewDescription);
+    mDocument->setProperties(editKey(), mNewName, mNewDescription);
 }
 
 void SetPlanbaseProperties::undo()
 {
-    mDocument->setProperties(mOldName, mOldDescription);
+    mDocument->setProperties(editKey(), mOldName, mOldDescription);
 }
 
 bool SetPlanbaseProperties::mergeWith(const QUndoCommand *other)

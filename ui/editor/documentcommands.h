@@ -2,17 +2,16 @@
 #pragma once
 
 #include "engine/planbase.h"
+#include "ui/editor/commandid.h"
+#include "ui/editor/planbasecommand.h"
 
-#include <QUndoCommand>
 
 namespace sc {
-
-class PlanbaseDocument;
 
 /// Undo commands on the planbase as a whole: its plans and its properties.
 /// Each changes the document only through its mutators.
 
-class AddPlan : public QUndoCommand
+class AddPlan : public PlanbaseCommand
 {
 public:
     AddPlan(PlanbaseDocument *document, int index, Plan plan, const QString &text = {});
@@ -20,12 +19,11 @@ public:
     void undo() override;
 
 private:
-    PlanbaseDocument *mDocument;
     int mIndex;
     Plan mPlan;
 };
 
-class RemovePlan : public QUndoCommand
+class RemovePlan : public PlanbaseCommand
 {
 public:
     RemovePlan(PlanbaseDocument *document, int index);
@@ -33,12 +31,11 @@ public:
     void undo() override;
 
 private:
-    PlanbaseDocument *mDocument;
     int mIndex;
     Plan mPlan;
 };
 
-class RenamePlan : public QUndoCommand
+class RenamePlan : public PlanbaseCommand
 {
 public:
     RenamePlan(PlanbaseDocument *document, int index, const QString &name);
@@ -47,13 +44,12 @@ public:
 
 private:
     void apply(const QString &name);
-    PlanbaseDocument *mDocument;
     int mIndex;
     QString mOld;
     QString mNew;
 };
 
-class MovePlan : public QUndoCommand
+class MovePlan : public PlanbaseCommand
 {
 public:
     MovePlan(PlanbaseDocument *document, int from, int to);
@@ -61,28 +57,22 @@ public:
     void undo() override;
 
 private:
-    PlanbaseDocument *mDocument;
     int mFrom;
     int mTo;
 };
 
 /// The planbase's name and description; typing merges into one step.
-class SetPlanbaseProperties : public QUndoCommand
+class SetPlanbaseProperties : public PlanbaseCommand
 {
 public:
-    enum
-    {
-        Id = 1001
-    };
     SetPlanbaseProperties(PlanbaseDocument *document, const QString &name,
                           const QString &description);
     void redo() override;
     void undo() override;
-    int id() const override { return Id; }
+    int id() const override { return int(CommandId::SetPlanbaseProperties); }
     bool mergeWith(const QUndoCommand *other) override;
 
 private:
-    PlanbaseDocument *mDocument;
     QString mOldName, mOldDescription, mNewName, mNewDescription;
 };
 

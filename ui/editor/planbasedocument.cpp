@@ -68,14 +68,14 @@ bool PlanbaseDocument::save(const QString &fileName, QString *error)
     return true;
 }
 
-void PlanbaseDocument::insertPlan(int index, Plan plan)
+void PlanbaseDocument::insertPlan(EditKey, int index, Plan plan)
 {
     mPlanbase.plans.insert(mPlanbase.plans.begin() + index, std::move(plan));
     emit planAdded(index);
     emit changed();
 }
 
-Plan PlanbaseDocument::takePlan(int index)
+Plan PlanbaseDocument::takePlan(EditKey, int index)
 {
     Plan plan = std::move(mPlanbase.plans.at(index));
     mPlanbase.plans.erase(mPlanbase.plans.begin() + index);
@@ -84,14 +84,14 @@ Plan PlanbaseDocument::takePlan(int index)
     return plan;
 }
 
-void PlanbaseDocument::setPlan(int index, Plan plan)
+void PlanbaseDocument::setPlan(EditKey, int index, Plan plan)
 {
     mPlanbase.plans.at(index) = std::move(plan);
     emit planChanged(index);
     emit changed();
 }
 
-void PlanbaseDocument::movePlan(int from, int to)
+void PlanbaseDocument::movePlan(EditKey, int from, int to)
 {
     if (from == to)
         return;
@@ -102,7 +102,7 @@ void PlanbaseDocument::movePlan(int from, int to)
     emit changed();
 }
 
-void PlanbaseDocument::setCondition(const ElementPath &path, Condition condition)
+void PlanbaseDocument::setCondition(EditKey, const ElementPath &path, Condition condition)
 {
     Plan &plan = mPlanbase.plans.at(path.plan);
     auto &list = path.variant >= 0 ? plan.variants.at(path.variant).conditions
@@ -112,14 +112,14 @@ void PlanbaseDocument::setCondition(const ElementPath &path, Condition condition
     emit changed();
 }
 
-void PlanbaseDocument::setAction(const ElementPath &path, Action action)
+void PlanbaseDocument::setAction(EditKey, const ElementPath &path, Action action)
 {
     mPlanbase.plans.at(path.plan).steps.at(path.step).actions.at(path.action) = std::move(action);
     emit elementChanged(path);
     emit changed();
 }
 
-void PlanbaseDocument::setProperties(const QString &name, const QString &description)
+void PlanbaseDocument::setProperties(EditKey, const QString &name, const QString &description)
 {
     mPlanbase.name = name;
     mPlanbase.description = description;

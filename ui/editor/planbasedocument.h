@@ -13,11 +13,14 @@ class QUndoStack;
 
 namespace sc {
 
+class PlanbaseCommand;
+
 /// One open planbase: the model, its file and its undo stack.
 ///
 /// Views read through the const accessors and listen to the small,
 /// index-based change signals. Only undo commands call the mutators, so that
-/// every change is undoable and every view hears of it.
+/// every change is undoable and every view hears of it: each mutator takes
+/// an EditKey, which only PlanbaseCommand can make.
 class PlanbaseDocument : public QObject
 {
     Q_OBJECT
@@ -48,14 +51,21 @@ public:
     /// Writes the canonical XML atomically and marks the document clean.
     bool save(const QString &fileName, QString *error);
 
+    /// The pass to the mutators: only undo commands (PlanbaseCommand) hold one.
+    class EditKey
+    {
+        friend class PlanbaseCommand;
+        EditKey() = default;
+    };
+
     // Mutators, for undo commands only.
-    void insertPlan(int index, Plan plan);
-    Plan takePlan(int index);
-    void setPlan(int index, Plan plan);
-    void movePlan(int from, int to);
-    void setCondition(const ElementPath &path, Condition condition);
-    void setAction(const ElementPath &path, Action action);
-    void setProperties(const QString &name, const QString &description);
+    void insertPlan(EditKey, int index, Plan plan);
+    Plan takePlan(EditKey, int index);
+    void setPlan(EditKey, int index, Plan plan);
+    void movePlan(EditKey, int from, int to);
+    void setCondition(EditKey, const ElementPath &path, Condition condition);
+    void setAction(EditKey, const ElementPath &path, Action action);
+    void setProperties(EditKey, const QString &name, const QString &description);
 
 signals:
     void planAdded(int index);

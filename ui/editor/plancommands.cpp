@@ -34,7 +34,7 @@ std::vector<Condition> &conditionsAt(Plan &plan, const ElementPath &path)
 
 EditPlan::EditPlan(PlanbaseDocument *document, int plan, Plan after, const QString &text,
                    int mergeKey)
-    : mDocument(document), mPlan(plan), mBefore(document->plan(plan)), mAfter(std::move(after)),
+    : PlanbaseCommand(document), mPlan(plan), mBefore(document->plan(plan)), mAfter(std::move(after)),
       mMergeKey(mergeKey)
 {
     setText(text);
@@ -42,12 +42,12 @@ EditPlan::EditPlan(PlanbaseDocument *document, int plan, Plan after, const QStri
 
 void EditPlan::redo()
 {
-    mDocument->setPlan(mPlan, mAfter);
+    mDocument->setPlan(editKey(), mPlan, mAfter);
 }
 
 void EditPlan::undo()
 {
-    mDocument->setPlan(mPlan, mBefore);
+    mDocument->setPlan(editKey(), mPlan, mBefore);
 }
 
 bool EditPlan::mergeWith(const QUndoCommand *other)
@@ -244,7 +244,7 @@ const Action &elementAt(const Planbase &planbase, const ElementPath &path, const
 template <class Element>
 SetElement<Element>::SetElement(PlanbaseDocument *document, const ElementPath &path,
                                 const Element &element, int mergeKey, const QString &text)
-    : mDocument(document), mPath(path),
+    : PlanbaseCommand(document), mPath(path),
       mBefore(elementAt(document->planbase(), path, static_cast<const Element *>(nullptr))),
       mAfter(element), mMergeKey(mergeKey)
 {
@@ -264,9 +264,9 @@ template <class Element> void SetElement<Element>::undo()
 template <class Element> void SetElement<Element>::apply(const Element &element)
 {
     if constexpr (std::is_same_v<Element, Condition>)
-        mDocument->setCondition(mPath, element);
+        mDocument->setCondition(editKey(), mPath, element);
     else
-        mDocument->setAction(mPath, element);
+        mDocument->setAction(editKey(), mPath, element);
 }
 
 template <class Element> bool SetElement<Element>::mergeWith(const QUndoCommand *other)

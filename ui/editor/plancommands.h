@@ -2,34 +2,29 @@
 #pragma once
 
 #include "engine/planbase.h"
+#include "ui/editor/commandid.h"
+#include "ui/editor/planbasecommand.h"
 #include "ui/editor/planedit.h"
 
-#include <QUndoCommand>
 
 #include <type_traits>
 
 namespace sc {
-
-class PlanbaseDocument;
 
 /// Undo commands inside one plan. Plans are small, so a command keeps the
 /// plan as it was and as it becomes; the named subclasses say what the
 /// change is and compute it. A command with a merge key merges with the
 /// next one of the same key: one drag, one stroke or one typed field is one
 /// undo step.
-class EditPlan : public QUndoCommand
+class EditPlan : public PlanbaseCommand
 {
 public:
-    enum
-    {
-        Id = 1100
-    };
     EditPlan(PlanbaseDocument *document, int plan, Plan after, const QString &text,
              int mergeKey = 0);
 
     void redo() override;
     void undo() override;
-    int id() const override { return mMergeKey ? Id : -1; }
+    int id() const override { return mergeId(CommandId::EditPlan, mMergeKey != 0); }
     bool mergeWith(const QUndoCommand *other) override;
 
     /// A key no command has used yet, for a drag that starts now.
@@ -38,7 +33,6 @@ public:
     bool isNoOp() const { return mBefore == mAfter; }
 
 protected:
-    PlanbaseDocument *mDocument;
     int mPlan;
     Plan mBefore;
     Plan mAfter;
@@ -153,25 +147,22 @@ public:
 
 /// One condition or action replaced in place (the inspector's edits, a
 /// region stroke); edits with the same merge key merge.
-template <class Element> class SetElement : public QUndoCommand
+template <class Element> class SetElement : public PlanbaseCommand
 {
 public:
-    enum
-    {
-        Id = std::is_same_v<Element, Condition> ? 1200 : 1300
-    };
+    static constexpr CommandId kId =
+        std::is_same_v<Element, Condition> ? CommandId::SetCondition : CommandId::SetAction;
     SetElement(PlanbaseDocument *document, const ElementPath &path, const Element &element,
                int mergeKey, const QString &text);
     void redo() override;
     void undo() override;
-    int id() const override { return mMergeKey ? int(Id) : -1; }
+    int id() const override { return mergeId(kId, mMergeKey != 0); }
     bool mergeWith(const QUndoCommand *other) override;
     /// True when the element would stay as it is (the caller may drop it).
     bool isNoOp() const { return mBefore == mAfter; }
 
 private:
     void apply(const Element &element);
-    PlanbaseDocument *mDocument;
     ElementPath mPath;
     Element mBefore;
     Element mAfter;

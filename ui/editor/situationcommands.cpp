@@ -17,7 +17,7 @@ QString teamWord(Team team)
 
 MoveRobot::MoveRobot(SituationDocument *document, Team team, int id, const Vec2 &to, bool carryBall,
                      int mergeKey)
-    : mDocument(document), mTeam(team), mBallBefore(document->situation().ball), mTo(to),
+    : SituationCommand(document), mTeam(team), mBallBefore(document->situation().ball), mTo(to),
       mCarryBall(carryBall && mBallBefore), mMergeKey(mergeKey)
 {
     if (const Robot *robot = document->robot(team, id))
@@ -37,17 +37,17 @@ int MoveRobot::newMergeKey()
 void MoveRobot::redo()
 {
     SituationDocument::Batch batch(mDocument);
-    mDocument->setRobotPosition(mTeam, mBefore.id, mTo);
+    mDocument->setRobotPosition(editKey(), mTeam, mBefore.id, mTo);
     if (mCarryBall)
-        mDocument->setBall(*mBallBefore + (mTo - mBefore.position));
+        mDocument->setBall(editKey(), *mBallBefore + (mTo - mBefore.position));
 }
 
 void MoveRobot::undo()
 {
     SituationDocument::Batch batch(mDocument);
-    mDocument->setRobot(mTeam, mBefore);
+    mDocument->setRobot(editKey(), mTeam, mBefore);
     if (mCarryBall)
-        mDocument->setBall(mBallBefore);
+        mDocument->setBall(editKey(), mBallBefore);
 }
 
 bool MoveRobot::mergeWith(const QUndoCommand *other)
@@ -62,19 +62,19 @@ bool MoveRobot::mergeWith(const QUndoCommand *other)
 }
 
 MoveBall::MoveBall(SituationDocument *document, const Vec2 &to, int mergeKey)
-    : mDocument(document), mBefore(document->situation().ball), mTo(to), mMergeKey(mergeKey)
+    : SituationCommand(document), mBefore(document->situation().ball), mTo(to), mMergeKey(mergeKey)
 {
     setText(QCoreApplication::translate("sc::SituationCommands", "Move the ball"));
 }
 
 void MoveBall::redo()
 {
-    mDocument->setBall(mTo);
+    mDocument->setBall(editKey(), mTo);
 }
 
 void MoveBall::undo()
 {
-    mDocument->setBall(mBefore);
+    mDocument->setBall(editKey(), mBefore);
 }
 
 bool MoveBall::mergeWith(const QUndoCommand *other)
@@ -88,7 +88,7 @@ bool MoveBall::mergeWith(const QUndoCommand *other)
 }
 
 AddRobot::AddRobot(SituationDocument *document, Team team, const Robot &robot)
-    : mDocument(document), mTeam(team), mRobot(robot)
+    : SituationCommand(document), mTeam(team), mRobot(robot)
 {
     setText(QCoreApplication::translate("sc::SituationCommands", "Add %1 %2")
                 .arg(teamWord(team))
@@ -101,16 +101,16 @@ void AddRobot::redo()
     int index = 0;
     while (index < int(list.size()) && list[std::size_t(index)].id < mRobot.id)
         ++index;
-    mDocument->addRobot(mTeam, mRobot, index);
+    mDocument->addRobot(editKey(), mTeam, mRobot, index);
 }
 
 void AddRobot::undo()
 {
-    mDocument->removeRobot(mTeam, mRobot.id);
+    mDocument->removeRobot(editKey(), mTeam, mRobot.id);
 }
 
 RemoveRobot::RemoveRobot(SituationDocument *document, Team team, int id)
-    : mDocument(document), mTeam(team), mId(id)
+    : SituationCommand(document), mTeam(team), mId(id)
 {
     setText(QCoreApplication::translate("sc::SituationCommands", "Delete %1 %2")
                 .arg(teamWord(team))
@@ -121,9 +121,9 @@ void RemoveRobot::redo()
 {
     SituationDocument::Batch batch(mDocument);
     mCarrierBefore = mDocument->situation().ballCarrierId;
-    std::tie(mRobot, mIndex) = mDocument->removeRobot(mTeam, mId);
+    std::tie(mRobot, mIndex) = mDocument->removeRobot(editKey(), mTeam, mId);
     if (mTeam == Team::Own && mCarrierBefore == mId)
-        mDocument->setBallCarrier(std::nullopt);
+        mDocument->setBallCarrier(editKey(), std::nullopt);
 }
 
 void RemoveRobot::undo()
@@ -131,13 +131,13 @@ void RemoveRobot::undo()
     if (mIndex < 0)
         return;
     SituationDocument::Batch batch(mDocument);
-    mDocument->addRobot(mTeam, mRobot, mIndex);
+    mDocument->addRobot(editKey(), mTeam, mRobot, mIndex);
     if (mDocument->situation().ballCarrierId != mCarrierBefore)
-        mDocument->setBallCarrier(mCarrierBefore);
+        mDocument->setBallCarrier(editKey(), mCarrierBefore);
 }
 
 SetBallCarrier::SetBallCarrier(SituationDocument *document, std::optional<int> id)
-    : mDocument(document), mBefore(document->situation().ballCarrierId), mAfter(id),
+    : SituationCommand(document), mBefore(document->situation().ballCarrierId), mAfter(id),
       mBallBefore(document->situation().ball), mBallAfter(mBallBefore)
 {
     if (const Robot *robot = id ? document->robot(Team::Own, *id) : nullptr) {
@@ -155,21 +155,21 @@ SetBallCarrier::SetBallCarrier(SituationDocument *document, std::optional<int> i
 void SetBallCarrier::redo()
 {
     SituationDocument::Batch batch(mDocument);
-    mDocument->setBallCarrier(mAfter);
+    mDocument->setBallCarrier(editKey(), mAfter);
     if (mBallAfter != mBallBefore)
-        mDocument->setBall(mBallAfter);
+        mDocument->setBall(editKey(), mBallAfter);
 }
 
 void SetBallCarrier::undo()
 {
     SituationDocument::Batch batch(mDocument);
-    mDocument->setBallCarrier(mBefore);
+    mDocument->setBallCarrier(editKey(), mBefore);
     if (mBallAfter != mBallBefore)
-        mDocument->setBall(mBallBefore);
+        mDocument->setBall(editKey(), mBallBefore);
 }
 
 SetGameState::SetGameState(SituationDocument *document, GameState state)
-    : mDocument(document), mBefore(document->situation().gameState), mAfter(state)
+    : SituationCommand(document), mBefore(document->situation().gameState), mAfter(state)
 {
     setText(QCoreApplication::translate("sc::SituationCommands", "Game state %1")
                 .arg(gameStateName(state)));

@@ -1,9 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "ui/editor/situationdocument.h"
-
-#include <QUndoCommand>
+#include "ui/editor/commandid.h"
+#include "ui/editor/situationcommand.h"
 
 #include <optional>
 
@@ -13,28 +12,20 @@ namespace sc {
 /// mutators and names robots by team and id. A move with a merge key merges
 /// with the next move of the same key and robot: one drag, one undo step.
 
-/// Ids of the mergeable situation commands (after the planbase's 1001..1300).
-enum SituationCommandId
-{
-    MoveRobotId = 1400,
-    MoveBallId = 1401
-};
-
 /// Moves a robot to a point; the ball carrier takes the ball along.
-class MoveRobot : public QUndoCommand
+class MoveRobot : public SituationCommand
 {
 public:
     MoveRobot(SituationDocument *document, Team team, int id, const Vec2 &to, bool carryBall,
               int mergeKey = 0);
     void redo() override;
     void undo() override;
-    int id() const override { return mMergeKey ? MoveRobotId : -1; }
+    int id() const override { return mergeId(CommandId::MoveRobot, mMergeKey != 0); }
     bool mergeWith(const QUndoCommand *other) override;
     /// A key no drag has used yet, for a drag that starts now.
     static int newMergeKey();
 
 private:
-    SituationDocument *mDocument;
     Team mTeam;
     Robot mBefore;
     std::optional<Vec2> mBallBefore;
@@ -43,24 +34,23 @@ private:
     int mMergeKey;
 };
 
-class MoveBall : public QUndoCommand
+class MoveBall : public SituationCommand
 {
 public:
     MoveBall(SituationDocument *document, const Vec2 &to, int mergeKey = 0);
     void redo() override;
     void undo() override;
-    int id() const override { return mMergeKey ? MoveBallId : -1; }
+    int id() const override { return mergeId(CommandId::MoveBall, mMergeKey != 0); }
     bool mergeWith(const QUndoCommand *other) override;
 
 private:
-    SituationDocument *mDocument;
     std::optional<Vec2> mBefore;
     Vec2 mTo;
     int mMergeKey;
 };
 
 /// Adds a robot, kept in id order within its team.
-class AddRobot : public QUndoCommand
+class AddRobot : public SituationCommand
 {
 public:
     AddRobot(SituationDocument *document, Team team, const Robot &robot);
@@ -68,13 +58,12 @@ public:
     void undo() override;
 
 private:
-    SituationDocument *mDocument;
     Team mTeam;
     Robot mRobot;
 };
 
 /// Removes a robot; an explicit ball carrier removed falls back to the automatic rule.
-class RemoveRobot : public QUndoCommand
+class RemoveRobot : public SituationCommand
 {
 public:
     RemoveRobot(SituationDocument *document, Team team, int id);
@@ -82,7 +71,6 @@ public:
     void undo() override;
 
 private:
-    SituationDocument *mDocument;
     Team mTeam;
     int mId;
     Robot mRobot;
@@ -94,7 +82,7 @@ private:
 /// automatic rule: the own robot nearest the ball within 200 mm. A new
 /// carrier gets the ball at its feet (kBallOffset in front of it, towards
 /// the opponent goal), so that the picture and the rule agree.
-class SetBallCarrier : public QUndoCommand
+class SetBallCarrier : public SituationCommand
 {
 public:
     /// Ball centre to robot centre for a ball at a robot's feet (mm).
@@ -105,7 +93,6 @@ public:
     void undo() override;
 
 private:
-    SituationDocument *mDocument;
     std::optional<int> mBefore;
     std::optional<int> mAfter;
     std::optional<Vec2> mBallBefore;
@@ -113,15 +100,14 @@ private:
 };
 
 /// Sets the situation's game state (running play or a set piece).
-class SetGameState : public QUndoCommand
+class SetGameState : public SituationCommand
 {
 public:
     SetGameState(SituationDocument *document, GameState state);
-    void redo() override { mDocument->setGameState(mAfter); }
-    void undo() override { mDocument->setGameState(mBefore); }
+    void redo() override { mDocument->setGameState(editKey(), mAfter); }
+    void undo() override { mDocument->setGameState(editKey(), mBefore); }
 
 private:
-    SituationDocument *mDocument;
     GameState mBefore;
     GameState mAfter;
 };

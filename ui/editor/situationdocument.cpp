@@ -119,7 +119,7 @@ bool SituationDocument::save(const QString &fileName, QString *error)
     return true;
 }
 
-void SituationDocument::setRobotPosition(Team team, int id, const Vec2 &position)
+void SituationDocument::setRobotPosition(EditKey, Team team, int id, const Vec2 &position)
 {
     const int index = indexOf(team, id);
     if (index < 0)
@@ -130,7 +130,7 @@ void SituationDocument::setRobotPosition(Team team, int id, const Vec2 &position
     notifyChanged();
 }
 
-void SituationDocument::setRobot(Team team, const Robot &robot)
+void SituationDocument::setRobot(EditKey, Team team, const Robot &robot)
 {
     const int index = indexOf(team, robot.id);
     if (index < 0)
@@ -139,7 +139,7 @@ void SituationDocument::setRobot(Team team, const Robot &robot)
     notifyChanged();
 }
 
-void SituationDocument::addRobot(Team team, const Robot &robot, int index)
+void SituationDocument::addRobot(EditKey, Team team, const Robot &robot, int index)
 {
     auto &list = robotsOf(team);
     index = std::clamp(index, 0, int(list.size()));
@@ -147,7 +147,7 @@ void SituationDocument::addRobot(Team team, const Robot &robot, int index)
     notifyChanged();
 }
 
-std::pair<Robot, int> SituationDocument::removeRobot(Team team, int id)
+std::pair<Robot, int> SituationDocument::removeRobot(EditKey, Team team, int id)
 {
     const int index = indexOf(team, id);
     if (index < 0)
@@ -159,19 +159,19 @@ std::pair<Robot, int> SituationDocument::removeRobot(Team team, int id)
     return {removed, index};
 }
 
-void SituationDocument::setBall(std::optional<Vec2> ball)
+void SituationDocument::setBall(EditKey, std::optional<Vec2> ball)
 {
     mSituation.ball = ball;
     notifyChanged();
 }
 
-void SituationDocument::setBallCarrier(std::optional<int> id)
+void SituationDocument::setBallCarrier(EditKey, std::optional<int> id)
 {
     mSituation.ballCarrierId = id;
     notifyChanged();
 }
 
-void SituationDocument::setGameState(GameState state)
+void SituationDocument::setGameState(EditKey, GameState state)
 {
     mSituation.gameState = state;
     notifyChanged();

@@ -15,6 +15,8 @@ class QUndoStack;
 
 namespace sc {
 
+class SituationCommand;
+
 /// Which side of a situation a robot plays on.
 enum class Team
 {
@@ -37,7 +39,8 @@ struct RobotRef
 /// Views read through the const accessors and listen to changed(), which is
 /// emitted after every change, including every mouse move of a drag (a drag
 /// is one merged undo command, but the views follow it live). Only undo
-/// commands call the mutators.
+/// commands call the mutators: each takes an EditKey, which only
+/// SituationCommand can make.
 class SituationDocument : public QObject
 {
     Q_OBJECT
@@ -75,20 +78,27 @@ public:
     /// Writes the canonical XML atomically and marks the document clean.
     bool save(const QString &fileName, QString *error);
 
+    /// The pass to the mutators: only undo commands (SituationCommand) hold one.
+    class EditKey
+    {
+        friend class SituationCommand;
+        EditKey() = default;
+    };
+
     // Mutators, for undo commands only. Robots are named by team and id.
     /// Places the robot at @p position (it is no longer placed by region).
-    void setRobotPosition(Team team, int id, const Vec2 &position);
+    void setRobotPosition(EditKey, Team team, int id, const Vec2 &position);
     /// Replaces the robot @p robot.id of @p team as a whole (undo of a move).
-    void setRobot(Team team, const Robot &robot);
+    void setRobot(EditKey, Team team, const Robot &robot);
     /// Inserts at @p index (clamped to the list) of @p team.
-    void addRobot(Team team, const Robot &robot, int index);
+    void addRobot(EditKey, Team team, const Robot &robot, int index);
     /// Removes robot @p id of @p team and returns it with its index.
-    std::pair<Robot, int> removeRobot(Team team, int id);
-    void setBall(std::optional<Vec2> ball);
+    std::pair<Robot, int> removeRobot(EditKey, Team team, int id);
+    void setBall(EditKey, std::optional<Vec2> ball);
     /// An own robot id to hold the ball explicitly, nullopt for the automatic rule.
-    void setBallCarrier(std::optional<int> id);
+    void setBallCarrier(EditKey, std::optional<int> id);
     /// Running play or a set piece: which plans may apply.
-    void setGameState(GameState state);
+    void setGameState(EditKey, GameState state);
 
     /// Holds changed() back while it lives: a command that calls several
     /// mutators is announced once, when the last batch ends.
