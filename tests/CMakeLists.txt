@@ -125,6 +125,8 @@ if(SC_BUILD_GUI AND TARGET sc::editor)
     sc_add_test(tst_editor_usability SOURCES tst_editor_usability.cpp editordriver.h
                 LIBS sc::editor)
     sc_add_test(tst_editor_history SOURCES tst_editor_history.cpp editordriver.h LIBS sc::editor)
+    # The document's typed change signal, command by command, redo and undo.
+    sc_add_test(tst_editor_changes SOURCES tst_editor_changes.cpp LIBS sc::editor)
     sc_add_test(tst_editor_play SOURCES tst_editor_play.cpp editordriver.h LIBS sc::editor)
     sc_add_test(tst_editor_organise SOURCES tst_editor_organise.cpp editordriver.h
                 LIBS sc::editor)
@@ -157,7 +159,7 @@ if(SC_BUILD_GUI AND TARGET sc::editor)
         tst_editor_panels tst_editor_usability tst_editor_history tst_editor_play tst_editor_snapshot
         tst_editor_recovery tst_editor_situation tst_editor_situationfiles tst_editor_about
         tst_simulation_panel tst_editor_live tst_editor_export tst_editor_organise
-        tst_editor_setplays
+        tst_editor_setplays tst_editor_changes
         PROPERTIES LABELS widgets)
 endif()
 # The field renderer through OSMesa: parts, promises and snapshot goldens.

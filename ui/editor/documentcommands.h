@@ -5,7 +5,6 @@
 #include "ui/editor/commandid.h"
 #include "ui/editor/planbasecommand.h"
 
-
 namespace sc {
 
 /// Undo commands on the planbase as a whole: its plans and its properties.

@@ -40,9 +40,11 @@ PlanbaseDocument *DocumentManager::addDocument(std::unique_ptr<PlanbaseDocument>
     added->setParent(nullptr);
     mDocuments.push_back(std::move(document));
     mUndoGroup->addStack(added->undoStack());
-    // Undo may remove the plan or step the selection points at.
-    connect(added, &PlanbaseDocument::changed, this, [this, added] { keepPathValid(added); });
-    followPlanEdits(added);
+    connect(added, &PlanbaseDocument::changed, this, [this, added](const PlanbaseChange &change) {
+        followPlanEdit(added, change);
+        // Undo may remove the plan or step the selection points at.
+        keepPathValid(added);
+    });
     emit documentAdded(added);
     setCurrent(added, added->planCount() > 0 ? ElementPath::ofPlan(0) : ElementPath{});
     return added;
@@ -75,35 +77,38 @@ void DocumentManager::setCurrent(PlanbaseDocument *document, const ElementPath &
     emit currentChanged(mCurrent, mCurrentPath);
 }
 
-void DocumentManager::followPlanEdits(PlanbaseDocument *document)
+void DocumentManager::followPlanEdit(PlanbaseDocument *document, const PlanbaseChange &change)
 {
     // The board shows the plan an edit is made to. Edits from the board and
     // the Inspector are made to the shown plan already; Undo and Redo may
     // replay edits to another one, and the coach must see them happen.
-    connect(document, &PlanbaseDocument::planAdded, this, [this, document](int index) {
-        if (document == mCurrent)
-            setCurrentPath(ElementPath::ofPlan(index));
-    });
-    // Removing a plan before the shown one keeps the same plan shown.
-    connect(document, &PlanbaseDocument::planRemoved, this, [this, document](int index) {
-        if (document == mCurrent && mCurrentPath.plan > index) {
+    if (document != mCurrent)
+        return;
+    using Kind = PlanbaseChange::Kind;
+    switch (change.kind) {
+    case Kind::PlanAdded:
+        setCurrentPath(ElementPath::ofPlan(change.plan));
+        break;
+    case Kind::PlanRemoved:
+        // Removing a plan before the shown one keeps the same plan shown.
+        if (mCurrentPath.plan > change.plan) {
             ElementPath path = mCurrentPath;
             --path.plan;
             setCurrentPath(path);
         }
-    });
-    connect(document, &PlanbaseDocument::planMoved, this, [this, document](int, int to) {
-        if (document == mCurrent)
-            setCurrentPath(ElementPath::ofPlan(to));
-    });
-    auto show = [this, document](int plan) {
-        if (document == mCurrent && plan >= 0 && plan != mCurrentPath.plan &&
-            plan < document->planCount())
-            setCurrentPath(ElementPath::ofPlan(plan));
-    };
-    connect(document, &PlanbaseDocument::planChanged, this, show);
-    connect(document, &PlanbaseDocument::elementChanged, this,
-            [show](const ElementPath &path) { show(path.plan); });
+        break;
+    case Kind::PlanMoved:
+        setCurrentPath(ElementPath::ofPlan(change.to));
+        break;
+    case Kind::PlanChanged:
+    case Kind::ElementChanged:
+        if (change.plan >= 0 && change.plan != mCurrentPath.plan &&
+            change.plan < document->planCount())
+            setCurrentPath(ElementPath::ofPlan(change.plan));
+        break;
+    case Kind::PropertiesChanged:
+        break;
+    }
 }
 
 void DocumentManager::keepPathValid(PlanbaseDocument *document)

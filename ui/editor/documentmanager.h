@@ -13,6 +13,7 @@ class QUndoGroup;
 namespace sc {
 
 class PlanbaseDocument;
+struct PlanbaseChange;
 
 /// The open planbases and what the coach is looking at: the current document
 /// and the element selected in it. Panels are handed this object and listen
@@ -49,7 +50,8 @@ signals:
     void currentChanged(sc::PlanbaseDocument *document, const sc::ElementPath &path);
 
 private:
-    void followPlanEdits(PlanbaseDocument *document);
+    /// Shows the plan that @p change (of @p document) was made to.
+    void followPlanEdit(PlanbaseDocument *document, const PlanbaseChange &change);
     void keepPathValid(PlanbaseDocument *document);
 
     std::vector<std::unique_ptr<PlanbaseDocument>> mDocuments;

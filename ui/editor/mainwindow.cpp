@@ -198,7 +198,10 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
     connect(mManager, &DocumentManager::documentAdded, this, [this](PlanbaseDocument *document) {
         connect(document, &PlanbaseDocument::modifiedChanged, this, &MainWindow::updateTitle);
         connect(document, &PlanbaseDocument::fileNameChanged, this, &MainWindow::updateTitle);
-        connect(document, &PlanbaseDocument::propertiesChanged, this, &MainWindow::updateTitle);
+        connect(document, &PlanbaseDocument::changed, this, [this](const PlanbaseChange &change) {
+            if (change.kind == PlanbaseChange::Kind::PropertiesChanged)
+                updateTitle(); // the title shows the planbase's name
+        });
     });
     connect(mProblems, &ProblemsPanel::problemCountChanged, this, [this](int count) {
         mProblemsDock->setWindowTitle(count ? tr("Problems (%1)").arg(count) : tr("Problems"));

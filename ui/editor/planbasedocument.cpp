@@ -71,24 +71,21 @@ bool PlanbaseDocument::save(const QString &fileName, QString *error)
 void PlanbaseDocument::insertPlan(EditKey, int index, Plan plan)
 {
     mPlanbase.plans.insert(mPlanbase.plans.begin() + index, std::move(plan));
-    emit planAdded(index);
-    emit changed();
+    emit changed({PlanbaseChange::Kind::PlanAdded, index});
 }
 
 Plan PlanbaseDocument::takePlan(EditKey, int index)
 {
     Plan plan = std::move(mPlanbase.plans.at(index));
     mPlanbase.plans.erase(mPlanbase.plans.begin() + index);
-    emit planRemoved(index);
-    emit changed();
+    emit changed({PlanbaseChange::Kind::PlanRemoved, index});
     return plan;
 }
 
 void PlanbaseDocument::setPlan(EditKey, int index, Plan plan)
 {
     mPlanbase.plans.at(index) = std::move(plan);
-    emit planChanged(index);
-    emit changed();
+    emit changed({PlanbaseChange::Kind::PlanChanged, index});
 }
 
 void PlanbaseDocument::movePlan(EditKey, int from, int to)
@@ -98,8 +95,7 @@ void PlanbaseDocument::movePlan(EditKey, int from, int to)
     Plan plan = std::move(mPlanbase.plans.at(from));
     mPlanbase.plans.erase(mPlanbase.plans.begin() + from);
     mPlanbase.plans.insert(mPlanbase.plans.begin() + to, std::move(plan));
-    emit planMoved(from, to);
-    emit changed();
+    emit changed({PlanbaseChange::Kind::PlanMoved, from, to});
 }
 
 void PlanbaseDocument::setCondition(EditKey, const ElementPath &path, Condition condition)
@@ -108,23 +104,20 @@ void PlanbaseDocument::setCondition(EditKey, const ElementPath &path, Condition 
     auto &list = path.variant >= 0 ? plan.variants.at(path.variant).conditions
                                    : plan.steps.at(path.step).conditions;
     list.at(path.condition) = std::move(condition);
-    emit elementChanged(path);
-    emit changed();
+    emit changed({PlanbaseChange::Kind::ElementChanged, path.plan, -1, path});
 }
 
 void PlanbaseDocument::setAction(EditKey, const ElementPath &path, Action action)
 {
     mPlanbase.plans.at(path.plan).steps.at(path.step).actions.at(path.action) = std::move(action);
-    emit elementChanged(path);
-    emit changed();
+    emit changed({PlanbaseChange::Kind::ElementChanged, path.plan, -1, path});
 }
 
 void PlanbaseDocument::setProperties(EditKey, const QString &name, const QString &description)
 {
     mPlanbase.name = name;
     mPlanbase.description = description;
-    emit propertiesChanged();
-    emit changed();
+    emit changed({PlanbaseChange::Kind::PropertiesChanged});
 }
 
 } // namespace sc

@@ -15,10 +15,34 @@ namespace sc {
 
 class PlanbaseCommand;
 
+/// What one mutator of a PlanbaseDocument did, in the document's terms:
+/// views that follow plans (the tree, the selection) read the kind and the
+/// indices; views that redraw everything ignore them.
+struct PlanbaseChange
+{
+    enum class Kind
+    {
+        PlanAdded,   ///< at @c plan
+        PlanRemoved, ///< from @c plan
+        PlanMoved,   ///< from @c plan to @c to
+        /// The plan's structure or fields changed (variants, steps, elements
+        /// added or removed, name, tags, notes).
+        PlanChanged,
+        ElementChanged,   ///< the condition or action at @c path, in place
+        PropertiesChanged ///< the planbase's name or description
+    };
+    Kind kind = Kind::PlanChanged;
+    int plan = -1;         ///< the plan concerned; -1 for PropertiesChanged
+    int to = -1;           ///< PlanMoved only: the plan's new index
+    ElementPath path = {}; ///< ElementChanged only
+
+    bool operator==(const PlanbaseChange &) const = default;
+};
+
 /// One open planbase: the model, its file and its undo stack.
 ///
-/// Views read through the const accessors and listen to the small,
-/// index-based change signals. Only undo commands call the mutators, so that
+/// Views read through the const accessors and listen to changed(), one
+/// typed signal for every change. Only undo commands call the mutators, so that
 /// every change is undoable and every view hears of it: each mutator takes
 /// an EditKey, which only PlanbaseCommand can make.
 class PlanbaseDocument : public QObject
@@ -68,16 +92,12 @@ public:
     void setProperties(EditKey, const QString &name, const QString &description);
 
 signals:
-    void planAdded(int index);
-    void planRemoved(int index);
-    void planMoved(int from, int to);
-    /// The plan's structure changed (variants, steps, elements added or removed).
-    void planChanged(int index);
-    /// One condition or action changed in place.
-    void elementChanged(const sc::ElementPath &path);
-    void propertiesChanged();
-    /// After any of the above: for validation, recovery and thumbnails.
-    void changed();
+    /// After every mutator, once, with what it did. One signal rather than
+    /// one per kind: most views (validation, recovery, the board, the
+    /// thumbnails) redraw on any change and ignore the argument, and the
+    /// few that follow plans switch on the kind in one place, in the order
+    /// the change happened.
+    void changed(const sc::PlanbaseChange &change);
     void modifiedChanged(bool modified);
     void fileNameChanged(const QString &fileName);
 

@@ -248,11 +248,12 @@ void PlanbaseTree::addDocument(PlanbaseDocument *document)
     addTopLevelItem(item);
     rebuild(document);
     auto rebuildThis = [this, document] { rebuild(document); };
-    connect(document, &PlanbaseDocument::planAdded, this, rebuildThis);
-    connect(document, &PlanbaseDocument::planRemoved, this, rebuildThis);
-    connect(document, &PlanbaseDocument::planMoved, this, rebuildThis);
-    connect(document, &PlanbaseDocument::planChanged, this, rebuildThis);
-    connect(document, &PlanbaseDocument::propertiesChanged, this, rebuildThis);
+    // The tree lists plans, variants and steps, not what a condition says.
+    connect(document, &PlanbaseDocument::changed, this,
+            [rebuildThis](const PlanbaseChange &change) {
+                if (change.kind != PlanbaseChange::Kind::ElementChanged)
+                    rebuildThis();
+            });
     connect(document, &PlanbaseDocument::fileNameChanged, this, rebuildThis);
     connect(document, &PlanbaseDocument::modifiedChanged, this, rebuildThis);
 }

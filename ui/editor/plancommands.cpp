@@ -34,8 +34,8 @@ std::vector<Condition> &conditionsAt(Plan &plan, const ElementPath &path)
 
 EditPlan::EditPlan(PlanbaseDocument *document, int plan, Plan after, const QString &text,
                    int mergeKey)
-    : PlanbaseCommand(document), mPlan(plan), mBefore(document->plan(plan)), mAfter(std::move(after)),
-      mMergeKey(mergeKey)
+    : PlanbaseCommand(document), mPlan(plan), mBefore(document->plan(plan)),
+      mAfter(std::move(after)), mMergeKey(mergeKey)
 {
     setText(text);
 }

@@ -6,7 +6,6 @@
 #include "ui/editor/planbasecommand.h"
 #include "ui/editor/planedit.h"
 
-
 #include <type_traits>
 
 namespace sc {
