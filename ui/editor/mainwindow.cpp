@@ -69,6 +69,17 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
       mExports(new ExportActions(mManager, mCanvas, this, this)), mPalettes(new QStackedWidget)
 {
     setObjectName(QStringLiteral("strategistMainWindow"));
+    setUpCanvas();
+    createMenus();
+    createDocks();
+    createStatusBar();
+    connectReports();
+    connectTitle();
+    restoreWindowState();
+}
+
+void MainWindow::setUpCanvas()
+{
     mCanvas->setObjectName(QStringLiteral("fieldCanvas"));
     mCanvas->setMinimumSize(480, 320);
     setCentralWidget(mCanvas);
@@ -81,9 +92,25 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
         [this](const Planbase &planbase, int plan, int variant, int step, QSize size) {
             return mThumbnails->render(planbase, plan, variant, step, size);
         });
+}
 
+void MainWindow::createMenus()
+{
     createFileMenu();
     createEditMenu();
+    createPlanMenu();
+    QMenu *toolsMenu = menuBar()->addMenu(tr("&Tools"));
+    toolsMenu->addActions(mTools->actions());
+    createViewMenu();
+    createToolBars();
+    createStepShortcuts();
+    connectSituation();
+    connectLive();
+    addHelpMenu(this);
+}
+
+void MainWindow::createPlanMenu()
+{
     QMenu *plan = menuBar()->addMenu(tr("&Plan"));
     mPlanActions->populate(plan);
     // The same commands on the tree's context menu.
@@ -94,6 +121,12 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
         menu.exec(mTree->viewport()->mapToGlobal(pos));
     });
     plan->addSeparator();
+    addStepActions(plan);
+    addPlayAction(plan);
+}
+
+void MainWindow::addStepActions(QMenu *plan)
+{
     QAction *addStep = plan->addAction(tr("Add &step"), mSteps, &StepStrip::addStep);
     addStep->setObjectName(QStringLiteral("addStepAction"));
     addStep->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
@@ -107,6 +140,10 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
             });
     addStep->setEnabled(mSteps->canAddStep());
     deleteStep->setEnabled(mSteps->canRemoveStep());
+}
+
+void MainWindow::addPlayAction(QMenu *plan)
+{
     // Playing the plan on the board, from the menu or the strip's buttons.
     mPlayer = new PlanPlayer(mBoard, this);
     mSteps->setPlayer(mPlayer);
@@ -118,57 +155,69 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
         playPlan->setEnabled(mPlayer->canPlay());
         playPlan->setText(mPlayer->isPlaying() ? tr("Pa&use plan") : tr("Pla&y plan"));
     });
-    QMenu *toolsMenu = menuBar()->addMenu(tr("&Tools"));
-    toolsMenu->addActions(mTools->actions());
-    createViewMenu();
-    createToolBars();
-    createStepShortcuts();
-    connectSituation();
-    connectLive();
-    addHelpMenu(this);
+}
 
+void MainWindow::createDocks()
+{
     // The step strip runs under the board only; the side panels take the full height.
     setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
     setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
     QDockWidget *treeDock = addPanel(tr("Planbases"), QStringLiteral("planbasesDock"),
                                      treeWithFilterBox(), Qt::LeftDockWidgetArea);
     addPanel(tr("Palette"), QStringLiteral("paletteDock"), mPalettes, Qt::LeftDockWidgetArea);
+    createInspectorAndCoachDocks();
+    QDockWidget *elementsDock =
+        addPanel(tr("Conditions and actions"), QStringLiteral("elementsDock"), mElements,
+                 Qt::RightDockWidgetArea);
+    QDockWidget *historyDock = addPanel(tr("History"), QStringLiteral("historyDock"),
+                                        createHistoryView(), Qt::RightDockWidgetArea);
+    QDockWidget *stepsDock =
+        addPanel(tr("Steps"), QStringLiteral("stepsDock"), mSteps, Qt::BottomDockWidgetArea);
+    createTimelineDock(stepsDock);
+    mProblemsDock = addPanel(tr("Problems"), QStringLiteral("problemsDock"), mProblems,
+                             Qt::RightDockWidgetArea);
+    tabifyDockWidget(elementsDock, historyDock);
+    elementsDock->raise();
+    resizeDocks({treeDock, mInspectorDock}, {250, 340}, Qt::Horizontal);
+    resizeDocks({mInspectorDock, elementsDock, mProblemsDock}, {250, 300, 170}, Qt::Vertical);
+    resizeDocks({treeDock}, {260}, Qt::Vertical);
+    resizeDocks({stepsDock}, {mSteps->sizeHint().height()}, Qt::Vertical);
+}
+
+void MainWindow::createInspectorAndCoachDocks()
+{
     // The form's rows change with the selection; they must not widen the
     // dock and so move the board beside it.
     mInspector->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
-    QDockWidget *inspectorDock = addPanel(tr("Inspector"), QStringLiteral("inspectorDock"),
-                                          mInspector, Qt::RightDockWidgetArea);
-    mInspectorDock = inspectorDock;
+    mInspectorDock = addPanel(tr("Inspector"), QStringLiteral("inspectorDock"), mInspector,
+                              Qt::RightDockWidgetArea);
     // The Simulation panel: what would the Coach pick here, and why.
     mCoach = new CoachController(mManager, mSituation, mInspector, this);
     mCoachDock = addPanel(tr("Coach"), QStringLiteral("coachDock"), mCoach->panel(),
                           Qt::RightDockWidgetArea);
-    tabifyDockWidget(inspectorDock, mCoachDock);
-    inspectorDock->raise();
-    QDockWidget *elementsDock =
-        addPanel(tr("Conditions and actions"), QStringLiteral("elementsDock"), mElements,
-                 Qt::RightDockWidgetArea);
+    tabifyDockWidget(mInspectorDock, mCoachDock);
+    mInspectorDock->raise();
+}
+
+QWidget *MainWindow::createHistoryView()
+{
     auto *history = new QUndoView(mManager->undoGroup());
     history->setObjectName(QStringLiteral("undoHistory"));
     history->setEmptyLabel(tr("<opened>"));
-    QDockWidget *historyDock =
-        addPanel(tr("History"), QStringLiteral("historyDock"), history, Qt::RightDockWidgetArea);
-    QDockWidget *stepsDock =
-        addPanel(tr("Steps"), QStringLiteral("stepsDock"), mSteps, Qt::BottomDockWidgetArea);
+    return history;
+}
+
+void MainWindow::createTimelineDock(QDockWidget *stepsDock)
+{
     // Live mode's timeline, under the board and the steps, the board's full width.
     mTimelineDock = addPanel(tr("Timeline"), QStringLiteral("timelineDock"),
                              new TimelineBar(mLive, mLiveActions), Qt::BottomDockWidgetArea);
     splitDockWidget(stepsDock, mTimelineDock, Qt::Vertical);
     mTimelineDock->hide(); // until Live mode: Plan mode's layout stays as it was
-    mProblemsDock = addPanel(tr("Problems"), QStringLiteral("problemsDock"), mProblems,
-                             Qt::RightDockWidgetArea);
-    tabifyDockWidget(elementsDock, historyDock);
-    elementsDock->raise();
-    resizeDocks({treeDock, inspectorDock}, {250, 340}, Qt::Horizontal);
-    resizeDocks({inspectorDock, elementsDock, mProblemsDock}, {250, 300, 170}, Qt::Vertical);
-    resizeDocks({treeDock}, {260}, Qt::Vertical);
-    resizeDocks({stepsDock}, {mSteps->sizeHint().height()}, Qt::Vertical);
+}
 
+void MainWindow::createStatusBar()
+{
     mToolStatus = new QLabel;
     mToolStatus->setObjectName(QStringLiteral("toolStatus"));
     statusBar()->addWidget(mToolStatus, 1);
@@ -186,6 +235,10 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
             });
     if (mBoard->tool())
         mToolStatus->setText(mBoard->tool()->statusText());
+}
+
+void MainWindow::connectReports()
+{
     connect(mFiles, &FileController::message, this,
             [this](const QString &text) { statusBar()->showMessage(text, 4000); });
     connect(mFiles, &FileController::loadFailed, this, &MainWindow::showLoadFailure);
@@ -194,6 +247,13 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
     connect(mExports, &ExportActions::message, this,
             [this](const QString &text) { statusBar()->showMessage(text, 4000); });
     connect(mFiles, &FileController::recentFilesChanged, this, &MainWindow::updateRecentMenu);
+    connect(mProblems, &ProblemsPanel::problemCountChanged, this, [this](int count) {
+        mProblemsDock->setWindowTitle(count ? tr("Problems (%1)").arg(count) : tr("Problems"));
+    });
+}
+
+void MainWindow::connectTitle()
+{
     connect(mManager, &DocumentManager::currentChanged, this, &MainWindow::updateTitle);
     connect(mManager, &DocumentManager::documentAdded, this, [this](PlanbaseDocument *document) {
         connect(document, &PlanbaseDocument::modifiedChanged, this, &MainWindow::updateTitle);
@@ -203,10 +263,10 @@ MainWindow::MainWindow(QWidget *parent, const QString &recoveryDirectory)
                 updateTitle(); // the title shows the planbase's name
         });
     });
-    connect(mProblems, &ProblemsPanel::problemCountChanged, this, [this](int count) {
-        mProblemsDock->setWindowTitle(count ? tr("Problems (%1)").arg(count) : tr("Problems"));
-    });
+}
 
+void MainWindow::restoreWindowState()
+{
     resize(1400, 900);
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray());

@@ -98,8 +98,31 @@ private:
     QWidget *treeWithFilterBox();
     QDockWidget *addPanel(const QString &title, const QString &objectName, QWidget *panel,
                           Qt::DockWidgetArea area);
+    // The constructor's parts, in the order it calls them.
+    /// The board in the middle, the palettes, the step strip's thumbnails.
+    void setUpCanvas();
+    void createMenus();
     void createFileMenu();
     void createEditMenu();
+    /// The plan commands, also on the tree's context menu, and the step
+    /// and play actions of the strip.
+    void createPlanMenu();
+    void addStepActions(QMenu *plan);
+    void addPlayAction(QMenu *plan);
+    /// The panels around the board, and their first sizes.
+    void createDocks();
+    void createInspectorAndCoachDocks();
+    QWidget *createHistoryView();
+    /// Live mode's timeline under @p stepsDock, hidden until Live mode.
+    void createTimelineDock(QDockWidget *stepsDock);
+    /// The active tool's status text and the hovered region.
+    void createStatusBar();
+    /// Messages and failures of loading, saving and exporting.
+    void connectReports();
+    /// The window title follows the current document's name and state.
+    void connectTitle();
+    /// The geometry and panel layout of the last session.
+    void restoreWindowState();
     void createViewMenu();
     void createToolBars();
     void createStepShortcuts();
