@@ -29,13 +29,6 @@ namespace sc {
 
 namespace {
 
-template <class... Ts> struct Overloaded : Ts...
-{
-    using Ts::operator()...;
-};
-// Clang 14 does not deduce aggregate template arguments (P1816): say how.
-template <class... Ts> Overloaded(Ts...) -> Overloaded<Ts...>;
-
 // A plain-text editor that reports each change; used for descriptions.
 QPlainTextEdit *descriptionEditor(const QString &text, std::function<void(const QString &)> apply)
 {
@@ -74,6 +67,26 @@ CheckedField checkedField(QLineEdit *edit, const QString &errorName)
                 error->setText(text);
                 error->setVisible(!text.isEmpty());
             }};
+}
+
+/// Whether @p T is one of the alternatives of the variant @p V.
+template <class T, class V> struct IsAlternative;
+template <class T, class... Ts>
+struct IsAlternative<T, std::variant<Ts...>> : std::bool_constant<(std::is_same_v<T, Ts> || ...)>
+{
+};
+
+/// A distance in whole millimetres, 0 to 5 m, in steps of 50 mm.
+QDoubleSpinBox *millimetreSpin(double value, const QString &toolTip)
+{
+    auto *spin = new QDoubleSpinBox;
+    spin->setRange(0, 5000);
+    spin->setSuffix(Inspector::tr(" mm"));
+    spin->setDecimals(0);
+    spin->setSingleStep(50);
+    spin->setValue(value);
+    spin->setToolTip(toolTip);
+    return spin;
 }
 
 } // namespace
@@ -395,126 +408,115 @@ void Inspector::pushAction(const Action &action, int mergeKey)
     mApplying = false;
 }
 
+template <class T> T Inspector::selected() const
+{
+    if constexpr (IsAlternative<T, Condition>::value)
+        return std::get<T>(planedit::conditionAt(mDocument->planbase(), mPath));
+    else
+        return std::get<T>(planedit::actionAt(mDocument->planbase(), mPath));
+}
+
+template <class T, class Member> auto Inspector::fieldSetter(Member member, int mergeKey)
+{
+    using Value = std::remove_cvref_t<decltype(std::declval<T &>().*member)>;
+    return [this, member, mergeKey](const Value &value) {
+        T next = selected<T>();
+        next.*member = value;
+        if constexpr (IsAlternative<T, Condition>::value)
+            pushCondition(next, mergeKey);
+        else
+            pushAction(next, mergeKey);
+    };
+}
+
+int Inspector::fieldMergeKey()
+{
+    return EditPlan::newMergeKey();
+}
+
 void Inspector::buildConditionForm()
 {
     const Condition condition = planedit::conditionAt(mDocument->planbase(), mPath);
     mHeading->setText(conditionTitle(condition));
-    // One merge key per field: typing into it is one undo step.
-    auto key = [] { return EditPlan::newMergeKey(); };
     std::visit(
-        Overloaded{
-            [&](const auto &assign) requires requires { assign.role; assign.regions;
+        [this](const auto &c) {
+            using T = std::decay_t<decltype(c)>;
+            if constexpr (std::is_same_v<T, PassLineFreeCondition>)
+                addPassLineFreeRows(c);
+            else if constexpr (std::is_same_v<T, FreeCondition>)
+                addFreeRows(c);
+            else if constexpr (std::is_same_v<T, GameStateCondition>)
+                addGameStateRows(c);
+            else if constexpr (std::is_base_of_v<CountCondition, T>)
+                addCountRows(c); // opponents, teammates
+            else
+                addRoleAndRegionsRows(c); // ball carrier, player
+        },
+        condition);
 }
+
+template <class T> void Inspector::addRoleAndRegionsRows(const T &condition)
 {
-    using T = std::decay_t<decltype(assign)>;
-    mForm->addRow(tr("Role"), roleEditor(assign.role, [=, this, k = key()](const QString &role) {
+    const QString oldRole = condition.role;
+    mForm->addRow(tr("Role"),
+                  roleEditor(condition.role, [this, oldRole,
+                                              setRole = fieldSetter<T>(&T::role, fieldMergeKey())](
+                                                 const QString &role) {
                       const auto roles = planedit::planRoles(mDocument->plan(mPath.plan));
                       if (std::find(roles.begin(), roles.end(), role) == roles.end()) {
                           // A new name renames the role throughout the plan.
                           mDocument->undoStack()->push(
-                              new RenameRole(mDocument, mPath.plan, assign.role, role));
+                              new RenameRole(mDocument, mPath.plan, oldRole, role));
                           return;
                       }
-                      T next = std::get<T>(planedit::conditionAt(mDocument->planbase(), mPath));
-                      next.role = role;
-                      pushCondition(next, k);
+                      setRole(role);
                   }));
-    mForm->addRow(tr("Regions"), regionsEditor(assign.regions, [=, this](const RegionSet &r) {
-                      T next = std::get<T>(planedit::conditionAt(mDocument->planbase(), mPath));
-                      next.regions = r;
-                      pushCondition(next, 0); // each applied value is one step
-                  }));
+    // Each applied set of regions is one step.
+    mForm->addRow(tr("Regions"), regionsEditor(condition.regions, fieldSetter<T>(&T::regions, 0)));
 }
-,
-    [&](const PassLineFreeCondition &p) {
-        auto current = [this] {
-            return std::get<PassLineFreeCondition>(
-                planedit::conditionAt(mDocument->planbase(), mPath));
-        };
-        mForm->addRow(tr("From"), roleEditor(p.from, [=, this, k = key()](const QString &r) {
-                          auto next = current();
-                          next.from = r;
-                          pushCondition(next, k);
-                      }));
-        mForm->addRow(tr("To"), roleEditor(p.to, [=, this, k = key()](const QString &r) {
-                          auto next = current();
-                          next.to = r;
-                          pushCondition(next, k);
-                      }));
-        auto *clearance = new QDoubleSpinBox;
-        clearance->setRange(0, 5000);
-        clearance->setSuffix(tr(" mm"));
-        clearance->setDecimals(0);
-        clearance->setSingleStep(50);
-        clearance->setValue(p.clearance);
-        clearance->setToolTip(tr("No opponent centre may come this close to the pass line"));
-        connect(clearance, &QDoubleSpinBox::valueChanged, this, [=, this, k = key()](double v) {
-            auto next = current();
-            next.clearance = v;
-            pushCondition(next, k);
-        });
-        mForm->addRow(tr("Clearance"), clearance);
-    },
-    [&](const FreeCondition &f) {
-        auto current = [this] {
-            return std::get<FreeCondition>(planedit::conditionAt(mDocument->planbase(), mPath));
-        };
-        mForm->addRow(tr("Role"), roleEditor(f.role, [=, this, k = key()](const QString &r) {
-                          auto next = current();
-                          next.role = r;
-                          pushCondition(next, k);
-                      }));
-        auto *radius = new QDoubleSpinBox;
-        radius->setRange(0, 5000);
-        radius->setSuffix(tr(" mm"));
-        radius->setDecimals(0);
-        radius->setSingleStep(50);
-        radius->setValue(f.radius);
-        radius->setToolTip(tr("No opponent centre may come this close to the robot"));
-        connect(radius, &QDoubleSpinBox::valueChanged, this, [=, this, k = key()](double v) {
-            auto next = current();
-            next.radius = v;
-            pushCondition(next, k);
-        });
-        mForm->addRow(tr("Radius"), radius);
-    },
-    [&](const auto &count) requires std::derived_from<std::decay_t<decltype(count)>, CountCondition>
+
+void Inspector::addPassLineFreeRows(const PassLineFreeCondition &condition)
 {
-    using T = std::decay_t<decltype(count)>;
-    auto current = [this] {
-        return std::get<T>(planedit::conditionAt(mDocument->planbase(), mPath));
-    };
-    mForm->addRow(tr("Regions"), regionsEditor(count.regions, [=, this](const RegionSet &r) {
-                      auto next = current();
-                      next.regions = r;
-                      pushCondition(next, 0); // each applied value is one step
-                  }));
+    using T = PassLineFreeCondition;
+    mForm->addRow(tr("From"),
+                  roleEditor(condition.from, fieldSetter<T>(&T::from, fieldMergeKey())));
+    mForm->addRow(tr("To"), roleEditor(condition.to, fieldSetter<T>(&T::to, fieldMergeKey())));
+    auto *clearance = millimetreSpin(condition.clearance,
+                                     tr("No opponent centre may come this close to the pass line"));
+    connect(clearance, &QDoubleSpinBox::valueChanged, this,
+            fieldSetter<T>(&T::clearance, fieldMergeKey()));
+    mForm->addRow(tr("Clearance"), clearance);
+}
+
+void Inspector::addFreeRows(const FreeCondition &condition)
+{
+    using T = FreeCondition;
+    mForm->addRow(tr("Role"),
+                  roleEditor(condition.role, fieldSetter<T>(&T::role, fieldMergeKey())));
+    auto *radius =
+        millimetreSpin(condition.radius, tr("No opponent centre may come this close to the robot"));
+    connect(radius, &QDoubleSpinBox::valueChanged, this,
+            fieldSetter<T>(&T::radius, fieldMergeKey()));
+    mForm->addRow(tr("Radius"), radius);
+}
+
+template <class T> void Inspector::addCountRows(const T &condition)
+{
+    // Each applied set of regions is one step.
+    mForm->addRow(tr("Regions"), regionsEditor(condition.regions, fieldSetter<T>(&T::regions, 0)));
     auto *min = new QSpinBox;
     min->setRange(0, 11);
-    min->setValue(count.min);
+    min->setValue(condition.min);
     min->setObjectName(QStringLiteral("minSpin"));
     auto *max = new QSpinBox;
     max->setRange(CountCondition::kUnbounded, 11);
     max->setSpecialValueText(tr("no limit"));
-    max->setValue(count.max);
+    max->setValue(condition.max);
     max->setObjectName(QStringLiteral("maxSpin"));
-    connect(min, &QSpinBox::valueChanged, this, [=, this, k = key()](int v) {
-        auto next = current();
-        next.min = v;
-        pushCondition(next, k);
-    });
-    connect(max, &QSpinBox::valueChanged, this, [=, this, k = key()](int v) {
-        auto next = current();
-        next.max = v;
-        pushCondition(next, k);
-    });
+    connect(min, &QSpinBox::valueChanged, this, fieldSetter<T>(&T::min, fieldMergeKey()));
+    connect(max, &QSpinBox::valueChanged, this, fieldSetter<T>(&T::max, fieldMergeKey()));
     mForm->addRow(tr("At least"), min);
     mForm->addRow(tr("At most"), max);
-}
-, [&](const GameStateCondition &g) { addGameStateRows(g); },
-} // namespace sc
-,
-        condition);
 }
 
 void Inspector::addGameStateRows(const GameStateCondition &condition)
@@ -555,42 +557,29 @@ void Inspector::buildActionForm()
 {
     const Action action = planedit::actionAt(mDocument->planbase(), mPath);
     mHeading->setText(actionTitle(actionKind(action)));
-    auto key = [] { return EditPlan::newMergeKey(); };
-    std::visit(Overloaded{
-                   [&](const auto &a) requires requires { a.role;
+    std::visit(
+        [this](const auto &a) {
+            if constexpr (std::is_same_v<std::decay_t<decltype(a)>, PassAction>)
+                addPassActionRows(a);
+            else
+                addRoleActionRows(a); // dribble, goal shot, move
+        },
+        action);
 }
+
+template <class T> void Inspector::addRoleActionRows(const T &action)
 {
-    using T = std::decay_t<decltype(a)>;
-    auto current = [this] { return std::get<T>(planedit::actionAt(mDocument->planbase(), mPath)); };
-    mForm->addRow(tr("Role"), roleEditor(a.role, [=, this, k = key()](const QString &r) {
-                      auto next = current();
-                      next.role = r;
-                      pushAction(next, k);
-                  }));
-    if constexpr (requires { a.to; })
-        mForm->addRow(tr("Target"), regionEditor(a.to, [=, this, k = key()](int region) {
-                          auto next = current();
-                          next.to = region;
-                          pushAction(next, k);
-                      }));
+    mForm->addRow(tr("Role"), roleEditor(action.role, fieldSetter<T>(&T::role, fieldMergeKey())));
+    if constexpr (requires { action.to; })
+        mForm->addRow(tr("Target"),
+                      regionEditor(action.to, fieldSetter<T>(&T::to, fieldMergeKey())));
 }
-, [&](const PassAction &p) {
-    auto current = [this] {
-        return std::get<PassAction>(planedit::actionAt(mDocument->planbase(), mPath));
-    };
-    mForm->addRow(tr("From"), roleEditor(p.from, [=, this, k = key()](const QString &r) {
-                      auto next = current();
-                      next.from = r;
-                      pushAction(next, k);
-                  }));
-    mForm->addRow(tr("To"), roleEditor(p.to, [=, this, k = key()](const QString &r) {
-                      auto next = current();
-                      next.to = r;
-                      pushAction(next, k);
-                  }));
-},
-},
-               action);
+
+void Inspector::addPassActionRows(const PassAction &action)
+{
+    using T = PassAction;
+    mForm->addRow(tr("From"), roleEditor(action.from, fieldSetter<T>(&T::from, fieldMergeKey())));
+    mForm->addRow(tr("To"), roleEditor(action.to, fieldSetter<T>(&T::to, fieldMergeKey())));
 }
 
 } // namespace sc

@@ -47,9 +47,26 @@ private:
     /// A read-only list of what a variant or step holds, one line each.
     void addListRow(const QString &label, const QString &objectName, const QStringList &lines);
     void buildConditionForm();
-    void buildActionForm();
+    /// Ball carrier and player: the role and its regions.
+    template <class T> void addRoleAndRegionsRows(const T &condition);
+    void addPassLineFreeRows(const PassLineFreeCondition &condition);
+    void addFreeRows(const FreeCondition &condition);
+    /// Opponents and teammates: the regions and the head count.
+    template <class T> void addCountRows(const T &condition);
     /// Check boxes for the states of a gamestate condition, ours beside theirs.
     void addGameStateRows(const GameStateCondition &condition);
+    void buildActionForm();
+    /// Dribble, goal shot and move: the role and, if it has one, the target.
+    template <class T> void addRoleActionRows(const T &action);
+    void addPassActionRows(const PassAction &action);
+    /// The selected condition or action, as the kind @p T it is.
+    template <class T> T selected() const;
+    /// A slot for one field's widget: sets @p member of the selected element
+    /// (of kind @p T) to the value it is given and pushes the edit; edits
+    /// with the same @p mergeKey (0: none) are one undo step.
+    template <class T, class Member> auto fieldSetter(Member member, int mergeKey);
+    /// A new merge key, one per field: typing into it is one undo step.
+    static int fieldMergeKey();
     void updateEstimate();
     QWidget *roleEditor(const QString &role, std::function<void(const QString &)> apply);
     QWidget *regionsEditor(const RegionSet &regions, std::function<void(const RegionSet &)> apply);
