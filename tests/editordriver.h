@@ -102,6 +102,34 @@ public:
         typeInto(edit, text);
         QTest::keyClick(edit, Qt::Key_Return);
     }
+    /// Replaces the text of the multi-line field @p objectName by typing
+    /// @p text, a '\n' as Enter. Applies nothing by itself: Ctrl+Enter or
+    /// leaving the field does.
+    void typeText(const QString &objectName, const QString &text)
+    {
+        auto *edit = field<QPlainTextEdit>(objectName);
+        QVERIFY2(edit, qPrintable(objectName));
+        edit->setFocus();
+        edit->selectAll();
+        if (text.isEmpty())
+            QTest::keyClick(edit, Qt::Key_Delete);
+        const QStringList lines = text.split(u'\n');
+        for (qsizetype i = 0; i < lines.size(); ++i) {
+            if (i > 0)
+                QTest::keyClick(edit, Qt::Key_Return);
+            QTest::keyClicks(edit, lines[i]);
+        }
+    }
+    /// Ctrl+Enter in the multi-line field @p objectName.
+    void finishText(const QString &objectName)
+    {
+        auto *edit = field<QPlainTextEdit>(objectName);
+        QVERIFY2(edit, qPrintable(objectName));
+        QTest::keyClick(edit, Qt::Key_Return, Qt::ControlModifier);
+        // QTest leaves QGuiApplication::keyboardModifiers() at Ctrl after a
+        // click with it, and a later drop in the tree would copy: let go.
+        QTest::keyRelease(edit, Qt::Key_Control);
+    }
     void typeDescription(const QString &objectName, const QString &text)
     {
         auto *edit = field<QPlainTextEdit>(objectName);

@@ -34,6 +34,8 @@ private slots:
     void badTagsAreRefusedWithAReason();
     void noteIsEditedAsOneUndoStepAndDrawnOnTheBoard();
     void noteTravelsWithItsStepWhenTheStripReorders();
+    void noteAppliesOnceWhenTheFieldIsLeft();
+    void tooLongANoteIsRefusedWithAReason();
     void planDraggedOntoAnotherPlanbaseMoves();
     void ctrlDragCopiesUnderAUniqueName();
 
@@ -41,6 +43,8 @@ private:
     void openOffense() { openBundledPlanbase(*mWindow, QStringLiteral("ssl-offense.planbase.xml")); }
     /// The names of the plans the tree shows for the first planbase.
     QStringList visiblePlans() const;
+    /// Opens the paper's planbase and shows step @p step of plan A.
+    void showPaperStep(int step);
     /// Pixels of the note box's paper colour in the board's top right quarter.
     int notePixels() const;
     /// Drops the current plan of the tree on @p target, as a drag ends.
@@ -166,21 +170,28 @@ int TestEditorOrganise::notePixels() const
     return count;
 }
 
-void TestEditorOrganise::noteIsEditedAsOneUndoStepAndDrawnOnTheBoard()
+void TestEditorOrganise::showPaperStep(int step)
 {
     openBundledPlanbase(*mWindow, QStringLiteral("paper-fig6.planbase.xml"));
-    EditorDriver d(mWindow.get());
-    mWindow->documentManager()->setCurrentPath(ElementPath::ofStep(0, 1));
+    mWindow->documentManager()->setCurrentPath(ElementPath::ofStep(0, step));
     QCoreApplication::processEvents();
+}
+
+void TestEditorOrganise::noteIsEditedAsOneUndoStepAndDrawnOnTheBoard()
+{
+    showPaperStep(1);
+    EditorDriver d(mWindow.get());
     QVERIFY(mWindow->board()->scene().note.isEmpty());
     const int without = notePixels();
     QUndoStack *undo = d.document()->undoStack();
     const int before = undo->count();
-    const QString note = QStringLiteral("B calls for the ball once A turns");
-    d.typeLine(QStringLiteral("stepNote"), note);
+    // Two lines: Enter breaks the line, Ctrl+Enter applies.
+    const QString note = QStringLiteral("B calls for the ball\nonce A turns");
+    d.typeText(QStringLiteral("stepNote"), note);
+    d.finishText(QStringLiteral("stepNote"));
     QCoreApplication::processEvents();
     QCOMPARE(d.document()->plan(0).steps[1].note, note);
-    QCOMPARE(undo->count(), before + 1); // the whole line, one step
+    QCOMPARE(undo->count(), before + 1); // the whole note, one step
     QCOMPARE(mWindow->board()->scene().note, note);
     QTRY_VERIFY(notePixels() > without + 200);
 
@@ -192,7 +203,8 @@ void TestEditorOrganise::noteIsEditedAsOneUndoStepAndDrawnOnTheBoard()
     // Clearing the field removes the note.
     mWindow->documentManager()->setCurrentPath(ElementPath::ofStep(0, 1));
     QCoreApplication::processEvents();
-    d.typeLine(QStringLiteral("stepNote"), QStringLiteral("   "));
+    d.typeText(QStringLiteral("stepNote"), QStringLiteral("   "));
+    d.finishText(QStringLiteral("stepNote"));
     QCoreApplication::processEvents();
     QVERIFY(d.document()->plan(0).steps[1].note.isEmpty());
     undo->undo();
@@ -201,11 +213,10 @@ void TestEditorOrganise::noteIsEditedAsOneUndoStepAndDrawnOnTheBoard()
 
 void TestEditorOrganise::noteTravelsWithItsStepWhenTheStripReorders()
 {
-    openBundledPlanbase(*mWindow, QStringLiteral("paper-fig6.planbase.xml"));
+    showPaperStep(2);
     EditorDriver d(mWindow.get());
-    mWindow->documentManager()->setCurrentPath(ElementPath::ofStep(0, 2));
-    QCoreApplication::processEvents();
-    d.typeLine(QStringLiteral("stepNote"), QStringLiteral("shoot low"));
+    d.typeText(QStringLiteral("stepNote"), QStringLiteral("shoot low"));
+    d.finishText(QStringLiteral("stepNote"));
     QCoreApplication::processEvents();
     QUndoStack *undo = d.document()->undoStack();
     const int before = undo->count();
@@ -216,6 +227,77 @@ void TestEditorOrganise::noteTravelsWithItsStepWhenTheStripReorders()
     QVERIFY(d.document()->plan(0).steps[2].note.isEmpty());
     undo->undo();
     QCOMPARE(d.document()->plan(0).steps[2].note, QStringLiteral("shoot low"));
+}
+
+// The note is a few lines: typing (Enter too) changes nothing until the
+// field is left, leaving it is one undo step, and leaving it unchanged is none.
+void TestEditorOrganise::noteAppliesOnceWhenTheFieldIsLeft()
+{
+    showPaperStep(1);
+    EditorDriver d(mWindow.get());
+    QUndoStack *undo = d.document()->undoStack();
+    const int before = undo->count();
+    const QString note = QStringLiteral("shoot low\nnear post");
+    d.typeText(QStringLiteral("stepNote"), note);
+    QCoreApplication::processEvents();
+    QCOMPARE(undo->count(), before);
+    QVERIFY(d.document()->plan(0).steps[1].note.isEmpty());
+
+    d.canvas()->setFocus();
+    QCoreApplication::processEvents();
+    QCOMPARE(d.document()->plan(0).steps[1].note, note);
+    QCOMPARE(undo->count(), before + 1);
+
+    // In and out again, and Ctrl+Enter, with the same text: no step.
+    auto *edit = d.field<QPlainTextEdit>(QStringLiteral("stepNote"));
+    QVERIFY(edit);
+    edit->setFocus();
+    QCoreApplication::processEvents();
+    d.finishText(QStringLiteral("stepNote"));
+    d.canvas()->setFocus();
+    QCoreApplication::processEvents();
+    QCOMPARE(undo->count(), before + 1);
+
+    // Ctrl+Enter, then leaving: the edit applies once.
+    d.typeText(QStringLiteral("stepNote"), QStringLiteral("shoot high"));
+    d.finishText(QStringLiteral("stepNote"));
+    QCoreApplication::processEvents();
+    QCOMPARE(undo->count(), before + 2);
+    d.canvas()->setFocus();
+    QCoreApplication::processEvents();
+    QCOMPARE(undo->count(), before + 2);
+    QCOMPARE(d.document()->plan(0).steps[1].note, QStringLiteral("shoot high"));
+    undo->undo();
+    QCOMPARE(d.document()->plan(0).steps[1].note, note);
+}
+
+// A note past Step::kMaxNoteLength is refused beside the field, not cut.
+void TestEditorOrganise::tooLongANoteIsRefusedWithAReason()
+{
+    showPaperStep(1);
+    EditorDriver d(mWindow.get());
+    QUndoStack *undo = d.document()->undoStack();
+    const int before = undo->count();
+    auto *edit = d.field<QPlainTextEdit>(QStringLiteral("stepNote"));
+    QVERIFY(edit);
+    edit->setFocus();
+    edit->setPlainText(QString(Step::kMaxNoteLength + 1, u'x'));
+    d.canvas()->setFocus();
+    QCoreApplication::processEvents();
+    QCOMPARE(undo->count(), before);
+    QVERIFY(d.document()->plan(0).steps[1].note.isEmpty());
+    auto *error = d.field<QLabel>(QStringLiteral("stepNoteError"));
+    QVERIFY(error);
+    QVERIFY(error->isVisible());
+    QVERIFY2(error->text().contains(QString::number(Step::kMaxNoteLength)),
+             qPrintable(error->text()));
+    // Cut to the limit, it applies and the error goes.
+    edit->setFocus();
+    edit->setPlainText(QString(Step::kMaxNoteLength, u'x'));
+    d.canvas()->setFocus();
+    QCoreApplication::processEvents();
+    QCOMPARE(undo->count(), before + 1);
+    QCOMPARE(d.document()->plan(0).steps[1].note.size(), Step::kMaxNoteLength);
 }
 
 void TestEditorOrganise::dropOn(QTreeWidgetItem *target, Qt::KeyboardModifiers modifiers)

@@ -153,6 +153,7 @@ void TestEditorUsability::lettersNeverLeaveATextField()
         ElementPath::ofStepCondition(0, 1, 2),    // pass line free: from, to, clearance
         ElementPath::ofAction(0, 0, 0),           // dribble: role, target
         ElementPath::ofAction(0, 1, 0),           // pass: from, to
+        ElementPath::ofStep(0, 1),                // step: the note (several lines)
     };
     auto pathText = [](const ElementPath &p) {
         return QStringLiteral("path %1/%2/%3/%4/%5")
@@ -163,6 +164,7 @@ void TestEditorUsability::lettersNeverLeaveATextField()
             .arg(p.action);
     };
     int tried = 0;
+    QStringList triedNames;
     for (const ElementPath &path : paths) {
         mWindow->documentManager()->setCurrentPath(path);
         QCoreApplication::processEvents();
@@ -178,6 +180,7 @@ void TestEditorUsability::lettersNeverLeaveATextField()
                 pathText(path) + QStringLiteral(" field %1 (%2)")
                                      .arg(i)
                                      .arg(QLatin1String(field->metaObject()->className()));
+            triedNames << field->objectName(); // typing may rebuild the form
             field->setFocus(Qt::TabFocusReason);
             QCoreApplication::processEvents();
             QVERIFY2(isTextInput(QApplication::focusWidget()), qPrintable(what));
@@ -196,7 +199,8 @@ void TestEditorUsability::lettersNeverLeaveATextField()
             QTRY_COMPARE(int(fields().size()), count);
         }
     }
-    QVERIFY(tried >= 15);
+    QVERIFY(tried >= 16);
+    QVERIFY2(triedNames.contains(QStringLiteral("stepNote")), qPrintable(triedNames.join(u' ')));
     // The panels' fields (Coach, Simulation, Memory, ...) alike.
     mWindow->documentManager()->setCurrentPath(ElementPath::ofPlan(0));
     QCoreApplication::processEvents();

@@ -38,6 +38,7 @@ add_library(sc_editor STATIC
     livecontroller.cpp livecontroller.h
     mainwindow.cpp mainwindow.h
     memorypanel.cpp memorypanel.h
+    multilineedit.cpp multilineedit.h
     painttool.cpp painttool.h
     palette.cpp palette.h
     placeroletool.cpp placeroletool.h

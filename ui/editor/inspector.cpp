@@ -6,6 +6,7 @@
 #include "ui/editor/documentmanager.h"
 #include "ui/editor/elementtext.h"
 #include "ui/editor/formfocus.h"
+#include "ui/editor/multilineedit.h"
 #include "ui/editor/planbasedocument.h"
 #include "ui/editor/plancommands.h"
 #include "ui/editor/planedit.h"
@@ -41,7 +42,7 @@ QPlainTextEdit *descriptionEditor(const QString &text, std::function<void(const 
     return edit;
 }
 
-/// A line edit with a red error line under it, shown only with a message:
+/// A text field with a red error line under it, shown only with a message:
 /// a typed value that is refused says why next to the field.
 struct CheckedField
 {
@@ -49,7 +50,7 @@ struct CheckedField
     std::function<void(const QString &)> showError; ///< empty message hides it
 };
 
-CheckedField checkedField(QLineEdit *edit, const QString &errorName)
+CheckedField checkedField(QWidget *edit, const QString &errorName)
 {
     auto *box = new QWidget;
     auto *layout = new QVBoxLayout(box);
@@ -317,20 +318,36 @@ QWidget *Inspector::tagsEditor(const QStringList &tags, int planIndex)
 
 QWidget *Inspector::noteEditor(const QString &note)
 {
-    auto *edit = new QLineEdit(note);
+    auto *edit = new MultiLineEdit(note);
     edit->setObjectName(QStringLiteral("stepNote"));
-    edit->setMaxLength(int(Step::kMaxNoteLength));
+    edit->setMaximumHeight(90);
     edit->setPlaceholderText(tr("A note for the board, e.g. \u201cB calls for the ball\u201d"));
-    edit->setToolTip(tr("Shown on the board and in the playbook; Enter applies"));
+    edit->setToolTip(tr("Shown on the board and in the playbook; Ctrl+Enter or leaving the "
+                        "field applies"));
+    const CheckedField field = checkedField(edit, QStringLiteral("stepNoteError"));
     const int planIndex = mPath.plan;
     const int stepIndex = mPath.step;
-    connect(edit, &QLineEdit::editingFinished, this, [this, edit, planIndex, stepIndex] {
-        // Blank is no note: the file leaves the element out.
-        const QString wanted = edit->text().trimmed().isEmpty() ? QString() : edit->text();
-        if (wanted != mDocument->plan(planIndex).steps.at(std::size_t(stepIndex)).note)
-            mDocument->undoStack()->push(new SetStepNote(mDocument, planIndex, stepIndex, wanted));
-    });
-    return edit;
+    // Like the Regions and Tags fields: one undo step when typing is done,
+    // never a half-typed or refused note.
+    connect(edit, &MultiLineEdit::editingFinished, this,
+            [this, edit, showError = field.showError, planIndex, stepIndex] {
+                if (!mDocument || planIndex >= mDocument->planCount() ||
+                    stepIndex >= int(mDocument->plan(planIndex).steps.size()))
+                    return;
+                const QString text = edit->toPlainText();
+                const bool tooLong = text.size() > Step::kMaxNoteLength;
+                showError(tooLong ? tr("At most %1 characters (%2 now)")
+                                        .arg(Step::kMaxNoteLength)
+                                        .arg(text.size())
+                                  : QString());
+                // Blank is no note: the file leaves the element out.
+                const QString wanted = text.trimmed().isEmpty() ? QString() : text;
+                if (!tooLong &&
+                    wanted != mDocument->plan(planIndex).steps.at(std::size_t(stepIndex)).note)
+                    mDocument->undoStack()->push(
+                        new SetStepNote(mDocument, planIndex, stepIndex, wanted));
+            });
+    return field.box;
 }
 
 QWidget *Inspector::roleEditor(const QString &role, std::function<void(const QString &)> apply)

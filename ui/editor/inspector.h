@@ -42,7 +42,8 @@ private:
     void buildStepForm();
     /// The plan's tags as words; Enter or focus-out applies a valid list.
     QWidget *tagsEditor(const QStringList &tags, int planIndex);
-    /// The selected step's note; Enter or focus-out applies it.
+    /// The selected step's note, a few lines; focus-out or Ctrl+Enter
+    /// applies it, as one undo step, when it changed.
     QWidget *noteEditor(const QString &note);
     /// A read-only list of what a variant or step holds, one line each.
     void addListRow(const QString &label, const QString &objectName, const QStringList &lines);
