@@ -63,6 +63,9 @@ CheckedField checkedField(QWidget *edit, const QString &errorName)
     error->hide();
     layout->addWidget(edit);
     layout->addWidget(error);
+    // A multi-line field may get a taller row than it grows to: keep it at
+    // the top, level with its label.
+    layout->addStretch();
     return {box, [edit, error](const QString &text) {
                 edit->setStyleSheet(text.isEmpty() ? QString() : QStringLiteral("color: #c0392b"));
                 error->setText(text);
