@@ -334,23 +334,23 @@ QWidget *Inspector::noteEditor(const QString &note)
     // never a half-typed or refused note.
     connect(edit, &MultiLineEdit::editingFinished, this,
             [this, edit, showError = field.showError, planIndex, stepIndex] {
-                if (!mDocument || planIndex >= mDocument->planCount() ||
-                    stepIndex >= int(mDocument->plan(planIndex).steps.size()))
-                    return;
-                const QString text = edit->toPlainText();
-                const bool tooLong = text.size() > Step::kMaxNoteLength;
-                showError(tooLong ? tr("At most %1 characters (%2 now)")
-                                        .arg(Step::kMaxNoteLength)
-                                        .arg(text.size())
-                                  : QString());
-                // Blank is no note: the file leaves the element out.
-                const QString wanted = text.trimmed().isEmpty() ? QString() : text;
-                if (!tooLong &&
-                    wanted != mDocument->plan(planIndex).steps.at(std::size_t(stepIndex)).note)
-                    mDocument->undoStack()->push(
-                        new SetStepNote(mDocument, planIndex, stepIndex, wanted));
+                showError(applyNote(edit->toPlainText(), planIndex, stepIndex));
             });
     return field.box;
+}
+
+QString Inspector::applyNote(const QString &text, int planIndex, int stepIndex)
+{
+    if (!mDocument || planIndex >= mDocument->planCount() ||
+        stepIndex >= int(mDocument->plan(planIndex).steps.size()))
+        return {};
+    if (text.size() > Step::kMaxNoteLength)
+        return tr("At most %1 characters (%2 now)").arg(Step::kMaxNoteLength).arg(text.size());
+    // Blank is no note: the file leaves the element out.
+    const QString wanted = text.trimmed().isEmpty() ? QString() : text;
+    if (wanted != mDocument->plan(planIndex).steps.at(std::size_t(stepIndex)).note)
+        mDocument->undoStack()->push(new SetStepNote(mDocument, planIndex, stepIndex, wanted));
+    return {};
 }
 
 QWidget *Inspector::roleEditor(const QString &role, std::function<void(const QString &)> apply)
@@ -552,25 +552,28 @@ void Inspector::addGameStateRows(const GameStateCondition &condition)
         box->setObjectName(gameStateName(state));
         box->setChecked(condition.states.contains(state));
         layout->addWidget(box, (i + 1) / 2, i == 0 ? 0 : (i + 1) % 2);
-        connect(box, &QCheckBox::toggled, this, [this, box, state](bool on) {
-            auto next =
-                std::get<GameStateCondition>(planedit::conditionAt(mDocument->planbase(), mPath));
-            GameStates states;
-            for (int s = 0; s < kGameStateCount; ++s)
-                if (GameState(s) == state ? on : next.states.contains(GameState(s)))
-                    states.insert(GameState(s));
-            if (states.isEmpty()) { // a condition names at least one state
-                const QSignalBlocker block(box);
-                box->setChecked(true);
-                return;
-            }
-            next.states = states;
-            pushCondition(next, 0); // each click is one step
-        });
+        connect(box, &QCheckBox::toggled, this,
+                [this, box, state](bool on) { toggleGameState(box, state, on); });
     }
     grid->setToolTip(tr("The variant applies in these game states only; a variant without a "
                         "game state applies in running play"));
     mForm->addRow(grid); // the heading says what they are
+}
+
+void Inspector::toggleGameState(QCheckBox *box, GameState state, bool on)
+{
+    auto next = selected<GameStateCondition>();
+    GameStates states;
+    for (int s = 0; s < kGameStateCount; ++s)
+        if (GameState(s) == state ? on : next.states.contains(GameState(s)))
+            states.insert(GameState(s));
+    if (states.isEmpty()) { // a condition names at least one state
+        const QSignalBlocker block(box);
+        box->setChecked(true);
+        return;
+    }
+    next.states = states;
+    pushCondition(next, 0); // each click is one step
 }
 
 void Inspector::buildActionForm()

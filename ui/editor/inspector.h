@@ -6,6 +6,7 @@
 #include <QPointer>
 #include <QWidget>
 
+class QCheckBox;
 class QFormLayout;
 class QLabel;
 
@@ -45,6 +46,9 @@ private:
     /// The selected step's note, a few lines; focus-out or Ctrl+Enter
     /// applies it, as one undo step, when it changed.
     QWidget *noteEditor(const QString &note);
+    /// Pushes @p text as the note of step @p stepIndex of plan @p planIndex
+    /// if it changes it; returns why it is refused, if it is.
+    QString applyNote(const QString &text, int planIndex, int stepIndex);
     /// A read-only list of what a variant or step holds, one line each.
     void addListRow(const QString &label, const QString &objectName, const QStringList &lines);
     void buildConditionForm();
@@ -56,6 +60,8 @@ private:
     template <class T> void addCountRows(const T &condition);
     /// Check boxes for the states of a gamestate condition, ours beside theirs.
     void addGameStateRows(const GameStateCondition &condition);
+    /// @p box of @p state turned @p on or off; the last state stays on.
+    void toggleGameState(QCheckBox *box, GameState state, bool on);
     void buildActionForm();
     /// Dribble, goal shot and move: the role and, if it has one, the target.
     template <class T> void addRoleActionRows(const T &action);

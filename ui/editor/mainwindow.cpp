@@ -475,30 +475,45 @@ QWidget *MainWindow::treeWithFilterBox()
     return panel;
 }
 
+namespace {
+
+/// A File menu entry on a standard key, with @p tip as tool and status tip.
+template <class Slot>
+QAction *addFileAction(QMenu *file, const QString &text, QKeySequence::StandardKey key,
+                       const QString &tip, Slot slot)
+{
+    QAction *action = file->addAction(text, slot);
+    // Some platforms leave a standard key unbound (Save As under a bare X
+    // server): fall back to the common binding rather than to none.
+    QList<QKeySequence> keys = QKeySequence::keyBindings(key);
+    if (keys.isEmpty() && key == QKeySequence::SaveAs)
+        keys = {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)};
+    action->setShortcuts(keys);
+    action->setToolTip(tip);
+    action->setStatusTip(tip);
+    return action;
+}
+
+} // namespace
+
+void MainWindow::newPlanbase()
+{
+    // The name goes into the file and the playbook's footers: ask for it.
+    bool ok = false;
+    const QString name = QInputDialog::getText(
+        this, tr("New planbase"), tr("Name of the planbase (the Inspector renames it later):"),
+        QLineEdit::Normal, tr("New planbase"), &ok);
+    if (ok)
+        mFiles->newDocument(name);
+}
+
 void MainWindow::createFileMenu()
 {
     QMenu *file = menuBar()->addMenu(tr("&File"));
     auto add = [file](const QString &text, QKeySequence::StandardKey key, const QString &tip,
-                      auto slot) {
-        QAction *action = file->addAction(text, slot);
-        // Some platforms leave a standard key unbound (Save As under a bare X
-        // server): fall back to the common binding rather than to none.
-        QList<QKeySequence> keys = QKeySequence::keyBindings(key);
-        if (keys.isEmpty() && key == QKeySequence::SaveAs)
-            keys = {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)};
-        action->setShortcuts(keys);
-        action->setToolTip(tip);
-        action->setStatusTip(tip);
-        return action;
-    };
+                      auto slot) { return addFileAction(file, text, key, tip, slot); };
     add(tr("&New planbase"), QKeySequence::New, tr("Start an empty planbase"), [this] {
-        // The name goes into the file and the playbook's footers: ask for it.
-        bool ok = false;
-        const QString name = QInputDialog::getText(
-            this, tr("New planbase"), tr("Name of the planbase (the Inspector renames it later):"),
-            QLineEdit::Normal, tr("New planbase"), &ok);
-        if (ok)
-            mFiles->newDocument(name);
+        newPlanbase();
     })->setObjectName(QStringLiteral("newAction"));
     add(tr("&Open\u2026"), QKeySequence::Open, tr("Open one or more planbases"), [this] {
         mFiles->open(QFileDialog::getOpenFileNames(this, tr("Open planbases"), QString(),

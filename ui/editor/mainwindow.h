@@ -103,6 +103,8 @@ private:
     void setUpCanvas();
     void createMenus();
     void createFileMenu();
+    /// File > New planbase: asks for the name, which goes into the file.
+    void newPlanbase();
     void createEditMenu();
     /// The plan commands, also on the tree's context menu, and the step
     /// and play actions of the strip.
