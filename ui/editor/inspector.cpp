@@ -6,6 +6,7 @@
 #include "ui/editor/documentmanager.h"
 #include "ui/editor/elementtext.h"
 #include "ui/editor/formfocus.h"
+#include "ui/editor/multilineedit.h"
 #include "ui/editor/planbasedocument.h"
 #include "ui/editor/plancommands.h"
 #include "ui/editor/planedit.h"
@@ -29,13 +30,6 @@ namespace sc {
 
 namespace {
 
-template <class... Ts> struct Overloaded : Ts...
-{
-    using Ts::operator()...;
-};
-// Clang 14 does not deduce aggregate template arguments (P1816): say how.
-template <class... Ts> Overloaded(Ts...) -> Overloaded<Ts...>;
-
 // A plain-text editor that reports each change; used for descriptions.
 QPlainTextEdit *descriptionEditor(const QString &text, std::function<void(const QString &)> apply)
 {
@@ -48,7 +42,7 @@ QPlainTextEdit *descriptionEditor(const QString &text, std::function<void(const 
     return edit;
 }
 
-/// A line edit with a red error line under it, shown only with a message:
+/// A text field with a red error line under it, shown only with a message:
 /// a typed value that is refused says why next to the field.
 struct CheckedField
 {
@@ -56,7 +50,7 @@ struct CheckedField
     std::function<void(const QString &)> showError; ///< empty message hides it
 };
 
-CheckedField checkedField(QLineEdit *edit, const QString &errorName)
+CheckedField checkedField(QWidget *edit, const QString &errorName)
 {
     auto *box = new QWidget;
     auto *layout = new QVBoxLayout(box);
@@ -69,11 +63,34 @@ CheckedField checkedField(QLineEdit *edit, const QString &errorName)
     error->hide();
     layout->addWidget(edit);
     layout->addWidget(error);
+    // A multi-line field may get a taller row than it grows to: keep it at
+    // the top, level with its label.
+    layout->addStretch();
     return {box, [edit, error](const QString &text) {
                 edit->setStyleSheet(text.isEmpty() ? QString() : QStringLiteral("color: #c0392b"));
                 error->setText(text);
                 error->setVisible(!text.isEmpty());
             }};
+}
+
+/// Whether @p T is one of the alternatives of the variant @p V.
+template <class T, class V> struct IsAlternative;
+template <class T, class... Ts>
+struct IsAlternative<T, std::variant<Ts...>> : std::bool_constant<(std::is_same_v<T, Ts> || ...)>
+{
+};
+
+/// A distance in whole millimetres, 0 to 5 m, in steps of 50 mm.
+QDoubleSpinBox *millimetreSpin(double value, const QString &toolTip)
+{
+    auto *spin = new QDoubleSpinBox;
+    spin->setRange(0, 5000);
+    spin->setSuffix(Inspector::tr(" mm"));
+    spin->setDecimals(0);
+    spin->setSingleStep(50);
+    spin->setValue(value);
+    spin->setToolTip(toolTip);
+    return spin;
 }
 
 } // namespace
@@ -304,20 +321,36 @@ QWidget *Inspector::tagsEditor(const QStringList &tags, int planIndex)
 
 QWidget *Inspector::noteEditor(const QString &note)
 {
-    auto *edit = new QLineEdit(note);
+    auto *edit = new MultiLineEdit(note);
     edit->setObjectName(QStringLiteral("stepNote"));
-    edit->setMaxLength(int(Step::kMaxNoteLength));
+    edit->setMaximumHeight(90);
     edit->setPlaceholderText(tr("A note for the board, e.g. \u201cB calls for the ball\u201d"));
-    edit->setToolTip(tr("Shown on the board and in the playbook; Enter applies"));
+    edit->setToolTip(tr("Shown on the board and in the playbook; Ctrl+Enter or leaving the "
+                        "field applies"));
+    const CheckedField field = checkedField(edit, QStringLiteral("stepNoteError"));
     const int planIndex = mPath.plan;
     const int stepIndex = mPath.step;
-    connect(edit, &QLineEdit::editingFinished, this, [this, edit, planIndex, stepIndex] {
-        // Blank is no note: the file leaves the element out.
-        const QString wanted = edit->text().trimmed().isEmpty() ? QString() : edit->text();
-        if (wanted != mDocument->plan(planIndex).steps.at(std::size_t(stepIndex)).note)
-            mDocument->undoStack()->push(new SetStepNote(mDocument, planIndex, stepIndex, wanted));
-    });
-    return edit;
+    // Like the Regions and Tags fields: one undo step when typing is done,
+    // never a half-typed or refused note.
+    connect(edit, &MultiLineEdit::editingFinished, this,
+            [this, edit, showError = field.showError, planIndex, stepIndex] {
+                showError(applyNote(edit->toPlainText(), planIndex, stepIndex));
+            });
+    return field.box;
+}
+
+QString Inspector::applyNote(const QString &text, int planIndex, int stepIndex)
+{
+    if (!mDocument || planIndex >= mDocument->planCount() ||
+        stepIndex >= int(mDocument->plan(planIndex).steps.size()))
+        return {};
+    if (text.size() > Step::kMaxNoteLength)
+        return tr("At most %1 characters (%2 now)").arg(Step::kMaxNoteLength).arg(text.size());
+    // Blank is no note: the file leaves the element out.
+    const QString wanted = text.trimmed().isEmpty() ? QString() : text;
+    if (wanted != mDocument->plan(planIndex).steps.at(std::size_t(stepIndex)).note)
+        mDocument->undoStack()->push(new SetStepNote(mDocument, planIndex, stepIndex, wanted));
+    return {};
 }
 
 QWidget *Inspector::roleEditor(const QString &role, std::function<void(const QString &)> apply)
@@ -395,126 +428,115 @@ void Inspector::pushAction(const Action &action, int mergeKey)
     mApplying = false;
 }
 
+template <class T> T Inspector::selected() const
+{
+    if constexpr (IsAlternative<T, Condition>::value)
+        return std::get<T>(planedit::conditionAt(mDocument->planbase(), mPath));
+    else
+        return std::get<T>(planedit::actionAt(mDocument->planbase(), mPath));
+}
+
+template <class T, class Member> auto Inspector::fieldSetter(Member member, int mergeKey)
+{
+    using Value = std::remove_cvref_t<decltype(std::declval<T &>().*member)>;
+    return [this, member, mergeKey](const Value &value) {
+        T next = selected<T>();
+        next.*member = value;
+        if constexpr (IsAlternative<T, Condition>::value)
+            pushCondition(next, mergeKey);
+        else
+            pushAction(next, mergeKey);
+    };
+}
+
+int Inspector::fieldMergeKey()
+{
+    return EditPlan::newMergeKey();
+}
+
 void Inspector::buildConditionForm()
 {
     const Condition condition = planedit::conditionAt(mDocument->planbase(), mPath);
     mHeading->setText(conditionTitle(condition));
-    // One merge key per field: typing into it is one undo step.
-    auto key = [] { return EditPlan::newMergeKey(); };
     std::visit(
-        Overloaded{
-            [&](const auto &assign) requires requires { assign.role; assign.regions;
+        [this](const auto &c) {
+            using T = std::decay_t<decltype(c)>;
+            if constexpr (std::is_same_v<T, PassLineFreeCondition>)
+                addPassLineFreeRows(c);
+            else if constexpr (std::is_same_v<T, FreeCondition>)
+                addFreeRows(c);
+            else if constexpr (std::is_same_v<T, GameStateCondition>)
+                addGameStateRows(c);
+            else if constexpr (std::is_base_of_v<CountCondition, T>)
+                addCountRows(c); // opponents, teammates
+            else
+                addRoleAndRegionsRows(c); // ball carrier, player
+        },
+        condition);
 }
+
+template <class T> void Inspector::addRoleAndRegionsRows(const T &condition)
 {
-    using T = std::decay_t<decltype(assign)>;
-    mForm->addRow(tr("Role"), roleEditor(assign.role, [=, this, k = key()](const QString &role) {
+    const QString oldRole = condition.role;
+    mForm->addRow(tr("Role"),
+                  roleEditor(condition.role, [this, oldRole,
+                                              setRole = fieldSetter<T>(&T::role, fieldMergeKey())](
+                                                 const QString &role) {
                       const auto roles = planedit::planRoles(mDocument->plan(mPath.plan));
                       if (std::find(roles.begin(), roles.end(), role) == roles.end()) {
                           // A new name renames the role throughout the plan.
                           mDocument->undoStack()->push(
-                              new RenameRole(mDocument, mPath.plan, assign.role, role));
+                              new RenameRole(mDocument, mPath.plan, oldRole, role));
                           return;
                       }
-                      T next = std::get<T>(planedit::conditionAt(mDocument->planbase(), mPath));
-                      next.role = role;
-                      pushCondition(next, k);
+                      setRole(role);
                   }));
-    mForm->addRow(tr("Regions"), regionsEditor(assign.regions, [=, this](const RegionSet &r) {
-                      T next = std::get<T>(planedit::conditionAt(mDocument->planbase(), mPath));
-                      next.regions = r;
-                      pushCondition(next, 0); // each applied value is one step
-                  }));
+    // Each applied set of regions is one step.
+    mForm->addRow(tr("Regions"), regionsEditor(condition.regions, fieldSetter<T>(&T::regions, 0)));
 }
-,
-    [&](const PassLineFreeCondition &p) {
-        auto current = [this] {
-            return std::get<PassLineFreeCondition>(
-                planedit::conditionAt(mDocument->planbase(), mPath));
-        };
-        mForm->addRow(tr("From"), roleEditor(p.from, [=, this, k = key()](const QString &r) {
-                          auto next = current();
-                          next.from = r;
-                          pushCondition(next, k);
-                      }));
-        mForm->addRow(tr("To"), roleEditor(p.to, [=, this, k = key()](const QString &r) {
-                          auto next = current();
-                          next.to = r;
-                          pushCondition(next, k);
-                      }));
-        auto *clearance = new QDoubleSpinBox;
-        clearance->setRange(0, 5000);
-        clearance->setSuffix(tr(" mm"));
-        clearance->setDecimals(0);
-        clearance->setSingleStep(50);
-        clearance->setValue(p.clearance);
-        clearance->setToolTip(tr("No opponent centre may come this close to the pass line"));
-        connect(clearance, &QDoubleSpinBox::valueChanged, this, [=, this, k = key()](double v) {
-            auto next = current();
-            next.clearance = v;
-            pushCondition(next, k);
-        });
-        mForm->addRow(tr("Clearance"), clearance);
-    },
-    [&](const FreeCondition &f) {
-        auto current = [this] {
-            return std::get<FreeCondition>(planedit::conditionAt(mDocument->planbase(), mPath));
-        };
-        mForm->addRow(tr("Role"), roleEditor(f.role, [=, this, k = key()](const QString &r) {
-                          auto next = current();
-                          next.role = r;
-                          pushCondition(next, k);
-                      }));
-        auto *radius = new QDoubleSpinBox;
-        radius->setRange(0, 5000);
-        radius->setSuffix(tr(" mm"));
-        radius->setDecimals(0);
-        radius->setSingleStep(50);
-        radius->setValue(f.radius);
-        radius->setToolTip(tr("No opponent centre may come this close to the robot"));
-        connect(radius, &QDoubleSpinBox::valueChanged, this, [=, this, k = key()](double v) {
-            auto next = current();
-            next.radius = v;
-            pushCondition(next, k);
-        });
-        mForm->addRow(tr("Radius"), radius);
-    },
-    [&](const auto &count) requires std::derived_from<std::decay_t<decltype(count)>, CountCondition>
+
+void Inspector::addPassLineFreeRows(const PassLineFreeCondition &condition)
 {
-    using T = std::decay_t<decltype(count)>;
-    auto current = [this] {
-        return std::get<T>(planedit::conditionAt(mDocument->planbase(), mPath));
-    };
-    mForm->addRow(tr("Regions"), regionsEditor(count.regions, [=, this](const RegionSet &r) {
-                      auto next = current();
-                      next.regions = r;
-                      pushCondition(next, 0); // each applied value is one step
-                  }));
+    using T = PassLineFreeCondition;
+    mForm->addRow(tr("From"),
+                  roleEditor(condition.from, fieldSetter<T>(&T::from, fieldMergeKey())));
+    mForm->addRow(tr("To"), roleEditor(condition.to, fieldSetter<T>(&T::to, fieldMergeKey())));
+    auto *clearance = millimetreSpin(condition.clearance,
+                                     tr("No opponent centre may come this close to the pass line"));
+    connect(clearance, &QDoubleSpinBox::valueChanged, this,
+            fieldSetter<T>(&T::clearance, fieldMergeKey()));
+    mForm->addRow(tr("Clearance"), clearance);
+}
+
+void Inspector::addFreeRows(const FreeCondition &condition)
+{
+    using T = FreeCondition;
+    mForm->addRow(tr("Role"),
+                  roleEditor(condition.role, fieldSetter<T>(&T::role, fieldMergeKey())));
+    auto *radius =
+        millimetreSpin(condition.radius, tr("No opponent centre may come this close to the robot"));
+    connect(radius, &QDoubleSpinBox::valueChanged, this,
+            fieldSetter<T>(&T::radius, fieldMergeKey()));
+    mForm->addRow(tr("Radius"), radius);
+}
+
+template <class T> void Inspector::addCountRows(const T &condition)
+{
+    // Each applied set of regions is one step.
+    mForm->addRow(tr("Regions"), regionsEditor(condition.regions, fieldSetter<T>(&T::regions, 0)));
     auto *min = new QSpinBox;
     min->setRange(0, 11);
-    min->setValue(count.min);
+    min->setValue(condition.min);
     min->setObjectName(QStringLiteral("minSpin"));
     auto *max = new QSpinBox;
     max->setRange(CountCondition::kUnbounded, 11);
     max->setSpecialValueText(tr("no limit"));
-    max->setValue(count.max);
+    max->setValue(condition.max);
     max->setObjectName(QStringLiteral("maxSpin"));
-    connect(min, &QSpinBox::valueChanged, this, [=, this, k = key()](int v) {
-        auto next = current();
-        next.min = v;
-        pushCondition(next, k);
-    });
-    connect(max, &QSpinBox::valueChanged, this, [=, this, k = key()](int v) {
-        auto next = current();
-        next.max = v;
-        pushCondition(next, k);
-    });
+    connect(min, &QSpinBox::valueChanged, this, fieldSetter<T>(&T::min, fieldMergeKey()));
+    connect(max, &QSpinBox::valueChanged, this, fieldSetter<T>(&T::max, fieldMergeKey()));
     mForm->addRow(tr("At least"), min);
     mForm->addRow(tr("At most"), max);
-}
-, [&](const GameStateCondition &g) { addGameStateRows(g); },
-} // namespace sc
-,
-        condition);
 }
 
 void Inspector::addGameStateRows(const GameStateCondition &condition)
@@ -530,67 +552,57 @@ void Inspector::addGameStateRows(const GameStateCondition &condition)
         box->setObjectName(gameStateName(state));
         box->setChecked(condition.states.contains(state));
         layout->addWidget(box, (i + 1) / 2, i == 0 ? 0 : (i + 1) % 2);
-        connect(box, &QCheckBox::toggled, this, [this, box, state](bool on) {
-            auto next =
-                std::get<GameStateCondition>(planedit::conditionAt(mDocument->planbase(), mPath));
-            GameStates states;
-            for (int s = 0; s < kGameStateCount; ++s)
-                if (GameState(s) == state ? on : next.states.contains(GameState(s)))
-                    states.insert(GameState(s));
-            if (states.isEmpty()) { // a condition names at least one state
-                const QSignalBlocker block(box);
-                box->setChecked(true);
-                return;
-            }
-            next.states = states;
-            pushCondition(next, 0); // each click is one step
-        });
+        connect(box, &QCheckBox::toggled, this,
+                [this, box, state](bool on) { toggleGameState(box, state, on); });
     }
     grid->setToolTip(tr("The variant applies in these game states only; a variant without a "
                         "game state applies in running play"));
     mForm->addRow(grid); // the heading says what they are
 }
 
+void Inspector::toggleGameState(QCheckBox *box, GameState state, bool on)
+{
+    auto next = selected<GameStateCondition>();
+    GameStates states;
+    for (int s = 0; s < kGameStateCount; ++s)
+        if (GameState(s) == state ? on : next.states.contains(GameState(s)))
+            states.insert(GameState(s));
+    if (states.isEmpty()) { // a condition names at least one state
+        const QSignalBlocker block(box);
+        box->setChecked(true);
+        return;
+    }
+    next.states = states;
+    pushCondition(next, 0); // each click is one step
+}
+
 void Inspector::buildActionForm()
 {
     const Action action = planedit::actionAt(mDocument->planbase(), mPath);
     mHeading->setText(actionTitle(actionKind(action)));
-    auto key = [] { return EditPlan::newMergeKey(); };
-    std::visit(Overloaded{
-                   [&](const auto &a) requires requires { a.role;
+    std::visit(
+        [this](const auto &a) {
+            if constexpr (std::is_same_v<std::decay_t<decltype(a)>, PassAction>)
+                addPassActionRows(a);
+            else
+                addRoleActionRows(a); // dribble, goal shot, move
+        },
+        action);
 }
+
+template <class T> void Inspector::addRoleActionRows(const T &action)
 {
-    using T = std::decay_t<decltype(a)>;
-    auto current = [this] { return std::get<T>(planedit::actionAt(mDocument->planbase(), mPath)); };
-    mForm->addRow(tr("Role"), roleEditor(a.role, [=, this, k = key()](const QString &r) {
-                      auto next = current();
-                      next.role = r;
-                      pushAction(next, k);
-                  }));
-    if constexpr (requires { a.to; })
-        mForm->addRow(tr("Target"), regionEditor(a.to, [=, this, k = key()](int region) {
-                          auto next = current();
-                          next.to = region;
-                          pushAction(next, k);
-                      }));
+    mForm->addRow(tr("Role"), roleEditor(action.role, fieldSetter<T>(&T::role, fieldMergeKey())));
+    if constexpr (requires { action.to; })
+        mForm->addRow(tr("Target"),
+                      regionEditor(action.to, fieldSetter<T>(&T::to, fieldMergeKey())));
 }
-, [&](const PassAction &p) {
-    auto current = [this] {
-        return std::get<PassAction>(planedit::actionAt(mDocument->planbase(), mPath));
-    };
-    mForm->addRow(tr("From"), roleEditor(p.from, [=, this, k = key()](const QString &r) {
-                      auto next = current();
-                      next.from = r;
-                      pushAction(next, k);
-                  }));
-    mForm->addRow(tr("To"), roleEditor(p.to, [=, this, k = key()](const QString &r) {
-                      auto next = current();
-                      next.to = r;
-                      pushAction(next, k);
-                  }));
-},
-},
-               action);
+
+void Inspector::addPassActionRows(const PassAction &action)
+{
+    using T = PassAction;
+    mForm->addRow(tr("From"), roleEditor(action.from, fieldSetter<T>(&T::from, fieldMergeKey())));
+    mForm->addRow(tr("To"), roleEditor(action.to, fieldSetter<T>(&T::to, fieldMergeKey())));
 }
 
 } // namespace sc
