@@ -6,6 +6,8 @@
 #include "editordriver.h"
 #include "engine/planmirror.h"
 
+#include "ui/canvas/fieldcanvas.h"
+#include "ui/editor/boardimagewriter.h"
 #include "ui/editor/planedit.h"
 
 #include <QApplication>
@@ -23,6 +25,8 @@
 #include <QStandardPaths>
 #include <QTimer>
 #include <QXmlStreamReader>
+
+#include <cmath>
 
 #include <functional>
 #include <optional>
@@ -90,6 +94,7 @@ private slots:
     void mirrorAsNewIsOnTheTreeMenu();
     void boardImagePng();
     void boardImageSvg();
+    void boardImageFollowsTheView();
     void playbookPdf();
     void playbookCancelWritesNothing();
 
@@ -224,6 +229,53 @@ void TestEditorExport::boardImageSvg()
     // numbers and role names are text (or glyph outlines, more paths).
     QVERIFY2(paths > 20, qPrintable(QString::number(paths)));
     QVERIFY2(glyphs > 0 || paths > 200, qPrintable(QString::number(glyphs)));
+}
+
+// The current view, zoomed: the picture is the canvas's frame; unchecked,
+// the whole board as before.
+void TestEditorExport::boardImageFollowsTheView()
+{
+    openBundledPlanbase(*mWindow, QStringLiteral("paper-fig6.planbase.xml"));
+    mWindow->documentManager()->setCurrentPath(ElementPath::ofPlan(0));
+    FieldCanvas *canvas = mWindow->canvas();
+    QCoreApplication::processEvents();
+    const QString whole = path(QStringLiteral("whole.png"));
+    exportBoard([whole](QDialog *dialog) { fillBoardDialog(dialog, whole, std::nullopt); });
+    canvas->zoomAt(QPointF(canvas->width() * 0.7, canvas->height() * 0.4), 2.5);
+    QCoreApplication::processEvents();
+    const QString zoomed = path(QStringLiteral("zoomed.png"));
+    exportBoard([zoomed](QDialog *dialog) {
+        auto *view = dialog->findChild<QCheckBox *>(QStringLiteral("boardImageCanvasView"));
+        QVERIFY(view && view->isChecked()); // the default: what the board shows
+        fillBoardDialog(dialog, zoomed, std::nullopt);
+    });
+    const QString unzoomed = path(QStringLiteral("unzoomed.png"));
+    exportBoard([unzoomed](QDialog *dialog) {
+        dialog->findChild<QCheckBox *>(QStringLiteral("boardImageCanvasView"))->setChecked(false);
+        fillBoardDialog(dialog, unzoomed, std::nullopt);
+    });
+    const QImage frame = canvas->grabFrame().convertToFormat(QImage::Format_RGB32);
+    const QImage picture = QImage(zoomed).convertToFormat(QImage::Format_RGB32);
+    QCOMPARE(picture.size(), frame.size());
+    auto meanDifference = [](const QImage &a, const QImage &b) {
+        double sum = 0;
+        for (int y = 0; y < a.height(); ++y)
+            for (int x = 0; x < a.width(); ++x) {
+                const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
+                sum += std::abs(qRed(p) - qRed(q)) + std::abs(qGreen(p) - qGreen(q)) +
+                       std::abs(qBlue(p) - qBlue(q));
+            }
+        return sum / (a.width() * a.height());
+    };
+    const QImage full = QImage(whole).convertToFormat(QImage::Format_RGB32);
+    QVERIFY2(meanDifference(picture, frame) < 3, qPrintable(QString::number(meanDifference(picture, frame))));
+    QVERIFY2(meanDifference(picture, full) > 10, qPrintable(QString::number(meanDifference(picture, full))));
+    QCOMPARE(QImage(unzoomed).convertToFormat(QImage::Format_RGB32), full);
+    // At twice the size the same part of the field, twice as large.
+    const ViewTransform view = canvas->viewTransform();
+    const ViewTransform twice = viewForImage(view, (view.viewport() * 2).toSize());
+    QVERIFY(std::abs(twice.scale() - 2 * view.scale()) < 1e-9 * view.scale());
+    QVERIFY((twice.center() - view.center()).norm() < 1e-6);
 }
 
 // The playbook of the whole planbase: a title page and one page per plan.

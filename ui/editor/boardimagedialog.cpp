@@ -28,8 +28,11 @@ QSpinBox *sizeBox(const QString &objectName, int value)
 
 } // namespace
 
-BoardImageDialog::BoardImageDialog(QSize canvasSize, const QString &suggestedPath, QWidget *parent)
-    : QDialog(parent), mCanvasSize(canvasSize), mPath(new QLineEdit(suggestedPath)),
+BoardImageDialog::BoardImageDialog(QSize canvasSize, const ViewTransform &canvasView,
+                                   const QString &suggestedPath, QWidget *parent)
+    : QDialog(parent), mCanvasSize(canvasSize), mCanvasView(canvasView),
+      mPath(new QLineEdit(suggestedPath)),
+      mCanvasViewBox(new QCheckBox(tr("As the board shows it (zoom and pan)"))),
       mCanvasSizeBox(new QCheckBox(
           tr("The canvas's size (%1 \u00d7 %2)").arg(canvasSize.width()).arg(canvasSize.height()))),
       mWidth(sizeBox(QStringLiteral("boardImageWidth"), canvasSize.width())),
@@ -47,6 +50,10 @@ BoardImageDialog::BoardImageDialog(QSize canvasSize, const QString &suggestedPat
     auto *pathRow = new QHBoxLayout;
     pathRow->addWidget(mPath, 1);
     pathRow->addWidget(browse);
+    mCanvasViewBox->setObjectName(QStringLiteral("boardImageCanvasView"));
+    mCanvasViewBox->setToolTip(tr("Unchecked: the whole board, as the playbook draws it"));
+    mCanvasViewBox->setChecked(canvasView.isValid());
+    mCanvasViewBox->setEnabled(canvasView.isValid());
     mCanvasSizeBox->setObjectName(QStringLiteral("boardImageCanvasSize"));
     mCanvasSizeBox->setChecked(true);
     auto *sizeRow = new QHBoxLayout;
@@ -63,6 +70,7 @@ BoardImageDialog::BoardImageDialog(QSize canvasSize, const QString &suggestedPat
     auto *pathLabel = new QLabel(tr("&File:"));
     pathLabel->setBuddy(mPath);
     form->addRow(pathLabel, pathRow);
+    form->addRow(tr("View:"), mCanvasViewBox);
     form->addRow(tr("Size:"), mCanvasSizeBox);
     form->addRow(QString(), sizeRow);
     form->addRow(tr("&Theme:"), mTheme);
@@ -82,6 +90,8 @@ BoardImageRequest BoardImageDialog::request() const
     r.path = mPath->text().trimmed();
     r.size = mCanvasSizeBox->isChecked() ? mCanvasSize : QSize(mWidth->value(), mHeight->value());
     r.theme = Theme(mTheme->currentData().toInt());
+    if (mCanvasViewBox->isChecked())
+        r.view = mCanvasView;
     return r;
 }
 

@@ -14,14 +14,17 @@ class QSpinBox;
 namespace sc {
 
 /// Asks where and how to export the board: the file (PNG or SVG, by its
-/// suffix), the canvas's size or one of the coach's, and the theme (the
+/// suffix), what the canvas shows (its zoom and pan) or the whole board,
+/// the canvas's size or one of the coach's, and the theme (the
 /// board's slate or the print theme's white). OK is enabled only for a
 /// name ending in .png or .svg.
 class BoardImageDialog : public QDialog
 {
     Q_OBJECT
 public:
-    BoardImageDialog(QSize canvasSize, const QString &suggestedPath, QWidget *parent = nullptr);
+    /// @p canvasView: what the canvas shows now (its zoom and pan).
+    BoardImageDialog(QSize canvasSize, const ViewTransform &canvasView,
+                     const QString &suggestedPath, QWidget *parent = nullptr);
 
     BoardImageRequest request() const;
 
@@ -30,7 +33,9 @@ private:
     void updateState();
 
     QSize mCanvasSize;
+    ViewTransform mCanvasView;
     QLineEdit *mPath;
+    QCheckBox *mCanvasViewBox;
     QCheckBox *mCanvasSizeBox;
     QSpinBox *mWidth, *mHeight;
     QComboBox *mTheme;

@@ -26,12 +26,15 @@ QString suffixOf(const QString &path)
     return QFileInfo(path).suffix().toLower();
 }
 
-bool encodePng(const FieldScene &scene, QSize size, QByteArray *data, QString *error)
+bool encodePng(const FieldScene &scene, const BoardImageRequest &request, QByteArray *data,
+               QString *error)
 {
     OffscreenRenderer renderer;
     if (!renderer.isValid())
         return fail(error, renderer.errorString());
-    const QImage image = renderer.render(scene, size);
+    const QImage image = request.view
+                             ? renderer.render(scene, viewForImage(*request.view, request.size))
+                             : renderer.render(scene, request.size);
     if (image.isNull())
         return fail(error, renderer.errorString());
     QBuffer buffer(data);
@@ -41,8 +44,9 @@ bool encodePng(const FieldScene &scene, QSize size, QByteArray *data, QString *e
     return true;
 }
 
-void encodeSvg(const FieldScene &scene, QSize size, QByteArray *data)
+void encodeSvg(const FieldScene &scene, const BoardImageRequest &request, QByteArray *data)
 {
+    const QSize size = request.size;
     QBuffer buffer(data);
     buffer.open(QIODevice::WriteOnly);
     QSvgGenerator svg;
@@ -55,10 +59,20 @@ void encodeSvg(const FieldScene &scene, QSize size, QByteArray *data)
     svg.setDescription(QStringLiteral("A board of Strategist & Coach").toHtmlEscaped());
     QPainter painter(&svg);
     painter.setRenderHint(QPainter::Antialiasing);
-    vectorpainter::paint(painter, QRectF(QPointF(0, 0), QSizeF(size)), scene, QSizeF(size));
+    const QRectF target(QPointF(0, 0), QSizeF(size));
+    if (request.view)
+        vectorpainter::paint(painter, target, scene, viewForImage(*request.view, size));
+    else
+        vectorpainter::paint(painter, target, scene, QSizeF(size));
 }
 
 } // namespace
+
+ViewTransform viewForImage(const ViewTransform &view, QSize size)
+{
+    const QSizeF viewport(size);
+    return ViewTransform::fit(view.visibleFieldRect(), QRectF(QPointF(0, 0), viewport), viewport);
+}
 
 bool isBoardImageFormat(const QString &path)
 {
@@ -83,8 +97,8 @@ bool writeBoardImage(FieldScene scene, const BoardImageRequest &request, QString
     QByteArray data;
     // Encoded in memory, then saved atomically, as `coach render` does.
     if (suffixOf(request.path) == u"svg")
-        encodeSvg(scene, request.size, &data);
-    else if (!encodePng(scene, request.size, &data, error))
+        encodeSvg(scene, request, &data);
+    else if (!encodePng(scene, request, &data, error))
         return false;
     return writeFileAtomically(request.path, data, error);
 }

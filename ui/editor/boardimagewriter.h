@@ -2,9 +2,12 @@
 #pragma once
 
 #include "ui/render/fieldscene.h"
+#include "ui/render/viewtransform.h"
 
 #include <QSize>
 #include <QString>
+
+#include <optional>
 
 namespace sc {
 
@@ -15,6 +18,9 @@ struct BoardImageRequest
     QString path;
     QSize size;                 ///< logical pixels (the SVG's user units)
     Theme theme = Theme::Board; ///< replaces the scene's own theme
+    /// The part of the field to show: a canvas's zoom and pan, fitted into
+    /// size (more of the field where the aspects differ); none: the whole board.
+    std::optional<ViewTransform> view;
 };
 
 /// Writes @p scene, the board as the canvas shows it less the pointer's
@@ -23,6 +29,9 @@ struct BoardImageRequest
 /// batches the GL renderer draws) into a QSvgGenerator. Saved atomically;
 /// false with the reason in @p error on failure.
 bool writeBoardImage(FieldScene scene, const BoardImageRequest &request, QString *error);
+
+/// What @p view shows, fitted into @p size logical pixels.
+ViewTransform viewForImage(const ViewTransform &view, QSize size);
 
 /// Whether @p path names a format writeBoardImage() knows.
 bool isBoardImageFormat(const QString &path);

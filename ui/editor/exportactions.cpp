@@ -63,8 +63,8 @@ void ExportActions::doExportBoardImage()
     const PlanbaseDocument *document = mManager->currentDocument();
     const int plan = mManager->currentPath().plan;
     const QString name = document && plan >= 0 ? document->plan(plan).name : QString();
-    BoardImageDialog dialog(mCanvas->size(), suggestedPath(name, QStringLiteral(".png")),
-                            mDialogParent);
+    BoardImageDialog dialog(mCanvas->size(), mCanvas->viewTransform(),
+                            suggestedPath(name, QStringLiteral(".png")), mDialogParent);
     if (dialog.exec() != QDialog::Accepted)
         return;
     const BoardImageRequest request = dialog.request();

@@ -273,7 +273,15 @@ void paint(QPainter &painter, const QRectF &target, const FieldScene &scene, con
 {
     if (logical.isEmpty() || target.isEmpty())
         return;
-    const ViewTransform view = fitSceneView(scene, logical, kLayoutRatio);
+    paint(painter, target, scene, fitSceneView(scene, logical, kLayoutRatio));
+}
+
+void paint(QPainter &painter, const QRectF &target, const FieldScene &scene,
+           const ViewTransform &view)
+{
+    if (!view.isValid() || target.isEmpty())
+        return;
+    const QSizeF logical = view.viewport();
     const SceneLayout layout = SceneLayout::compute(scene, view.viewport(), kLayoutRatio);
     // No glyph atlas: the text is drawn from the glyphs' outlines, so
     // nothing needs rasterising (the pens are the GL renderer's all the same).

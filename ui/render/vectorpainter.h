@@ -2,6 +2,7 @@
 #pragma once
 
 #include "ui/render/fieldscene.h"
+#include "ui/render/viewtransform.h"
 
 #include <QRectF>
 #include <QSizeF>
@@ -22,6 +23,10 @@ namespace vectorpainter {
 /// Paints @p scene laid out for @p logical pixels (as OffscreenRenderer
 /// would render it at that size) scaled into @p target.
 void paint(QPainter &painter, const QRectF &target, const FieldScene &scene, const QSizeF &logical);
+/// Paints @p scene as @p view shows it (a canvas's zoom and pan; its
+/// viewport is the logical size) scaled into @p target.
+void paint(QPainter &painter, const QRectF &target, const FieldScene &scene,
+           const ViewTransform &view);
 
 /// Paints one batch (device pixels) with the painter's current transform.
 void paintBatch(QPainter &painter, const ShapeBatch &batch);
