@@ -101,23 +101,22 @@ int lastSuccessStep(const Plan &plan, const Outcome &outcome)
 
 } // namespace
 
-void ActionExpert::learn(const Plan &plan, const Outcome &outcome, CoachMemory &memory,
-                         const LearnOptions &options) const
+std::vector<Observation> ActionExpert::observations(const Plan &plan, const Outcome &outcome,
+                                                   const ActionContexts *contexts) const
 {
     const int steps = int(plan.steps.size());
     const QString table = name();
-    RecordUpdater update(memory, table, options.discount);
     // The context of action a of step s, empty when there is none.
     auto context = [&](int s, int a) -> QString {
-        if (!options.contexts || s >= int(options.contexts->size()) ||
-            a >= int((*options.contexts)[std::size_t(s)].size()))
+        if (!contexts || s >= int(contexts->size()) || a >= int((*contexts)[std::size_t(s)].size()))
             return {};
-        return (*options.contexts)[std::size_t(s)][std::size_t(a)];
+        return (*contexts)[std::size_t(s)][std::size_t(a)];
     };
+    std::vector<Observation> out;
     auto count = [&](int s, int a, bool success) {
-        Record::countOne(success ? update(table).success : update(table).failure);
+        out.push_back({table, success});
         if (const QString c = context(s, a); !c.isEmpty())
-            Record::countOne(success ? update(c).success : update(c).failure);
+            out.push_back({c, success});
     };
     for (int s = 0; s < std::min(lastSuccessStep(plan, outcome), steps); ++s) {
         const auto &actions = plan.steps[std::size_t(s)].actions;
@@ -131,6 +130,7 @@ void ActionExpert::learn(const Plan &plan, const Outcome &outcome, CoachMemory &
             actionKind(actions[outcome.action - 1]) == mKind)
             count(outcome.step - 1, outcome.action - 1, false);
     }
+    return out;
 }
 
 std::vector<RecordUse> StandardExpert::recordsFor(const Plan &plan, const CompiledPlan &,
@@ -139,15 +139,19 @@ std::vector<RecordUse> StandardExpert::recordsFor(const Plan &plan, const Compil
     return {{plan.name, 1, {}}};
 }
 
-void StandardExpert::learn(const Plan &plan, const Outcome &outcome, CoachMemory &memory,
-                           const LearnOptions &options) const
+std::vector<Observation> StandardExpert::observations(const Plan &plan, const Outcome &outcome,
+                                                     const ActionContexts *) const
 {
-    Record &r = memory.recordRef(name(), plan.name);
-    r.discount(options.discount);
-    if (outcome.isSuccess())
-        Record::countOne(r.success);
-    else
-        Record::countOne(r.failure);
+    return {{plan.name, outcome.isSuccess()}};
+}
+
+void Expert::learn(const Plan &plan, const Outcome &outcome, CoachMemory &memory,
+                   const LearnOptions &options) const
+{
+    const QString table = name();
+    RecordUpdater update(memory, table, options.discount);
+    for (const Observation &o : observations(plan, outcome, options.contexts))
+        Record::countOne(o.success ? update(o.key).success : update(o.key).failure);
 }
 
 std::vector<std::unique_ptr<Expert>> makeStandardExperts()

@@ -36,6 +36,15 @@ struct LearnOptions
     double discount = 1;
 };
 
+/// One count an outcome makes in an expert's table: the record's key and
+/// whether it counts a success or a failure.
+struct Observation
+{
+    QString key;
+    bool success = false;
+    bool operator==(const Observation &) const = default;
+};
+
 /// An expert assesses one aspect of a plan from the outcomes it has seen
 /// (paper §4.2) and learns from new outcomes. Its table lives in the coach
 /// memory under name().
@@ -55,9 +64,14 @@ public:
                   Factors factors, const ActionContexts *contexts = nullptr) const;
     /// The estimate of one record use: the mode, or the blended estimate.
     double estimate(const RecordUse &use, const CoachMemory &memory, Factors factors) const;
-    /// Counts the outcome into the expert's table.
-    virtual void learn(const Plan &plan, const Outcome &outcome, CoachMemory &memory,
-                       const LearnOptions &options = {}) const = 0;
+    /// What @p outcome of @p plan counts into the expert's table, in order
+    /// (with @p contexts, the context records too).
+    virtual std::vector<Observation> observations(const Plan &plan, const Outcome &outcome,
+                                                  const ActionContexts *contexts) const = 0;
+    /// Counts the outcome into the expert's table: its observations(), each
+    /// record discounted once, when the outcome first touches it.
+    void learn(const Plan &plan, const Outcome &outcome, CoachMemory &memory,
+               const LearnOptions &options = {}) const;
 };
 
 /// Dribble, Pass and Goalshot: every action of the kind shares one record,
@@ -72,8 +86,8 @@ public:
     ActionKind kind() const { return mKind; }
     std::vector<RecordUse> recordsFor(const Plan &plan, const CompiledPlan &compiled,
                                       const ActionContexts *contexts = nullptr) const override;
-    void learn(const Plan &plan, const Outcome &outcome, CoachMemory &memory,
-               const LearnOptions &options = {}) const override;
+    std::vector<Observation> observations(const Plan &plan, const Outcome &outcome,
+                                          const ActionContexts *contexts) const override;
 
 private:
     ActionKind mKind;
@@ -86,8 +100,8 @@ public:
     QString name() const override { return QStringLiteral("standard"); }
     std::vector<RecordUse> recordsFor(const Plan &plan, const CompiledPlan &compiled,
                                       const ActionContexts *contexts = nullptr) const override;
-    void learn(const Plan &plan, const Outcome &outcome, CoachMemory &memory,
-               const LearnOptions &options = {}) const override;
+    std::vector<Observation> observations(const Plan &plan, const Outcome &outcome,
+                                          const ActionContexts *contexts) const override;
 };
 
 /// The four experts of the paper, in the order the reports list them:
