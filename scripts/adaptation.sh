@@ -110,32 +110,35 @@ $1 == "switch" {
 }
 END {
     n = split(order, pol, " ")
-    print "| policy | last 100 / oracle: mean | worst case | cases >= 0.95 | realised successes / oracle | mean episodes to 0.9 x oracle | cases reaching it within 150 |"
-    print "| --- | ---: | ---: | ---: | ---: | ---: | ---: |"
+    print "| policy | last 100 / oracle: mean | worst case | cases >= 0.95 | realised successes / oracle | mean episodes to 0.9 x oracle | cases reaching it within 150: on average | in every seed |"
+    print "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
     for (i = 1; i <= n; ++i) {
-        p = pol[i]; sum = 0; worst = 9; good = 0; k = 0; rs = 0; fast = 0; rl = 0
+        p = pol[i]; sum = 0; worst = 9; good = 0; k = 0; rs = 0; fast = 0; rl = 0; meanFast = 0
         for (cs in cases) {
             c = p SUBSEP cs; ++k; sum += ratio[c]; rs += reach[c]; rl += real[c]
             if (ratio[c] < worst) worst = ratio[c]
             if (ratio[c] >= 0.95) ++good
+            if (reach[c] <= 150) ++meanFast
             if (!(c in late)) ++fast
         }
-        printf "| %s | %.3f | %.3f | %d/%d | %.3f | %.0f | %d/%d |\n", p, sum / k, worst, good, k, rl / k, rs / k, fast, k
+        printf "| %s | %.3f | %.3f | %d/%d | %.3f | %.0f | %d/%d | %d/%d |\n", p, sum / k, worst, good, k, rl / k, rs / k, meanFast, k, fast, k
     }
     print ""
     print "Against a switching opponent (the opponent changes after half the episodes; rates against the new opponent):"
     print ""
-    print "| policy | last 100 / new oracle: mean | worst case | mean episodes to recover 0.9 x new oracle | cases recovering within 100 |"
-    print "| --- | ---: | ---: | ---: | ---: |"
+    print "| policy | last 100 / new oracle: mean | worst case | mean episodes to recover 0.9 x new oracle | worst case | cases recovering within 100: on average | in every seed |"
+    print "| --- | ---: | ---: | ---: | ---: | ---: | ---: |"
     n = split(sorder, spol, " ")
     for (i = 1; i <= n; ++i) {
-        p = spol[i]; sum = 0; worst = 9; k = 0; rs = 0; fast = 0
+        p = spol[i]; sum = 0; worst = 9; k = 0; rs = 0; fast = 0; meanFast = 0; slowest = 0
         for (cs in scases) {
             c = p SUBSEP cs; ++k; sum += sratio[c]; rs += rec[c]
             if (sratio[c] < worst) worst = sratio[c]
+            if (rec[c] > slowest) slowest = rec[c]
+            if (rec[c] <= 100) ++meanFast
             if (!(c in slow)) ++fast
         }
-        printf "| %s | %.3f | %.3f | %.0f | %d/%d |\n", p, sum / k, worst, rs / k, fast, k
+        printf "| %s | %.3f | %.3f | %.0f | %.0f | %d/%d | %d/%d |\n", p, sum / k, worst, rs / k, slowest, meanFast, k, fast, k
     }
     print ""
     print "Per case, last 100 / oracle (mean over seeds):"
