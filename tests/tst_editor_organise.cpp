@@ -5,6 +5,7 @@
 #include "editordriver.h"
 
 #include "engine/planfilter.h"
+#include "ui/editor/filecontroller.h"
 #include "ui/editor/planbasetree.h"
 #include "ui/editor/stepstrip.h"
 
@@ -13,6 +14,7 @@
 #include <QDropEvent>
 #include <QImage>
 #include <QLabel>
+#include <QMessageBox>
 #include <QMimeData>
 #include <QStandardPaths>
 #include <QTreeWidgetItem>
@@ -36,6 +38,7 @@ private slots:
     void noteTravelsWithItsStepWhenTheStripReorders();
     void noteAppliesOnceWhenTheFieldIsLeft();
     void tooLongANoteIsRefusedWithAReason();
+    void aNoteBeingTypedIsAskedAboutOnClose();
     void planDraggedOntoAnotherPlanbaseMoves();
     void ctrlDragCopiesUnderAUniqueName();
 
@@ -298,6 +301,27 @@ void TestEditorOrganise::tooLongANoteIsRefusedWithAReason()
     QCoreApplication::processEvents();
     QCOMPARE(undo->count(), before + 1);
     QCOMPARE(d.document()->plan(0).steps[1].note.size(), Step::kMaxNoteLength);
+}
+
+// Closing the window with a note typed and not yet applied: the note
+// applies as on leaving the field, so the close asks to save it.
+void TestEditorOrganise::aNoteBeingTypedIsAskedAboutOnClose()
+{
+    showPaperStep(1);
+    EditorDriver d(mWindow.get());
+    const QString note = QStringLiteral("B calls for the ball");
+    d.typeText(QStringLiteral("stepNote"), note);
+    QCoreApplication::processEvents();
+    QVERIFY(d.document()->plan(0).steps[1].note.isEmpty()); // still in the field
+    QVERIFY(!d.document()->isModified());
+    int asked = 0;
+    mWindow->fileController()->setUnsavedPrompt([&](PlanbaseDocument *) {
+        ++asked;
+        return QMessageBox::Cancel;
+    });
+    QVERIFY(!mWindow->close());
+    QCOMPARE(asked, 1);
+    QCOMPARE(d.document()->plan(0).steps[1].note, note);
 }
 
 void TestEditorOrganise::dropOn(QTreeWidgetItem *target, Qt::KeyboardModifiers modifiers)

@@ -33,6 +33,7 @@
 #include "ui/editor/toolmanager.h"
 
 #include <QAction>
+#include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QFileDialog>
@@ -42,6 +43,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QToolBar>
@@ -278,6 +280,12 @@ void MainWindow::restoreWindowState()
 
 MainWindow::~MainWindow()
 {
+    // A field still being edited would apply itself when its focus goes, in
+    // the middle of the teardown: drop it (closeEvent() has applied it).
+    if (QWidget *field = focusedField()) {
+        const QSignalBlocker quiet(field);
+        field->clearFocus();
+    }
     // The board talks to the canvas and the strip to the renderer; take them down first.
     mSteps->setThumbnailRenderer({});
     delete mBoard;
@@ -441,8 +449,21 @@ bool MainWindow::offerRecovery()
     return restored;
 }
 
+QWidget *MainWindow::focusedField() const
+{
+    // Docks floating in windows of their own are still ours.
+    for (QWidget *w = QApplication::focusWidget(); w; w = w->parentWidget())
+        if (w == this)
+            return QApplication::focusWidget();
+    return nullptr;
+}
+
 void MainWindow::closeEvent(QCloseEvent *event)
 {
+    // The field being edited applies as it would on leaving it, so that a
+    // note typed and not yet applied is asked about, not lost.
+    if (QWidget *field = focusedField())
+        field->clearFocus();
     QSettings settings;
     settings.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());
     settings.setValue(QStringLiteral("mainWindow/state"), saveState());

@@ -92,6 +92,8 @@ signals:
 
 protected:
     void closeEvent(QCloseEvent *event) override;
+    /// The widget of ours that has the keyboard focus, if any.
+    QWidget *focusedField() const;
 
 private:
     /// The plan tree under its filter box, for the Planbases panel.
