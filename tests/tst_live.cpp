@@ -11,6 +11,7 @@
 
 #include <QDir>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QTcpServer>
 #include <QTcpSocket>
 #include <QTemporaryDir>
@@ -116,6 +117,7 @@ private slots:
     void oneMemoryPerOpponent();
     void decisionsOverTcp();
     void multicastGroups();
+    void contextRecordsAreLearntAndSaved();
     void usageErrors_data();
     void usageErrors();
 };
@@ -296,6 +298,57 @@ void TestLive::multicastGroups()
              err.constData());
 }
 
+// The adaptive options reach the live Coach: with --context it saves the
+// records by region (memory format 2) besides the paper's, and decides as
+// the replay with the same options.
+void TestLive::contextRecordsAreLearntAndSaved()
+{
+    QTemporaryDir dir;
+    const QString log = dir.filePath(QStringLiteral("game.log"));
+    QString error;
+    QVERIFY(loggen::writeSyntheticGame(log, {}, &error));
+    const QString memory = dir.filePath(QStringLiteral("live.memory.xml"));
+    const quint16 vision = freePort();
+    const quint16 referee = freePort();
+    QProcess live;
+    live.start(QStringLiteral(COACH_BINARY),
+               {QStringLiteral("live"), QStringLiteral("--team"), QStringLiteral("blue"),
+                QStringLiteral("--planbase"), kPlanbase, QStringLiteral("--vision"),
+                QStringLiteral("127.0.0.1:%1").arg(vision), QStringLiteral("--referee"),
+                QStringLiteral("127.0.0.1:%1").arg(referee), QStringLiteral("--memory"), memory,
+                QStringLiteral("--duration"), QStringLiteral("9"), QStringLiteral("--context")});
+    live.setReadChannel(QProcess::StandardError);
+    QByteArray err;
+    while (!err.contains("listening") && live.waitForReadyRead(10000))
+        err += live.readAllStandardError();
+    QVERIFY2(err.contains("listening"), err.constData());
+    sendLog(log, vision, referee, 2.0);
+    QVERIFY(live.waitForFinished(20000));
+    QCOMPARE(live.exitCode(), 0);
+    const ProcessRun replay = runProcess(
+        QStringLiteral(COACH_BINARY),
+        {QStringLiteral("replay"), log, QStringLiteral("--team"), QStringLiteral("blue"),
+         QStringLiteral("--planbase"), kPlanbase, QStringLiteral("--json"),
+         QStringLiteral("--context")});
+    QCOMPARE(replay.code, 0);
+    QCOMPARE(decisions(live.readAllStandardOutput()), decisions(replay.out));
+
+    const MemoryReadResult saved = readMemoryFile(memory);
+    QVERIFY(saved.memory);
+    QCOMPARE(saved.memory->record(QStringLiteral("standard"), QStringLiteral("wing-cross")),
+             (Record{1, 1}));
+    QCOMPARE(saved.memory->record(QStringLiteral("pass"), QStringLiteral("pass")), (Record{1, 0}));
+    double contexts = 0;
+    const auto passes = saved.memory->tables().value(QStringLiteral("pass"));
+    for (auto r = passes.cbegin(); r != passes.cend(); ++r)
+        if (r.key().startsWith(QStringLiteral("pass@")))
+            contexts += r.value().success + r.value().failure;
+    QCOMPARE(contexts, 1.0);
+    QFile file(memory);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    QVERIFY(file.readAll().contains("format=\"2\""));
+}
+
 void TestLive::usageErrors_data()
 {
     QTest::addColumn<QStringList>("args");
@@ -320,6 +373,10 @@ void TestLive::usageErrors_data()
         << base + QStringList{QStringLiteral("--step-timeout"), QStringLiteral("-1")};
     QTest::newRow("bad duration") << base + QStringList{QStringLiteral("--duration"),
                                                         QStringLiteral("-1")};
+    QTest::newRow("bad selection") << base + QStringList{QStringLiteral("--selection"),
+                                                         QStringLiteral("best")};
+    QTest::newRow("bad discount") << base + QStringList{QStringLiteral("--discount"),
+                                                        QStringLiteral("0")};
 }
 
 void TestLive::usageErrors()
