@@ -65,6 +65,30 @@ std::vector<PlanAssessment> assessed(const Coach &coach)
     return coach.assess(coach.applicable(w));
 }
 
+/// Fig. 5 plus C: A shoots at once from 35.
+Planbase fig5WithShot()
+{
+    Planbase pb = paperFig5();
+    pb.plans.push_back({QStringLiteral("C"), {}, {Variant{{ballcarrier("A", "34-36")}}}, {}});
+    pb.plans.back().steps.push_back({{}, {goalshot("A")}});
+    return pb;
+}
+
+/// The opponent before the switch of fig5WithShot(): B (pass, shot from 38)
+/// at 0.81, C at 0.1; and after it: passes cut out, C best at 0.9.
+std::pair<OpponentProfile, OpponentProfile> fig5Switch()
+{
+    OpponentProfile first;
+    first.rules = {{ActionKind::Goalshot, RegionSet::parse(u"35"), 0.1},
+                   {ActionKind::Goalshot, std::nullopt, 0.9},
+                   {ActionKind::Pass, std::nullopt, 0.9},
+                   {ActionKind::Dribble, std::nullopt, 0.1}};
+    OpponentProfile second = first;
+    second.rules[0].success = 0.9;
+    second.rules[2].success = 0.1;
+    return {first, second};
+}
+
 /// Beta(2, 2)'s distribution function.
 double beta22Cdf(double z)
 {
@@ -443,18 +467,8 @@ void TestAdaptive::memoryFormat2RoundTrips()
 
 void TestAdaptive::switchingOpponent()
 {
-    // Fig. 5 plus C: A shoots at once from 35.
-    Planbase pb = paperFig5();
-    pb.plans.push_back({QStringLiteral("C"), {}, {Variant{{ballcarrier("A", "34-36")}}}, {}});
-    pb.plans.back().steps.push_back({{}, {goalshot("A")}});
-    OpponentProfile first; // B (pass, shot from 38) at 0.81, C at 0.1
-    first.rules = {{ActionKind::Goalshot, RegionSet::parse(u"35"), 0.1},
-                   {ActionKind::Goalshot, std::nullopt, 0.9},
-                   {ActionKind::Pass, std::nullopt, 0.9},
-                   {ActionKind::Dribble, std::nullopt, 0.1}};
-    OpponentProfile second = first; // passes cut out: C best at 0.9
-    second.rules[0].success = 0.9;
-    second.rules[2].success = 0.1;
+    const Planbase pb = fig5WithShot();
+    const auto [first, second] = fig5Switch();
     Coach coach(pb);
     Simulator sim(coach, fig5Situation(), first);
     sim.setSwitch(second, 300);
@@ -558,17 +572,8 @@ void TestAdaptive::detectionRecoversSooner()
 {
     // The switch of switchingOpponent(): with change detection Thompson +
     // context records find C again sooner, over 10 seeds.
-    Planbase pb = paperFig5();
-    pb.plans.push_back({QStringLiteral("C"), {}, {Variant{{ballcarrier("A", "34-36")}}}, {}});
-    pb.plans.back().steps.push_back({{}, {goalshot("A")}});
-    OpponentProfile first;
-    first.rules = {{ActionKind::Goalshot, RegionSet::parse(u"35"), 0.1},
-                   {ActionKind::Goalshot, std::nullopt, 0.9},
-                   {ActionKind::Pass, std::nullopt, 0.9},
-                   {ActionKind::Dribble, std::nullopt, 0.1}};
-    OpponentProfile second = first;
-    second.rules[0].success = 0.9;
-    second.rules[2].success = 0.1;
+    const Planbase pb = fig5WithShot();
+    const std::pair<OpponentProfile, OpponentProfile> profiles = fig5Switch();
     auto recovery = [&](bool detect) {
         double sum = 0;
         for (std::uint64_t seed = 1; seed <= 10; ++seed) {
@@ -578,8 +583,8 @@ void TestAdaptive::detectionRecoversSooner()
             o.context = true;
             o.detectChange = detect;
             coach.setOptions(o);
-            Simulator sim(coach, fig5Situation(), first);
-            sim.setSwitch(second, 300);
+            Simulator sim(coach, fig5Situation(), profiles.first);
+            sim.setSwitch(profiles.second, 300);
             const SimulationReport r = sim.run(SimulationPolicy::Coach, 600, seed);
             const int e = r.episodesToReach(0.9 * 0.9, 300);
             sum += e < 0 ? 300 : e;
