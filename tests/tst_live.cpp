@@ -120,25 +120,31 @@ private slots:
     void contextRecordsAreLearntAndSaved();
     void usageErrors_data();
     void usageErrors();
+
+private:
+    /// Plays the scripted game (written to @p dir as game.log), sent at
+    /// twice its speed, to `coach live` with the memory @p dir/live.memory.xml
+    /// and @p options; its standard output into @p out.
+    void playScriptedGame(const QTemporaryDir &dir, const QStringList &options, QByteArray *out);
 };
 
-void TestLive::scriptedGameAsTheReplay()
+void TestLive::playScriptedGame(const QTemporaryDir &dir, const QStringList &options,
+                                QByteArray *out)
 {
-    QTemporaryDir dir;
     const QString log = dir.filePath(QStringLiteral("game.log"));
     QString error;
-    QVERIFY(loggen::writeSyntheticGame(log, {}, &error));
-    const QString memory = dir.filePath(QStringLiteral("live.memory.xml"));
+    QVERIFY2(loggen::writeSyntheticGame(log, {}, &error), qPrintable(error));
     const quint16 vision = freePort();
     const quint16 referee = freePort();
-
     QProcess live;
     live.start(QStringLiteral(COACH_BINARY),
-               {QStringLiteral("live"), QStringLiteral("--team"), QStringLiteral("blue"),
-                QStringLiteral("--planbase"), kPlanbase, QStringLiteral("--vision"),
-                QStringLiteral("127.0.0.1:%1").arg(vision), QStringLiteral("--referee"),
-                QStringLiteral("127.0.0.1:%1").arg(referee), QStringLiteral("--memory"), memory,
-                QStringLiteral("--duration"), QStringLiteral("9")});
+               QStringList{QStringLiteral("live"), QStringLiteral("--team"), QStringLiteral("blue"),
+                           QStringLiteral("--planbase"), kPlanbase, QStringLiteral("--vision"),
+                           local(vision), QStringLiteral("--referee"), local(referee),
+                           QStringLiteral("--memory"),
+                           dir.filePath(QStringLiteral("live.memory.xml")),
+                           QStringLiteral("--duration"), QStringLiteral("9")} +
+                   options);
     live.setReadChannel(QProcess::StandardError);
     QByteArray err;
     while (!err.contains("listening") && live.waitForReadyRead(10000))
@@ -147,7 +153,18 @@ void TestLive::scriptedGameAsTheReplay()
     sendLog(log, vision, referee, 2.0); // 6.5 s
     QVERIFY(live.waitForFinished(20000));
     QCOMPARE(live.exitCode(), 0);
-    const QByteArray out = live.readAllStandardOutput();
+    *out = live.readAllStandardOutput();
+}
+
+void TestLive::scriptedGameAsTheReplay()
+{
+    QTemporaryDir dir;
+    QByteArray out;
+    playScriptedGame(dir, {}, &out);
+    if (QTest::currentTestFailed())
+        return;
+    const QString log = dir.filePath(QStringLiteral("game.log"));
+    const QString memory = dir.filePath(QStringLiteral("live.memory.xml"));
 
     const ProcessRun replay =
         runProcess(QStringLiteral(COACH_BINARY),
@@ -304,34 +321,19 @@ void TestLive::multicastGroups()
 void TestLive::contextRecordsAreLearntAndSaved()
 {
     QTemporaryDir dir;
+    QByteArray out;
+    playScriptedGame(dir, {QStringLiteral("--context")}, &out);
+    if (QTest::currentTestFailed())
+        return;
     const QString log = dir.filePath(QStringLiteral("game.log"));
-    QString error;
-    QVERIFY(loggen::writeSyntheticGame(log, {}, &error));
     const QString memory = dir.filePath(QStringLiteral("live.memory.xml"));
-    const quint16 vision = freePort();
-    const quint16 referee = freePort();
-    QProcess live;
-    live.start(QStringLiteral(COACH_BINARY),
-               {QStringLiteral("live"), QStringLiteral("--team"), QStringLiteral("blue"),
-                QStringLiteral("--planbase"), kPlanbase, QStringLiteral("--vision"),
-                QStringLiteral("127.0.0.1:%1").arg(vision), QStringLiteral("--referee"),
-                QStringLiteral("127.0.0.1:%1").arg(referee), QStringLiteral("--memory"), memory,
-                QStringLiteral("--duration"), QStringLiteral("9"), QStringLiteral("--context")});
-    live.setReadChannel(QProcess::StandardError);
-    QByteArray err;
-    while (!err.contains("listening") && live.waitForReadyRead(10000))
-        err += live.readAllStandardError();
-    QVERIFY2(err.contains("listening"), err.constData());
-    sendLog(log, vision, referee, 2.0);
-    QVERIFY(live.waitForFinished(20000));
-    QCOMPARE(live.exitCode(), 0);
     const ProcessRun replay = runProcess(
         QStringLiteral(COACH_BINARY),
         {QStringLiteral("replay"), log, QStringLiteral("--team"), QStringLiteral("blue"),
          QStringLiteral("--planbase"), kPlanbase, QStringLiteral("--json"),
          QStringLiteral("--context")});
     QCOMPARE(replay.code, 0);
-    QCOMPARE(decisions(live.readAllStandardOutput()), decisions(replay.out));
+    QCOMPARE(decisions(out), decisions(replay.out));
 
     const MemoryReadResult saved = readMemoryFile(memory);
     QVERIFY(saved.memory);
