@@ -452,9 +452,10 @@ bool MainWindow::offerRecovery()
 QWidget *MainWindow::focusedField() const
 {
     // Docks floating in windows of their own are still ours.
-    for (QWidget *w = QApplication::focusWidget(); w; w = w->parentWidget())
+    QWidget *focused = QApplication::focusWidget();
+    for (const QWidget *w = focused; w; w = w->parentWidget())
         if (w == this)
-            return QApplication::focusWidget();
+            return focused;
     return nullptr;
 }
 
