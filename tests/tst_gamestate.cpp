@@ -13,6 +13,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <set>
+
 using namespace sc;
 using namespace sc::ssl;
 
@@ -75,6 +77,7 @@ private slots:
     void liveCoachPicksASetPlay();
     void preparingAKickoffIsNoStepTimeout();
     void replayOfAFreeKick();
+    void liveCoachChoosesByTheSelectionRule();
 };
 
 void TestGameState::commands_data()
@@ -284,6 +287,33 @@ void TestGameState::replayOfAFreeKick()
         QCOMPARE(std::get<2>(changes.back()), freeKickPlan);
         QCOMPARE(std::get<3>(changes.back()), 2);
     }
+}
+
+// The live Coach picks by the Coach's selection rule: Fig. 6 (A 1/3,
+// B 2/3), greedy-mode takes B whatever the seed, the paper's draw does not.
+void TestGameState::liveCoachChoosesByTheSelectionRule()
+{
+    auto pb = readPlanbaseFile(planbaseDir() + QStringLiteral("paper-fig6.planbase.xml"));
+    auto s =
+        readSituationFile(planbaseDir() + QStringLiteral("situations/paper-fig6.situation.xml"));
+    QVERIFY(pb.planbase && s.situation);
+    auto picks = [&](SelectionRule rule) {
+        std::set<QString> picked;
+        for (std::uint64_t seed = 0; seed < 20; ++seed) {
+            Coach coach(*pb.planbase);
+            CoachOptions options;
+            options.selection = rule;
+            coach.setOptions(options);
+            LiveCoach live(coach, TeamColor::Blue, {.seed = seed});
+            const Decision &d = live.update(0, *s.situation, referee(kForceStart, 1));
+            if (d.plan >= 0)
+                picked.insert(coach.planbase().plans[std::size_t(d.plan)].name);
+        }
+        return picked;
+    };
+    QCOMPARE(picks(SelectionRule::GreedyMode), (std::set<QString>{QStringLiteral("B")}));
+    QCOMPARE(picks(SelectionRule::Proportional),
+             (std::set<QString>{QStringLiteral("A"), QStringLiteral("B")}));
 }
 
 QTEST_GUILESS_MAIN(TestGameState)
