@@ -102,7 +102,7 @@ int lastSuccessStep(const Plan &plan, const Outcome &outcome)
 } // namespace
 
 std::vector<Observation> ActionExpert::observations(const Plan &plan, const Outcome &outcome,
-                                                   const ActionContexts *contexts) const
+                                                    const ActionContexts *contexts) const
 {
     const int steps = int(plan.steps.size());
     const QString table = name();
@@ -140,7 +140,7 @@ std::vector<RecordUse> StandardExpert::recordsFor(const Plan &plan, const Compil
 }
 
 std::vector<Observation> StandardExpert::observations(const Plan &plan, const Outcome &outcome,
-                                                     const ActionContexts *) const
+                                                      const ActionContexts *) const
 {
     return {{plan.name, outcome.isSuccess()}};
 }

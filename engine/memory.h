@@ -69,8 +69,7 @@ public:
     Record &recordRef(const QString &expert, const QString &key) { return mTables[expert][key]; }
     const QMap<QString, QMap<QString, Record>> &tables() const { return mTables; }
     /// Calls @p f(Record &) on every record.
-    template<typename F>
-    void forEachRecord(F f)
+    template <typename F> void forEachRecord(F f)
     {
         for (auto &table : mTables)
             for (Record &record : table)

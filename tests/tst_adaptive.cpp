@@ -593,7 +593,8 @@ void TestAdaptive::detectionRecoversSooner()
     };
     const double with = recovery(true);
     const double without = recovery(false);
-    QVERIFY2(with < 0.5 * without, qPrintable(QStringLiteral("%1 against %2").arg(with).arg(without)));
+    QVERIFY2(with < 0.5 * without,
+             qPrintable(QStringLiteral("%1 against %2").arg(with).arg(without)));
 }
 
 void TestAdaptive::opponentRuleFrom()

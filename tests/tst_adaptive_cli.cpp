@@ -78,10 +78,9 @@ void TestAdaptiveCli::helpDocumentsTheOptions()
     QFETCH(QString, command);
     const ProcessRun r = coach({command, QStringLiteral("--help")});
     QCOMPARE(r.code, 0);
-    for (const char *text :
-         {"--selection <RULE>", "proportional", "thompson", "greedy-mode", "--context",
-          "--discount <G>", "--detect-change", "--adaptive",
-          "--selection thompson --context --detect-change"})
+    for (const char *text : {"--selection <RULE>", "proportional", "thompson", "greedy-mode",
+                             "--context", "--discount <G>", "--detect-change", "--adaptive",
+                             "--selection thompson --context --detect-change"})
         QVERIFY2(r.out.contains(text), text);
     if (command == u"simulate")
         for (const char *text : {"--switch-to <PROFILE>", "--switch-at <N>", "--stats"})

@@ -268,8 +268,10 @@ void TestEditorExport::boardImageFollowsTheView()
         return sum / (a.width() * a.height());
     };
     const QImage full = QImage(whole).convertToFormat(QImage::Format_RGB32);
-    QVERIFY2(meanDifference(picture, frame) < 3, qPrintable(QString::number(meanDifference(picture, frame))));
-    QVERIFY2(meanDifference(picture, full) > 10, qPrintable(QString::number(meanDifference(picture, full))));
+    QVERIFY2(meanDifference(picture, frame) < 3,
+             qPrintable(QString::number(meanDifference(picture, frame))));
+    QVERIFY2(meanDifference(picture, full) > 10,
+             qPrintable(QString::number(meanDifference(picture, full))));
     QCOMPARE(QImage(unzoomed).convertToFormat(QImage::Format_RGB32), full);
     // At twice the size the same part of the field, twice as large.
     const ViewTransform view = canvas->viewTransform();

@@ -327,11 +327,11 @@ void TestLive::contextRecordsAreLearntAndSaved()
         return;
     const QString log = dir.filePath(QStringLiteral("game.log"));
     const QString memory = dir.filePath(QStringLiteral("live.memory.xml"));
-    const ProcessRun replay = runProcess(
-        QStringLiteral(COACH_BINARY),
-        {QStringLiteral("replay"), log, QStringLiteral("--team"), QStringLiteral("blue"),
-         QStringLiteral("--planbase"), kPlanbase, QStringLiteral("--json"),
-         QStringLiteral("--context")});
+    const ProcessRun replay =
+        runProcess(QStringLiteral(COACH_BINARY),
+                   {QStringLiteral("replay"), log, QStringLiteral("--team"), QStringLiteral("blue"),
+                    QStringLiteral("--planbase"), kPlanbase, QStringLiteral("--json"),
+                    QStringLiteral("--context")});
     QCOMPARE(replay.code, 0);
     QCOMPARE(decisions(out), decisions(replay.out));
 
@@ -375,8 +375,8 @@ void TestLive::usageErrors_data()
         << base + QStringList{QStringLiteral("--step-timeout"), QStringLiteral("-1")};
     QTest::newRow("bad duration") << base + QStringList{QStringLiteral("--duration"),
                                                         QStringLiteral("-1")};
-    QTest::newRow("bad selection") << base + QStringList{QStringLiteral("--selection"),
-                                                         QStringLiteral("best")};
+    QTest::newRow("bad selection")
+        << base + QStringList{QStringLiteral("--selection"), QStringLiteral("best")};
     QTest::newRow("bad discount") << base + QStringList{QStringLiteral("--discount"),
                                                         QStringLiteral("0")};
 }

@@ -269,8 +269,9 @@ void TestReplay::theCoachLearnsContextRecords()
 
 void TestReplay::adaptiveOptionsOnTheCommandLine()
 {
-    const QStringList base{mLog, QStringLiteral("--team"), QStringLiteral("blue"),
-                           QStringLiteral("--planbase"), kPlanbase, QStringLiteral("--json")};
+    const QStringList base{
+        mLog,      QStringLiteral("--team"), QStringLiteral("blue"), QStringLiteral("--planbase"),
+        kPlanbase, QStringLiteral("--json")};
     const Timeline paper = replayCli(base);
     const Timeline greedy =
         replayCli(base + QStringList{QStringLiteral("--selection"), QStringLiteral("greedy-mode")});

@@ -60,9 +60,8 @@ void SessionOptions::addMemoryOptions(QCommandLineParser &parser, Coaching coach
 
 void SessionOptions::addCoachingOptions(QCommandLineParser &parser) const
 {
-    for (const auto &o :
-         {successFactor, failureFactor, selection, context, discount, detectChange, samples,
-          adaptive})
+    for (const auto &o : {successFactor, failureFactor, selection, context, discount, detectChange,
+                          samples, adaptive})
         parser.addOption(o);
 }
 

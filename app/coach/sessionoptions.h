@@ -86,8 +86,7 @@ public:
     void addCoachingOptions(QCommandLineParser &parser) const;
     /// The factors and the adaptive options addCoachingOptions() added;
     /// nullopt, with @p error set, when one is malformed.
-    std::optional<CoachOptions> readCoaching(const QCommandLineParser &parser,
-                                             QString *error) const
+    std::optional<CoachOptions> readCoaching(const QCommandLineParser &parser, QString *error) const
     {
         return readAdaptive(parser, error);
     }

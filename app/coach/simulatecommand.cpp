@@ -298,8 +298,8 @@ Command simulateCommand()
         QStringLiteral("PLANBASE SITUATION --opponent PROFILE [--episodes N] [--seed S] "
                        "[--policy coach|uniform|weights|oracle] [--memory M] "
                        "[--selection proportional|thompson|greedy-mode] [--context] "
-                       "[--discount G] [--detect-change] [--adaptive] [--switch-to PROFILE [--switch-at N]] "
-                       "[--runs K] [--stats] [--json]"),
+                       "[--discount G] [--detect-change] [--adaptive] "
+                       "[--switch-to PROFILE [--switch-at N]] [--runs K] [--stats] [--json]"),
         QStringLiteral("Play executions against a simulated opponent, learning as it goes."), run);
 }
 

@@ -53,7 +53,7 @@ struct SslCoachArgs
 {
     ssl::TeamColor team = ssl::TeamColor::Blue;
     QString planbase;
-    QString memory; ///< empty: none
+    QString memory;       ///< empty: none
     CoachOptions options; ///< the paper's unless the adaptive options say otherwise
 };
 
