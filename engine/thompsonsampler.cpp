@@ -8,7 +8,6 @@ namespace sc {
 
 ThompsonSampler::ThompsonSampler(const Coach &coach, const std::vector<PlanAssessment> &assessments)
 {
-    const Factors factors = coach.factors();
     for (const PlanAssessment &a : assessments) {
         const Plan &plan = coach.planbase().plans[std::size_t(a.applicable.plan)];
         std::vector<Term> terms;
@@ -16,14 +15,9 @@ ThompsonSampler::ThompsonSampler(const Coach &coach, const std::vector<PlanAsses
             const QString table = expert->name();
             for (const RecordUse &use : expert->recordsFor(plan, coach.compiled(a.applicable.plan),
                                                            a.applicable.contexts.get())) {
-                Term t;
-                t.record = indexOf(table, use.key, coach);
-                t.uses = use.uses;
-                if (!use.context.isEmpty()) {
-                    t.context = indexOf(table, use.context, coach);
-                    t.weight = contextWeight(coach.memory().record(table, use.context), factors);
-                }
-                terms.push_back(t);
+                // A context record use samples the context record alone.
+                const QString &key = use.context.isEmpty() ? use.key : use.context;
+                terms.push_back({indexOf(table, key, coach), use.uses});
             }
         }
         mPlans.push_back(std::move(terms));
@@ -52,9 +46,7 @@ int ThompsonSampler::choose(Rng &rng)
     for (int p = 0; p < int(mPlans.size()); ++p) {
         double score = 1;
         for (const Term &t : mPlans[std::size_t(p)]) {
-            double theta = mSamples[std::size_t(t.record)];
-            if (t.context >= 0)
-                theta = t.weight * mSamples[std::size_t(t.context)] + (1 - t.weight) * theta;
+            const double theta = mSamples[std::size_t(t.record)];
             for (int u = 0; u < t.uses; ++u)
                 score *= theta;
         }

@@ -17,10 +17,13 @@ struct PlanAssessment;
 /// distribution Beta(fs*s + 2, ff*f + 2), whose mode (fs*s + 1) /
 /// (fs*s + ff*f + 2) is the paper's estimate (contract §5); a record two
 /// plans share gets one sample, as it stands for one unknown success rate.
-/// A context record use samples its context and its kind-wide record and
-/// blends the samples with the back-off weight (contextWeight()). A plan's
-/// sampled score is the product of its samples, one per use; the plan with
-/// the best sampled score is chosen (the first on a tie).
+/// A context record use samples the context record alone, not blended with
+/// its kind-wide record: the back-off (blendedEstimate()) steadies a point
+/// estimate drawn from few observations, while a sample's spread is what
+/// should say how few they are, and that spread is what makes an untried
+/// context get tried. A plan's sampled score is the product of its samples,
+/// one per use; the plan with the best sampled score is chosen (the first
+/// on a tie).
 class ThompsonSampler
 {
 public:
@@ -35,9 +38,7 @@ public:
 private:
     struct Term
     {
-        int record = -1;   ///< into mRecords
-        int context = -1;  ///< into mRecords, -1 without context
-        double weight = 0; ///< of the context sample
+        int record = -1; ///< into mRecords: the kind-wide or the context record
         int uses = 1;
     };
     int indexOf(const QString &table, const QString &key, const Coach &coach);

@@ -32,6 +32,7 @@ private slots:
     void greedyModeTakesTheBestScore();
     void thompsonMatchesTheExactProbability();
     void thompsonDrawsMatchTheEstimate();
+    void thompsonSamplesAContextOnItsOwn();
     void contextKeys();
     void backOffValues();
     void contextRecordsAreLearnt();
@@ -278,6 +279,36 @@ void TestAdaptive::thompsonDrawsMatchTheEstimate()
     const double chi2 =
         std::pow(wins - n * p, 2) / (n * p) + std::pow((n - wins) - n * (1 - p), 2) / (n * (1 - p));
     QVERIFY2(chi2 < 2 * 10.8, qPrintable(QString::number(chi2))); // two estimates' noise
+}
+
+void TestAdaptive::thompsonSamplesAContextOnItsOwn()
+{
+    // A's pass 45 > 38 has never been played, and every other pass failed:
+    // its estimate backs off to the kind-wide 1/202, but its Thompson sample
+    // is its own record's, Beta(2, 2). Every other record is all but certain
+    // (about 1), B's pass at 0.75, so A wins iff that sample beats 0.75:
+    // 1 - F(0.75) = 0.15625 for Beta(2, 2). Blending in the kind-wide
+    // sample would give A almost never.
+    Coach coach(paperFig5());
+    CoachMemory &m = coach.memory();
+    m.recordRef(QStringLiteral("pass"), QStringLiteral("pass")) = {0, 200};
+    m.recordRef(QStringLiteral("pass"), QStringLiteral("pass@35>38")) = {1998, 666};
+    m.recordRef(QStringLiteral("dribble"), QStringLiteral("dribble@45")) = {2000, 0};
+    m.recordRef(QStringLiteral("goalshot"), QStringLiteral("goalshot@38")) = {2000, 0};
+    m.recordRef(QStringLiteral("standard"), QStringLiteral("A")) = {2000, 0};
+    m.recordRef(QStringLiteral("standard"), QStringLiteral("B")) = {2000, 0};
+    CoachOptions o;
+    o.selection = SelectionRule::Thompson;
+    o.context = true;
+    o.samples = 20000;
+    coach.setOptions(o);
+    auto a = assessed(coach);
+    QCOMPARE(a[0].experts[1], 1.0 / 202); // the estimate: the kind-wide mode
+    coach.estimateSelection(a);
+    const double exact = 1 - beta22Cdf(0.75);
+    const double se = std::sqrt(exact * (1 - exact) / o.samples);
+    QVERIFY2(std::abs(a[0].probability - exact) < 4 * se,
+             qPrintable(QStringLiteral("%1 vs %2").arg(a[0].probability).arg(exact)));
 }
 
 void TestAdaptive::contextKeys()
