@@ -56,7 +56,8 @@ struct CoachOptions
 
     /// The preset `--adaptive`: the combination the adaptation benchmark
     /// found best (docs/adaptation.md): thompson, context, change detection
-    /// (no discount).
+    /// and factors 2 (every outcome weighs twice against the Beta 2-2
+    /// prior); no discount.
     static CoachOptions adaptive();
     bool isPaper() const
     {

@@ -7,6 +7,8 @@
 # writes the tables into docs/adaptation.md (between its table markers).
 #   scripts/adaptation.sh            # 20 seeds, 500 episodes, 2 jobs
 #   SEEDS=5 JOBS=4 scripts/adaptation.sh
+#   SEEDS=400 POLICIES="adaptive oracle" DOC=- PLOT=- scripts/adaptation.sh
+#                                    # some policies only, tables printed only
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 
@@ -39,6 +41,7 @@ policies=(
     "thompson+context+discount0.98|--selection thompson --context --discount 0.98"
     "thompson+context+discount0.95|--selection thompson --context --discount 0.95"
     "thompson+context+detect|--selection thompson --context --detect-change"
+    "adaptive|--adaptive"
     "weights|--policy weights"
     "uniform|--policy uniform"
     "oracle|--policy oracle"
@@ -48,7 +51,13 @@ switches=(weak-keeper\>tight-marking tight-marking\>high-press high-press\>near-
           near-post-keeper\>weak-keeper)
 switchPolicies=(paper thompson thompson+context thompson+discount0.95
                 thompson+context+discount0.98 thompson+context+discount0.95
-                thompson+context+detect weights oracle)
+                thompson+context+detect adaptive weights oracle)
+# POLICIES="a b": only the policies named.
+if [[ -n "${POLICIES:-}" ]]; then
+    keep() { local p; for p in $POLICIES; do [[ "$p" == "$1" ]] && return 0; done; return 1; }
+    kept=(); for p in "${policies[@]}"; do keep "${p%%|*}" && kept+=("$p"); done; policies=("${kept[@]}")
+    kept=(); for p in "${switchPolicies[@]}"; do keep "$p" && kept+=("$p"); done; switchPolicies=("${kept[@]}")
+fi
 
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
@@ -171,6 +180,7 @@ if [[ -f "$doc" ]] && grep -q '<!-- table:begin -->' "$doc"; then
     echo "wrote $doc" >&2
 fi
 
+[[ "${PLOT:-}" == - ]] && exit 0
 # The learning curves, averaged over every case and seed (the switching
 # panel: each opponent switching to the next in the list).
 join() { local IFS=,; echo "$*"; }

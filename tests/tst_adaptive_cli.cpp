@@ -343,7 +343,9 @@ void TestAdaptiveCli::adaptivePresetIsItsFlags()
     const ProcessRun preset = coach(base + QStringList{QStringLiteral("--adaptive")});
     const ProcessRun flags =
         coach(base + QStringList{QStringLiteral("--selection"), QStringLiteral("thompson"),
-                                 QStringLiteral("--context"), QStringLiteral("--detect-change")});
+                                 QStringLiteral("--context"), QStringLiteral("--detect-change"),
+                                 QStringLiteral("--success-factor"), QStringLiteral("2"),
+                                 QStringLiteral("--failure-factor"), QStringLiteral("2")});
     QCOMPARE(preset.code, 0);
     QCOMPARE(preset.out, flags.out);
     const QJsonObject o = preset.json();
@@ -351,7 +353,14 @@ void TestAdaptiveCli::adaptivePresetIsItsFlags()
     QCOMPARE(o.value(QStringLiteral("context")).toBool(), true);
     QCOMPARE(o.value(QStringLiteral("discount")).toDouble(), 1.0);
     QCOMPARE(o.value(QStringLiteral("detect_change")).toBool(), true);
-    // An explicit flag overrides the preset.
+    QCOMPARE(o.value(QStringLiteral("success_factor")).toDouble(), 2.0);
+    QCOMPARE(o.value(QStringLiteral("failure_factor")).toDouble(), 2.0);
+    // An explicit flag overrides the preset, a factor too.
+    const ProcessRun unweighted =
+        coach(base + QStringList{QStringLiteral("--adaptive"), QStringLiteral("--success-factor"),
+                                 QStringLiteral("1")});
+    QCOMPARE(unweighted.json().value(QStringLiteral("success_factor")).toDouble(), 1.0);
+    QCOMPARE(unweighted.json().value(QStringLiteral("failure_factor")).toDouble(), 2.0);
     const ProcessRun greedy =
         coach(base + QStringList{QStringLiteral("--adaptive"), QStringLiteral("--selection"),
                                  QStringLiteral("greedy-mode")});

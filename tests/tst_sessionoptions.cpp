@@ -145,13 +145,17 @@ void TestSessionOptions::presetYieldsToExplicitFlags()
     QCOMPARE(preset->options.coachOptions().discount, adaptive.discount);
     QCOMPARE(preset->options.coachOptions().context, adaptive.context);
     QCOMPARE(preset->options.coachOptions().detectChange, adaptive.detectChange);
+    QCOMPARE(preset->options.coachOptions().factors.success, 2.0);
+    QCOMPARE(preset->options.coachOptions().factors.failure, 2.0);
     QVERIFY(adaptive.detectChange);
     QVERIFY(!preset->options.isJson(preset->parser));
 
-    const auto overridden =
-        parse(fig6() + words({"--adaptive", "--selection", "greedy-mode", "--discount", "1"}),
-              SessionOptions::Coaching::Adaptive);
+    const auto overridden = parse(fig6() + words({"--adaptive", "--selection", "greedy-mode",
+                                                  "--discount", "1", "--failure-factor", "1.5"}),
+                                  SessionOptions::Coaching::Adaptive);
     QCOMPARE(overridden->run.code, -1);
+    QCOMPARE(overridden->options.coachOptions().factors.success, 2.0); // from the preset
+    QCOMPARE(overridden->options.coachOptions().factors.failure, 1.5);
     QCOMPARE(overridden->options.coachOptions().selection, SelectionRule::GreedyMode);
     QCOMPARE(overridden->options.coachOptions().discount, 1.0);
     QVERIFY(overridden->options.coachOptions().context); // from the preset

@@ -42,6 +42,8 @@ void Session::addSelectionJson(QJsonObject &object) const
     object.insert(QStringLiteral("context"), o.context);
     object.insert(QStringLiteral("discount"), o.discount);
     object.insert(QStringLiteral("detect_change"), o.detectChange);
+    object.insert(QStringLiteral("success_factor"), o.factors.success);
+    object.insert(QStringLiteral("failure_factor"), o.factors.failure);
     if (o.selection == SelectionRule::Thompson)
         object.insert(QStringLiteral("samples"), o.samples);
 }
@@ -58,6 +60,8 @@ QString Session::selectionText() const
         text += QStringLiteral(", discount %1").arg(o.discount);
     if (o.detectChange)
         text += QStringLiteral(", change detection");
+    if (o.factors.success != 1 || o.factors.failure != 1)
+        text += QStringLiteral(", factors %1/%2").arg(o.factors.success).arg(o.factors.failure);
     if (o.selection == SelectionRule::Thompson)
         text += QStringLiteral("; probabilities estimated from %1 Thompson draws").arg(o.samples);
     return text;

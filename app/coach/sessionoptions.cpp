@@ -111,10 +111,10 @@ std::unique_ptr<Session> SessionOptions::open(const QCommandLineParser &parser, 
 std::optional<CoachOptions> SessionOptions::readAdaptive(const QCommandLineParser &parser,
                                                          QString *error) const
 {
-    const std::optional<Factors> f = factors(parser, error);
+    CoachOptions o = parser.isSet(adaptive) ? CoachOptions::adaptive() : CoachOptions{};
+    const std::optional<Factors> f = factors(parser, o.factors, error);
     if (!f)
         return std::nullopt;
-    CoachOptions o = parser.isSet(adaptive) ? CoachOptions::adaptive() : CoachOptions{};
     o.factors = *f;
     if (parser.isSet(selection) && !readSelection(parser.value(selection), o, error))
         return std::nullopt;
@@ -129,10 +129,9 @@ std::optional<CoachOptions> SessionOptions::readAdaptive(const QCommandLineParse
     return o;
 }
 
-std::optional<Factors> SessionOptions::factors(const QCommandLineParser &parser,
+std::optional<Factors> SessionOptions::factors(const QCommandLineParser &parser, Factors f,
                                                QString *error) const
 {
-    Factors f;
     const std::pair<const QCommandLineOption *, double *> given[] = {{&successFactor, &f.success},
                                                                      {&failureFactor, &f.failure}};
     for (const auto &[option, into] : given) {

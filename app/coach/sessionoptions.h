@@ -75,7 +75,8 @@ public:
     const QCommandLineOption adaptive{
         QStringLiteral("adaptive"),
         QStringLiteral("The preset the adaptation benchmark found best: stands for --selection "
-                       "thompson --context --detect-change (explicit flags override it).")};
+                       "thompson --context --detect-change --success-factor 2 --failure-factor 2 "
+                       "(explicit flags override it).")};
 
     /// Adds --memory and, for Coaching::Adaptive, the factors and the
     /// adaptive options, in that order.
@@ -117,7 +118,9 @@ public:
                                   CheckOptions checks = {}) const;
 
 private:
-    std::optional<Factors> factors(const QCommandLineParser &parser, QString *error) const;
+    /// @p f with the factors given on the command line in place of its own.
+    std::optional<Factors> factors(const QCommandLineParser &parser, Factors f,
+                                   QString *error) const;
     std::optional<CoachOptions> readAdaptive(const QCommandLineParser &parser,
                                              QString *error) const;
 
