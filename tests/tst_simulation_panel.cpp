@@ -84,6 +84,7 @@ private slots:
     void coachMapOnTheField();
     void learningCurvesCancelAndMatchSimulate();
     void thompsonShowsSampledEstimates();
+    void adaptivePresetAndFactors();
     void estimateWhileEditing();
     void invalidPlanbaseIsSaidNotCrashed();
     void sortingAndTheBallCarrierLine();
@@ -437,6 +438,43 @@ void TestSimulationPanel::learningCurvesCancelAndMatchSimulate()
     QCOMPARE(reports[0].policy, SimulationPolicy::Coach);
     QCOMPARE(reports[0].successes, json.value(QStringLiteral("successes")).toInt());
     QCOMPARE(reports[0].episodes, 400);
+}
+
+void TestSimulationPanel::adaptivePresetAndFactors()
+{
+    // The preset sets every option `coach --adaptive` stands for, factors too.
+    clickButton(QStringLiteral("adaptivePresetButton"));
+    const CoachOptions preset = CoachOptions::adaptive();
+    const CoachOptions &o = session()->options();
+    QCOMPARE(o.selection, preset.selection);
+    QCOMPARE(o.context, preset.context);
+    QCOMPARE(o.detectChange, preset.detectChange);
+    QCOMPARE(o.discount, preset.discount);
+    QCOMPARE(o.factors.success, 2.0);
+    QCOMPARE(o.factors.failure, 2.0);
+    QVERIFY(panel()->findChild<QCheckBox *>(QStringLiteral("contextBox"))->isChecked());
+    auto *failure = panel()->findChild<QDoubleSpinBox *>(QStringLiteral("failureFactorBox"));
+    QVERIFY(failure);
+    QCOMPARE(failure->value(), 2.0);
+
+    // A factor typed in is the session's, and the chances shown follow it.
+    Coach coach(session()->planbase());
+    coach.memory().recordRef(QStringLiteral("standard"), QStringLiteral("A")) = {0, 3};
+    session()->setMemory(coach.memory());
+    const QString before = probabilityShown(QStringLiteral("A"));
+    failure->setFocus();
+    failure->selectAll();
+    QTest::keyClicks(failure, QStringLiteral("6"));
+    QTest::keyClick(failure, Qt::Key_Enter);
+    QCOMPARE(session()->options().factors.failure, 6.0);
+    QCOMPARE(session()->options().factors.success, 2.0);
+    coach.setOptions(session()->options());
+    auto assessed = coach.assess(coach.applicable(coach.prepare(session()->situation())));
+    coach.estimateSelection(assessed);
+    QCOMPARE(probabilityShown(QStringLiteral("A")),
+             QString::number(assessed[0].probability, 'f', 3));
+    QVERIFY(probabilityShown(QStringLiteral("A")) != before);
+    QVERIFY(panel()->minimumSizeHint().width() <= 330);
 }
 
 void TestSimulationPanel::thompsonShowsSampledEstimates()

@@ -5,15 +5,20 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
 #include <QSignalBlocker>
+#include <QVBoxLayout>
 
 namespace sc {
 
 SelectionOptionsRow::SelectionOptionsRow(QWidget *parent) : QWidget(parent)
 {
     setObjectName(QStringLiteral("selectionOptions"));
-    auto *row = new QHBoxLayout(this);
-    row->setContentsMargins(0, 0, 0, 0);
+    auto *rows = new QVBoxLayout(this);
+    rows->setContentsMargins(0, 0, 0, 0);
+    rows->setSpacing(2);
+    auto *row = new QHBoxLayout;
     row->setSpacing(4); // four controls in a dock 330 px wide
     mRule = new QComboBox;
     mRule->setObjectName(QStringLiteral("selectionRuleBox"));
@@ -48,10 +53,48 @@ SelectionOptionsRow::SelectionOptionsRow(QWidget *parent) : QWidget(parent)
     row->addWidget(mContext);
     row->addWidget(mDiscount);
     row->addWidget(mDetectChange);
+    rows->addLayout(row);
+
+    // The paper's success and failure factors, and the preset that sets them too.
+    auto *second = new QHBoxLayout;
+    second->setSpacing(4);
+    auto factorBox = [](const char *name, const QString &prefix, const QString &tip) {
+        auto *box = new QDoubleSpinBox;
+        box->setObjectName(QString::fromLatin1(name));
+        box->setRange(0.1, 10);
+        box->setSingleStep(0.5);
+        box->setDecimals(1);
+        box->setValue(1);
+        box->setPrefix(prefix);
+        box->setKeyboardTracking(false);
+        box->setToolTip(tip);
+        return box;
+    };
+    mSuccessFactor = factorBox("successFactorBox", tr("success \u00d7"),
+                               tr("Success factor: how much one observed success weighs in "
+                                  "every record (1, the paper's default)"));
+    mFailureFactor = factorBox("failureFactorBox", tr("failure \u00d7"),
+                               tr("Failure factor: how much one observed failure weighs in "
+                                  "every record (1, the paper's default)"));
+    auto *preset = new QPushButton(tr("Adaptive"));
+    preset->setObjectName(QStringLiteral("adaptivePresetButton"));
+    preset->setToolTip(tr("The preset the adaptation benchmark found best (coach --adaptive): "
+                          "Thompson, context records, change detection, no discount, "
+                          "factors 2"));
+    second->addWidget(mSuccessFactor, 1);
+    second->addWidget(mFailureFactor, 1);
+    second->addWidget(preset);
+    rows->addLayout(second);
     connect(mRule, &QComboBox::activated, this, &SelectionOptionsRow::edited);
     connect(mContext, &QCheckBox::toggled, this, &SelectionOptionsRow::edited);
     connect(mDiscount, &QDoubleSpinBox::valueChanged, this, &SelectionOptionsRow::edited);
     connect(mDetectChange, &QCheckBox::toggled, this, &SelectionOptionsRow::edited);
+    connect(mSuccessFactor, &QDoubleSpinBox::valueChanged, this, &SelectionOptionsRow::edited);
+    connect(mFailureFactor, &QDoubleSpinBox::valueChanged, this, &SelectionOptionsRow::edited);
+    connect(preset, &QPushButton::clicked, this, [this] {
+        setOptions(CoachOptions::adaptive());
+        emit edited();
+    });
 }
 
 CoachOptions SelectionOptionsRow::options(const CoachOptions &base) const
@@ -61,6 +104,7 @@ CoachOptions SelectionOptionsRow::options(const CoachOptions &base) const
     o.context = mContext->isChecked();
     o.discount = mDiscount->value();
     o.detectChange = mDetectChange->isChecked();
+    o.factors = {mSuccessFactor->value(), mFailureFactor->value()};
     return o;
 }
 
@@ -70,6 +114,8 @@ void SelectionOptionsRow::setOptions(const CoachOptions &options)
     const QSignalBlocker b(mContext);
     const QSignalBlocker c(mDiscount);
     const QSignalBlocker d(mDetectChange);
+    const QSignalBlocker e(mSuccessFactor);
+    const QSignalBlocker f(mFailureFactor);
     // Only what differs: resetting a control being edited would move its cursor.
     if (const int i = mRule->findData(int(options.selection)); i != mRule->currentIndex())
         mRule->setCurrentIndex(i);
@@ -79,6 +125,10 @@ void SelectionOptionsRow::setOptions(const CoachOptions &options)
         mDiscount->setValue(options.discount);
     if (mDetectChange->isChecked() != options.detectChange)
         mDetectChange->setChecked(options.detectChange);
+    if (mSuccessFactor->value() != options.factors.success)
+        mSuccessFactor->setValue(options.factors.success);
+    if (mFailureFactor->value() != options.factors.failure)
+        mFailureFactor->setValue(options.factors.failure);
 }
 
 } // namespace sc

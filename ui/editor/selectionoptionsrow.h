@@ -11,16 +11,19 @@ class QDoubleSpinBox;
 
 namespace sc {
 
-/// A compact row of the adaptive options (CoachOptions): the selection
-/// rule, context-aware records and the discount. It only edits the options;
-/// the Simulation panel hands them to the CoachSession.
+/// Two compact rows of the adaptive options (CoachOptions): the selection
+/// rule, context-aware records, the discount and change detection; then the
+/// success and failure factors and the Adaptive preset (CoachOptions::
+/// adaptive(), what `coach --adaptive` stands for). It only edits the
+/// options; the Simulation panel hands them to the CoachSession.
 class SelectionOptionsRow : public QWidget
 {
     Q_OBJECT
 public:
     explicit SelectionOptionsRow(QWidget *parent = nullptr);
 
-    /// The rule, context and discount shown; factors and samples from @p base.
+    /// The rule, context, discount, detection and factors shown; the samples
+    /// and their seed from @p base.
     CoachOptions options(const CoachOptions &base) const;
     void setOptions(const CoachOptions &options);
 
@@ -33,6 +36,8 @@ private:
     QCheckBox *mContext;
     QDoubleSpinBox *mDiscount;
     QCheckBox *mDetectChange;
+    QDoubleSpinBox *mSuccessFactor;
+    QDoubleSpinBox *mFailureFactor;
 };
 
 } // namespace sc
