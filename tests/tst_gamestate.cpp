@@ -199,7 +199,9 @@ void TestGameState::preparingAKickoffIsNoStepTimeout()
     auto read = readSituationFile(planbaseDir() +
                                   QStringLiteral("situations/setplays/kickoff.situation.xml"));
     QVERIFY(read.situation && kickoffPlan >= 0);
-    LiveCoach live(coach, TeamColor::Blue, {.stepTimeout = 10});
+    LiveCoachOptions options;
+    options.stepTimeout = 10;
+    LiveCoach live(coach, TeamColor::Blue, options);
     QCOMPARE(live.update(0, *read.situation, referee(kPrepareKickoffBlue, 1)).plan, kickoffPlan);
     QCOMPARE(live.update(25, *read.situation, referee(kPrepareKickoffBlue, 1)).plan, kickoffPlan);
     const Decision &started = live.update(26, *read.situation, referee(kNormalStart, 2));
@@ -304,7 +306,9 @@ void TestGameState::liveCoachChoosesByTheSelectionRule()
             CoachOptions options;
             options.selection = rule;
             coach.setOptions(options);
-            LiveCoach live(coach, TeamColor::Blue, {.seed = seed});
+            LiveCoachOptions liveOptions;
+            liveOptions.seed = seed;
+            LiveCoach live(coach, TeamColor::Blue, liveOptions);
             const Decision &d = live.update(0, *s.situation, referee(kForceStart, 1));
             if (d.plan >= 0)
                 picked.insert(coach.planbase().plans[std::size_t(d.plan)].name);
