@@ -5,7 +5,6 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
-#include <QLabel>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QVBoxLayout>
@@ -18,6 +17,12 @@ SelectionOptionsRow::SelectionOptionsRow(QWidget *parent) : QWidget(parent)
     auto *rows = new QVBoxLayout(this);
     rows->setContentsMargins(0, 0, 0, 0);
     rows->setSpacing(2);
+    rows->addLayout(makeRuleRow());
+    rows->addLayout(makeFactorsRow());
+}
+
+QHBoxLayout *SelectionOptionsRow::makeRuleRow()
+{
     auto *row = new QHBoxLayout;
     row->setSpacing(4); // four controls in a dock 330 px wide
     mRule = new QComboBox;
@@ -53,12 +58,19 @@ SelectionOptionsRow::SelectionOptionsRow(QWidget *parent) : QWidget(parent)
     row->addWidget(mContext);
     row->addWidget(mDiscount);
     row->addWidget(mDetectChange);
-    rows->addLayout(row);
+    connect(mRule, &QComboBox::activated, this, &SelectionOptionsRow::edited);
+    connect(mContext, &QCheckBox::toggled, this, &SelectionOptionsRow::edited);
+    connect(mDiscount, &QDoubleSpinBox::valueChanged, this, &SelectionOptionsRow::edited);
+    connect(mDetectChange, &QCheckBox::toggled, this, &SelectionOptionsRow::edited);
+    return row;
+}
 
+QHBoxLayout *SelectionOptionsRow::makeFactorsRow()
+{
     // The paper's success and failure factors, and the preset that sets them too.
-    auto *second = new QHBoxLayout;
-    second->setSpacing(4);
-    auto factorBox = [](const char *name, const QString &prefix, const QString &tip) {
+    auto *row = new QHBoxLayout;
+    row->setSpacing(4);
+    auto factorBox = [this](const char *name, const QString &prefix, const QString &tip) {
         auto *box = new QDoubleSpinBox;
         box->setObjectName(QString::fromLatin1(name));
         box->setRange(0.1, 10);
@@ -68,6 +80,7 @@ SelectionOptionsRow::SelectionOptionsRow(QWidget *parent) : QWidget(parent)
         box->setPrefix(prefix);
         box->setKeyboardTracking(false);
         box->setToolTip(tip);
+        connect(box, &QDoubleSpinBox::valueChanged, this, &SelectionOptionsRow::edited);
         return box;
     };
     mSuccessFactor = factorBox("successFactorBox", tr("success \u00d7"),
@@ -81,20 +94,14 @@ SelectionOptionsRow::SelectionOptionsRow(QWidget *parent) : QWidget(parent)
     preset->setToolTip(tr("The preset the adaptation benchmark found best (coach --adaptive): "
                           "Thompson, context records, change detection, no discount, "
                           "factors 2"));
-    second->addWidget(mSuccessFactor, 1);
-    second->addWidget(mFailureFactor, 1);
-    second->addWidget(preset);
-    rows->addLayout(second);
-    connect(mRule, &QComboBox::activated, this, &SelectionOptionsRow::edited);
-    connect(mContext, &QCheckBox::toggled, this, &SelectionOptionsRow::edited);
-    connect(mDiscount, &QDoubleSpinBox::valueChanged, this, &SelectionOptionsRow::edited);
-    connect(mDetectChange, &QCheckBox::toggled, this, &SelectionOptionsRow::edited);
-    connect(mSuccessFactor, &QDoubleSpinBox::valueChanged, this, &SelectionOptionsRow::edited);
-    connect(mFailureFactor, &QDoubleSpinBox::valueChanged, this, &SelectionOptionsRow::edited);
     connect(preset, &QPushButton::clicked, this, [this] {
         setOptions(CoachOptions::adaptive());
         emit edited();
     });
+    row->addWidget(mSuccessFactor, 1);
+    row->addWidget(mFailureFactor, 1);
+    row->addWidget(preset);
+    return row;
 }
 
 CoachOptions SelectionOptionsRow::options(const CoachOptions &base) const

@@ -8,6 +8,7 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QHBoxLayout;
 
 namespace sc {
 
@@ -32,6 +33,9 @@ signals:
     void edited();
 
 private:
+    QHBoxLayout *makeRuleRow();
+    QHBoxLayout *makeFactorsRow();
+
     QComboBox *mRule;
     QCheckBox *mContext;
     QDoubleSpinBox *mDiscount;
