@@ -54,6 +54,10 @@ switchPolicies=(paper thompson thompson+context thompson+discount0.95
                 thompson+context+detect adaptive weights oracle)
 # POLICIES="a b": only the policies named.
 if [[ -n "${POLICIES:-}" ]]; then
+    known=" ${policies[*]%%|*} "
+    for p in $POLICIES; do
+        [[ "$known" == *" $p "* ]] || { echo "POLICIES: no policy '$p'; known:$known" >&2; exit 2; }
+    done
     keep() { local p; for p in $POLICIES; do [[ "$p" == "$1" ]] && return 0; done; return 1; }
     kept=(); for p in "${policies[@]}"; do keep "${p%%|*}" && kept+=("$p"); done; policies=("${kept[@]}")
     kept=(); for p in "${switchPolicies[@]}"; do keep "$p" && kept+=("$p"); done; switchPolicies=("${kept[@]}")
