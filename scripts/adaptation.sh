@@ -30,7 +30,9 @@ opp="$SC_ROOT/planbases/opponents"
 situations=(left-wing-attack counter-attack edge-of-box central-buildup)
 opponents=(weak-keeper tight-marking high-press near-post-keeper zonal-wings)
 # name|flags: the policies compared. "paper" is `coach simulate` as the
-# contract has it; the others add the adaptive options.
+# contract has it; the others add the adaptive options. "adaptive+commit"
+# is a reference, not a policy a game can use: the preset told the horizon,
+# greedy in the last 100 episodes, the ones the table rates.
 policies=(
     "paper|--policy coach"
     "greedy-mode|--selection greedy-mode"
@@ -42,6 +44,7 @@ policies=(
     "thompson+context+discount0.95|--selection thompson --context --discount 0.95"
     "thompson+context+detect|--selection thompson --context --detect-change"
     "adaptive|--adaptive"
+    "adaptive+commit|--adaptive --policy commit"
     "weights|--policy weights"
     "uniform|--policy uniform"
     "oracle|--policy oracle"
@@ -51,7 +54,7 @@ switches=(weak-keeper\>tight-marking tight-marking\>high-press high-press\>near-
           near-post-keeper\>weak-keeper)
 switchPolicies=(paper thompson thompson+context thompson+discount0.95
                 thompson+context+discount0.98 thompson+context+discount0.95
-                thompson+context+detect adaptive weights oracle)
+                thompson+context+detect adaptive adaptive+commit weights oracle)
 # POLICIES="a b": only the policies named.
 if [[ -n "${POLICIES:-}" ]]; then
     known=" ${policies[*]%%|*} "
@@ -84,10 +87,12 @@ trap 'rm -rf "$work"' EXIT
             done
         done
     done
-} >"$work/jobs"
+} | nl -ba -w1 -s" " >"$work/jobs"
 
+# Each job writes a file of its own: thousands of lines from two jobs on
+# one pipe would interleave mid-line.
 runJob() {
-    read -r kind name s o to flags <<<"$1"
+    read -r id kind name s o to flags <<<"$1"
     local extra=()
     [[ "$kind" == switch ]] && extra=(--switch-to "$opp/$to.opponent.xml" --switch-at $((episodes / 2)))
     # shellcheck disable=SC2086
@@ -96,13 +101,19 @@ runJob() {
         jq -r --arg k "$kind" --arg n "$name" --arg s "$s" --arg o "$o" --arg t "$to" \
             '(.runs // [.])[] | [$k, $n, $s, $o, $t, .oracle_rate, (.oracle_rate_after // 0),
               .learning.last100_rate, .learning.episodes_to_90, (.learning.recovery // 0),
-              .learning.last100_expected] | @tsv'
+              .learning.last100_expected] | @tsv' >"$work/result.$id"
 }
 export -f runJob
-export coach pb sit opp episodes seeds
+export coach pb sit opp episodes seeds work
 start=$SECONDS
-xargs -P "$jobs" -I{} bash -c 'runJob "$@"' _ {} <"$work/jobs" >"$work/results.tsv"
-echo "$(wc -l <"$work/results.tsv") runs in $((SECONDS - start)) s" >&2
+xargs -P "$jobs" -I{} bash -c 'runJob "$@"' _ {} <"$work/jobs"
+for id in $(seq "$(wc -l <"$work/jobs")"); do cat "$work/result.$id"; done >"$work/results.tsv"
+runs=$(wc -l <"$work/results.tsv")
+echo "$runs runs in $((SECONDS - start)) s" >&2
+if ((runs != $(wc -l <"$work/jobs") * seeds)); then
+    echo "adaptation.sh: $runs runs, not $(wc -l <"$work/jobs") jobs x $seeds seeds" >&2
+    exit 1
+fi
 
 # Aggregate: per case the mean over seeds; "never" (-1) counts as EPISODES.
 tables="$(awk -F'\t' -v E="$episodes" -v seeds="$seeds" -v order="$(printf '%s ' "${policies[@]%%|*}")" \
