@@ -31,7 +31,7 @@ public:
     /// The success probability under the alternative, as a share of p0.
     static constexpr double kDrop = 0.5;
     /// Where S raises the alarm.
-    static constexpr double kThreshold = 5;
+    static constexpr double kThreshold = 6;
     /// A plan's record needs this many observations before it is trusted.
     static constexpr double kMinObservations = 8;
     /// After a change every record keeps at most this many observations.

@@ -541,10 +541,10 @@ void TestAdaptive::changeDetectorSums()
     QCOMPARE(d.statistic(a), up);
     QVERIFY(!d.observe(a, 0.5, 10, true));
     QCOMPARE(d.statistic(a), 0.0);
-    // 5 / log(1.5) = 12.3: the 13th failure in a row raises the alarm.
-    for (int i = 1; i <= 12; ++i)
+    // 6 / log(1.5) = 14.8: the 15th failure in a row raises the alarm.
+    for (int i = 1; i <= 14; ++i)
         QVERIFY2(!d.observe(a, 0.5, 10, false), qPrintable(QString::number(i)));
-    QVERIFY(std::abs(d.statistic(a) - 12 * up) < 1e-12);
+    QVERIFY(std::abs(d.statistic(a) - 14 * up) < 1e-12);
     QVERIFY(d.observe(a, 0.5, 10, false));
     QCOMPARE(d.statistic(a), 0.0); // and starts again
     // Each plan has its own sum.
@@ -587,16 +587,16 @@ void TestAdaptive::coachDetectsAChange()
         if (detecting.memory() != plain.memory()) // nothing differs before the alarm
             alarmAt = i;
     }
-    // B's record predicts 21/22, 21/23, 21/24 at the failures; against half
-    // of it each adds log((1 - p0/2) / (1 - p0)) = 2.44, 1.83, 1.50: the
-    // third failure (episode 22) crosses 5.
-    QCOMPARE(alarmAt, 22);
+    // B's record predicts 21/22, 21/23, 21/24, 21/25 at the failures;
+    // against half of it each adds log((1 - p0/2) / (1 - p0)) = 2.44, 1.83,
+    // 1.50, 1.29: the fourth failure (episode 23) crosses 6.
+    QCOMPARE(alarmAt, 23);
     detecting.memory().forEachRecord([](Record &r) {
         QVERIFY(r.success + r.failure <= ChangeDetector::kKeptObservations + 1e-12);
     });
-    // The shrunk records keep their rates: B's 20 of 23 stays 20/23.
+    // The shrunk records keep their rates: B's 20 of 24 stays 20/24.
     const Record b = detecting.memory().record(QStringLiteral("standard"), QStringLiteral("B"));
-    QVERIFY(std::abs(b.success / (b.success + b.failure) - 20.0 / 23.0) < 1e-12);
+    QVERIFY(std::abs(b.success / (b.success + b.failure) - 20.0 / 24.0) < 1e-12);
 }
 
 void TestAdaptive::detectionRecoversSooner()
