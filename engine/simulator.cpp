@@ -18,6 +18,8 @@ QString policyName(SimulationPolicy policy)
         return QStringLiteral("weights");
     case SimulationPolicy::Oracle:
         return QStringLiteral("oracle");
+    case SimulationPolicy::Commit:
+        return QStringLiteral("commit");
     }
     return {};
 }
@@ -25,7 +27,7 @@ QString policyName(SimulationPolicy policy)
 std::optional<SimulationPolicy> parsePolicy(QStringView text)
 {
     for (auto p : {SimulationPolicy::Coach, SimulationPolicy::Uniform, SimulationPolicy::Weights,
-                   SimulationPolicy::Oracle})
+                   SimulationPolicy::Oracle, SimulationPolicy::Commit})
         if (text == policyName(p))
             return p;
     return std::nullopt;
@@ -174,13 +176,14 @@ void updateWeight(std::vector<double> &weights, int chosen, bool success)
 } // namespace
 
 int Simulator::choose(SimulationPolicy policy, Rng &rng, const std::vector<double> &weights,
-                      std::vector<PlanAssessment> &assessed, bool switched) const
+                      std::vector<PlanAssessment> &assessed, bool switched, bool committed) const
 {
     const int n = int(mApplicable.size());
     switch (policy) {
     case SimulationPolicy::Coach:
+    case SimulationPolicy::Commit:
         mCoach.assess(mApplicable, assessed);
-        return mCoach.choose(assessed, rng);
+        return committed ? Coach::bestScore(assessed) : mCoach.choose(assessed, rng);
     case SimulationPolicy::Uniform:
         return std::min(n - 1, int(rng.uniform() * n));
     case SimulationPolicy::Weights:
@@ -234,10 +237,12 @@ SimulationReport Simulator::run(SimulationPolicy policy, int episodes, std::uint
             break;
         }
         const bool switched = mAfter && e >= mSwitchAt;
-        const int chosen = choose(policy, rng, weights, assessed, switched);
+        const bool committed =
+            policy == SimulationPolicy::Commit && e >= episodes - kCommitEpisodes;
+        const int chosen = choose(policy, rng, weights, assessed, switched, committed);
         const Outcome outcome = play(chosen, rng, switched);
         const bool success = outcome.isSuccess();
-        if (policy == SimulationPolicy::Coach)
+        if (policy == SimulationPolicy::Coach || policy == SimulationPolicy::Commit)
             mCoach.learn(mApplicable[std::size_t(chosen)], outcome);
         if (policy == SimulationPolicy::Weights)
             updateWeight(weights, chosen, success);

@@ -20,8 +20,19 @@ enum class SimulationPolicy
     Coach,
     Uniform,
     Weights,
-    Oracle
+    Oracle,
+    /// A reference for the adaptation benchmark, not a way to play a game:
+    /// the coach policy told the horizon. It plays and learns as Coach
+    /// until the last kCommitEpisodes episodes, then always takes the plan
+    /// with the best score on what it has learnt (greedy-mode), still
+    /// learning. What it gains over Coach in those episodes is what knowing
+    /// when the game ends would be worth.
+    Commit
 };
+
+/// The episodes at the end of a run in which SimulationPolicy::Commit
+/// stops exploring: the window `coach simulate --stats` rates.
+inline constexpr int kCommitEpisodes = 100;
 
 QString policyName(SimulationPolicy policy);
 std::optional<SimulationPolicy> parsePolicy(QStringView text);
@@ -107,7 +118,7 @@ public:
 
 private:
     int choose(SimulationPolicy policy, Rng &rng, const std::vector<double> &weights,
-               std::vector<PlanAssessment> &assessed, bool switched) const;
+               std::vector<PlanAssessment> &assessed, bool switched, bool committed) const;
 
     /// One action of an applicable plan as the simulated opponent sees it.
     struct Play

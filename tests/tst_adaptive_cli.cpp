@@ -28,6 +28,7 @@ private slots:
     void mapTakesTheOptions();
     void simulateSwitchesOpponent();
     void adaptivePresetIsItsFlags();
+    void commitIsAReferenceRun();
     void runsRepeatWithSuccessiveSeeds();
 
 private:
@@ -121,6 +122,10 @@ void TestAdaptiveCli::badValuesAreUsageErrors_data()
         << (simulate + QStringList{QStringLiteral("--switch-to"), opponent("high-press"),
                                    QStringLiteral("--switch-at"), QStringLiteral("-1")})
         << QStringLiteral("--switch-at takes a whole number of at least 0");
+    QTest::newRow("policy")
+        << (simulate + QStringList{QStringLiteral("--policy"), QStringLiteral("horizon")})
+        << QStringLiteral(
+               "--policy takes coach, uniform, weights, oracle or commit, not 'horizon'");
     QTest::newRow("simulate discount")
         << (simulate + QStringList{QStringLiteral("--discount"), QStringLiteral("-0.5")})
         << QStringLiteral("--discount takes");
@@ -368,6 +373,34 @@ void TestAdaptiveCli::adaptivePresetIsItsFlags()
              QStringLiteral("greedy-mode"));
     // The paper's policy differs from it on this opponent.
     QVERIFY(coach(base).out != preset.out);
+}
+
+void TestAdaptiveCli::commitIsAReferenceRun()
+{
+    const QStringList base = QStringList{QStringLiteral("simulate")} + offense("edge-of-box") +
+                             QStringList{QStringLiteral("--opponent"), opponent("high-press"),
+                                         QStringLiteral("--episodes"), QStringLiteral("150"),
+                                         QStringLiteral("--adaptive"), QStringLiteral("--stats"),
+                                         QStringLiteral("--json")};
+    const ProcessRun commit =
+        coach(base + QStringList{QStringLiteral("--policy"), QStringLiteral("commit")});
+    QCOMPARE(commit.code, 0);
+    const QJsonObject o = commit.json();
+    QCOMPARE(o.value(QStringLiteral("policy")).toString(), QStringLiteral("commit"));
+    // It is the Coach with its options: they are reported as for coach.
+    QCOMPARE(o.value(QStringLiteral("selection")).toString(), QStringLiteral("thompson"));
+    QCOMPARE(o.value(QStringLiteral("detect_change")).toBool(), true);
+    // Its first 50 episodes are coach's; the last 100 are not drawn.
+    const ProcessRun coachRun = coach(base);
+    const auto first = [](const QJsonObject &r) {
+        return r.value(QStringLiteral("windows")).toArray().first().toDouble();
+    };
+    QCOMPARE(first(o), first(coachRun.json()));
+    QVERIFY(commit.out != coachRun.out);
+    const ProcessRun text =
+        coach(base.mid(0, base.size() - 1) +
+              QStringList{QStringLiteral("--policy"), QStringLiteral("commit")});
+    QVERIFY2(text.out.contains("policy commit"), text.out.constData());
 }
 
 void TestAdaptiveCli::runsRepeatWithSuccessiveSeeds()

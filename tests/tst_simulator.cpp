@@ -15,6 +15,7 @@ private slots:
     void trueProbabilities();
     void positionsFollowTheActions();
     void policies();
+    void commitIsTheCoachToldTheHorizon();
     void seededRunsRepeat();
     void noApplicablePlan();
     void progressAndCancel();
@@ -108,6 +109,54 @@ void TestSimulator::policies()
             QCOMPARE(standardB.success, qint64(r.plans[1].successes));
         }
     }
+}
+
+void TestSimulator::commitIsTheCoachToldTheHorizon()
+{
+    CoachOptions thompson;
+    thompson.selection = SelectionRule::Thompson;
+    QCOMPARE(parsePolicy(u"commit"), SimulationPolicy::Commit);
+    QCOMPARE(policyName(SimulationPolicy::Commit), QStringLiteral("commit"));
+    // Until the last kCommitEpisodes episodes commit is the coach policy,
+    // draw for draw.
+    Coach a(paperFig5()), b(paperFig5());
+    a.setOptions(thompson);
+    b.setOptions(thompson);
+    Simulator coachSim(a, fig5Situation(), profile()), commitSim(b, fig5Situation(), profile());
+    coachSim.setRecordChosen(true);
+    commitSim.setRecordChosen(true);
+    const SimulationReport coach = coachSim.run(SimulationPolicy::Coach, 300, 5);
+    const SimulationReport commit = commitSim.run(SimulationPolicy::Commit, 300, 5);
+    const auto head = [](const auto &v) {
+        return std::vector(v.begin(), v.end() - kCommitEpisodes);
+    };
+    QCOMPARE(head(commit.outcomes), head(coach.outcomes));
+    QCOMPARE(head(commit.chosenProbabilities), head(coach.chosenProbabilities));
+    QVERIFY(commit.chosenProbabilities != coach.chosenProbabilities);
+
+    // Then it takes the best score. B is well known at 0.5, A's dribble and
+    // A itself are untried: A's score, 0.5 * 0.5 of B's, stays below for the
+    // 100 episodes even as B's record falls to about 0.3, while Thompson
+    // samples A now and then.
+    const auto memory = [] {
+        CoachMemory m;
+        m.recordRef(QStringLiteral("standard"), QStringLiteral("B")) = {50, 50};
+        return m;
+    };
+    int chosenA[2] = {};
+    for (const SimulationPolicy policy : {SimulationPolicy::Coach, SimulationPolicy::Commit}) {
+        Coach c(paperFig5());
+        c.setOptions(thompson);
+        c.setMemory(memory());
+        Simulator sim(c, fig5Situation(), profile());
+        const SimulationReport r = sim.run(policy, kCommitEpisodes, 7);
+        chosenA[policy == SimulationPolicy::Commit] = r.plans[0].chosen;
+        // Both learn.
+        const Record b = c.memory().record(QStringLiteral("standard"), QStringLiteral("B"));
+        QCOMPARE(b.success + b.failure, qint64(100 + r.plans[1].chosen));
+    }
+    QVERIFY2(chosenA[0] > 0, "Thompson never tried A");
+    QCOMPARE(chosenA[1], 0);
 }
 
 void TestSimulator::seededRunsRepeat()

@@ -61,7 +61,7 @@ QJsonObject reportJson(const SimulationReport &report, const Session &session,
                        {QStringLiteral("oracle_rate"), report.oracleRate},
                        {QStringLiteral("windows"), windows},
                        {QStringLiteral("plans"), plans}};
-    if (report.policy == SimulationPolicy::Coach)
+    if (report.policy == SimulationPolicy::Coach || report.policy == SimulationPolicy::Commit)
         session.addSelectionJson(result);
     if (report.switchAt >= 0) {
         result.insert(QStringLiteral("switch_at"), report.switchAt);
@@ -92,7 +92,7 @@ void printReport(const SimulationReport &report, const Session &session, const S
         io.out << "\nopponent switched after " << report.switchAt
                << " episodes; best plan's true rate then "
                << QString::number(report.oracleRateAfter, 'f', 3) << '\n';
-    if (report.policy == SimulationPolicy::Coach)
+    if (report.policy == SimulationPolicy::Coach || report.policy == SimulationPolicy::Commit)
         if (const QString how = session.selectionText(); !how.isEmpty())
             io.out << how << '\n';
     if (!args.stats)
@@ -131,7 +131,9 @@ struct SimulateOptions
                             QStringLiteral("Seed of the simulation (default 1)."),
                             QStringLiteral("S")};
     QCommandLineOption policy{QStringLiteral("policy"),
-                              QStringLiteral("coach (default), uniform, weights or oracle."),
+                              QStringLiteral("coach (default), uniform, weights, oracle or commit "
+                                             "(a benchmark reference: coach, but always its best "
+                                             "score in the last 100 episodes)."),
                               QStringLiteral("POLICY")};
     QCommandLineOption switchAt{
         QStringLiteral("switch-at"),
@@ -172,7 +174,8 @@ QString readNumbers(const QCommandLineParser &parser, const SimulateOptions &o, 
     if (parser.isSet(o.policy)) {
         const auto p = parsePolicy(parser.value(o.policy));
         if (!p)
-            return QStringLiteral("--policy takes coach, uniform, weights or oracle, not '%1'")
+            return QStringLiteral(
+                       "--policy takes coach, uniform, weights, oracle or commit, not '%1'")
                 .arg(parser.value(o.policy));
         args.policy = *p;
     }
@@ -296,7 +299,7 @@ Command simulateCommand()
     return makeCommand(
         QStringLiteral("simulate"),
         QStringLiteral("PLANBASE SITUATION --opponent PROFILE [--episodes N] [--seed S] "
-                       "[--policy coach|uniform|weights|oracle] [--memory M] "
+                       "[--policy coach|uniform|weights|oracle|commit] [--memory M] "
                        "[--selection proportional|thompson|greedy-mode] [--context] "
                        "[--discount G] [--detect-change] [--adaptive] "
                        "[--switch-to PROFILE [--switch-at N]] [--runs K] [--stats] [--json]"),
