@@ -242,7 +242,7 @@ SimulationReport Simulator::run(SimulationPolicy policy, int episodes, std::uint
         const int chosen = choose(policy, rng, weights, assessed, switched, committed);
         const Outcome outcome = play(chosen, rng, switched);
         const bool success = outcome.isSuccess();
-        if (policy == SimulationPolicy::Coach || policy == SimulationPolicy::Commit)
+        if (isCoachPolicy(policy))
             mCoach.learn(mApplicable[std::size_t(chosen)], outcome);
         if (policy == SimulationPolicy::Weights)
             updateWeight(weights, chosen, success);

@@ -34,6 +34,13 @@ enum class SimulationPolicy
 /// stops exploring: the window `coach simulate --stats` rates.
 inline constexpr int kCommitEpisodes = 100;
 
+/// Whether @p policy is the Coach, learning with its options: Coach, and
+/// Commit, which is the Coach until its last episodes.
+inline bool isCoachPolicy(SimulationPolicy policy)
+{
+    return policy == SimulationPolicy::Coach || policy == SimulationPolicy::Commit;
+}
+
 QString policyName(SimulationPolicy policy);
 std::optional<SimulationPolicy> parsePolicy(QStringView text);
 

@@ -107,11 +107,12 @@ export -f runJob
 export coach pb sit opp episodes seeds work
 start=$SECONDS
 xargs -P "$jobs" -I{} bash -c 'runJob "$@"' _ {} <"$work/jobs"
-for id in $(seq "$(wc -l <"$work/jobs")"); do cat "$work/result.$id"; done >"$work/results.tsv"
+njobs=$(wc -l <"$work/jobs")
+for id in $(seq "$njobs"); do cat "$work/result.$id"; done >"$work/results.tsv"
 runs=$(wc -l <"$work/results.tsv")
 echo "$runs runs in $((SECONDS - start)) s" >&2
-if ((runs != $(wc -l <"$work/jobs") * seeds)); then
-    echo "adaptation.sh: $runs runs, not $(wc -l <"$work/jobs") jobs x $seeds seeds" >&2
+if ((runs != njobs * seeds)); then
+    echo "adaptation.sh: $runs runs, not $njobs jobs x $seeds seeds" >&2
     exit 1
 fi
 

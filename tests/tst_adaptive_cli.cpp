@@ -390,13 +390,20 @@ void TestAdaptiveCli::commitIsAReferenceRun()
     // It is the Coach with its options: they are reported as for coach.
     QCOMPARE(o.value(QStringLiteral("selection")).toString(), QStringLiteral("thompson"));
     QCOMPARE(o.value(QStringLiteral("detect_change")).toBool(), true);
-    // Its first 50 episodes are coach's; the last 100 are not drawn.
+    // Its first 50 episodes are coach's; the last 100 are not drawn, so
+    // it chooses other plans than coach does.
     const ProcessRun coachRun = coach(base);
     const auto first = [](const QJsonObject &r) {
         return r.value(QStringLiteral("windows")).toArray().first().toDouble();
     };
     QCOMPARE(first(o), first(coachRun.json()));
-    QVERIFY(commit.out != coachRun.out);
+    const auto chosen = [](const QJsonObject &r) {
+        QList<int> counts;
+        for (const QJsonValue &p : r.value(QStringLiteral("plans")).toArray())
+            counts.append(p.toObject().value(QStringLiteral("chosen")).toInt());
+        return counts;
+    };
+    QVERIFY(chosen(o) != chosen(coachRun.json()));
     const ProcessRun text =
         coach(base.mid(0, base.size() - 1) +
               QStringList{QStringLiteral("--policy"), QStringLiteral("commit")});

@@ -61,7 +61,7 @@ QJsonObject reportJson(const SimulationReport &report, const Session &session,
                        {QStringLiteral("oracle_rate"), report.oracleRate},
                        {QStringLiteral("windows"), windows},
                        {QStringLiteral("plans"), plans}};
-    if (report.policy == SimulationPolicy::Coach || report.policy == SimulationPolicy::Commit)
+    if (isCoachPolicy(report.policy))
         session.addSelectionJson(result);
     if (report.switchAt >= 0) {
         result.insert(QStringLiteral("switch_at"), report.switchAt);
@@ -92,7 +92,7 @@ void printReport(const SimulationReport &report, const Session &session, const S
         io.out << "\nopponent switched after " << report.switchAt
                << " episodes; best plan's true rate then "
                << QString::number(report.oracleRateAfter, 'f', 3) << '\n';
-    if (report.policy == SimulationPolicy::Coach || report.policy == SimulationPolicy::Commit)
+    if (isCoachPolicy(report.policy))
         if (const QString how = session.selectionText(); !how.isEmpty())
             io.out << how << '\n';
     if (!args.stats)
