@@ -120,50 +120,55 @@ fi
 tables="$(awk -F'\t' -v E="$episodes" -v seeds="$seeds" -v order="$(printf '%s ' "${policies[@]%%|*}")" \
     -v sorder="$(printf '%s ' "${switchPolicies[@]}")" '
 function never(x) { return x < 0 ? E : x }
+# The standard error of the mean of a case over the seeds, from the mean of
+# the ratios and of their squares.
+function standardError(m, m2) { return seeds > 1 && m2 > m * m ? sqrt((m2 - m * m) / (seeds - 1)) : 0 }
 $1 == "plain" {
     c = $2 SUBSEP $3 SUBSEP $4
-    ratio[c] += ($6 > 0 ? $11 / $6 : 0) / seeds; real[c] += ($6 > 0 ? $8 / $6 : 0) / seeds
+    r = $6 > 0 ? $11 / $6 : 0
+    ratio[c] += r / seeds; ratio2[c] += r * r / seeds; real[c] += ($6 > 0 ? $8 / $6 : 0) / seeds
     reach[c] += never($9) / seeds
     if ($9 < 0 || $9 > 150) late[c] = 1
     cases[$3 SUBSEP $4] = 1
 }
 $1 == "switch" {
     c = $2 SUBSEP $3 SUBSEP $4 ">" $5
-    sratio[c] += ($7 > 0 ? $11 / $7 : 0) / seeds; rec[c] += never($10) / seeds
+    r = $7 > 0 ? $11 / $7 : 0
+    sratio[c] += r / seeds; sratio2[c] += r * r / seeds; rec[c] += never($10) / seeds
     if ($10 < 0 || $10 > 100) slow[c] = 1
     scases[$3 SUBSEP $4 ">" $5] = 1
 }
 END {
     n = split(order, pol, " ")
-    print "| policy | last 100 / oracle: mean | worst case | cases >= 0.95 | realised successes / oracle | mean episodes to 0.9 x oracle | cases reaching it within 150: on average | in every seed |"
+    print "| policy | last 100 / oracle: mean | worst case (± its standard error) | cases >= 0.95 | realised successes / oracle | mean episodes to 0.9 x oracle | cases reaching it within 150: on average | in every seed |"
     print "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
     for (i = 1; i <= n; ++i) {
         p = pol[i]; sum = 0; worst = 9; good = 0; k = 0; rs = 0; fast = 0; rl = 0; meanFast = 0
         for (cs in cases) {
             c = p SUBSEP cs; ++k; sum += ratio[c]; rs += reach[c]; rl += real[c]
-            if (ratio[c] < worst) worst = ratio[c]
+            if (ratio[c] < worst) { worst = ratio[c]; worstSe = standardError(ratio[c], ratio2[c]) }
             if (ratio[c] >= 0.95) ++good
             if (reach[c] <= 150) ++meanFast
             if (!(c in late)) ++fast
         }
-        printf "| %s | %.3f | %.3f | %d/%d | %.3f | %.0f | %d/%d | %d/%d |\n", p, sum / k, worst, good, k, rl / k, rs / k, meanFast, k, fast, k
+        printf "| %s | %.3f | %.3f ± %.3f | %d/%d | %.3f | %.0f | %d/%d | %d/%d |\n", p, sum / k, worst, worstSe, good, k, rl / k, rs / k, meanFast, k, fast, k
     }
     print ""
     print "Against a switching opponent (the opponent changes after half the episodes; rates against the new opponent):"
     print ""
-    print "| policy | last 100 / new oracle: mean | worst case | mean episodes to recover 0.9 x new oracle | worst case | cases recovering within 100: on average | in every seed |"
+    print "| policy | last 100 / new oracle: mean | worst case (± its standard error) | mean episodes to recover 0.9 x new oracle | worst case | cases recovering within 100: on average | in every seed |"
     print "| --- | ---: | ---: | ---: | ---: | ---: | ---: |"
     n = split(sorder, spol, " ")
     for (i = 1; i <= n; ++i) {
         p = spol[i]; sum = 0; worst = 9; k = 0; rs = 0; fast = 0; meanFast = 0; slowest = 0
         for (cs in scases) {
             c = p SUBSEP cs; ++k; sum += sratio[c]; rs += rec[c]
-            if (sratio[c] < worst) worst = sratio[c]
+            if (sratio[c] < worst) { worst = sratio[c]; worstSe = standardError(sratio[c], sratio2[c]) }
             if (rec[c] > slowest) slowest = rec[c]
             if (rec[c] <= 100) ++meanFast
             if (!(c in slow)) ++fast
         }
-        printf "| %s | %.3f | %.3f | %.0f | %.0f | %d/%d | %d/%d |\n", p, sum / k, worst, rs / k, slowest, meanFast, k, fast, k
+        printf "| %s | %.3f | %.3f ± %.3f | %.0f | %.0f | %d/%d | %d/%d |\n", p, sum / k, worst, worstSe, rs / k, slowest, meanFast, k, fast, k
     }
     print ""
     print "Per case, last 100 / oracle (mean over seeds):"
