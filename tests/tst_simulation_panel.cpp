@@ -35,6 +35,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QLayout>
 #include <QProcess>
 #include <QProgressBar>
 #include <QPushButton>
@@ -43,6 +44,7 @@
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QTableWidget>
+#include <QTabWidget>
 #include <QTemporaryDir>
 
 using namespace sc;
@@ -483,6 +485,9 @@ void TestSimulationPanel::thompsonShowsSampledEstimates()
     QCOMPARE(probabilityShown(QStringLiteral("A")), QStringLiteral("0.333"));
     QLabel *note = panel()->selectionNote();
     QVERIFY(note->isHidden());
+    auto *tabs = panel()->findChild<QTabWidget *>(QStringLiteral("coachTabs"));
+    QVERIFY(tabs);
+    const int tabsHeight = tabs->height();
     auto *rule = panel()->findChild<QComboBox *>(QStringLiteral("selectionRuleBox"));
     QVERIFY(rule);
     rule->setFocus();
@@ -498,6 +503,11 @@ void TestSimulationPanel::thompsonShowsSampledEstimates()
     QVERIFY(probabilityShown(QStringLiteral("A")) != QStringLiteral("0.333"));
     QVERIFY(note->isVisible());
     QCOMPARE(note->text(), QStringLiteral("Probabilities: Thompson estimates from 1000 draws"));
+    // The note sits in the Plans tab, above the column it explains: the
+    // tabs (the Learning chart's among them) keep their height.
+    QVERIFY(tabs->currentWidget()->isAncestorOf(note));
+    panel()->layout()->activate();
+    QCOMPARE(tabs->height(), tabsHeight);
     // A pick follows the rule.
     clickButton(QStringLiteral("pickButton"));
     auto *pickLabel = panel()->execution()->findChild<QLabel *>(QStringLiteral("pickLabel"));

@@ -39,7 +39,22 @@ CoachPanel::CoachPanel(CoachSession *session, SituationController *situations, Q
     plans->addWidget(mExecution);
     plans->setStretchFactor(0, 3);
     plans->setStretchFactor(1, 1);
-    mTabs->addTab(plans, tr("Plans"));
+    // The note explains the Probability column, so it sits above it: in the
+    // header it made every tab two lines shorter, and the Learning tab's
+    // chart lost its legend.
+    auto *plansPage = new QWidget;
+    auto *plansLayout = new QVBoxLayout(plansPage);
+    plansLayout->setContentsMargins(0, 0, 0, 0);
+    plansLayout->setSpacing(0);
+    mSelectionNote = new QLabel;
+    mSelectionNote->setObjectName(QStringLiteral("selectionNote"));
+    mSelectionNote->setWordWrap(true);
+    mSelectionNote->setContentsMargins(4, 2, 4, 2);
+    mSelectionNote->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    mSelectionNote->hide(); // the paper's probabilities need no note
+    plansLayout->addWidget(mSelectionNote);
+    plansLayout->addWidget(plans, 1);
+    mTabs->addTab(plansPage, tr("Plans"));
     mMemory = new MemoryPanel(session);
     mTabs->addTab(mMemory, tr("Memory"));
     mMap = new CoachMapTab(session, situations);
@@ -95,14 +110,9 @@ QWidget *CoachPanel::buildHeader()
     mTiming->setEnabled(false);
     // Texts that change with every move must not resize the dock (and so the
     // board under the pointer): they take the width they are given.
-    mSelectionNote = new QLabel;
-    mSelectionNote->setObjectName(QStringLiteral("selectionNote"));
-    mSelectionNote->setWordWrap(true);
-    mSelectionNote->hide(); // the paper's probabilities need no note
-    for (QLabel *label : {mCarrier, mTiming, mSelectionNote})
+    for (QLabel *label : {mCarrier, mTiming})
         label->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     form->addRow(QString(), mTiming);
-    form->addRow(QString(), mSelectionNote);
     return box;
 }
 

@@ -2,6 +2,7 @@
 #include "ui/editor/learningchart.h"
 
 #include <QtCharts/QChart>
+#include <QtCharts/QLegend>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QValueAxis>
 
@@ -13,9 +14,16 @@ LearningChart::LearningChart(QWidget *parent) : QChartView(parent)
     setRenderHint(QPainter::Antialiasing);
     setMinimumHeight(200);
     auto *chart = new QChart;
-    chart->setTitle(tr("Run a simulation to see how fast the Coach learns"));
+    chart->setTitle(tr("Run to see how fast the Coach learns"));
     chart->setMargins(QMargins(2, 2, 2, 2));
-    chart->legend()->setAlignment(Qt::AlignBottom);
+    // Five entries share the panel's width: a smaller font keeps their
+    // names whole, and a name that is still cut shows whole on hover.
+    QLegend *legend = chart->legend();
+    legend->setAlignment(Qt::AlignBottom);
+    legend->setShowToolTips(true);
+    QFont small = legend->font();
+    small.setPointSizeF(small.pointSizeF() * 0.85);
+    legend->setFont(small);
     setChart(chart);
 }
 
@@ -41,7 +49,7 @@ void LearningChart::setReports(const std::vector<SimulationReport> &reports, int
         oracle = r.oracleRate;
     }
     auto *best = new QLineSeries;
-    best->setName(tr("best plan's true rate"));
+    best->setName(tr("best")); // the status line gives its rate
     best->append(0, oracle);
     best->append(episodes, oracle);
     QPen dashed = best->pen();
@@ -53,8 +61,7 @@ void LearningChart::setReports(const std::vector<SimulationReport> &reports, int
     x->setLabelFormat(QStringLiteral("%d"));
     x->setTitleText(tr("episode"));
     auto *y = new QValueAxis;
-    y->setRange(0, 1);
-    y->setTitleText(tr("success rate"));
+    y->setRange(0, 1); // untitled: the chart's title says it is the success rate
     c->addAxis(x, Qt::AlignBottom);
     c->addAxis(y, Qt::AlignLeft);
     for (QAbstractSeries *s : c->series()) {
