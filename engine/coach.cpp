@@ -19,6 +19,14 @@ Coach::Coach(Planbase planbase, CheckOptions options)
     }
 }
 
+Factors Coach::thompsonFactors() const
+{
+    if (mOptions.sharpen <= 0)
+        return mOptions.factors;
+    const double w = mOptions.thompsonWeight(mMemory.observations(StandardExpert::tableName()));
+    return {mOptions.factors.success * w, mOptions.factors.failure * w};
+}
+
 const std::vector<int> &Coach::possiblyApplicable(const World &world) const
 {
     return mPlansByRegion[std::size_t(world.gameState)][std::size_t(world.ballCarrierRegion())];

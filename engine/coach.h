@@ -65,6 +65,10 @@ public:
     void setMemory(CoachMemory memory) { mMemory = std::move(memory); }
     Factors factors() const { return mOptions.factors; }
     void setFactors(Factors factors) { mOptions.factors = factors; }
+    /// The factors a Thompson draw uses: factors() weighed by
+    /// CoachOptions::thompsonWeight() of the plays the memory remembers
+    /// (the Standard expert's observations); factors() without sharpening.
+    Factors thompsonFactors() const;
     /// How the Coach assesses, chooses and learns; the default is the paper.
     const CoachOptions &options() const { return mOptions; }
     void setOptions(const CoachOptions &options) { mOptions = options; }

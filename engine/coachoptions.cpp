@@ -30,7 +30,7 @@ CoachOptions CoachOptions::adaptive()
     o.selection = SelectionRule::Thompson;
     o.context = true;
     o.detectChange = true;
-    o.factors = {2, 2};
+    o.sharpen = kAdaptiveSharpen;
     return o;
 }
 

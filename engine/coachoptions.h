@@ -38,6 +38,8 @@ struct CoachOptions
     static constexpr double kContextStrength = 4;
     /// Thompson draws used to estimate the selection probabilities shown.
     static constexpr int kDefaultSamples = 1000;
+    /// The preset's sharpening: chosen over 2000 seeds (docs/adaptation.md).
+    static constexpr double kAdaptiveSharpen = 100;
 
     Factors factors;
     SelectionRule selection = SelectionRule::Proportional;
@@ -50,15 +52,26 @@ struct CoachOptions
     /// Change detection (changedetector.h): when a plan's outcomes fall far
     /// below its record, every record is shrunk so the Coach explores again.
     bool detectChange = false;
+    /// Thompson, sharpening with experience (0 = off): a draw weighs every
+    /// count by thompsonWeight(n), n the plays the Coach remembers, so it
+    /// explores widely while it knows little and commits as it learns.
+    double sharpen = 0;
     /// Thompson: draws behind each shown probability, and their seed.
     int samples = kDefaultSamples;
     std::uint64_t sampleSeed = 1;
 
     /// The preset `--adaptive`: the combination the adaptation benchmark
     /// found best (docs/adaptation.md): thompson, context, change detection
-    /// and factors 2 (every outcome weighs twice against the Beta 2-2
-    /// prior); no discount.
+    /// and sharpening over 100 plays; factors 1, no discount.
     static CoachOptions adaptive();
+    /// The weight of a count in a Thompson draw after @p plays remembered:
+    /// (sharpen + plays) / (2 sharpen), half before the first play, the
+    /// factors' own after `sharpen` plays, twice after 3 `sharpen`; 1 when
+    /// sharpening is off.
+    double thompsonWeight(double plays) const
+    {
+        return sharpen > 0 ? (sharpen + plays) / (2 * sharpen) : 1;
+    }
     bool isPaper() const
     {
         return selection == SelectionRule::Proportional && !context && discount == 1 &&

@@ -97,7 +97,8 @@ private:
 class StandardExpert final : public Expert
 {
 public:
-    QString name() const override { return QStringLiteral("standard"); }
+    static QString tableName() { return QStringLiteral("standard"); }
+    QString name() const override { return tableName(); }
     std::vector<RecordUse> recordsFor(const Plan &plan, const CompiledPlan &compiled,
                                       const ActionContexts *contexts = nullptr) const override;
     std::vector<Observation> observations(const Plan &plan, const Outcome &outcome,

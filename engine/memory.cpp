@@ -11,4 +11,12 @@ Record CoachMemory::record(const QString &expert, const QString &key) const
     return table->value(key);
 }
 
+double CoachMemory::observations(const QString &expert) const
+{
+    double n = 0;
+    for (const Record &r : mTables.value(expert))
+        n += r.success + r.failure;
+    return n;
+}
+
 } // namespace sc

@@ -68,6 +68,8 @@ public:
     Record record(const QString &expert, const QString &key) const;
     Record &recordRef(const QString &expert, const QString &key) { return mTables[expert][key]; }
     const QMap<QString, QMap<QString, Record>> &tables() const { return mTables; }
+    /// The observations @p expert's table holds: its counts summed.
+    double observations(const QString &expert) const;
     /// Calls @p f(Record &) on every record.
     template <typename F> void forEachRecord(F f)
     {

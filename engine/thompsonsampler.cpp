@@ -7,6 +7,7 @@
 namespace sc {
 
 ThompsonSampler::ThompsonSampler(const Coach &coach, const std::vector<PlanAssessment> &assessments)
+    : mFactors(coach.thompsonFactors())
 {
     for (const PlanAssessment &a : assessments) {
         const Plan &plan = coach.planbase().plans[std::size_t(a.applicable.plan)];
@@ -30,7 +31,7 @@ int ThompsonSampler::indexOf(const QString &table, const QString &key, const Coa
         if (mKeys[std::size_t(i)].first == table && mKeys[std::size_t(i)].second == key)
             return i;
     mKeys.emplace_back(table, key);
-    mRecords.emplace_back(coach.memory().record(table, key), coach.factors());
+    mRecords.emplace_back(coach.memory().record(table, key), mFactors);
     return int(mKeys.size()) - 1;
 }
 

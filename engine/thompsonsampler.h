@@ -23,7 +23,9 @@ struct PlanAssessment;
 /// should say how few they are, and that spread is what makes an untried
 /// context get tried. A plan's sampled score is the product of its samples,
 /// one per use; the plan with the best sampled score is chosen (the first
-/// on a tie).
+/// on a tie). With sharpening (CoachOptions::sharpen) fs and ff are
+/// Coach::thompsonFactors(): the counts weigh more as the Coach remembers
+/// more plays, so the spread narrows faster than the counts alone narrow it.
 class ThompsonSampler
 {
 public:
@@ -43,6 +45,7 @@ private:
     };
     int indexOf(const QString &table, const QString &key, const Coach &coach);
 
+    Factors mFactors; ///< the draw's: Coach::thompsonFactors()
     std::vector<Beta22> mRecords;
     std::vector<std::pair<QString, QString>> mKeys; ///< table, key per record
     std::vector<std::vector<Term>> mPlans;

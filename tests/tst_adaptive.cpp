@@ -33,6 +33,9 @@ private slots:
     void thompsonMatchesTheExactProbability();
     void thompsonDrawsMatchTheEstimate();
     void thompsonSamplesAContextOnItsOwn();
+    void sharpeningWeights();
+    void sharpeningIsTheFactorsWeighed();
+    void sharpeningCommitsAsPlaysAccumulate();
     void contextKeys();
     void backOffValues();
     void contextRecordsAreLearnt();
@@ -309,6 +312,104 @@ void TestAdaptive::thompsonSamplesAContextOnItsOwn()
     const double se = std::sqrt(exact * (1 - exact) / o.samples);
     QVERIFY2(std::abs(a[0].probability - exact) < 4 * se,
              qPrintable(QStringLiteral("%1 vs %2").arg(a[0].probability).arg(exact)));
+}
+
+void TestAdaptive::sharpeningWeights()
+{
+    // (N + n) / 2N by hand, N = 100: half at first, 1 after N plays, 2 after 3N.
+    CoachOptions o;
+    QCOMPARE(o.thompsonWeight(0), 1.0); // off
+    QCOMPARE(o.thompsonWeight(500), 1.0);
+    o.sharpen = 100;
+    QCOMPARE(o.thompsonWeight(0), 0.5);
+    QCOMPARE(o.thompsonWeight(100), 1.0);
+    QCOMPARE(o.thompsonWeight(300), 2.0);
+    QCOMPARE(o.thompsonWeight(8), 0.54);
+    // n is what the Standard expert's records hold: 3 + 1 + 0 + 4 = 8 plays.
+    Coach coach(paperFig5());
+    coach.memory().recordRef(QStringLiteral("standard"), QStringLiteral("A")) = {3, 1};
+    coach.memory().recordRef(QStringLiteral("standard"), QStringLiteral("B")) = {0, 4};
+    coach.memory().recordRef(QStringLiteral("pass"), QStringLiteral("pass")) = {50, 50};
+    o.factors = {2, 1};
+    coach.setOptions(o);
+    QCOMPARE(coach.memory().observations(QStringLiteral("standard")), 8.0);
+    QCOMPARE(coach.thompsonFactors().success, 2 * 0.54);
+    QCOMPARE(coach.thompsonFactors().failure, 0.54);
+    o.sharpen = 0;
+    coach.setOptions(o);
+    QCOMPARE(coach.thompsonFactors().success, 2.0);
+    QCOMPARE(coach.thompsonFactors().failure, 1.0);
+}
+
+void TestAdaptive::sharpeningIsTheFactorsWeighed()
+{
+    // A sharpened draw is the unsharpened draw with the factors weighed:
+    // the same estimates from the same seed, to the last draw.
+    Coach coach(paperFig5());
+    coach.memory().recordRef(QStringLiteral("standard"), QStringLiteral("A")) = {30, 10};
+    coach.memory().recordRef(QStringLiteral("standard"), QStringLiteral("B")) = {20, 20};
+    CoachOptions o;
+    o.selection = SelectionRule::Thompson;
+    o.samples = 2000;
+    o.sharpen = 20; // 80 plays: weight (20 + 80) / 40 = 2.5
+    coach.setOptions(o);
+    auto sharpened = assessed(coach);
+    coach.estimateSelection(sharpened);
+    o.sharpen = 0;
+    o.factors = {2.5, 2.5};
+    coach.setOptions(o);
+    auto weighed = assessed(coach);
+    coach.estimateSelection(weighed);
+    QCOMPARE(sharpened[0].probability, weighed[0].probability);
+    QCOMPARE(sharpened[1].probability, weighed[1].probability);
+    // The scores shown (the modes) are the factors' own, not sharpened.
+    o.factors = {};
+    o.sharpen = 20;
+    coach.setOptions(o);
+    auto modes = assessed(coach);
+    o.sharpen = 0;
+    coach.setOptions(o);
+    QCOMPARE(modes[0].score, assessed(coach)[0].score);
+}
+
+void TestAdaptive::sharpeningCommitsAsPlaysAccumulate()
+{
+    // Plan A at 0.6 and B at 0.5 over n plays, half each; the dribble only
+    // A plays known to succeed (its sample is about 1), pass and shot
+    // shared, so A wins a draw iff its own sample beats B's. Sharpened
+    // Thompson (N = 100) tries B more than plain Thompson while the Coach
+    // knows little (n = 20: weight 0.6) and less once it knows more (n =
+    // 200: weight 1.5). Normal approximations: B wins 0.35 against 0.38 at
+    // n = 20, 0.074 against 0.038 at n = 200; each share from 20000 seeded
+    // draws (standard error < 0.0035).
+    auto shareOfB = [](double plays, double sharpen) {
+        Coach coach(paperFig5());
+        CoachMemory &m = coach.memory();
+        m.recordRef(QStringLiteral("standard"), QStringLiteral("A")) = {0.3 * plays, 0.2 * plays};
+        m.recordRef(QStringLiteral("standard"), QStringLiteral("B")) = {0.25 * plays, 0.25 * plays};
+        m.recordRef(QStringLiteral("dribble"), QStringLiteral("dribble")) = {100000, 0};
+        CoachOptions o;
+        o.selection = SelectionRule::Thompson;
+        o.samples = 20000;
+        o.sharpen = sharpen;
+        coach.setOptions(o);
+        auto a = assessed(coach);
+        coach.estimateSelection(a);
+        return a[1].probability;
+    };
+    const double fewPlain = shareOfB(20, 0);
+    const double fewSharpened = shareOfB(20, 100);
+    const double manyPlain = shareOfB(200, 0);
+    const double manySharpened = shareOfB(200, 100);
+    const QString shares = QStringLiteral("n = 20: %1 sharpened, %2 plain; n = 200: %3, %4")
+                               .arg(fewSharpened)
+                               .arg(fewPlain)
+                               .arg(manySharpened)
+                               .arg(manyPlain);
+    QVERIFY2(fewSharpened > fewPlain + 0.01, qPrintable(shares));
+    QVERIFY2(manySharpened < manyPlain - 0.02, qPrintable(shares));
+    QVERIFY2(std::abs(fewPlain - 0.35) < 0.03 && std::abs(manyPlain - 0.074) < 0.015,
+             qPrintable(shares));
 }
 
 void TestAdaptive::contextKeys()

@@ -349,8 +349,7 @@ void TestAdaptiveCli::adaptivePresetIsItsFlags()
     const ProcessRun flags =
         coach(base + QStringList{QStringLiteral("--selection"), QStringLiteral("thompson"),
                                  QStringLiteral("--context"), QStringLiteral("--detect-change"),
-                                 QStringLiteral("--success-factor"), QStringLiteral("2"),
-                                 QStringLiteral("--failure-factor"), QStringLiteral("2")});
+                                 QStringLiteral("--sharpen"), QStringLiteral("100")});
     QCOMPARE(preset.code, 0);
     QCOMPARE(preset.out, flags.out);
     const QJsonObject o = preset.json();
@@ -358,14 +357,18 @@ void TestAdaptiveCli::adaptivePresetIsItsFlags()
     QCOMPARE(o.value(QStringLiteral("context")).toBool(), true);
     QCOMPARE(o.value(QStringLiteral("discount")).toDouble(), 1.0);
     QCOMPARE(o.value(QStringLiteral("detect_change")).toBool(), true);
-    QCOMPARE(o.value(QStringLiteral("success_factor")).toDouble(), 2.0);
-    QCOMPARE(o.value(QStringLiteral("failure_factor")).toDouble(), 2.0);
-    // An explicit flag overrides the preset, a factor too.
-    const ProcessRun unweighted =
-        coach(base + QStringList{QStringLiteral("--adaptive"), QStringLiteral("--success-factor"),
-                                 QStringLiteral("1")});
-    QCOMPARE(unweighted.json().value(QStringLiteral("success_factor")).toDouble(), 1.0);
-    QCOMPARE(unweighted.json().value(QStringLiteral("failure_factor")).toDouble(), 2.0);
+    QCOMPARE(o.value(QStringLiteral("sharpen")).toDouble(), 100.0);
+    QCOMPARE(o.value(QStringLiteral("success_factor")).toDouble(), 1.0);
+    QCOMPARE(o.value(QStringLiteral("failure_factor")).toDouble(), 1.0);
+    // An explicit flag overrides the preset, the sharpening and a factor too.
+    const ProcessRun unsharpened =
+        coach(base + QStringList{QStringLiteral("--adaptive"), QStringLiteral("--sharpen"),
+                                 QStringLiteral("0"), QStringLiteral("--success-factor"),
+                                 QStringLiteral("2")});
+    QCOMPARE(unsharpened.json().value(QStringLiteral("sharpen")).toDouble(), 0.0);
+    QCOMPARE(unsharpened.json().value(QStringLiteral("success_factor")).toDouble(), 2.0);
+    QCOMPARE(unsharpened.json().value(QStringLiteral("failure_factor")).toDouble(), 1.0);
+    QVERIFY(unsharpened.out != preset.out);
     const ProcessRun greedy =
         coach(base + QStringList{QStringLiteral("--adaptive"), QStringLiteral("--selection"),
                                  QStringLiteral("greedy-mode")});

@@ -145,17 +145,20 @@ void TestSessionOptions::presetYieldsToExplicitFlags()
     QCOMPARE(preset->options.coachOptions().discount, adaptive.discount);
     QCOMPARE(preset->options.coachOptions().context, adaptive.context);
     QCOMPARE(preset->options.coachOptions().detectChange, adaptive.detectChange);
-    QCOMPARE(preset->options.coachOptions().factors.success, 2.0);
-    QCOMPARE(preset->options.coachOptions().factors.failure, 2.0);
+    QCOMPARE(preset->options.coachOptions().sharpen, 100.0);
+    QCOMPARE(preset->options.coachOptions().factors.success, 1.0);
+    QCOMPARE(preset->options.coachOptions().factors.failure, 1.0);
     QVERIFY(adaptive.detectChange);
     QVERIFY(!preset->options.isJson(preset->parser));
 
-    const auto overridden = parse(fig6() + words({"--adaptive", "--selection", "greedy-mode",
-                                                  "--discount", "1", "--failure-factor", "1.5"}),
-                                  SessionOptions::Coaching::Adaptive);
+    const auto overridden =
+        parse(fig6() + words({"--adaptive", "--selection", "greedy-mode", "--discount", "1",
+                              "--failure-factor", "1.5", "--sharpen", "0"}),
+              SessionOptions::Coaching::Adaptive);
     QCOMPARE(overridden->run.code, -1);
-    QCOMPARE(overridden->options.coachOptions().factors.success, 2.0); // from the preset
+    QCOMPARE(overridden->options.coachOptions().factors.success, 1.0); // from the preset
     QCOMPARE(overridden->options.coachOptions().factors.failure, 1.5);
+    QCOMPARE(overridden->options.coachOptions().sharpen, 0.0);
     QCOMPARE(overridden->options.coachOptions().selection, SelectionRule::GreedyMode);
     QCOMPARE(overridden->options.coachOptions().discount, 1.0);
     QVERIFY(overridden->options.coachOptions().context); // from the preset
@@ -183,6 +186,10 @@ void TestSessionOptions::badValueIsTheSameErrorInEveryCommand_data()
     QTest::newRow("discount") << words({"--discount", "0"})
                               << QStringLiteral(
                                      "--discount takes a number G with 0 < G <= 1, not '0'");
+    QTest::newRow("sharpen")
+        << words({"--sharpen", "-5"})
+        << QStringLiteral(
+               "--sharpen takes a number of plays N with 0 <= N <= 1e9 (0: off), not '-5'");
     QTest::newRow("samples") << words({"--samples", "0"})
                              << QStringLiteral(
                                     "--samples takes a whole number of at least 1, not '0'");

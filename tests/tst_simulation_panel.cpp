@@ -452,12 +452,17 @@ void TestSimulationPanel::adaptivePresetAndFactors()
     QCOMPARE(o.context, preset.context);
     QCOMPARE(o.detectChange, preset.detectChange);
     QCOMPARE(o.discount, preset.discount);
-    QCOMPARE(o.factors.success, 2.0);
-    QCOMPARE(o.factors.failure, 2.0);
+    QCOMPARE(o.sharpen, preset.sharpen);
+    QCOMPARE(o.sharpen, 100.0);
+    QCOMPARE(o.factors.success, 1.0);
+    QCOMPARE(o.factors.failure, 1.0);
     QVERIFY(panel()->findChild<QCheckBox *>(QStringLiteral("contextBox"))->isChecked());
+    auto *sharpen = panel()->findChild<QSpinBox *>(QStringLiteral("sharpenBox"));
+    QVERIFY(sharpen);
+    QCOMPARE(sharpen->value(), 100);
     auto *failure = panel()->findChild<QDoubleSpinBox *>(QStringLiteral("failureFactorBox"));
     QVERIFY(failure);
-    QCOMPARE(failure->value(), 2.0);
+    QCOMPARE(failure->value(), 1.0);
 
     // A factor typed in is the session's, and the chances shown follow it.
     Coach coach(session()->planbase());
@@ -469,13 +474,27 @@ void TestSimulationPanel::adaptivePresetAndFactors()
     QTest::keyClicks(failure, QStringLiteral("6"));
     QTest::keyClick(failure, Qt::Key_Enter);
     QCOMPARE(session()->options().factors.failure, 6.0);
-    QCOMPARE(session()->options().factors.success, 2.0);
+    QCOMPARE(session()->options().factors.success, 1.0);
     coach.setOptions(session()->options());
     auto assessed = coach.assess(coach.applicable(coach.prepare(session()->situation())));
     coach.estimateSelection(assessed);
     QCOMPARE(probabilityShown(QStringLiteral("A")),
              QString::number(assessed[0].probability, 'f', 3));
     QVERIFY(probabilityShown(QStringLiteral("A")) != before);
+
+    // So is a sharpening typed in: off, the 3 plays remembered weigh fully.
+    const QString sharpened = probabilityShown(QStringLiteral("A"));
+    sharpen->setFocus();
+    sharpen->selectAll();
+    QTest::keyClicks(sharpen, QStringLiteral("0"));
+    QTest::keyClick(sharpen, Qt::Key_Enter);
+    QCOMPARE(session()->options().sharpen, 0.0);
+    coach.setOptions(session()->options());
+    assessed = coach.assess(coach.applicable(coach.prepare(session()->situation())));
+    coach.estimateSelection(assessed);
+    QCOMPARE(probabilityShown(QStringLiteral("A")),
+             QString::number(assessed[0].probability, 'f', 3));
+    QVERIFY(probabilityShown(QStringLiteral("A")) != sharpened);
     QVERIFY(panel()->minimumSizeHint().width() <= 330);
 }
 

@@ -163,7 +163,7 @@ Command assessCommand()
         QStringLiteral("assess"),
         QStringLiteral("PLANBASE SITUATION [--memory M] [--success-factor F] [--failure-factor F] "
                        "[--selection proportional|thompson|greedy-mode] [--context] "
-                       "[--discount G] [--detect-change] [--samples N] [--adaptive] "
+                       "[--discount G] [--detect-change] [--sharpen N] [--samples N] [--adaptive] "
                        "[--node-budget N] [--json]"),
         QStringLiteral(
             "Show the experts' values, scores and probabilities of the applicable plans."),

@@ -178,10 +178,11 @@ Command mapCommand()
 {
     Command c = makeCommand(
         QStringLiteral("map"),
-        QStringLiteral("PLANBASE SITUATION [--memory M] [--success-factor F] "
-                       "[--failure-factor F] [--selection proportional|thompson|greedy-mode] "
-                       "[--context] [--discount G] [--detect-change] [--samples N] [--adaptive] "
-                       "[--json] [--output FILE.png] [--size WxH]"),
+        QStringLiteral(
+            "PLANBASE SITUATION [--memory M] [--success-factor F] "
+            "[--failure-factor F] [--selection proportional|thompson|greedy-mode] "
+            "[--context] [--discount G] [--detect-change] [--sharpen N] [--samples N] [--adaptive] "
+            "[--json] [--output FILE.png] [--size WxH]"),
         QStringLiteral("Show, region by region, which plan the Coach would most likely "
                        "pick with the ball there."),
         run);

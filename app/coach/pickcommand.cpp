@@ -99,9 +99,10 @@ Command pickCommand()
 {
     return makeCommand(
         QStringLiteral("pick"),
-        QStringLiteral("PLANBASE SITUATION [--memory M] [--seed N] "
-                       "[--selection proportional|thompson|greedy-mode] [--context] "
-                       "[--discount G] [--detect-change] [--samples N] [--adaptive] [--json]"),
+        QStringLiteral(
+            "PLANBASE SITUATION [--memory M] [--seed N] "
+            "[--selection proportional|thompson|greedy-mode] [--context] "
+            "[--discount G] [--detect-change] [--sharpen N] [--samples N] [--adaptive] [--json]"),
         QStringLiteral("Draw one applicable plan in proportion to its probability (or by "
                        "the --selection rule)."),
         run);

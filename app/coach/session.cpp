@@ -44,6 +44,7 @@ void Session::addSelectionJson(QJsonObject &object) const
     object.insert(QStringLiteral("detect_change"), o.detectChange);
     object.insert(QStringLiteral("success_factor"), o.factors.success);
     object.insert(QStringLiteral("failure_factor"), o.factors.failure);
+    object.insert(QStringLiteral("sharpen"), o.sharpen);
     if (o.selection == SelectionRule::Thompson)
         object.insert(QStringLiteral("samples"), o.samples);
 }
@@ -62,6 +63,8 @@ QString Session::selectionText() const
         text += QStringLiteral(", change detection");
     if (o.factors.success != 1 || o.factors.failure != 1)
         text += QStringLiteral(", factors %1/%2").arg(o.factors.success).arg(o.factors.failure);
+    if (o.selection == SelectionRule::Thompson && o.sharpen > 0)
+        text += QStringLiteral(", sharpening over %1 plays").arg(o.sharpen);
     if (o.selection == SelectionRule::Thompson)
         text += QStringLiteral("; probabilities estimated from %1 Thompson draws").arg(o.samples);
     return text;

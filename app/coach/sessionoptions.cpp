@@ -31,6 +31,20 @@ bool readDiscount(const QString &text, CoachOptions &o, QString *error)
     return true;
 }
 
+bool readSharpen(const QString &text, CoachOptions &o, QString *error)
+{
+    bool ok = false;
+    const double n = text.toDouble(&ok);
+    if (!ok || !(n >= 0 && n <= 1e9)) {
+        *error = QStringLiteral("--sharpen takes a number of plays N with 0 <= N <= 1e9 (0: off), "
+                                "not '%1'")
+                     .arg(text);
+        return false;
+    }
+    o.sharpen = n;
+    return true;
+}
+
 bool readSamples(const QString &text, CoachOptions &o, QString *error)
 {
     const auto n = parseCount(text, QStringLiteral("samples"), 1, error);
@@ -61,7 +75,7 @@ void SessionOptions::addMemoryOptions(QCommandLineParser &parser, Coaching coach
 void SessionOptions::addCoachingOptions(QCommandLineParser &parser) const
 {
     for (const auto &o : {successFactor, failureFactor, selection, context, discount, detectChange,
-                          samples, adaptive})
+                          sharpen, samples, adaptive})
         parser.addOption(o);
 }
 
@@ -123,6 +137,8 @@ std::optional<CoachOptions> SessionOptions::readAdaptive(const QCommandLineParse
     if (parser.isSet(detectChange))
         o.detectChange = true;
     if (parser.isSet(discount) && !readDiscount(parser.value(discount), o, error))
+        return std::nullopt;
+    if (parser.isSet(sharpen) && !readSharpen(parser.value(sharpen), o, error))
         return std::nullopt;
     if (parser.isSet(samples) && !readSamples(parser.value(samples), o, error))
         return std::nullopt;

@@ -14,8 +14,8 @@ namespace sc::cli {
 /// What the commands on PLANBASE SITUATION (`applicable`, `assess`, `pick`,
 /// `map`, `bench`, `simulate`) share: --json, --memory, the factors
 /// (--success-factor, --failure-factor) and the adaptive options
-/// (--selection, --context, --discount, --detect-change, --samples,
-/// --adaptive), reading
+/// (--selection, --context, --discount, --detect-change, --sharpen,
+/// --samples, --adaptive), reading
 /// them, and the Session they open. One place, so that a bad value gets
 /// the same words from every command and a new command gets them all by
 /// adding one object.
@@ -67,6 +67,12 @@ public:
         QStringLiteral("Change detection: when a plan's outcomes fall far below its record "
                        "(a CUSUM test), every record is shrunk to 2 observations so the Coach "
                        "explores again.")};
+    const QCommandLineOption sharpen{
+        QStringLiteral("sharpen"),
+        QStringLiteral("Thompson, sharpening with experience: a draw weighs every count by "
+                       "(N + n) / 2N, n the plays the Coach remembers, so it explores widely "
+                       "at first and commits as it learns (default 0: off)."),
+        QStringLiteral("N")};
     const QCommandLineOption samples{
         QStringLiteral("samples"),
         QStringLiteral("Thompson draws behind each probability shown (default %1).")
@@ -75,8 +81,8 @@ public:
     const QCommandLineOption adaptive{
         QStringLiteral("adaptive"),
         QStringLiteral("The preset the adaptation benchmark found best: stands for --selection "
-                       "thompson --context --detect-change --success-factor 2 --failure-factor 2 "
-                       "(explicit flags override it).")};
+                       "thompson --context --detect-change --sharpen 100 (explicit flags "
+                       "override it).")};
 
     /// Adds --memory and, for Coaching::Adaptive, the factors and the
     /// adaptive options, in that order.

@@ -301,7 +301,7 @@ Command simulateCommand()
         QStringLiteral("PLANBASE SITUATION --opponent PROFILE [--episodes N] [--seed S] "
                        "[--policy coach|uniform|weights|oracle|commit] [--memory M] "
                        "[--selection proportional|thompson|greedy-mode] [--context] "
-                       "[--discount G] [--detect-change] [--adaptive] "
+                       "[--discount G] [--detect-change] [--sharpen N] [--adaptive] "
                        "[--switch-to PROFILE [--switch-at N]] [--runs K] [--stats] [--json]"),
         QStringLiteral("Play executions against a simulated opponent, learning as it goes."), run);
 }

@@ -7,6 +7,7 @@
 #include <QHBoxLayout>
 #include <QPushButton>
 #include <QSignalBlocker>
+#include <QSpinBox>
 #include <QVBoxLayout>
 
 namespace sc {
@@ -83,23 +84,36 @@ QHBoxLayout *SelectionOptionsRow::makeFactorsRow()
         connect(box, &QDoubleSpinBox::valueChanged, this, &SelectionOptionsRow::edited);
         return box;
     };
-    mSuccessFactor = factorBox("successFactorBox", tr("success \u00d7"),
+    mSuccessFactor = factorBox("successFactorBox", tr("\u2713\u00d7"),
                                tr("Success factor: how much one observed success weighs in "
                                   "every record (1, the paper's default)"));
-    mFailureFactor = factorBox("failureFactorBox", tr("failure \u00d7"),
+    mFailureFactor = factorBox("failureFactorBox", tr("\u2717\u00d7"),
                                tr("Failure factor: how much one observed failure weighs in "
                                   "every record (1, the paper's default)"));
+    mSharpen = new QSpinBox;
+    mSharpen->setObjectName(QStringLiteral("sharpenBox"));
+    mSharpen->setRange(0, 9999);
+    mSharpen->setSingleStep(50);
+    mSharpen->setPrefix(tr("↗ "));
+    mSharpen->setSpecialValueText(tr("↗ off"));
+    mSharpen->setKeyboardTracking(false);
+    mSharpen->setToolTip(tr("Thompson, sharpening with experience over N plays: a draw weighs "
+                            "every count by (N + n) / 2N, n the plays the Coach remembers, so "
+                            "it explores widely at first and commits as it learns (off: the "
+                            "counts as they are)"));
+    connect(mSharpen, &QSpinBox::valueChanged, this, &SelectionOptionsRow::edited);
     auto *preset = new QPushButton(tr("Adaptive"));
     preset->setObjectName(QStringLiteral("adaptivePresetButton"));
     preset->setToolTip(tr("The preset the adaptation benchmark found best (coach --adaptive): "
-                          "Thompson, context records, change detection, no discount, "
-                          "factors 2"));
+                          "Thompson, context records, change detection, sharpening over 100 "
+                          "plays, factors 1, no discount"));
     connect(preset, &QPushButton::clicked, this, [this] {
         setOptions(CoachOptions::adaptive());
         emit edited();
     });
     row->addWidget(mSuccessFactor, 1);
     row->addWidget(mFailureFactor, 1);
+    row->addWidget(mSharpen);
     row->addWidget(preset);
     return row;
 }
@@ -112,6 +126,7 @@ CoachOptions SelectionOptionsRow::options(const CoachOptions &base) const
     o.discount = mDiscount->value();
     o.detectChange = mDetectChange->isChecked();
     o.factors = {mSuccessFactor->value(), mFailureFactor->value()};
+    o.sharpen = mSharpen->value();
     return o;
 }
 
@@ -123,6 +138,7 @@ void SelectionOptionsRow::setOptions(const CoachOptions &options)
     const QSignalBlocker d(mDetectChange);
     const QSignalBlocker e(mSuccessFactor);
     const QSignalBlocker f(mFailureFactor);
+    const QSignalBlocker g(mSharpen);
     // Only what differs: resetting a control being edited would move its cursor.
     if (const int i = mRule->findData(int(options.selection)); i != mRule->currentIndex())
         mRule->setCurrentIndex(i);
@@ -136,6 +152,8 @@ void SelectionOptionsRow::setOptions(const CoachOptions &options)
         mSuccessFactor->setValue(options.factors.success);
     if (mFailureFactor->value() != options.factors.failure)
         mFailureFactor->setValue(options.factors.failure);
+    if (mSharpen->value() != options.sharpen)
+        mSharpen->setValue(int(options.sharpen));
 }
 
 } // namespace sc

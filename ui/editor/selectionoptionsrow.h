@@ -9,13 +9,14 @@ class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QHBoxLayout;
+class QSpinBox;
 
 namespace sc {
 
 /// Two compact rows of the adaptive options (CoachOptions): the selection
 /// rule, context-aware records, the discount and change detection; then the
-/// success and failure factors and the Adaptive preset (CoachOptions::
-/// adaptive(), what `coach --adaptive` stands for). It only edits the
+/// success and failure factors, Thompson's sharpening and the Adaptive
+/// preset (CoachOptions::adaptive(), what `coach --adaptive` stands for). It only edits the
 /// options; the Simulation panel hands them to the CoachSession.
 class SelectionOptionsRow : public QWidget
 {
@@ -23,8 +24,8 @@ class SelectionOptionsRow : public QWidget
 public:
     explicit SelectionOptionsRow(QWidget *parent = nullptr);
 
-    /// The rule, context, discount, detection and factors shown; the samples
-    /// and their seed from @p base.
+    /// The rule, context, discount, detection, factors and sharpening
+    /// shown; the samples and their seed from @p base.
     CoachOptions options(const CoachOptions &base) const;
     void setOptions(const CoachOptions &options);
 
@@ -42,6 +43,7 @@ private:
     QCheckBox *mDetectChange;
     QDoubleSpinBox *mSuccessFactor;
     QDoubleSpinBox *mFailureFactor;
+    QSpinBox *mSharpen;
 };
 
 } // namespace sc
