@@ -30,7 +30,8 @@ opp="$SC_ROOT/planbases/opponents"
 situations=(left-wing-attack counter-attack edge-of-box central-buildup)
 opponents=(weak-keeper tight-marking high-press near-post-keeper zonal-wings)
 # name|flags: the policies compared. "paper" is `coach simulate` as the
-# contract has it; the others add the adaptive options. "adaptive+commit"
+# contract has it; the others add the adaptive options ("...+factors2" is
+# the preset before it sharpened). "adaptive+commit"
 # is a reference, not a policy a game can use: the preset told the horizon,
 # greedy in the last 100 episodes, the ones the table rates.
 policies=(
@@ -43,6 +44,7 @@ policies=(
     "thompson+context+discount0.98|--selection thompson --context --discount 0.98"
     "thompson+context+discount0.95|--selection thompson --context --discount 0.95"
     "thompson+context+detect|--selection thompson --context --detect-change"
+    "thompson+context+detect+factors2|--selection thompson --context --detect-change --success-factor 2 --failure-factor 2"
     "adaptive|--adaptive"
     "adaptive+commit|--adaptive --policy commit"
     "weights|--policy weights"
@@ -54,7 +56,8 @@ switches=(weak-keeper\>tight-marking tight-marking\>high-press high-press\>near-
           near-post-keeper\>weak-keeper)
 switchPolicies=(paper thompson thompson+context thompson+discount0.95
                 thompson+context+discount0.98 thompson+context+discount0.95
-                thompson+context+detect adaptive adaptive+commit weights oracle)
+                thompson+context+detect thompson+context+detect+factors2 adaptive adaptive+commit
+                weights oracle)
 # POLICIES="a b": only the policies named.
 if [[ -n "${POLICIES:-}" ]]; then
     known=" ${policies[*]%%|*} "
@@ -127,6 +130,9 @@ $1 == "plain" {
     c = $2 SUBSEP $3 SUBSEP $4
     r = $6 > 0 ? $11 / $6 : 0
     ratio[c] += r / seeds; ratio2[c] += r * r / seeds; real[c] += ($6 > 0 ? $8 / $6 : 0) / seeds
+    # The seeds in sets of 20, in order: each set is a 20-seed table of its own.
+    b = int(seen[c] / 20); ++seen[c]
+    set[c SUBSEP b] += r / 20
     reach[c] += never($9) / seeds
     if ($9 < 0 || $9 > 150) late[c] = 1
     cases[$3 SUBSEP $4] = 1
@@ -152,6 +158,23 @@ END {
             if (!(c in late)) ++fast
         }
         printf "| %s | %.3f | %.3f ± %.3f | %d/%d | %.3f | %.0f | %d/%d | %d/%d |\n", p, sum / k, worst, worstSe, good, k, rl / k, rs / k, meanFast, k, fast, k
+    }
+    if (seeds >= 40) {
+        sets = int(seeds / 20)
+        print ""
+        printf "In %d disjoint sets of 20 seeds (seeds 1-20, 21-40, ...), each a 20-seed table of its own:\n\n", sets
+        print "| policy | sets with every case >= 0.95 | cases >= 0.95 in a set: mean | fewest |"
+        print "| --- | ---: | ---: | ---: |"
+        for (i = 1; i <= n; ++i) {
+            p = pol[i]; all = 0; sum = 0; fewest = 99
+            for (b = 0; b < sets; ++b) {
+                good = 0; k = 0
+                for (cs in cases) { ++k; if (set[p SUBSEP cs SUBSEP b] >= 0.95) ++good }
+                if (good == k) ++all
+                sum += good; if (good < fewest) fewest = good
+            }
+            printf "| %s | %d/%d | %.1f | %d |\n", p, all, sets, sum / sets, fewest
+        }
     }
     print ""
     print "Against a switching opponent (the opponent changes after half the episodes; rates against the new opponent):"
