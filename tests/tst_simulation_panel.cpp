@@ -338,7 +338,12 @@ void TestSimulationPanel::runEpisodesLearnsLikeSimulate()
 void TestSimulationPanel::memoryPerOpponentSaveLoadReset()
 {
     MemoryPanel *memory = panel()->memoryPanel();
+    // The file's line shows once there is a file to name, not as a gap before.
+    auto *fileLine = memory->findChild<QLabel *>(QStringLiteral("memoryFileLabel"));
+    QVERIFY(fileLine);
+    QVERIFY(fileLine->isHidden());
     QVERIFY(memory->selectOpponent(QStringLiteral("Tigers Mannheim")));
+    QVERIFY(!fileLine->isHidden());
     session()->learn(planIndex(QStringLiteral("B")), Outcome::failed(1, 1));
     QVERIFY(memory->save());
     const QString file = memory->fileFor(QStringLiteral("Tigers Mannheim"));
@@ -378,6 +383,14 @@ void TestSimulationPanel::certaintyOfARecord()
     QCOMPARE(memory->chart()->mode(), beta.mode());
     QCOMPARE(memory->chart()->interval(), beta.credibleInterval(0.9));
     QCOMPARE(memory->chart()->chart()->series().size(), 3); // interval, density, mode
+    // In the dock's width the counts show beside the key, not scrolled off.
+    panel()->tabs()->setCurrentWidget(memory);
+    QCoreApplication::processEvents();
+    const QHeaderView *header = table->horizontalHeader();
+    const int failureRight = header->sectionViewportPosition(3) + header->sectionSize(3);
+    QVERIFY2(
+        failureRight <= table->viewport()->width(),
+        qPrintable(QStringLiteral("%1 > %2").arg(failureRight).arg(table->viewport()->width())));
 }
 
 void TestSimulationPanel::coachMapOnTheField()

@@ -92,6 +92,7 @@ MemoryPanel::MemoryPanel(CoachSession *session, QWidget *parent)
     mFile->setWordWrap(true);
     mFile->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     mFile->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    mFile->hide(); // until a memory is loaded: an empty line would gap the tab
     layout->addWidget(mFile);
 
     auto *split = new QSplitter(Qt::Vertical);
@@ -103,7 +104,12 @@ MemoryPanel::MemoryPanel(CoachSession *session, QWidget *parent)
     mTable->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 6);
     mTable->setSelectionBehavior(QAbstractItemView::SelectRows);
     mTable->setSelectionMode(QAbstractItemView::SingleSelection);
-    mTable->horizontalHeader()->setSectionResizeMode(KeyColumn, QHeaderView::Stretch);
+    // The counts are what a coach reads: every column as wide as its
+    // contents but the key, which refreshTable() caps (a long plan name is
+    // cut, whole in its tooltip), so in the narrow dock the successes and
+    // failures show beside the key instead of off to the right.
+    mTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    mTable->horizontalHeader()->setSectionResizeMode(KeyColumn, QHeaderView::Interactive);
     connect(mTable, &QTableWidget::itemSelectionChanged, this, &MemoryPanel::showSelected);
     split->addWidget(mTable);
     mChart = new CertaintyChart;
@@ -160,8 +166,8 @@ bool MemoryPanel::selectOpponent(const QString &name, QString *error)
     }
     mSession->setOpponentName(name);
     mOpponent->setCurrentText(name);
-    mFile->setText(QFileInfo::exists(file) ? tr("Memory of %1: %2").arg(name, file)
-                                           : tr("New memory for %1 (saved as %2)").arg(name, file));
+    setFileText(QFileInfo::exists(file) ? tr("Memory of %1: %2").arg(name, file)
+                                        : tr("New memory for %1 (saved as %2)").arg(name, file));
     return true;
 }
 
@@ -178,7 +184,7 @@ bool MemoryPanel::save(QString *error)
     if (!mSession->saveMemory(file, error))
         return false;
     mSession->setOpponentName(name);
-    mFile->setText(tr("Memory of %1 saved: %2").arg(name, file));
+    setFileText(tr("Memory of %1 saved: %2").arg(name, file));
     refreshOpponents();
     return true;
 }
@@ -186,7 +192,13 @@ bool MemoryPanel::save(QString *error)
 void MemoryPanel::reset()
 {
     mSession->setMemory(CoachMemory{});
-    mFile->setText(tr("Memory reset: nothing learnt yet (not saved)"));
+    setFileText(tr("Memory reset: nothing learnt yet (not saved)"));
+}
+
+void MemoryPanel::setFileText(const QString &text)
+{
+    mFile->setText(text);
+    mFile->setVisible(!text.isEmpty());
 }
 
 void MemoryPanel::refreshTable()
@@ -203,7 +215,9 @@ void MemoryPanel::refreshTable()
             const Beta22 beta(r.value(), factors);
             const auto [lo, hi] = beta.credibleInterval(0.9);
             mTable->setItem(row, ExpertColumn, cell(t.key()));
-            mTable->setItem(row, KeyColumn, cell(r.key()));
+            QTableWidgetItem *keyCell = cell(r.key());
+            keyCell->setToolTip(r.key());
+            mTable->setItem(row, KeyColumn, keyCell);
             mTable->setItem(row, SuccessColumn, cell(Record::countText(r.value().success), true));
             mTable->setItem(row, FailureColumn, cell(Record::countText(r.value().failure), true));
             mTable->setItem(row, ModeColumn, cell(QString::number(beta.mode(), 'f', 3), true));
@@ -214,6 +228,10 @@ void MemoryPanel::refreshTable()
                 selectRow = row;
         }
     }
+    mTable->resizeColumnToContents(KeyColumn);
+    const int widest = fontMetrics().horizontalAdvance(QStringLiteral("pass@38>48 wide"));
+    if (mTable->columnWidth(KeyColumn) > widest)
+        mTable->setColumnWidth(KeyColumn, widest);
     if (selectRow >= 0)
         mTable->selectRow(selectRow);
     else

@@ -39,6 +39,8 @@ public:
     QComboBox *opponentBox() const { return mOpponent; }
 
 private:
+    /// The line under the buttons, shown once it has something to say.
+    void setFileText(const QString &text);
     void refreshTable();
     void refreshOpponents();
     void showSelected();
