@@ -14,8 +14,9 @@ Record CoachMemory::record(const QString &expert, const QString &key) const
 double CoachMemory::observations(const QString &expert) const
 {
     double n = 0;
-    for (const Record &r : mTables.value(expert))
-        n += r.success + r.failure;
+    if (const auto table = mTables.constFind(expert); table != mTables.constEnd())
+        for (const Record &r : *table)
+            n += r.success + r.failure;
     return n;
 }
 

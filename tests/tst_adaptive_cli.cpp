@@ -358,6 +358,8 @@ void TestAdaptiveCli::adaptivePresetIsItsFlags()
     QCOMPARE(o.value(QStringLiteral("discount")).toDouble(), 1.0);
     QCOMPARE(o.value(QStringLiteral("detect_change")).toBool(), true);
     QCOMPARE(o.value(QStringLiteral("sharpen")).toDouble(), 100.0);
+    const ProcessRun text = coach(base.mid(0, base.size() - 1) << QStringLiteral("--adaptive"));
+    QVERIFY2(text.out.contains("sharpening over 100 plays"), text.out.constData());
     QCOMPARE(o.value(QStringLiteral("success_factor")).toDouble(), 1.0);
     QCOMPARE(o.value(QStringLiteral("failure_factor")).toDouble(), 1.0);
     // An explicit flag overrides the preset, the sharpening and a factor too.
