@@ -17,6 +17,9 @@ add_library(sc_engine STATIC
     condition.cpp condition.h
     diagnostic.cpp diagnostic.h
     executor.cpp executor.h
+    ballwatcher.cpp ballwatcher.h
+    planrun.cpp planrun.h
+    playevent.cpp playevent.h
     explanation.cpp explanation.h
     expert.cpp expert.h
     field.cpp field.h

@@ -31,8 +31,9 @@ bool GoalOpportunityRule::holds(const World &world) const
     return false;
 }
 
-Executor::Executor(Coach &coach, ApplicablePlan selected, GoalOpportunityRule rule)
-    : mCoach(coach), mSelected(std::move(selected)), mRule(rule)
+Executor::Executor(Coach &coach, ApplicablePlan selected, GoalOpportunityRule rule,
+                   Learning learning)
+    : mCoach(coach), mSelected(std::move(selected)), mRule(rule), mLearning(learning)
 {
     mSelected.robotOfRole.resize(mCoach.compiled(mSelected.plan).roles.size(), -1);
 }
@@ -116,10 +117,18 @@ Executor::Event Executor::abort()
     return finish(Outcome::aborted(mStep - 1), Event::Aborted);
 }
 
+Executor::Event Executor::end(const Outcome &outcome)
+{
+    if (isFinished())
+        return Event::None;
+    return finish(outcome, outcome.isSuccess() ? Event::Succeeded : Event::Failed);
+}
+
 Executor::Event Executor::finish(Outcome outcome, Event event)
 {
     mOutcome = outcome;
-    mCoach.learn(mSelected, outcome); // with its context records, if any
+    if (mLearning == Learning::OnFinish)
+        mCoach.learn(mSelected, outcome); // with its context records, if any
     return event;
 }
 

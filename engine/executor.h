@@ -53,9 +53,19 @@ public:
         Succeeded
     };
 
-    /// Starts at step 1. @p coach learns the outcome when the plan ends and
-    /// must outlive the executor.
-    Executor(Coach &coach, ApplicablePlan selected, GoalOpportunityRule rule = {});
+    /// Whether the executor teaches the Coach the outcome itself when the
+    /// plan ends (the paper), or leaves it to the caller, who decides from
+    /// what it saw whether the outcome is worth learning (PlanRun).
+    enum class Learning
+    {
+        OnFinish,
+        ByCaller
+    };
+
+    /// Starts at step 1. @p coach learns the outcome when the plan ends (with
+    /// Learning::OnFinish) and must outlive the executor.
+    Executor(Coach &coach, ApplicablePlan selected, GoalOpportunityRule rule = {},
+             Learning learning = Learning::OnFinish);
 
     /// What a violated step does: abort the plan (the paper, and every
     /// simulated world), or only say so, for a live world, where a condition
@@ -80,6 +90,9 @@ public:
     /// Ends the plan now as aborted after the last completed step (for
     /// time-outs and interruptions decided by the agent).
     Event abort();
+    /// Ends the plan now with @p outcome, as its caller saw it end (a pass
+    /// intercepted, a shot saved); Failed or Succeeded by its kind.
+    Event end(const Outcome &outcome);
 
     int plan() const { return mSelected.plan; }
     int currentStep() const { return mStep; } ///< 1-based
@@ -88,6 +101,8 @@ public:
     const std::optional<Outcome> &outcome() const { return mOutcome; }
     const std::vector<int> &robotOfRole() const { return mSelected.robotOfRole; }
     Binding binding(const World &world) const { return mCoach.bindingOf(mSelected, world); }
+    /// The plan, its variant and the robots bound so far (for Coach::learn).
+    const ApplicablePlan &selected() const { return mSelected; }
 
 private:
     Event finish(Outcome outcome, Event event);
@@ -96,6 +111,7 @@ private:
     Coach &mCoach;
     ApplicablePlan mSelected;
     GoalOpportunityRule mRule;
+    Learning mLearning = Learning::OnFinish;
     ConsistencyChecker mChecker;
     int mStep = 1;
     std::optional<Outcome> mOutcome;
