@@ -20,6 +20,8 @@ add_library(sc_ssl STATIC
     visionmerger.cpp visionmerger.h
     worldmodel.cpp worldmodel.h
     livecoach.cpp livecoach.h
+    frame.h
+    framepump.cpp framepump.h
     replay.cpp replay.h
     livesession.cpp livesession.h
 )

@@ -2,13 +2,15 @@
 #pragma once
 
 #include "engine/coach.h"
-#include "engine/executor.h"
+#include "engine/planrun.h"
 #include "engine/plantimeline.h"
 #include "engine/rng.h"
 #include "ssl/gamestatetracker.h"
 #include "ssl/refereestate.h"
 
 #include <cstdint>
+#include <map>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -29,6 +31,9 @@ struct Decision
     /// The Coach runs: the ball is in play, or a set piece is prepared or
     /// taken (gameState is set then).
     bool running = false;
+    /// The world is not complete yet (a camera or the field still unknown):
+    /// the Coach waits before it decides anything.
+    bool waiting = false;
     std::optional<GameState> gameState; ///< GameStateTracker's; none while play is stopped
     std::optional<int> command;         ///< the referee command; none before the first message
     std::optional<int> ballCarrier;     ///< own robot id by the 200 mm rule
@@ -36,36 +41,40 @@ struct Decision
     int plan = -1;                      ///< the plan under way, -1 for none
     int step = 0;                       ///< its current step, 1-based
     int variant = 0;                    ///< the plan's consistent variant, 1-based
-    Binding binding;                    ///< role -> robot id of the plan under way
+    /// A goal opportunity arose during the plan: the ball carrier is to shoot.
+    bool shoot = false;
+    Binding binding; ///< role -> robot id of the plan under way
     /// The current step's actions, from the engine's PlanTimeline of the
-    /// plan as bound (set when the plan starts or its step advances).
+    /// plan as bound, on the field as it is now; a pass aims at where its
+    /// receiver stands on this frame.
     std::vector<PlannedAction> actions;
-    std::optional<Outcome> finished; ///< set on the frame a plan ended
+    std::optional<PlayEnd> ended; ///< set on the frame a plan ended: how and whether it was learned
 
     /// Whether a timeline line is due: the command, the ball carrier, the
-    /// applicable set, the plan or the step differ.
+    /// applicable set, the plan, the step or the order to shoot differ, or
+    /// a plan ended.
     bool differsFrom(const Decision &o) const
     {
         return command != o.command || ballCarrier != o.ballCarrier || applicable != o.applicable ||
-               plan != o.plan || step != o.step;
+               plan != o.plan || step != o.step || shoot != o.shoot || ended.has_value();
     }
 };
 
 struct LiveCoachOptions
 {
-    /// A plan whose current step has lasted this long (s) is aborted: its
-    /// next step's conditions did not come about in time.
-    double stepTimeout = 10;
-    /// A plan whose next step's ball-carrier conditions hold while its other
-    /// conditions do not is aborted once that has lasted this long (s); 0
-    /// aborts on the first such frame, as the Executor does everywhere else.
-    double violationTimeout = 0;
+    /// How a plan under way is judged: step timeout, the time steps are
+    /// given, the goal opportunity rule.
+    PlayOptions play;
     /// Play is running once a free kick is taken (the ball moved 50 mm), as
     /// the league's rules have it, rather than only after NORMAL_START or
-    /// FORCE_START as contract §10 does (GameStateTracker).
+    /// FORCE_START (GameStateTracker).
     bool playOnAfterFreeKick = false;
     std::uint64_t seed = 0; ///< of the draws, so that a replay is repeatable
-    GoalOpportunityRule goalOpportunity;
+    /// At most this many outcomes are learned per minute of game, at most
+    /// kOutcomeBurst of them at once (docs/ssl.md says why); the others
+    /// end their plans unlearned (rate-limit).
+    double maxOutcomesPerMinute = 12;
+    static constexpr double kOutcomeBurst = 3;
 };
 
 /// How often a plan was applicable (frames), picked and ended each way.
@@ -73,33 +82,35 @@ struct PlanCounts
 {
     std::int64_t applicable = 0;
     std::int64_t picked = 0;
-    std::int64_t succeeded = 0; ///< success or goal opportunity
-    std::int64_t failed = 0;    ///< aborted or failed
+    std::int64_t succeeded = 0; ///< learned successes
+    std::int64_t failed = 0;    ///< learned failures
+    std::int64_t unlearned = 0; ///< ends learned from nothing (stopped, nothing moved, ...)
+    std::map<PlayCause, std::int64_t> causes; ///< every end by its cause
 };
 
-/// The Coach's cycle in a running game, one call per merged vision frame:
-/// while the ball is in play or a set piece is prepared or taken
-/// (GameStateTracker; the world's game state decides which plans apply:
-/// set plays in set pieces, the others in running play) it finds the
-/// applicable plans, picks one when none runs (Coach::assess and
-/// Coach::draw) and executes it with the engine's Executor: a step
-/// advances when the next step's conditions hold; the plan aborts when the
-/// Executor says so (after LiveCoachOptions::violationTimeout of violation),
-/// when a step outlasts LiveCoachOptions::stepTimeout (a kick-off or
-/// penalty being prepared does not count) or
-/// when the referee stops play or when a robot bound to a role is no longer
-/// seen (the Executor binds roles to robot indices, which shift then); it
-/// succeeds when our score goes up or a
-/// goal opportunity arises. Every outcome is learnt into the Coach's memory.
-/// Otherwise it idles.
+/// The Coach's cycle in a running game, one call per merged vision frame.
+/// While the world is complete (every camera and the field known) and the
+/// ball is in play or a set piece is prepared or taken (GameStateTracker;
+/// the game state decides which plans apply: set plays in set pieces, the
+/// others in running play) it finds the applicable plans, picks one when
+/// none runs (Coach::assess and Coach::choose: the Coach's selection rule)
+/// and plays it as a PlanRun: the engine's Executor moves it from step to
+/// step, and what is seen to happen ends it (a pass received or
+/// intercepted, a shot that scores or is saved, the ball out or lost). A
+/// referee stop or a bound robot no longer seen ends it unlearned, and so
+/// does a plan in which nothing moved. A goal for us (the referee's score)
+/// ends it with success. Learned outcomes go into the Coach's memory, at
+/// most LiveCoachOptions::maxOutcomesPerMinute. Otherwise it idles.
 class LiveCoach
 {
 public:
     LiveCoach(Coach &coach, TeamColor ours, LiveCoachOptions options = {});
+    ~LiveCoach();
 
-    /// @p t in seconds (any origin, increasing).
+    /// @p t in seconds (any origin, increasing). @p complete: every camera
+    /// and the field are known (WorldModel); until then the Coach waits.
     const Decision &update(double t, const Situation &situation,
-                           const std::optional<RefereeState> &referee);
+                           const std::optional<RefereeState> &referee, bool complete = true);
 
     const Decision &decision() const { return mDecision; }
     const std::vector<PlanCounts> &counts() const { return mCounts; }
@@ -107,11 +118,14 @@ public:
     const World &world() const { return mWorld; }
 
 private:
-    void end(Executor::Event event);
-    void runPlan(double t, const Situation &situation);
-    /// Remembers which robot ids the roles are bound to.
-    void noteBinding(const Situation &situation);
+    void end(PlayEnd end);
+    void play(double t, const Situation &situation);
+    void pick(double t, const Situation &situation);
+    /// The current step's actions and where they go on the field as it is.
+    void noteActions(const Situation &situation);
+    void aimPasses(const Situation &situation);
     bool bindingIntact() const;
+    bool takeOutcomeToken(double t);
 
     Coach &mCoach;
     TeamColor mOurs;
@@ -121,12 +135,14 @@ private:
     World mWorld;
     std::vector<ApplicablePlan> mApplicable;
     std::vector<PlanAssessment> mAssessed;
-    std::optional<Executor> mExecutor;
-    int mVariant = 0;           ///< 0-based, of the plan under way
+    std::unique_ptr<PlanRun> mRun;
     std::vector<int> mBoundIds; ///< robot id per role, -1 when unbound
-    double mStepSince = 0;
-    std::optional<double> mViolatedSince; ///< since when the next step is violated
+    int mActionsStep = 0;       ///< the step and field noteActions() saw
+    Field mActionsField;
     std::optional<std::uint32_t> mOurScore;
+    double mTokens = LiveCoachOptions::kOutcomeBurst;
+    std::optional<double> mTokensAt;
+    double mNow = 0;
     Decision mDecision;
     std::vector<PlanCounts> mCounts;
 };

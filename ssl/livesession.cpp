@@ -17,7 +17,7 @@ std::optional<Endpoint> Endpoint::parse(const QString &text, QString *error)
 }
 
 LiveSession::LiveSession(Coach &coach, TeamColor ours, LiveCoachOptions options)
-    : mWorld(ours), mLive(coach, ours, options)
+    : mPump(ours, &coach, options)
 {
     connect(&mVision, &QUdpSocket::readyRead, this, &LiveSession::readVision);
     connect(&mReferee, &QUdpSocket::readyRead, this, &LiveSession::readReferee);
@@ -50,19 +50,18 @@ void LiveSession::readVision()
         mDatagram.resize(size < 0 ? 0 : size);
         if (mVision.readDatagram(mDatagram.data(), mDatagram.size()) < 0)
             continue;
-        const WorldModel::Input in = mWorld.feedVision(mDatagram);
-        if (in == WorldModel::Input::Bad) {
+        const double t = double(mClock.nsecsElapsed()) * 1e-9;
+        const FramePump::Fed in = mPump.vision(mDatagram, t);
+        if (in == FramePump::Fed::Bad) {
             ++mCounts.bad;
             continue;
         }
         ++mCounts.visionFrames;
-        if (in != WorldModel::Input::NewFrame)
+        if (in != FramePump::Fed::Frame)
             continue;
         ++mCounts.mergedFrames;
-        const double t = double(mClock.nsecsElapsed()) * 1e-9;
-        const Decision &d = mLive.update(t, mWorld.situation(), mWorld.referee());
         if (onFrame)
-            onFrame({t, mWorld.situation(), mWorld.referee(), d, mWorld.isTurned()});
+            onFrame(mPump.frame());
     }
 }
 
@@ -73,7 +72,7 @@ void LiveSession::readReferee()
         mDatagram.resize(size < 0 ? 0 : size);
         if (mReferee.readDatagram(mDatagram.data(), mDatagram.size()) < 0)
             continue;
-        if (mWorld.feedReferee(mDatagram) == WorldModel::Input::Bad)
+        if (mPump.referee(mDatagram) == FramePump::Fed::Bad)
             ++mCounts.bad;
         else
             ++mCounts.referee;

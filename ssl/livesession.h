@@ -1,9 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "ssl/livecoach.h"
+#include "ssl/framepump.h"
 #include "ssl/replay.h"
-#include "ssl/worldmodel.h"
 
 #include <QElapsedTimer>
 #include <QHostAddress>
@@ -27,9 +26,9 @@ struct Endpoint
 };
 
 /// The live Coach in a game: vision and referee datagrams (one message per
-/// datagram, multicast groups joined, unicast addresses bound) into a
-/// WorldModel, and every merged frame through the LiveCoach, on the Qt
-/// event loop of the calling thread. Bad datagrams are counted and dropped.
+/// datagram, multicast groups joined, unicast addresses bound) through the
+/// FramePump, on the Qt event loop of the calling thread. Bad datagrams
+/// are counted and dropped.
 class LiveSession : public QObject
 {
     Q_OBJECT
@@ -40,19 +39,19 @@ public:
     bool listen(const Endpoint &vision, const Endpoint &referee, QString *error);
 
     /// Called for every merged frame, t in seconds since listen().
-    std::function<void(const ReplayFrame &)> onFrame;
+    std::function<void(const Frame &)> onFrame;
 
     /// Datagrams by kind: visionFrames, referee and bad (records unused).
     const ReplayCounts &counts() const { return mCounts; }
-    const LiveCoach &liveCoach() const { return mLive; }
+    const LiveCoach &liveCoach() const { return *mPump.liveCoach(); }
+    const WorldModel &world() const { return mPump.world(); }
 
 private:
     bool bind(QUdpSocket &socket, const Endpoint &at, QString *error);
     void readVision();
     void readReferee();
 
-    WorldModel mWorld;
-    LiveCoach mLive;
+    FramePump mPump;
     ReplayCounts mCounts;
     QUdpSocket mVision;
     QUdpSocket mReferee;

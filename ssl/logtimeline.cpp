@@ -1,23 +1,26 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ssl/logtimeline.h"
 
+#include "ssl/framepump.h"
+
 #include <algorithm>
 
 namespace sc::ssl {
 
 namespace {
 
-/// What a record does to the world model: the Replay's choice of records
-/// (vision 2014 and referee 2013; the others leave it as it is).
-WorldModel::Input feed(WorldModel &world, const LogRecord &record)
+/// Whether @p record gives @p world a new frame: the Replay's choice of
+/// records (vision 2014 and referee 2013; the others leave it as it is).
+bool feed(WorldModel &world, const LogRecord &record)
 {
     switch (LogMessageType(record.type)) {
     case LogMessageType::Vision2014:
-        return world.feedVision(record.payload);
+        return world.feedVision(record.payload) == WorldModel::Input::NewFrame;
     case LogMessageType::Referee2013:
-        return world.feedReferee(record.payload);
+        world.feedReferee(record.payload);
+        return false;
     default:
-        return WorldModel::Input::Nothing;
+        return false;
     }
 }
 
@@ -28,13 +31,14 @@ LogTimeline::LogTimeline(TeamColor ours, int keyframeEvery)
 {
 }
 
-bool LogTimeline::open(const QString &path, QString *error)
+bool LogTimeline::open(const QString &path, QString *error, Coach *coach,
+                       const LiveCoachOptions &options)
 {
     LogReader reader;
     if (!reader.open(path, error))
         return false;
     mPath = path;
-    WorldModel world(mOurs);
+    FramePump pump(mOurs, coach, options);
     LogRecord record;
     std::optional<std::int64_t> first;
     int lastCommand = -1;
@@ -44,14 +48,19 @@ bool LogTimeline::open(const QString &path, QString *error)
         const int frames = frameCount();
         if (frames % mKeyframeEvery == 0 &&
             (mKeyframes.empty() || mKeyframes.back().nextFrame != frames))
-            mKeyframes.push_back({frames, record.offset, world});
-        const WorldModel::Input in = feed(world, record);
-        if (in == WorldModel::Input::Bad)
+            mKeyframes.push_back({frames, record.offset, pump.world()});
+        const double t = double(record.timestampNs - *first) * 1e-9;
+        const FramePump::Fed in = pump.record(record, t);
+        if (in == FramePump::Fed::Bad)
             ++mBad;
-        if (in != WorldModel::Input::NewFrame)
+        if (in != FramePump::Fed::Frame)
             continue;
-        mTimes.push_back(double(record.timestampNs - *first) * 1e-9);
-        const int command = world.referee() ? world.referee()->command : -1;
+        mTimes.push_back(t);
+        const Decision &d = pump.frame().decision;
+        if (coach && (mDecisions.empty() || d.differsFrom(mDecisions.back().second)))
+            mDecisions.emplace_back(frames, d);
+        const auto &referee = pump.world().referee();
+        const int command = referee ? referee->command : -1;
         if (command >= 0 && command != lastCommand)
             mEvents.push_back({frames, command});
         lastCommand = command;
@@ -91,18 +100,32 @@ int LogTimeline::previousEvent(int frame) const
     return -1;
 }
 
-const TimelineFrame *LogTimeline::cached(int index) const
+Decision LogTimeline::decisionAt(int index) const
+{
+    const auto after =
+        std::upper_bound(mDecisions.begin(), mDecisions.end(), index,
+                         [](int i, const std::pair<int, Decision> &d) { return i < d.first; });
+    if (after == mDecisions.begin())
+        return {};
+    Decision decision = std::prev(after)->second;
+    // How a plan ended belongs to its frame alone.
+    if (std::prev(after)->first != index)
+        decision.ended.reset();
+    return decision;
+}
+
+const Frame *LogTimeline::cached(int index) const
 {
     if (mCache.empty() || index < mCache.front().index || index > mCache.back().index)
         return nullptr;
     return &mCache[std::size_t(index - mCache.front().index)];
 }
 
-const TimelineFrame *LogTimeline::frame(int index, QString *error)
+const Frame *LogTimeline::frame(int index, QString *error)
 {
     if (index < 0 || index >= frameCount())
         return nullptr;
-    if (const TimelineFrame *f = cached(index))
+    if (const Frame *f = cached(index))
         return f;
     // The keyframe at or before the frame; the reading under way when it is
     // between that keyframe and the frame (never further back).
@@ -140,11 +163,18 @@ bool LogTimeline::readNextFrame(QString *error)
 {
     LogRecord record;
     while (mReader.next(record)) {
-        if (feed(mCursor->world, record) != WorldModel::Input::NewFrame)
+        if (!feed(mCursor->world, record))
             continue;
         const WorldModel &world = mCursor->world;
-        mCache.push_back({mCursor->nextFrame, double(record.timestampNs - mFirstNs) * 1e-9,
-                          world.situation(), world.referee(), world.isTurned()});
+        Frame f{mCursor->nextFrame,
+                double(record.timestampNs - mFirstNs) * 1e-9,
+                world.situation(),
+                world.referee(),
+                world.isTurned(),
+                world.isComplete(),
+                decisionAt(mCursor->nextFrame)};
+        f.situation.gameState = f.decision.gameState.value_or(GameState::Running);
+        mCache.push_back(std::move(f));
         if (int(mCache.size()) > kCacheFrames)
             mCache.pop_front();
         ++mCursor->nextFrame;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "ssl/frame.h"
 #include "ssl/logreader.h"
 #include "ssl/worldmodel.h"
 
@@ -21,17 +22,6 @@ struct RefereeEvent
     int command = 0;
 };
 
-/// One merged frame of a log, as the world model had it then (the same
-/// frame, situation and turn as ssl::Replay hands its caller).
-struct TimelineFrame
-{
-    int index = -1;
-    double t = 0; ///< s since the first record, as in the Replay
-    Situation situation;
-    std::optional<RefereeState> referee;
-    bool turned = false;
-};
-
 /// Random access to the merged frames of a log file without holding the
 /// file: the Strategist's timeline scrubber.
 ///
@@ -45,8 +35,11 @@ struct TimelineFrame
 /// so it is decompressed again from the start up to that offset (zlib's
 /// state is not saved: keyframes stay independent of the compression).
 /// The kCacheFrames frames read last are kept, so that stepping back is
-/// cheap. Memory is that of the times, the keyframes and the cache, never
-/// the file's.
+/// cheap. With a Coach, the index pass runs the log through the FramePump
+/// as `coach replay` does and keeps each decision that differs from the one
+/// before (Decision::differsFrom): a frame carries the Coach's decision of
+/// its time. Memory is that of the times, the keyframes, the decisions and
+/// the cache, never the file's.
 class LogTimeline
 {
 public:
@@ -55,9 +48,12 @@ public:
 
     explicit LogTimeline(TeamColor ours, int keyframeEvery = kKeyframeEvery);
 
-    /// Reads @p path through once to index it; false with @p error (a
-    /// sentence) when it is not a log file.
-    bool open(const QString &path, QString *error);
+    /// Reads @p path through once to index it, with @p coach (may be null:
+    /// frames without decisions) deciding on every frame as in a replay;
+    /// false with @p error (a sentence) when it is not a log file. The
+    /// Coach learns as it plays; give it a copy the caller can spare.
+    bool open(const QString &path, QString *error, Coach *coach = nullptr,
+              const LiveCoachOptions &options = {});
 
     const QString &path() const { return mPath; }
     TeamColor ours() const { return mOurs; }
@@ -74,7 +70,12 @@ public:
 
     /// Frame @p index, or null when it is out of range or the file can no
     /// longer be read (@p error says why). Valid until the next call.
-    const TimelineFrame *frame(int index, QString *error = nullptr);
+    const Frame *frame(int index, QString *error = nullptr);
+    /// The Coach's decision on frame @p index (empty without a Coach).
+    Decision decisionAt(int index) const;
+    /// Frames whose decision differs from the frame before (the lines
+    /// `coach replay --json` writes).
+    int decisionChanges() const { return int(mDecisions.size()); }
 
     /// Records the index pass found broken or could not use.
     std::int64_t badRecords() const { return mBad; }
@@ -95,7 +96,7 @@ private:
 
     bool restartAt(const Point &point, QString *error);
     bool readNextFrame(QString *error);
-    const TimelineFrame *cached(int index) const;
+    const Frame *cached(int index) const;
 
     TeamColor mOurs;
     int mKeyframeEvery;
@@ -103,13 +104,14 @@ private:
     std::int64_t mFirstNs = 0;
     std::vector<double> mTimes;
     std::vector<RefereeEvent> mEvents;
+    std::vector<std::pair<int, Decision>> mDecisions; ///< (first frame, decision), by frame
     std::vector<Point> mKeyframes;
     std::int64_t mBad = 0;
     QStringList mProblems;
 
     LogReader mReader; ///< the reading under way
     std::optional<Point> mCursor;
-    std::deque<TimelineFrame> mCache; ///< consecutive frames, the cursor's last at the back
+    std::deque<Frame> mCache; ///< consecutive frames, the cursor's last at the back
     int mRestarts = 0;
 };
 

@@ -4,7 +4,7 @@
 namespace sc::ssl {
 
 Replay::Replay(Coach &coach, TeamColor ours, LiveCoachOptions options)
-    : mWorld(ours), mLive(coach, ours, options)
+    : mPump(ours, &coach, options)
 {
 }
 
@@ -13,7 +13,7 @@ bool Replay::open(const QString &path, QString *error)
     return mReader.open(path, error);
 }
 
-void Replay::run(Window window, const std::function<bool(const ReplayFrame &)> &onFrame)
+void Replay::run(Window window, const std::function<bool(const Frame &)> &onFrame)
 {
     LogRecord record;
     std::optional<std::int64_t> first;
@@ -40,13 +40,13 @@ void Replay::bad(const LogRecord &record, const QString &text)
 }
 
 bool Replay::feed(const LogRecord &record, double t, Window window,
-                  const std::function<bool(const ReplayFrame &)> &onFrame)
+                  const std::function<bool(const Frame &)> &onFrame)
 {
     switch (LogMessageType(record.type)) {
     case LogMessageType::Vision2014:
         break;
     case LogMessageType::Referee2013:
-        if (mWorld.feedReferee(record.payload) == WorldModel::Input::Bad)
+        if (mPump.referee(record.payload) == FramePump::Fed::Bad)
             bad(record, QStringLiteral("a referee message that does not parse or lacks "
                                        "its command, stage or teams"));
         else
@@ -63,18 +63,18 @@ bool Replay::feed(const LogRecord &record, double t, Window window,
         bad(record, QStringLiteral("unknown record type %1").arg(record.type));
         return true;
     }
-    const WorldModel::Input in = mWorld.feedVision(record.payload);
-    if (in == WorldModel::Input::Bad) {
+    const bool inWindow = t >= window.from;
+    const FramePump::Fed in = mPump.vision(record.payload, t, inWindow);
+    if (in == FramePump::Fed::Bad) {
         bad(record, QStringLiteral("a vision packet that does not parse or holds impossible "
                                    "values"));
         return true;
     }
     ++mCounts.visionFrames;
-    if (in != WorldModel::Input::NewFrame || t < window.from)
+    if (in != FramePump::Fed::Frame || !inWindow)
         return true;
     ++mCounts.mergedFrames;
-    const Decision &d = mLive.update(t, mWorld.situation(), mWorld.referee());
-    return onFrame({t, mWorld.situation(), mWorld.referee(), d, mWorld.isTurned()});
+    return onFrame(mPump.frame());
 }
 
 } // namespace sc::ssl

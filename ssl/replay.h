@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "ssl/livecoach.h"
+#include "ssl/framepump.h"
 #include "ssl/logreader.h"
 #include "ssl/worldmodel.h"
 
@@ -22,21 +22,9 @@ struct ReplayCounts
     std::int64_t mergedFrames = 0; ///< frames the Coach ran on
 };
 
-/// One merged frame of the replay, as the Coach saw it.
-struct ReplayFrame
-{
-    double t = 0; ///< s since the first record of the log
-    const Situation &situation;
-    const std::optional<RefereeState> &referee;
-    const Decision &decision;
-    /// Whether the world was turned by 180° (our goal on +x): vision
-    /// coordinates are the planbase's times -1 then.
-    bool turned = false;
-};
-
-/// The live Coach over a log file, as fast as the file reads: records
-/// feed a WorldModel; each merged frame within [from, to] goes through the
-/// LiveCoach and to the caller.
+/// The live Coach over a log file, as fast as the file reads: records go
+/// through the FramePump; each merged frame within [from, to] goes through
+/// the LiveCoach and to the caller.
 class Replay
 {
 public:
@@ -52,26 +40,25 @@ public:
     };
     /// Runs to the end of the log or of the window, or until @p onFrame
     /// returns false.
-    void run(Window window, const std::function<bool(const ReplayFrame &)> &onFrame);
+    void run(Window window, const std::function<bool(const Frame &)> &onFrame);
 
     const ReplayCounts &counts() const { return mCounts; }
     /// One line per bad record ("offset N: ..."), the reader's and the
     /// replay's, the first LogReader::kMaxProblems of each.
     QStringList problems() const { return mReader.problems() + mProblems; }
     const LogReader &reader() const { return mReader; }
-    const LiveCoach &liveCoach() const { return mLive; }
-    const WorldModel &world() const { return mWorld; }
+    const LiveCoach &liveCoach() const { return *mPump.liveCoach(); }
+    const WorldModel &world() const { return mPump.world(); }
 
 private:
     bool feed(const LogRecord &record, double t, Window window,
-              const std::function<bool(const ReplayFrame &)> &onFrame);
+              const std::function<bool(const Frame &)> &onFrame);
 
     void bad(const LogRecord &record, const QString &text);
 
     LogReader mReader;
     QStringList mProblems;
-    WorldModel mWorld;
-    LiveCoach mLive;
+    FramePump mPump;
     ReplayCounts mCounts;
 };
 

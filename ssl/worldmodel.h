@@ -41,6 +41,8 @@ public:
     const Situation &situation() const { return mSituation; }
     const VisionMerger &vision() const { return mVision; }
     VisionMerger &vision() { return mVision; }
+    /// Every camera and the field are known, so the Coach may decide.
+    bool isComplete() const { return true; }
     bool isTurned() const { return mReferee && mReferee->ownGoalOnPositiveX(mOurs); }
 
 private:

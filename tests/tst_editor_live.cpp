@@ -43,6 +43,8 @@ struct ReplayedFrame
     std::optional<int> command;
     bool running = false;
     std::vector<int> applicable;
+    int plan = -1;
+    int step = 0;
 };
 
 std::vector<ReplayedFrame> replayOf(const QString &log, ssl::TeamColor ours)
@@ -56,9 +58,10 @@ std::vector<ReplayedFrame> replayOf(const QString &log, ssl::TeamColor ours)
     if (!replay.open(log, &error))
         qFatal("%s", qPrintable(error));
     std::vector<ReplayedFrame> frames;
-    replay.run({}, [&](const ssl::ReplayFrame &f) {
+    replay.run({}, [&](const ssl::Frame &f) {
         frames.push_back({f.situation, f.referee ? std::optional(f.referee->command) : std::nullopt,
-                          f.decision.running, f.decision.applicable});
+                          f.decision.running, f.decision.applicable, f.decision.plan,
+                          f.decision.step});
         return true;
     });
     return frames;
@@ -126,6 +129,17 @@ private:
         QCOMPARE(opponents, expected.situation.opponents);
         QCOMPARE(mWindow->canvas()->scene().ball.has_value(), expected.situation.ball.has_value());
         QCOMPARE(mWindow->coach()->session()->situation(), expected.situation);
+        // The panel shows what `coach replay` decided on this frame: the
+        // applicable plans (none while play is stopped) and the plan under way.
+        const CoachSession::Report &r = mWindow->coach()->session()->report();
+        std::vector<int> applicable;
+        for (const CoachSession::PlanRow &row : r.rows)
+            if (row.group == CoachSession::Group::Applicable)
+                applicable.push_back(row.plan);
+        QCOMPARE(applicable, expected.applicable);
+        QCOMPARE(r.idle.isEmpty(), expected.running);
+        QCOMPARE(r.underWay, expected.plan);
+        QCOMPARE(r.underWayStep, expected.step);
     }
 
     QTemporaryDir mLogs;
@@ -277,7 +291,13 @@ void TestEditorLive::timelineKeepsKeyframesNotFrames()
 {
     ssl::LogTimeline timeline(ssl::TeamColor::Blue);
     QString error;
-    QVERIFY(timeline.open(mLog, &error));
+    PlanbaseReadResult read = readPlanbaseFile(kPlanbase);
+    QVERIFY(read.planbase);
+    Coach coach(std::move(*read.planbase));
+    QVERIFY(timeline.open(mLog, &error, &coach));
+    // The decisions kept are the changes only, far fewer than the frames.
+    QVERIFY(timeline.decisionChanges() > 10);
+    QVERIFY(timeline.decisionChanges() < timeline.frameCount() / 20);
     const int frames = timeline.frameCount();
     const int every = ssl::LogTimeline::kKeyframeEvery;
     QCOMPARE(timeline.keyframeCount(), (frames + every - 1) / every);

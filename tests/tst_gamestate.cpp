@@ -200,7 +200,7 @@ void TestGameState::preparingAKickoffIsNoStepTimeout()
                                   QStringLiteral("situations/setplays/kickoff.situation.xml"));
     QVERIFY(read.situation && kickoffPlan >= 0);
     LiveCoachOptions options;
-    options.stepTimeout = 10;
+    options.play.stepTimeout = 10;
     LiveCoach live(coach, TeamColor::Blue, options);
     QCOMPARE(live.update(0, *read.situation, referee(kPrepareKickoffBlue, 1)).plan, kickoffPlan);
     QCOMPARE(live.update(25, *read.situation, referee(kPrepareKickoffBlue, 1)).plan, kickoffPlan);
@@ -211,7 +211,9 @@ void TestGameState::preparingAKickoffIsNoStepTimeout()
     // Nothing happens after the kick-off may be taken: the step times out.
     const Decision &late = live.update(36.5, *read.situation, referee(kNormalStart, 2));
     QCOMPARE(late.plan, -1);
-    QVERIFY(late.finished && !late.finished->isSuccess());
+    // Nothing moved: the timeout is learned from nothing.
+    QVERIFY(late.ended && late.ended->cause == PlayCause::Timeout);
+    QCOMPARE(late.ended->notLearned, PlayEnd::NotLearned::NothingMoved);
 }
 
 void TestGameState::replayOfAFreeKick()
@@ -259,7 +261,7 @@ void TestGameState::replayOfAFreeKick()
         QString error;
         QVERIFY2(replay.open(path, &error), qPrintable(error));
         std::vector<std::tuple<double, std::optional<GameState>, int, int>> changes;
-        replay.run({}, [&](const ReplayFrame &f) {
+        replay.run({}, [&](const Frame &f) {
             const auto now =
                 std::tuple(f.t, f.decision.gameState, f.decision.plan, f.decision.step);
             if (changes.empty() || std::get<1>(changes.back()) != std::get<1>(now) ||

@@ -172,7 +172,7 @@ void TestLive::scriptedGameAsTheReplay()
                     QStringLiteral("--planbase"), kPlanbase, QStringLiteral("--json")});
     QCOMPARE(replay.code, 0);
     QCOMPARE(decisions(out), decisions(replay.out));
-    QCOMPARE(decisions(out).size(), 16);
+    QCOMPARE(decisions(out).size(), 17);
     // What the team's software gets: the binding and each action's target,
     // in vision coordinates (this cycle has blue's goal on +x: the cross goes
     // to region 39's centre turned, (-3150, -375)).
@@ -181,11 +181,15 @@ void TestLive::scriptedGameAsTheReplay()
                           R"("role": "A", "robot": 5, "target": [-3150, -375]}]})"),
              out.constData());
 
-    // The success (the goal) and the abort, saved as they happened.
+    // The success (the goal), saved as it happened; the plan the STOP ended
+    // taught nothing.
     const MemoryReadResult saved = readMemoryFile(memory);
     QVERIFY(saved.memory);
     QCOMPARE(saved.memory->record(QStringLiteral("standard"), QStringLiteral("wing-cross")),
-             (Record{1, 1}));
+             (Record{1, 0}));
+    QVERIFY(
+        out.contains(R"("ended": {"plan": "wing-cross", "outcome": "success", "cause": "goal", )"
+                     R"("learned": true})"));
 }
 
 void TestLive::oneMemoryPerOpponent()
@@ -221,9 +225,9 @@ void TestLive::oneMemoryPerOpponent()
     QVERIFY2(err.contains("playing Synthetic Yellow"), err.constData());
     const MemoryReadResult saved = readMemoryFile(known);
     QVERIFY(saved.memory);
-    // The old failure, then this game's success and abort.
+    // The old failure, then this game's success.
     QCOMPARE(saved.memory->record(QStringLiteral("standard"), QStringLiteral("wing-cross")),
-             (Record{1, 2}));
+             (Record{1, 1}));
 }
 
 void TestLive::decisionsOverTcp()
@@ -338,7 +342,7 @@ void TestLive::contextRecordsAreLearntAndSaved()
     const MemoryReadResult saved = readMemoryFile(memory);
     QVERIFY(saved.memory);
     QCOMPARE(saved.memory->record(QStringLiteral("standard"), QStringLiteral("wing-cross")),
-             (Record{1, 1}));
+             (Record{1, 0}));
     QCOMPARE(saved.memory->record(QStringLiteral("pass"), QStringLiteral("pass")), (Record{1, 0}));
     double contexts = 0;
     const auto passes = saved.memory->tables().value(QStringLiteral("pass"));

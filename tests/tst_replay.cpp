@@ -49,14 +49,17 @@ const std::vector<std::pair<double, QString>> &expectedCycle()
         {5.05, QStringLiteral("NORMAL_START null [] wing-cross 2")},         // the cross is played
         {5.367, QStringLiteral("NORMAL_START 3 [] wing-cross 3")},           // B has the ball
         {5.533, QStringLiteral("NORMAL_START null [] wing-cross 3")},        // the shot
-        {6.0, QStringLiteral("STOP null [] null null")},                     // goal: success
+        {5.783, QStringLiteral("NORMAL_START null [] null null")}, // over the goal line: success
+        {6.0, QStringLiteral("STOP null [] null null")},
         {7.0, QStringLiteral("PREPARE_KICKOFF_YELLOW null [] null null")},
         {8.0, QStringLiteral("NORMAL_START null [] null null")},
         {9.0, QStringLiteral("STOP null [] null null")},
         {9.8, QStringLiteral("STOP 5 [] null null")}, // the ball placed at robot 5
         {10.0, QStringLiteral("FORCE_START 5 [wing-cross] wing-cross 1")},
-        {10.75, QStringLiteral("FORCE_START 5 [] null null")}, // A in 19, B not in 39: aborted
-        {12.0, QStringLiteral("STOP 5 [] null null")},
+        // A in 19, B not in 39: the step's actions are given their time...
+        {10.75, QStringLiteral("FORCE_START 5 [] wing-cross 1")},
+        {12.0,
+         QStringLiteral("STOP 5 [] null null")}, // ...and the stop ends it, learned from nothing
     };
     return lines;
 }
@@ -156,7 +159,10 @@ void TestReplay::timelineOfTheScriptedGame()
     const QJsonObject wing = t.summary.value(u"plans").toObject().value(u"wing-cross").toObject();
     QCOMPARE(wing.value(u"picked").toInt(), 2);
     QCOMPARE(wing.value(u"succeeded").toInt(), 1);
-    QCOMPARE(wing.value(u"failed").toInt(), 1);
+    QCOMPARE(wing.value(u"failed").toInt(), 0);
+    QCOMPARE(wing.value(u"unlearned").toInt(), 1);
+    QCOMPARE(wing.value(u"causes").toObject(),
+             (QJsonObject{{QStringLiteral("goal"), 1}, {QStringLiteral("stopped"), 1}}));
     QVERIFY(wing.value(u"applicable").toInt() > 100);
     // A plan that never applied is not listed.
     QVERIFY(!t.summary.value(u"plans").toObject().contains(u"right-corner"));
@@ -228,18 +234,19 @@ void TestReplay::theCoachLearns()
     QString error;
     QVERIFY(replay.open(mLog, &error));
     std::vector<Outcome> outcomes;
-    replay.run({}, [&](const ssl::ReplayFrame &f) {
-        if (f.decision.finished)
-            outcomes.push_back(*f.decision.finished);
+    replay.run({}, [&](const ssl::Frame &f) {
+        if (f.decision.ended && f.decision.ended->learned())
+            outcomes.push_back(f.decision.ended->outcome);
         return true;
     });
-    // The goal at 6 s (while at step 3), the abort at 10.75 s after step 1.
-    QCOMPARE(outcomes, (std::vector<Outcome>{Outcome::success(), Outcome::aborted(1)}));
+    // The goal at 5.8 s (the last step's shot); the second pick ends in the
+    // STOP at 12 s, which is no outcome.
+    QCOMPARE(outcomes, (std::vector<Outcome>{Outcome::success()}));
     QCOMPARE(coach.memory().record(QStringLiteral("standard"), QStringLiteral("wing-cross")),
-             (Record{1, 1}));
+             (Record{1, 0}));
     QCOMPARE(coach.memory().record(QStringLiteral("pass"), QStringLiteral("pass")), (Record{1, 0}));
     QCOMPARE(coach.memory().record(QStringLiteral("dribble"), QStringLiteral("dribble")),
-             (Record{2, 0}));
+             (Record{1, 0}));
 }
 
 void TestReplay::theCoachLearnsContextRecords()
@@ -255,10 +262,10 @@ void TestReplay::theCoachLearnsContextRecords()
     ssl::Replay replay(coach, ssl::TeamColor::Blue);
     QString error;
     QVERIFY(replay.open(mLog, &error));
-    replay.run({}, [](const ssl::ReplayFrame &) { return true; });
+    replay.run({}, [](const ssl::Frame &) { return true; });
     QCOMPARE(coach.memory().record(QStringLiteral("pass"), QStringLiteral("pass")), (Record{1, 0}));
     QCOMPARE(coach.memory().record(QStringLiteral("dribble"), QStringLiteral("dribble")),
-             (Record{2, 0}));
+             (Record{1, 0}));
     double passContexts = 0;
     for (auto r = coach.memory().tables().value(QStringLiteral("pass")).cbegin();
          r != coach.memory().tables().value(QStringLiteral("pass")).cend(); ++r)
@@ -299,7 +306,7 @@ void TestReplay::window()
     QCOMPARE(t.lines.size(), std::size_t(4));
     QVERIFY(t.lines.front().first >= 9.5);
     QCOMPARE(t.lines.front().second, QStringLiteral("STOP null [] null null"));
-    QCOMPARE(t.lines.back().second, QStringLiteral("FORCE_START 5 [] null null"));
+    QCOMPARE(t.lines.back().second, QStringLiteral("FORCE_START 5 [] wing-cross 1"));
     QVERIFY(t.lines.back().first <= 11);
     const QJsonObject wing = t.summary.value(u"plans").toObject().value(u"wing-cross").toObject();
     QCOMPARE(wing.value(u"picked").toInt(), 1);
@@ -317,7 +324,7 @@ void TestReplay::stepTimeout()
     QCOMPARE(t.lines[3],
              std::make_pair(2.583, QStringLiteral("NORMAL_START 5 [wing-cross] wing-cross 1")));
     QCOMPARE(t.lines[4].second, QStringLiteral("NORMAL_START 5 [wing-cross] null null"));
-    QVERIFY2(t.lines[4].first >= 3.583 && t.lines[4].first < 3.62,
+    QVERIFY2(t.lines[4].first > 3.583 && t.lines[4].first < 3.62,
              qPrintable(QString::number(t.lines[4].first)));
     const QJsonObject wing = t.summary.value(u"plans").toObject().value(u"wing-cross").toObject();
     QCOMPARE(wing.value(u"picked").toInt(), 4);
@@ -327,12 +334,16 @@ void TestReplay::stepTimeout()
 
 void TestReplay::violationTimeout()
 {
-    // At 10.75 s A reaches region 19 while B is not in 39: at once aborted,
-    // or, with --violation-timeout 0.5, half a second later.
+    // At 10.75 s A reaches region 19 while B is not in 39. By default the
+    // step's dribble is given its time (more than the 1.25 s left before
+    // the STOP at 12 s, which ends it unlearned); with --violation-timeout 0
+    // it is aborted at once, with 0.5 half a second later, learned either way.
     const QStringList args{
         mLog,      QStringLiteral("--team"), QStringLiteral("blue"),   QStringLiteral("--planbase"),
         kPlanbase, QStringLiteral("--json"), QStringLiteral("--from"), QStringLiteral("9.5")};
-    const Timeline atOnce = replayCli(args);
+    const Timeline patient = replayCli(args);
+    const Timeline atOnce =
+        replayCli(args + QStringList{QStringLiteral("--violation-timeout"), QStringLiteral("0")});
     const Timeline tolerant =
         replayCli(args + QStringList{QStringLiteral("--violation-timeout"), QStringLiteral("0.5")});
     QCOMPARE(tolerant.code, 0);
@@ -343,8 +354,17 @@ void TestReplay::violationTimeout()
     QCOMPARE(tolerant.lines[4].second, aborted.second);
     QVERIFY2(tolerant.lines[4].first >= 11.25 && tolerant.lines[4].first < 11.3,
              qPrintable(QString::number(tolerant.lines[4].first)));
-    // Aborted either way, and learnt the same.
     QCOMPARE(tolerant.summary, atOnce.summary);
+    const auto wing = [](const Timeline &t) {
+        return t.summary.value(u"plans").toObject().value(u"wing-cross").toObject();
+    };
+    QCOMPARE(wing(atOnce).value(u"failed").toInt(), 1);
+    QCOMPARE(wing(atOnce).value(u"causes").toObject(),
+             (QJsonObject{{QStringLiteral("violated"), 1}}));
+    QCOMPARE(patient.lines[3].second, QStringLiteral("FORCE_START 5 [] wing-cross 1"));
+    QCOMPARE(patient.lines[4], std::make_pair(12.0, QStringLiteral("STOP 5 [] null null")));
+    QCOMPARE(wing(patient).value(u"failed").toInt(), 0);
+    QCOMPARE(wing(patient).value(u"unlearned").toInt(), 1);
 }
 
 void TestReplay::playOnAfterFreeKickOnlyChangesFreeKicks()

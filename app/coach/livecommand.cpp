@@ -78,7 +78,7 @@ struct MemoryFile
     bool named = false;
 
     /// With --memory-dir, loads the memory of a new opponent into @p coach.
-    void follow(const ssl::ReplayFrame &f, ssl::TeamColor ours, Coach &coach, Io &io)
+    void follow(const ssl::Frame &f, ssl::TeamColor ours, Coach &coach, Io &io)
     {
         if (dir.isEmpty() || !f.referee)
             return;
@@ -177,14 +177,14 @@ public:
         mMemory.dir = a.memoryDir;
     }
 
-    void frame(const ssl::ReplayFrame &f)
+    void frame(const ssl::Frame &f)
     {
         mMemory.follow(f, mArgs.coach.team, mCoach, mIo);
         mTimeline.frame(f);
         mBufferStream.flush();
         mOut.send(mBuffer);
         mBuffer.clear();
-        if (f.decision.finished)
+        if (f.decision.ended && f.decision.ended->learned())
             mMemory.save(mCoach, mIo);
     }
 
@@ -208,7 +208,7 @@ int serve(Coach &coach, const LiveArgs &a, Io &io)
     if (!openSockets(session, out, a, io))
         return InvalidInput;
     FrameWriter writer(coach, a, out, io);
-    session.onFrame = [&](const ssl::ReplayFrame &f) { writer.frame(f); };
+    session.onFrame = [&](const ssl::Frame &f) { writer.frame(f); };
     if (a.duration > 0)
         QTimer::singleShot(int(a.duration * 1000), QCoreApplication::instance(),
                            &QCoreApplication::quit);

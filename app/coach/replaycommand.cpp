@@ -36,7 +36,7 @@ int writeSituationAt(ssl::Replay &replay, double at, const QString &log, const Q
                      Io &io)
 {
     std::optional<Situation> found;
-    replay.run({at, std::numeric_limits<double>::infinity()}, [&](const ssl::ReplayFrame &f) {
+    replay.run({at, std::numeric_limits<double>::infinity()}, [&](const ssl::Frame &f) {
         found = f.situation;
         found->gameState = f.decision.gameState.value_or(GameState::Running);
         return false;
@@ -130,7 +130,7 @@ int runReplay(const Command &self, const QStringList &args, Io &io)
 
     ReplayTimeline timeline(coach->planbase(), a.json, io);
     timeline.setEveryFrame(a.everyFrame);
-    replay.run(a.window, [&](const ssl::ReplayFrame &f) {
+    replay.run(a.window, [&](const ssl::Frame &f) {
         timeline.frame(f);
         return true;
     });

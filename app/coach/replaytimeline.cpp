@@ -42,7 +42,7 @@ QString ReplayTimeline::planName(int plan) const
     return mPlanbase.plans[plan].name;
 }
 
-QString ReplayTimeline::details(const ssl::ReplayFrame &frame) const
+QString ReplayTimeline::details(const ssl::Frame &frame) const
 {
     const ssl::Decision &d = frame.decision;
     if (!mDetails || d.plan < 0)
@@ -69,7 +69,36 @@ QString ReplayTimeline::details(const ssl::ReplayFrame &frame) const
         .arg(binding.join(u", "), actions.join(u", "));
 }
 
-void ReplayTimeline::frame(const ssl::ReplayFrame &frame)
+QString ReplayTimeline::ended(const ssl::Decision &d) const
+{
+    if (!d.ended)
+        return {};
+    const PlayEnd &e = *d.ended;
+    const QString outcome = Outcome::kindName(e.outcome.kind);
+    const QString cause = playCauseName(e.cause);
+    const QString why = PlayEnd::notLearnedName(e.notLearned);
+    if (!mJson) {
+        QString text = QStringLiteral("  ended: %1 %2 (%3)").arg(planName(e.plan), outcome, cause);
+        if (e.outcome.step > 0)
+            text += QStringLiteral(" step %1").arg(e.outcome.step);
+        if (e.outcome.action > 0)
+            text += QStringLiteral(" action %1").arg(e.outcome.action);
+        return text + (e.learned() ? QStringLiteral(", learned")
+                                   : QStringLiteral(", not learned: %1").arg(why));
+    }
+    QString json = QStringLiteral(", \"ended\": {\"plan\": %1, \"outcome\": %2, \"cause\": %3")
+                       .arg(jsonString(planName(e.plan)), jsonString(outcome), jsonString(cause));
+    if (e.outcome.step > 0)
+        json += QStringLiteral(", \"step\": %1").arg(e.outcome.step);
+    if (e.outcome.action > 0)
+        json += QStringLiteral(", \"action\": %1").arg(e.outcome.action);
+    json += QStringLiteral(", \"learned\": %1").arg(e.learned() ? u"true" : u"false");
+    if (!e.learned())
+        json += QStringLiteral(", \"why\": %1").arg(jsonString(why));
+    return json + u'}';
+}
+
+void ReplayTimeline::frame(const ssl::Frame &frame)
 {
     const ssl::Decision &d = frame.decision;
     if (!mEveryFrame && mLast && !d.differsFrom(*mLast))
@@ -87,7 +116,7 @@ void ReplayTimeline::frame(const ssl::ReplayFrame &frame)
                 << (names.isEmpty() ? QStringLiteral("none") : names.join(u", ")) << "  plan: "
                 << (d.plan >= 0 ? QStringLiteral("%1 step %2").arg(planName(d.plan)).arg(d.step)
                                 : QStringLiteral("none"))
-                << '\n';
+                << (d.shoot ? QStringLiteral("  shoot") : QString()) << ended(d) << '\n';
         return;
     }
     mIo.out << "{\"t\": " << jsonSeconds(frame.t)
@@ -96,7 +125,18 @@ void ReplayTimeline::frame(const ssl::ReplayFrame &frame)
             << ", \"applicable\": [" << names.join(u", ") << "], \"plan\": "
             << (d.plan >= 0 ? jsonString(planName(d.plan)) : QStringLiteral("null"))
             << ", \"step\": " << (d.plan >= 0 ? QString::number(d.step) : QStringLiteral("null"))
+            << (d.shoot ? QStringLiteral(", \"shoot\": true") : QString()) << ended(d)
             << details(frame) << "}\n";
+}
+
+QString ReplayTimeline::causes(const ssl::PlanCounts &n) const
+{
+    QStringList parts;
+    for (const auto &[cause, count] : n.causes)
+        parts.append(mJson
+                         ? QStringLiteral("%1: %2").arg(jsonString(playCauseName(cause))).arg(count)
+                         : QStringLiteral("%1 %2").arg(playCauseName(cause)).arg(count));
+    return parts.join(u", ");
 }
 
 void ReplayTimeline::summary(const ssl::Replay &replay)
@@ -110,20 +150,25 @@ void ReplayTimeline::summary(const ssl::Replay &replay)
             continue;
         if (mJson)
             plans.append(QStringLiteral("%1: {\"applicable\": %2, \"picked\": %3, \"succeeded\": "
-                                        "%4, \"failed\": %5}")
+                                        "%4, \"failed\": %5, \"unlearned\": %6, \"causes\": {%7}}")
                              .arg(jsonString(planName(p)))
                              .arg(n.applicable)
                              .arg(n.picked)
                              .arg(n.succeeded)
-                             .arg(n.failed));
+                             .arg(n.failed)
+                             .arg(n.unlearned)
+                             .arg(causes(n)));
         else
-            plans.append(QStringLiteral("  %1: applicable in %2 frames, picked %3, succeeded %4, "
-                                        "failed %5")
-                             .arg(planName(p))
-                             .arg(n.applicable)
-                             .arg(n.picked)
-                             .arg(n.succeeded)
-                             .arg(n.failed));
+            plans.append(
+                QStringLiteral("  %1: applicable in %2 frames, picked %3, succeeded %4, "
+                               "failed %5, not learned %6%7")
+                    .arg(planName(p))
+                    .arg(n.applicable)
+                    .arg(n.picked)
+                    .arg(n.succeeded)
+                    .arg(n.failed)
+                    .arg(n.unlearned)
+                    .arg(n.causes.empty() ? QString() : QStringLiteral(" (%1)").arg(causes(n))));
     }
     if (!mJson) {
         mIo.out << "records " << c.records << ", vision " << c.visionFrames << ", referee "

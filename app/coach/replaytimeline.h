@@ -29,12 +29,15 @@ public:
     /// that wants it (--every-frame).
     void setEveryFrame(bool everyFrame) { mEveryFrame = everyFrame; }
     /// Writes a line when the frame's decision differs from the last one written.
-    void frame(const ssl::ReplayFrame &frame);
+    void frame(const ssl::Frame &frame);
     void summary(const ssl::Replay &replay);
 
 private:
     QString planName(int plan) const;
-    QString details(const ssl::ReplayFrame &frame) const;
+    QString details(const ssl::Frame &frame) const;
+    /// How the plan ended on this frame, if it did: a JSON member or text.
+    QString ended(const ssl::Decision &d) const;
+    QString causes(const ssl::PlanCounts &n) const;
 
     const Planbase &mPlanbase;
     bool mJson;

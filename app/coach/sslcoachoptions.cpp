@@ -56,15 +56,17 @@ bool readLiveOptions(const QCommandLineParser &parser, const SslCoachOptions &o,
         live.seed = *seed;
     }
     live.playOnAfterFreeKick = parser.isSet(o.playOn);
-    const std::pair<const QCommandLineOption *, double *> times[] = {
-        {&o.stepTimeout, &live.stepTimeout}, {&o.violationTimeout, &live.violationTimeout}};
-    for (const auto &[option, into] : times) {
-        if (!parser.isSet(*option))
-            continue;
-        const auto s = readSeconds(parser, *option, error);
+    if (parser.isSet(o.stepTimeout)) {
+        const auto s = readSeconds(parser, o.stepTimeout, error);
         if (!s)
             return false;
-        *into = *s;
+        live.play.stepTimeout = *s;
+    }
+    if (parser.isSet(o.violationTimeout)) {
+        const auto s = readSeconds(parser, o.violationTimeout, error);
+        if (!s)
+            return false;
+        live.play.violationTimeout = *s;
     }
     return true;
 }

@@ -36,7 +36,8 @@ struct SslCoachOptions
     QCommandLineOption violationTimeout{
         QStringLiteral("violation-timeout"),
         QStringLiteral("Abort a plan once its next step has been violated for S seconds (the "
-                       "ball carrier there, the others not; default 0: at once)."),
+                       "ball carrier there, the others not; default: the time the current "
+                       "step's actions need at the robots' speeds)."),
         QStringLiteral("S")};
     QCommandLineOption playOn{
         QStringLiteral("play-on-after-free-kick"),

@@ -69,9 +69,11 @@ void CoachController::planbaseChanged()
     mSession->setPlanbase(mDocument ? mDocument->planbase() : Planbase{});
 }
 
-void CoachController::setShownSituation(std::optional<Situation> situation)
+void CoachController::setShownSituation(std::optional<Situation> situation,
+                                        std::optional<CoachSession::LiveState> live)
 {
     mShown = std::move(situation);
+    mLive = std::move(live);
     situationChanged();
 }
 
@@ -80,11 +82,11 @@ void CoachController::situationChanged()
     if (!mSession)
         return;
     if (mShown) {
-        mSession->setSituation(*mShown);
+        mSession->setSituation(*mShown, mLive);
         return;
     }
     SituationDocument *document = mSituations ? mSituations->document() : nullptr;
-    mSession->setSituation(document ? document->situation() : Situation{});
+    mSession->setSituation(document ? document->situation() : Situation{}, std::nullopt);
 }
 
 } // namespace sc

@@ -3,6 +3,8 @@
 
 #include "engine/situation.h"
 
+#include "ui/editor/coachsession.h"
+
 #include <QObject>
 #include <QPointer>
 
@@ -33,7 +35,9 @@ public:
     CoachPanel *panel() const;
     /// Live mode: the Coach runs on @p situation (a frame of a log or of a
     /// game) instead of the situation being edited; nullopt goes back to it.
-    void setShownSituation(std::optional<Situation> situation);
+    /// With @p live, the panel follows the live Coach's decision on it.
+    void setShownSituation(std::optional<Situation> situation,
+                           std::optional<CoachSession::LiveState> live = std::nullopt);
 
 private:
     void followPlanbase();
@@ -46,6 +50,7 @@ private:
     QPointer<CoachPanel> mPanel;
     QPointer<PlanbaseDocument> mDocument;
     std::optional<Situation> mShown;
+    std::optional<CoachSession::LiveState> mLive;
 };
 
 } // namespace sc

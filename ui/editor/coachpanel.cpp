@@ -180,15 +180,23 @@ void CoachPanel::updateHeader()
     const CoachSession::Report &r = mSession->report();
     if (!r.valid)
         mCarrier->setText(tr("the planbase has problems; the Coach runs once they are fixed"));
+    else if (!r.idle.isEmpty())
+        mCarrier->setText(r.idle);
     else if (r.ballCarrierId < 0)
         mCarrier->setText(tr("none: no own robot within 200 mm of the ball, so no plan applies"));
     else if (r.explicitCarrier)
         mCarrier->setText(tr("robot %1 (set explicitly)").arg(r.ballCarrierId));
     else
         mCarrier->setText(tr("robot %1 (nearest the ball, within 200 mm)").arg(r.ballCarrierId));
-    mTiming->setText(tr("%1 applicable \u00b7 engine %2 \u00b5s")
+    QString timing = tr("%1 applicable \u00b7 engine %2 \u00b5s")
                          .arg(r.assessed.size())
-                         .arg(double(r.engineNanoseconds) / 1000.0, 0, 'f', 1));
+                         .arg(double(r.engineNanoseconds) / 1000.0, 0, 'f', 1);
+    if (r.underWay >= 0 && r.underWay < int(mSession->planbase().plans.size()))
+        timing = tr("under way: %1, step %2 \u00b7 ")
+                     .arg(mSession->planbase().plans[std::size_t(r.underWay)].name)
+                     .arg(r.underWayStep) +
+                 timing;
+    mTiming->setText(timing);
     const CoachOptions &o = mSession->options();
     mSelection->setOptions(o);
     switch (o.selection) {

@@ -162,14 +162,34 @@ void CoachSession::learn(int plan, const Outcome &outcome)
     refresh();
 }
 
+void CoachSession::setSituation(const Situation &situation, std::optional<LiveState> live)
+{
+    mLive = std::move(live);
+    setSituation(situation);
+}
+
 void CoachSession::refresh()
 {
     Report r;
     r.valid = mCoach != nullptr;
+    if (mLive) {
+        r.idle = mLive->idle;
+        r.underWay = mLive->plan;
+        r.underWayStep = mLive->step;
+    }
     const int carrier = mSituation.ballCarrierIndex();
     r.ballCarrierId = carrier >= 0 ? mSituation.own[std::size_t(carrier)].id : -1;
     r.explicitCarrier = mSituation.ballCarrierId.has_value();
     if (!mCoach) {
+        mReport = std::move(r);
+        emit reportChanged();
+        return;
+    }
+    if (!r.idle.isEmpty()) {
+        // The live Coach idles: nothing applies, whatever the robots show.
+        r.rows.resize(mPlanbase.plans.size());
+        for (int p = 0; p < int(r.rows.size()); ++p)
+            r.rows[std::size_t(p)].plan = p;
         mReport = std::move(r);
         emit reportChanged();
         return;

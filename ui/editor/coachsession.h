@@ -53,6 +53,22 @@ public:
         std::vector<PlanRow> rows; ///< every plan, planbase order
         std::vector<PlanAssessment> assessed;
         qint64 engineNanoseconds = 0; ///< the engine's part of the last refresh
+        /// Live mode: why the Coach decides nothing on this frame (play is
+        /// stopped, the world is incomplete); no plan is applicable then.
+        QString idle;
+        /// Live mode: the plan under way on this frame and its step, as the
+        /// live Coach plays it (-1: none).
+        int underWay = -1;
+        int underWayStep = 0;
+    };
+
+    /// Live mode's frame: the live Coach's decision, which the report
+    /// follows (idle while it idles, the plan under way shown).
+    struct LiveState
+    {
+        QString idle;
+        int plan = -1;
+        int step = 0;
     };
 
     /// A seeded draw as `coach pick --seed` makes it.
@@ -74,6 +90,9 @@ public:
     void setCheckOptions(CheckOptions options);
     CheckOptions checkOptions() const { return mCheckOptions; }
     void setSituation(const Situation &situation);
+    /// With @p live, the report follows a live frame's decision; without
+    /// it, the situation alone (Situation mode).
+    void setSituation(const Situation &situation, std::optional<LiveState> live);
     const Situation &situation() const { return mSituation; }
     const Report &report() const { return mReport; }
     /// The Coach on the current planbase, null while the planbase is invalid.
@@ -127,6 +146,7 @@ private:
     CheckOptions mCheckOptions;
     std::unique_ptr<Coach> mCoach;
     Situation mSituation;
+    std::optional<LiveState> mLive;
     Report mReport;
     CoachMemory mMemory;
     bool mMemoryModified = false;

@@ -183,9 +183,11 @@ void LiveActions::populateLiveMenu(QMenu *menu) const
 bool LiveActions::openLog(const QString &fileName)
 {
     QString error;
+    PlanbaseDocument *document = mSituations->manager()->currentDocument();
     // Indexing reads the whole file once (about a second for a half).
     QApplication::setOverrideCursor(Qt::WaitCursor);
-    const bool opened = mLive->openLog(fileName, &error);
+    const bool opened =
+        mLive->openLog(fileName, document ? document->planbase() : Planbase{}, &error);
     QApplication::restoreOverrideCursor();
     if (!opened) {
         emit loadFailed(fileName, {Diagnostic{fileName, 1, 1, error}});

@@ -38,7 +38,7 @@ void LiveController::setTeam(ssl::TeamColor team)
     QString error;
     if (mTimeline) {
         const double t = mFrame ? mFrame->t : 0;
-        if (openLog(mTimeline->path(), &error))
+        if (openLog(mTimeline->path(), mLogPlanbase, &error))
             seekTime(t);
         else
             emit failed(error);
@@ -49,11 +49,16 @@ void LiveController::setTeam(ssl::TeamColor team)
     }
 }
 
-bool LiveController::openLog(const QString &path, QString *error)
+bool LiveController::openLog(const QString &path, const Planbase &planbase, QString *error)
 {
     auto timeline = std::make_unique<ssl::LogTimeline>(mTeam);
-    if (!timeline->open(path, error))
+    // The Coach learns while it indexes; it is the index's own.
+    std::unique_ptr<Coach> coach;
+    if (!planbase.plans.empty())
+        coach = std::make_unique<Coach>(planbase);
+    if (!timeline->open(path, error, coach.get()))
         return false;
+    mLogPlanbase = planbase;
     setPlaying(false);
     mSession.reset();
     mLiveCoach.reset();
@@ -77,10 +82,11 @@ bool LiveController::connectLive(const ssl::Endpoint &vision, const ssl::Endpoin
         mLiveCoach.reset();
         return false;
     }
-    session->onFrame = [this](const ssl::ReplayFrame &f) {
+    session->onFrame = [this](const ssl::Frame &f) {
         // Datagrams come faster than the panel needs: keep the newest and
         // show it once the pending ones are read.
-        mLatestLive = ssl::TimelineFrame{mLiveFrames++, f.t, f.situation, f.referee, f.turned};
+        mLatestLive = f;
+        mLatestLive->index = mLiveFrames++;
         mLiveRefresh.start();
     };
     mTimeline.reset();
@@ -125,7 +131,7 @@ void LiveController::seek(int index)
     if (mFrame && mFrame->index == index)
         return;
     QString error;
-    const ssl::TimelineFrame *f = mTimeline->frame(index, &error);
+    const ssl::Frame *f = mTimeline->frame(index, &error);
     if (!f) {
         setPlaying(false);
         emit failed(error);
@@ -206,7 +212,7 @@ void LiveController::showLatestLive()
         show(*std::exchange(mLatestLive, std::nullopt));
 }
 
-void LiveController::show(const ssl::TimelineFrame &frame)
+void LiveController::show(const ssl::Frame &frame)
 {
     mFrame = frame;
     refresh();

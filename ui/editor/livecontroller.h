@@ -41,9 +41,11 @@ public:
     ssl::TeamColor team() const { return mTeam; }
     void setTeam(ssl::TeamColor team);
 
-    /// Indexes @p path (streamed once) and shows its first frame; on failure
-    /// keeps what was shown and sets @p error to a sentence.
-    bool openLog(const QString &path, QString *error);
+    /// Indexes @p path (streamed once) with the Coach on @p planbase
+    /// deciding on every frame as `coach replay` does (no memory, seed 0),
+    /// and shows its first frame; on failure keeps what was shown and sets
+    /// @p error to a sentence.
+    bool openLog(const QString &path, const Planbase &planbase, QString *error);
     /// Listens for vision and referee datagrams; the Coach of the session
     /// runs on @p planbase. False with @p error when a socket cannot bind.
     bool connectLive(const ssl::Endpoint &vision, const ssl::Endpoint &referee,
@@ -55,7 +57,7 @@ public:
     const ssl::LiveSession *liveSession() const { return mSession.get(); }
     bool isConnected() const { return mSession != nullptr; }
     /// The frame shown; none before the first.
-    const std::optional<ssl::TimelineFrame> &frame() const { return mFrame; }
+    const std::optional<ssl::Frame> &frame() const { return mFrame; }
     /// Its index in the log; -1 without a log.
     int currentFrame() const { return mTimeline && mFrame ? mFrame->index : -1; }
     /// A sentence on what the source is ("kickoff.log", "vision 224.5.23.2:10006").
@@ -89,7 +91,7 @@ signals:
     void failed(const QString &error);
 
 private:
-    void show(const ssl::TimelineFrame &frame);
+    void show(const ssl::Frame &frame);
     void refresh();
     void tick();
     void showLatestLive();
@@ -97,13 +99,14 @@ private:
     QPointer<SituationController> mSituations;
     ssl::TeamColor mTeam = ssl::TeamColor::Blue;
     std::unique_ptr<ssl::LogTimeline> mTimeline;
+    Planbase mLogPlanbase;
     std::unique_ptr<Coach> mLiveCoach;
     std::unique_ptr<ssl::LiveSession> mSession;
     ssl::Endpoint mVision;
     ssl::Endpoint mReferee;
     Planbase mLivePlanbase;
-    std::optional<ssl::TimelineFrame> mFrame;
-    std::optional<ssl::TimelineFrame> mLatestLive; ///< newest datagram frame, not yet shown
+    std::optional<ssl::Frame> mFrame;
+    std::optional<ssl::Frame> mLatestLive; ///< newest datagram frame, not yet shown
     int mLiveFrames = 0;
     QTimer mPlayTimer;
     QElapsedTimer mPlayClock;

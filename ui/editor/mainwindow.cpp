@@ -409,7 +409,20 @@ void MainWindow::showLiveFrameInPanel()
         return;
     }
     const auto &frame = mLive->frame();
-    mCoach->setShownSituation(frame ? frame->situation : Situation{});
+    if (!frame) {
+        mCoach->setShownSituation(Situation{});
+        return;
+    }
+    // The panel shows what the live Coach decided on this frame.
+    const ssl::Decision &d = frame->decision;
+    CoachSession::LiveState live{{}, d.plan, d.step};
+    if (d.waiting)
+        live.idle = tr("waiting for every camera and the field");
+    else if (!d.running)
+        live.idle = d.command ? tr("play is stopped (%1): the Coach idles")
+                                    .arg(ssl::RefereeState::commandName(*d.command))
+                              : tr("no referee command yet: the Coach idles");
+    mCoach->setShownSituation(frame->situation, live);
 }
 
 void MainWindow::showLoadFailure(const QString &fileName, const Diagnostics &diagnostics)
