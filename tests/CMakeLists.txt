@@ -222,7 +222,8 @@ set_tests_properties(tst_faults PROPERTIES TIMEOUT 900)
 # reader on synthetic and broken logs, the world model and the replay.
 sc_add_test(tst_ssl_wire SOURCES tst_ssl_wire.cpp LIBS sc::ssl)
 # Synthetic SSL logs (a scripted game) for the replay tests and benchmarks.
-add_library(sc_loggen STATIC loggen/syntheticgame.cpp loggen/syntheticgame.h)
+add_library(sc_loggen STATIC loggen/syntheticgame.cpp loggen/syntheticgame.h
+    loggen/scenario.cpp loggen/scenario.h loggen/scenariowriter.cpp loggen/scenariowriter.h)
 target_include_directories(sc_loggen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/loggen)
 target_link_libraries(sc_loggen PUBLIC sc::ssl PRIVATE sc::warnings)
 qt_add_executable(sc-loggen loggen/main.cpp)
@@ -230,6 +231,7 @@ set_target_properties(sc-loggen PROPERTIES MACOSX_BUNDLE OFF)
 target_link_libraries(sc-loggen PRIVATE sc_loggen sc::warnings)
 sc_add_test(tst_ssl_log SOURCES tst_ssl_log.cpp LIBS sc::ssl)
 sc_add_test(tst_ssl_world SOURCES tst_ssl_world.cpp LIBS sc_loggen)
+sc_add_test(tst_loggen SOURCES tst_loggen.cpp LIBS sc_loggen)
 sc_add_test(tst_gamestate SOURCES tst_gamestate.cpp LIBS sc_loggen)
 sc_add_test(tst_replay SOURCES tst_replay.cpp processrun.h LIBS sc_loggen)
 target_compile_definitions(tst_replay PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
