@@ -27,7 +27,9 @@ struct PlayOptions
     double slack = 1.0;        ///< s over the whole step
     /// A plan whose ball and own robots all stayed within this (mm) of where
     /// they were at the pick has changed nothing: its end is not learned.
-    double movedDistance = 50;
+    /// Above vision's noise (jitter, cameras that disagree: tens of mm),
+    /// below any action of a plan (a region is 900 × 750 mm).
+    double movedDistance = 150;
     /// Abort once the next step has been violated this long (s; 0: on the
     /// first such frame) instead of once the current step outlasted its
     /// budget while violated.

@@ -4,6 +4,7 @@
 // against what ssl::Replay gives for the same frame; Copy as situation; a
 // game over UDP on 127.0.0.1 followed frame by frame.
 #include "editordriver.h"
+#include "scenario.h"
 #include "syntheticgame.h"
 
 #include "engine/planbasereader.h"
@@ -47,9 +48,10 @@ struct ReplayedFrame
     int step = 0;
 };
 
-std::vector<ReplayedFrame> replayOf(const QString &log, ssl::TeamColor ours)
+std::vector<ReplayedFrame> replayOf(const QString &log, ssl::TeamColor ours,
+                                    const QString &planbase = kPlanbase)
 {
-    PlanbaseReadResult read = readPlanbaseFile(kPlanbase);
+    PlanbaseReadResult read = readPlanbaseFile(planbase);
     if (!read.planbase)
         qFatal("cannot read %s", qPrintable(kPlanbase));
     Coach coach(std::move(*read.planbase));
@@ -101,6 +103,8 @@ private slots:
     void sliderScrubsToTheReplaysFrames();
     void stepsAndRefereeEvents();
     void panelShowsTheReplaysApplicablePlans();
+    void panelFollowsTheReplayFrameByFrame_data();
+    void panelFollowsTheReplayFrameByFrame();
     void gzipLogSeeksByReadingAgain();
     void timelineKeepsKeyframesNotFrames();
     void playbackFollowsTheLogsClock();
@@ -245,6 +249,38 @@ void TestEditorLive::stepsAndRefereeEvents()
     QVERIFY(!mWindow->liveActions()->nextEventAction()->isEnabled());
     driver.trigger(QStringLiteral("previousEventAction"));
     checkFrame(events[events.size() - 2], mBlue);
+}
+
+void TestEditorLive::panelFollowsTheReplayFrameByFrame_data()
+{
+    QTest::addColumn<QString>("scenario");
+    for (const char *s : {"scripted-goal", "scripted-intercept"})
+        QTest::newRow(s) << QString::fromLatin1(s);
+}
+
+void TestEditorLive::panelFollowsTheReplayFrameByFrame()
+{
+    // Every frame of a generated game: the board and the Coach panel show
+    // what `coach replay` decided (the applicable plans, the plan under way
+    // and its step, idle while play is stopped).
+    QFETCH(QString, scenario);
+    const QString offense = QStringLiteral(SC_SOURCE_DIR "/planbases/ssl-offense.planbase.xml");
+    const QString log = mLogs.filePath(scenario + QStringLiteral(".log"));
+    QString error;
+    QVERIFY2(loggen::writeScenario(scenario, log, {}, &error), qPrintable(error));
+    const std::vector<ReplayedFrame> replayed = replayOf(log, ssl::TeamColor::Blue, offense);
+    QCOMPARE(mWindow->openFiles({offense}), 1);
+    openLog(log);
+    QCOMPARE(live()->timeline()->frameCount(), int(replayed.size()));
+    int underWay = 0;
+    for (int i = 0; i < int(replayed.size()); ++i) {
+        live()->seek(i);
+        checkFrame(i, replayed);
+        if (QTest::currentTestFailed())
+            return;
+        underWay += replayed[std::size_t(i)].plan >= 0;
+    }
+    QVERIFY(underWay > 60); // the plan runs for seconds, not a frame
 }
 
 void TestEditorLive::panelShowsTheReplaysApplicablePlans()

@@ -4,6 +4,7 @@
 // decision lines as coach replay over the same packets, and the memory
 // learnt is saved.
 #include "processrun.h"
+#include "scenario.h"
 #include "syntheticgame.h"
 
 #include "engine/memoryio.h"
@@ -120,6 +121,8 @@ private slots:
     void contextRecordsAreLearntAndSaved();
     void usageErrors_data();
     void usageErrors();
+    void scenarioAsTheReplay_data();
+    void scenarioAsTheReplay();
 
 private:
     /// Plays the scripted game (written to @p dir as game.log), sent at
@@ -127,6 +130,66 @@ private:
     /// and @p options; its standard output into @p out.
     void playScriptedGame(const QTemporaryDir &dir, const QStringList &options, QByteArray *out);
 };
+
+void TestLive::scenarioAsTheReplay_data()
+{
+    QTest::addColumn<QString>("scenario");
+    QTest::addColumn<QString>("ended");
+    QTest::newRow("scripted-goal")
+        << QStringLiteral("scripted-goal")
+        << QStringLiteral(R"("ended": {"plan": "left-underlap", "outcome": "success", )"
+                          R"("cause": "goal", "learned": true})");
+    QTest::newRow("scripted-intercept")
+        << QStringLiteral("scripted-intercept")
+        << QStringLiteral(R"("ended": {"plan": "left-underlap", "outcome": "failed", )"
+                          R"("cause": "intercepted", "step": 2, "action": 1, "learned": true})");
+}
+
+void TestLive::scenarioAsTheReplay()
+{
+    // A generated game sent at real time to `coach live` on 127.0.0.1: the
+    // same decisions as `coach replay` of its log, ending the same way.
+    QFETCH(QString, scenario);
+    QFETCH(QString, ended);
+    QTemporaryDir dir;
+    const QString log = dir.filePath(QStringLiteral("game.log"));
+    QString error;
+    QVERIFY2(loggen::writeScenario(scenario, log, {}, &error), qPrintable(error));
+    const QString offense = QStringLiteral(SC_SOURCE_DIR "/planbases/ssl-offense.planbase.xml");
+    const quint16 vision = freePort();
+    const quint16 referee = freePort();
+    QProcess live;
+    live.setReadChannel(QProcess::StandardError);
+    live.start(QStringLiteral(COACH_BINARY),
+               {QStringLiteral("live"), QStringLiteral("--team"), QStringLiteral("blue"),
+                QStringLiteral("--planbase"), offense, QStringLiteral("--vision"), local(vision),
+                QStringLiteral("--referee"), local(referee), QStringLiteral("--duration"),
+                QString::number(loggen::scenarioSeconds(scenario) + 1.5)});
+    QByteArray err;
+    while (!err.contains("listening") && live.waitForReadyRead(10000))
+        err += live.readAllStandardError();
+    QVERIFY2(err.contains("listening"), err.constData());
+    sendLog(log, vision, referee, 1.0);
+    QVERIFY(live.waitForFinished(20000));
+    QCOMPARE(live.exitCode(), 0);
+    const QByteArray out = live.readAllStandardOutput();
+    const ProcessRun replay =
+        runProcess(QStringLiteral(COACH_BINARY),
+                   {QStringLiteral("replay"), log, QStringLiteral("--team"), QStringLiteral("blue"),
+                    QStringLiteral("--planbase"), offense, QStringLiteral("--json")});
+    QCOMPARE(replay.code, 0);
+    QStringList got = decisions(out);
+    QStringList want = decisions(replay.out);
+    // The log's first frame comes before its first ball carrier is seen in
+    // both cameras; live, that frame may come before the referee's first
+    // message and is not a line then.
+    if (!want.isEmpty() && want.size() == got.size() + 1 &&
+        want.front().contains(u"\"ballcarrier\": null"))
+        want.removeFirst();
+    QCOMPARE(got, want);
+    QVERIFY2(replay.out.contains(ended.toUtf8()), replay.out.constData());
+    QVERIFY2(out.contains(ended.toUtf8()), out.constData());
+}
 
 void TestLive::playScriptedGame(const QTemporaryDir &dir, const QStringList &options,
                                 QByteArray *out)

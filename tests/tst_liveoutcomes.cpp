@@ -1,0 +1,205 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// What the live Coach learns from a game: generated logs (sc-loggen's
+// scenarios) played through ssl::Replay, clean and with vision noise. A
+// frozen world teaches nothing; a plan played to a goal is one success, an
+// intercepted pass one failure at the pass.
+#include "scenario.h"
+
+#include "engine/planbasereader.h"
+#include "ssl/replay.h"
+
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace sc;
+
+namespace {
+
+const QString kOffense = QStringLiteral(SC_SOURCE_DIR "/planbases/ssl-offense.planbase.xml");
+
+/// One replay of a scenario: every decision and every end.
+struct Played
+{
+    std::vector<ssl::Decision> lines; ///< the decisions a timeline line is written for
+    std::vector<PlayEnd> ends;
+    std::vector<ssl::PlanCounts> counts;
+    CoachMemory memory;
+    int picks = 0;
+    std::optional<double> firstPick;
+    std::vector<int> steps; ///< of the plan under way, as they change
+    Planbase planbase;
+};
+
+loggen::VisionNoise noisy()
+{
+    // The noise a real vision system has: jitter, lost robots, a ball that
+    // flickers, two cameras that disagree where they overlap.
+    loggen::VisionNoise n;
+    n.jitter = 20;
+    n.drop = 0.05;
+    n.ballMissing = 0.03;
+    n.disagree = 10;
+    return n;
+}
+
+Played play(const QString &scenario, bool noise, std::uint64_t seed = 1)
+{
+    Played p;
+    QTemporaryDir dir;
+    const QString log = dir.filePath(QStringLiteral("game.log"));
+    loggen::ScenarioOptions options;
+    options.seed = seed;
+    if (noise)
+        options.noise = noisy();
+    QString error;
+    if (!loggen::writeScenario(scenario, log, options, &error))
+        qFatal("%s", qPrintable(error));
+    PlanbaseReadResult read = readPlanbaseFile(kOffense);
+    if (!read.planbase)
+        qFatal("cannot read the offense planbase");
+    p.planbase = *read.planbase;
+    Coach coach(std::move(*read.planbase));
+    ssl::Replay replay(coach, ssl::TeamColor::Blue);
+    if (!replay.open(log, &error))
+        qFatal("%s", qPrintable(error));
+    int lastPlan = -1;
+    replay.run({}, [&](const ssl::Frame &f) {
+        const ssl::Decision &d = f.decision;
+        if (p.lines.empty() || d.differsFrom(p.lines.back()))
+            p.lines.push_back(d);
+        if (d.ended)
+            p.ends.push_back(*d.ended);
+        if (d.plan >= 0 && (lastPlan < 0 || (p.steps.empty() || p.steps.back() != d.step)))
+            p.steps.push_back(d.step);
+        if (d.plan >= 0 && lastPlan < 0) {
+            ++p.picks;
+            if (!p.firstPick)
+                p.firstPick = f.t;
+        }
+        lastPlan = d.plan;
+        return true;
+    });
+    p.counts = replay.liveCoach().counts();
+    p.memory = coach.memory();
+    return p;
+}
+
+int learned(const Played &p)
+{
+    return int(
+        std::count_if(p.ends.begin(), p.ends.end(), [](const PlayEnd &e) { return e.learned(); }));
+}
+
+int planIndex(const Played &p, const QString &name)
+{
+    for (int i = 0; i < int(p.planbase.plans.size()); ++i)
+        if (p.planbase.plans[std::size_t(i)].name == name)
+            return i;
+    return -1;
+}
+
+} // namespace
+
+class TestLiveOutcomes : public QObject
+{
+    Q_OBJECT
+private slots:
+    void frozenWorldTeachesNothing_data();
+    void frozenWorldTeachesNothing();
+    void planPlayedToAGoalIsOneSuccess_data();
+    void planPlayedToAGoalIsOneSuccess();
+    void interceptedPassIsOneFailureAtThePass_data();
+    void interceptedPassIsOneFailureAtThePass();
+};
+
+void TestLiveOutcomes::frozenWorldTeachesNothing_data()
+{
+    QTest::addColumn<QString>("scenario");
+    QTest::addColumn<bool>("noise");
+    for (const char *s : {"frozen-chance", "frozen"})
+        for (bool noise : {false, true})
+            QTest::addRow("%s%s", s, noise ? ", noisy vision" : "")
+                << QString::fromLatin1(s) << noise;
+}
+
+void TestLiveOutcomes::frozenWorldTeachesNothing()
+{
+    // 59 s of running play in which nothing moves: a plan is picked, given
+    // its step timeout (10 s) and ended unlearned, then the next; a goal
+    // chance that held at the pick is no opportunity the plan made.
+    QFETCH(QString, scenario);
+    QFETCH(bool, noise);
+    const Played p = play(scenario, noise);
+    QVERIFY(p.picks >= 1);
+    QVERIFY2(p.picks <= 1 + 59 / 10, qPrintable(QString::number(p.picks)));
+    QCOMPARE(learned(p), 0);
+    QVERIFY(p.memory.tables().isEmpty());
+    for (const PlayEnd &e : p.ends) {
+        QCOMPARE(e.cause, PlayCause::Timeout);
+        QCOMPARE(e.notLearned, PlayEnd::NotLearned::NothingMoved);
+    }
+    for (const ssl::Decision &d : p.lines)
+        QVERIFY(!d.shoot);
+}
+
+void TestLiveOutcomes::planPlayedToAGoalIsOneSuccess_data()
+{
+    QTest::addColumn<bool>("noise");
+    QTest::addColumn<std::uint64_t>("seed");
+    QTest::newRow("clean") << false << std::uint64_t(1);
+    for (std::uint64_t seed : {1, 2, 3})
+        QTest::addRow("noisy vision, seed %llu", static_cast<unsigned long long>(seed))
+            << true << seed;
+}
+
+void TestLiveOutcomes::planPlayedToAGoalIsOneSuccess()
+{
+    // left-underlap: the runner arrives after 1.5 s, the pass is received,
+    // the shot scores. One pick, its three steps in order, one success.
+    QFETCH(bool, noise);
+    QFETCH(std::uint64_t, seed);
+    const Played p = play(QStringLiteral("scripted-goal"), noise, seed);
+    const int plan = planIndex(p, QStringLiteral("left-underlap"));
+    QVERIFY(plan >= 0);
+    QCOMPARE(p.picks, 1);
+    QCOMPARE(p.steps, (std::vector<int>{1, 2, 3}));
+    QCOMPARE(p.ends.size(), std::size_t(1));
+    const PlayEnd &e = p.ends.front();
+    QCOMPARE(e.plan, plan);
+    QCOMPARE(e.cause, PlayCause::Goal);
+    QCOMPARE(e.outcome, Outcome::success());
+    QVERIFY(e.learned());
+    QCOMPARE(p.counts[std::size_t(plan)].succeeded, 1);
+    QCOMPARE(p.memory.record(QStringLiteral("standard"), QStringLiteral("left-underlap")),
+             (Record{1, 0}));
+    QCOMPARE(p.memory.record(QStringLiteral("pass"), QStringLiteral("pass")), (Record{1, 0}));
+    QCOMPARE(p.memory.record(QStringLiteral("goalshot"), QStringLiteral("goalshot")),
+             (Record{1, 0}));
+}
+
+void TestLiveOutcomes::interceptedPassIsOneFailureAtThePass_data()
+{
+    planPlayedToAGoalIsOneSuccess_data();
+}
+
+void TestLiveOutcomes::interceptedPassIsOneFailureAtThePass()
+{
+    QFETCH(bool, noise);
+    QFETCH(std::uint64_t, seed);
+    const Played p = play(QStringLiteral("scripted-intercept"), noise, seed);
+    const int plan = planIndex(p, QStringLiteral("left-underlap"));
+    QCOMPARE(p.picks, 1);
+    QCOMPARE(p.ends.size(), std::size_t(1));
+    const PlayEnd &e = p.ends.front();
+    QCOMPARE(e.plan, plan);
+    QCOMPARE(e.cause, PlayCause::Intercepted);
+    // Step 2's action 1 is the pass.
+    QCOMPARE(e.outcome, Outcome::failed(2, 1));
+    QVERIFY(e.learned());
+    QCOMPARE(p.memory.record(QStringLiteral("standard"), QStringLiteral("left-underlap")),
+             (Record{0, 1}));
+    QCOMPARE(p.memory.record(QStringLiteral("pass"), QStringLiteral("pass")), (Record{0, 1}));
+}
+
+QTEST_GUILESS_MAIN(TestLiveOutcomes)
+#include "tst_liveoutcomes.moc"
