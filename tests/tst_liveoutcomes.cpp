@@ -9,7 +9,9 @@
 #include "ssl/replay.h"
 
 #include <QTemporaryDir>
+
 #include <QTest>
+#include <set>
 
 using namespace sc;
 
@@ -110,6 +112,7 @@ private slots:
     void planPlayedToAGoalIsOneSuccess();
     void interceptedPassIsOneFailureAtThePass_data();
     void interceptedPassIsOneFailureAtThePass();
+    void passAimsAtTheReceiverAsItIs();
 };
 
 void TestLiveOutcomes::frozenWorldTeachesNothing_data()
@@ -199,6 +202,44 @@ void TestLiveOutcomes::interceptedPassIsOneFailureAtThePass()
     QCOMPARE(p.memory.record(QStringLiteral("standard"), QStringLiteral("left-underlap")),
              (Record{0, 1}));
     QCOMPARE(p.memory.record(QStringLiteral("pass"), QStringLiteral("pass")), (Record{0, 1}));
+}
+
+void TestLiveOutcomes::passAimsAtTheReceiverAsItIs()
+{
+    // While the runner moves, the pass of the step under way aims at where
+    // the runner stands on each frame, not at the region the plan drew.
+    QTemporaryDir dir;
+    const QString log = dir.filePath(QStringLiteral("game.log"));
+    QString error;
+    QVERIFY(loggen::writeScenario(QStringLiteral("scripted-goal"), log, {}, &error));
+    PlanbaseReadResult read = readPlanbaseFile(kOffense);
+    QVERIFY(read.planbase);
+    Coach coach(std::move(*read.planbase));
+    ssl::Replay replay(coach, ssl::TeamColor::Blue);
+    QVERIFY(replay.open(log, &error));
+    const int runner = loggen::passScript().runner;
+    int aimed = 0;
+    int missed = 0;
+    std::set<std::pair<long, long>> targets;
+    replay.run({}, [&](const ssl::Frame &f) {
+        const ssl::Decision &d = f.decision;
+        for (const ssl::PlannedAction &a : d.actions) {
+            if (a.kind != ActionKind::Pass || !a.target)
+                continue;
+            const int i = f.situation.indexOfOwn(runner);
+            if (i < 0)
+                continue;
+            const Vec2 at = f.situation.own[std::size_t(i)].position;
+            if ((*a.target - at).norm() > 1e-9)
+                ++missed;
+            ++aimed;
+            targets.insert({std::lround(a.target->x()), std::lround(a.target->y())});
+        }
+        return true;
+    });
+    QCOMPARE(missed, 0);
+    QVERIFY2(aimed > 30, qPrintable(QString::number(aimed))); // the 1.3 s before the pass
+    QVERIFY(targets.size() > 1); // the runner moved and the aim with it
 }
 
 QTEST_GUILESS_MAIN(TestLiveOutcomes)
