@@ -19,6 +19,7 @@ add_library(sc_engine STATIC
     executor.cpp executor.h
     ballwatcher.cpp ballwatcher.h
     planrun.cpp planrun.h
+    selectioncycle.cpp selectioncycle.h
     playevent.cpp playevent.h
     explanation.cpp explanation.h
     expert.cpp expert.h

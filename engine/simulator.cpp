@@ -34,10 +34,10 @@ std::optional<SimulationPolicy> parsePolicy(QStringView text)
 }
 
 Simulator::Simulator(Coach &coach, const Situation &situation, OpponentProfile opponent)
-    : mCoach(coach), mWorld(coach.prepare(situation)), mOpponent(std::move(opponent))
+    : mCoach(coach), mWorld(coach.prepare(situation)), mOpponent(std::move(opponent)), mCycle(coach)
 {
-    mApplicable = mCoach.applicable(mWorld);
-    for (const ApplicablePlan &a : mApplicable) {
+    mCycle.find(mWorld);
+    for (const ApplicablePlan &a : mCycle.applicable()) {
         // Where every action plays, from the one model of the plan over time.
         const Binding binding = mCoach.bindingOf(a, mWorld);
         const PlanTimeline timeline(mCoach.planbase().plans[a.plan], mWorld.field, a.variant,
@@ -176,14 +176,14 @@ void updateWeight(std::vector<double> &weights, int chosen, bool success)
 } // namespace
 
 int Simulator::choose(SimulationPolicy policy, Rng &rng, const std::vector<double> &weights,
-                      std::vector<PlanAssessment> &assessed, bool switched, bool committed) const
+                      bool switched, bool committed)
 {
-    const int n = int(mApplicable.size());
+    const int n = int(mCycle.applicable().size());
     switch (policy) {
     case SimulationPolicy::Coach:
     case SimulationPolicy::Commit:
-        mCoach.assess(mApplicable, assessed);
-        return committed ? Coach::bestScore(assessed) : mCoach.choose(assessed, rng);
+        mCycle.assess();
+        return committed ? Coach::bestScore(mCycle.assessed()) : mCycle.choose(rng);
     case SimulationPolicy::Uniform:
         return std::min(n - 1, int(rng.uniform() * n));
     case SimulationPolicy::Weights:
@@ -201,22 +201,17 @@ SimulationReport Simulator::run(SimulationPolicy policy, int episodes, std::uint
 {
     SimulationReport report;
     report.policy = policy;
-    const int n = int(mApplicable.size());
+    // Found again: context records need where the actions play, and the
+    // options may have changed since the simulator was made.
+    const std::vector<ApplicablePlan> &applicable = mCycle.find(mWorld);
+    const int n = int(applicable.size());
     for (int i = 0; i < n; ++i)
         report.plans.push_back(
-            {mApplicable[i].plan, mBefore.trueProbability[std::size_t(i)], 0, 0});
+            {applicable[std::size_t(i)].plan, mBefore.trueProbability[std::size_t(i)], 0, 0});
     report.oracleRate = mBefore.best();
     if (mAfter) {
         report.switchAt = mSwitchAt;
         report.oracleRateAfter = mAfter->best();
-    }
-    // Context records need where the actions play: the options may have
-    // changed since the simulator was made.
-    for (ApplicablePlan &a : mApplicable) {
-        if (!mCoach.options().context)
-            a.contexts.reset();
-        else if (!a.contexts)
-            a.contexts = std::make_shared<const ActionContexts>(mCoach.contextsOf(a, mWorld));
     }
     constexpr int kWindows = 5;
     if (n == 0 || episodes <= 0) {
@@ -227,7 +222,6 @@ SimulationReport Simulator::run(SimulationPolicy policy, int episodes, std::uint
 
     Rng rng(seed);
     std::vector<double> weights(std::size_t(n), 1.0);
-    std::vector<PlanAssessment> assessed;
     report.outcomes.reserve(std::size_t(episodes));
     if (mRecordChosen)
         report.chosenProbabilities.reserve(std::size_t(episodes));
@@ -239,11 +233,11 @@ SimulationReport Simulator::run(SimulationPolicy policy, int episodes, std::uint
         const bool switched = mAfter && e >= mSwitchAt;
         const bool committed =
             policy == SimulationPolicy::Commit && e >= episodes - kCommitEpisodes;
-        const int chosen = choose(policy, rng, weights, assessed, switched, committed);
+        const int chosen = choose(policy, rng, weights, switched, committed);
         const Outcome outcome = play(chosen, rng, switched);
         const bool success = outcome.isSuccess();
         if (isCoachPolicy(policy))
-            mCoach.learn(mApplicable[std::size_t(chosen)], outcome);
+            SelectionCycle::learn(mCoach, applicable[std::size_t(chosen)], outcome);
         if (policy == SimulationPolicy::Weights)
             updateWeight(weights, chosen, success);
         report.successes += success;

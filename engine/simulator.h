@@ -4,6 +4,7 @@
 #include "engine/coach.h"
 #include "engine/opponentprofile.h"
 #include "engine/plantimeline.h"
+#include "engine/selectioncycle.h"
 
 #include <QString>
 
@@ -105,7 +106,7 @@ public:
     /// from; the simulator learns into it.
     Simulator(Coach &coach, const Situation &situation, OpponentProfile opponent);
 
-    const std::vector<ApplicablePlan> &applicable() const { return mApplicable; }
+    const std::vector<ApplicablePlan> &applicable() const { return mCycle.applicable(); }
     /// The chance that every action of applicable plan @p i succeeds.
     double trueProbability(int i) const { return mBefore.trueProbability[std::size_t(i)]; }
 
@@ -124,8 +125,8 @@ public:
                          const SimulationProgress &progress = {}, int progressEvery = 1000);
 
 private:
-    int choose(SimulationPolicy policy, Rng &rng, const std::vector<double> &weights,
-               std::vector<PlanAssessment> &assessed, bool switched, bool committed) const;
+    int choose(SimulationPolicy policy, Rng &rng, const std::vector<double> &weights, bool switched,
+               bool committed);
 
     /// One action of an applicable plan as the simulated opponent sees it.
     struct Play
@@ -147,7 +148,7 @@ private:
     Coach &mCoach;
     World mWorld;
     OpponentProfile mOpponent;
-    std::vector<ApplicablePlan> mApplicable;
+    SelectionCycle mCycle; ///< found once; assesses and chooses for the Coach's policies
     std::vector<std::vector<PlanTimeline::ActionSpan>> mSpans; ///< per applicable plan
     Against mBefore;
     std::optional<Against> mAfter; ///< the switched-to opponent

@@ -8,7 +8,7 @@
 namespace sc {
 
 TeamCoach::TeamCoach(Planbase planbase, CoachMemory memory, QString memoryPath, std::uint64_t seed)
-    : mCoach(std::move(planbase)), mMemoryPath(std::move(memoryPath)), mRng(seed)
+    : mCoach(std::move(planbase)), mMemoryPath(std::move(memoryPath)), mRng(seed), mCycle(mCoach)
 {
     mCoach.setMemory(std::move(memory));
 }
@@ -34,18 +34,17 @@ std::unique_ptr<TeamCoach> TeamCoach::open(const QString &planbasePath, const QS
 
 Decision TeamCoach::decide(const Situation &situation)
 {
-    const World world = mCoach.prepare(situation);
-    const std::vector<PlanAssessment> assessed = mCoach.assess(mCoach.applicable(world));
-    const int picked = Coach::draw(assessed, mRng);
+    const int picked = mCycle.pick(situation, mRng);
     Decision d;
     if (picked < 0)
         return d;
-    const PlanAssessment &a = assessed[std::size_t(picked)];
+    const PlanAssessment &a = mCycle.assessed()[std::size_t(picked)];
     d.plan = a.applicable.plan;
     d.planName = planbase().plans[std::size_t(d.plan)].name;
     d.variant = a.applicable.variant;
-    d.binding = mCoach.bindingOf(a.applicable, world);
+    d.binding = mCycle.bindingOf(picked);
     d.probability = a.probability;
+    d.applicable = a.applicable;
     return d;
 }
 
@@ -56,7 +55,12 @@ QString TeamCoach::report(const Decision &decision, const Outcome &outcome)
     const QString problem = outcome.problemWith(planbase().plans[std::size_t(decision.plan)]);
     if (!problem.isEmpty())
         return problem;
-    mCoach.learn(decision.plan, outcome);
+    // As every caller learns: with the plan's context records when the
+    // decision came from decide(), by the plan alone otherwise.
+    if (decision.applicable.plan == decision.plan)
+        SelectionCycle::learn(mCoach, decision.applicable, outcome);
+    else
+        mCoach.learn(decision.plan, outcome);
     mPending.emplace_back(decision.plan, outcome);
     return {};
 }

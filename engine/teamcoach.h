@@ -5,6 +5,7 @@
 #include "engine/coach.h"
 #include "engine/outcome.h"
 #include "engine/rng.h"
+#include "engine/selectioncycle.h"
 #include "engine/situation.h"
 
 #include <QString>
@@ -25,6 +26,9 @@ struct Decision
     int variant = -1; ///< 0-based index of the plan's first consistent variant
     Binding binding;  ///< role name -> own robot id
     double probability = 0;
+    /// The plan as the selection cycle found it (its robots and context
+    /// records), so that report() learns exactly as every caller does.
+    ApplicablePlan applicable;
     bool hasPlan() const { return plan >= 0; }
 };
 
@@ -51,8 +55,14 @@ public:
     /// explanations). Its const functions may run from several threads.
     const Coach &coach() const { return mCoach; }
 
-    /// One selection cycle: the applicable plans in @p situation, assessed
-    /// by the experts, one drawn in proportion to its probability.
+    /// How the Coach assesses, chooses and learns (CoachOptions: the
+    /// selection rule, context records, forgetting, change detection); the
+    /// default is the paper's, as `coach live` without the adaptive options.
+    const CoachOptions &options() const { return mCoach.options(); }
+    void setOptions(const CoachOptions &options) { mCoach.setOptions(options); }
+    /// One selection cycle (SelectionCycle): the applicable plans in
+    /// @p situation, assessed by the experts, one chosen by the Coach's
+    /// selection rule (options()).
     Decision decide(const Situation &situation);
 
     /// Learns how the plan of @p decision went (contract §5). Returns an
@@ -76,6 +86,7 @@ private:
     Coach mCoach;
     QString mMemoryPath;
     Rng mRng;
+    SelectionCycle mCycle;
     std::vector<std::pair<int, Outcome>> mPending; ///< plan index, outcome
 };
 

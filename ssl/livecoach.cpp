@@ -7,7 +7,7 @@ namespace sc::ssl {
 
 LiveCoach::LiveCoach(Coach &coach, TeamColor ours, LiveCoachOptions options)
     : mCoach(coach), mOurs(ours), mOptions(options), mGameState(ours, options.playOnAfterFreeKick),
-      mRng(options.seed), mCounts(coach.planbase().plans.size())
+      mRng(options.seed), mCycle(coach), mCounts(coach.planbase().plans.size())
 {
 }
 
@@ -95,17 +95,18 @@ const Decision &LiveCoach::update(double t, const Situation &situation,
 {
     mDecision.ended.reset();
     mNow = t;
-    mWorld = mCoach.prepare(situation);
+    World world = mCoach.prepare(situation);
     mDecision.ballCarrier.reset();
-    if (mWorld.ballCarrier >= 0)
-        mDecision.ballCarrier = mWorld.ownIds[mWorld.ballCarrier];
+    if (world.ballCarrier >= 0)
+        mDecision.ballCarrier = world.ownIds[world.ballCarrier];
     mDecision.command.reset();
     if (referee)
         mDecision.command = referee->command;
     mDecision.gameState = mGameState.update(referee, situation.ball);
     mDecision.running = mDecision.gameState.has_value();
     mDecision.waiting = !complete;
-    mWorld.gameState = mDecision.gameState.value_or(GameState::Running);
+    world.gameState = mDecision.gameState.value_or(GameState::Running);
+    mWorld = std::move(world);
     // A kick-off prepared may take up to the game controller's prepare
     // timeout: the plan's first step starts counting when the kick may be taken.
     if (mRun && mGameState.isPreparing())
@@ -126,8 +127,7 @@ const Decision &LiveCoach::update(double t, const Situation &situation,
 
     mDecision.applicable.clear();
     if (mDecision.running && complete) {
-        mCoach.applicable(mWorld, mApplicable);
-        for (const ApplicablePlan &a : mApplicable) {
+        for (const ApplicablePlan &a : mCycle.find(mWorld)) {
             mDecision.applicable.push_back(a.plan);
             ++mCounts[a.plan].applicable;
         }
@@ -163,11 +163,11 @@ void LiveCoach::play(double t, const Situation &situation)
 
 void LiveCoach::pick(double t, const Situation &situation)
 {
-    mCoach.assess(mApplicable, mAssessed);
-    const int chosen = mCoach.choose(mAssessed, mRng); // the Coach's selection rule
+    mCycle.assess();
+    const int chosen = mCycle.choose(mRng);
     if (chosen < 0)
         return;
-    mRun = std::make_unique<PlanRun>(mCoach, mAssessed[std::size_t(chosen)].applicable, t,
+    mRun = std::make_unique<PlanRun>(mCoach, mCycle.assessed()[std::size_t(chosen)].applicable, t,
                                      situation, mWorld, mOptions.play);
     ++mCounts[mRun->plan()].picked;
     noteActions(situation);

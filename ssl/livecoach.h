@@ -5,6 +5,7 @@
 #include "engine/planrun.h"
 #include "engine/plantimeline.h"
 #include "engine/rng.h"
+#include "engine/selectioncycle.h"
 #include "ssl/gamestatetracker.h"
 #include "ssl/refereestate.h"
 
@@ -93,7 +94,7 @@ struct PlanCounts
 /// ball is in play or a set piece is prepared or taken (GameStateTracker;
 /// the game state decides which plans apply: set plays in set pieces, the
 /// others in running play) it finds the applicable plans, picks one when
-/// none runs (Coach::assess and Coach::choose: the Coach's selection rule)
+/// none runs (the engine's SelectionCycle: the Coach's selection rule)
 /// and plays it as a PlanRun: the engine's Executor moves it from step to
 /// step, and what is seen to happen ends it (a pass received or
 /// intercepted, a shot that scores or is saved, the ball out or lost). A
@@ -133,8 +134,7 @@ private:
     GameStateTracker mGameState;
     Rng mRng;
     World mWorld;
-    std::vector<ApplicablePlan> mApplicable;
-    std::vector<PlanAssessment> mAssessed;
+    SelectionCycle mCycle; ///< finds (every frame), assesses and chooses (on a pick)
     std::unique_ptr<PlanRun> mRun;
     std::vector<int> mBoundIds; ///< robot id per role, -1 when unbound
     int mActionsStep = 0;       ///< the step and field noteActions() saw

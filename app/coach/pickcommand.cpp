@@ -3,6 +3,8 @@
 #include "inputs.h"
 #include "sessionoptions.h"
 
+#include "engine/selectioncycle.h"
+
 #include <QRandomGenerator>
 
 namespace sc::cli {
@@ -18,11 +20,14 @@ struct Pick
 
 Pick pick(Coach &coach, const World &world, std::uint64_t seed)
 {
-    Pick out;
-    out.assessed = coach.assess(coach.applicable(world));
+    SelectionCycle cycle(coach);
+    cycle.find(world);
+    cycle.assess();
     Rng rng(seed);
-    out.chosen = coach.choose(out.assessed, rng);
-    coach.estimateSelection(out.assessed); // after the pick: it draws from its own seed
+    Pick out;
+    out.chosen = cycle.choose(rng);
+    cycle.estimateChances(); // after the pick: it draws from its own seed
+    out.assessed = cycle.assessed();
     return out;
 }
 

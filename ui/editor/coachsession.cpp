@@ -18,11 +18,13 @@ CoachSession::~CoachSession() = default;
 void CoachSession::setPlanbase(const Planbase &planbase)
 {
     mPlanbase = planbase;
+    mCycle.reset();
     mCoach.reset();
     if (validatePlanbase(mPlanbase).empty()) {
         mCoach = std::make_unique<Coach>(mPlanbase, mCheckOptions);
         mCoach->setMemory(mMemory);
         mCoach->setOptions(mOptions);
+        mCycle = std::make_unique<SelectionCycle>(*mCoach);
     }
     refresh();
 }
@@ -105,14 +107,12 @@ CoachSession::Pick CoachSession::pick(std::uint64_t seed) const
 {
     Pick p;
     p.seed = seed;
-    Rng rng(seed);
-    if (!mCoach || mOptions.selection == SelectionRule::Proportional) {
-        p.u = rng.uniform(); // the one number Coach::draw() takes
-        p.assessment = Coach::drawAt(mReport.assessed, p.u);
+    // The proportional rule takes one number: the one shown.
+    p.u = !mCoach || mOptions.selection == SelectionRule::Proportional ? Rng(seed).uniform() : -1;
+    if (!mCoach)
         return p;
-    }
-    p.u = -1;
-    p.assessment = mCoach->choose(mReport.assessed, rng); // as `coach pick --selection`
+    Rng rng(seed);
+    p.assessment = mCycle->choose(rng); // as `coach pick --seed`
     return p;
 }
 
@@ -196,13 +196,15 @@ void CoachSession::refresh()
     }
     QElapsedTimer timer;
     timer.start();
-    const World world = mCoach->prepare(mSituation);
-    const std::vector<int> &possible = mCoach->possiblyApplicable(world);
     CheckStats stats;
-    mCoach->applicable(world, mApplicable, &stats);
-    mCoach->assess(mApplicable, r.assessed);
+    mCycle->find(mSituation, &stats);
+    mCycle->assess();
+    const World &world = mCycle->world();
+    const std::vector<int> &possible = mCoach->possiblyApplicable(world);
+    const std::vector<PlanExplanation> why =
+        explainNotApplicable(*mCoach, world, mCycle->applicable());
+    r.assessed = mCycle->assessed();
     mCoach->estimateSelection(r.assessed); // the rule's chances; the paper's: unchanged
-    const std::vector<PlanExplanation> why = explainNotApplicable(*mCoach, world, mApplicable);
 
     const int plans = int(mPlanbase.plans.size());
     r.rows.resize(std::size_t(plans));

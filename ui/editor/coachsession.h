@@ -5,6 +5,7 @@
 #include "engine/explanation.h"
 #include "engine/opponentprofile.h"
 #include "engine/outcome.h"
+#include "engine/selectioncycle.h"
 #include "engine/simulator.h"
 #include "engine/situation.h"
 
@@ -153,7 +154,7 @@ private:
     CoachOptions mOptions;
     QString mOpponentName;
     std::optional<OpponentProfile> mProfile;
-    std::vector<ApplicablePlan> mApplicable; ///< reused between refreshes
+    std::unique_ptr<SelectionCycle> mCycle; ///< on mCoach; its buffers reused between refreshes
 };
 
 } // namespace sc
