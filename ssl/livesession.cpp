@@ -21,6 +21,7 @@ LiveSession::LiveSession(Coach &coach, TeamColor ours, LiveCoachOptions options)
 {
     connect(&mVision, &QUdpSocket::readyRead, this, &LiveSession::readVision);
     connect(&mReferee, &QUdpSocket::readyRead, this, &LiveSession::readReferee);
+    connect(&mTracker, &QUdpSocket::readyRead, this, &LiveSession::readTracker);
 }
 
 bool LiveSession::bind(QUdpSocket &socket, const Endpoint &at, QString *error)
@@ -35,22 +36,37 @@ bool LiveSession::bind(QUdpSocket &socket, const Endpoint &at, QString *error)
     return true;
 }
 
-bool LiveSession::listen(const Endpoint &vision, const Endpoint &referee, QString *error)
+bool LiveSession::listen(const Endpoint &vision, const Endpoint &referee, QString *error,
+                         std::optional<Endpoint> tracker)
 {
-    if (!bind(mVision, vision, error) || !bind(mReferee, referee, error))
+    if (!bind(mVision, vision, error) || !bind(mReferee, referee, error) ||
+        (tracker && !bind(mTracker, *tracker, error)))
         return false;
+    mWorld.useTracker(tracker.has_value());
     mClock.start();
     return true;
 }
 
 void LiveSession::readVision()
 {
-    while (mVision.hasPendingDatagrams()) {
-        const qint64 size = mVision.pendingDatagramSize();
+    readFrames(mVision, false);
+}
+
+void LiveSession::readTracker()
+{
+    readFrames(mTracker, true);
+}
+
+void LiveSession::readFrames(QUdpSocket &socket, bool tracker)
+{
+    while (socket.hasPendingDatagrams()) {
+        const qint64 size = socket.pendingDatagramSize();
         mDatagram.resize(size < 0 ? 0 : size);
-        if (mVision.readDatagram(mDatagram.data(), mDatagram.size()) < 0)
+        if (socket.readDatagram(mDatagram.data(), mDatagram.size()) < 0)
             continue;
-        const WorldModel::Input in = mWorld.feedVision(mDatagram);
+        const WorldModel::Input in =
+            tracker ? mWorld.feedTracker(mDatagram) : mWorld.feedVision(mDatagram);
+        warn();
         if (in == WorldModel::Input::Bad) {
             ++mCounts.bad;
             continue;
@@ -77,7 +93,16 @@ void LiveSession::readReferee()
             ++mCounts.bad;
         else
             ++mCounts.referee;
+        warn();
     }
+}
+
+void LiveSession::warn()
+{
+    if (!onWarning)
+        return;
+    for (const QString &w : mWorld.takeWarnings())
+        onWarning(w);
 }
 
 } // namespace sc::ssl

@@ -36,26 +36,38 @@ class LiveSession : public QObject
 public:
     LiveSession(Coach &coach, TeamColor ours, LiveCoachOptions options = {});
 
-    /// Binds both sockets; false with @p error when one cannot be bound.
-    bool listen(const Endpoint &vision, const Endpoint &referee, QString *error);
+    /// Binds the sockets; false with @p error when one cannot be bound.
+    /// With @p tracker, the frames come from the tracker's
+    /// `TrackerWrapperPacket`s there and vision gives the geometry only.
+    bool listen(const Endpoint &vision, const Endpoint &referee, QString *error,
+                std::optional<Endpoint> tracker = {});
 
     /// Called for every merged frame, t in seconds since listen().
     std::function<void(const ReplayFrame &)> onFrame;
 
-    /// Datagrams by kind: visionFrames, referee and bad (records unused).
+    /// Called with each one-time warning of the world model (WorldModel::takeWarnings()).
+    std::function<void(const QString &)> onWarning;
+
+    /// Datagrams by kind: visionFrames (tracker datagrams included), referee
+    /// and bad (records unused).
     const ReplayCounts &counts() const { return mCounts; }
     const LiveCoach &liveCoach() const { return mLive; }
+    const WorldModel &world() const { return mWorld; }
 
 private:
     bool bind(QUdpSocket &socket, const Endpoint &at, QString *error);
     void readVision();
     void readReferee();
+    void readTracker();
+    void readFrames(QUdpSocket &socket, bool tracker);
+    void warn();
 
     WorldModel mWorld;
     LiveCoach mLive;
     ReplayCounts mCounts;
     QUdpSocket mVision;
     QUdpSocket mReferee;
+    QUdpSocket mTracker;
     QElapsedTimer mClock;
     QByteArray mDatagram;
 };

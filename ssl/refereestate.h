@@ -27,7 +27,9 @@ struct RefereeState
         std::uint32_t score = 0;
     };
 
-    int command = 0; ///< Referee.Command value (0 HALT, 1 STOP, 2 NORMAL_START, 3 FORCE_START, ...)
+    /// Referee.Command value (0 HALT, 1 STOP, 2 NORMAL_START, 3 FORCE_START, ...);
+    /// a newer game controller's value is kept as it came (play stops then).
+    int command = 0;
     std::uint32_t commandCounter = 0;
     int stage = 0;
     Team yellow;
@@ -36,11 +38,14 @@ struct RefereeState
     std::optional<bool> blueOnPositiveHalf;
 
     /// Parses one Referee message; nullopt when it does not parse or lacks
-    /// the command, the stage or a team (required on the wire).
+    /// the command, the stage or a team (required on the wire). A command or
+    /// stage this protocol version does not name is read as its number.
     static std::optional<RefereeState> parse(QByteArrayView payload);
 
     /// NORMAL_START or FORCE_START: the ball is in play.
     bool isRunning() const { return command == 2 || command == 3; }
+    /// The command is one the protocol names (not a newer game controller's).
+    bool isKnownCommand() const;
     /// The command's name as in the protocol ("FORCE_START").
     QString commandName() const { return commandName(command); }
     static QString commandName(int command);

@@ -3,6 +3,7 @@
 
 #include "ssl_vision_wrapper.pb.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sc::ssl {
@@ -16,6 +17,11 @@ struct VisionMerger::Camera
 {
     std::uint32_t id = 0;
     double tCapture = 0;
+    std::optional<std::uint32_t> frame; ///< the last frame number taken
+    std::int64_t accepted = 0;          ///< packets taken
+    std::uint32_t altFrame = 0;         ///< frame numbers off its sequence:
+    int altPackets = 0;                 ///< how many in a row
+    std::int64_t altAccepted = 0;       ///< accepted when they began
     std::vector<SeenRobot> yellow;
     std::vector<SeenRobot> blue;
     std::vector<SeenRobot> balls; ///< id unused
@@ -28,23 +34,22 @@ bool sane(double v)
     return std::isfinite(v) && std::abs(v) <= Field::kMaxSize;
 }
 
-bool saneRobots(const google::protobuf::RepeatedPtrField<vision::DetectionRobot> &robots)
+bool saneDetection(double x, double y, float confidence)
 {
-    if (robots.size() > VisionMerger::kMaxRobots)
-        return false;
-    for (const auto &r : robots)
-        if (!sane(r.x()) || !sane(r.y()) || !std::isfinite(r.confidence()))
-            return false;
-    return true;
+    return sane(x) && sane(y) && confidence >= 0 && confidence <= 1; // NaN fails both
 }
 
+/// The robots of @p robots that make sense; the others are counted in @p dropped.
 void copyRobots(const google::protobuf::RepeatedPtrField<vision::DetectionRobot> &robots,
-                double seen, std::vector<SeenRobot> &out)
+                double seen, std::vector<SeenRobot> &out, std::int64_t &dropped)
 {
     out.clear();
-    for (const auto &r : robots)
-        if (r.has_robot_id()) // a robot without a pattern id is nobody we can bind
+    for (const auto &r : robots) {
+        if (!saneDetection(r.x(), r.y(), r.confidence()))
+            ++dropped;
+        else if (r.has_robot_id()) // a robot without a pattern id is nobody we can bind
             out.push_back({int(r.robot_id()), Vec2(r.x(), r.y()), r.confidence(), seen});
+    }
 }
 
 /// Adds the robots of @p before that @p now lacks and that were seen since @p since.
@@ -95,12 +100,9 @@ bool setDimension(bool has, std::int32_t value, double &into)
 VisionMerger::VisionMerger() : mPacket(std::make_unique<Packet>()) {}
 VisionMerger::~VisionMerger() = default;
 
-VisionMerger::VisionMerger(const VisionMerger &other)
-    : staleAfter(other.staleAfter), holdFor(other.holdFor), mPacket(std::make_unique<Packet>()),
-      mCameras(other.mCameras), mPending(other.mPending), mNewest(other.mNewest),
-      mPendingNewest(other.mPendingNewest), mFrame(other.mFrame), mPrevious(other.mPrevious),
-      mField(other.mField), mGeometryPackets(other.mGeometryPackets)
+VisionMerger::VisionMerger(const VisionMerger &other) : mPacket(std::make_unique<Packet>())
 {
+    *this = other;
 }
 
 VisionMerger &VisionMerger::operator=(const VisionMerger &other)
@@ -113,10 +115,18 @@ VisionMerger &VisionMerger::operator=(const VisionMerger &other)
         mPending = other.mPending;
         mNewest = other.mNewest;
         mPendingNewest = other.mPendingNewest;
+        mLastNewCamera = other.mLastNewCamera;
+        mAccepted = other.mAccepted;
+        mAlt = other.mAlt;
         mFrame = other.mFrame;
         mPrevious = other.mPrevious;
         mField = other.mField;
+        mCalibrated = other.mCalibrated;
         mGeometryPackets = other.mGeometryPackets;
+        mFieldRevision = other.mFieldRevision;
+        mGeometryOnly = other.mGeometryOnly;
+        mCounts = other.mCounts;
+        mWarnings = other.mWarnings;
     }
     return *this;
 }
@@ -135,7 +145,8 @@ VisionMerger::Result VisionMerger::feed(QByteArrayView payload)
 
 bool VisionMerger::takeGeometry()
 {
-    const vision::GeometryFieldSize &g = mPacket->message.geometry().field();
+    const vision::GeometryData &data = mPacket->message.geometry();
+    const vision::GeometryFieldSize &g = data.field();
     if (!g.has_field_length() || !g.has_field_width() || g.field_length() < Field::kMinSize ||
         g.field_width() < Field::kMinSize)
         return false;
@@ -150,53 +161,50 @@ bool VisionMerger::takeGeometry()
         setDimension(g.has_center_circle_radius(), g.center_circle_radius(), f.centerRadius);
     if (!ok)
         return false;
+    if (mField != f)
+        ++mFieldRevision;
     mField = f;
+    mCalibrated.clear();
+    for (const auto &c : data.calib())
+        if (c.has_camera_id() && c.camera_id() < std::uint32_t(kMaxCameras) &&
+            std::find(mCalibrated.begin(), mCalibrated.end(), c.camera_id()) == mCalibrated.end())
+            mCalibrated.push_back(c.camera_id());
     ++mGeometryPackets;
     return true;
+}
+
+int VisionMerger::cameraIndex(std::uint32_t id) const
+{
+    int index = 0;
+    while (index < int(mCameras.size()) && mCameras[index].id != id)
+        ++index;
+    return index;
 }
 
 VisionMerger::Result VisionMerger::takeDetection()
 {
     const vision::DetectionFrame &d = mPacket->message.detection();
     if (!d.has_camera_id() || d.camera_id() >= std::uint32_t(kMaxCameras) || !d.has_t_capture() ||
-        !std::isfinite(d.t_capture()) || !saneRobots(d.robots_yellow()) ||
-        !saneRobots(d.robots_blue()))
+        !std::isfinite(d.t_capture()) || d.robots_yellow_size() > kMaxRobots ||
+        d.robots_blue_size() > kMaxRobots)
         return Result::Bad;
-    for (const auto &b : d.balls())
-        if (!sane(b.x()) || !sane(b.y()) || !std::isfinite(b.confidence()))
-            return Result::Bad;
-
-    if (d.t_capture() < mNewest - kClockJump) {
-        // The clock went back (a simulator restarted): start afresh.
-        mCameras.clear();
-        mPending = 0;
-        mNewest = d.t_capture();
-        mFrame = {};
-        mPrevious = {};
+    if (mGeometryOnly)
+        return Result::Nothing;
+    int index = cameraIndex(d.camera_id());
+    if (!onClock(index)) {
+        if (!takeOffClock(index))
+            return Result::Nothing;
+        index = cameraIndex(d.camera_id()); // a restart forgot the cameras
     }
-    int index = 0;
-    while (index < int(mCameras.size()) && mCameras[index].id != d.camera_id())
-        ++index;
-    const std::uint64_t bit = std::uint64_t(1) << index;
     // A packet of the next capture (a camera reporting again, or a later
     // capture time) closes the frame under way first, so that a frame
     // never mixes two captures of a camera.
+    const std::uint64_t bit = std::uint64_t(1) << index;
     const bool closesPending =
         mPending && ((mPending & bit) || d.t_capture() > mPendingNewest + kSameCapture);
     if (closesPending)
         merge();
-    if (index == int(mCameras.size()))
-        mCameras.push_back({d.camera_id(), 0, {}, {}, {}});
-    Camera &c = mCameras[index];
-    c.tCapture = d.t_capture();
-    copyRobots(d.robots_yellow(), c.tCapture, c.yellow);
-    copyRobots(d.robots_blue(), c.tCapture, c.blue);
-    c.balls.clear();
-    for (const auto &b : d.balls())
-        c.balls.push_back({0, Vec2(b.x(), b.y()), b.confidence(), c.tCapture});
-    mNewest = std::max(mNewest, c.tCapture);
-    mPendingNewest = closesPending || !mPending ? c.tCapture : std::max(mPendingNewest, c.tCapture);
-    mPending = closesPending ? bit : mPending | bit;
+    takeCamera(index, closesPending);
     if (!complete())
         return closesPending ? Result::NewFrame : Result::Nothing;
     // Complete with this packet (the other cameras are stale): the newer
@@ -204,6 +212,143 @@ VisionMerger::Result VisionMerger::takeDetection()
     merge();
     mPending = 0;
     return Result::NewFrame;
+}
+
+void VisionMerger::takeCamera(int index, bool closesPending)
+{
+    const vision::DetectionFrame &d = mPacket->message.detection();
+    if (index == int(mCameras.size())) {
+        mCameras.push_back({});
+        mCameras.back().id = d.camera_id();
+        mLastNewCamera = d.t_capture();
+    }
+    Camera &c = mCameras[index];
+    c.tCapture = d.t_capture();
+    if (d.has_frame_number())
+        c.frame = d.frame_number();
+    ++c.accepted;
+    ++mAccepted;
+    copyRobots(d.robots_yellow(), c.tCapture, c.yellow, mCounts.droppedDetections);
+    copyRobots(d.robots_blue(), c.tCapture, c.blue, mCounts.droppedDetections);
+    c.balls.clear();
+    for (const auto &b : d.balls()) {
+        if (saneDetection(b.x(), b.y(), b.confidence()))
+            c.balls.push_back({0, Vec2(b.x(), b.y()), b.confidence(), c.tCapture});
+        else
+            ++mCounts.droppedDetections;
+    }
+    const std::uint64_t bit = std::uint64_t(1) << index;
+    mNewest = std::max(mNewest, c.tCapture);
+    mPendingNewest = closesPending || !mPending ? c.tCapture : std::max(mPendingNewest, c.tCapture);
+    mPending = closesPending ? bit : mPending | bit;
+}
+
+bool VisionMerger::onClock(int index) const
+{
+    if (mAccepted == 0)
+        return true; // the first packet sets the clock
+    const double t = mPacket->message.detection().t_capture();
+    if (std::abs(t - mNewest) > kOffClock)
+        return false;
+    return index == int(mCameras.size()) || !frameOffSequence(mCameras[index]);
+}
+
+bool VisionMerger::frameOffSequence(const Camera &c) const
+{
+    const vision::DetectionFrame &d = mPacket->message.detection();
+    if (!d.has_frame_number() || !c.frame)
+        return false;
+    if (d.frame_number() < *c.frame)
+        return true;
+    const double allowed = 2 + kMaxFrameRate * std::max(0.0, d.t_capture() - c.tCapture);
+    return double(d.frame_number() - *c.frame) > allowed;
+}
+
+bool VisionMerger::takeOffClock(int index)
+{
+    const double t = mPacket->message.detection().t_capture();
+    if (std::abs(t - mNewest) <= kOffClock)
+        return takeRenumbered(mCameras[index]);
+    if (mAlt.packets > 0 && std::abs(t - mAlt.last) <= kOffClock) {
+        ++mAlt.packets;
+        mAlt.last = std::max(mAlt.last, t);
+    } else {
+        mAlt = {t, t, 1, t, 0, mAccepted};
+    }
+    if (mAlt.quietAccepted != mAccepted) // our clock went on in between
+        mAlt.quietPackets = 0;
+    if (mAlt.quietPackets == 0) {
+        mAlt.quietFirst = t;
+        mAlt.quietAccepted = mAccepted;
+    }
+    ++mAlt.quietPackets;
+    if (mAlt.quietPackets >= kRestartPackets && mAlt.last - mAlt.quietFirst >= kRestartSpan) {
+        restart(); // ours is silent, the new clock holds: a restarted source
+        return true;
+    }
+    if (mAlt.packets >= kRestartPackets && mAlt.last - mAlt.first >= kRestartSpan) {
+        secondSender();
+        return false;
+    }
+    ++mCounts.offClock;
+    return false;
+}
+
+bool VisionMerger::takeRenumbered(Camera &c)
+{
+    const std::uint32_t f = mPacket->message.detection().frame_number();
+    const bool continues = c.altPackets > 0 && f >= c.altFrame && f - c.altFrame <= kMaxFrameRate;
+    if (!continues) {
+        c.altPackets = 0;
+        c.altAccepted = c.accepted;
+    }
+    c.altFrame = f;
+    if (++c.altPackets < kRestartPackets) {
+        ++mCounts.offClock;
+        return false;
+    }
+    if (c.accepted != c.altAccepted) {
+        secondSender(); // the camera's own sequence went on in between
+        return false;
+    }
+    // The camera numbers its frames anew (its source restarted).
+    c.frame.reset();
+    c.altPackets = 0;
+    return true;
+}
+
+void VisionMerger::secondSender()
+{
+    if (mCounts.otherSender++ == 0)
+        mWarnings.append(QStringLiteral(
+            "a second sender on the vision group (two interleaved clocks or frame sequences of one "
+            "camera): its packets are ignored, the first sender's stream is kept"));
+}
+
+void VisionMerger::restart()
+{
+    mCameras.clear();
+    mPending = 0;
+    mNewest = -1e300;
+    mPendingNewest = -1e300;
+    mAccepted = 0;
+    mAlt = {};
+    mFrame = {};
+    mPrevious = {};
+    ++mCounts.restarts;
+}
+
+bool VisionMerger::camerasComplete() const
+{
+    if (mAccepted == 0)
+        return false;
+    const double quiet = mNewest - mLastNewCamera;
+    if (mCalibrated.empty())
+        return quiet >= kDiscovery;
+    for (std::uint32_t id : mCalibrated)
+        if (cameraIndex(id) == int(mCameras.size()))
+            return quiet >= kDiscoveryLimit; // a calibrated camera that never sends
+    return true;
 }
 
 bool VisionMerger::complete() const

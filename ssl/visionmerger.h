@@ -4,6 +4,7 @@
 #include "engine/field.h"
 
 #include <QByteArrayView>
+#include <QStringList>
 
 #include <cstdint>
 #include <memory>
@@ -32,6 +33,15 @@ struct MergedFrame
     int cameras = 0; ///< cameras that contributed
 };
 
+/// What the merger left out of the packets it took, by reason.
+struct VisionCounts
+{
+    std::int64_t droppedDetections = 0; ///< NaN or impossible robots and balls
+    std::int64_t offClock = 0;    ///< packets ignored: capture time or frame number off the clock
+    std::int64_t restarts = 0;    ///< the clock restarted (a new clock held)
+    std::int64_t otherSender = 0; ///< packets of a second sender on the group
+};
+
 /// Merges the per-camera `SSL_WrapperPacket`s of ssl-vision (or a
 /// simulator) into frames.
 ///
@@ -47,17 +57,27 @@ struct MergedFrame
 /// seen for holdFor (occluded by a robot, the ball under a dribbler), so
 /// that one lost detection does not end a plan.
 ///
-/// A packet that does not parse, or holds a NaN, an infinity, a
-/// coordinate beyond Field::kMaxSize, a camera id past kMaxCameras, more
-/// than kMaxRobots robots of a team or a geometry outside the engine's
-/// field limits is bad: it changes nothing.
+/// Each detection is judged on its own: a robot or ball with a NaN, an
+/// infinity, a coordinate beyond Field::kMaxSize or a confidence outside
+/// [0, 1] is dropped (counted) and the rest of the packet kept. A packet
+/// that does not parse, lacks its camera id or capture time, names a camera
+/// past kMaxCameras, holds more than kMaxRobots robots of a team or a
+/// geometry outside the engine's field limits is bad: it changes nothing.
+///
+/// The clock: a capture time more than kOffClock away from the merge's
+/// newest, or a frame number that goes back (or leaps ahead) on its camera,
+/// is off the clock: the packet is ignored (counted). A new clock held by
+/// kRestartPackets advancing packets while the old one is silent (a
+/// simulator restarted) restarts the merge; one held while the old one
+/// goes on is a second sender on the group: reported once (warnings()) and
+/// its packets are ignored, so that the first sender's stream is kept.
 class VisionMerger
 {
 public:
     enum class Result
     {
         Bad,
-        Nothing,  ///< good, no new frame (more cameras to come, or geometry only)
+        Nothing,  ///< good, no new frame (more cameras to come, geometry only, ignored)
         NewFrame, ///< frame() holds a new merged frame
     };
 
@@ -65,10 +85,22 @@ public:
     static constexpr int kMaxRobots = 64; ///< per team and packet
     double staleAfter = 0.5;              ///< s of capture time
     double holdFor = 0.25;                ///< s a lost robot or ball is kept
-    /// Capture time going back by more than this (s) restarts the merge.
-    static constexpr double kClockJump = 10;
+    /// Capture times further than this (s) from the merge's clock are off it.
+    static constexpr double kOffClock = 1.0;
+    /// Advancing packets on a new clock that restart the merge.
+    static constexpr int kRestartPackets = 3;
+    /// Capture time (s) a new clock must span to restart the merge.
+    static constexpr double kRestartSpan = 0.03;
+    /// Without a calibrated camera for this long (s) the cameras seen are all there are.
+    static constexpr double kDiscoveryLimit = 2.0;
     /// Captures closer than this (s) belong to the same frame.
     static constexpr double kSameCapture = 0.004;
+    /// Without a calibration list: every camera is known once none appeared
+    /// for this long (s of capture time).
+    static constexpr double kDiscovery = 0.5;
+    /// Frame numbers a camera may advance per second of capture time (ssl-vision runs at up to 100
+    /// Hz).
+    static constexpr double kMaxFrameRate = 200;
 
     VisionMerger();
     ~VisionMerger();
@@ -79,17 +111,46 @@ public:
     VisionMerger &operator=(const VisionMerger &other);
 
     Result feed(QByteArrayView payload);
+    /// With @p only, detections are not merged (a tracker gives the frames):
+    /// packets give the geometry alone.
+    void setGeometryOnly(bool only) { mGeometryOnly = only; }
 
     const MergedFrame &frame() const { return mFrame; }
     /// From the latest geometry packet; none before the first.
     const std::optional<Field> &field() const { return mField; }
     std::int64_t geometryPackets() const { return mGeometryPackets; }
+    /// Increments whenever a geometry packet changes the field.
+    int fieldRevision() const { return mFieldRevision; }
+    /// Every camera has been seen: those the geometry's calibration list
+    /// names when it has one, otherwise no new camera for kDiscovery.
+    bool camerasComplete() const;
+    const VisionCounts &counts() const { return mCounts; }
+    /// One-time warnings (a second sender), each kind once.
+    const QStringList &warnings() const { return mWarnings; }
 
 private:
     struct Camera;
     struct Packet;
+    /// Packets off our clock that keep to a clock of their own.
+    struct AltClock
+    {
+        double first = 0;
+        double last = 0;
+        int packets = 0;
+        double quietFirst = 0;          ///< since our clock's last packet:
+        int quietPackets = 0;           ///< its packets
+        std::int64_t quietAccepted = 0; ///< mAccepted then
+    };
     bool takeGeometry();
     Result takeDetection();
+    int cameraIndex(std::uint32_t id) const;
+    bool onClock(int index) const;
+    bool takeOffClock(int index);
+    bool takeRenumbered(Camera &c);
+    bool frameOffSequence(const Camera &c) const;
+    void secondSender();
+    void restart();
+    void takeCamera(int index, bool closesPending);
     bool complete() const;
     void merge();
     void holdLost();
@@ -99,10 +160,18 @@ private:
     std::uint64_t mPending = 0; ///< cameras (by index) reported since the last frame
     double mNewest = -1e300;
     double mPendingNewest = -1e300; ///< newest capture time in the frame under way
+    double mLastNewCamera = 0;      ///< capture time a camera was first seen
+    std::int64_t mAccepted = 0;     ///< detection packets taken on the clock
+    AltClock mAlt;
     MergedFrame mFrame;
     MergedFrame mPrevious; ///< the frame before, for what the cameras lost
     std::optional<Field> mField;
+    std::vector<std::uint32_t> mCalibrated; ///< camera ids of the geometry's calibration
     std::int64_t mGeometryPackets = 0;
+    int mFieldRevision = 0;
+    bool mGeometryOnly = false;
+    VisionCounts mCounts;
+    QStringList mWarnings;
 };
 
 } // namespace sc::ssl

@@ -222,7 +222,8 @@ set_tests_properties(tst_faults PROPERTIES TIMEOUT 900)
 # reader on synthetic and broken logs, the world model and the replay.
 sc_add_test(tst_ssl_wire SOURCES tst_ssl_wire.cpp LIBS sc::ssl)
 # Synthetic SSL logs (a scripted game) for the replay tests and benchmarks.
-add_library(sc_loggen STATIC loggen/syntheticgame.cpp loggen/syntheticgame.h)
+add_library(sc_loggen STATIC loggen/syntheticgame.cpp loggen/syntheticgame.h
+    loggen/trackerpacket.cpp loggen/trackerpacket.h)
 target_include_directories(sc_loggen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/loggen)
 target_link_libraries(sc_loggen PUBLIC sc::ssl PRIVATE sc::warnings)
 qt_add_executable(sc-loggen loggen/main.cpp)

@@ -1,12 +1,18 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // From vision and referee packets to the Coach's situation: camera merging,
 // staleness, geometry, our colour and the 180° turn, bad packets.
+#include "engine/planbasereader.h"
+#include "ssl/gamestatetracker.h"
+#include "ssl/livesession.h"
 #include "ssl/worldmodel.h"
 #include "syntheticgame.h"
+#include "trackerpacket.h"
 
+#include "ssl_referee.pb.h"
 #include "ssl_vision_wrapper.pb.h"
 
 #include <QTest>
+#include <QUdpSocket>
 
 #include <cmath>
 #include <limits>
@@ -22,6 +28,28 @@ QByteArray camera(int id, double t, std::vector<RobotSpot> blue, std::vector<Vec
                   std::vector<float> confidence = {}, std::vector<RobotSpot> yellow = {})
 {
     return visionPacket(id, 0, t, balls, confidence, yellow, blue);
+}
+
+/// Camera 0 sees blue 1 and the ball, camera 1 blue 2; one capture at @p t.
+VisionMerger::Result twoCameras(VisionMerger &m, double t, std::uint32_t frame = 0)
+{
+    m.feed(visionPacket(0, frame, t, {Vec2(-900, 0)}, {0.9f}, {}, {{1, Vec2(-1000, 0)}}));
+    return m.feed(visionPacket(1, frame, t, {}, {}, {}, {{2, Vec2(1000, 0)}}));
+}
+
+bool bothCamerasSeen(const VisionMerger &m)
+{
+    const MergedFrame &f = m.frame();
+    return f.blue.size() == 2 && f.ball && *f.ball == Vec2(-900, 0) &&
+           f.blue[0].position.norm() == 1000 && f.blue[1].position.norm() == 1000;
+}
+
+quint16 freePort()
+{
+    QUdpSocket s;
+    if (!s.bind(QHostAddress::LocalHost, 0))
+        qFatal("no free UDP port");
+    return s.localPort();
 }
 
 const Robot *findRobot(const std::vector<Robot> &robots, int id)
@@ -50,6 +78,20 @@ private slots:
     void turnedWhenOurGoalIsOnPositiveX_data();
     void turnedWhenOurGoalIsOnPositiveX();
     void robotsSortedById();
+    void impossibleDetectionsAreDroppedAlone();
+    void farAheadCaptureDoesNotBlind();
+    void absurdTimesDoNotReset_data();
+    void absurdTimesDoNotReset();
+    void twoSendersAreDetected_data();
+    void twoSendersAreDetected();
+    void unknownRefereeCommandStopsPlay();
+    void completeOnceEveryCalibratedCameraAndTheField();
+    void completeAfterDiscoveryWithAGivenField();
+    void fieldRevisionFollowsTheGeometry();
+    void trackerGivesTheSameSituationAsVision_data();
+    void trackerGivesTheSameSituationAsVision();
+    void trackerDropsImpossibleRobotsAndSecondSources();
+    void trackerThroughALiveSession();
 };
 
 void TestSslWorld::oneCameraMakesAFramePerPacket()
@@ -138,12 +180,17 @@ void TestSslWorld::clockGoingBackStartsAfresh()
 {
     VisionMerger m;
     m.feed(camera(0, 500.0, {{1, Vec2(0, 0)}, {2, Vec2(500, 0)}}));
-    // A simulator restarted: its clock begins again at 0.
-    QCOMPARE(m.feed(camera(0, 0.0, {{3, Vec2(0, 0)}})), VisionMerger::Result::NewFrame);
+    // A simulator restarted: its clock begins again at 0 and holds.
+    using R = VisionMerger::Result;
+    QCOMPARE(m.feed(camera(0, 0.0, {{3, Vec2(0, 0)}})), R::Nothing);
+    QCOMPARE(m.feed(camera(0, 0.016, {{3, Vec2(0, 0)}})), R::Nothing);
+    QCOMPARE(m.feed(camera(0, 0.033, {{3, Vec2(0, 0)}})), R::NewFrame);
+    QCOMPARE(m.counts().restarts, std::int64_t(1));
     QCOMPARE(m.frame().blue.size(), std::size_t(1));
     QCOMPARE(m.frame().blue[0].id, 3);
-    m.feed(camera(0, 0.016, {{3, Vec2(0, 0)}}));
+    m.feed(camera(0, 0.05, {{3, Vec2(0, 0)}}));
     QCOMPARE(m.frame().blue.size(), std::size_t(1));
+    QCOMPARE(m.frame().tCapture, 0.05);
 }
 
 void TestSslWorld::geometrySetsTheField()
@@ -176,9 +223,6 @@ void TestSslWorld::badPackets_data()
     const double nan = std::numeric_limits<double>::quiet_NaN();
     QTest::newRow("garbage") << QByteArray("\xff\xff\xff\xff", 4);
     QTest::newRow("empty wrapper") << QByteArray();
-    QTest::newRow("NaN robot") << camera(0, 1, {{1, Vec2(nan, 0)}});
-    QTest::newRow("infinite ball") << camera(0, 1, {}, {Vec2(HUGE_VAL, 0)}, {0.9f});
-    QTest::newRow("absurd coordinate") << camera(0, 1, {{1, Vec2(0, 1e9)}});
     QTest::newRow("NaN time") << camera(0, nan, {{1, Vec2(0, 0)}});
     QTest::newRow("camera 1000") << camera(1000, 1, {{1, Vec2(0, 0)}});
     std::vector<RobotSpot> crowd;
@@ -252,6 +296,273 @@ void TestSslWorld::robotsSortedById()
     const auto &own = w.situation().own;
     QCOMPARE(own.size(), std::size_t(3));
     QVERIFY(own[0].id == 2 && own[1].id == 5 && own[2].id == 9);
+}
+
+void TestSslWorld::impossibleDetectionsAreDroppedAlone()
+{
+    VisionMerger m;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const std::vector<RobotSpot> blue{
+        {1, Vec2(nan, 0)}, {2, Vec2(100, 0)}, {3, Vec2(0, 1e9)}, {4, Vec2(5, 5), 7.0f}};
+    QCOMPARE(m.feed(camera(0, 1, blue, {Vec2(HUGE_VAL, 0), Vec2(50, 50)}, {0.9f, 0.8f})),
+             VisionMerger::Result::NewFrame);
+    QCOMPARE(m.frame().blue.size(), std::size_t(1));
+    QCOMPARE(m.frame().blue[0].id, 2);
+    QCOMPARE(*m.frame().ball, Vec2(50, 50));
+    QCOMPARE(m.counts().droppedDetections, std::int64_t(4));
+}
+
+void TestSslWorld::farAheadCaptureDoesNotBlind()
+{
+    VisionMerger m;
+    for (int i = 0; i < 30; ++i)
+        twoCameras(m, 100 + i / 60.0);
+    // One packet 9 s ahead, its robot somewhere else.
+    QCOMPARE(m.feed(camera(0, 109.5, {{1, Vec2(3000, 3000)}})), VisionMerger::Result::Nothing);
+    for (int i = 30; i < 60; ++i) {
+        QCOMPARE(twoCameras(m, 100 + i / 60.0), VisionMerger::Result::NewFrame);
+        QVERIFY2(bothCamerasSeen(m), qPrintable(QString::number(i)));
+    }
+    QCOMPARE(m.counts().offClock, std::int64_t(1));
+    QCOMPARE(m.counts().restarts, std::int64_t(0));
+}
+
+void TestSslWorld::absurdTimesDoNotReset_data()
+{
+    QTest::addColumn<double>("time");
+    QTest::newRow("zero") << 0.0;
+    QTest::newRow("1e300") << 1e300;
+    QTest::newRow("-1e300") << -1e300;
+    QTest::newRow("20 s old") << 80.0;
+    QTest::newRow("9 s ahead") << 109.0;
+}
+
+void TestSslWorld::absurdTimesDoNotReset()
+{
+    QFETCH(double, time);
+    VisionMerger m;
+    twoCameras(m, 100);
+    // A flood: one such packet before every good one, for 2 s.
+    for (int i = 1; i < 120; ++i) {
+        QCOMPARE(m.feed(camera(0, time, {{1, Vec2(3000, 3000)}})), VisionMerger::Result::Nothing);
+        m.feed(
+            visionPacket(0, 0, 100 + i / 60.0, {Vec2(-900, 0)}, {0.9f}, {}, {{1, Vec2(-1000, 0)}}));
+        QCOMPARE(m.feed(camera(1, time, {{2, Vec2(3000, 3000)}})), VisionMerger::Result::Nothing);
+        QCOMPARE(m.feed(visionPacket(1, 0, 100 + i / 60.0, {}, {}, {}, {{2, Vec2(1000, 0)}})),
+                 VisionMerger::Result::NewFrame);
+        QVERIFY2(bothCamerasSeen(m), qPrintable(QString::number(i)));
+    }
+    QCOMPARE(m.counts().restarts, std::int64_t(0));
+    QCOMPARE(m.counts().offClock, std::int64_t(2 * 119));
+    QVERIFY(m.warnings().isEmpty()); // the same time again and again is no clock
+}
+
+void TestSslWorld::twoSendersAreDetected_data()
+{
+    QTest::addColumn<double>("otherClock"); // the second sender's time minus the first's
+    QTest::addColumn<int>("otherFrame");    // its frame numbers minus the first's
+    QTest::newRow("a simulator's clock") << -95.0 << 0;
+    QTest::newRow("same clock, other frame numbers") << 0.002 << -995;
+}
+
+void TestSslWorld::twoSendersAreDetected()
+{
+    QFETCH(double, otherClock);
+    QFETCH(int, otherFrame);
+    VisionMerger m;
+    for (int i = 0; i < 60; ++i) {
+        const double t = 100 + i / 60.0;
+        const auto frame = std::uint32_t(1000 + i);
+        // The first capture makes a frame of camera 0 alone (discovery).
+        QCOMPARE(twoCameras(m, t, frame) == VisionMerger::Result::NewFrame, i > 0);
+        QVERIFY2(i == 0 || bothCamerasSeen(m), qPrintable(QString::number(i)));
+        m.feed(visionPacket(0, std::uint32_t(int(frame) + otherFrame), t + otherClock,
+                            {Vec2(2000, 0)}, {1.0f}, {}, {{1, Vec2(2000, 2000)}}));
+    }
+    QVERIFY(m.counts().otherSender > 50);
+    QCOMPARE(m.counts().restarts, std::int64_t(0));
+    QCOMPARE(m.warnings().size(), 1);
+    QVERIFY(m.warnings()[0].contains(u"second sender"));
+}
+
+void TestSslWorld::unknownRefereeCommandStopsPlay()
+{
+    WorldModel w(TeamColor::Blue);
+    QCOMPARE(w.feedReferee(loggen::refereePacket(3, 1, 0, 0, false, 1)),
+             WorldModel::Input::Referee);
+    QVERIFY(w.referee()->isRunning());
+    // A newer game controller's command 42: the same message with command 4 = 42 on the wire.
+    referee::Referee m;
+    m.ParseFromString(loggen::refereePacket(1, 2, 0, 0, false, 2).toStdString());
+    m.clear_command();
+    const QByteArray unknown = QByteArray::fromStdString(m.SerializeAsString()) + "\x20\x2a";
+    QCOMPARE(w.feedReferee(unknown), WorldModel::Input::Referee);
+    QCOMPARE(w.referee()->command, 42);
+    QVERIFY(!w.referee()->isKnownCommand());
+    QVERIFY(!w.referee()->isRunning());
+    GameStateTracker g(TeamColor::Blue);
+    QVERIFY(!g.update(w.referee(), Vec2(0, 0))); // idle
+    const QStringList warnings = w.takeWarnings();
+    QCOMPARE(warnings.size(), 1);
+    QVERIFY(warnings[0].contains(u"42"));
+    QCOMPARE(w.feedReferee(unknown), WorldModel::Input::Referee);
+    QVERIFY(w.takeWarnings().isEmpty()); // once
+    QCOMPARE(w.unknownCommands(), std::int64_t(2));
+}
+
+void TestSslWorld::completeOnceEveryCalibratedCameraAndTheField()
+{
+    WorldModel w(TeamColor::Blue);
+    vision::WrapperPacket g;
+    g.ParseFromString(loggen::geometryPacket(Field()).toStdString());
+    for (std::uint32_t id : {0u, 1u, 2u})
+        g.mutable_geometry()->add_calib()->set_camera_id(id);
+    w.feedVision(camera(0, 1.0, {{1, Vec2(0, 0)}}));
+    w.feedVision(camera(1, 1.0, {{2, Vec2(0, 0)}}));
+    QVERIFY(!w.isComplete()); // no field
+    w.feedVision(QByteArray::fromStdString(g.SerializeAsString()));
+    for (int i = 1; i < 60; ++i) { // camera 2 not seen for 1 s
+        w.feedVision(camera(0, 1.0 + i / 60.0, {{1, Vec2(0, 0)}}));
+        w.feedVision(camera(1, 1.0 + i / 60.0, {{2, Vec2(0, 0)}}));
+        QVERIFY(!w.isComplete());
+    }
+    w.feedVision(camera(2, 2.0, {{3, Vec2(0, 0)}}));
+    QVERIFY(w.isComplete());
+}
+
+void TestSslWorld::completeAfterDiscoveryWithAGivenField()
+{
+    WorldModel w(TeamColor::Blue);
+    const double t0 = 50;
+    for (int i = 0; i < 27; ++i) { // 0.45 s: cameras may still appear
+        w.feedVision(camera(0, t0 + i / 60.0, {{1, Vec2(0, 0)}}));
+        if (i >= 3)
+            w.feedVision(camera(1, t0 + i / 60.0, {{2, Vec2(0, 0)}}));
+        QVERIFY(!w.isComplete());
+        if (i == 10)
+            w.setField(Field());
+    }
+    QVERIFY(!w.isComplete());
+    for (int i = 27; i < 40; ++i) {
+        w.feedVision(camera(0, t0 + i / 60.0, {{1, Vec2(0, 0)}}));
+        w.feedVision(camera(1, t0 + i / 60.0, {{2, Vec2(0, 0)}}));
+    }
+    QVERIFY(w.isComplete()); // 0.5 s since camera 1 appeared, nothing new
+    QCOMPARE(w.situation().own.size(), std::size_t(2));
+    QCOMPARE(w.situation().field->length, 9000.0);
+}
+
+void TestSslWorld::fieldRevisionFollowsTheGeometry()
+{
+    WorldModel w(TeamColor::Blue);
+    QCOMPARE(w.fieldRevision(), 0);
+    w.feedVision(loggen::geometryPacket(Field()));
+    QCOMPARE(w.fieldRevision(), 1);
+    w.feedVision(loggen::geometryPacket(Field()));
+    w.setField(Field());
+    QCOMPARE(w.fieldRevision(), 1); // the same field
+    Field divisionA;
+    divisionA.length = 12000;
+    divisionA.width = 9000;
+    w.feedVision(loggen::geometryPacket(divisionA));
+    QCOMPARE(w.fieldRevision(), 2);
+    QCOMPARE(w.field()->length, 12000.0);
+    w.setField(Field()); // the geometry's field stays
+    QCOMPARE(w.fieldRevision(), 2);
+}
+
+void TestSslWorld::trackerGivesTheSameSituationAsVision_data()
+{
+    QTest::addColumn<bool>("blueOnPositive");
+    QTest::newRow("as drawn") << false;
+    QTest::newRow("turned") << true;
+}
+
+void TestSslWorld::trackerGivesTheSameSituationAsVision()
+{
+    QFETCH(bool, blueOnPositive);
+    WorldModel v(TeamColor::Blue);
+    WorldModel t(TeamColor::Blue);
+    for (WorldModel *w : {&v, &t})
+        w->feedReferee(loggen::refereePacket(3, 1, 0, 0, blueOnPositive, 1));
+    const std::vector<RobotSpot> yellow{{2, Vec2(-2000, -300)}, {0, Vec2(-4400, 10)}};
+    const std::vector<RobotSpot> blue{{4, Vec2(-1234.5, 2222)}, {1, Vec2(1000, 500)}};
+    const Vec2 ball(1100, 500);
+    QCOMPARE(v.feedVision(visionPacket(0, 0, 1, {ball}, {0.9f}, yellow, blue)),
+             WorldModel::Input::NewFrame);
+    QCOMPARE(t.feedTracker(loggen::trackerPacket("tracker-a", 1, 1, {ball}, yellow, blue)),
+             WorldModel::Input::NewFrame);
+    const Situation &a = v.situation();
+    const Situation &b = t.situation();
+    QCOMPARE(b.own.size(), a.own.size());
+    QCOMPARE(b.opponents.size(), a.opponents.size());
+    for (std::size_t i = 0; i < a.own.size(); ++i) {
+        QCOMPARE(b.own[i].id, a.own[i].id);
+        QVERIFY((b.own[i].position - a.own[i].position).norm() < 0.01);
+    }
+    for (std::size_t i = 0; i < a.opponents.size(); ++i) {
+        QCOMPARE(b.opponents[i].id, a.opponents[i].id);
+        QVERIFY((b.opponents[i].position - a.opponents[i].position).norm() < 0.01);
+    }
+    QVERIFY((*b.ball - *a.ball).norm() < 0.01);
+    QCOMPARE(b.ballCarrierIndex(), a.ballCarrierIndex());
+    // A tracker's frames are complete; the field is still needed.
+    QVERIFY(!t.isComplete());
+    t.feedVision(loggen::geometryPacket(Field()));
+    QVERIFY(t.isComplete());
+}
+
+void TestSslWorld::trackerDropsImpossibleRobotsAndSecondSources()
+{
+    WorldModel w(TeamColor::Yellow);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    QCOMPARE(w.feedTracker(loggen::trackerPacket(
+                 "a", 1, 1, {Vec2(nan, 0), Vec2(10, 0)},
+                 {{1, Vec2(nan, 0)}, {2, Vec2(0, 1e12)}, {3, Vec2(5, 5)}}, {})),
+             WorldModel::Input::NewFrame);
+    QCOMPARE(w.situation().own.size(), std::size_t(1));
+    QCOMPARE(w.situation().own[0].id, 3);
+    QVERIFY((*w.situation().ball - Vec2(10, 0)).norm() < 0.01);
+    QCOMPARE(w.trackerCounts().droppedDetections, std::int64_t(3));
+    QCOMPARE(w.feedTracker(loggen::trackerPacket("b", 1, 1, {}, {}, {})),
+             WorldModel::Input::Nothing);
+    QCOMPARE(w.trackerCounts().otherSource, std::int64_t(1));
+    QCOMPARE(w.takeWarnings().size(), 1);
+    QCOMPARE(w.situation().own.size(), std::size_t(1)); // kept the first tracker's
+    QCOMPARE(w.feedTracker("\xff\xff"), WorldModel::Input::Bad);
+}
+
+void TestSslWorld::trackerThroughALiveSession()
+{
+    PlanbaseReadResult read =
+        readPlanbaseFile(QStringLiteral(SC_TEST_DATA_DIR "/ssl/replay.planbase.xml"));
+    QVERIFY(read.planbase);
+    Coach coach(std::move(*read.planbase));
+    LiveSession session(coach, TeamColor::Blue);
+    const Endpoint vision{QHostAddress::LocalHost, freePort()};
+    const Endpoint referee{QHostAddress::LocalHost, freePort()};
+    const Endpoint tracker{QHostAddress::LocalHost, freePort()};
+    QString error;
+    QVERIFY2(session.listen(vision, referee, &error, tracker), qPrintable(error));
+    int frames = 0;
+    std::vector<Robot> own;
+    session.onFrame = [&](const ReplayFrame &f) {
+        ++frames;
+        own = f.situation.own;
+    };
+    QUdpSocket out;
+    out.writeDatagram(loggen::geometryPacket(Field()), QHostAddress::LocalHost, vision.port);
+    // Vision detections give no frame when a tracker is used.
+    out.writeDatagram(camera(0, 1, {{7, Vec2(0, 0)}}), QHostAddress::LocalHost, vision.port);
+    QTRY_COMPARE(session.counts().visionFrames, std::int64_t(2));
+    QCOMPARE(frames, 0);
+    out.writeDatagram(loggen::trackerPacket("t", 1, 1, {}, {}, {{5, Vec2(1000, 500)}}),
+                      QHostAddress::LocalHost, tracker.port);
+    QTRY_COMPARE(frames, 1);
+    QCOMPARE(own.size(), std::size_t(1));
+    QCOMPARE(own[0].id, 5);
+    QVERIFY((own[0].position - Vec2(1000, 500)).norm() < 0.01);
+    QVERIFY(session.world().isComplete());
 }
 
 QTEST_GUILESS_MAIN(TestSslWorld)

@@ -27,6 +27,11 @@ struct LiveOptions
     QCommandLineOption referee{QStringLiteral("referee"),
                                QStringLiteral("Referee address (default 224.5.23.1:10003)."),
                                QStringLiteral("ADDR:PORT"), QStringLiteral("224.5.23.1:10003")};
+    QCommandLineOption tracker{
+        QStringLiteral("tracker"),
+        QStringLiteral("Tracked vision (TrackerWrapperPacket, e.g. 224.5.23.2:10010): the frames "
+                       "come from it, --vision gives the geometry only."),
+        QStringLiteral("ADDR:PORT")};
     QCommandLineOption memoryDir{
         QStringLiteral("memory-dir"),
         QStringLiteral("One memory per opponent: DIR/NAME.memory.xml, NAME the opponent's team "
@@ -50,6 +55,7 @@ struct LiveArgs
     SslCoachArgs coach;
     ssl::Endpoint vision;
     ssl::Endpoint referee;
+    std::optional<ssl::Endpoint> tracker;
     DecisionTarget decisions;
     bool everyFrame = false;
     ssl::LiveCoachOptions live;
@@ -112,9 +118,10 @@ int parse(const Command &self, const QStringList &args, Io &io, LiveArgs &a)
 {
     QCommandLineParser parser;
     const LiveOptions o;
-    for (const auto &option : {o.coach.team, o.coach.planbase, o.vision, o.referee, o.coach.memory,
-                               o.memoryDir, o.decisions, o.everyFrame, o.duration, o.coach.seed,
-                               o.coach.stepTimeout, o.coach.violationTimeout, o.coach.playOn})
+    for (const auto &option :
+         {o.coach.team, o.coach.planbase, o.vision, o.referee, o.tracker, o.coach.memory,
+          o.memoryDir, o.decisions, o.everyFrame, o.duration, o.coach.seed, o.coach.stepTimeout,
+          o.coach.violationTimeout, o.coach.playOn})
         parser.addOption(option);
     o.coach.coaching.addCoachingOptions(parser);
     if (const int code = parseArguments(parser, self, args, io, 0, 0); code >= 0)
@@ -131,6 +138,9 @@ int parse(const Command &self, const QStringList &args, Io &io, LiveArgs &a)
         return usageError(self, error, io);
     a.vision = *vision;
     a.referee = *referee;
+    if (parser.isSet(o.tracker) &&
+        !(a.tracker = ssl::Endpoint::parse(parser.value(o.tracker), &error)))
+        return usageError(self, error, io);
     const auto decisions = DecisionTarget::parse(parser.value(o.decisions), &error);
     if (!decisions)
         return usageError(self, error, io);
@@ -152,12 +162,15 @@ int parse(const Command &self, const QStringList &args, Io &io, LiveArgs &a)
 bool openSockets(ssl::LiveSession &session, DecisionOutput &out, const LiveArgs &a, Io &io)
 {
     QString error;
-    if (!session.listen(a.vision, a.referee, &error) || !out.open(&error)) {
+    if (!session.listen(a.vision, a.referee, &error, a.tracker) || !out.open(&error)) {
         io.err << "coach live: error: " << error << '\n';
         return false;
     }
     io.err << "coach live: listening for vision on " << a.vision.toString() << " and referee on "
-           << a.referee.toString() << ", decisions to " << a.decisions.toString() << '\n';
+           << a.referee.toString();
+    if (a.tracker)
+        io.err << " (geometry only), tracker on " << a.tracker->toString();
+    io.err << ", decisions to " << a.decisions.toString() << '\n';
     io.err.flush();
     return true;
 }
@@ -209,6 +222,7 @@ int serve(Coach &coach, const LiveArgs &a, Io &io)
         return InvalidInput;
     FrameWriter writer(coach, a, out, io);
     session.onFrame = [&](const ssl::ReplayFrame &f) { writer.frame(f); };
+    session.onWarning = [&io](const QString &w) { io.err << "coach live: warning: " << w << '\n'; };
     if (a.duration > 0)
         QTimer::singleShot(int(a.duration * 1000), QCoreApplication::instance(),
                            &QCoreApplication::quit);

@@ -7,6 +7,7 @@ add_library(sc_ssl_proto STATIC
     ssl_vision_geometry.proto
     ssl_vision_wrapper.proto
     ssl_referee.proto
+    ssl_tracker.proto
 )
 protobuf_generate(TARGET sc_ssl_proto LANGUAGE cpp)
 if(SC_PRECOMPILE_HEADERS)
