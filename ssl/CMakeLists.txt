@@ -17,6 +17,7 @@ add_library(sc_ssl STATIC
     logwriter.cpp logwriter.h
     refereestate.cpp refereestate.h
     gamestatetracker.cpp gamestatetracker.h
+    visionfilter.cpp visionfilter.h
     visionmerger.cpp visionmerger.h
     worldmodel.cpp worldmodel.h
     livecoach.cpp livecoach.h

@@ -53,6 +53,8 @@ public:
     const ReplayCounts &counts() const { return mCounts; }
     const LiveCoach &liveCoach() const { return mLive; }
     const WorldModel &world() const { return mWorld; }
+    /// Raw vision through the VisionFilter (VisionMerger::setFiltering()).
+    void setFiltering(bool on) { mWorld.vision().setFiltering(on); }
 
 private:
     bool bind(QUdpSocket &socket, const Endpoint &at, QString *error);

@@ -125,6 +125,8 @@ VisionMerger &VisionMerger::operator=(const VisionMerger &other)
         mGeometryPackets = other.mGeometryPackets;
         mFieldRevision = other.mFieldRevision;
         mGeometryOnly = other.mGeometryOnly;
+        mFiltering = other.mFiltering;
+        mFilter = other.mFilter;
         mCounts = other.mCounts;
         mWarnings = other.mWarnings;
     }
@@ -335,6 +337,7 @@ void VisionMerger::restart()
     mAlt = {};
     mFrame = {};
     mPrevious = {};
+    mFilter.clear();
     ++mCounts.restarts;
 }
 
@@ -354,8 +357,7 @@ bool VisionMerger::camerasComplete() const
 bool VisionMerger::complete() const
 {
     for (int i = 0; i < int(mCameras.size()); ++i) {
-        const bool live = mCameras[i].tCapture >= mNewest - staleAfter;
-        if (live && !(mPending & (std::uint64_t(1) << i)))
+        if (isLive(mCameras[i]) && !(mPending & (std::uint64_t(1) << i)))
             return false;
     }
     return true;
@@ -371,7 +373,7 @@ void VisionMerger::merge()
     mFrame.cameras = 0;
     float bestBall = -1;
     for (const Camera &c : mCameras) {
-        if (c.tCapture < mNewest - staleAfter)
+        if (!isLive(c))
             continue; // stale: its robots have moved on
         ++mFrame.cameras;
         mergeRobots(mFrame.yellow, c.yellow);
@@ -384,7 +386,45 @@ void VisionMerger::merge()
             }
         }
     }
+    if (mFiltering)
+        filterFrame();
     holdLost();
+}
+
+bool VisionMerger::isLive(const Camera &c) const
+{
+    return c.tCapture >= mNewest - staleAfter;
+}
+
+void VisionMerger::filterFrame()
+{
+    mFilter.begin(mNewest);
+    filterTeam(0, mFrame.yellow);
+    filterTeam(1, mFrame.blue);
+    mScratch.clear();
+    if (mFrame.ball)
+        mScratch.push_back(*mFrame.ball); // the most confident first
+    for (const Camera &c : mCameras)
+        if (isLive(c))
+            for (const SeenRobot &b : c.balls)
+                if (!mFrame.ball || b.position != *mFrame.ball)
+                    mScratch.push_back(b.position);
+    if (mScratch.empty())
+        mFrame.ballSeen = mPrevious.ballSeen;
+    mFrame.ball = mFilter.ball(mScratch);
+}
+
+void VisionMerger::filterTeam(int team, std::vector<SeenRobot> &robots)
+{
+    for (SeenRobot &r : robots) {
+        mScratch.clear();
+        for (const Camera &c : mCameras)
+            if (isLive(c))
+                for (const SeenRobot &s : team == 1 ? c.blue : c.yellow)
+                    if (s.id == r.id)
+                        mScratch.push_back(s.position);
+        r.position = mFilter.robot(team, r.id, mScratch);
+    }
 }
 
 void VisionMerger::holdLost()

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "engine/field.h"
+#include "ssl/visionfilter.h"
 
 #include <QByteArrayView>
 #include <QStringList>
@@ -114,6 +115,11 @@ public:
     /// With @p only, detections are not merged (a tracker gives the frames):
     /// packets give the geometry alone.
     void setGeometryOnly(bool only) { mGeometryOnly = only; }
+    /// With @p on, the merged robots and ball go through a VisionFilter
+    /// (smoothed, the ball gated); off by default: the detections as they are.
+    void setFiltering(bool on) { mFiltering = on; }
+    bool isFiltering() const { return mFiltering; }
+    VisionFilter &filter() { return mFilter; }
 
     const MergedFrame &frame() const { return mFrame; }
     /// From the latest geometry packet; none before the first.
@@ -153,6 +159,9 @@ private:
     void takeCamera(int index, bool closesPending);
     bool complete() const;
     void merge();
+    bool isLive(const Camera &c) const;
+    void filterFrame();
+    void filterTeam(int team, std::vector<SeenRobot> &robots);
     void holdLost();
 
     std::unique_ptr<Packet> mPacket; ///< parsed message, reused
@@ -170,6 +179,9 @@ private:
     std::int64_t mGeometryPackets = 0;
     int mFieldRevision = 0;
     bool mGeometryOnly = false;
+    bool mFiltering = false;
+    VisionFilter mFilter;
+    std::vector<Vec2> mScratch; ///< one robot's or the ball's detections, reused
     VisionCounts mCounts;
     QStringList mWarnings;
 };

@@ -214,11 +214,25 @@ void TestSslWire::refereeStateRejectsMissingCommand()
                                      "3a00"
                                      "4200")));   // no command
     QVERIFY(!RefereeState::parse(hex("ffffff"))); // not protobuf
-    // An unknown command number (99) is not a command we can act on.
-    QVERIFY(!RefereeState::parse(hex("1001"
-                                     "2063"
+    // An unknown command number (99, a newer game controller's) is kept as
+    // its number: not known, not running (the Coach idles).
+    const auto unknown = RefereeState::parse(hex("1001"
+                                                 "2063"
+                                                 "3a00"
+                                                 "4200"));
+    QVERIFY(unknown);
+    QCOMPARE(unknown->command, 99);
+    QVERIFY(!unknown->isKnownCommand());
+    QVERIFY(!unknown->isRunning());
+    QCOMPARE(unknown->commandName(), QStringLiteral("99"));
+    // So is an unknown stage (40).
+    QCOMPARE(RefereeState::parse(hex("1028"
+                                     "2001"
                                      "3a00"
-                                     "4200")));
+                                     "4200"))
+                 .value_or(RefereeState{})
+                 .stage,
+             40);
 }
 
 QTEST_GUILESS_MAIN(TestSslWire)

@@ -92,6 +92,10 @@ private slots:
     void trackerGivesTheSameSituationAsVision();
     void trackerDropsImpossibleRobotsAndSecondSources();
     void trackerThroughALiveSession();
+    void filterReducesJitter();
+    void filterCarriesTheBallThroughADropout();
+    void filterIgnoresAOneFrameFalseBall();
+    void filterKeepsTwoDisagreeingCamerasStable();
 };
 
 void TestSslWorld::oneCameraMakesAFramePerPacket()
@@ -563,6 +567,95 @@ void TestSslWorld::trackerThroughALiveSession()
     QCOMPARE(own[0].id, 5);
     QVERIFY((own[0].position - Vec2(1000, 500)).norm() < 0.01);
     QVERIFY(session.world().isComplete());
+}
+
+void TestSslWorld::filterReducesJitter()
+{
+    // Robot 1 drives along x at 500 mm/s, seen with up to ±20 mm of jitter.
+    double raw = 0;
+    double filtered = 0;
+    for (bool filter : {false, true}) {
+        VisionMerger m;
+        m.setFiltering(filter);
+        double squares = 0;
+        for (int i = 0; i < 180; ++i) {
+            const double t = i / 60.0;
+            const Vec2 truth(-2000 + 500 * t, 300);
+            const Vec2 noise(20 * std::sin(i * 2.7), 20 * std::cos(i * 1.9));
+            m.feed(camera(0, 10 + t, {{1, truth + noise}}));
+            if (i >= 60) // after a second of settling
+                squares += (m.frame().blue[0].position - truth).squaredNorm();
+        }
+        (filter ? filtered : raw) = std::sqrt(squares / 120);
+    }
+    QVERIFY2(filtered < 0.6 * raw, qPrintable(QStringLiteral("%1 vs %2").arg(filtered).arg(raw)));
+}
+
+void TestSslWorld::filterCarriesTheBallThroughADropout()
+{
+    VisionMerger m;
+    m.setFiltering(true);
+    auto ballAt = [](int i) { return Vec2(-1000 + 2000 * i / 60.0, 0); }; // 2 m/s
+    for (int i = 0; i < 40; ++i) {
+        const bool dropped = i == 30 || i == 31;
+        m.feed(camera(0, 5 + i / 60.0, {{1, Vec2(0, 2000)}},
+                      dropped ? std::vector<Vec2>{} : std::vector<Vec2>{ballAt(i)}, {0.9f}));
+        QVERIFY(m.frame().ball);
+        if (dropped) // predicted on, not left where it was last seen (33 mm behind)
+            QVERIFY2((*m.frame().ball - ballAt(i)).norm() < 10,
+                     qPrintable(QString::number((*m.frame().ball - ballAt(i)).norm())));
+    }
+}
+
+void TestSslWorld::filterIgnoresAOneFrameFalseBall()
+{
+    VisionMerger m;
+    m.setFiltering(true);
+    const Vec2 ball(1000, 0);
+    const Vec2 reflection(-3000, 2000);
+    double t = 5;
+    auto frame = [&](std::vector<Vec2> balls, std::vector<float> confidence) {
+        t += 1 / 60.0;
+        m.feed(camera(0, t, {{1, Vec2(0, 2000)}}, balls, confidence));
+        return *m.frame().ball;
+    };
+    for (int i = 0; i < 30; ++i)
+        frame({ball}, {0.9f});
+    // One frame with only a false ball, one where it is the surer candidate.
+    QVERIFY((frame({reflection}, {0.9f}) - ball).norm() < 1);
+    QVERIFY((frame({reflection, ball}, {0.95f, 0.5f}) - ball).norm() < 1);
+    QVERIFY((frame({ball}, {0.9f}) - ball).norm() < 1);
+    // A ball that stays elsewhere (placed there) is taken after two frames.
+    frame({reflection}, {0.9f});
+    QVERIFY((frame({reflection}, {0.9f}) - reflection).norm() < 1);
+}
+
+void TestSslWorld::filterKeepsTwoDisagreeingCamerasStable()
+{
+    // Robot 3 stands in the overlap; camera 1 sees it 10 mm further in x,
+    // and the cameras' confidences take turns being higher.
+    for (bool filter : {false, true}) {
+        VisionMerger m;
+        m.setFiltering(filter);
+        double jump = 0;
+        std::optional<Vec2> before;
+        for (int i = 0; i < 120; ++i) {
+            const float c0 = i % 2 ? 0.8f : 0.9f;
+            const double t = 20 + i / 60.0;
+            m.feed(camera(0, t, {{3, Vec2(0, 0), c0}}));
+            m.feed(camera(1, t, {{3, Vec2(10, 0), 1.7f - c0}}));
+            const Vec2 p = m.frame().blue[0].position;
+            if (i >= 60 && before)
+                jump = std::max(jump, (p - *before).norm());
+            before = p;
+        }
+        if (filter) {
+            QVERIFY2(jump < 1, qPrintable(QString::number(jump)));
+            QVERIFY(std::abs(before->x() - 5) < 1); // between the two
+        } else {
+            QCOMPARE(jump, 10.0); // the detections as they are jump between the cameras
+        }
+    }
 }
 
 QTEST_GUILESS_MAIN(TestSslWorld)

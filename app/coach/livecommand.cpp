@@ -32,6 +32,10 @@ struct LiveOptions
         QStringLiteral("Tracked vision (TrackerWrapperPacket, e.g. 224.5.23.2:10010): the frames "
                        "come from it, --vision gives the geometry only."),
         QStringLiteral("ADDR:PORT")};
+    QCommandLineOption filter{
+        QStringLiteral("filter"),
+        QStringLiteral("Smooth raw vision (a Kalman filter per robot and the ball, false balls "
+                       "ignored; docs/ssl.md).")};
     QCommandLineOption memoryDir{
         QStringLiteral("memory-dir"),
         QStringLiteral("One memory per opponent: DIR/NAME.memory.xml, NAME the opponent's team "
@@ -56,6 +60,7 @@ struct LiveArgs
     ssl::Endpoint vision;
     ssl::Endpoint referee;
     std::optional<ssl::Endpoint> tracker;
+    bool filter = false;
     DecisionTarget decisions;
     bool everyFrame = false;
     ssl::LiveCoachOptions live;
@@ -119,7 +124,7 @@ int parse(const Command &self, const QStringList &args, Io &io, LiveArgs &a)
     QCommandLineParser parser;
     const LiveOptions o;
     for (const auto &option :
-         {o.coach.team, o.coach.planbase, o.vision, o.referee, o.tracker, o.coach.memory,
+         {o.coach.team, o.coach.planbase, o.vision, o.referee, o.tracker, o.filter, o.coach.memory,
           o.memoryDir, o.decisions, o.everyFrame, o.duration, o.coach.seed, o.coach.stepTimeout,
           o.coach.violationTimeout, o.coach.playOn})
         parser.addOption(option);
@@ -146,6 +151,7 @@ int parse(const Command &self, const QStringList &args, Io &io, LiveArgs &a)
         return usageError(self, error, io);
     a.decisions = *decisions;
     a.everyFrame = parser.isSet(o.everyFrame);
+    a.filter = parser.isSet(o.filter);
     if (!readLiveOptions(parser, o.coach, a.live, &error))
         return usageError(self, error, io);
     if (parser.isSet(o.duration)) {
@@ -217,6 +223,7 @@ private:
 int serve(Coach &coach, const LiveArgs &a, Io &io)
 {
     ssl::LiveSession session(coach, a.coach.team, a.live);
+    session.setFiltering(a.filter);
     DecisionOutput out(a.decisions, io.out, io.err);
     if (!openSockets(session, out, a, io))
         return InvalidInput;
