@@ -45,6 +45,12 @@ bool Replay::feed(const LogRecord &record, double t, Window window,
     switch (LogMessageType(record.type)) {
     case LogMessageType::Vision2014:
         break;
+    case LogMessageType::Tracker2020:
+        if (!mWorld.usesTracker()) {
+            ++mCounts.skipped;
+            return true;
+        }
+        break;
     case LogMessageType::Referee2013:
         if (mWorld.feedReferee(record.payload) == WorldModel::Input::Bad)
             bad(record, QStringLiteral("a referee message that does not parse or lacks "
@@ -55,7 +61,6 @@ bool Replay::feed(const LogRecord &record, double t, Window window,
     case LogMessageType::Blank:
     case LogMessageType::Unknown:
     case LogMessageType::Vision2010:
-    case LogMessageType::Tracker2020:
     case LogMessageType::Index2021:
         ++mCounts.skipped;
         return true;
@@ -63,10 +68,14 @@ bool Replay::feed(const LogRecord &record, double t, Window window,
         bad(record, QStringLiteral("unknown record type %1").arg(record.type));
         return true;
     }
-    const WorldModel::Input in = mWorld.feedVision(record.payload);
+    const bool tracked = record.type == int(LogMessageType::Tracker2020);
+    const WorldModel::Input in =
+        tracked ? mWorld.feedTracker(record.payload) : mWorld.feedVision(record.payload);
     if (in == WorldModel::Input::Bad) {
-        bad(record, QStringLiteral("a vision packet that does not parse or holds impossible "
-                                   "values"));
+        bad(record, tracked
+                        ? QStringLiteral("a tracker packet that does not parse or lacks its frame")
+                        : QStringLiteral("a vision packet that does not parse or holds "
+                                         "impossible values"));
         return true;
     }
     ++mCounts.visionFrames;

@@ -61,6 +61,9 @@ public:
     const LogReader &reader() const { return mReader; }
     const LiveCoach &liveCoach() const { return mLive; }
     const WorldModel &world() const { return mWorld; }
+    /// The frames come from the log's tracker records (type 5); vision
+    /// records give the geometry only (WorldModel::useTracker()).
+    void useTracker(bool use) { mWorld.useTracker(use); }
 
 private:
     bool feed(const LogRecord &record, double t, Window window,

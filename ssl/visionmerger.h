@@ -115,6 +115,7 @@ public:
     /// With @p only, detections are not merged (a tracker gives the frames):
     /// packets give the geometry alone.
     void setGeometryOnly(bool only) { mGeometryOnly = only; }
+    bool isGeometryOnly() const { return mGeometryOnly; }
     /// With @p on, the merged robots and ball go through a VisionFilter
     /// (smoothed, the ball gated); off by default: the detections as they are.
     void setFiltering(bool on) { mFiltering = on; }

@@ -51,6 +51,7 @@ public:
     Input feedTracker(QByteArrayView payload);
     /// The frames come from a tracker: vision detections are not merged.
     void useTracker(bool use) { mVision.setGeometryOnly(use); }
+    bool usesTracker() const { return mVision.isGeometryOnly(); }
 
     /// The field to use until a geometry packet gives one (the planbase's).
     void setField(const Field &field);

@@ -4,6 +4,8 @@
 #include "engine/planbasereader.h"
 #include "ssl/gamestatetracker.h"
 #include "ssl/livesession.h"
+#include "ssl/logwriter.h"
+#include "ssl/replay.h"
 #include "ssl/worldmodel.h"
 #include "syntheticgame.h"
 #include "trackerpacket.h"
@@ -11,6 +13,7 @@
 #include "ssl_referee.pb.h"
 #include "ssl_vision_wrapper.pb.h"
 
+#include <QTemporaryDir>
 #include <QTest>
 #include <QUdpSocket>
 
@@ -92,6 +95,7 @@ private slots:
     void trackerGivesTheSameSituationAsVision();
     void trackerDropsImpossibleRobotsAndSecondSources();
     void trackerThroughALiveSession();
+    void replayTakesTrackerRecordsWhenAsked();
     void filterReducesJitter();
     void filterCarriesTheBallThroughADropout();
     void filterIgnoresAOneFrameFalseBall();
@@ -567,6 +571,46 @@ void TestSslWorld::trackerThroughALiveSession()
     QCOMPARE(own[0].id, 5);
     QVERIFY((own[0].position - Vec2(1000, 500)).norm() < 0.01);
     QVERIFY(session.world().isComplete());
+}
+
+void TestSslWorld::replayTakesTrackerRecordsWhenAsked()
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("tracked.log"));
+    {
+        LogWriter log;
+        QVERIFY(log.open(path));
+        const std::int64_t start = 1734000000LL * 1000000000LL;
+        log.write(start, std::int32_t(LogMessageType::Vision2014), loggen::geometryPacket(Field()));
+        for (int i = 0; i < 30; ++i) {
+            const std::int64_t ns = start + i * 16666667LL;
+            log.write(ns, std::int32_t(LogMessageType::Vision2014),
+                      visionPacket(0, std::uint32_t(i), double(ns) * 1e-9, {}, {}, {},
+                                   {{7, Vec2(-1000, 0)}}));
+            log.write(ns + 1000, std::int32_t(LogMessageType::Tracker2020),
+                      loggen::trackerPacket("t", std::uint32_t(i), double(ns) * 1e-9, {}, {},
+                                            {{5, Vec2(1000, 500)}}));
+        }
+        QVERIFY(log.close());
+    }
+    PlanbaseReadResult read =
+        readPlanbaseFile(QStringLiteral(SC_TEST_DATA_DIR "/ssl/replay.planbase.xml"));
+    QVERIFY(read.planbase);
+    Coach coach(std::move(*read.planbase));
+    for (bool tracker : {false, true}) {
+        Replay replay(coach, TeamColor::Blue);
+        replay.useTracker(tracker);
+        QString error;
+        QVERIFY2(replay.open(path, &error), qPrintable(error));
+        int frames = 0;
+        replay.run({}, [&](const ReplayFrame &f) {
+            ++frames;
+            return f.situation.own.size() == 1 && f.situation.own[0].id == (tracker ? 5 : 7);
+        });
+        QCOMPARE(frames, 30);
+        QCOMPARE(replay.counts().skipped, std::int64_t(tracker ? 0 : 30));
+        QCOMPARE(replay.counts().bad, std::int64_t(0));
+    }
 }
 
 void TestSslWorld::filterReducesJitter()

@@ -23,6 +23,9 @@ struct ReplayOptions
                           QStringLiteral("S")};
     QCommandLineOption json{jsonOption(QStringLiteral("Write JSON lines."))};
     QCommandLineOption everyFrame{everyFrameOption()};
+    QCommandLineOption tracker{QStringLiteral("tracker"),
+                               QStringLiteral("Frames from the log's tracker records (type 5); "
+                                              "vision records give the geometry only.")};
     QCommandLineOption situationAt{
         QStringLiteral("situation-at"),
         QStringLiteral("Write the first frame at or after T seconds as a situation file."),
@@ -67,6 +70,7 @@ struct ReplayArgs
     QString log;
     bool json = false;
     bool everyFrame = false;
+    bool tracker = false;
     bool situationAt = false; ///< write the situation at window.from instead
     QString output;           ///< of --situation-at; empty: stdout
 };
@@ -78,7 +82,7 @@ int parse(const Command &self, const QStringList &args, Io &io, ReplayArgs &a)
     const ReplayOptions o;
     for (const auto &option : {o.coach.team, o.coach.planbase, o.coach.memory, o.from, o.to, o.json,
                                o.situationAt, o.output, o.coach.seed, o.coach.stepTimeout,
-                               o.coach.violationTimeout, o.coach.playOn, o.everyFrame})
+                               o.coach.violationTimeout, o.coach.playOn, o.everyFrame, o.tracker})
         parser.addOption(option);
     o.coach.coaching.addCoachingOptions(parser);
     parser.addPositionalArgument(QStringLiteral("LOG"),
@@ -104,6 +108,7 @@ int parse(const Command &self, const QStringList &args, Io &io, ReplayArgs &a)
     a.log = parser.positionalArguments().constFirst();
     a.json = parser.isSet(o.json);
     a.everyFrame = parser.isSet(o.everyFrame);
+    a.tracker = parser.isSet(o.tracker);
     a.situationAt = parser.isSet(o.situationAt);
     a.output = parser.value(o.output);
     return -1;
@@ -120,6 +125,7 @@ int runReplay(const Command &self, const QStringList &args, Io &io)
     if (!coach)
         return InvalidInput;
     ssl::Replay replay(*coach, a.coach.team, a.live);
+    replay.useTracker(a.tracker);
     QString error;
     if (!replay.open(a.log, &error)) {
         io.err << a.log << ":1:1: error: " << error << '\n';

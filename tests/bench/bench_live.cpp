@@ -4,7 +4,7 @@
 // stream: 4 cameras at 60 Hz, 11 robots a team on a Division A field,
 // referee at 10 Hz; and the heap in use after the first minute and at the
 // end. For docs/performance.md; run by hand, never by ctest:
-//   bench_live PLANBASE [--minutes N]
+//   bench_live PLANBASE [--minutes N] [--filter]
 #include "syntheticgame.h"
 
 #include "engine/planbasereader.h"
@@ -56,7 +56,7 @@ int main(int argc, char *argv[])
     QTextStream out(stdout);
     const QStringList args = app.arguments();
     if (args.size() < 2) {
-        out << "usage: bench_live PLANBASE [--minutes N]\n";
+        out << "usage: bench_live PLANBASE [--minutes N] [--filter]\n";
         return 2;
     }
     const int minutes = args.size() > 3 && args[2] == u"--minutes" ? args[3].toInt() : 30;
@@ -65,6 +65,7 @@ int main(int argc, char *argv[])
         return 1;
     Coach coach(std::move(*read.planbase));
     ssl::WorldModel world(ssl::TeamColor::Blue);
+    world.vision().setFiltering(args.contains(u"--filter")); // the Kalman filter's cost
     ssl::LiveCoach live(coach, ssl::TeamColor::Blue);
     Field divisionA;
     divisionA.length = 12000;
