@@ -19,16 +19,21 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     static Coach coach(fuzz::fixedPlanbase());
     ssl::WorldModel world(ssl::TeamColor::Blue);
+    world.vision().setFiltering(size % 2 == 1); // the filter on half the inputs
     ssl::LiveCoach live(coach, ssl::TeamColor::Blue);
     ssl::LogRecord record;
     std::int64_t good = 0;
     while (reader.next(record)) {
         ++good;
         fuzz::require(record.payload.size() <= ssl::logformat::kMaxPayload, "bounded record");
-        if (record.type == int(ssl::LogMessageType::Referee2013)) {
+        ssl::WorldModel::Input in = ssl::WorldModel::Input::Nothing;
+        if (record.type == int(ssl::LogMessageType::Referee2013))
             world.feedReferee(record.payload);
-        } else if (record.type == int(ssl::LogMessageType::Vision2014) &&
-                   world.feedVision(record.payload) == ssl::WorldModel::Input::NewFrame) {
+        else if (record.type == int(ssl::LogMessageType::Vision2014))
+            in = world.feedVision(record.payload);
+        else if (record.type == int(ssl::LogMessageType::Tracker2020))
+            in = world.feedTracker(record.payload);
+        if (in == ssl::WorldModel::Input::NewFrame) {
             const ssl::Decision &d = live.update(double(good), world.situation(), world.referee());
             fuzz::require(d.plan < 0 || d.step >= 1, "a running plan has a step");
         }
