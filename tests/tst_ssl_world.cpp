@@ -87,6 +87,7 @@ private slots:
     void absurdTimesDoNotReset();
     void twoSendersAreDetected_data();
     void twoSendersAreDetected();
+    void renumberedFramesAreTakenOnceTheyHold();
     void unknownRefereeCommandStopsPlay();
     void completeOnceEveryCalibratedCameraAndTheField();
     void completeAfterDiscoveryWithAGivenField();
@@ -393,6 +394,24 @@ void TestSslWorld::twoSendersAreDetected()
     QVERIFY(m.warnings()[0].contains(u"second sender"));
 }
 
+void TestSslWorld::renumberedFramesAreTakenOnceTheyHold()
+{
+    // ssl-vision restarted on the same clock: its frame numbers begin anew.
+    VisionMerger m;
+    for (int i = 0; i < 10; ++i)
+        m.feed(visionPacket(0, std::uint32_t(5000 + i), 100 + i / 60.0, {}, {}, {},
+                            {{1, Vec2(i, 0)}}));
+    using R = VisionMerger::Result;
+    QCOMPARE(m.feed(visionPacket(0, 0, 100.2, {}, {}, {}, {{1, Vec2(-50, 0)}})), R::Nothing);
+    QCOMPARE(m.feed(visionPacket(0, 1, 100.22, {}, {}, {}, {{1, Vec2(-50, 0)}})), R::Nothing);
+    QCOMPARE(m.feed(visionPacket(0, 2, 100.24, {}, {}, {}, {{1, Vec2(-60, 0)}})), R::NewFrame);
+    QCOMPARE(m.frame().blue[0].position, Vec2(-60, 0));
+    QCOMPARE(m.feed(visionPacket(0, 3, 100.26, {}, {}, {}, {{1, Vec2(-70, 0)}})), R::NewFrame);
+    QCOMPARE(m.counts().offClock, std::int64_t(2));
+    QCOMPARE(m.counts().otherSender, std::int64_t(0));
+    QVERIFY(m.warnings().isEmpty());
+}
+
 void TestSslWorld::unknownRefereeCommandStopsPlay()
 {
     WorldModel w(TeamColor::Blue);
@@ -553,6 +572,8 @@ void TestSslWorld::trackerThroughALiveSession()
     QString error;
     QVERIFY2(session.listen(vision, referee, &error, tracker), qPrintable(error));
     int frames = 0;
+    QStringList warnings;
+    session.onWarning = [&](const QString &w) { warnings.append(w); };
     std::vector<Robot> own;
     session.onFrame = [&](const ReplayFrame &f) {
         ++frames;
@@ -571,6 +592,14 @@ void TestSslWorld::trackerThroughALiveSession()
     QCOMPARE(own[0].id, 5);
     QVERIFY((own[0].position - Vec2(1000, 500)).norm() < 0.01);
     QVERIFY(session.world().isComplete());
+    // A second tracker: warned once, its frames ignored.
+    for (std::uint32_t i = 0; i < 2; ++i)
+        out.writeDatagram(loggen::trackerPacket("other", i, 1, {}, {}, {}), QHostAddress::LocalHost,
+                          tracker.port);
+    QTRY_COMPARE(session.counts().visionFrames, std::int64_t(5));
+    QCOMPARE(warnings.size(), 1);
+    QVERIFY(warnings[0].contains(u"second tracker"));
+    QCOMPARE(frames, 1);
 }
 
 void TestSslWorld::replayTakesTrackerRecordsWhenAsked()
