@@ -14,7 +14,17 @@ FramePump::FramePump(FramePump &&) noexcept = default;
 
 FramePump::Fed FramePump::vision(QByteArrayView payload, double t, bool decide)
 {
-    switch (mWorld.feedVision(payload)) {
+    return fed(mWorld.feedVision(payload), t, decide);
+}
+
+FramePump::Fed FramePump::tracker(QByteArrayView payload, double t, bool decide)
+{
+    return fed(mWorld.feedTracker(payload), t, decide);
+}
+
+FramePump::Fed FramePump::fed(WorldModel::Input in, double t, bool decide)
+{
+    switch (in) {
     case WorldModel::Input::Bad:
         return Fed::Bad;
     case WorldModel::Input::NewFrame:
@@ -36,6 +46,8 @@ FramePump::Fed FramePump::record(const LogRecord &record, double t, bool decide)
         return vision(record.payload, t, decide);
     case LogMessageType::Referee2013:
         return referee(record.payload);
+    case LogMessageType::Tracker2020:
+        return mWorld.usesTracker() ? tracker(record.payload, t, decide) : Fed::Nothing;
     default:
         return Fed::Nothing;
     }

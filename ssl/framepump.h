@@ -35,9 +35,12 @@ public:
     /// frame is merged but the Coach does not see it (before a replay's
     /// window).
     Fed vision(QByteArrayView payload, double t, bool decide = true);
+    /// A tracker packet (`TrackerWrapperPacket`) at @p t, as vision().
+    Fed tracker(QByteArrayView payload, double t, bool decide = true);
     Fed referee(QByteArrayView payload);
-    /// A log record: vision 2014 and referee 2013 are taken; any other type
-    /// changes nothing (Nothing).
+    /// A log record: vision 2014 and referee 2013 are taken, tracker 2020
+    /// when the world model uses the tracker; any other type changes
+    /// nothing (Nothing).
     Fed record(const LogRecord &record, double t, bool decide = true);
 
     const Frame &frame() const { return mFrame; }
@@ -47,6 +50,7 @@ public:
     const LiveCoach *liveCoach() const { return mLive.get(); }
 
 private:
+    Fed fed(WorldModel::Input in, double t, bool decide);
     Fed newFrame(double t, bool decide);
 
     WorldModel mWorld;

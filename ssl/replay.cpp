@@ -45,6 +45,12 @@ bool Replay::feed(const LogRecord &record, double t, Window window,
     switch (LogMessageType(record.type)) {
     case LogMessageType::Vision2014:
         break;
+    case LogMessageType::Tracker2020:
+        if (!mPump.world().usesTracker()) {
+            ++mCounts.skipped;
+            return true;
+        }
+        break;
     case LogMessageType::Referee2013:
         if (mPump.referee(record.payload) == FramePump::Fed::Bad)
             bad(record, QStringLiteral("a referee message that does not parse or lacks "
@@ -55,7 +61,6 @@ bool Replay::feed(const LogRecord &record, double t, Window window,
     case LogMessageType::Blank:
     case LogMessageType::Unknown:
     case LogMessageType::Vision2010:
-    case LogMessageType::Tracker2020:
     case LogMessageType::Index2021:
         ++mCounts.skipped;
         return true;
@@ -64,10 +69,14 @@ bool Replay::feed(const LogRecord &record, double t, Window window,
         return true;
     }
     const bool inWindow = t >= window.from;
-    const FramePump::Fed in = mPump.vision(record.payload, t, inWindow);
+    const bool tracked = record.type == int(LogMessageType::Tracker2020);
+    const FramePump::Fed in = tracked ? mPump.tracker(record.payload, t, inWindow)
+                                      : mPump.vision(record.payload, t, inWindow);
     if (in == FramePump::Fed::Bad) {
-        bad(record, QStringLiteral("a vision packet that does not parse or holds impossible "
-                                   "values"));
+        bad(record, tracked
+                        ? QStringLiteral("a tracker packet that does not parse or lacks its frame")
+                        : QStringLiteral("a vision packet that does not parse or holds "
+                                         "impossible values"));
         return true;
     }
     ++mCounts.visionFrames;

@@ -46,6 +46,7 @@ struct ReplayedFrame
     std::vector<int> applicable;
     int plan = -1;
     int step = 0;
+    bool waiting = false;
 };
 
 std::vector<ReplayedFrame> replayOf(const QString &log, ssl::TeamColor ours,
@@ -63,7 +64,7 @@ std::vector<ReplayedFrame> replayOf(const QString &log, ssl::TeamColor ours,
     replay.run({}, [&](const ssl::Frame &f) {
         frames.push_back({f.situation, f.referee ? std::optional(f.referee->command) : std::nullopt,
                           f.decision.running, f.decision.applicable, f.decision.plan,
-                          f.decision.step});
+                          f.decision.step, f.decision.waiting});
         return true;
     });
     return frames;
@@ -141,7 +142,7 @@ private:
             if (row.group == CoachSession::Group::Applicable)
                 applicable.push_back(row.plan);
         QCOMPARE(applicable, expected.applicable);
-        QCOMPARE(r.idle.isEmpty(), expected.running);
+        QCOMPARE(r.idle.isEmpty(), expected.running && !expected.waiting);
         QCOMPARE(r.underWay, expected.plan);
         QCOMPARE(r.underWayStep, expected.step);
     }

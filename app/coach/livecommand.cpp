@@ -27,6 +27,15 @@ struct LiveOptions
     QCommandLineOption referee{QStringLiteral("referee"),
                                QStringLiteral("Referee address (default 224.5.23.1:10003)."),
                                QStringLiteral("ADDR:PORT"), QStringLiteral("224.5.23.1:10003")};
+    QCommandLineOption tracker{
+        QStringLiteral("tracker"),
+        QStringLiteral("Tracked vision (TrackerWrapperPacket, e.g. 224.5.23.2:10010): the frames "
+                       "come from it, --vision gives the geometry only."),
+        QStringLiteral("ADDR:PORT")};
+    QCommandLineOption filter{
+        QStringLiteral("filter"),
+        QStringLiteral("Smooth raw vision (a Kalman filter per robot and the ball, false balls "
+                       "ignored; docs/ssl.md).")};
     QCommandLineOption memoryDir{
         QStringLiteral("memory-dir"),
         QStringLiteral("One memory per opponent: DIR/NAME.memory.xml, NAME the opponent's team "
@@ -50,6 +59,8 @@ struct LiveArgs
     SslCoachArgs coach;
     ssl::Endpoint vision;
     ssl::Endpoint referee;
+    std::optional<ssl::Endpoint> tracker;
+    bool filter = false;
     DecisionTarget decisions;
     bool everyFrame = false;
     ssl::LiveCoachOptions live;
@@ -112,9 +123,10 @@ int parse(const Command &self, const QStringList &args, Io &io, LiveArgs &a)
 {
     QCommandLineParser parser;
     const LiveOptions o;
-    for (const auto &option : {o.coach.team, o.coach.planbase, o.vision, o.referee, o.coach.memory,
-                               o.memoryDir, o.decisions, o.everyFrame, o.duration, o.coach.seed,
-                               o.coach.stepTimeout, o.coach.violationTimeout, o.coach.playOn})
+    for (const auto &option :
+         {o.coach.team, o.coach.planbase, o.vision, o.referee, o.tracker, o.filter, o.coach.memory,
+          o.memoryDir, o.decisions, o.everyFrame, o.duration, o.coach.seed, o.coach.stepTimeout,
+          o.coach.violationTimeout, o.coach.playOn})
         parser.addOption(option);
     o.coach.coaching.addCoachingOptions(parser);
     if (const int code = parseArguments(parser, self, args, io, 0, 0); code >= 0)
@@ -131,11 +143,15 @@ int parse(const Command &self, const QStringList &args, Io &io, LiveArgs &a)
         return usageError(self, error, io);
     a.vision = *vision;
     a.referee = *referee;
+    if (parser.isSet(o.tracker) &&
+        !(a.tracker = ssl::Endpoint::parse(parser.value(o.tracker), &error)))
+        return usageError(self, error, io);
     const auto decisions = DecisionTarget::parse(parser.value(o.decisions), &error);
     if (!decisions)
         return usageError(self, error, io);
     a.decisions = *decisions;
     a.everyFrame = parser.isSet(o.everyFrame);
+    a.filter = parser.isSet(o.filter);
     if (!readLiveOptions(parser, o.coach, a.live, &error))
         return usageError(self, error, io);
     if (parser.isSet(o.duration)) {
@@ -152,12 +168,15 @@ int parse(const Command &self, const QStringList &args, Io &io, LiveArgs &a)
 bool openSockets(ssl::LiveSession &session, DecisionOutput &out, const LiveArgs &a, Io &io)
 {
     QString error;
-    if (!session.listen(a.vision, a.referee, &error) || !out.open(&error)) {
+    if (!session.listen(a.vision, a.referee, &error, a.tracker) || !out.open(&error)) {
         io.err << "coach live: error: " << error << '\n';
         return false;
     }
     io.err << "coach live: listening for vision on " << a.vision.toString() << " and referee on "
-           << a.referee.toString() << ", decisions to " << a.decisions.toString() << '\n';
+           << a.referee.toString();
+    if (a.tracker)
+        io.err << " (geometry only), tracker on " << a.tracker->toString();
+    io.err << ", decisions to " << a.decisions.toString() << '\n';
     io.err.flush();
     return true;
 }
@@ -204,11 +223,13 @@ private:
 int serve(Coach &coach, const LiveArgs &a, Io &io)
 {
     ssl::LiveSession session(coach, a.coach.team, a.live);
+    session.setFiltering(a.filter);
     DecisionOutput out(a.decisions, io.out, io.err);
     if (!openSockets(session, out, a, io))
         return InvalidInput;
     FrameWriter writer(coach, a, out, io);
     session.onFrame = [&](const ssl::Frame &f) { writer.frame(f); };
+    session.onWarning = [&io](const QString &w) { io.err << "coach live: warning: " << w << '\n'; };
     if (a.duration > 0)
         QTimer::singleShot(int(a.duration * 1000), QCoreApplication::instance(),
                            &QCoreApplication::quit);
