@@ -24,7 +24,10 @@ add_library(sc_engine STATIC
     gamestate.cpp gamestate.h
     memory.cpp memory.h
     memoryio.cpp memoryio.h
+    memoryfilename.cpp memoryfilename.h
     memorystore.cpp memorystore.h
+    memorysync.cpp memorysync.h
+    memorywriter.cpp memorywriter.h
     messagetext.cpp messagetext.h
     opponentprofile.cpp opponentprofile.h
     outcome.cpp outcome.h

@@ -11,6 +11,16 @@ Record CoachMemory::record(const QString &expert, const QString &key) const
     return table->value(key);
 }
 
+void CoachMemory::removeRecord(const QString &expert, const QString &key)
+{
+    const auto table = mTables.find(expert);
+    if (table == mTables.end())
+        return;
+    table->remove(key);
+    if (table->isEmpty())
+        mTables.erase(table);
+}
+
 double CoachMemory::observations(const QString &expert) const
 {
     double n = 0;

@@ -67,6 +67,8 @@ public:
 
     Record record(const QString &expert, const QString &key) const;
     Record &recordRef(const QString &expert, const QString &key) { return mTables[expert][key]; }
+    /// Drops a record, and its expert's table once it holds none.
+    void removeRecord(const QString &expert, const QString &key);
     const QMap<QString, QMap<QString, Record>> &tables() const { return mTables; }
     /// The observations @p expert's table holds: its counts summed.
     double observations(const QString &expert) const;
