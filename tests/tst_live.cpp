@@ -6,6 +6,7 @@
 #include "processrun.h"
 #include "syntheticgame.h"
 
+#include "engine/memoryfilename.h"
 #include "engine/memoryio.h"
 #include "ssl/logreader.h"
 
@@ -18,6 +19,8 @@
 #include <QTest>
 #include <QThread>
 #include <QUdpSocket>
+
+#include <csignal>
 
 using namespace sc;
 using namespace sc::test;
@@ -82,9 +85,9 @@ QStringList decisions(const QByteArray &out)
     return lines;
 }
 
-/// Sends every vision and referee record of @p log to the two ports at
-/// @p speed times the speed it was recorded at.
-void sendLog(const QString &log, quint16 vision, quint16 referee, double speed)
+/// Sends every vision and referee record of @p log to each pair of vision
+/// and referee ports at @p speed times the speed it was recorded at.
+void sendLogTo(const QString &log, const QList<QPair<quint16, quint16>> &ports, double speed)
 {
     ssl::LogReader reader;
     QString error;
@@ -102,9 +105,28 @@ void sendLog(const QString &log, quint16 vision, quint16 referee, double speed)
         const qint64 wait = due - clock.nsecsElapsed();
         if (wait > 0)
             QThread::usleep(wait / 1000);
-        const quint16 port = r.type == 4 ? vision : referee;
-        socket.writeDatagram(r.payload, QHostAddress::LocalHost, port);
+        for (const auto &[vision, referee] : ports)
+            socket.writeDatagram(r.payload, QHostAddress::LocalHost,
+                                 r.type == 4 ? vision : referee);
     }
+}
+
+void sendLog(const QString &log, quint16 vision, quint16 referee, double speed)
+{
+    sendLogTo(log, {{vision, referee}}, speed);
+}
+
+/// The synthetic game's opponent's memory in @p dir.
+QString syntheticYellowMemory(const QString &dir)
+{
+    return QDir(dir).filePath(memoryFileNameForTeam(QStringLiteral("Synthetic Yellow")));
+}
+
+Record wingCross(const QString &memory)
+{
+    return readMemoryFile(memory)
+        .memory.value_or(CoachMemory{})
+        .record(QStringLiteral("standard"), QStringLiteral("wing-cross"));
 }
 
 } // namespace
@@ -117,6 +139,12 @@ private slots:
     void oneMemoryPerOpponent();
     void decisionsOverTcp();
     void multicastGroups();
+    void memoryDirIsMade();
+    void memoryDirThatCannotBeMade();
+    void twoLivesAndLearnOnOneMemoryDir();
+    void stopsOnSignal_data();
+    void stopsOnSignal();
+    void decisionClientsAreCapped();
     void contextRecordsAreLearntAndSaved();
     void usageErrors_data();
     void usageErrors();
@@ -197,7 +225,7 @@ void TestLive::oneMemoryPerOpponent()
     const QString memories = dir.filePath(QStringLiteral("memories"));
     QVERIFY(QDir().mkpath(memories));
     // What the Coach knew of this opponent before: one failure of the plan.
-    const QString known = memories + QStringLiteral("/Synthetic_Yellow.memory.xml");
+    const QString known = syntheticYellowMemory(memories);
     writeTestFile(known,
                   R"(<coachmemory format="1"><expert name="standard">)"
                   R"(<record key="wing-cross" success="0" failure="1"/></expert></coachmemory>)");
@@ -379,12 +407,150 @@ void TestLive::usageErrors_data()
         << base + QStringList{QStringLiteral("--selection"), QStringLiteral("best")};
     QTest::newRow("bad discount") << base + QStringList{QStringLiteral("--discount"),
                                                         QStringLiteral("0")};
+    QTest::newRow("no clients") << base + QStringList{QStringLiteral("--max-clients"),
+                                                      QStringLiteral("0")};
 }
 
 void TestLive::usageErrors()
 {
     QFETCH(QStringList, args);
     QCOMPARE(runProcess(QStringLiteral(COACH_BINARY), args).code, 2);
+}
+
+void TestLive::memoryDirIsMade()
+{
+    // The README's `--memory-dir memories`, the folder not there yet.
+    QTemporaryDir dir;
+    const QString log = dir.filePath(QStringLiteral("game.log"));
+    QString error;
+    QVERIFY(loggen::writeSyntheticGame(log, {}, &error));
+    const QString memories = dir.filePath(QStringLiteral("new/memories"));
+    const quint16 vision = freePort();
+    const quint16 referee = freePort();
+    QProcess live;
+    startLive(live, local(vision), local(referee),
+              {QStringLiteral("--memory-dir"), memories, QStringLiteral("--duration"),
+               QStringLiteral("5")});
+    sendLog(log, vision, referee, 4.0);
+    QVERIFY(live.waitForFinished(20000));
+    const QByteArray err = live.readAllStandardError();
+    QCOMPARE(live.exitCode(), 0);
+    QVERIFY2(!err.contains("error"), err.constData());
+    QCOMPARE(wingCross(syntheticYellowMemory(memories)), (Record{1, 1}));
+    QVERIFY2(err.contains("memory saved to " + syntheticYellowMemory(memories).toUtf8()),
+             err.constData());
+}
+
+void TestLive::memoryDirThatCannotBeMade()
+{
+    QTemporaryDir dir;
+    const QString file = writeTestFile(dir.filePath(QStringLiteral("file")), "x");
+    const ProcessRun run = runProcess(
+        QStringLiteral(COACH_BINARY),
+        {QStringLiteral("live"), QStringLiteral("--team"), QStringLiteral("blue"),
+         QStringLiteral("--planbase"), kPlanbase, QStringLiteral("--vision"), local(freePort()),
+         QStringLiteral("--referee"), local(freePort()), QStringLiteral("--memory-dir"),
+         file + QStringLiteral("/memories"), QStringLiteral("--duration"), QStringLiteral("1")});
+    QCOMPARE(run.code, 1);
+    QVERIFY2(run.err.contains("error: cannot create the memory folder"), run.err.constData());
+    QVERIFY2(!run.err.contains("listening"), run.err.constData()); // never learns into nothing
+}
+
+void TestLive::twoLivesAndLearnOnOneMemoryDir()
+{
+    // Two Coaches on one folder play the same game while `coach learn`
+    // counts ten more into the same memory: every count survives.
+    QTemporaryDir dir;
+    const QString log = dir.filePath(QStringLiteral("game.log"));
+    QString error;
+    QVERIFY(loggen::writeSyntheticGame(log, {}, &error));
+    const QString memories = dir.filePath(QStringLiteral("memories"));
+    const QString memory = syntheticYellowMemory(memories);
+    QList<QPair<quint16, quint16>> ports;
+    QProcess lives[2];
+    for (QProcess &live : lives) {
+        ports.append({freePort(), freePort()});
+        startLive(live, local(ports.back().first), local(ports.back().second),
+                  {QStringLiteral("--memory-dir"), memories, QStringLiteral("--duration"),
+                   QStringLiteral("6")});
+    }
+    QProcess learners[10];
+    for (QProcess &learn : learners)
+        learn.start(QStringLiteral(COACH_BINARY),
+                    {QStringLiteral("learn"), memory, QStringLiteral("--planbase"), kPlanbase,
+                     QStringLiteral("--plan"), QStringLiteral("wing-cross"),
+                     QStringLiteral("--outcome"), QStringLiteral("success")});
+    sendLogTo(log, ports, 4.0);
+    for (QProcess &learn : learners) {
+        QVERIFY(learn.waitForFinished(20000));
+        QCOMPARE(learn.exitCode(), 0);
+    }
+    for (QProcess &live : lives) {
+        QVERIFY(live.waitForFinished(20000));
+        QCOMPARE(live.exitCode(), 0);
+    }
+    QCOMPARE(wingCross(memory), (Record{12, 2}));
+}
+
+void TestLive::stopsOnSignal_data()
+{
+    QTest::addColumn<int>("signal");
+    QTest::addColumn<QByteArray>("name");
+    QTest::newRow("SIGTERM") << int(SIGTERM) << QByteArray("SIGTERM");
+    QTest::newRow("SIGINT") << int(SIGINT) << QByteArray("SIGINT");
+}
+
+void TestLive::stopsOnSignal()
+{
+    QFETCH(int, signal);
+    QFETCH(QByteArray, name);
+    QTemporaryDir dir;
+    const QString log = dir.filePath(QStringLiteral("game.log"));
+    QString error;
+    QVERIFY(loggen::writeSyntheticGame(log, {}, &error));
+    const QString memories = dir.filePath(QStringLiteral("memories"));
+    const quint16 vision = freePort();
+    const quint16 referee = freePort();
+    QProcess live;
+    startLive(live, local(vision), local(referee), {QStringLiteral("--memory-dir"), memories});
+    sendLog(log, vision, referee, 4.0);
+    QThread::msleep(200);
+    QCOMPARE(::kill(pid_t(live.processId()), signal), 0);
+    QVERIFY(live.waitForFinished(20000));
+    const QByteArray err = live.readAllStandardError();
+    QCOMPARE(live.exitStatus(), QProcess::NormalExit);
+    QCOMPARE(live.exitCode(), 0);
+    QVERIFY2(err.contains("coach live: " + name + ", stopping"), err.constData());
+    QVERIFY2(err.contains(" referee datagrams, 0 bad, "), err.constData());
+    QVERIFY2(err.contains("memory saved to " + syntheticYellowMemory(memories).toUtf8()),
+             err.constData());
+    QCOMPARE(wingCross(syntheticYellowMemory(memories)), (Record{1, 1}));
+}
+
+void TestLive::decisionClientsAreCapped()
+{
+    const quint16 decisionsPort = freeTcpPort();
+    QProcess live;
+    startLive(live, local(freePort()), local(freePort()),
+              {QStringLiteral("--decisions"), QStringLiteral("tcp:127.0.0.1:%1").arg(decisionsPort),
+               QStringLiteral("--max-clients"), QStringLiteral("2"), QStringLiteral("--duration"),
+               QStringLiteral("2")});
+    QTcpSocket clients[4];
+    for (QTcpSocket &client : clients) {
+        client.connectToHost(QHostAddress::LocalHost, decisionsPort);
+        QVERIFY(client.waitForConnected(5000));
+        QThread::msleep(50); // accepted in this order
+    }
+    // The two past the cap are closed at once; the first two stay.
+    QVERIFY(clients[2].waitForDisconnected(5000));
+    QVERIFY(clients[3].state() == QAbstractSocket::UnconnectedState ||
+            clients[3].waitForDisconnected(5000));
+    QVERIFY(!clients[0].waitForDisconnected(300));
+    QCOMPARE(clients[1].state(), QAbstractSocket::ConnectedState);
+    QVERIFY(live.waitForFinished(20000));
+    QCOMPARE(live.exitCode(), 0);
+    const QByteArray err = live.readAllStandardError();
+    QVERIFY2(err.contains("decision clients: 2 connected, 2 refused, 0 dropped"), err.constData());
 }
 
 QTEST_GUILESS_MAIN(TestLive)

@@ -48,8 +48,10 @@ target_link_libraries(coach-render PRIVATE sc_coach_cli sc::render sc::warnings)
 qt_add_executable(coach-ssl sslmain.cpp
     decisionoutput.cpp decisionoutput.h
     livecommand.cpp
+    livememory.cpp livememory.h
     replaycommand.cpp
     replaytimeline.cpp replaytimeline.h
+    signalwatcher.cpp signalwatcher.h
     sslcoachoptions.cpp sslcoachoptions.h
     sslruns.h)
 set_target_properties(coach-ssl PROPERTIES MACOSX_BUNDLE OFF)

@@ -44,8 +44,9 @@ QString DecisionTarget::toString() const
     return {};
 }
 
-DecisionOutput::DecisionOutput(DecisionTarget target, QTextStream &out, QTextStream &err)
-    : mTarget(std::move(target)), mOut(out), mErr(err)
+DecisionOutput::DecisionOutput(DecisionTarget target, QTextStream &out, QTextStream &err,
+                               int maxClients)
+    : mTarget(std::move(target)), mOut(out), mErr(err), mMaxClients(maxClients)
 {
     connect(&mServer, &QTcpServer::newConnection, this, &DecisionOutput::accept);
 }
@@ -73,6 +74,13 @@ bool DecisionOutput::open(QString *error)
 void DecisionOutput::accept()
 {
     while (QTcpSocket *client = mServer.nextPendingConnection()) {
+        if (qsizetype(mClients.size()) >= mMaxClients) {
+            // Closed now, its descriptor freed now: not left for the server to reap.
+            ++mRefused;
+            client->abort();
+            delete client;
+            continue;
+        }
         mClients.push_back(client);
         // What a client sends is not read: drop it instead of buffering it.
         connect(client, &QTcpSocket::readyRead, client, [client] { client->readAll(); });
@@ -91,6 +99,7 @@ void DecisionOutput::toClient(QTcpSocket *client, const QByteArray &bytes)
         mErr << "coach live: dropping decision client " << client->peerAddress().toString() << ':'
              << client->peerPort() << ": it is " << client->bytesToWrite() << " bytes behind\n";
         mErr.flush();
+        ++mDropped;
         client->abort(); // emits disconnected, which forgets it
         return;
     }
@@ -106,17 +115,17 @@ void DecisionOutput::send(QStringView lines)
         mOut.flush();
         return;
     }
-    for (const QStringView line : lines.split(u'\n', Qt::SkipEmptyParts)) {
-        const QByteArray bytes = line.toUtf8();
-        if (mTarget.kind == DecisionTarget::Kind::Udp) {
-            mUdp.writeDatagram(bytes, mTarget.at.address, mTarget.at.port);
-            continue;
-        }
-        mLastLine = bytes + '\n';
-        const std::vector<QTcpSocket *> clients = mClients; // toClient may drop one
-        for (QTcpSocket *client : clients)
-            toClient(client, mLastLine);
+    if (mTarget.kind == DecisionTarget::Kind::Udp) {
+        for (const QStringView line : lines.split(u'\n', Qt::SkipEmptyParts))
+            mUdp.writeDatagram(line.toUtf8(), mTarget.at.address, mTarget.at.port);
+        return;
     }
+    // Encoded once, one write per client for all the lines (each ends in '\n').
+    const QByteArray bytes = lines.toUtf8();
+    mLastLine = bytes.mid(bytes.lastIndexOf('\n', bytes.size() - 2) + 1);
+    const std::vector<QTcpSocket *> clients = mClients; // toClient may drop one
+    for (QTcpSocket *client : clients)
+        toClient(client, bytes);
 }
 
 } // namespace sc::cli

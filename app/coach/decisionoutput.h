@@ -35,13 +35,18 @@ struct DecisionTarget
 /// knows the current decision without waiting for a change), then every
 /// line. A client that reads slower than the Coach writes is dropped once
 /// kMaxBacklog bytes wait for it, so it cannot make the Coach's memory grow.
+/// At most maxClients are served at once: one more is closed as soon as it
+/// is accepted and counted (refused()), so clients can neither take every
+/// file descriptor (the memory files need some) nor the Coach's time.
 class DecisionOutput : public QObject
 {
     Q_OBJECT
 public:
     static constexpr qint64 kMaxBacklog = 1 << 20;
+    static constexpr int kDefaultMaxClients = 32;
 
-    DecisionOutput(DecisionTarget target, QTextStream &out, QTextStream &err);
+    DecisionOutput(DecisionTarget target, QTextStream &out, QTextStream &err,
+                   int maxClients = kDefaultMaxClients);
     ~DecisionOutput() override;
 
     /// Binds the TCP listener; false with @p error when it cannot.
@@ -51,6 +56,10 @@ public:
     void send(QStringView lines);
 
     qsizetype clients() const { return qsizetype(mClients.size()); }
+    /// Clients closed at once because maxClients were connected.
+    qint64 refused() const { return mRefused; }
+    /// Clients dropped because they fell kMaxBacklog behind.
+    qint64 dropped() const { return mDropped; }
 
 private:
     void accept();
@@ -63,6 +72,9 @@ private:
     QTcpServer mServer;
     std::vector<QTcpSocket *> mClients;
     QByteArray mLastLine;
+    int mMaxClients;
+    qint64 mRefused = 0;
+    qint64 mDropped = 0;
 };
 
 } // namespace sc::cli

@@ -1,17 +1,18 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "decisionoutput.h"
+#include "inputs.h"
+#include "livememory.h"
 #include "replaytimeline.h"
+#include "signalwatcher.h"
 #include "sslcoachoptions.h"
 #include "sslruns.h"
 
-#include "engine/memoryio.h"
-#include "engine/savefile.h"
 #include "ssl/livesession.h"
 
 #include <QCoreApplication>
-#include <QDir>
 #include <QTimer>
 
+#include <algorithm>
 #include <cmath>
 
 namespace sc::cli {
@@ -29,8 +30,8 @@ struct LiveOptions
                                QStringLiteral("ADDR:PORT"), QStringLiteral("224.5.23.1:10003")};
     QCommandLineOption memoryDir{
         QStringLiteral("memory-dir"),
-        QStringLiteral("One memory per opponent: DIR/NAME.memory.xml, NAME the opponent's team "
-                       "name from the referee; saved atomically after every outcome."),
+        QStringLiteral("One memory per opponent in DIR (made if missing), named after the "
+                       "opponent's team name from the referee; saved after every outcome."),
         QStringLiteral("DIR")};
     QCommandLineOption decisions{
         QStringLiteral("decisions"),
@@ -38,6 +39,12 @@ struct LiveOptions
                        "udp:ADDR:PORT (a datagram per line), tcp:ADDR:PORT (listen; every client "
                        "gets the latest line, then each new one)."),
         QStringLiteral("-|[udp:|tcp:]ADDR:PORT"), QStringLiteral("-")};
+    QCommandLineOption maxClients{
+        QStringLiteral("max-clients"),
+        QStringLiteral("With --decisions tcp:..., how many clients are served at once "
+                       "(default %1); more are closed at once.")
+            .arg(DecisionOutput::kDefaultMaxClients),
+        QStringLiteral("N")};
     QCommandLineOption everyFrame{everyFrameOption()};
     QCommandLineOption duration{QStringLiteral("duration"),
                                 QStringLiteral("Stop after S seconds (default: run until killed)."),
@@ -51,60 +58,11 @@ struct LiveArgs
     ssl::Endpoint vision;
     ssl::Endpoint referee;
     DecisionTarget decisions;
+    int maxClients = DecisionOutput::kDefaultMaxClients;
     bool everyFrame = false;
     ssl::LiveCoachOptions live;
     double duration = -1; ///< s; -1: until killed
     QString memoryDir;
-};
-
-/// The memory file of an opponent in @p dir: its name with anything but
-/// letters, digits, '-' and '_' made '_' ("unknown" when it has none).
-QString opponentMemoryPath(const QString &dir, const QString &name)
-{
-    QString file;
-    for (const QChar c : name)
-        file += c.isLetterOrNumber() || c == u'-' || c == u'_' ? c : QChar(u'_');
-    if (file.isEmpty())
-        file = QStringLiteral("unknown");
-    return QDir(dir).filePath(file + QStringLiteral(".memory.xml"));
-}
-
-/// Which memory file the Coach learns into, following the opponent's name.
-struct MemoryFile
-{
-    QString path;     ///< empty: none is kept
-    QString dir;      ///< --memory-dir, or empty
-    QString opponent; ///< whose memory is loaded
-    bool named = false;
-
-    /// With --memory-dir, loads the memory of a new opponent into @p coach.
-    void follow(const ssl::ReplayFrame &f, ssl::TeamColor ours, Coach &coach, Io &io)
-    {
-        if (dir.isEmpty() || !f.referee)
-            return;
-        const QString name =
-            f.referee
-                ->team(ours == ssl::TeamColor::Blue ? ssl::TeamColor::Yellow : ssl::TeamColor::Blue)
-                .name;
-        if (named && name == opponent)
-            return;
-        named = true;
-        opponent = name;
-        path = opponentMemoryPath(dir, name);
-        const MemoryReadResult read = readMemoryFile(path);
-        for (const Diagnostic &d : read.diagnostics)
-            io.err << d.toString() << '\n';
-        coach.setMemory(read.memory.value_or(CoachMemory{}));
-        io.err << "coach live: playing "
-               << (name.isEmpty() ? QStringLiteral("an unnamed team") : name) << ", memory " << path
-               << '\n';
-    }
-    void save(const Coach &coach, Io &io) const
-    {
-        QString error;
-        if (!path.isEmpty() && !writeFileAtomically(path, writeMemory(coach.memory()), &error))
-            io.err << path << ": error: " << error << '\n';
-    }
 };
 
 /// Parses @p args into @p a; returns an exit code to return at once, or -1.
@@ -112,9 +70,10 @@ int parse(const Command &self, const QStringList &args, Io &io, LiveArgs &a)
 {
     QCommandLineParser parser;
     const LiveOptions o;
-    for (const auto &option : {o.coach.team, o.coach.planbase, o.vision, o.referee, o.coach.memory,
-                               o.memoryDir, o.decisions, o.everyFrame, o.duration, o.coach.seed,
-                               o.coach.stepTimeout, o.coach.violationTimeout, o.coach.playOn})
+    for (const auto &option :
+         {o.coach.team, o.coach.planbase, o.vision, o.referee, o.coach.memory, o.memoryDir,
+          o.decisions, o.maxClients, o.everyFrame, o.duration, o.coach.seed, o.coach.stepTimeout,
+          o.coach.violationTimeout, o.coach.playOn})
         parser.addOption(option);
     o.coach.coaching.addCoachingOptions(parser);
     if (const int code = parseArguments(parser, self, args, io, 0, 0); code >= 0)
@@ -135,6 +94,13 @@ int parse(const Command &self, const QStringList &args, Io &io, LiveArgs &a)
     if (!decisions)
         return usageError(self, error, io);
     a.decisions = *decisions;
+    if (parser.isSet(o.maxClients)) {
+        const auto n =
+            parseCount(parser.value(o.maxClients), QStringLiteral("max-clients"), 1, &error);
+        if (!n)
+            return usageError(self, error, io);
+        a.maxClients = int(std::min<qint64>(*n, 1 << 20));
+    }
     a.everyFrame = parser.isSet(o.everyFrame);
     if (!readLiveOptions(parser, o.coach, a.live, &error))
         return usageError(self, error, io);
@@ -167,47 +133,66 @@ bool openSockets(ssl::LiveSession &session, DecisionOutput &out, const LiveArgs 
 class FrameWriter
 {
 public:
-    FrameWriter(Coach &coach, const LiveArgs &a, DecisionOutput &out, Io &io)
-        : mCoach(coach), mArgs(a), mOut(out), mIo(io), mBufferStream(&mBuffer),
+    FrameWriter(Coach &coach, const LiveArgs &a, DecisionOutput &out, LiveMemory &memory, Io &io)
+        : mArgs(a), mOut(out), mMemory(memory), mIo(io), mBufferStream(&mBuffer),
           mTimeline(coach.planbase(), true, mLineIo)
     {
         mTimeline.setDetails(true);
         mTimeline.setEveryFrame(a.everyFrame);
-        mMemory.path = a.coach.memory;
-        mMemory.dir = a.memoryDir;
     }
 
     void frame(const ssl::ReplayFrame &f)
     {
-        mMemory.follow(f, mArgs.coach.team, mCoach, mIo);
+        if (f.referee) {
+            const ssl::TeamColor them = mArgs.coach.team == ssl::TeamColor::Blue
+                                            ? ssl::TeamColor::Yellow
+                                            : ssl::TeamColor::Blue;
+            mMemory.follow(f.referee->team(them).name);
+        }
         mTimeline.frame(f);
         mBufferStream.flush();
         mOut.send(mBuffer);
         mBuffer.clear();
         if (f.decision.finished)
-            mMemory.save(mCoach, mIo);
+            mMemory.learnt();
     }
 
 private:
-    Coach &mCoach;
     const LiveArgs &mArgs;
     DecisionOutput &mOut;
+    LiveMemory &mMemory;
     Io &mIo;
     QString mBuffer;
     QTextStream mBufferStream;
     Io mLineIo{mBufferStream, mIo.err};
     ReplayTimeline mTimeline;
-    MemoryFile mMemory;
 };
 
-/// Listens and writes decisions until the duration is over or the process is killed.
+/// The memory to learn into, checked before the sockets open; false after saying why.
+bool openMemory(LiveMemory &memory, const LiveArgs &a)
+{
+    if (!a.memoryDir.isEmpty())
+        return memory.openDirectory(a.memoryDir);
+    return a.coach.memory.isEmpty() || memory.openFile(a.coach.memory);
+}
+
+/// Listens and writes decisions until the duration is over or SIGTERM or
+/// SIGINT comes; then finishes the memory's saves and says what it did.
 int serve(Coach &coach, const LiveArgs &a, Io &io)
 {
+    LiveMemory memory(coach, io.err);
+    if (!openMemory(memory, a))
+        return InvalidInput;
+    SignalWatcher watcher;
+    QObject::connect(&watcher, &SignalWatcher::received, [&io](int signal) {
+        io.err << "coach live: " << SignalWatcher::name(signal) << ", stopping\n";
+        QCoreApplication::quit();
+    });
     ssl::LiveSession session(coach, a.coach.team, a.live);
-    DecisionOutput out(a.decisions, io.out, io.err);
+    DecisionOutput out(a.decisions, io.out, io.err, a.maxClients);
     if (!openSockets(session, out, a, io))
         return InvalidInput;
-    FrameWriter writer(coach, a, out, io);
+    FrameWriter writer(coach, a, out, memory, io);
     session.onFrame = [&](const ssl::ReplayFrame &f) { writer.frame(f); };
     if (a.duration > 0)
         QTimer::singleShot(int(a.duration * 1000), QCoreApplication::instance(),
@@ -216,7 +201,10 @@ int serve(Coach &coach, const LiveArgs &a, Io &io)
     const ssl::ReplayCounts &n = session.counts();
     io.err << "coach live: " << n.visionFrames << " vision and " << n.referee
            << " referee datagrams, " << n.bad << " bad, " << n.mergedFrames << " frames\n";
-    return Done;
+    if (a.decisions.kind == DecisionTarget::Kind::Tcp)
+        io.err << "coach live: decision clients: " << out.clients() << " connected, "
+               << out.refused() << " refused, " << out.dropped() << " dropped\n";
+    return memory.finish() ? Done : InvalidInput;
 }
 
 } // namespace
