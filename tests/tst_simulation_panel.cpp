@@ -5,6 +5,7 @@
 #include "editordriver.h"
 #include "snapshotcompare.h"
 
+#include "engine/memoryfilename.h"
 #include "engine/memoryio.h"
 #include "engine/opponentprofile.h"
 #include "engine/plantimeline.h"
@@ -82,6 +83,7 @@ private slots:
     void opponentDecidesLikeTheEngine();
     void runEpisodesLearnsLikeSimulate();
     void memoryPerOpponentSaveLoadReset();
+    void saveKeepsWhatCoachLearnCounted();
     void certaintyOfARecord();
     void coachMapOnTheField();
     void learningCurvesCancelAndMatchSimulate();
@@ -347,7 +349,8 @@ void TestSimulationPanel::memoryPerOpponentSaveLoadReset()
     session()->learn(planIndex(QStringLiteral("B")), Outcome::failed(1, 1));
     QVERIFY(memory->save());
     const QString file = memory->fileFor(QStringLiteral("Tigers Mannheim"));
-    QVERIFY(file.endsWith(QStringLiteral("Tigers-Mannheim.memory.xml")));
+    // The file coach live --memory-dir keeps for that name.
+    QCOMPARE(QFileInfo(file).fileName(), memoryFileNameForTeam(QStringLiteral("Tigers Mannheim")));
     const MemoryReadResult saved = readMemoryFile(file);
     QVERIFY(saved.memory);
     QCOMPARE(*saved.memory, session()->memory());
@@ -364,6 +367,33 @@ void TestSimulationPanel::memoryPerOpponentSaveLoadReset()
     QCOMPARE(memory->table()->rowCount(), 0);
     // The file keeps what was saved until the next save.
     QCOMPARE(*readMemoryFile(file).memory, *saved.memory);
+}
+
+void TestSimulationPanel::saveKeepsWhatCoachLearnCounted()
+{
+    MemoryPanel *memory = panel()->memoryPanel();
+    QVERIFY(memory->selectOpponent(QStringLiteral("ER-Force")));
+    session()->learn(planIndex(QStringLiteral("B")), Outcome::failed(1, 1));
+    QVERIFY(memory->save());
+    const QString file = memory->fileFor(QStringLiteral("ER-Force"));
+    // While the Strategist is open, coach learn counts three successes of A.
+    for (int i = 0; i < 3; ++i) {
+        QProcess learn;
+        learn.start(QStringLiteral(COACH_BINARY),
+                    {QStringLiteral("learn"), file, QStringLiteral("--planbase"), kFig6,
+                     QStringLiteral("--plan"), QStringLiteral("A"), QStringLiteral("--outcome"),
+                     QStringLiteral("success")});
+        QVERIFY(learn.waitForFinished(20000));
+        QCOMPARE(learn.exitCode(), 0);
+    }
+    session()->learn(planIndex(QStringLiteral("B")), Outcome::failed(1, 1));
+    QTest::mouseClick(memory->findChild<QPushButton *>(QStringLiteral("saveMemoryButton")),
+                      Qt::LeftButton);
+    const CoachMemory saved = *readMemoryFile(file).memory;
+    QCOMPARE(saved.record(QStringLiteral("standard"), QStringLiteral("A")), (Record{3, 0}));
+    QCOMPARE(saved.record(QStringLiteral("standard"), QStringLiteral("B")), (Record{0, 2}));
+    // The Coach now knows what coach learn counted too.
+    QCOMPARE(session()->memory(), saved);
 }
 
 void TestSimulationPanel::certaintyOfARecord()

@@ -3,7 +3,6 @@
 
 #include "engine/memoryio.h"
 #include "engine/planbasevalidator.h"
-#include "engine/savefile.h"
 
 #include <QElapsedTimer>
 
@@ -71,7 +70,8 @@ void CoachSession::setOpponentName(const QString &name)
 
 bool CoachSession::loadMemory(const QString &fileName, QString *error)
 {
-    MemoryReadResult r = readMemoryFile(fileName);
+    MemorySync sync(fileName);
+    MemoryReadResult r = sync.load();
     if (!r.memory) {
         if (error) {
             QStringList lines;
@@ -81,6 +81,7 @@ bool CoachSession::loadMemory(const QString &fileName, QString *error)
         }
         return false;
     }
+    mMemorySync = std::move(sync);
     setMemory(std::move(*r.memory));
     mMemoryModified = false;
     return true;
@@ -88,10 +89,15 @@ bool CoachSession::loadMemory(const QString &fileName, QString *error)
 
 bool CoachSession::saveMemory(const QString &fileName, QString *error)
 {
-    if (!writeFileAtomically(fileName, writeMemory(mMemory), error))
+    // Into a file not loaded here, nothing of it was seen: all of this
+    // memory is new to it and adds to what it holds.
+    MemorySync sync = fileName == mMemorySync.path() ? mMemorySync : MemorySync(fileName);
+    CoachMemory merged = mMemory;
+    if (!sync.save(merged, error))
         return false;
+    mMemorySync = std::move(sync);
+    setMemory(std::move(merged)); // with what the other writers learnt meanwhile
     mMemoryModified = false;
-    emit memoryChanged();
     return true;
 }
 

@@ -3,6 +3,7 @@
 
 #include "engine/coach.h"
 #include "engine/explanation.h"
+#include "engine/memorysync.h"
 #include "engine/opponentprofile.h"
 #include "engine/outcome.h"
 #include "engine/simulator.h"
@@ -92,8 +93,13 @@ public:
     /// The opponent the memory belongs to (one memory file per opponent).
     QString opponentName() const { return mOpponentName; }
     void setOpponentName(const QString &name);
-    /// Loads or saves (atomically) the memory; a missing file is an empty memory.
+    /// Loads the memory; a missing file is an empty memory.
     bool loadMemory(const QString &fileName, QString *error);
+    /// Saves the memory under the file's lock, merged (MemorySync): what was
+    /// learnt here since the file was loaded or saved is added to what the
+    /// file holds now, so what `coach learn` or `coach live` counted into it
+    /// meanwhile stays; the memory then is the merged file. Saved into a
+    /// file that was not loaded, all of the memory adds to it.
     bool saveMemory(const QString &fileName, QString *error);
     bool isMemoryModified() const { return mMemoryModified; }
 
@@ -129,6 +135,7 @@ private:
     Situation mSituation;
     Report mReport;
     CoachMemory mMemory;
+    MemorySync mMemorySync; ///< the file loaded or saved last and its counts then
     bool mMemoryModified = false;
     CoachOptions mOptions;
     QString mOpponentName;

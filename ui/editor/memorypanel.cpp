@@ -2,6 +2,7 @@
 #include "ui/editor/memorypanel.h"
 
 #include "engine/beta22.h"
+#include "engine/memoryfilename.h"
 #include "ui/editor/certaintychart.h"
 #include "ui/editor/coachsession.h"
 
@@ -12,7 +13,6 @@
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPushButton>
-#include <QRegularExpression>
 #include <QSplitter>
 #include <QStandardPaths>
 #include <QTableWidget>
@@ -131,11 +131,13 @@ void MemoryPanel::setDirectory(const QString &directory)
 
 QString MemoryPanel::fileFor(const QString &name) const
 {
-    QString safe = name.trimmed();
-    safe.replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9._-]+")), QStringLiteral("-"));
-    if (safe.isEmpty())
-        safe = QStringLiteral("default");
-    return QDir(mDirectory).filePath(safe + QStringLiteral(".memory.xml"));
+    const QString team = name.trimmed();
+    // The opponent list shows file names; one with '~' is a changed name's
+    // file (no name maps to itself with a '~'), so it means that file.
+    const QString listed = QDir(mDirectory).filePath(team + QStringLiteral(".memory.xml"));
+    if (team.contains(u'~') && QFileInfo::exists(listed))
+        return listed;
+    return QDir(mDirectory).filePath(memoryFileNameForTeam(team));
 }
 
 void MemoryPanel::refreshOpponents()

@@ -13,9 +13,11 @@ namespace sc {
 class CertaintyChart;
 class CoachSession;
 
-/// The Coach's memory: one file per opponent, chosen by the opponent's
-/// name (DIR/NAME.memory.xml); load, save (atomic), reset; the records in
-/// a table, and for the selected record how sure the Coach is of it.
+/// The Coach's memory: one file per opponent, named from the opponent's
+/// name as `coach live --memory-dir` names it (memoryFileNameForTeam());
+/// load, save (merged with what other writers saved meanwhile, atomic),
+/// reset; the records in a table, and for the selected record how sure the
+/// Coach is of it.
 class MemoryPanel : public QWidget
 {
     Q_OBJECT
@@ -26,7 +28,8 @@ public:
     /// directory's `memories`; SC_MEMORY_DIR overrides it).
     void setDirectory(const QString &directory);
     QString directory() const { return mDirectory; }
-    /// The file of the opponent named @p name.
+    /// The file of the opponent named @p name (trimmed), or the file the
+    /// opponent list shows as @p name.
     QString fileFor(const QString &name) const;
 
     /// Switches to opponent @p name and loads its memory (missing = empty).
