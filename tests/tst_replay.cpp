@@ -111,6 +111,7 @@ private slots:
     void situationAtASetPieceHasItsGameState();
     void badRecordsAreCountedAndSkipped();
     void notALogExitsOne();
+    void aLogWithoutVisionWarns();
     void usageErrors_data();
     void usageErrors();
 
@@ -470,6 +471,26 @@ void TestReplay::badRecordsAreCountedAndSkipped()
     QVERIFY2(t.err.contains(": a vision packet that does not parse"), t.err.constData());
     QVERIFY(t.err.contains("unknown record type 99"));
     QVERIFY(t.err.contains("a referee message that does not parse"));
+    QVERIFY2(!t.err.contains("no vision frames"), t.err.constData());
+}
+
+void TestReplay::aLogWithoutVisionWarns()
+{
+    // A header alone, and a log of referee messages only: exit 0, a warning.
+    const QString empty =
+        writeTestFile(mDir.filePath(QStringLiteral("empty.log")), ssl::LogWriter::header(1));
+    const QString refereeOnly = mDir.filePath(QStringLiteral("referee-only.log"));
+    ssl::LogWriter w;
+    QVERIFY(w.open(refereeOnly));
+    w.write(1734000000LL * 1000000000LL, 3, loggen::refereePacket(3, 1, 0, 0, false, 1));
+    QVERIFY(w.close());
+    for (const QString &log : {empty, refereeOnly}) {
+        const Timeline t = replayCli({log, QStringLiteral("--team"), QStringLiteral("blue"),
+                                      QStringLiteral("--planbase"), kPlanbase});
+        QCOMPARE(t.code, 0);
+        QVERIFY2(t.err.contains((log + QStringLiteral(": warning: no vision frames\n")).toUtf8()),
+                 t.err.constData());
+    }
 }
 
 void TestReplay::notALogExitsOne()

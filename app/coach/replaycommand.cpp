@@ -137,6 +137,9 @@ int runReplay(const Command &self, const QStringList &args, Io &io)
     timeline.summary(replay);
     for (const QString &problem : replay.problems())
         io.err << a.log << ": warning: " << problem << '\n';
+    // Still a log, so not an error; but a replay that saw nothing should say so.
+    if (replay.counts().visionFrames == 0)
+        io.err << a.log << ": warning: no vision frames\n";
     return Done;
 }
 
