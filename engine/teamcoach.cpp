@@ -3,13 +3,15 @@
 
 #include "engine/memoryio.h"
 #include "engine/memorystore.h"
+#include "engine/memorysync.h"
 #include "engine/planbasereader.h"
 
 namespace sc {
 
 TeamCoach::TeamCoach(Planbase planbase, CoachMemory memory, QString memoryPath, std::uint64_t seed)
-    : mCoach(std::move(planbase)), mMemoryPath(std::move(memoryPath)), mRng(seed), mCycle(mCoach)
+    : mCoach(std::move(planbase)), mSync(std::move(memoryPath)), mRng(seed), mCycle(mCoach)
 {
+    mSync.setBase(memory);
     mCoach.setMemory(std::move(memory));
 }
 
@@ -61,26 +63,17 @@ QString TeamCoach::report(const Decision &decision, const Outcome &outcome)
         SelectionCycle::learn(mCoach, decision.applicable, outcome);
     else
         mCoach.learn(decision.plan, outcome);
-    mPending.emplace_back(decision.plan, outcome);
+    ++mPending;
     return {};
 }
 
 bool TeamCoach::saveMemory(QString *error)
 {
-    CoachMemory merged;
-    const bool saved = updateMemoryFile(
-        mMemoryPath,
-        [this, &merged](CoachMemory &memory) {
-            for (const auto &[plan, outcome] : mPending)
-                learnOutcome(mCoach.experts(), planbase().plans[std::size_t(plan)], outcome,
-                             memory);
-            merged = memory;
-        },
-        error);
-    if (!saved)
+    // A three-way merge (MemorySync): what this Coach learnt since its last
+    // save, context records and forgetting included, added to the file.
+    if (!mSync.save(mCoach.memory(), error))
         return false;
-    mPending.clear();
-    mCoach.setMemory(std::move(merged));
+    mPending = 0;
     return true;
 }
 

@@ -3,6 +3,7 @@
 
 #include "engine/binding.h"
 #include "engine/coach.h"
+#include "engine/memorysync.h"
 #include "engine/outcome.h"
 #include "engine/rng.h"
 #include "engine/selectioncycle.h"
@@ -78,16 +79,16 @@ public:
     bool saveMemory(QString *error = nullptr);
 
     /// Outcomes reported and not saved yet.
-    int pendingOutcomes() const { return int(mPending.size()); }
+    int pendingOutcomes() const { return mPending; }
 
 private:
     TeamCoach(Planbase planbase, CoachMemory memory, QString memoryPath, std::uint64_t seed);
 
     Coach mCoach;
-    QString mMemoryPath;
+    MemorySync mSync; ///< the memory file and the counts last saved to it
     Rng mRng;
     SelectionCycle mCycle;
-    std::vector<std::pair<int, Outcome>> mPending; ///< plan index, outcome
+    int mPending = 0; ///< outcomes reported since the last save
 };
 
 } // namespace sc

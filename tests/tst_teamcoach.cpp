@@ -42,6 +42,7 @@ private slots:
     void decidesAsTheCoachDraws();
     void reportLearnsAndRefusesBadOutcomes();
     void saveMergesWithOtherWriters();
+    void decidesAndLearnsByTheCoachsOptions();
 
 private:
     QTemporaryDir mDir;
@@ -135,6 +136,36 @@ void TestTeamCoach::saveMergesWithOtherWriters()
     QVERIFY(!c->saveMemory(&error));
     QVERIFY(!error.isEmpty());
     QCOMPARE(c->pendingOutcomes(), 1);
+}
+
+void TestTeamCoach::decidesAndLearnsByTheCoachsOptions()
+{
+    // The embedding gets the same Coach as `coach live --selection
+    // greedy-mode --context`: the best score every time (the paper's draw
+    // takes plan A a third of the time in Fig. 6), and the outcome learned
+    // into the context records, which the saved file keeps.
+    const QString memory = mDir.filePath(QStringLiteral("options.memory.xml"));
+    auto team = TeamCoach::open(source(kFig6), memory, nullptr, 7);
+    QVERIFY(team);
+    CoachOptions options;
+    options.selection = SelectionRule::GreedyMode;
+    options.context = true;
+    team->setOptions(options);
+    Decision d;
+    for (int i = 0; i < 30; ++i) {
+        d = team->decide(fig6Situation());
+        QCOMPARE(d.planName, QStringLiteral("B"));
+    }
+    QVERIFY(team->report(d, Outcome::failed(1, 1)).isEmpty());
+    QVERIFY(team->saveMemory());
+    const CoachMemory saved = memoryIn(memory);
+    double contexts = 0;
+    const auto passes = saved.tables().value(QStringLiteral("pass"));
+    for (auto r = passes.cbegin(); r != passes.cend(); ++r)
+        if (r.key().startsWith(QStringLiteral("pass@")))
+            contexts += r.value().failure;
+    QCOMPARE(contexts, 1.0);
+    QCOMPARE(saved.record(QStringLiteral("pass"), QStringLiteral("pass")), (Record{0, 1}));
 }
 
 QTEST_GUILESS_MAIN(TestTeamCoach)
