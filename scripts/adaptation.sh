@@ -4,13 +4,24 @@
 # policy finds what works against a simulated opponent, and how it copes
 # when the opponent changes. Plays ssl-offense in four situations against
 # every bundled opponent, SEEDS seeds x EPISODES episodes per policy, and
-# writes the tables into docs/adaptation.md (between its table markers).
+# writes the tables and the curves into build/adaptation/ (a copy of
+# docs/adaptation.md with the new tables, adaptation-curves.png); the
+# tracked docs/adaptation.md and its picture only with --update-docs.
 #   scripts/adaptation.sh            # 20 seeds, 500 episodes, 2 jobs
+#   scripts/adaptation.sh --update-docs
 #   SEEDS=5 JOBS=4 scripts/adaptation.sh
 #   SEEDS=400 POLICIES="adaptive oracle" DOC=- PLOT=- scripts/adaptation.sh
 #                                    # some policies only, tables printed only
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
+
+updateDocs=0
+for arg in "$@"; do
+    case "$arg" in
+    --update-docs) updateDocs=1 ;;
+    *) echo "usage: $0 [--update-docs]" >&2; exit 2 ;;
+    esac
+done
 
 build="$SC_ROOT/build/test"
 coach="${COACH:-$build/app/coach/coach}"
@@ -23,7 +34,17 @@ command -v jq >/dev/null || { echo "adaptation.sh needs jq (apt-get install jq)"
 seeds="${SEEDS:-20}"
 episodes="${EPISODES:-500}"
 jobs="${JOBS:-2}"
-doc="${DOC:-$SC_ROOT/docs/adaptation.md}"
+out="$SC_ROOT/build/adaptation"
+if ((updateDocs)); then
+    doc="${DOC:-$SC_ROOT/docs/adaptation.md}"
+    plotFile="${PLOT:-$SC_ROOT/docs/images/adaptation-curves.png}"
+else
+    mkdir -p "$out"
+    # The tracked page is the template: its text around the new tables.
+    [[ -n "${DOC:-}" ]] || cp "$SC_ROOT/docs/adaptation.md" "$out/adaptation.md"
+    doc="${DOC:-$out/adaptation.md}"
+    plotFile="${PLOT:-$out/adaptation-curves.png}"
+fi
 pb="$SC_ROOT/planbases/ssl-offense.planbase.xml"
 sit="$SC_ROOT/planbases/situations"
 opp="$SC_ROOT/planbases/opponents"
@@ -231,5 +252,5 @@ join() { local IFS=,; echo "$*"; }
 QT_QPA_PLATFORM="${QT_QPA_PLATFORM:-offscreen}" "$plot" "$pb" \
     --situations "$(join "${situations[@]/#/$sit/}" | sed 's/,/.situation.xml,/g').situation.xml" \
     --opponents "$(join "${opponents[@]/#/$opp/}" | sed 's/,/.opponent.xml,/g').opponent.xml" \
-    --seeds "$seeds" --episodes "$episodes" --output "${PLOT:-$SC_ROOT/docs/images/adaptation-curves.png}"
-echo "wrote ${PLOT:-$SC_ROOT/docs/images/adaptation-curves.png}" >&2
+    --seeds "$seeds" --episodes "$episodes" --output "$plotFile"
+echo "wrote $plotFile" >&2

@@ -20,8 +20,13 @@ if [[ $# -ne 2 ]]; then
     exit 2
 fi
 
-scratch=/tmp/sc-cli-golden-scratch
-data=/tmp/sc-cli-golden-data
+# A directory of this run's own: two runs at once never share one. The
+# scratch directory's name is written as SCRATCH in what is recorded, so
+# that runs at other times compare.
+work=$(mktemp -d "${TMPDIR:-/tmp}/sc-cli-golden.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+scratch=$work/scratch
+data=$work/data
 
 # record BINDIR OUT: every case into OUT/NNN-name.{out,err,rc}.
 record() {
@@ -49,6 +54,7 @@ record() {
         if [[ $mask != cat ]]; then
             $mask <"$base.out" >"$base.out.masked" && mv "$base.out.masked" "$base.out"
         fi
+        sed -i "s|$scratch|SCRATCH|g" "$base.out" "$base.err"
     }
     # Timings and the peak resident size vary from run to run.
     masktimes() { sed -E 's/[0-9]+\.[0-9]+(e[-+]?[0-9]+)?/T/g'; }
@@ -335,10 +341,10 @@ record() {
 }
 
 if [[ -x $1/coach && -x $2/coach ]]; then
-    record "$1" /tmp/sc-cli-golden-old
-    record "$2" /tmp/sc-cli-golden-new
-    if diff -r /tmp/sc-cli-golden-old /tmp/sc-cli-golden-new; then
-        echo "cli-golden: $(ls /tmp/sc-cli-golden-new | grep -c '\.rc$') cases identical"
+    record "$1" "$work/old"
+    record "$2" "$work/new"
+    if diff -r "$work/old" "$work/new"; then
+        echo "cli-golden: $(ls "$work/new" | grep -c '\.rc$') cases identical"
     else
         echo "cli-golden: differences above" >&2
         exit 1
