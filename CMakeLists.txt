@@ -6,6 +6,17 @@ project(StrategistCoach
     HOMEPAGE_URL "https://example.invalid/strategist-coach"
     LANGUAGES CXX)
 
+# Debian's multiarch library directory (lib/x86_64-linux-gnu): GNUInstallDirs
+# picks it for the prefix /usr only, but the packages are made by cpack from
+# a tree configured for /usr/local (cmake/Packaging.cmake), so take the same
+# rule for every prefix, as debhelper does. -DCMAKE_INSTALL_LIBDIR=lib
+# restores the plain one. Before any find_package: Qt's packages include
+# GNUInstallDirs themselves.
+if(CMAKE_LIBRARY_ARCHITECTURE AND EXISTS /etc/debian_version)
+    set(CMAKE_INSTALL_LIBDIR lib/${CMAKE_LIBRARY_ARCHITECTURE}
+        CACHE PATH "Object code libraries (LIBDIR)")
+endif()
+
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -14,7 +25,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(SC_BUILD_GUI "Build the Strategist (Qt Widgets)" ON)
+# What to build besides the engine and `coach` (Qt Core and Eigen only). All
+# three off builds the engine alone, for a team's software
+# (docs/embedding.md): no Qt Gui, Widgets, OpenGL, OSMesa, protobuf or Qt Test.
+option(SC_BUILD_GUI "Build what draws: the Strategist, the field renderer, coach-render" ON)
+option(SC_BUILD_SSL "Build the SSL connection: coach-ssl (replay, live), needs protobuf" ON)
+option(SC_BUILD_TESTS "Build the tests (with CTest's BUILD_TESTING)" ON)
 # libFuzzer targets for the readers (tests/fuzz, scripts/fuzz.sh): clang, with
 # address and undefined-behaviour sanitizers on everything built.
 option(SC_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
@@ -42,9 +58,12 @@ if(SC_SANITIZE)
 endif()
 include(CTest)
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
 if(SC_BUILD_GUI)
-    find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGLWidgets OpenGL Charts Svg)
+    find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGLWidgets OpenGL Charts Svg)
+endif()
+if(NOT SC_BUILD_TESTS)
+    set(BUILD_TESTING OFF)
 endif()
 if(BUILD_TESTING)
     find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
@@ -78,8 +97,12 @@ include(GNUInstallDirs)
 set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME Runtime)
 
 add_subdirectory(engine)
-add_subdirectory(ssl)
-add_subdirectory(ui)
+if(SC_BUILD_SSL)
+    add_subdirectory(ssl)
+endif()
+if(SC_BUILD_GUI)
+    add_subdirectory(ui)
+endif()
 add_subdirectory(app)
 add_subdirectory(resources)
 if(BUILD_TESTING)

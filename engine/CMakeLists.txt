@@ -65,6 +65,9 @@ set_target_properties(sc_engine PROPERTIES
 target_include_directories(sc_engine PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/strategist-coach>)
+# Its headers are C++20 (defaulted operator==, std::popcount): a team's
+# project gets the standard from the target, whatever it sets itself.
+target_compile_features(sc_engine PUBLIC cxx_std_20)
 target_link_libraries(sc_engine
     PUBLIC Qt6::Core Eigen3::Eigen
     PRIVATE $<BUILD_INTERFACE:sc::warnings>)

@@ -8,14 +8,15 @@ install(FILES strategist-coach-mime.xml
 
 configure_file(invalid.example.strategist.metainfo.xml.in
     ${CMAKE_CURRENT_BINARY_DIR}/invalid.example.strategist.metainfo.xml @ONLY)
-if(SC_BUILD_GUI)
+if(TARGET strategist)
     install(FILES ${CMAKE_CURRENT_BINARY_DIR}/invalid.example.strategist.metainfo.xml
         DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
 endif()
 
 # A sanitizer build (SC_BUILD_FUZZERS) is for the fuzz targets, not to
-# install: it would run an instrumented coach for the man pages.
-if(SC_BUILD_FUZZERS)
+# install: it would run an instrumented coach for the man pages. The man
+# page lists every command's options, read from coach and its helpers.
+if(SC_BUILD_FUZZERS OR NOT TARGET coach-render OR NOT TARGET coach-ssl)
     return()
 endif()
 # coach(1) and strategist(1) from man/manpages.txt, with coach's commands
@@ -41,7 +42,7 @@ add_custom_command(OUTPUT ${sc_man_outputs}
 add_custom_target(man-pages ALL DEPENDS ${sc_man_outputs})
 list(GET sc_man_outputs 0 sc_coach_man)
 install(FILES ${sc_coach_man} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
-if(SC_BUILD_GUI)
+if(TARGET strategist)
     list(GET sc_man_outputs 1 sc_strategist_man)
     install(FILES ${sc_strategist_man} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 endif()

@@ -86,10 +86,12 @@ sc_add_test(tst_plantimeline SOURCES tst_plantimeline.cpp tst_render_fixtures.h 
 qt_add_executable(sc-planbasegen bench/planbasegen.cpp)
 set_target_properties(sc-planbasegen PROPERTIES MACOSX_BUNDLE OFF)
 target_link_libraries(sc-planbasegen PRIVATE sc::engine sc::warnings)
-# The learning curves of docs/adaptation.md (scripts/adaptation.sh).
-qt_add_executable(sc-adaptationplot bench/adaptationplot.cpp)
-set_target_properties(sc-adaptationplot PROPERTIES MACOSX_BUNDLE OFF)
-target_link_libraries(sc-adaptationplot PRIVATE sc::engine Qt6::Gui sc::warnings)
+if(SC_BUILD_GUI)
+    # The learning curves of docs/adaptation.md (scripts/adaptation.sh).
+    qt_add_executable(sc-adaptationplot bench/adaptationplot.cpp)
+    set_target_properties(sc-adaptationplot PROPERTIES MACOSX_BUNDLE OFF)
+    target_link_libraries(sc-adaptationplot PRIVATE sc::engine Qt6::Gui sc::warnings)
+endif()
 
 # The options the commands on PLANBASE SITUATION share, in-process.
 sc_add_test(tst_sessionoptions SOURCES tst_sessionoptions.cpp LIBS sc_coach_cli)
@@ -98,13 +100,15 @@ sc_add_test(tst_cli SOURCES tst_cli.cpp)
 target_compile_definitions(tst_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>"
     PLANBASEGEN_BINARY="$<TARGET_FILE:sc-planbasegen>" SC_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(tst_cli coach sc-planbasegen)
-# A lean coach: no OpenGL, OSMesa, LLVM or Qt Gui unless it draws, no
-# protobuf or Qt Network unless it speaks SSL.
-sc_add_test(tst_lean SOURCES tst_lean.cpp)
-target_compile_definitions(tst_lean PRIVATE COACH_BINARY="$<TARGET_FILE:coach>"
-    COACH_RENDER_BINARY="$<TARGET_FILE:coach-render>"
-    COACH_SSL_BINARY="$<TARGET_FILE:coach-ssl>")
-add_dependencies(tst_lean coach coach-render coach-ssl)
+if(SC_BUILD_GUI AND SC_BUILD_SSL)
+    # A lean coach: no OpenGL, OSMesa, LLVM or Qt Gui unless it draws, no
+    # protobuf or Qt Network unless it speaks SSL.
+    sc_add_test(tst_lean SOURCES tst_lean.cpp)
+    target_compile_definitions(tst_lean PRIVATE COACH_BINARY="$<TARGET_FILE:coach>"
+        COACH_RENDER_BINARY="$<TARGET_FILE:coach-render>"
+        COACH_SSL_BINARY="$<TARGET_FILE:coach-ssl>")
+    add_dependencies(tst_lean coach coach-render coach-ssl)
+endif()
 sc_add_test(tst_adaptive_cli SOURCES tst_adaptive_cli.cpp processrun.h)
 target_compile_definitions(tst_adaptive_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
 add_dependencies(tst_adaptive_cli coach)
@@ -168,25 +172,27 @@ if(SC_BUILD_GUI AND TARGET sc::editor)
         tst_editor_setplays tst_editor_tools tst_editor_changes
         PROPERTIES LABELS widgets)
 endif()
-# The field renderer through OSMesa: parts, promises and snapshot goldens.
-sc_add_test(tst_render SOURCES tst_render.cpp tst_render_fixtures.h LIBS sc::render)
-sc_add_test(tst_render_snapshot SOURCES tst_render_snapshot.cpp tst_render_fixtures.h
-    LIBS sc::render)
-# Regenerates tests/snapshots/*.png from the current renderer; see tests/snapshots/README.md.
-add_custom_target(update-render-snapshots
-    COMMAND ${CMAKE_COMMAND} -E env SC_UPDATE_SNAPSHOTS=1 QT_QPA_PLATFORM=offscreen
-            $<TARGET_FILE:tst_render_snapshot>
-    DEPENDS tst_render_snapshot
-    COMMENT "Regenerating the render snapshot goldens in tests/snapshots"
-    VERBATIM)
-# coach render end to end, with no display.
-sc_add_test(tst_render_cli SOURCES tst_render_cli.cpp LIBS Qt6::Gui)
-target_compile_definitions(tst_render_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
-add_dependencies(tst_render_cli coach)
-# coach map end to end: JSON against coach assess, errors, the picture.
-sc_add_test(tst_map_cli SOURCES tst_map_cli.cpp LIBS sc::render)
-target_compile_definitions(tst_map_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
-add_dependencies(tst_map_cli coach)
+if(SC_BUILD_GUI)
+    # The field renderer through OSMesa: parts, promises and snapshot goldens.
+    sc_add_test(tst_render SOURCES tst_render.cpp tst_render_fixtures.h LIBS sc::render)
+    sc_add_test(tst_render_snapshot SOURCES tst_render_snapshot.cpp tst_render_fixtures.h
+        LIBS sc::render)
+    # Regenerates tests/snapshots/*.png from the current renderer; see tests/snapshots/README.md.
+    add_custom_target(update-render-snapshots
+        COMMAND ${CMAKE_COMMAND} -E env SC_UPDATE_SNAPSHOTS=1 QT_QPA_PLATFORM=offscreen
+                $<TARGET_FILE:tst_render_snapshot>
+        DEPENDS tst_render_snapshot
+        COMMENT "Regenerating the render snapshot goldens in tests/snapshots"
+        VERBATIM)
+    # coach render end to end, with no display.
+    sc_add_test(tst_render_cli SOURCES tst_render_cli.cpp LIBS Qt6::Gui)
+    target_compile_definitions(tst_render_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
+    add_dependencies(tst_render_cli coach)
+    # coach map end to end: JSON against coach assess, errors, the picture.
+    sc_add_test(tst_map_cli SOURCES tst_map_cli.cpp LIBS sc::render)
+    target_compile_definitions(tst_map_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
+    add_dependencies(tst_map_cli coach)
+endif()
 # The field canvas through its real widget: OSMesa under the offscreen
 # platform, and QOpenGLWidget on an X server where xvfb-run is found.
 if(SC_BUILD_GUI)
@@ -219,36 +225,38 @@ target_compile_definitions(tst_faults PRIVATE
 add_dependencies(tst_faults coach sc-planbasegen sc_failwrite)
 set_tests_properties(tst_faults PROPERTIES TIMEOUT 900)
 
-# The SSL connection: our .proto files against hand-computed bytes, the log
-# reader on synthetic and broken logs, the world model and the replay.
-sc_add_test(tst_ssl_wire SOURCES tst_ssl_wire.cpp LIBS sc::ssl)
-# Synthetic SSL logs (a scripted game) for the replay tests and benchmarks.
-add_library(sc_loggen STATIC loggen/syntheticgame.cpp loggen/syntheticgame.h
-    loggen/scenario.cpp loggen/scenario.h loggen/scenariowriter.cpp loggen/scenariowriter.h)
-target_include_directories(sc_loggen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/loggen)
-target_link_libraries(sc_loggen PUBLIC sc::ssl PRIVATE sc::warnings)
-qt_add_executable(sc-loggen loggen/main.cpp)
-set_target_properties(sc-loggen PROPERTIES MACOSX_BUNDLE OFF)
-target_link_libraries(sc-loggen PRIVATE sc_loggen sc::warnings)
-sc_add_test(tst_ssl_log SOURCES tst_ssl_log.cpp LIBS sc::ssl)
-sc_add_test(tst_ssl_world SOURCES tst_ssl_world.cpp LIBS sc_loggen)
-sc_add_test(tst_loggen SOURCES tst_loggen.cpp LIBS sc_loggen)
-sc_add_test(tst_liveoutcomes SOURCES tst_liveoutcomes.cpp LIBS sc_loggen)
-sc_add_test(tst_gamestate SOURCES tst_gamestate.cpp LIBS sc_loggen)
-sc_add_test(tst_replay SOURCES tst_replay.cpp processrun.h LIBS sc_loggen)
-target_compile_definitions(tst_replay PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
-add_dependencies(tst_replay coach)
-sc_add_test(tst_live SOURCES tst_live.cpp processrun.h LIBS sc_loggen)
-target_compile_definitions(tst_live PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
-add_dependencies(tst_live coach)
-# The live Coach's cost per datagram for docs/performance.md; run by hand, never by ctest.
-qt_add_executable(bench_live bench/bench_live.cpp)
-set_target_properties(bench_live PROPERTIES MACOSX_BUNDLE OFF)
-target_link_libraries(bench_live PRIVATE sc_loggen sc::warnings)
-# Live mode's scrubber on a long log (index, seeks, memory); run by hand.
-qt_add_executable(bench_timeline bench/bench_timeline.cpp)
-set_target_properties(bench_timeline PROPERTIES MACOSX_BUNDLE OFF)
-target_link_libraries(bench_timeline PRIVATE sc_loggen sc::warnings)
+if(SC_BUILD_SSL)
+    # The SSL connection: our .proto files against hand-computed bytes, the log
+    # reader on synthetic and broken logs, the world model and the replay.
+    sc_add_test(tst_ssl_wire SOURCES tst_ssl_wire.cpp LIBS sc::ssl)
+    # Synthetic SSL logs (a scripted game) for the replay tests and benchmarks.
+    add_library(sc_loggen STATIC loggen/syntheticgame.cpp loggen/syntheticgame.h
+        loggen/scenario.cpp loggen/scenario.h loggen/scenariowriter.cpp loggen/scenariowriter.h)
+    target_include_directories(sc_loggen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/loggen)
+    target_link_libraries(sc_loggen PUBLIC sc::ssl PRIVATE sc::warnings)
+    qt_add_executable(sc-loggen loggen/main.cpp)
+    set_target_properties(sc-loggen PROPERTIES MACOSX_BUNDLE OFF)
+    target_link_libraries(sc-loggen PRIVATE sc_loggen sc::warnings)
+    sc_add_test(tst_ssl_log SOURCES tst_ssl_log.cpp LIBS sc::ssl)
+    sc_add_test(tst_ssl_world SOURCES tst_ssl_world.cpp LIBS sc_loggen)
+    sc_add_test(tst_loggen SOURCES tst_loggen.cpp LIBS sc_loggen)
+    sc_add_test(tst_liveoutcomes SOURCES tst_liveoutcomes.cpp LIBS sc_loggen)
+    sc_add_test(tst_gamestate SOURCES tst_gamestate.cpp LIBS sc_loggen)
+    sc_add_test(tst_replay SOURCES tst_replay.cpp processrun.h LIBS sc_loggen)
+    target_compile_definitions(tst_replay PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
+    add_dependencies(tst_replay coach)
+    sc_add_test(tst_live SOURCES tst_live.cpp processrun.h LIBS sc_loggen)
+    target_compile_definitions(tst_live PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
+    add_dependencies(tst_live coach)
+    # The live Coach's cost per datagram for docs/performance.md; run by hand, never by ctest.
+    qt_add_executable(bench_live bench/bench_live.cpp)
+    set_target_properties(bench_live PROPERTIES MACOSX_BUNDLE OFF)
+    target_link_libraries(bench_live PRIVATE sc_loggen sc::warnings)
+    # Live mode's scrubber on a long log (index, seeks, memory); run by hand.
+    qt_add_executable(bench_timeline bench/bench_timeline.cpp)
+    set_target_properties(bench_timeline PROPERTIES MACOSX_BUNDLE OFF)
+    target_link_libraries(bench_timeline PRIVATE sc_loggen sc::warnings)
+endif()
 
 # The commit `coach --version` shows: a checkout's `git describe`, and
 # "unknown" for a tree that is no checkout of its own (a tarball).
@@ -256,21 +264,35 @@ add_test(NAME tst_git_commit COMMAND ${CMAKE_COMMAND}
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/git_commit
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package/gitcommit_test.cmake)
 
+# strategist --help and --version with no display at all.
+if(TARGET strategist)
+    add_test(NAME tst_strategist_text COMMAND ${CMAKE_COMMAND}
+        -DSTRATEGIST=$<TARGET_FILE:strategist>
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/package/strategist_text_test.cmake)
+    add_dependencies(sc-tests strategist)
+endif()
+
 # The packages (label "package"): the engine's CMake package, installed
 # into a temporary prefix and used by examples/embed.
 add_test(NAME tst_embed_package COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/embed_package
     -DCXX=${CMAKE_CXX_COMPILER} -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
-    -DGENERATOR=${CMAKE_GENERATOR}
+    -DGENERATOR=${CMAKE_GENERATOR} -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package/embed_test.cmake)
+# A build of the engine alone needs none of the GUI, SSL or test packages.
+add_test(NAME tst_engine_only COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/engine_only
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/package/engine_only_test.cmake)
+set_tests_properties(tst_engine_only PROPERTIES LABELS package)
 # Both package tests install from the build tree (install_manifest.txt,
 # _CPack_Packages): one at a time.
 set_tests_properties(tst_embed_package PROPERTIES LABELS package TIMEOUT 300
     RESOURCE_LOCK install-from-build-tree)
 # The Debian package, unpacked with dpkg -x (needs cpack, dpkg-dev, file).
 find_program(SC_DPKG_SHLIBDEPS dpkg-shlibdeps)
-if(SC_BUILD_GUI AND SC_DPKG_SHLIBDEPS)
+if(SC_BUILD_GUI AND SC_BUILD_SSL AND SC_DPKG_SHLIBDEPS)
     add_test(NAME tst_deb_package COMMAND ${CMAKE_COMMAND}
         -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/deb_package
         -DCPACK=${CMAKE_CPACK_COMMAND}

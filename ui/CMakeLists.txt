@@ -5,6 +5,7 @@ add_subdirectory(render)
 if(SC_BUILD_GUI)
     add_subdirectory(canvas)
 endif()
-if(SC_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/editor/CMakeLists.txt)
+# The Strategist's Live mode replays SSL logs: the editor needs SC_BUILD_SSL.
+if(SC_BUILD_GUI AND SC_BUILD_SSL AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/editor/CMakeLists.txt)
     add_subdirectory(editor)
 endif()

@@ -40,24 +40,31 @@ target_compile_definitions(coach PRIVATE
     SC_COACH_LIBEXEC_RELATIVE="${SC_COACH_LIBEXEC_RELATIVE}")
 target_link_libraries(coach PRIVATE sc_coach_cli sc::warnings)
 
-qt_add_executable(coach-render rendermain.cpp renderdrawing.cpp renderdrawing.h)
-set_target_properties(coach-render PROPERTIES MACOSX_BUNDLE OFF)
-target_link_libraries(coach-render PRIVATE sc_coach_cli sc::render sc::warnings)
+# The helpers are optional (SC_BUILD_GUI, SC_BUILD_SSL): without one, the
+# commands it runs say that it is missing.
+if(SC_BUILD_GUI)
+    qt_add_executable(coach-render rendermain.cpp renderdrawing.cpp renderdrawing.h)
+    set_target_properties(coach-render PROPERTIES MACOSX_BUNDLE OFF)
+    target_link_libraries(coach-render PRIVATE sc_coach_cli sc::render sc::warnings)
+    # `coach render` and `coach map --output` need it: building coach builds it.
+    add_dependencies(coach coach-render)
+    install(TARGETS coach-render RUNTIME DESTINATION ${SC_COACH_LIBEXEC_DIR})
+endif()
 
 # replay and live: SSL logs, vision and referee (protobuf, zlib, Qt Network).
-qt_add_executable(coach-ssl sslmain.cpp
-    decisionoutput.cpp decisionoutput.h
-    livecommand.cpp
-    replaycommand.cpp
-    replaytimeline.cpp replaytimeline.h
-    sslcoachoptions.cpp sslcoachoptions.h
-    sslruns.h)
-set_target_properties(coach-ssl PROPERTIES MACOSX_BUNDLE OFF)
-target_link_libraries(coach-ssl PRIVATE sc_coach_cli sc::ssl sc::warnings)
-
-# `coach render`, `coach replay` and `coach live` need them: building coach
-# builds all three.
-add_dependencies(coach coach-render coach-ssl)
+if(SC_BUILD_SSL)
+    qt_add_executable(coach-ssl sslmain.cpp
+        decisionoutput.cpp decisionoutput.h
+        livecommand.cpp
+        replaycommand.cpp
+        replaytimeline.cpp replaytimeline.h
+        sslcoachoptions.cpp sslcoachoptions.h
+        sslruns.h)
+    set_target_properties(coach-ssl PROPERTIES MACOSX_BUNDLE OFF)
+    target_link_libraries(coach-ssl PRIVATE sc_coach_cli sc::ssl sc::warnings)
+    # `coach replay` and `coach live` need it.
+    add_dependencies(coach coach-ssl)
+    install(TARGETS coach-ssl RUNTIME DESTINATION ${SC_COACH_LIBEXEC_DIR})
+endif()
 
 install(TARGETS coach RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS coach-render coach-ssl RUNTIME DESTINATION ${SC_COACH_LIBEXEC_DIR})

@@ -3,8 +3,7 @@
 #   cmake -S examples/embed -B build/embed -DCMAKE_PREFIX_PATH=/where/it/is/installed
 cmake_minimum_required(VERSION 3.25)
 project(embed-agent LANGUAGES CXX)
-set(CMAKE_CXX_STANDARD 20)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# No CMAKE_CXX_STANDARD: StrategistCoach::engine requires C++20 itself.
 
 find_package(StrategistCoach 0.1 REQUIRED)
 

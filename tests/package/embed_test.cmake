@@ -2,8 +2,9 @@
 # tst_embed_package: install the engine's CMake package into a temporary
 # prefix, build examples/embed against that prefix alone (never the build
 # tree), run its agent loop on a bundled planbase and check what it says.
+# The example sets no C++ standard: the package's target must bring C++20.
 #   cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DCXX=... [-DLAUNCHER=...]
-#         -DGENERATOR=... -P embed_test.cmake
+#         -DGENERATOR=... -DLIBDIR=lib/... -P embed_test.cmake
 cmake_policy(VERSION 3.25)
 function(run)
     execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -16,8 +17,8 @@ endfunction()
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} --component Development)
-foreach(f lib/cmake/StrategistCoach/StrategistCoachConfig.cmake
-          lib/cmake/StrategistCoach/StrategistCoachConfigVersion.cmake
+foreach(f ${LIBDIR}/cmake/StrategistCoach/StrategistCoachConfig.cmake
+          ${LIBDIR}/cmake/StrategistCoach/StrategistCoachConfigVersion.cmake
           include/strategist-coach/engine/teamcoach.h)
     if(NOT EXISTS ${prefix}/${f})
         file(GLOB_RECURSE installed RELATIVE ${prefix} ${prefix}/*)
@@ -32,11 +33,17 @@ endif()
 # A copy of the example, away from the source tree whose engine/ headers
 # would otherwise be found next to it.
 file(COPY ${SOURCE_DIR}/examples/embed DESTINATION ${WORK_DIR})
+# GCC 12 defaults to C++17, where the engine's headers do not compile: an
+# example that asked for C++20 itself would hide a package that forgets it.
+file(READ ${WORK_DIR}/embed/CMakeLists.txt example)
+if(example MATCHES "CMAKE_CXX_STANDARD[ \t]+[0-9]|cxx_std_")
+    message(FATAL_ERROR "examples/embed sets a C++ standard; it must come from the package")
+endif()
 run(${CMAKE_COMMAND} -S ${WORK_DIR}/embed -B ${WORK_DIR}/build -G ${GENERATOR}
     -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${CXX} ${launcher}
     -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
 file(STRINGS ${WORK_DIR}/build/CMakeCache.txt found REGEX "^StrategistCoach_DIR:")
-if(NOT found STREQUAL "StrategistCoach_DIR:PATH=${prefix}/lib/cmake/StrategistCoach")
+if(NOT found STREQUAL "StrategistCoach_DIR:PATH=${prefix}/${LIBDIR}/cmake/StrategistCoach")
     message(FATAL_ERROR "the example found the package elsewhere: ${found}")
 endif()
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
