@@ -3,7 +3,6 @@ cmake_minimum_required(VERSION 3.25)
 project(StrategistCoach
     VERSION 0.1.0
     DESCRIPTION "Draw robot-soccer plays on a tactics board; let the Coach pick and learn them"
-    HOMEPAGE_URL "https://example.invalid/strategist-coach"
     LANGUAGES CXX)
 
 # Debian's multiarch library directory (lib/x86_64-linux-gnu): GNUInstallDirs
@@ -16,6 +15,10 @@ if(CMAKE_LIBRARY_ARCHITECTURE AND EXISTS /etc/debian_version)
     set(CMAKE_INSTALL_LIBDIR lib/${CMAKE_LIBRARY_ARCHITECTURE}
         CACHE PATH "Object code libraries (LIBDIR)")
 endif()
+
+# The project's home page for the packages and the AppStream metainfo;
+# none is named unless a team building them has one.
+set(SC_PACKAGE_HOMEPAGE "" CACHE STRING "Homepage of the packages (https://...)")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -113,7 +116,8 @@ if(SC_BUILD_FUZZERS)
 endif()
 
 install(DIRECTORY planbases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/strategist-coach/planbases)
-install(FILES README.md COPYING docs/formats.md docs/embedding.md
+# The licence is in debian/copyright (cmake/Packaging.cmake), as Debian wants.
+install(FILES README.md docs/formats.md docs/embedding.md
     DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/strategist-coach)
 
 include(cmake/Packaging.cmake)

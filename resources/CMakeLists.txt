@@ -6,6 +6,10 @@
 install(FILES strategist-coach-mime.xml
     DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages RENAME strategist-coach.xml)
 
+set(SC_METAINFO_URL "")
+if(SC_PACKAGE_HOMEPAGE)
+    set(SC_METAINFO_URL "  <url type=\"homepage\">${SC_PACKAGE_HOMEPAGE}</url>\n")
+endif()
 configure_file(invalid.example.strategist.metainfo.xml.in
     ${CMAKE_CURRENT_BINARY_DIR}/invalid.example.strategist.metainfo.xml @ONLY)
 if(TARGET strategist)
