@@ -117,7 +117,7 @@ endif()
 
 install(DIRECTORY planbases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/strategist-coach/planbases)
 # The licence is in debian/copyright (cmake/Packaging.cmake), as Debian wants.
-install(FILES README.md docs/formats.md docs/embedding.md
+install(FILES README.md docs/formats.md docs/embedding.md docs/cli.md
     DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/strategist-coach)
 
 include(cmake/Packaging.cmake)

@@ -36,6 +36,8 @@ private slots:
     void bench();
     void budgetReported();
     void simulate();
+    void exitStatusRule_data();
+    void exitStatusRule();
 
 private:
     using Run = ProcessRun;
@@ -460,6 +462,9 @@ void TestCli::bench()
     for (const char *key : {"median_us", "mean_us", "p99_us", "explain_us", "map_us"})
         QVERIFY2(o.value(QLatin1String(key)).toDouble() > 0, key);
     QCOMPARE(o.value(QStringLiteral("explained")).toInt(), 0); // both plans are applicable
+    // Timings to 3 decimals at most, no float noise (0.8679400000000018).
+    const QRegularExpression noisy(QStringLiteral("[0-9]\\.[0-9]{4,}"));
+    QVERIFY2(!noisy.match(QString::fromUtf8(r.out)).hasMatch(), r.out.constData());
     QCOMPARE(coach({QStringLiteral("bench"), fig6(), fig6Situation(),
                     QStringLiteral("--iterations"), QStringLiteral("0")})
                  .code,
@@ -540,6 +545,60 @@ void TestCli::simulate()
              simulate(QStringLiteral("coach")).out); // seeded
     QCOMPARE(simulate(QStringLiteral("greedy")).code, 2);
     QCOMPARE(coach({QStringLiteral("simulate"), pb, situation}).code, 2); // --opponent is required
+}
+
+// docs/cli.md, "Exit status": 1 for a value wrong given what a file holds,
+// as FILE:LINE:COLUMN: error: TEXT; 2 for one wrong on its face, with the
+// usage line.
+void TestCli::exitStatusRule_data()
+{
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<int>("code");
+    QTest::addColumn<QString>("err");
+    const QString pb = fig6();
+    const QString mem = mDir.filePath(QStringLiteral("rule.memory.xml"));
+    const QString png = mDir.filePath(QStringLiteral("rule.png"));
+    const QString at = QRegularExpression::escape(pb) + QStringLiteral(":1:1: error: ");
+    const auto l = [](std::initializer_list<const char *> words) {
+        QStringList out;
+        for (const char *w : words)
+            out << QString::fromUtf8(w);
+        return out;
+    };
+    QTest::newRow("learn: step out of range")
+        << (QStringList{QStringLiteral("learn"), mem, QStringLiteral("--planbase"), pb} +
+            l({"--plan", "A", "--outcome", "failed", "--step", "9"}))
+        << 1 << QString(QStringLiteral("^") + at + QStringLiteral("step 9 is out of range"));
+    QTest::newRow("learn: no such plan")
+        << (QStringList{QStringLiteral("learn"), mem, QStringLiteral("--planbase"), pb} +
+            l({"--plan", "Z", "--outcome", "success"}))
+        << 1 << QString(QStringLiteral("^") + at + QStringLiteral("no plan named 'Z'"));
+    QTest::newRow("render: no such plan")
+        << (QStringList{QStringLiteral("render"), pb} + l({"--plan", "Z", "--output"}) << png) << 1
+        << QString(QStringLiteral("^") + at + QStringLiteral("no plan named 'Z'"));
+    QTest::newRow("render: step out of range")
+        << (QStringList{QStringLiteral("render"), pb} +
+                l({"--plan", "A", "--step", "9", "--output"})
+            << png)
+        << 1 << QString(QStringLiteral("^") + at + QStringLiteral("step 9 is out of range"));
+    QTest::newRow("render: size below the minimum")
+        << (QStringList{QStringLiteral("render"), pb} +
+                l({"--plan", "A", "--size", "10x10", "--output"})
+            << png)
+        << 2 << QStringLiteral("--size takes WxH.*\nUsage: coach render ");
+    QTest::newRow("bench: no iterations")
+        << (QStringList{QStringLiteral("bench"), pb, fig6Situation()} + l({"--iterations", "0"}))
+        << 2 << QStringLiteral("\nUsage: coach bench ");
+}
+
+void TestCli::exitStatusRule()
+{
+    QFETCH(QStringList, args);
+    QFETCH(int, code);
+    QFETCH(QString, err);
+    const Run r = coach(args);
+    QCOMPARE(r.code, code);
+    QVERIFY2(QRegularExpression(err).match(QString::fromUtf8(r.err)).hasMatch(), r.err.constData());
 }
 
 QTEST_GUILESS_MAIN(TestCli)

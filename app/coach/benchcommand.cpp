@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <numeric>
 
 namespace sc::cli {
@@ -185,6 +186,13 @@ struct Measured
     double rss = 0;
 };
 
+/// A timing for JSON, to 3 decimals (1 ns of a time in us): the sums and
+/// divisions behind it leave float noise (0.8679400000000018) below that.
+double json3(double value)
+{
+    return std::round(value * 1000.0) / 1000.0;
+}
+
 void printJsonResult(const Measured &m, Io &io)
 {
     const CycleTimings &c = m.cycles;
@@ -192,31 +200,32 @@ void printJsonResult(const Measured &m, Io &io)
     QJsonArray exhausted;
     for (int p : c.stats.exhaustedPlans)
         exhausted.append(m.coach.planbase().plans[p].name);
-    printJson({{QStringLiteral("iterations"), m.args.iterations},
-               {QStringLiteral("plans"), int(m.coach.planbase().plans.size())},
-               {QStringLiteral("possibly_applicable"), qint64(c.possible)},
-               {QStringLiteral("applicable"), qint64(c.applicable)},
-               {QStringLiteral("median_us"), c.median()},
-               {QStringLiteral("mean_us"), c.mean},
-               {QStringLiteral("p99_us"), c.p99()},
-               {QStringLiteral("min_us"), c.sorted.front()},
-               {QStringLiteral("max_us"), c.sorted.back()},
-               {QStringLiteral("check"),
-                m.args.plain ? QStringLiteral("plain") : QStringLiteral("pruned")},
-               {QStringLiteral("check_nodes"), qint64(c.stats.nodes)},
-               {QStringLiteral("check_evaluations"), qint64(c.stats.checks)},
-               {QStringLiteral("node_budget"), qint64(m.args.checks.nodeBudget)},
-               {QStringLiteral("budget_exhausted"), qint64(c.stats.budgetExhausted)},
-               {QStringLiteral("budget_exhausted_plans"), exhausted},
-               {QStringLiteral("load_ms"), m.loadMs},
-               {QStringLiteral("peak_rss_mib"), m.rss},
-               {QStringLiteral("picks"), c.picks},
-               {QStringLiteral("explained"), qint64(x.explained)},
-               {QStringLiteral("explain_us"), x.explain.median},
-               {QStringLiteral("explain_p99_us"), x.explain.p99},
-               {QStringLiteral("map_us"), x.mappable ? QJsonValue(x.map.median) : QJsonValue()},
-               {QStringLiteral("map_p99_us"), x.mappable ? QJsonValue(x.map.p99) : QJsonValue()}},
-              io);
+    printJson(
+        {{QStringLiteral("iterations"), m.args.iterations},
+         {QStringLiteral("plans"), int(m.coach.planbase().plans.size())},
+         {QStringLiteral("possibly_applicable"), qint64(c.possible)},
+         {QStringLiteral("applicable"), qint64(c.applicable)},
+         {QStringLiteral("median_us"), json3(c.median())},
+         {QStringLiteral("mean_us"), json3(c.mean)},
+         {QStringLiteral("p99_us"), json3(c.p99())},
+         {QStringLiteral("min_us"), json3(c.sorted.front())},
+         {QStringLiteral("max_us"), json3(c.sorted.back())},
+         {QStringLiteral("check"),
+          m.args.plain ? QStringLiteral("plain") : QStringLiteral("pruned")},
+         {QStringLiteral("check_nodes"), qint64(c.stats.nodes)},
+         {QStringLiteral("check_evaluations"), qint64(c.stats.checks)},
+         {QStringLiteral("node_budget"), qint64(m.args.checks.nodeBudget)},
+         {QStringLiteral("budget_exhausted"), qint64(c.stats.budgetExhausted)},
+         {QStringLiteral("budget_exhausted_plans"), exhausted},
+         {QStringLiteral("load_ms"), json3(m.loadMs)},
+         {QStringLiteral("peak_rss_mib"), json3(m.rss)},
+         {QStringLiteral("picks"), c.picks},
+         {QStringLiteral("explained"), qint64(x.explained)},
+         {QStringLiteral("explain_us"), json3(x.explain.median)},
+         {QStringLiteral("explain_p99_us"), json3(x.explain.p99)},
+         {QStringLiteral("map_us"), x.mappable ? QJsonValue(json3(x.map.median)) : QJsonValue()},
+         {QStringLiteral("map_p99_us"), x.mappable ? QJsonValue(json3(x.map.p99)) : QJsonValue()}},
+        io);
 }
 
 void printText(const Measured &m, Io &io)

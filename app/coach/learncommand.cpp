@@ -120,12 +120,14 @@ std::optional<Plan> loadPlan(const LearnArgs &a, Io &io)
         return std::nullopt;
     const int index = planbase->indexOfPlan(a.plan);
     if (index < 0) {
-        io.err << "coach learn: " << a.planbase << " has no plan named '" << a.plan << "'\n";
+        // Input errors about a file name it (docs/cli.md, "Exit status"); the
+        // planbase keeps no plan positions, hence 1:1.
+        io.err << a.planbase << ":1:1: error: no plan named '" << a.plan << "'\n";
         return std::nullopt;
     }
     const Plan &plan = planbase->plans[index];
     if (const QString problem = a.outcome.problemWith(plan); !problem.isEmpty()) {
-        io.err << "coach learn: " << problem << '\n';
+        io.err << a.planbase << ":1:1: error: " << problem << '\n';
         return std::nullopt;
     }
     return plan;

@@ -165,13 +165,15 @@ int findPlan(const Planbase &planbase, const RenderArgs &a, Io &io)
 {
     const int planIndex = planbase.indexOfPlan(a.plan);
     if (planIndex < 0) {
-        io.err << "coach render: " << a.planbase << " has no plan named '" << a.plan << "'\n";
+        // Input errors about a file name it (docs/cli.md, "Exit status"); the
+        // planbase keeps no plan positions, hence 1:1.
+        io.err << a.planbase << ":1:1: error: no plan named '" << a.plan << "'\n";
         return -1;
     }
     const int steps = int(planbase.plans[std::size_t(planIndex)].steps.size());
     if (a.step && (*a.step < 1 || *a.step > steps)) {
-        io.err << "coach render: step " << *a.step << " is out of range: plan '" << a.plan
-               << "' has " << steps << " step(s)\n";
+        io.err << a.planbase << ":1:1: error: step " << *a.step << " is out of range: plan '"
+               << a.plan << "' has " << steps << " step(s)\n";
         return -1;
     }
     return planIndex;
