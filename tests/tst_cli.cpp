@@ -36,6 +36,7 @@ private slots:
     void bench();
     void budgetReported();
     void simulate();
+    void usageLinesListEveryOption();
     void exitStatusRule_data();
     void exitStatusRule();
 
@@ -545,6 +546,27 @@ void TestCli::simulate()
              simulate(QStringLiteral("coach")).out); // seeded
     QCOMPARE(simulate(QStringLiteral("greedy")).code, 2);
     QCOMPARE(coach({QStringLiteral("simulate"), pb, situation}).code, 2); // --opponent is required
+}
+
+// A command's usage line leaves out none of the options its list shows.
+void TestCli::usageLinesListEveryOption()
+{
+    const QRegularExpression option(QStringLiteral("^  (?:-h, )?(--[a-z-]+)"),
+                                    QRegularExpression::MultilineOption);
+    for (const char *cmd :
+         {"validate", "applicable", "assess", "pick", "learn", "bench", "map", "simulate"}) {
+        const QString help =
+            QString::fromUtf8(coach({QLatin1String(cmd), QStringLiteral("--help")}).out);
+        const QString usage = help.section(u'\n', 0, 0);
+        for (auto m = option.globalMatch(help); m.hasNext();) {
+            const QString name = m.next().captured(1);
+            if (name != QLatin1String("--help"))
+                QVERIFY2(
+                    usage.contains(name + u' ') || usage.contains(name + u']'),
+                    qPrintable(
+                        QStringLiteral("%1: %2 not in %3").arg(QLatin1String(cmd), name, usage)));
+        }
+    }
 }
 
 // docs/cli.md, "Exit status": 1 for a value wrong given what a file holds,

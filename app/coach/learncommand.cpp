@@ -219,7 +219,7 @@ Command learnCommand()
         QStringLiteral("learn"),
         QStringLiteral("MEMORY --planbase PLANBASE --plan NAME --outcome "
                        "success|goal-opportunity|failed|aborted "
-                       "[--step K] [--action J] [--lock-timeout SECONDS]"),
+                       "[--step K] [--action J] [--lock-timeout SECONDS] [--json]"),
         QStringLiteral("Count an execution outcome into a coach memory, in place and atomically."),
         run);
 }

@@ -100,7 +100,7 @@ Command pickCommand()
     return makeCommand(
         QStringLiteral("pick"),
         QStringLiteral(
-            "PLANBASE SITUATION [--memory M] [--seed N] "
+            "PLANBASE SITUATION [--memory M] [--seed N] [--success-factor F] [--failure-factor F] "
             "[--selection proportional|thompson|greedy-mode] [--context] "
             "[--discount G] [--detect-change] [--sharpen N] [--samples N] [--adaptive] [--json]"),
         QStringLiteral("Draw one applicable plan in proportion to its probability (or by "

@@ -300,8 +300,9 @@ Command simulateCommand()
         QStringLiteral("simulate"),
         QStringLiteral("PLANBASE SITUATION --opponent PROFILE [--episodes N] [--seed S] "
                        "[--policy coach|uniform|weights|oracle|commit] [--memory M] "
+                       "[--success-factor F] [--failure-factor F] "
                        "[--selection proportional|thompson|greedy-mode] [--context] "
-                       "[--discount G] [--detect-change] [--sharpen N] [--adaptive] "
+                       "[--discount G] [--detect-change] [--sharpen N] [--samples N] [--adaptive] "
                        "[--switch-to PROFILE [--switch-at N]] [--runs K] [--stats] [--json]"),
         QStringLiteral("Play executions against a simulated opponent, learning as it goes."), run);
 }
