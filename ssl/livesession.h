@@ -52,6 +52,8 @@ public:
     const ReplayCounts &counts() const { return mCounts; }
     const LiveCoach &liveCoach() const { return *mPump.liveCoach(); }
     const WorldModel &world() const { return mPump.world(); }
+    /// The field until a geometry packet says otherwise (WorldModel::setField()).
+    void setField(const Field &field) { mPump.world().setField(field); }
     /// Raw vision through the VisionFilter (VisionMerger::setFiltering()).
     void setFiltering(bool on) { mPump.world().vision().setFiltering(on); }
 

@@ -49,6 +49,8 @@ public:
     const LogReader &reader() const { return mReader; }
     const LiveCoach &liveCoach() const { return *mPump.liveCoach(); }
     const WorldModel &world() const { return mPump.world(); }
+    /// The field until a geometry packet says otherwise (WorldModel::setField()).
+    void setField(const Field &field) { mPump.world().setField(field); }
     /// The frames come from the log's tracker records (type 5); vision
     /// records give the geometry only (WorldModel::useTracker()).
     void useTracker(bool use) { mPump.world().useTracker(use); }

@@ -255,8 +255,13 @@ void TestEditorLive::stepsAndRefereeEvents()
 void TestEditorLive::panelFollowsTheReplayFrameByFrame_data()
 {
     QTest::addColumn<QString>("scenario");
-    for (const char *s : {"scripted-goal", "scripted-intercept"})
-        QTest::newRow(s) << QString::fromLatin1(s);
+    QTest::addColumn<bool>("noisy");
+    QTest::addColumn<double>("seconds"); // 0: the scenario's own
+    for (const char *s : {"scripted-goal", "scripted-intercept", "startup"})
+        QTest::newRow(s) << QString::fromLatin1(s) << false << 0.0;
+    QTest::newRow("scripted-goal, noisy vision") << QStringLiteral("scripted-goal") << true << 0.0;
+    // One pick, its step timeout at 11.5 s, the next pick.
+    QTest::newRow("frozen-chance, 13 s") << QStringLiteral("frozen-chance") << false << 13.0;
 }
 
 void TestEditorLive::panelFollowsTheReplayFrameByFrame()
@@ -265,10 +270,20 @@ void TestEditorLive::panelFollowsTheReplayFrameByFrame()
     // what `coach replay` decided (the applicable plans, the plan under way
     // and its step, idle while play is stopped).
     QFETCH(QString, scenario);
+    QFETCH(bool, noisy);
+    QFETCH(double, seconds);
     const QString offense = QStringLiteral(SC_SOURCE_DIR "/planbases/ssl-offense.planbase.xml");
-    const QString log = mLogs.filePath(scenario + QStringLiteral(".log"));
+    const QString log = mLogs.filePath(QStringLiteral("%1-%2.log").arg(scenario).arg(noisy));
+    loggen::ScenarioOptions options;
+    options.seconds = seconds;
+    if (noisy) {
+        options.noise.jitter = 20;
+        options.noise.drop = 0.05;
+        options.noise.ballMissing = 0.03;
+        options.noise.disagree = 10;
+    }
     QString error;
-    QVERIFY2(loggen::writeScenario(scenario, log, {}, &error), qPrintable(error));
+    QVERIFY2(loggen::writeScenario(scenario, log, options, &error), qPrintable(error));
     const std::vector<ReplayedFrame> replayed = replayOf(log, ssl::TeamColor::Blue, offense);
     QCOMPARE(mWindow->openFiles({offense}), 1);
     openLog(log);

@@ -162,15 +162,29 @@ private:
 void TestLive::scenarioAsTheReplay_data()
 {
     QTest::addColumn<QString>("scenario");
-    QTest::addColumn<QString>("ended");
+    QTest::addColumn<bool>("noisy");
+    QTest::addColumn<double>("seconds");    // 0: the scenario's own
+    QTest::addColumn<QStringList>("extra"); // for both replay and live
+    QTest::addColumn<QString>("ended");     // a decision line must hold it; empty: none ends
+    const QString goal =
+        QStringLiteral(R"("ended": {"plan": "left-underlap", "outcome": "success", )"
+                       R"("cause": "goal", "learned": true})");
     QTest::newRow("scripted-goal")
-        << QStringLiteral("scripted-goal")
-        << QStringLiteral(R"("ended": {"plan": "left-underlap", "outcome": "success", )"
-                          R"("cause": "goal", "learned": true})");
+        << QStringLiteral("scripted-goal") << false << 0.0 << QStringList{} << goal;
+    QTest::newRow("scripted-goal, noisy vision")
+        << QStringLiteral("scripted-goal") << true << 0.0 << QStringList{} << goal;
     QTest::newRow("scripted-intercept")
-        << QStringLiteral("scripted-intercept")
+        << QStringLiteral("scripted-intercept") << false << 0.0 << QStringList{}
         << QStringLiteral(R"("ended": {"plan": "left-underlap", "outcome": "failed", )"
                           R"("cause": "intercepted", "step": 2, "action": 1, "learned": true})");
+    // Picks at 1.5 s, times out at 3.5 and 5.5 s: a second from the end
+    // either way, so the live clock's lag cannot add or drop one.
+    QTest::newRow("frozen-chance, 6.5 s, step timeout 2")
+        << QStringLiteral("frozen-chance") << false << 6.5
+        << QStringList{QStringLiteral("--step-timeout"), QStringLiteral("2")}
+        << QStringLiteral(R"("cause": "timeout", "learned": false, "why": "nothing-moved"})");
+    QTest::newRow("startup") << QStringLiteral("startup") << false << 0.0 << QStringList{}
+                             << QString();
 }
 
 void TestLive::scenarioAsTheReplay()
@@ -178,33 +192,47 @@ void TestLive::scenarioAsTheReplay()
     // A generated game sent at real time to `coach live` on 127.0.0.1: the
     // same decisions as `coach replay` of its log, ending the same way.
     QFETCH(QString, scenario);
+    QFETCH(bool, noisy);
+    QFETCH(double, seconds);
+    QFETCH(QStringList, extra);
     QFETCH(QString, ended);
     QTemporaryDir dir;
     const QString log = dir.filePath(QStringLiteral("game.log"));
+    loggen::ScenarioOptions options;
+    options.seconds = seconds;
+    if (noisy) {
+        options.noise.jitter = 20;
+        options.noise.drop = 0.05;
+        options.noise.ballMissing = 0.03;
+        options.noise.disagree = 10;
+    }
     QString error;
-    QVERIFY2(loggen::writeScenario(scenario, log, {}, &error), qPrintable(error));
+    QVERIFY2(loggen::writeScenario(scenario, log, options, &error), qPrintable(error));
     const QString offense = QStringLiteral(SC_SOURCE_DIR "/planbases/ssl-offense.planbase.xml");
+    const double length = seconds > 0 ? seconds : loggen::scenarioSeconds(scenario);
     const quint16 vision = freePort();
     const quint16 referee = freePort();
     QProcess live;
     live.setReadChannel(QProcess::StandardError);
     live.start(QStringLiteral(COACH_BINARY),
-               {QStringLiteral("live"), QStringLiteral("--team"), QStringLiteral("blue"),
-                QStringLiteral("--planbase"), offense, QStringLiteral("--vision"), local(vision),
-                QStringLiteral("--referee"), local(referee), QStringLiteral("--duration"),
-                QString::number(loggen::scenarioSeconds(scenario) + 1.5)});
+               QStringList{QStringLiteral("live"), QStringLiteral("--team"), QStringLiteral("blue"),
+                           QStringLiteral("--planbase"), offense, QStringLiteral("--vision"),
+                           local(vision), QStringLiteral("--referee"), local(referee),
+                           QStringLiteral("--duration"), QString::number(length + 1.5)} +
+                   extra);
     QByteArray err;
     while (!err.contains("listening") && live.waitForReadyRead(10000))
         err += live.readAllStandardError();
     QVERIFY2(err.contains("listening"), err.constData());
     sendLog(log, vision, referee, 1.0);
-    QVERIFY(live.waitForFinished(20000));
+    QVERIFY(live.waitForFinished(30000));
     QCOMPARE(live.exitCode(), 0);
     const QByteArray out = live.readAllStandardOutput();
-    const ProcessRun replay =
-        runProcess(QStringLiteral(COACH_BINARY),
-                   {QStringLiteral("replay"), log, QStringLiteral("--team"), QStringLiteral("blue"),
-                    QStringLiteral("--planbase"), offense, QStringLiteral("--json")});
+    const ProcessRun replay = runProcess(
+        QStringLiteral(COACH_BINARY),
+        QStringList{QStringLiteral("replay"), log, QStringLiteral("--team"), QStringLiteral("blue"),
+                    QStringLiteral("--planbase"), offense, QStringLiteral("--json")} +
+            extra);
     QCOMPARE(replay.code, 0);
     QStringList got = decisions(out);
     QStringList want = decisions(replay.out);
@@ -215,8 +243,11 @@ void TestLive::scenarioAsTheReplay()
         want.front().contains(u"\"ballcarrier\": null"))
         want.removeFirst();
     QCOMPARE(got, want);
-    QVERIFY2(replay.out.contains(ended.toUtf8()), replay.out.constData());
-    QVERIFY2(out.contains(ended.toUtf8()), out.constData());
+    QVERIFY(!want.isEmpty());
+    if (!ended.isEmpty()) {
+        QVERIFY2(replay.out.contains(ended.toUtf8()), replay.out.constData());
+        QVERIFY2(out.contains(ended.toUtf8()), out.constData());
+    }
 }
 
 void TestLive::playScriptedGame(const QTemporaryDir &dir, const QStringList &options,

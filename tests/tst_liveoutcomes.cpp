@@ -6,6 +6,7 @@
 #include "scenario.h"
 
 #include "engine/planbasereader.h"
+#include "engine/situationio.h"
 #include "ssl/replay.h"
 
 #include <QTemporaryDir>
@@ -113,6 +114,8 @@ private slots:
     void interceptedPassIsOneFailureAtThePass_data();
     void interceptedPassIsOneFailureAtThePass();
     void passAimsAtTheReceiverAsItIs();
+    void startupWaitsForACompleteWorld();
+    void actionsFollowTheGeometry();
 };
 
 void TestLiveOutcomes::frozenWorldTeachesNothing_data()
@@ -240,6 +243,67 @@ void TestLiveOutcomes::passAimsAtTheReceiverAsItIs()
     QCOMPARE(missed, 0);
     QVERIFY2(aimed > 30, qPrintable(QString::number(aimed))); // the 1.3 s before the pass
     QVERIFY(targets.size() > 1); // the runner moved and the aim with it
+}
+
+void TestLiveOutcomes::startupWaitsForACompleteWorld()
+{
+    // Cameras 2 and 3 report from 0.5 s on, the Division A geometry comes at
+    // 1.0 s: before then the Coach decides nothing (it would have picked a
+    // plan on half the robots, read on the planbase's Division B grid).
+    QTemporaryDir dir;
+    const QString log = dir.filePath(QStringLiteral("game.log"));
+    QString error;
+    QVERIFY(loggen::writeScenario(QStringLiteral("startup"), log, {}, &error));
+    PlanbaseReadResult read = readPlanbaseFile(kOffense);
+    QVERIFY(read.planbase);
+    Coach coach(std::move(*read.planbase));
+    ssl::Replay replay(coach, ssl::TeamColor::Blue);
+    QVERIFY(replay.open(log, &error));
+    std::optional<double> firstApplicable, firstPick, complete;
+    QString picked;
+    replay.run({}, [&](const ssl::Frame &f) {
+        const ssl::Decision &d = f.decision;
+        if (!complete && !d.waiting)
+            complete = f.t;
+        if (!firstApplicable && !d.applicable.empty())
+            firstApplicable = f.t;
+        if (!firstPick && d.plan >= 0) {
+            firstPick = f.t;
+            picked = coach.planbase().plans[std::size_t(d.plan)].name;
+        }
+        return true;
+    });
+    QVERIFY(complete && firstApplicable && firstPick);
+    QVERIFY2(*complete >= 1.0 - 1e-9, qPrintable(QString::number(*complete)));
+    QVERIFY(*firstApplicable >= *complete);
+    QCOMPARE(picked, QStringLiteral("dribble-and-shoot-left-centre"));
+    QCOMPARE(replay.world().field()->length, loggen::divisionA().length);
+}
+
+void TestLiveOutcomes::actionsFollowTheGeometry()
+{
+    // A plan picked on Division B; then the geometry says Division A: the
+    // dribble's target is region 39's centre on the new field.
+    auto situation =
+        readSituationFile(QStringLiteral(SC_TEST_DATA_DIR "/ssl/frozen-chance.situation.xml"));
+    QVERIFY(situation.situation);
+    PlanbaseReadResult read = readPlanbaseFile(kOffense);
+    QVERIFY(read.planbase);
+    Coach coach(std::move(*read.planbase));
+    ssl::LiveCoach live(coach, ssl::TeamColor::Blue);
+    ssl::RefereeState forceStart;
+    forceStart.command = 3;
+    Situation s = *situation.situation;
+    s.field = Field{};
+    const ssl::Decision &first = live.update(0, s, forceStart);
+    QCOMPARE(coach.planbase().plans[std::size_t(first.plan)].name,
+             QStringLiteral("dribble-and-shoot-left-centre"));
+    QCOMPARE(first.actions.size(), std::size_t(1));
+    QCOMPARE(*first.actions[0].target, Field{}.regionCenter(39));
+    s.field = loggen::divisionA();
+    const ssl::Decision &after = live.update(0.1, s, forceStart);
+    QCOMPARE(after.plan, first.plan);
+    QCOMPARE(*after.actions[0].target, loggen::divisionA().regionCenter(39));
 }
 
 QTEST_GUILESS_MAIN(TestLiveOutcomes)

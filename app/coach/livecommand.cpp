@@ -84,7 +84,7 @@ int parse(const Command &self, const QStringList &args, Io &io, LiveArgs &a)
     for (const auto &option :
          {o.coach.team, o.coach.planbase, o.vision, o.referee, o.tracker, o.filter, o.coach.memory,
           o.memoryDir, o.decisions, o.maxClients, o.everyFrame, o.duration, o.coach.seed,
-          o.coach.stepTimeout, o.coach.violationTimeout, o.coach.playOn})
+          o.coach.stepTimeout, o.coach.violationTimeout, o.coach.planbaseField, o.coach.playOn})
         parser.addOption(option);
     o.coach.coaching.addCoachingOptions(parser);
     if (const int code = parseArguments(parser, self, args, io, 0, 0); code >= 0)
@@ -207,6 +207,8 @@ int serve(Coach &coach, const LiveArgs &a, Io &io)
         QCoreApplication::quit();
     });
     ssl::LiveSession session(coach, a.coach.team, a.live);
+    if (a.coach.planbaseField)
+        session.setField(coach.planbase().effectiveField());
     session.setFiltering(a.filter);
     DecisionOutput out(a.decisions, io.out, io.err, a.maxClients);
     if (!openSockets(session, out, a, io))

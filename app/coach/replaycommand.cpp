@@ -80,9 +80,10 @@ int parse(const Command &self, const QStringList &args, Io &io, ReplayArgs &a)
 {
     QCommandLineParser parser;
     const ReplayOptions o;
-    for (const auto &option : {o.coach.team, o.coach.planbase, o.coach.memory, o.from, o.to, o.json,
-                               o.situationAt, o.output, o.coach.seed, o.coach.stepTimeout,
-                               o.coach.violationTimeout, o.coach.playOn, o.everyFrame, o.tracker})
+    for (const auto &option :
+         {o.coach.team, o.coach.planbase, o.coach.memory, o.from, o.to, o.json, o.situationAt,
+          o.output, o.coach.seed, o.coach.stepTimeout, o.coach.violationTimeout,
+          o.coach.planbaseField, o.coach.playOn, o.everyFrame, o.tracker})
         parser.addOption(option);
     o.coach.coaching.addCoachingOptions(parser);
     parser.addPositionalArgument(QStringLiteral("LOG"),
@@ -125,6 +126,8 @@ int runReplay(const Command &self, const QStringList &args, Io &io)
     if (!coach)
         return InvalidInput;
     ssl::Replay replay(*coach, a.coach.team, a.live);
+    if (a.coach.planbaseField)
+        replay.setField(coach->planbase().effectiveField());
     replay.useTracker(a.tracker);
     QString error;
     if (!replay.open(a.log, &error)) {

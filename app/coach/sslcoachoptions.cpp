@@ -25,6 +25,7 @@ int readCoachArgs(const QCommandLineParser &parser, const SslCoachOptions &o, co
     a.team = *team;
     a.planbase = parser.value(o.planbase);
     a.memory = parser.value(o.memory);
+    a.planbaseField = parser.isSet(o.planbaseField);
     QString error;
     const std::optional<CoachOptions> options = o.coaching.readCoaching(parser, &error);
     if (!options)

@@ -39,6 +39,10 @@ struct SslCoachOptions
                        "ball carrier there, the others not; default: the time the current "
                        "step's actions need at the robots' speeds)."),
         QStringLiteral("S")};
+    QCommandLineOption planbaseField{
+        QStringLiteral("planbase-field"),
+        QStringLiteral("Take the field from the planbase instead of waiting for the first "
+                       "geometry packet (a later geometry still replaces it).")};
     QCommandLineOption playOn{
         QStringLiteral("play-on-after-free-kick"),
         QStringLiteral("Running play once a free kick is taken (the ball moved 50 mm), as the "
@@ -54,8 +58,9 @@ struct SslCoachArgs
 {
     ssl::TeamColor team = ssl::TeamColor::Blue;
     QString planbase;
-    QString memory;       ///< empty: none
-    CoachOptions options; ///< the paper's unless the adaptive options say otherwise
+    QString memory;             ///< empty: none
+    bool planbaseField = false; ///< --planbase-field
+    CoachOptions options;       ///< the paper's unless the adaptive options say otherwise
 };
 
 /// Reads --team and --planbase (both required), --memory and the Coach's
