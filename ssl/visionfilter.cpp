@@ -118,8 +118,18 @@ std::optional<Vec2> VisionFilter::ball(const std::vector<Vec2> &candidates)
     }
     bool near = false;
     const Vec2 predicted = k->x.head<2>();
-    const Vec2 taken = nearestCandidate(candidates, predicted, near);
-    if (!near) {
+    Vec2 taken = nearestCandidate(candidates, predicted, near);
+    // A false ball that stays where the track is (a reflection, a ball
+    // beside the field) must not hold the track for ever: the most
+    // confident candidate, seen far from it for ballSwitchFrames frames in
+    // a row, takes it over.
+    mFrontFar =
+        near && (candidates.front() - taken).norm() > parameters.ballGate ? mFrontFar + 1 : 0;
+    if (mFrontFar >= parameters.ballSwitchFrames) {
+        mFrontFar = 0;
+        taken = candidates.front();
+        start(*k, taken, parameters.ballNoise);
+    } else if (!near) {
         // Far from the ball: a false candidate, unless it holds.
         mJumpFrames = mJump && (taken - *mJump).norm() < parameters.ballGate ? mJumpFrames + 1 : 1;
         mJump = taken;

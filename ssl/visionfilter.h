@@ -20,7 +20,9 @@ namespace sc::ssl {
 /// within ballGate is taken; a candidate further away (a reflection, a
 /// false detection) is ignored unless candidates keep appearing there for
 /// ballJumpFrames frames (the ball was moved or kicked out of view), or
-/// no ball is tracked. A frame without a ball gives the prediction.
+/// no ball is tracked. A track that a false ball holds (the most confident
+/// candidate seen elsewhere for ballSwitchFrames frames) moves to the most
+/// confident one. A frame without a ball gives the prediction.
 /// Everything is deterministic: the same frames give the same output.
 class VisionFilter
 {
@@ -33,7 +35,10 @@ public:
         double ballAccel = 20000; ///< σ of the ball's acceleration, mm/s² (kicks)
         double ballGate = 500;    ///< mm from the prediction a candidate may be
         int ballJumpFrames = 2;   ///< frames a far candidate must hold to be taken
-        double dropAfter = 0.25;  ///< s a track is kept without a detection
+        /// Frames the most confident candidate must be seen far from the
+        /// tracked ball for the track to move to it (a false ball held it).
+        int ballSwitchFrames = 15;
+        double dropAfter = 0.25; ///< s a track is kept without a detection
     };
 
     Parameters parameters;
@@ -71,6 +76,7 @@ private:
     double mT = 0;
     std::optional<Vec2> mJump; ///< where far ball candidates appear
     int mJumpFrames = 0;
+    int mFrontFar = 0; ///< frames the most confident candidate was far from the track
 };
 
 } // namespace sc::ssl

@@ -100,6 +100,7 @@ private slots:
     void filterReducesJitter();
     void filterCarriesTheBallThroughADropout();
     void filterIgnoresAOneFrameFalseBall();
+    void filterLetsTheSurestBallTakeOverAFalseOne();
     void filterKeepsTwoDisagreeingCamerasStable();
 };
 
@@ -701,6 +702,31 @@ void TestSslWorld::filterIgnoresAOneFrameFalseBall()
     // A ball that stays elsewhere (placed there) is taken after two frames.
     frame({reflection}, {0.9f});
     QVERIFY((frame({reflection}, {0.9f}) - reflection).norm() < 1);
+}
+
+void TestSslWorld::filterLetsTheSurestBallTakeOverAFalseOne()
+{
+    // The filter starts on a false ball (the only candidate at first) that
+    // stays seen; once the real ball is seen, more confident, for
+    // ballSwitchFrames frames, the track moves to it (before, it stayed on
+    // the false ball for ever: a 4-camera log had no ball carrier at all).
+    VisionMerger m;
+    m.setFiltering(true);
+    const Vec2 ball(1000, 0);
+    const Vec2 falseBall(4000, 2500);
+    double t = 5;
+    auto frame = [&](std::vector<Vec2> balls, std::vector<float> confidence) {
+        t += 1 / 60.0;
+        m.feed(camera(0, t, {{1, Vec2(0, 2000)}}, balls, confidence));
+        return *m.frame().ball;
+    };
+    for (int i = 0; i < 10; ++i)
+        frame({falseBall}, {0.3f});
+    const int frames = VisionFilter::Parameters{}.ballSwitchFrames;
+    for (int i = 1; i < frames; ++i)
+        QVERIFY((frame({ball, falseBall}, {0.9f, 0.3f}) - falseBall).norm() < 1);
+    QVERIFY((frame({ball, falseBall}, {0.9f, 0.3f}) - ball).norm() < 1);
+    QVERIFY((frame({ball, falseBall}, {0.9f, 0.3f}) - ball).norm() < 50);
 }
 
 void TestSslWorld::filterKeepsTwoDisagreeingCamerasStable()
