@@ -145,6 +145,12 @@ private:
         QCOMPARE(r.idle.isEmpty(), expected.running && !expected.waiting);
         QCOMPARE(r.underWay, expected.plan);
         QCOMPARE(r.underWayStep, expected.step);
+        const auto *underWay = mWindow->coachPanel()->findChild<QLabel *>(u"coachUnderWay"_qs);
+        QVERIFY(underWay);
+        QCOMPARE(!underWay->isHidden(), expected.plan >= 0);
+        if (expected.plan >= 0)
+            QVERIFY(underWay->text().startsWith(
+                mWindow->coach()->session()->planbase().plans[std::size_t(expected.plan)].name));
     }
 
     QTemporaryDir mLogs;

@@ -113,6 +113,14 @@ QWidget *CoachPanel::buildHeader()
     for (QLabel *label : {mCarrier, mTiming})
         label->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     form->addRow(QString(), mTiming);
+    // Live mode: the plan the live Coach is playing on this frame.
+    mUnderWay = new QLabel;
+    mUnderWay->setObjectName(QStringLiteral("coachUnderWay"));
+    mUnderWay->setWordWrap(true);
+    mUnderWay->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    form->addRow(tr("Under way:"), mUnderWay);
+    mForm = form;
+    form->setRowVisible(mUnderWay, false);
     return box;
 }
 
@@ -188,15 +196,15 @@ void CoachPanel::updateHeader()
         mCarrier->setText(tr("robot %1 (set explicitly)").arg(r.ballCarrierId));
     else
         mCarrier->setText(tr("robot %1 (nearest the ball, within 200 mm)").arg(r.ballCarrierId));
-    QString timing = tr("%1 applicable \u00b7 engine %2 \u00b5s")
+    mTiming->setText(tr("%1 applicable \u00b7 engine %2 \u00b5s")
                          .arg(r.assessed.size())
-                         .arg(double(r.engineNanoseconds) / 1000.0, 0, 'f', 1);
-    if (r.underWay >= 0 && r.underWay < int(mSession->planbase().plans.size()))
-        timing = tr("under way: %1, step %2 \u00b7 ")
-                     .arg(mSession->planbase().plans[std::size_t(r.underWay)].name)
-                     .arg(r.underWayStep) +
-                 timing;
-    mTiming->setText(timing);
+                         .arg(double(r.engineNanoseconds) / 1000.0, 0, 'f', 1));
+    const bool underWay = r.underWay >= 0 && r.underWay < int(mSession->planbase().plans.size());
+    if (underWay)
+        mUnderWay->setText(tr("%1, step %2")
+                               .arg(mSession->planbase().plans[std::size_t(r.underWay)].name)
+                               .arg(r.underWayStep));
+    mForm->setRowVisible(mUnderWay, underWay);
     const CoachOptions &o = mSession->options();
     mSelection->setOptions(o);
     switch (o.selection) {

@@ -10,6 +10,8 @@ class QComboBox;
 class QLabel;
 class QTabWidget;
 
+class QFormLayout;
+
 namespace sc {
 
 class CoachMapTab;
@@ -68,6 +70,8 @@ private:
     QComboBox *mProfile = nullptr;
     QLabel *mCarrier = nullptr;
     QLabel *mTiming = nullptr;
+    QLabel *mUnderWay = nullptr; ///< Live mode: the live Coach's plan under way
+    QFormLayout *mForm = nullptr;
     CoachMapTab *mMap = nullptr;
     std::optional<double> mPlaybackTime;
     bool mOwnsOverlay = false; ///< the plan overlay on the field is the panel's
