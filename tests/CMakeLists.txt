@@ -149,6 +149,9 @@ if(SC_BUILD_GUI AND TARGET sc::editor)
         editordriver.h LIBS sc::editor)
     sc_add_test(tst_editor_situationfiles SOURCES tst_editor_situationfiles.cpp
         situationfixture.h editordriver.h LIBS sc::editor)
+    # One document base: both kinds save, mark clean and fail alike.
+    sc_add_test(tst_editor_documents SOURCES tst_editor_documents.cpp situationfixture.h
+        editordriver.h LIBS sc::editor)
     # The Simulation panel: the Coach on a situation, through the real window.
     # The About box: version, commit and formats.
     sc_add_test(tst_editor_about SOURCES tst_editor_about.cpp LIBS sc::editor)
@@ -168,8 +171,8 @@ if(SC_BUILD_GUI AND TARGET sc::editor)
     # runs them without leak detection (scripts/test-sanitizers.sh says why).
     set_tests_properties(tst_editor_browser tst_editor_draw tst_editor_draw_hidpi
         tst_editor_panels tst_editor_usability tst_editor_history tst_editor_play tst_editor_snapshot
-        tst_editor_recovery tst_editor_situation tst_editor_situationfiles tst_editor_about
-        tst_simulation_panel tst_editor_live tst_editor_export tst_editor_organise
+        tst_editor_recovery tst_editor_situation tst_editor_situationfiles tst_editor_documents
+        tst_editor_about tst_simulation_panel tst_editor_live tst_editor_export tst_editor_organise
         tst_editor_setplays tst_editor_tools tst_editor_changes
         PROPERTIES LABELS widgets)
 endif()

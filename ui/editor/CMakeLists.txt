@@ -19,6 +19,7 @@ add_library(sc_editor STATIC
     coachsession.cpp coachsession.h
     commandid.h
     deletetool.cpp deletetool.h
+    document.cpp document.h
     documentcommands.cpp documentcommands.h
     documentmanager.cpp documentmanager.h
     dragelementtool.cpp dragelementtool.h

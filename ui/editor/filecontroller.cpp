@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/editor/filecontroller.h"
 
+#include "ui/editor/document.h"
 #include "ui/editor/documentmanager.h"
 #include "ui/editor/planbasedocument.h"
 
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QSettings>
-#include <QUndoStack>
 
 namespace sc {
 
@@ -17,8 +17,13 @@ const QString kRecentKey = QStringLiteral("recentFiles");
 } // namespace
 
 FileController::FileController(DocumentManager *manager, QWidget *dialogParent, QObject *parent)
-    : QObject(parent), mManager(manager), mDialogParent(dialogParent)
+    : QObject(parent), mManager(manager), mSaver(new DocumentSaver(this)),
+      mDialogParent(dialogParent)
 {
+    connect(mSaver, &DocumentSaver::saved, this,
+            [this](Document *, const QString &fileName) { noteRecent(fileName); });
+    connect(mSaver, &DocumentSaver::saveFailed, this, &FileController::saveFailed);
+    connect(mSaver, &DocumentSaver::message, this, &FileController::message);
     mUnsavedPrompt = [this](PlanbaseDocument *document) {
         return QMessageBox::question(mDialogParent, tr("Unsaved changes"),
                                      tr("\u201c%1\u201d has changes that are not saved. Save them?")
@@ -27,12 +32,8 @@ FileController::FileController(DocumentManager *manager, QWidget *dialogParent, 
                                      QMessageBox::Save);
     };
     mSaveNamePrompt = [this](PlanbaseDocument *document) {
-        QString suggestion = document->fileName();
-        if (suggestion.isEmpty())
-            suggestion = document->displayName().toLower().replace(u' ', u'-') +
-                         QStringLiteral(".planbase.xml");
-        return QFileDialog::getSaveFileName(mDialogParent, tr("Save planbase"), suggestion,
-                                            fileFilter());
+        return QFileDialog::getSaveFileName(mDialogParent, tr("Save planbase"),
+                                            document->suggestedFileName(), fileFilter());
     };
 }
 
@@ -72,28 +73,19 @@ int FileController::open(const QStringList &fileNames)
     return opened;
 }
 
+std::function<QString()> FileController::askName(PlanbaseDocument *document) const
+{
+    return [this, document] { return mSaveNamePrompt(document); };
+}
+
 bool FileController::save(PlanbaseDocument *document)
 {
-    if (!document)
-        return false;
-    return saveAs(document, document->fileName());
+    return mSaver->save(document, askName(document));
 }
 
 bool FileController::saveAs(PlanbaseDocument *document, const QString &fileName)
 {
-    if (!document)
-        return false;
-    const QString target = fileName.isEmpty() ? mSaveNamePrompt(document) : fileName;
-    if (target.isEmpty())
-        return false;
-    QString error;
-    if (!document->save(target, &error)) {
-        emit saveFailed(target, error);
-        return false;
-    }
-    noteRecent(target);
-    emit message(tr("Saved %1").arg(QFileInfo(target).fileName()));
-    return true;
+    return mSaver->saveAs(document, fileName, askName(document));
 }
 
 bool FileController::close(PlanbaseDocument *document)
@@ -104,16 +96,8 @@ bool FileController::close(PlanbaseDocument *document)
         mManager->setCurrent(document, mManager->currentDocument() == document
                                            ? mManager->currentPath()
                                            : ElementPath{});
-        switch (mUnsavedPrompt(document)) {
-        case QMessageBox::Save:
-            if (!save(document))
-                return false;
-            break;
-        case QMessageBox::Discard:
-            break;
-        default:
+        if (!mSaver->settleUnsaved(document, mUnsavedPrompt(document), askName(document)))
             return false;
-        }
     }
     mManager->closeDocument(document);
     return true;

@@ -12,10 +12,12 @@
 namespace sc {
 
 class DocumentManager;
+class DocumentSaver;
 class PlanbaseDocument;
 
-/// New, Open, Save, Save As, Recent files and Close, with the prompt for
-/// unsaved changes. Saves are atomic and write the engine's canonical XML.
+/// New, Open, Save, Save As, Recent files and Close of planbases, with the
+/// prompt for unsaved changes. Saves go through the DocumentSaver that
+/// situations use too: atomic, in the engine's canonical XML.
 class FileController : public QObject
 {
     Q_OBJECT
@@ -55,8 +57,11 @@ signals:
 
 private:
     void noteRecent(const QString &fileName);
+    /// The name prompt, for @p document, as DocumentSaver asks for it.
+    std::function<QString()> askName(PlanbaseDocument *document) const;
 
     DocumentManager *mManager;
+    DocumentSaver *mSaver;
     QWidget *mDialogParent;
     UnsavedPrompt mUnsavedPrompt;
     SaveNamePrompt mSaveNamePrompt;

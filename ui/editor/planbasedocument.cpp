@@ -3,19 +3,14 @@
 
 #include "engine/planbasereader.h"
 #include "engine/planbasewriter.h"
-#include "engine/savefile.h"
 
 #include <QFileInfo>
-#include <QUndoStack>
 
 namespace sc {
 
 PlanbaseDocument::PlanbaseDocument(Planbase planbase, const QString &fileName, QObject *parent)
-    : QObject(parent), mPlanbase(std::move(planbase)), mFileName(fileName),
-      mUndoStack(new QUndoStack(this))
+    : Document(fileName, parent), mPlanbase(std::move(planbase))
 {
-    connect(mUndoStack, &QUndoStack::cleanChanged, this,
-            [this](bool clean) { emit modifiedChanged(!clean); });
 }
 
 PlanbaseDocument::~PlanbaseDocument() = default;
@@ -32,26 +27,13 @@ std::unique_ptr<PlanbaseDocument> PlanbaseDocument::load(const QString &fileName
     return std::make_unique<PlanbaseDocument>(std::move(*result.planbase), fileName);
 }
 
-void PlanbaseDocument::setFileName(const QString &fileName)
-{
-    if (fileName == mFileName)
-        return;
-    mFileName = fileName;
-    emit fileNameChanged(fileName);
-}
-
 QString PlanbaseDocument::displayName() const
 {
     if (!mPlanbase.name.isEmpty())
         return mPlanbase.name;
-    if (!mFileName.isEmpty())
-        return QFileInfo(mFileName).fileName();
+    if (!fileName().isEmpty())
+        return QFileInfo(fileName()).fileName();
     return tr("Untitled");
-}
-
-bool PlanbaseDocument::isModified() const
-{
-    return !mUndoStack->isClean();
 }
 
 QByteArray PlanbaseDocument::toXml() const
@@ -59,13 +41,9 @@ QByteArray PlanbaseDocument::toXml() const
     return writePlanbase(mPlanbase);
 }
 
-bool PlanbaseDocument::save(const QString &fileName, QString *error)
+QString PlanbaseDocument::fileSuffix() const
 {
-    if (!writeFileAtomically(fileName, toXml(), error))
-        return false;
-    setFileName(fileName);
-    mUndoStack->setClean();
-    return true;
+    return QStringLiteral(".planbase.xml");
 }
 
 void PlanbaseDocument::insertPlan(EditKey, int index, Plan plan)

@@ -3,13 +3,11 @@
 
 #include "engine/diagnostic.h"
 #include "engine/planbase.h"
+#include "ui/editor/document.h"
 
-#include <QObject>
 #include <QString>
 
 #include <memory>
-
-class QUndoStack;
 
 namespace sc {
 
@@ -39,13 +37,14 @@ struct PlanbaseChange
     bool operator==(const PlanbaseChange &) const = default;
 };
 
-/// One open planbase: the model, its file and its undo stack.
+/// One open planbase: the model, with the file, undo stack and save of
+/// every Document.
 ///
 /// Views read through the const accessors and listen to changed(), one
 /// typed signal for every change. Only undo commands call the mutators, so that
 /// every change is undoable and every view hears of it: each mutator takes
 /// an EditKey, which only PlanbaseCommand can make.
-class PlanbaseDocument : public QObject
+class PlanbaseDocument : public Document
 {
     Q_OBJECT
 public:
@@ -62,18 +61,10 @@ public:
     int planCount() const { return int(mPlanbase.plans.size()); }
     const Plan &plan(int index) const { return mPlanbase.plans.at(index); }
 
-    QString fileName() const { return mFileName; }
-    void setFileName(const QString &fileName);
     /// The planbase's name, else the file's name, else "Untitled".
-    QString displayName() const;
-
-    QUndoStack *undoStack() const { return mUndoStack; }
-    bool isModified() const;
-
-    /// The canonical XML of the engine's writer.
-    QByteArray toXml() const;
-    /// Writes the canonical XML atomically and marks the document clean.
-    bool save(const QString &fileName, QString *error);
+    QString displayName() const override;
+    /// The engine's planbase writer.
+    QByteArray toXml() const override;
 
     /// The pass to the mutators: only undo commands (PlanbaseCommand) hold one.
     class EditKey
@@ -98,13 +89,12 @@ signals:
     /// few that follow plans switch on the kind in one place, in the order
     /// the change happened.
     void changed(const sc::PlanbaseChange &change);
-    void modifiedChanged(bool modified);
-    void fileNameChanged(const QString &fileName);
+
+protected:
+    QString fileSuffix() const override;
 
 private:
     Planbase mPlanbase;
-    QString mFileName;
-    QUndoStack *mUndoStack;
 };
 
 } // namespace sc

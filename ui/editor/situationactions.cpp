@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/editor/situationactions.h"
 
+#include "ui/editor/document.h"
 #include "ui/editor/situationcommands.h"
 #include "ui/editor/situationcontroller.h"
 #include "ui/editor/situationdocument.h"
@@ -15,8 +16,11 @@ namespace sc {
 
 SituationActions::SituationActions(SituationController *controller, QWidget *dialogParent,
                                    QObject *parent)
-    : QObject(parent), mController(controller), mDialogParent(dialogParent)
+    : QObject(parent), mController(controller), mSaver(new DocumentSaver(this)),
+      mDialogParent(dialogParent)
 {
+    connect(mSaver, &DocumentSaver::saveFailed, this, &SituationActions::saveFailed);
+    connect(mSaver, &DocumentSaver::message, this, &SituationActions::message);
     mUnsavedPrompt = [this](SituationDocument *document) {
         return QMessageBox::question(
             mDialogParent, tr("Unsaved changes"),
@@ -25,12 +29,8 @@ SituationActions::SituationActions(SituationController *controller, QWidget *dia
             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
     };
     mSaveNamePrompt = [this](SituationDocument *document) {
-        QString suggestion = document->fileName();
-        if (suggestion.isEmpty())
-            suggestion = document->displayName().toLower().replace(u' ', u'-') +
-                         QStringLiteral(".situation.xml");
-        return QFileDialog::getSaveFileName(mDialogParent, tr("Save situation"), suggestion,
-                                            fileFilter());
+        return QFileDialog::getSaveFileName(mDialogParent, tr("Save situation"),
+                                            document->suggestedFileName(), fileFilter());
     };
     mOpenNamePrompt = [this] {
         return QFileDialog::getOpenFileName(mDialogParent, tr("Open situation"), QString(),
@@ -161,14 +161,7 @@ bool SituationActions::maybeDiscard()
     SituationDocument *document = mController->document();
     if (!document || !document->isModified())
         return true;
-    switch (mUnsavedPrompt(document)) {
-    case QMessageBox::Save:
-        return save();
-    case QMessageBox::Discard:
-        return true;
-    default:
-        return false;
-    }
+    return mSaver->settleUnsaved(document, mUnsavedPrompt(document), askName());
 }
 
 SituationDocument *SituationActions::newSituation()
@@ -200,27 +193,19 @@ SituationDocument *SituationActions::open(const QString &fileName)
     return opened;
 }
 
+std::function<QString()> SituationActions::askName() const
+{
+    return [this] { return mSaveNamePrompt(mController->document()); };
+}
+
 bool SituationActions::save()
 {
-    SituationDocument *document = mController->document();
-    return document && saveAs(document->fileName());
+    return mSaver->save(mController->document(), askName());
 }
 
 bool SituationActions::saveAs(const QString &fileName)
 {
-    SituationDocument *document = mController->document();
-    if (!document)
-        return false;
-    const QString target = fileName.isEmpty() ? mSaveNamePrompt(document) : fileName;
-    if (target.isEmpty())
-        return false;
-    QString error;
-    if (!document->save(target, &error)) {
-        emit saveFailed(target, error);
-        return false;
-    }
-    emit message(tr("Saved %1").arg(QFileInfo(target).fileName()));
-    return true;
+    return mSaver->saveAs(mController->document(), fileName, askName());
 }
 
 } // namespace sc

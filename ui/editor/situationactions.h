@@ -13,6 +13,7 @@ class QMenu;
 
 namespace sc {
 
+class DocumentSaver;
 class SituationController;
 class SituationDocument;
 
@@ -20,7 +21,8 @@ class SituationDocument;
 /// Open situation…, Save situation (As…) with the prompt for unsaved
 /// changes (saves are atomic, in the engine's situation format); the mode
 /// switch; and the robot actions of the context menu (make ball carrier,
-/// automatic ball carrier, delete robot).
+/// automatic ball carrier, delete robot). Saves go through the
+/// DocumentSaver that planbases use too.
 class SituationActions : public QObject
 {
     Q_OBJECT
@@ -76,8 +78,11 @@ private:
     void createActions();
     void updateActions();
     void showContextMenu(const QPoint &globalPos);
+    /// The name prompt, for the current situation, as DocumentSaver asks for it.
+    std::function<QString()> askName() const;
 
     SituationController *mController;
+    DocumentSaver *mSaver;
     QWidget *mDialogParent;
     UnsavedPrompt mUnsavedPrompt;
     SaveNamePrompt mSaveNamePrompt;

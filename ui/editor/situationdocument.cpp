@@ -1,22 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/editor/situationdocument.h"
 
-#include "engine/savefile.h"
 #include "engine/situationio.h"
 
 #include <QFileInfo>
-#include <QUndoStack>
 
 #include <algorithm>
 
 namespace sc {
 
 SituationDocument::SituationDocument(Situation situation, const QString &fileName, QObject *parent)
-    : QObject(parent), mSituation(std::move(situation)), mFileName(fileName),
-      mUndoStack(new QUndoStack(this))
+    : Document(fileName, parent), mSituation(std::move(situation))
 {
-    connect(mUndoStack, &QUndoStack::cleanChanged, this,
-            [this](bool clean) { emit modifiedChanged(!clean); });
 }
 
 SituationDocument::~SituationDocument() = default;
@@ -81,28 +76,15 @@ int SituationDocument::lowestFreeId(Team team) const
     return id;
 }
 
-void SituationDocument::setFileName(const QString &fileName)
-{
-    if (fileName == mFileName)
-        return;
-    mFileName = fileName;
-    emit fileNameChanged(fileName);
-}
-
 QString SituationDocument::displayName() const
 {
-    if (mFileName.isEmpty())
+    if (fileName().isEmpty())
         return tr("New situation");
-    QString name = QFileInfo(mFileName).fileName();
+    QString name = QFileInfo(fileName()).fileName();
     for (const QString &suffix : {QStringLiteral(".situation.xml"), QStringLiteral(".xml")})
         if (name.endsWith(suffix) && name.size() > suffix.size())
             return name.chopped(suffix.size());
     return name;
-}
-
-bool SituationDocument::isModified() const
-{
-    return !mUndoStack->isClean();
 }
 
 QByteArray SituationDocument::toXml() const
@@ -110,13 +92,9 @@ QByteArray SituationDocument::toXml() const
     return writeSituation(mSituation);
 }
 
-bool SituationDocument::save(const QString &fileName, QString *error)
+QString SituationDocument::fileSuffix() const
 {
-    if (!writeFileAtomically(fileName, toXml(), error))
-        return false;
-    setFileName(fileName);
-    mUndoStack->setClean();
-    return true;
+    return QStringLiteral(".situation.xml");
 }
 
 void SituationDocument::setRobotPosition(EditKey, Team team, int id, const Vec2 &position)

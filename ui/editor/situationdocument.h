@@ -4,14 +4,12 @@
 #include "engine/diagnostic.h"
 #include "engine/field.h"
 #include "engine/situation.h"
+#include "ui/editor/document.h"
 
-#include <QObject>
 #include <QString>
 
 #include <memory>
 #include <optional>
-
-class QUndoStack;
 
 namespace sc {
 
@@ -32,8 +30,8 @@ struct RobotRef
     bool operator==(const RobotRef &) const = default;
 };
 
-/// One open situation: own robots, opponents and the ball, its file and its
-/// undo stack (like PlanbaseDocument). Robots are named by team and id,
+/// One open situation: own robots, opponents and the ball, with the file,
+/// undo stack and save of every Document (like PlanbaseDocument). Robots are named by team and id,
 /// which stay stable across undo.
 ///
 /// Views read through the const accessors and listen to changed(), which is
@@ -41,7 +39,7 @@ struct RobotRef
 /// is one merged undo command, but the views follow it live). Only undo
 /// commands call the mutators: each takes an EditKey, which only
 /// SituationCommand can make.
-class SituationDocument : public QObject
+class SituationDocument : public Document
 {
     Q_OBJECT
 public:
@@ -66,17 +64,10 @@ public:
     /// The smallest id >= 0 that no robot of @p team has.
     int lowestFreeId(Team team) const;
 
-    QUndoStack *undoStack() const { return mUndoStack; }
-    QString fileName() const { return mFileName; }
-    void setFileName(const QString &fileName);
     /// The file's name without ".situation.xml", or "New situation".
-    QString displayName() const;
-    bool isModified() const;
-
-    /// The canonical XML of the engine's writer.
-    QByteArray toXml() const;
-    /// Writes the canonical XML atomically and marks the document clean.
-    bool save(const QString &fileName, QString *error);
+    QString displayName() const override;
+    /// The engine's situation writer.
+    QByteArray toXml() const override;
 
     /// The pass to the mutators: only undo commands (SituationCommand) hold one.
     class EditKey
@@ -117,16 +108,15 @@ public:
 signals:
     /// After every change, including every mouse move of a drag.
     void changed();
-    void modifiedChanged(bool modified);
-    void fileNameChanged(const QString &fileName);
+
+protected:
+    QString fileSuffix() const override;
 
 private:
     std::vector<Robot> &robotsOf(Team team);
     void notifyChanged();
 
     Situation mSituation;
-    QString mFileName;
-    QUndoStack *mUndoStack;
     int mBatchDepth = 0;
     bool mChangePending = false;
 };
