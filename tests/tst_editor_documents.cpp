@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // One document base: planbases and situations keep their file, undo stack
 // and modified state in Document and save through the one DocumentSaver,
-// alone and behind the window's file actions of each kind.
+// alone and behind the window's file actions of each kind; and the one
+// DocumentFollower with which views follow the current document.
 #include "situationfixture.h"
 
 #include "ui/editor/document.h"
 #include "ui/editor/documentcommands.h"
+#include "ui/editor/documentfollower.h"
 #include "ui/editor/filecontroller.h"
 #include "ui/editor/planbasedocument.h"
 #include "ui/editor/situationactions.h"
@@ -56,6 +58,7 @@ private slots:
     void unsavedAnswersAreTheSameForBothKinds_data();
     void unsavedAnswersAreTheSameForBothKinds();
     void fileActionsOfBothKindsShareTheSaver();
+    void followerHearsOnlyTheDocumentFollowed();
 };
 
 void TestEditorDocuments::bothKindsSaveThroughTheBase_data()
@@ -207,6 +210,47 @@ void TestEditorDocuments::fileActionsOfBothKindsShareTheSaver()
     // Only planbases are recent files.
     QCOMPARE(files->recentFiles().value(0), QFileInfo(planbaseFile).absoluteFilePath());
     QVERIFY(!files->recentFiles().contains(QFileInfo(situationFile).absoluteFilePath()));
+}
+
+void TestEditorDocuments::followerHearsOnlyTheDocumentFollowed()
+{
+    auto first = std::make_unique<PlanbaseDocument>();
+    auto second = std::make_unique<PlanbaseDocument>();
+    auto rename = [](PlanbaseDocument *document, const QString &name) {
+        document->undoStack()->push(new SetPlanbaseProperties(document, name, QString()));
+    };
+    QObject view;
+    int heard = 0;
+    DocumentFollower<PlanbaseDocument> followed;
+    auto connectTo = [&](PlanbaseDocument *document) {
+        return std::vector{
+            QObject::connect(document, &PlanbaseDocument::changed, &view, [&] { ++heard; })};
+    };
+    QVERIFY(!followed.follow(nullptr, connectTo));
+    QVERIFY(followed.follow(first.get(), connectTo));
+    QVERIFY(!followed.follow(first.get(), connectTo));
+    rename(first.get(), QStringLiteral("one"));
+    QCOMPARE(heard, 1); // connected once, though followed twice
+
+    QVERIFY(followed.follow(second.get(), connectTo));
+    QCOMPARE(followed.document(), second.get());
+    rename(first.get(), QStringLiteral("two"));
+    QCOMPARE(heard, 1);
+    rename(second.get(), QStringLiteral("two"));
+    QCOMPARE(heard, 2);
+    // Other connections of the view to the document it left are its own.
+    int kept = 0;
+    QObject::connect(second.get(), &PlanbaseDocument::changed, &view, [&] { ++kept; });
+    QVERIFY(followed.follow(first.get(), connectTo));
+    rename(second.get(), QStringLiteral("three"));
+    QCOMPARE(kept, 1);
+    QCOMPARE(heard, 2);
+
+    first.reset();
+    QCOMPARE(followed.document(), nullptr);
+    QVERIFY(followed.follow(second.get(), connectTo));
+    rename(second.get(), QStringLiteral("four"));
+    QCOMPARE(heard, 3);
 }
 
 QTEST_MAIN(TestEditorDocuments)

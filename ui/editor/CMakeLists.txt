@@ -21,6 +21,7 @@ add_library(sc_editor STATIC
     deletetool.cpp deletetool.h
     document.cpp document.h
     documentcommands.cpp documentcommands.h
+    documentfollower.h
     documentmanager.cpp documentmanager.h
     dragelementtool.cpp dragelementtool.h
     editormode.h

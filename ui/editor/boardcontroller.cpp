@@ -186,14 +186,10 @@ void BoardController::setActive(bool active)
 
 void BoardController::followCurrent()
 {
-    PlanbaseDocument *document = mManager->currentDocument();
-    if (document != mDocument) {
-        if (mDocument)
-            disconnect(mDocument, nullptr, this, nullptr);
-        mDocument = document;
-        if (mDocument)
-            connect(mDocument, &PlanbaseDocument::changed, this, &BoardController::rebuildScene);
-    }
+    mDocument.follow(mManager->currentDocument(), [this](PlanbaseDocument *document) {
+        return std::vector{
+            connect(document, &PlanbaseDocument::changed, this, &BoardController::rebuildScene)};
+    });
     const BoardPage page = BoardPage::of(mManager->currentPath());
     const bool pageMoved = !(page == mPage);
     mPage = page;

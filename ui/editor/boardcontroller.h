@@ -2,12 +2,12 @@
 #pragma once
 
 #include "engine/planbase.h"
+#include "ui/editor/documentfollower.h"
 #include "ui/editor/planbasedocument.h"
 #include "ui/editor/planedit.h"
 #include "ui/render/fieldscene.h"
 
 #include <QObject>
-#include <QPointer>
 
 #include <optional>
 
@@ -87,7 +87,7 @@ private:
 
     DocumentManager *mManager;
     FieldCanvas *mCanvas;
-    QPointer<PlanbaseDocument> mDocument;
+    DocumentFollower<PlanbaseDocument> mDocument;
     BoardPage mPage;
     std::optional<double> mPlaybackTime;
     FieldScene mScene;

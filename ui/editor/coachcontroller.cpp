@@ -46,14 +46,14 @@ CoachPanel *CoachController::panel() const
 
 void CoachController::followPlanbase()
 {
-    PlanbaseDocument *document = mManager->currentDocument();
-    if (document == mDocument)
+    const bool followed =
+        mDocument.follow(mManager->currentDocument(), [this](PlanbaseDocument *document) {
+            return std::vector{connect(document, &PlanbaseDocument::changed, this,
+                                       &CoachController::planbaseChanged)};
+        });
+    if (!followed)
         return;
-    if (mDocument)
-        disconnect(mDocument, nullptr, this, nullptr);
-    mDocument = document;
     if (mDocument) {
-        connect(mDocument, &PlanbaseDocument::changed, this, &CoachController::planbaseChanged);
         // Opponent profiles are kept next to the planbase, as the bundled ones are.
         const QString dir = QFileInfo(mDocument->fileName()).absolutePath();
         if (!mDocument->fileName().isEmpty() && mPanel)

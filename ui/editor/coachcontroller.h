@@ -4,6 +4,7 @@
 #include "engine/situation.h"
 
 #include "ui/editor/coachsession.h"
+#include "ui/editor/documentfollower.h"
 
 #include <QObject>
 #include <QPointer>
@@ -48,7 +49,7 @@ private:
     QPointer<SituationController> mSituations;
     QPointer<CoachSession> mSession;
     QPointer<CoachPanel> mPanel;
-    QPointer<PlanbaseDocument> mDocument;
+    DocumentFollower<PlanbaseDocument> mDocument;
     std::optional<Situation> mShown;
     std::optional<CoachSession::LiveState> mLive;
 };

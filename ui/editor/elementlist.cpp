@@ -47,15 +47,10 @@ ElementPath ElementList::pathOf(const QTreeWidgetItem *item)
 
 void ElementList::setDocument(PlanbaseDocument *document)
 {
-    if (document == mDocument)
-        return;
-    if (mDocument)
-        disconnect(mDocument, nullptr, this, nullptr);
-    mDocument = document;
-    if (mDocument) {
-        connect(mDocument, &PlanbaseDocument::changed, this, &ElementList::rebuild);
-        connect(mDocument, &QObject::destroyed, this, [this] { mDocument = nullptr; });
-    }
+    mDocument.follow(document, [this](PlanbaseDocument *followed) {
+        return std::vector{
+            connect(followed, &PlanbaseDocument::changed, this, &ElementList::rebuild)};
+    });
 }
 
 void ElementList::rebuild()

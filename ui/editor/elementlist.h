@@ -2,6 +2,7 @@
 #pragma once
 
 #include "engine/planbase.h"
+#include "ui/editor/documentfollower.h"
 
 #include <QTreeWidget>
 
@@ -34,7 +35,7 @@ private:
     void selectionToCurrent();
 
     DocumentManager *mManager;
-    PlanbaseDocument *mDocument = nullptr;
+    DocumentFollower<PlanbaseDocument> mDocument;
     ElementPath mShown; ///< the plan, variant or step listed
     bool mSyncing = false;
 };

@@ -136,13 +136,10 @@ void Inspector::updateEstimate()
 
 void Inspector::followCurrent()
 {
-    if (mDocument != mManager->currentDocument()) {
-        if (mDocument)
-            disconnect(mDocument, nullptr, this, nullptr);
-        mDocument = mManager->currentDocument();
-        if (mDocument)
-            connect(mDocument, &PlanbaseDocument::changed, this, &Inspector::documentChanged);
-    }
+    mDocument.follow(mManager->currentDocument(), [this](PlanbaseDocument *document) {
+        return std::vector{
+            connect(document, &PlanbaseDocument::changed, this, &Inspector::documentChanged)};
+    });
     mPath = mManager->currentPath();
     rebuild();
 }

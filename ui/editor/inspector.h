@@ -2,6 +2,7 @@
 #pragma once
 
 #include "engine/planbase.h"
+#include "ui/editor/documentfollower.h"
 
 #include <QPointer>
 #include <QWidget>
@@ -82,7 +83,7 @@ private:
     void pushAction(const Action &action, int mergeKey);
 
     DocumentManager *mManager;
-    QPointer<PlanbaseDocument> mDocument;
+    DocumentFollower<PlanbaseDocument> mDocument;
     ElementPath mPath;
     ElementPath mBuiltPath; ///< what the form shows, to keep the focus across rebuilds
     QPointer<PlanbaseDocument> mBuiltDocument;

@@ -149,17 +149,10 @@ int StepStrip::currentStep() const
 
 void StepStrip::followCurrent()
 {
-    PlanbaseDocument *document = mManager->currentDocument();
-    if (document != mDocument) {
-        if (mDocument) {
-            disconnect(mDocument, nullptr, this, nullptr);
-            disconnect(mDocument, nullptr, mRebuildTimer, nullptr);
-        }
-        mDocument = document;
-        if (mDocument)
-            connect(mDocument, &PlanbaseDocument::changed, mRebuildTimer,
-                    qOverload<>(&QTimer::start));
-    }
+    mDocument.follow(mManager->currentDocument(), [this](PlanbaseDocument *document) {
+        return std::vector{connect(document, &PlanbaseDocument::changed, mRebuildTimer,
+                                   qOverload<>(&QTimer::start))};
+    });
     const ElementPath path = mManager->currentPath();
     mPlan = path.plan;
     mVariant = BoardPage::of(path).variant;

@@ -2,8 +2,8 @@
 #pragma once
 
 #include "engine/planbase.h"
+#include "ui/editor/documentfollower.h"
 
-#include <QPointer>
 #include <QWidget>
 
 #include <functional>
@@ -56,7 +56,7 @@ private:
     void updatePlayButtons();
 
     DocumentManager *mManager;
-    QPointer<PlanbaseDocument> mDocument;
+    DocumentFollower<PlanbaseDocument> mDocument;
     int mPlan = -1;
     int mVariant = 0; ///< the variant the board shows: the thumbnails draw it too
     QListWidget *mList;
