@@ -16,7 +16,7 @@ namespace sc {
 /// One model of a plan over time: where every role and the ball stand
 /// before and after each step, where each action starts and ends, and the
 /// positions in between for animation. The renderer's plan board, the
-/// editor's step edits and hit-testing, the simulator and the Simulation
+/// editor's step edits and hit-testing, the simulator and the Coach
 /// panel's playback all read it, so that they agree with what is drawn.
 ///
 /// Rules (actions within a step run in document order):

@@ -152,10 +152,10 @@ if(SC_BUILD_GUI AND TARGET sc::editor)
     # One document base: both kinds save, mark clean and fail alike.
     sc_add_test(tst_editor_documents SOURCES tst_editor_documents.cpp situationfixture.h
         editordriver.h LIBS sc::editor)
-    # The Simulation panel: the Coach on a situation, through the real window.
     # The About box: version, commit and formats.
     sc_add_test(tst_editor_about SOURCES tst_editor_about.cpp LIBS sc::editor)
     target_compile_definitions(tst_editor_about PRIVATE SC_PROJECT_VERSION="${PROJECT_VERSION}")
+    # The Coach panel: the Coach on a situation, through the real window.
     sc_add_test(tst_simulation_panel SOURCES tst_simulation_panel.cpp editordriver.h
         LIBS sc::editor)
     target_compile_definitions(tst_simulation_panel PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")

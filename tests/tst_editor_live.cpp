@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Live mode: a synthetic log opened in the Strategist and scrubbed (slider,
-// steps, referee events, playback); the board and the Simulation panel
+// steps, referee events, playback); the board and the Coach panel
 // against what ssl::Replay gives for the same frame; Copy as situation; a
 // game over UDP on 127.0.0.1 followed frame by frame.
 #include "editordriver.h"

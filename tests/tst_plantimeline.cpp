@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The one model of a plan over time that the renderer, the editor, the
-// simulator and the Simulation panel share.
+// simulator and the Coach panel share.
 #include "engine/plantimeline.h"
 #include "tst_render_fixtures.h"
 

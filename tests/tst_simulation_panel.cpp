@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The Simulation panel ("what would the Coach pick here, and why?") driven
+// The Coach panel ("what would the Coach pick here, and why?") driven
 // through the real window: robots dragged with the mouse, rows clicked,
 // buttons pressed; every number checked against the engine's own.
 #include "editordriver.h"
@@ -64,7 +64,7 @@ OpponentProfile weakKeeper()
 }
 } // namespace
 
-class TestSimulationPanel : public QObject
+class TestCoachPanel : public QObject
 {
     Q_OBJECT
 private slots:
@@ -113,7 +113,7 @@ private:
     std::unique_ptr<MainWindow> mWindow;
 };
 
-void TestSimulationPanel::init()
+void TestCoachPanel::init()
 {
     QSettings().clear();
     mDir = std::make_unique<QTemporaryDir>();
@@ -129,7 +129,7 @@ void TestSimulationPanel::init()
     QCoreApplication::processEvents();
 }
 
-void TestSimulationPanel::cleanup()
+void TestCoachPanel::cleanup()
 {
     // Leave without the unsaved-changes prompts.
     if (mWindow && situations()->document())
@@ -141,18 +141,18 @@ void TestSimulationPanel::cleanup()
     mDir.reset();
 }
 
-QPoint TestSimulationPanel::robotPoint(int id) const
+QPoint TestCoachPanel::robotPoint(int id) const
 {
     const std::optional<Vec2> p = situations()->drawnPosition(RobotRef{Team::Own, id});
     return p ? canvas()->fieldToWidget(*p).toPoint() : QPoint(-1, -1);
 }
 
-QPoint TestSimulationPanel::regionPoint(int region) const
+QPoint TestCoachPanel::regionPoint(int region) const
 {
     return canvas()->fieldToWidget(situations()->field().regionCenter(region)).toPoint();
 }
 
-void TestSimulationPanel::clickPlanRow(const QString &name)
+void TestCoachPanel::clickPlanRow(const QString &name)
 {
     QTreeWidgetItem *item = tree()->planItem(planIndex(name));
     QVERIFY(item);
@@ -163,7 +163,7 @@ void TestSimulationPanel::clickPlanRow(const QString &name)
     QCOMPARE(tree()->currentPlan(), planIndex(name));
 }
 
-void TestSimulationPanel::clickButton(const QString &objectName)
+void TestCoachPanel::clickButton(const QString &objectName)
 {
     auto *button = panel()->findChild<QPushButton *>(objectName);
     QVERIFY2(button, qPrintable(objectName));
@@ -171,13 +171,13 @@ void TestSimulationPanel::clickButton(const QString &objectName)
     QTest::mouseClick(button, Qt::LeftButton);
 }
 
-QString TestSimulationPanel::probabilityShown(const QString &plan) const
+QString TestCoachPanel::probabilityShown(const QString &plan) const
 {
     QTreeWidgetItem *item = tree()->planItem(planIndex(plan));
     return item ? item->text(PlanStatusTree::ProbabilityColumn) : QString();
 }
 
-void TestSimulationPanel::dragOutOfTheRegionsAndBack()
+void TestCoachPanel::dragOutOfTheRegionsAndBack()
 {
     // Raising the panel never has to widen its dock (which would move the board).
     QVERIFY2(panel()->minimumSizeHint().width() <= 330,
@@ -224,7 +224,7 @@ void TestSimulationPanel::dragOutOfTheRegionsAndBack()
     QCOMPARE(a->childCount(), 0);
 }
 
-void TestSimulationPanel::fig6ByClicks()
+void TestCoachPanel::fig6ByClicks()
 {
     // A priori: A 1/3, B 2/3.
     QCOMPARE(probabilityShown(QStringLiteral("A")), QStringLiteral("0.333"));
@@ -250,7 +250,7 @@ void TestSimulationPanel::fig6ByClicks()
     QCOMPARE(m.record(QStringLiteral("standard"), QStringLiteral("A")), (Record{1, 0}));
 }
 
-void TestSimulationPanel::pickShowsTheNumberAndTheIntervals()
+void TestCoachPanel::pickShowsTheNumberAndTheIntervals()
 {
     panel()->execution()->seedBox()->setValue(7);
     clickButton(QStringLiteral("pickButton"));
@@ -267,7 +267,7 @@ void TestSimulationPanel::pickShowsTheNumberAndTheIntervals()
     QCOMPARE(panel()->execution()->seedBox()->value(), 8); // the next pick draws anew
 }
 
-void TestSimulationPanel::selectedPlanIsDrawnWithItsBinding()
+void TestCoachPanel::selectedPlanIsDrawnWithItsBinding()
 {
     clickPlanRow(QStringLiteral("A"));
     const auto &overlay = situations()->planOverlay();
@@ -285,7 +285,7 @@ void TestSimulationPanel::selectedPlanIsDrawnWithItsBinding()
     QVERIFY((scene.arrows.front().from - robot2).norm() < 1e-6);
 }
 
-void TestSimulationPanel::executionPlaysOnTheField()
+void TestCoachPanel::executionPlaysOnTheField()
 {
     panel()->execution()->setSecondsPerStep(0.2);
     clickPlanRow(QStringLiteral("A"));
@@ -306,7 +306,7 @@ void TestSimulationPanel::executionPlaysOnTheField()
     QCOMPARE(situations()->document()->robot(Team::Own, 2)->position, start);
 }
 
-void TestSimulationPanel::opponentDecidesLikeTheEngine()
+void TestCoachPanel::opponentDecidesLikeTheEngine()
 {
     QVERIFY(panel()->selectProfile(kWeakKeeper));
     clickPlanRow(QStringLiteral("A"));
@@ -324,7 +324,7 @@ void TestSimulationPanel::opponentDecidesLikeTheEngine()
     QCOMPARE(session()->memory(), coach.memory());
 }
 
-void TestSimulationPanel::runEpisodesLearnsLikeSimulate()
+void TestCoachPanel::runEpisodesLearnsLikeSimulate()
 {
     QVERIFY(panel()->selectProfile(kWeakKeeper));
     panel()->execution()->seedBox()->setValue(5);
@@ -337,7 +337,7 @@ void TestSimulationPanel::runEpisodesLearnsLikeSimulate()
     QVERIFY(!session()->memory().isEmpty());
 }
 
-void TestSimulationPanel::memoryPerOpponentSaveLoadReset()
+void TestCoachPanel::memoryPerOpponentSaveLoadReset()
 {
     MemoryPanel *memory = panel()->memoryPanel();
     // The file's line shows once there is a file to name, not as a gap before.
@@ -369,7 +369,7 @@ void TestSimulationPanel::memoryPerOpponentSaveLoadReset()
     QCOMPARE(*readMemoryFile(file).memory, *saved.memory);
 }
 
-void TestSimulationPanel::saveKeepsWhatCoachLearnCounted()
+void TestCoachPanel::saveKeepsWhatCoachLearnCounted()
 {
     MemoryPanel *memory = panel()->memoryPanel();
     QVERIFY(memory->selectOpponent(QStringLiteral("ER-Force")));
@@ -396,7 +396,7 @@ void TestSimulationPanel::saveKeepsWhatCoachLearnCounted()
     QCOMPARE(session()->memory(), saved);
 }
 
-void TestSimulationPanel::certaintyOfARecord()
+void TestCoachPanel::certaintyOfARecord()
 {
     session()->learn(planIndex(QStringLiteral("A")), Outcome::success());
     session()->learn(planIndex(QStringLiteral("A")), Outcome::success());
@@ -423,7 +423,7 @@ void TestSimulationPanel::certaintyOfARecord()
         qPrintable(QStringLiteral("%1 > %2").arg(failureRight).arg(table->viewport()->width())));
 }
 
-void TestSimulationPanel::coachMapOnTheField()
+void TestCoachPanel::coachMapOnTheField()
 {
     panel()->tabs()->setCurrentWidget(panel()->mapTab());
     QCheckBox *show = panel()->mapTab()->showBox();
@@ -446,7 +446,7 @@ void TestSimulationPanel::coachMapOnTheField()
     QVERIFY(!canvas()->scene().heatmap);
 }
 
-void TestSimulationPanel::learningCurvesCancelAndMatchSimulate()
+void TestCoachPanel::learningCurvesCancelAndMatchSimulate()
 {
     QVERIFY(panel()->selectProfile(kWeakKeeper));
     LearningPanel *learning = panel()->learning();
@@ -485,7 +485,7 @@ void TestSimulationPanel::learningCurvesCancelAndMatchSimulate()
     QCOMPARE(reports[0].episodes, 400);
 }
 
-void TestSimulationPanel::adaptivePresetAndFactors()
+void TestCoachPanel::adaptivePresetAndFactors()
 {
     // The preset sets every option `coach --adaptive` stands for, factors too.
     clickButton(QStringLiteral("adaptivePresetButton"));
@@ -541,7 +541,7 @@ void TestSimulationPanel::adaptivePresetAndFactors()
     QVERIFY(panel()->minimumSizeHint().width() <= 330);
 }
 
-void TestSimulationPanel::thompsonShowsSampledEstimates()
+void TestCoachPanel::thompsonShowsSampledEstimates()
 {
     // The paper's probabilities first: 1/3 and 2/3, no note.
     QCOMPARE(probabilityShown(QStringLiteral("A")), QStringLiteral("0.333"));
@@ -618,7 +618,7 @@ void TestSimulationPanel::thompsonShowsSampledEstimates()
     QCOMPARE(reports[0].successes, json.value(QStringLiteral("successes")).toInt());
 }
 
-void TestSimulationPanel::estimateWhileEditing()
+void TestCoachPanel::estimateWhileEditing()
 {
     QVERIFY(panel()->selectProfile(kWeakKeeper));
     mWindow->setMode(EditorMode::Plan);
@@ -642,7 +642,7 @@ void TestSimulationPanel::estimateWhileEditing()
     QVERIFY(view->trueProbability() != planSuccessProbability(timeline, weakKeeper()));
 }
 
-void TestSimulationPanel::invalidPlanbaseIsSaidNotCrashed()
+void TestCoachPanel::invalidPlanbaseIsSaidNotCrashed()
 {
     PlanbaseDocument *doc = mWindow->documentManager()->currentDocument();
     // Plan A's last step without its action: the planbase is invalid for a moment.
@@ -656,7 +656,7 @@ void TestSimulationPanel::invalidPlanbaseIsSaidNotCrashed()
     QCOMPARE(probabilityShown(QStringLiteral("A")), QStringLiteral("0.333"));
 }
 
-void TestSimulationPanel::sortingAndTheBallCarrierLine()
+void TestCoachPanel::sortingAndTheBallCarrierLine()
 {
     // A click on the Probability header sorts each group, highest first.
     QTreeWidgetItem *applicable = tree()->groupItem(CoachSession::Group::Applicable);
@@ -678,7 +678,7 @@ void TestSimulationPanel::sortingAndTheBallCarrierLine()
              QStringLiteral("robot 2 (nearest the ball, within 200 mm)"));
 }
 
-void TestSimulationPanel::exhaustedBudgetIsShown()
+void TestCoachPanel::exhaustedBudgetIsShown()
 {
     // A budget too small for even two roles: both plans give up, and say so.
     CheckOptions tight;
@@ -695,7 +695,7 @@ void TestSimulationPanel::exhaustedBudgetIsShown()
     QCOMPARE(a->childCount(), 0);
 }
 
-void TestSimulationPanel::staleStepPathShowsThePlan()
+void TestCoachPanel::staleStepPathShowsThePlan()
 {
     // A path to a step or variant an edit has removed: the Inspector shows
     // the plan instead of reading past the end.
@@ -708,7 +708,7 @@ void TestSimulationPanel::staleStepPathShowsThePlan()
     QVERIFY(mWindow->findChild<QLineEdit *>(QStringLiteral("planName")));
 }
 
-void TestSimulationPanel::panelAndMapSnapshots()
+void TestCoachPanel::panelAndMapSnapshots()
 {
     // After "B failed at step 1, action 1", A selected: the panel as a coach sees it.
     session()->learn(planIndex(QStringLiteral("B")), Outcome::failed(1, 1));
@@ -727,5 +727,5 @@ void TestSimulationPanel::panelAndMapSnapshots()
                       QStringLiteral("coach-map"));
 }
 
-QTEST_MAIN(TestSimulationPanel)
+QTEST_MAIN(TestCoachPanel)
 #include "tst_simulation_panel.moc"

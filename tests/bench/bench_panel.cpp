@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The Simulation panel's figures (docs/performance.md), run by hand:
+// The Coach panel's figures (docs/performance.md), run by hand:
 //   bench_panel PLANBASE SITUATION OPPONENT [EPISODES]
 // 1. A robot moves 1,000 times in small steps: the engine's part of each
 //    refresh (possibly applicable, applicable, assessment, explanations)

@@ -20,7 +20,7 @@ class Inspector;
 class PlanbaseDocument;
 class SituationController;
 
-/// Feeds the Simulation panel's Coach from the documents: the current
+/// Feeds the Coach panel's session from the documents: the current
 /// planbase (rebuilt as it is edited), the situation being edited (on every
 /// move of a drag), and the inspector's estimate while a plan is drawn.
 class CoachController : public QObject

@@ -21,7 +21,7 @@ class PlanStatusTree;
 class SelectionOptionsRow;
 class SituationController;
 
-/// The Simulation panel ("what would the Coach pick here, and why?"): the
+/// The Coach panel ("what would the Coach pick here, and why?"): the
 /// engine on the situation being edited. Plans grouped by applicability
 /// with their experts, scores, probabilities and reasons; pick, execute and
 /// learn; the memory per opponent; the Coach map; learning curves. The

@@ -19,7 +19,7 @@
 
 namespace sc {
 
-/// The Coach as the Simulation panel runs it: the engine on the current
+/// The Coach as the Coach panel runs it: the engine on the current
 /// planbase and situation, with a memory per opponent, a simulated
 /// opponent profile and the factors. Every number it reports comes from
 /// the engine (Coach, explainPlan, Simulator); the panel only shows them.

@@ -23,7 +23,7 @@ LiveController::LiveController(SituationController *situations, QObject *parent)
     mLiveRefresh.setSingleShot(true);
     mLiveRefresh.setInterval(0);
     connect(&mLiveRefresh, &QTimer::timeout, this, &LiveController::showLatestLive);
-    // The plan the Simulation panel selects, the Coach map and the planbase's
+    // The plan the Coach panel selects, the Coach map and the planbase's
     // field change the scene of the frame too.
     connect(situations, &SituationController::sceneChanged, this, &LiveController::refresh);
 }

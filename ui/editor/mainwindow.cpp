@@ -193,7 +193,7 @@ void MainWindow::createInspectorAndCoachDocks()
     mInspector->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     mInspectorDock = addPanel(tr("Inspector"), QStringLiteral("inspectorDock"), mInspector,
                               Qt::RightDockWidgetArea);
-    // The Simulation panel: what would the Coach pick here, and why.
+    // The Coach panel: what would the Coach pick here, and why.
     mCoach = new CoachController(mManager, mSituation, mInspector, this);
     mCoachDock = addPanel(tr("Coach"), QStringLiteral("coachDock"), mCoach->panel(),
                           Qt::RightDockWidgetArea);

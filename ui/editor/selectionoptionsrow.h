@@ -17,7 +17,7 @@ namespace sc {
 /// rule, context-aware records, the discount and change detection; then the
 /// success and failure factors, Thompson's sharpening and the Adaptive
 /// preset (CoachOptions::adaptive(), what `coach --adaptive` stands for). It only edits the
-/// options; the Simulation panel hands them to the CoachSession.
+/// options; the Coach panel hands them to the CoachSession.
 class SelectionOptionsRow : public QWidget
 {
     Q_OBJECT
