@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The one field renderer (OpenGL 3.3 core) and its offscreen target.
-# Qt6::Gui and OSMesa only, no Widgets: the `coach` CLI links it.
+# Qt6::Gui and OSMesa only, no Widgets: the `coach-render` helper (which
+# `coach render` and `coach map --output` run) links it, besides the canvas.
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
     pkg_check_modules(OSMesa IMPORTED_TARGET osmesa)

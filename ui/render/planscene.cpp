@@ -29,14 +29,14 @@ ArrowKind arrowKind(ActionKind kind)
 class SceneBuilder
 {
 public:
-    SceneBuilder(const PlanTimeline &board, const PlanTimeline::State &state, FieldScene &scene)
-        : mBoard(board), mState(state), mScene(scene)
+    SceneBuilder(const PlanTimeline &timeline, const PlanTimeline::State &state, FieldScene &scene)
+        : mTimeline(timeline), mState(state), mScene(scene)
     {
     }
 
     QColor color(const QString &role) const
     {
-        const int index = mBoard.roleIndex(role);
+        const int index = mTimeline.roleIndex(role);
         return index < 0 ? style::kChalk : style::roleColor(index);
     }
 
@@ -68,7 +68,7 @@ public:
 
     void addArrows(std::optional<int> step)
     {
-        for (const PlanTimeline::ActionSpan &m : mBoard.actions()) {
+        for (const PlanTimeline::ActionSpan &m : mTimeline.actions()) {
             if (!m.from || !m.to)
                 continue;
             SceneArrow a;
@@ -88,7 +88,7 @@ public:
     /// Marks where dribbles and moves will take the roles (whole-plan view).
     void addDestinations()
     {
-        for (const PlanTimeline::ActionSpan &m : mBoard.actions()) {
+        for (const PlanTimeline::ActionSpan &m : mTimeline.actions()) {
             if ((m.kind != ActionKind::Dribble && m.kind != ActionKind::Move) || !m.to)
                 continue;
             SceneRobot ghost;
@@ -147,7 +147,7 @@ public:
 
     void addLegend(const std::vector<Condition> &shown, const QString &ballCarrier)
     {
-        for (const QString &role : mBoard.roles()) {
+        for (const QString &role : mTimeline.roles()) {
             QString text = role;
             if (role == ballCarrier)
                 text += QStringLiteral(" \u00b7 ball carrier");
@@ -205,7 +205,7 @@ private:
             mScene.circles.push_back({*p, f.radius, color(f.role), true});
     }
 
-    const PlanTimeline &mBoard;
+    const PlanTimeline &mTimeline;
     const PlanTimeline::State &mState;
     FieldScene &mScene;
 };
@@ -237,9 +237,9 @@ FieldScene buildPlanScene(const Planbase &planbase, int planIndex, std::optional
     if (variantIndex < 0 || variantIndex >= int(plan.variants.size()))
         variantIndex = 0;
 
-    const PlanTimeline board(plan, scene.field, variantIndex, situation, binding);
-    const PlanTimeline::State state = time ? board.at(*time) : board.before(step.value_or(1));
-    SceneBuilder builder(board, state, scene);
+    const PlanTimeline timeline(plan, scene.field, variantIndex, situation, binding);
+    const PlanTimeline::State state = time ? timeline.at(*time) : timeline.before(step.value_or(1));
+    SceneBuilder builder(timeline, state, scene);
 
     static const std::vector<Condition> none;
     const std::vector<Condition> &variantConditions =
