@@ -3,7 +3,7 @@
 // command announces what it did, with the plan's index and the element's
 // path, and its undo announces the inverse. The views that follow plans
 // (the tree, the selection, the title) read nothing else.
-#include "ui/editor/documentcommands.h"
+#include "ui/editor/planbasecommands.h"
 #include "ui/editor/planbasedocument.h"
 #include "ui/editor/plancommands.h"
 #include "ui/editor/situationdocument.h"

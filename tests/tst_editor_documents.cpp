@@ -6,9 +6,9 @@
 #include "situationfixture.h"
 
 #include "ui/editor/document.h"
-#include "ui/editor/documentcommands.h"
 #include "ui/editor/documentfollower.h"
 #include "ui/editor/filecontroller.h"
+#include "ui/editor/planbasecommands.h"
 #include "ui/editor/planbasedocument.h"
 #include "ui/editor/situationactions.h"
 #include "ui/editor/situationcommands.h"

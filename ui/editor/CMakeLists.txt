@@ -20,7 +20,6 @@ add_library(sc_editor STATIC
     commandid.h
     deletetool.cpp deletetool.h
     document.cpp document.h
-    documentcommands.cpp documentcommands.h
     documentfollower.h
     documentmanager.cpp documentmanager.h
     dragelementtool.cpp dragelementtool.h
@@ -47,6 +46,7 @@ add_library(sc_editor STATIC
     placeroletool.cpp placeroletool.h
     planactions.cpp planactions.h
     planbasecommand.h
+    planbasecommands.cpp planbasecommands.h
     planbasedocument.cpp planbasedocument.h
     planbasetree.cpp planbasetree.h
     plancommands.cpp plancommands.h

@@ -2,11 +2,11 @@
 #include "ui/editor/inspector.h"
 
 #include "ui/editor/coachsession.h"
-#include "ui/editor/documentcommands.h"
 #include "ui/editor/documentmanager.h"
 #include "ui/editor/elementtext.h"
 #include "ui/editor/formfocus.h"
 #include "ui/editor/multilineedit.h"
+#include "ui/editor/planbasecommands.h"
 #include "ui/editor/planbasedocument.h"
 #include "ui/editor/plancommands.h"
 #include "ui/editor/planedit.h"

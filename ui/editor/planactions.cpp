@@ -2,8 +2,8 @@
 #include "ui/editor/planactions.h"
 #include "engine/planmirror.h"
 
-#include "ui/editor/documentcommands.h"
 #include "ui/editor/documentmanager.h"
+#include "ui/editor/planbasecommands.h"
 #include "ui/editor/planbasedocument.h"
 #include "ui/editor/planbasetree.h"
 #include "ui/editor/plancommands.h"

@@ -4,7 +4,7 @@
 #include "ui/editor/documentmanager.h"
 #include "ui/editor/planbasedocument.h"
 
-#include "ui/editor/documentcommands.h"
+#include "ui/editor/planbasecommands.h"
 
 #include "engine/planfilter.h"
 #include "ui/editor/planedit.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "ui/editor/documentcommands.h"
+#include "ui/editor/planbasecommands.h"
 
 #include "ui/editor/planbasedocument.h"
 
@@ -10,7 +10,7 @@ namespace sc {
 namespace {
 QString tr(const char *text)
 {
-    return QCoreApplication::translate("sc::DocumentCommands", text);
+    return QCoreApplication::translate("sc::PlanbaseCommands", text);
 }
 } // namespace
 
