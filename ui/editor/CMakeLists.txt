@@ -19,7 +19,8 @@ add_library(sc_editor STATIC
     coachsession.cpp coachsession.h
     commandid.h
     deletetool.cpp deletetool.h
-    documentcommands.cpp documentcommands.h
+    document.cpp document.h
+    documentfollower.h
     documentmanager.cpp documentmanager.h
     dragelementtool.cpp dragelementtool.h
     editormode.h
@@ -45,6 +46,7 @@ add_library(sc_editor STATIC
     placeroletool.cpp placeroletool.h
     planactions.cpp planactions.h
     planbasecommand.h
+    planbasecommands.cpp planbasecommands.h
     planbasedocument.cpp planbasedocument.h
     planbasetree.cpp planbasetree.h
     plancommands.cpp plancommands.h

@@ -4,6 +4,7 @@
 #include "engine/situation.h"
 
 #include "ui/editor/coachsession.h"
+#include "ui/editor/documentfollower.h"
 
 #include <QObject>
 #include <QPointer>
@@ -19,7 +20,7 @@ class Inspector;
 class PlanbaseDocument;
 class SituationController;
 
-/// Feeds the Simulation panel's Coach from the documents: the current
+/// Feeds the Coach panel's session from the documents: the current
 /// planbase (rebuilt as it is edited), the situation being edited (on every
 /// move of a drag), and the inspector's estimate while a plan is drawn.
 class CoachController : public QObject
@@ -48,7 +49,7 @@ private:
     QPointer<SituationController> mSituations;
     QPointer<CoachSession> mSession;
     QPointer<CoachPanel> mPanel;
-    QPointer<PlanbaseDocument> mDocument;
+    DocumentFollower<PlanbaseDocument> mDocument;
     std::optional<Situation> mShown;
     std::optional<CoachSession::LiveState> mLive;
 };

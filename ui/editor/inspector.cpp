@@ -2,11 +2,11 @@
 #include "ui/editor/inspector.h"
 
 #include "ui/editor/coachsession.h"
-#include "ui/editor/documentcommands.h"
 #include "ui/editor/documentmanager.h"
 #include "ui/editor/elementtext.h"
 #include "ui/editor/formfocus.h"
 #include "ui/editor/multilineedit.h"
+#include "ui/editor/planbasecommands.h"
 #include "ui/editor/planbasedocument.h"
 #include "ui/editor/plancommands.h"
 #include "ui/editor/planedit.h"
@@ -136,13 +136,10 @@ void Inspector::updateEstimate()
 
 void Inspector::followCurrent()
 {
-    if (mDocument != mManager->currentDocument()) {
-        if (mDocument)
-            disconnect(mDocument, nullptr, this, nullptr);
-        mDocument = mManager->currentDocument();
-        if (mDocument)
-            connect(mDocument, &PlanbaseDocument::changed, this, &Inspector::documentChanged);
-    }
+    mDocument.follow(mManager->currentDocument(), [this](PlanbaseDocument *document) {
+        return std::vector{
+            connect(document, &PlanbaseDocument::changed, this, &Inspector::documentChanged)};
+    });
     mPath = mManager->currentPath();
     rebuild();
 }
