@@ -8,7 +8,8 @@
 namespace sc {
 
 /// Success and failure factors: how much one observed success or failure
-/// weighs when assessing (contract §5). They are applied, never stored.
+/// weighs when assessing (docs/formats.md, "5. Assessment and learning"). They are applied, never
+/// stored.
 struct Factors
 {
     double success = 1;

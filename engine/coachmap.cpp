@@ -8,7 +8,7 @@ std::optional<CoachMap> computeCoachMap(const Coach &coach, const Situation &sit
 {
     // One world for all 80 cells: only the carrier's position and region
     // change. The ball is not part of the world; the carrier stays the
-    // carrier wherever it goes (contract §8).
+    // carrier wherever it goes (docs/formats.md, "What would the Coach pick here").
     World world = coach.prepare(situation);
     const int carrier = world.ballCarrier;
     if (carrier < 0) {

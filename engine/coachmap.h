@@ -21,7 +21,8 @@ struct CoachMapCell
     std::vector<PlanAssessment> plans; ///< the applicable plans' assessments in planbase order
 };
 
-/// The Coach map (contract §8): region by region, what the Coach would pick.
+/// The Coach map (docs/formats.md, "What would the Coach pick here"): region by region, what the
+/// Coach would pick.
 struct CoachMap
 {
     int ballCarrierId = -1;

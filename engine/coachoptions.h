@@ -29,8 +29,8 @@ QString selectionRuleName(SelectionRule rule);
 std::optional<SelectionRule> parseSelectionRule(QStringView text);
 
 /// Everything that changes how the Coach assesses, chooses and learns. The
-/// defaults are the paper's method exactly (contract §5): proportional
-/// draw, one record per action kind, no forgetting.
+/// defaults are the paper's method exactly (docs/formats.md, "5. Assessment and learning"):
+/// proportional draw, one record per action kind, no forgetting.
 struct CoachOptions
 {
     /// How many observations a context record needs before it weighs as

@@ -66,10 +66,10 @@ struct ConditionSet
 
 /// The conditions of @p set whose document index lies in [@p begin, @p end),
 /// as a set of their own, class order kept: what `coach applicable --explain`
-/// proves (contract §9). A role that a Dependent condition of the range
-/// names but no Assignment condition of it binds becomes a free variable: a
-/// `player` condition over every region (source -1), so it ranges over all
-/// own robots, all-different. @p out is overwritten and its storage reused.
+/// proves (docs/formats.md, "Why a plan is not applicable"). A role that a Dependent condition of
+/// the range names but no Assignment condition of it binds becomes a free variable: a `player`
+/// condition over every region (source -1), so it ranges over all own robots, all-different. @p out
+/// is overwritten and its storage reused.
 void selectConditions(const ConditionSet &set, int begin, int end, ConditionSet &out);
 
 /// A plan prepared for the Coach: role table, ordered condition sets and

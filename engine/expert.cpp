@@ -82,7 +82,8 @@ private:
     std::vector<QString> mTouched;
 };
 
-/// Steps 1..n of the plan whose actions count a success (contract §5).
+/// Steps 1..n of the plan whose actions count a success (docs/formats.md, "5. Assessment and
+/// learning").
 int lastSuccessStep(const Plan &plan, const Outcome &outcome)
 {
     const int steps = int(plan.steps.size());

@@ -75,8 +75,8 @@ public:
 };
 
 /// Dribble, Pass and Goalshot: every action of the kind shares one record,
-/// keyed by the kind's name (contract §5, version 1); with context-aware
-/// records each action also has a record keyed by where it plays.
+/// keyed by the kind's name (docs/formats.md, "5. Assessment and learning"; memory format 1); with
+/// context-aware records each action also has a record keyed by where it plays.
 class ActionExpert final : public Expert
 {
 public:

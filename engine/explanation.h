@@ -9,7 +9,7 @@
 
 namespace sc {
 
-/// Why one variant has no consistent binding (contract §9).
+/// Why one variant has no consistent binding (docs/formats.md, "Why a plan is not applicable").
 struct VariantExplanation
 {
     int variant = -1;   ///< 0-based

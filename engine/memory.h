@@ -58,7 +58,7 @@ struct Record
 class CoachMemory
 {
 public:
-    /// Format 1: whole counts, kind-wide keys only (contract §4). Format 2
+    /// Format 1: whole counts, kind-wide keys only (docs/formats.md, "4. Coach memory"). Format 2
     /// adds context keys and fractional counts; writeMemory() uses it only
     /// when the memory holds one of them, so a format-1 memory round-trips
     /// byte for byte.

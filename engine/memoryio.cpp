@@ -94,7 +94,7 @@ void readExpert(XmlDocumentReader &r, CoachMemory &memory, QHash<QString, qint64
     });
 }
 
-/// Format 1 (contract §4) or 2 (context records, fractional counts).
+/// Format 1 (docs/formats.md, "4. Coach memory") or 2 (context records, fractional counts).
 int readFormat(XmlDocumentReader &r)
 {
     QString text;

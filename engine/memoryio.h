@@ -18,7 +18,7 @@ struct MemoryReadResult
     Diagnostics diagnostics;
 };
 
-/// Reads a `*.memory.xml` file (contract section 4). A file that does not
+/// Reads a `*.memory.xml` file (docs/formats.md, "4. Coach memory"). A file that does not
 /// exist is an empty memory, not an error; one that exists but cannot be
 /// read, or is corrupt, is an error. Diagnostics name @p path.
 MemoryReadResult readMemoryFile(const QString &path);

@@ -13,7 +13,7 @@
 
 namespace sc {
 
-/// A simulated opponent (contract section 7): how likely each kind of
+/// A simulated opponent (docs/formats.md, "6. Simulated opponents"): how likely each kind of
 /// action is to succeed against it, by target region.
 struct OpponentProfile
 {
@@ -24,7 +24,7 @@ struct OpponentProfile
         double success = 0.5;
         /// Where the actor stands when the action starts (the passer for a
         /// pass, the dribbler or shooter); nullopt: anywhere. An extension
-        /// of contract §7 that a profile without it never notices.
+        /// of docs/formats.md, "6. Simulated opponents" that a profile without it never notices.
         std::optional<RegionSet> from = std::nullopt;
         bool operator==(const Rule &) const = default;
     };

@@ -9,8 +9,8 @@ namespace sc {
 
 struct Plan;
 
-/// How one execution of a plan ended (contract §5). Steps and actions are
-/// 1-based, as on the command line.
+/// How one execution of a plan ended (docs/formats.md, "5. Assessment and learning"). Steps and
+/// actions are 1-based, as on the command line.
 struct Outcome
 {
     enum class Kind

@@ -27,7 +27,7 @@ struct PlanbaseReadResult
 /// What a plan that breaks a rule of validatePlanbase() does to a read.
 enum class PlanbaseRules
 {
-    /// Fails the read (contract section 2): what the Coach loads is valid.
+    /// Fails the read (docs/formats.md, "2. Planbase"): what the Coach loads is valid.
     Enforce,
     /// Reads it, with each broken rule as a warning: the editor opens
     /// unfinished work (a plan with no ball carrier yet, saved or recovered
@@ -40,7 +40,7 @@ enum class PlanbaseRules
 PlanbaseReadResult readPlanbaseFile(const QString &path,
                                     PlanbaseRules rules = PlanbaseRules::Enforce);
 /// Reads and validates planbase XML; @p fileName is used in diagnostics.
-/// Checks everything the format says (contract section 2): well-formed
+/// Checks everything the format says (docs/formats.md, "2. Planbase"): well-formed
 /// UTF-8 or UTF-16 XML without a DTD, at most 32 MiB, only known elements
 /// and attributes with good values, then every rule of validatePlanbase().
 PlanbaseReadResult readPlanbase(const QByteArray &data, const QString &fileName,

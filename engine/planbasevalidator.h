@@ -19,7 +19,7 @@ struct ValidationIssue
     bool operator==(const ValidationIssue &) const = default;
 };
 
-/// Every semantic rule of the planbase format (contract section 2) on the
+/// Every semantic rule of the planbase format (docs/formats.md, "2. Planbase") on the
 /// in-memory model: names, variants, steps, role bindings, values. The
 /// readers run it on what they read; the editor runs it live.
 std::vector<ValidationIssue> validatePlanbase(const Planbase &planbase);

@@ -7,8 +7,8 @@
 
 namespace sc {
 
-/// The planbase as canonical UTF-8 XML (contract section 2): elements and
-/// attributes in the contract's order, two-space indentation, defaults
+/// The planbase as canonical UTF-8 XML (docs/formats.md, "2. Planbase"): elements and
+/// attributes in the order of docs/formats.md, two-space indentation, defaults
 /// left out (clearance 200, radius 500, min 0, max unbounded, the default
 /// field, each field size that is the default), regions in RegionSet's
 /// canonical text, numbers without trailing zeros. The same model always

@@ -69,8 +69,8 @@ public:
         std::optional<Vec2> from;
         std::optional<Vec2> to;
         int fromRegion = 0; ///< the actor's region when the action starts
-        /// The action's target region (contract §7): dribble/move `to`, the
-        /// receiver's region for a pass, the shooter's region for a shot.
+        /// The action's target region (docs/formats.md, "6. Simulated opponents"): dribble/move
+        /// `to`, the receiver's region for a pass, the shooter's region for a shot.
         int targetRegion = 0;
     };
 

@@ -146,8 +146,8 @@ Outcome Simulator::play(int i, Rng &rng, bool switched) const
 
 namespace {
 
-/// The multiplicative-weights baseline (contract §7): draw in proportion
-/// to the weights.
+/// The multiplicative-weights baseline (docs/formats.md, "6. Simulated opponents"): draw in
+/// proportion to the weights.
 int drawByWeight(const std::vector<double> &weights, Rng &rng)
 {
     double total = 0;
@@ -249,7 +249,8 @@ SimulationReport Simulator::run(SimulationPolicy policy, int episodes, std::uint
                 (switched ? *mAfter : mBefore).trueProbability[std::size_t(chosen)]);
     }
     report.episodes = int(report.outcomes.size());
-    // The five windows of contract §7 are over the episodes asked for.
+    // The five windows of docs/formats.md, "6. Simulated opponents" are over the episodes asked
+    // for.
     std::vector<int> windowSuccesses(kWindows, 0), windowEpisodes(kWindows, 0);
     for (int e = 0; e < report.episodes; ++e) {
         const int w = int(qint64(e) * kWindows / episodes);

@@ -15,7 +15,7 @@
 
 namespace sc {
 
-/// How the simulated team chooses its plan (contract §7).
+/// How the simulated team chooses its plan (docs/formats.md, "6. Simulated opponents").
 enum class SimulationPolicy
 {
     Coach,
@@ -87,8 +87,8 @@ struct SimulationReport
 };
 
 /// The chance that every action of a plan succeeds against @p opponent
-/// (contract §7): the product over the actions, in the order the timeline
-/// plays them, of the opponent's success for the action's target region.
+/// (docs/formats.md, "6. Simulated opponents"): the product over the actions, in the order the
+/// timeline plays them, of the opponent's success for the action's target region.
 double planSuccessProbability(const PlanTimeline &timeline, const OpponentProfile &opponent);
 
 /// Reports progress during Simulator::run; returns false to stop the run.
@@ -96,9 +96,9 @@ double planSuccessProbability(const PlanTimeline &timeline, const OpponentProfil
 using SimulationProgress = std::function<bool(int episodesDone)>;
 
 /// Plays episodes of the plans applicable in one situation against a
-/// simulated opponent (contract §7): every action succeeds independently
-/// with the probability the opponent's first matching rule gives; the coach
-/// policy learns from each outcome exactly as `coach learn` does.
+/// simulated opponent (docs/formats.md, "6. Simulated opponents"): every action succeeds
+/// independently with the probability the opponent's first matching rule gives; the coach policy
+/// learns from each outcome exactly as `coach learn` does.
 class Simulator
 {
 public:

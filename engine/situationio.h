@@ -18,7 +18,7 @@ struct SituationReadResult
     Diagnostics diagnostics;
 };
 
-/// Reads a `*.situation.xml` file (contract section 3); diagnostics name
+/// Reads a `*.situation.xml` file (docs/formats.md, "3. Situation"); diagnostics name
 /// @p path. Reentrant, as every reader and writer of the engine is.
 SituationReadResult readSituationFile(const QString &path);
 /// Reads situation XML; @p fileName is used in diagnostics. Robot ids are

@@ -66,9 +66,9 @@ public:
     /// selection rule (options()).
     Decision decide(const Situation &situation);
 
-    /// Learns how the plan of @p decision went (contract §5). Returns an
-    /// empty string, or why the outcome does not fit the plan (a step or
-    /// action out of range, no plan decided), learning nothing then.
+    /// Learns how the plan of @p decision went (docs/formats.md, "5. Assessment and learning").
+    /// Returns an empty string, or why the outcome does not fit the plan (a step or action out of
+    /// range, no plan decided), learning nothing then.
     QString report(const Decision &decision, const Outcome &outcome);
 
     /// Adds the outcomes reported since the last save to the memory file,

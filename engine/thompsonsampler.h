@@ -15,17 +15,15 @@ struct PlanAssessment;
 ///
 /// One draw samples every record the plans read once from its Beta 2-2
 /// distribution Beta(fs*s + 2, ff*f + 2), whose mode (fs*s + 1) /
-/// (fs*s + ff*f + 2) is the paper's estimate (contract §5); a record two
-/// plans share gets one sample, as it stands for one unknown success rate.
-/// A context record use samples the context record alone, not blended with
-/// its kind-wide record: the back-off (blendedEstimate()) steadies a point
-/// estimate drawn from few observations, while a sample's spread is what
-/// should say how few they are, and that spread is what makes an untried
-/// context get tried. A plan's sampled score is the product of its samples,
-/// one per use; the plan with the best sampled score is chosen (the first
-/// on a tie). With sharpening (CoachOptions::sharpen) fs and ff are
-/// Coach::thompsonFactors(): the counts weigh more as the Coach remembers
-/// more plays, so the spread narrows faster than the counts alone narrow it.
+/// (fs*s + ff*f + 2) is the paper's estimate (docs/formats.md, "5. Assessment and learning"); a
+/// record two plans share gets one sample, as it stands for one unknown success rate. A context
+/// record use samples the context record alone, not blended with its kind-wide record: the back-off
+/// (blendedEstimate()) steadies a point estimate drawn from few observations, while a sample's
+/// spread is what should say how few they are, and that spread is what makes an untried context get
+/// tried. A plan's sampled score is the product of its samples, one per use; the plan with the best
+/// sampled score is chosen (the first on a tie). With sharpening (CoachOptions::sharpen) fs and ff
+/// are Coach::thompsonFactors(): the counts weigh more as the Coach remembers more plays, so the
+/// spread narrows faster than the counts alone narrow it.
 class ThompsonSampler
 {
 public:

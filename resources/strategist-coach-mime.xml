@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- SPDX-License-Identifier: GPL-3.0-or-later -->
-<!-- The documents the Strategist opens (contract sections 2 and 3): a
+<!-- The documents the Strategist opens (docs/formats.md, sections 2 and 3): a
      double-click on a planbase or a situation opens it in the Strategist. -->
 <mime-info xmlns="http://www.freedesktop.org/standards/shared-mime-info">
   <mime-type type="application/x-strategist-planbase+xml">

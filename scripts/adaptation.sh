@@ -50,8 +50,8 @@ sit="$SC_ROOT/planbases/situations"
 opp="$SC_ROOT/planbases/opponents"
 situations=(left-wing-attack counter-attack edge-of-box central-buildup)
 opponents=(weak-keeper tight-marking high-press near-post-keeper zonal-wings)
-# name|flags: the policies compared. "paper" is `coach simulate` as the
-# contract has it; the others add the adaptive options ("...+factors2" is
+# name|flags: the policies compared. "paper" is `coach simulate` as
+# docs/formats.md, "5. Assessment and learning" has it; the others add the adaptive options ("...+factors2" is
 # the preset before it sharpened). "adaptive+commit"
 # is a reference, not a policy a game can use: the preset told the horizon,
 # greedy in the last 100 episodes, the ones the table rates.

@@ -5,7 +5,7 @@ namespace sc::ssl {
 
 namespace {
 
-// Referee.Command values (protocol-facts.md §3.3).
+// Referee.Command values (ssl/proto/ssl_referee.proto, Referee.Command).
 enum Command
 {
     kNormalStart = 2,
@@ -50,8 +50,8 @@ void GameStateTracker::startCommand(int command)
     mPreparing = command >= kPrepareKickoffYellow && command < kDirectFreeYellow;
     // A free kick is taken under its own command, which stays while play
     // goes on: by the league's rule it ends as the ball moves. A kick-off or
-    // penalty is taken after NORMAL_START, which is running play as the
-    // contract has it.
+    // penalty is taken after NORMAL_START, which is running play (docs/ssl.md,
+    // "Game state: set plays in a game").
     mWatchBall =
         mPlayOnAfterFreeKick && command >= kDirectFreeYellow && command <= kIndirectFreeBlue;
     mBallAtStart.reset();

@@ -15,13 +15,14 @@ namespace sc::ssl {
 ///
 /// - HALT, STOP, timeouts, ball placement, goals and no message yet: play is
 ///   stopped (nullopt): the Coach idles.
-/// - NORMAL_START and FORCE_START: running (contract §10: the Coach runs
+/// - NORMAL_START and FORCE_START: running (docs/ssl.md, "Game state: set plays in a game": the
+/// Coach runs
 ///   then, as it always did, whatever came before).
 /// - PREPARE_KICKOFF_x / PREPARE_PENALTY_x: kickoff-/penalty-ours or -theirs
 ///   while the kick is prepared; a plan picked then goes on after the
 ///   NORMAL_START that lets the kick be taken.
 /// - DIRECT_FREE_x / INDIRECT_FREE_x: direct-/indirect-free-ours or -theirs
-///   for as long as the command lasts. Contract §10 has the Coach idle under
+///   for as long as the command lasts. The Coach is idle (docs/ssl.md) under
 ///   any command but NORMAL_START and FORCE_START, so a plan without a
 ///   gamestate condition never applies then. With @p playOnAfterFreeKick,
 ///   the league's rule instead: the free kick's state until the ball moves

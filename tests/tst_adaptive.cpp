@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The adaptive options (issue 9): Beta sampling, the selection rules,
+// The adaptive options (docs/adaptation.md): Beta sampling, the selection rules,
 // context records and their back-off, forgetting, memory format 2 and the
 // switching opponent. Statistics use fixed seeds: they are deterministic.
 #include "engine/actioncontext.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The adaptive options on the command line (issue 9): --selection,
+// The adaptive options on the command line (docs/adaptation.md): --selection,
 // --context, --discount, --samples, --adaptive on assess, pick, map and
 // simulate; simulate --switch-to/--switch-at, --stats and --runs; context
 // memories. The paper's default output is covered, unchanged, by tst_cli.

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The coach command end to end, through exactly the contract's surface.
+// The coach command end to end, through exactly the surface of docs/cli.md.
 #include "processrun.h"
 
 #include <QJsonArray>
@@ -173,8 +173,8 @@ void TestCli::applicableJson()
     QVERIFY(text.out.contains("ball carrier: robot 2 in region 36"));
 }
 
-// Contract §9: for every plan that is not applicable, the first failing
-// condition of each variant, 1-based, with its kind and words.
+// docs/formats.md, "Why a plan is not applicable": for every plan that is not applicable, the first
+// failing condition of each variant, 1-based, with its kind and words.
 void TestCli::applicableExplain()
 {
     const QString pb = writeTemp(

@@ -99,8 +99,8 @@ void TestCoach::firstConsistentVariant()
     QCOMPARE(plans[0].variant, 1);
 }
 
-// Paper Fig. 6 (contract §5): 1/3 and 2/3 a priori; 0.43/0.57 after B failed
-// at step 1, action 1; 0.57/0.43 after A succeeded.
+// Paper Fig. 6 (docs/formats.md, "Worked example: the paper's Fig. 6"): 1/3 and 2/3 a priori;
+// 0.43/0.57 after B failed at step 1, action 1; 0.57/0.43 after A succeeded.
 void TestCoach::fig6Sequence()
 {
     Coach coach(paperFig5());

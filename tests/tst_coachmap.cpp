@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The Coach map (contract §8): region by region, what the Coach would pick.
+// The Coach map (docs/formats.md, "What would the Coach pick here"): region by region, what the
+// Coach would pick.
 #include "engine/coachmap.h"
 #include "engine/planbasereader.h"
 #include "engine/situationio.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The planbase document's one typed change signal (issue 8): every undo
+// The planbase document's one typed change signal: every undo
 // command announces what it did, with the plan's index and the element's
 // path, and its undo announces the inverse. The views that follow plans
 // (the tree, the selection, the title) read nothing else.

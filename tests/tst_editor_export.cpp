@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Issue 8: a mirrored copy of a plan (Plan ▸ Mirror as new plan) and the
+// A mirrored copy of a plan (Plan ▸ Mirror as new plan) and the
 // exports from the File menu (a board image as PNG or SVG, the playbook as
 // PDF with a progress dialog that cancels), each through the real window
 // and its real dialogs.

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// History as a coach meets it (issue 8, defects 5 and 6): an edit that
+// History as a coach meets it: an edit that
 // changes nothing is no step, a delete shows on the board, and Undo and Redo
 // show the plan they change. Each test drives the real window.
 #include "editordriver.h"
@@ -47,7 +47,7 @@ void TestEditorHistory::openPaper()
     openBundledPlanbase(*mWindow, QStringLiteral("paper-fig6.planbase.xml"));
 }
 
-// Defect 5: Delete on a role that the step does not name (it stands where
+// Delete on a role that the step does not name (it stands where
 // the earlier steps left it) changes nothing, so History stays as it was.
 void TestEditorHistory::deletingNothingAddsNoUndoStep()
 {
@@ -75,7 +75,7 @@ void TestEditorHistory::deletingNothingAddsNoUndoStep()
     QCOMPARE(d.document()->undoStack()->count(), 1);
 }
 
-// Defect 5, the other ways to change nothing: the Delete key with nothing
+// The other ways to change nothing: the Delete key with nothing
 // to delete (or a carried role picked), a role placed on the cell it holds,
 // a drag that ends where it began. None enters History, and the redo steps
 // stay.
@@ -128,7 +128,7 @@ void TestEditorHistory::noOpEditsStayOutOfHistory()
     QVERIFY(d.rolePoint(QStringLiteral("B")).x() >= 0);
 }
 
-// Defect 5 as the README's tour meets it: add a step, delete the role that
+// As the README's tour meets it: add a step, delete the role that
 // no longer matters with X. Its conditions go, and its marker must show
 // that: a pale disc where the earlier steps left it, not the solid robot of
 // a role the step still names. A second click is refused with the reason.
@@ -167,7 +167,7 @@ void TestEditorHistory::deletingARoleInALaterStepClearsItsMarker()
     QVERIFY(!robotOf(QStringLiteral("A"))->faded);
 }
 
-// Defect 6: Undo all back to the opened planbase, Redo all: the plan is on
+// Undo all back to the opened planbase, Redo all: the plan is on
 // the board again.
 void TestEditorHistory::redoAllShowsThePlanAgain()
 {
@@ -201,7 +201,7 @@ void TestEditorHistory::redoAllShowsThePlanAgain()
     QVERIFY(d.rolePoint(QStringLiteral("B")).x() >= 0);
 }
 
-// Defect 6 in a planbase with plans: Undo all leaves another plan on the
+// In a planbase with plans: Undo all leaves another plan on the
 // board; Redo all brings the new plan back and shows it, not the other one.
 void TestEditorHistory::redoAllShowsTheNewPlanBesideOthers()
 {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Finding and organising plans (issue 8): the filter box over the tree,
+// Finding and organising plans: the filter box over the tree,
 // tags on plans, notes on steps, plans dragged between open planbases and
 // steps reordered in the strip, each through the real window.
 #include "editordriver.h"
@@ -43,7 +43,10 @@ private slots:
     void ctrlDragCopiesUnderAUniqueName();
 
 private:
-    void openOffense() { openBundledPlanbase(*mWindow, QStringLiteral("ssl-offense.planbase.xml")); }
+    void openOffense()
+    {
+        openBundledPlanbase(*mWindow, QStringLiteral("ssl-offense.planbase.xml"));
+    }
     /// The names of the plans the tree shows for the first planbase.
     QStringList visiblePlans() const;
     /// Opens the paper's planbase and shows step @p step of plan A.
@@ -100,7 +103,8 @@ void TestEditorOrganise::filterKeepsItsPlansAcrossEdits()
 {
     openOffense();
     EditorDriver d(mWindow.get());
-    d.typeInto(d.field<QLineEdit>(QStringLiteral("planFilter")), QStringLiteral("right-wing-cross"));
+    d.typeInto(d.field<QLineEdit>(QStringLiteral("planFilter")),
+               QStringLiteral("right-wing-cross"));
     QCOMPARE(visiblePlans(), QStringList{QStringLiteral("right-wing-cross")});
     // An edit rebuilds the tree: the filter still applies.
     mWindow->documentManager()->setCurrentPath(ElementPath::ofPlan(1));
@@ -330,8 +334,7 @@ void TestEditorOrganise::dropOn(QTreeWidgetItem *target, Qt::KeyboardModifiers m
     QVERIFY(target);
     const QPoint at = tree->visualItemRect(target).center();
     QMimeData data;
-    QDropEvent drop(QPointF(at), Qt::MoveAction | Qt::CopyAction, &data, Qt::LeftButton,
-                    modifiers);
+    QDropEvent drop(QPointF(at), Qt::MoveAction | Qt::CopyAction, &data, Qt::LeftButton, modifiers);
     // A synthetic drop never reaches an item view without a drag of its
     // own: hand it to the view's handler as the drag's end would.
     tree->dropPlan(&drop);

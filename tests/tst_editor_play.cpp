@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Playing a plan on the board (issue 8): the step strip's Play button moves
+// Playing a plan on the board: the step strip's Play button moves
 // the roles and the ball along the actions as PlanTimeline::at has them,
 // pauses, steps to the next step, loops, and gives the board back to
 // editing on Stop, on a click, on an edit and on another page.

@@ -129,7 +129,7 @@ void TestEditorRecovery::liveEditorIsNotRecovered()
     first.documentManager()->currentDocument()->undoStack()->setClean();
 }
 
-// Issue 8, defect 9: the offer names unsaved new work by the name asked for
+// The offer names unsaved new work by the name asked for
 // on New, not as "an unsaved new planbase".
 void TestEditorRecovery::newPlanbaseIsOfferedByItsName()
 {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// What trips a coach up the first time (issue 8): each test drives the real
+// What trips a coach up the first time: each test drives the real
 // window the way the coach did when the defect showed.
 #include "editordriver.h"
 
@@ -89,7 +89,7 @@ void TestEditorUsability::typeAtFocus(const QString &text)
     }
 }
 
-// Defect 2: rename a plan, Tab, type: the text goes into the description,
+// Rename a plan, Tab, type: the text goes into the description,
 // never to the tools.
 void TestEditorUsability::typingAfterTabDoesNotSwitchTools()
 {
@@ -115,7 +115,7 @@ void TestEditorUsability::typingAfterTabDoesNotSwitchTools()
     QCOMPARE(mWindow->board()->tool()->objectName(), QStringLiteral("dribbleTool"));
 }
 
-// Defect 2, every field: whatever text field of the Inspector has the
+// Every field: whatever text field of the Inspector has the
 // keyboard (line edit, description, editable role box, spin box), a tool's
 // letter goes into it and never switches the tool.
 void TestEditorUsability::lettersNeverLeaveATextField()
@@ -221,7 +221,7 @@ void TestEditorUsability::lettersNeverLeaveATextField()
     QVERIFY(panelFields >= 5);
 }
 
-// Defect 3: typing into a role's regions changes nothing until Enter, and an
+// Typing into a role's regions changes nothing until Enter, and an
 // invalid value is refused with the error shown beside the field.
 void TestEditorUsability::regionsApplyOnEnterOnlyWhenValid()
 {
@@ -288,7 +288,7 @@ void TestEditorUsability::regionsApplyOnEnterOnlyWhenValid()
     QVERIFY2(error->text().contains(QStringLiteral("abc")), qPrintable(error->text()));
 }
 
-// Defect 1: the palette highlights the tool just picked, not the one before.
+// The palette highlights the tool just picked, not the one before.
 void TestEditorUsability::paletteHighlightsTheActiveTool()
 {
     openPaper();
@@ -320,7 +320,7 @@ void TestEditorUsability::paletteHighlightsTheActiveTool()
     QCOMPARE(highlighted(), QString());
 }
 
-// Defect 4: the README's gesture, R and a drag that starts on A's own cell,
+// The README's gesture, R and a drag that starts on A's own cell,
 // widens A; right-drag or Alt removes; the mode shows before the press.
 void TestEditorUsability::paintStrokeFromTheOwnCellAdds()
 {
@@ -371,7 +371,7 @@ void TestEditorUsability::paintStrokeFromTheOwnCellAdds()
     QCOMPARE(stack->count(), count + 1);
 }
 
-// Defect 7: the first role adds the legend; the field must not move, or a
+// The first role adds the legend; the field must not move, or a
 // click aimed before lands in the wrong row.
 void TestEditorUsability::boardStaysPutWhenTheLegendAppears()
 {
@@ -406,7 +406,7 @@ void TestEditorUsability::boardStaysPutWhenTheLegendAppears()
     }
 }
 
-// Defect 7, the title band: the board without a plan (a new planbase, the
+// The title band: the board without a plan (a new planbase, the
 // planbase selected) keeps the rows a plan's title and legend take, so the
 // field does not move when the first plan is added or picked.
 void TestEditorUsability::boardStaysPutWhenAPlanIsShown()
@@ -435,7 +435,7 @@ void TestEditorUsability::boardStaysPutWhenAPlanIsShown()
     QCOMPARE(d.regionPoint(25), aimed);
 }
 
-// Seen while checking defect 6 by hand: the pointer left the board for the
+// Seen while checking the history by hand: the pointer left the board for the
 // History panel and the hover cell stayed shaded on the board, on a cell no
 // click was aimed at any more.
 void TestEditorUsability::hoverGoesWhenThePointerLeaves()
@@ -491,7 +491,7 @@ void TestEditorUsability::statusFollowsThePage()
     }
 }
 
-// Defect 8: a selected variant or step shows its own contents, not the
+// A selected variant or step shows its own contents, not the
 // plan's name and description; the step thumbnails draw the variant.
 void TestEditorUsability::inspectorShowsTheSelectedVariantAndStep()
 {
@@ -522,8 +522,8 @@ void TestEditorUsability::inspectorShowsTheSelectedVariantAndStep()
     auto *hint = d.field<QLabel>(QStringLiteral("variantHint"));
     QVERIFY(hint);
     QVERIFY(hint->wordWrap());
-    QVERIFY(hint->text().contains(mWindow->findChild<QDockWidget *>(QStringLiteral("elementsDock"))
-                                      ->windowTitle()));
+    QVERIFY(hint->text().contains(
+        mWindow->findChild<QDockWidget *>(QStringLiteral("elementsDock"))->windowTitle()));
 
     mWindow->documentManager()->setCurrentPath(ElementPath::ofStep(0, 1));
     QCoreApplication::processEvents();
@@ -541,7 +541,7 @@ void TestEditorUsability::inspectorShowsTheSelectedVariantAndStep()
     QVERIFY(d.field<QLineEdit>(QStringLiteral("planName")));
 }
 
-// Defect 9: a new plan's board and status bar say nothing about what is not
+// A new plan's board and status bar say nothing about what is not
 // there: no "step 1 of 1:" with nothing after it, no role of another plan.
 void TestEditorUsability::noStaleTextsOnANewPlan()
 {
@@ -561,7 +561,7 @@ void TestEditorUsability::noStaleTextsOnANewPlan()
     QVERIFY2(subtitle.startsWith(QStringLiteral("step 1 of 1")), qPrintable(subtitle));
 }
 
-// Defect 9: New asks for the planbase's name (it goes into files and
+// New asks for the planbase's name (it goes into files and
 // playbook footers), and the Inspector renames it later.
 void TestEditorUsability::planbaseNameIsAskedOnNewAndRenamable()
 {
@@ -599,7 +599,7 @@ void TestEditorUsability::planbaseNameIsAskedOnNewAndRenamable()
     QVERIFY(mWindow->windowTitle().contains(QStringLiteral("Set pieces")));
 }
 
-// Defect 12: a pass from a role that does not hold the ball is refused with
+// A pass from a role that does not hold the ball is refused with
 // a not-allowed cursor and the reason at the pointer.
 void TestEditorUsability::refusedActionSaysWhyAtThePointer()
 {
@@ -623,7 +623,7 @@ void TestEditorUsability::refusedActionSaysWhyAtThePointer()
     QVERIFY(!QToolTip::isVisible());
 }
 
-// Defect 12, the other end: a pass released on open field or on its own
+// The other end: a pass released on open field or on its own
 // passer adds nothing; the cursor and a tooltip at the pointer say why, with
 // the very text of the rule that refused it.
 void TestEditorUsability::refusedReleaseSaysWhyAtThePointer()
@@ -660,7 +660,7 @@ void TestEditorUsability::refusedReleaseSaysWhyAtThePointer()
     QCOMPARE(d.document()->undoStack()->count(), 1);
 }
 
-// Defect 10: a long problem is wrapped onto more lines (rows of their own
+// A long problem is wrapped onto more lines (rows of their own
 // height), not cut with an ellipsis, and its tooltip has the whole text.
 void TestEditorUsability::longProblemsWrap()
 {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Why a plan is not applicable (contract §9): the first condition k such
-// that conditions 1..k have no consistent binding, and its words.
+// Why a plan is not applicable (docs/formats.md, "Why a plan is not applicable"): the first
+// condition k such that conditions 1..k have no consistent binding, and its words.
 #include "engine/explanation.h"
 #include "engine/planbasereader.h"
 #include "engine/situationio.h"
@@ -243,8 +243,8 @@ void TestExplain::notApplicableInPlanbaseOrder()
 
 namespace {
 
-/// The rule of contract §9 by exhaustive enumeration, independent of the
-/// ConsistencyChecker: every injective map of the prefix's roles to robots.
+/// The rule of docs/formats.md, "Why a plan is not applicable" by exhaustive enumeration,
+/// independent of the ConsistencyChecker: every injective map of the prefix's roles to robots.
 class BruteForce
 {
 public:

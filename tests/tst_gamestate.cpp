@@ -20,7 +20,7 @@ using namespace sc::ssl;
 
 namespace {
 
-// Referee.Command values (protocol-facts.md §3.3).
+// Referee.Command values (ssl/proto/ssl_referee.proto, Referee.Command).
 constexpr int kHalt = 0, kStop = 1, kNormalStart = 2, kForceStart = 3, kPrepareKickoffYellow = 4,
               kPrepareKickoffBlue = 5, kPreparePenaltyBlue = 7, kDirectFreeYellow = 8,
               kDirectFreeBlue = 9, kIndirectFreeYellow = 10, kBallPlacementBlue = 17;
@@ -124,7 +124,8 @@ void TestGameState::commands()
 void TestGameState::freeKickEndsWhenTheBallMoves()
 {
     {
-        // As contract §10 has it: the free kick's state as long as its command.
+        // As docs/ssl.md, "Game state: set plays in a game" has it: the free kick's state as long
+        // as its command.
         GameStateTracker contract(TeamColor::Blue);
         const auto ours = std::optional(GameState::DirectFreeOurs);
         QCOMPARE(contract.update(referee(kDirectFreeBlue, 4), Vec2(1000, 500)), ours);
@@ -156,7 +157,8 @@ void TestGameState::kickoffIsItsPreparation()
     QCOMPARE(tracker.update(referee(kHalt, 2), Vec2(300, 0)), std::nullopt);
     QVERIFY(!tracker.isPreparing());
     QCOMPARE(tracker.update(referee(kPrepareKickoffYellow, 3), Vec2(0, 0)), ours);
-    // NORMAL_START is running play, as contract §10 has it, ball moved or not.
+    // NORMAL_START is running play, as docs/ssl.md, "Game state: set plays in a game" has it, ball
+    // moved or not.
     QCOMPARE(tracker.update(referee(kNormalStart, 4), Vec2(0, 0)),
              std::optional(GameState::Running));
     QVERIFY(!tracker.isPreparing());
@@ -273,7 +275,7 @@ void TestGameState::replayOfAFreeKick()
         // Idle in the STOP; the set play picked as the free kick is awarded
         // (and kept: the kicker at the edge of the box is no goal opportunity
         // while the kick waits); with play-on, running play once the ball is
-        // off (as the contract has it, the free kick's state all along); the
+        // off (as docs/ssl.md has it, the free kick's state all along); the
         // striker has it: step 2.
         QCOMPARE(changes.size(), std::size_t(playOn ? 4 : 3));
         QCOMPARE(std::get<1>(changes[0]), std::nullopt);

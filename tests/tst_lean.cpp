@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // A lean `coach`: the commands that neither draw nor speak SSL never link
-// nor load OpenGL, OSMesa, LLVM, Qt Gui, protobuf or Qt Network (issue 12);
-// the ones that draw run in coach-render, replay and live in coach-ssl,
-// with their arguments, output and exit code unchanged.
+// nor load OpenGL, OSMesa, LLVM, Qt Gui, protobuf or Qt Network (docs/performance.md, "Starting
+// `coach`"); the ones that draw run in coach-render, replay and live in coach-ssl, with their
+// arguments, output and exit code unchanged.
 #include "processrun.h"
 
 #include <QRegularExpression>

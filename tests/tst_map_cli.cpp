@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `coach map` end to end (contract §8): its JSON against `coach assess` of
-// the moved situations, its errors, and the picture it draws.
+// `coach map` end to end (docs/formats.md, "What would the Coach pick here"): its JSON against
+// `coach assess` of the moved situations, its errors, and the picture it draws.
 #include "engine/coachmap.h"
 #include "engine/planbasereader.h"
 #include "engine/situationio.h"

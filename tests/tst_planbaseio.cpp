@@ -65,7 +65,7 @@ Plan wingPass()
     return plan;
 }
 
-/// The contract's example planbase, as a model.
+/// The example planbase of docs/formats.md ("Complete example"), as a model.
 Planbase contractExample()
 {
     Planbase pb;

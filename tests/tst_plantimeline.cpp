@@ -93,8 +93,8 @@ void TestPlanTimeline::boundRobotsAndTargetRegions()
     QCOMPARE(s1.roles[0].robotId, 7);
     QCOMPARE(s1.roles[0].region, 24);
     QVERIFY(near(s1.roles[1].position, f.regionCenter(46)));
-    // Contract §7 target regions: dribble to 34, move to 47, the pass to
-    // where B stands then (47), the shot from B's region (47).
+    // The target regions of docs/formats.md, "6. Simulated opponents": dribble to 34, move to 47,
+    // the pass to where B stands then (47), the shot from B's region (47).
     const auto &a = timeline.actions();
     QCOMPARE(a[0].targetRegion, 34);
     QCOMPARE(a[1].targetRegion, 47);

@@ -1,11 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Properties of the engine on random planbases, situations and outcome
-// sequences, checked against an independent brute-force reading of the
-// contract (§2, §5): what the Coach calls applicable is possibly
-// applicable, consistent and the first consistent variant; every binding
-// satisfies its variant; the pruned and the plain search agree with the
-// brute force; probabilities sum to 1; documents survive write -> read ->
-// write byte for byte; learning never takes a count back.
+// sequences, checked against an independent brute-force reading of
+// docs/formats.md ("2. Planbase", "5. Assessment and learning"): what the Coach calls applicable is
+// possibly applicable, consistent and the first consistent variant; every binding satisfies its
+// variant; the pruned and the plain search agree with the brute force; probabilities sum to 1;
+// documents survive write -> read -> write byte for byte; learning never takes a count back.
 #include "engine/coach.h"
 #include "engine/memoryio.h"
 #include "engine/planbasereader.h"
@@ -147,7 +146,7 @@ Planbase randomPlanbase(Rng &rng, int carrierRegion)
     return pb;
 }
 
-// --- The contract read literally, with no search cleverness at all. ---
+// --- docs/formats.md read literally, with no search cleverness at all. ---
 
 double distance2ToSegment(const Vec2 &p, const Vec2 &a, const Vec2 &b)
 {

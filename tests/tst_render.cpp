@@ -136,7 +136,7 @@ void TestRender::bundledFontIsUsed()
     QCOMPARE(BundledFont::familyName(), QStringLiteral("DejaVu Sans"));
 }
 
-// Issue 8, defect 11: a role name longer than two letters stays inside its
+// A role name longer than two letters stays inside its
 // robot's disc: smaller, or abbreviated (the legend has the full name).
 void TestRender::longRoleNamesFitTheDisc()
 {
@@ -462,7 +462,7 @@ void TestRender::playbookPanels()
 
 void TestRender::bundledPlaybookIsSmall()
 {
-    // Issue 8: 47 plans in at most 3 MB, every board sharp at any zoom.
+    // 47 plans in at most 3 MB, every board sharp at any zoom.
     const PlanbaseReadResult read =
         readPlanbaseFile(QStringLiteral(SC_SOURCE_DIR "/planbases/ssl-offense.planbase.xml"));
     QVERIFY(read.planbase);

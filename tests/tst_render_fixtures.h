@@ -20,7 +20,7 @@ inline QString s(const char *text)
     return QString::fromLatin1(text);
 }
 
-/// The contract's example plan: dribble and run, pass, shoot.
+/// The example plan of docs/formats.md ("Complete example"): dribble and run, pass, shoot.
 inline Plan wingPass()
 {
     Plan p;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// coach replay over sc-loggen's scripted game: the timeline the contract
-// (§10) asks for, the same whatever the cameras or the compression, what
+// coach replay over sc-loggen's scripted game: the timeline of docs/ssl.md,
+// "coach replay", the same whatever the cameras or the compression, what
 // the Coach learnt, the window, --situation-at and every error.
 #include "processrun.h"
 #include "syntheticgame.h"

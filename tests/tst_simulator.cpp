@@ -215,7 +215,7 @@ void TestSimulator::outcomesAndCurve()
     for (std::uint8_t o : r.outcomes)
         successes += o;
     QCOMPARE(successes, r.successes);
-    // Five parts of the curve are the contract's five windows.
+    // Five parts of the curve are the five windows of docs/formats.md, "6. Simulated opponents".
     const std::vector<double> curve = r.curve(5);
     QCOMPARE(curve.size(), r.windows.size());
     for (std::size_t i = 0; i < curve.size(); ++i)

@@ -64,7 +64,7 @@ QStringList expectations(const QString &path, const QByteArray &data)
     return out;
 }
 
-// A valid plan to break in the validator tests: the contract's example.
+// A valid plan to break in the validator tests: the example of docs/formats.md.
 Plan wingPass()
 {
     Plan plan;

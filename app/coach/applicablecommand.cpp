@@ -11,7 +11,8 @@ namespace sc::cli {
 
 namespace {
 
-/// "explanations" of contract §9: numbers 1-based, plans by name.
+/// "explanations" of docs/formats.md, "Why a plan is not applicable": numbers 1-based, plans by
+/// name.
 QJsonArray explanationsJson(const Coach &coach, const std::vector<PlanExplanation> &explained)
 {
     QJsonArray plans;

@@ -79,9 +79,9 @@ struct ExtraTimings
     bool mappable = false;
 };
 
-/// The explanations of every plan that is not applicable (contract §9) and
-/// the Coach map of 80 regions (§8), @p n runs each from the situation as
-/// loaded.
+/// The explanations of every plan that is not applicable (docs/formats.md, "Why a plan is not
+/// applicable") and the Coach map of 80 regions (docs/formats.md, "What would the Coach pick
+/// here"), @p n runs each from the situation as loaded.
 ExtraTimings timeExplainAndMap(const Coach &coach, const Situation &situation, qint64 n)
 {
     ExtraTimings out;

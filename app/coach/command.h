@@ -10,7 +10,7 @@
 
 namespace sc::cli {
 
-/// Exit statuses of every `coach` command (contract §6).
+/// Exit statuses of every `coach` command (docs/cli.md, "Exit status").
 enum ExitCode
 {
     Done = 0,

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// coach: the Coach engine on the command line (contract §6), with Qt Core
+// coach: the Coach engine on the command line (docs/cli.md), with Qt Core
 // and the engine only. Command lines that draw run in coach-render, the
 // SSL ones (replay, live) in coach-ssl: Command::program says which.
 #include "coachmain.h"

@@ -16,7 +16,8 @@ namespace sc::cli {
 
 namespace {
 
-/// Contract §8: 80 regions in order, each with its applicable plans.
+/// As docs/formats.md, "What would the Coach pick here" has it: 80 regions in order, each with its
+/// applicable plans.
 QJsonObject mapJson(const Coach &coach, const CoachMap &map)
 {
     const auto &plans = coach.planbase().plans;

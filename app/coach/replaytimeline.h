@@ -9,9 +9,9 @@
 
 namespace sc::cli {
 
-/// The lines `coach replay` writes (contract §10): one per change of the
+/// The lines `coach replay` writes (docs/ssl.md, "coach replay"): one per change of the
 /// command, the ball carrier, the applicable set, the plan or the step,
-/// and a summary; JSON objects with their keys in the contract's order, or
+/// and a summary; JSON objects with their keys in the order shown there, or
 /// text.
 class ReplayTimeline
 {

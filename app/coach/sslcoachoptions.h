@@ -43,7 +43,7 @@ struct SslCoachOptions
         QStringLiteral("play-on-after-free-kick"),
         QStringLiteral("Running play once a free kick is taken (the ball moved 50 mm), as the "
                        "league's rules have it; by default only after NORMAL_START or "
-                       "FORCE_START (contract section 10).")};
+                       "FORCE_START (docs/ssl.md, \"Game state: set plays in a game\").")};
     /// The factors and the adaptive options (--selection, --adaptive, ...),
     /// as `assess` and `simulate` take them.
     SessionOptions coaching;
