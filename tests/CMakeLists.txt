@@ -99,7 +99,8 @@ sc_add_test(tst_sessionoptions SOURCES tst_sessionoptions.cpp LIBS sc_coach_cli)
 target_include_directories(tst_sessionoptions PRIVATE ${PROJECT_SOURCE_DIR}/app/coach)
 sc_add_test(tst_cli SOURCES tst_cli.cpp)
 target_compile_definitions(tst_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>"
-    PLANBASEGEN_BINARY="$<TARGET_FILE:sc-planbasegen>" SC_PROJECT_VERSION="${PROJECT_VERSION}")
+    PLANBASEGEN_BINARY="$<TARGET_FILE:sc-planbasegen>" SC_PROJECT_VERSION="${PROJECT_VERSION}"
+    SC_TEST_SSL=$<BOOL:${SC_BUILD_SSL}>)
 add_dependencies(tst_cli coach sc-planbasegen)
 if(SC_BUILD_GUI AND SC_BUILD_SSL)
     # A lean coach: no OpenGL, OSMesa, LLVM or Qt Gui unless it draws, no
@@ -265,6 +266,11 @@ endif()
 add_test(NAME tst_git_commit COMMAND ${CMAKE_COMMAND}
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/git_commit
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package/gitcommit_test.cmake)
+
+# A clone is complete: the paths and `coach` commands README.md and docs/
+# name exist, and no file cites a document outside the tree.
+add_test(NAME tst_docs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_check.sh
+    ${PROJECT_SOURCE_DIR} $<TARGET_FILE:coach>)
 
 # strategist --help and --version with no display at all.
 if(TARGET strategist)
