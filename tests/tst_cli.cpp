@@ -7,8 +7,8 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QRegularExpression>
+#include <QSet>
 #include <QTemporaryDir>
-
 #include <QTest>
 
 using sc::test::ProcessRun;
@@ -36,6 +36,7 @@ private slots:
     void bench();
     void budgetReported();
     void simulate();
+    void simulateTableIsAligned();
     void usageLinesListEveryOption();
     void exitStatusRule_data();
     void exitStatusRule();
@@ -548,16 +549,54 @@ void TestCli::simulate()
     QCOMPARE(coach({QStringLiteral("simulate"), pb, situation}).code, 2); // --opponent is required
 }
 
-// A command's usage line leaves out none of the options its list shows.
+// The text table of `coach simulate`: every column as wide as its widest
+// cell, so each column starts and ends at the same place on every line.
+void TestCli::simulateTableIsAligned()
+{
+    const Run r = coach(
+        {QStringLiteral("simulate"), source(QStringLiteral("planbases/ssl-offense.planbase.xml")),
+         source(QStringLiteral("planbases/situations/left-wing-attack.situation.xml")),
+         QStringLiteral("--opponent"),
+         source(QStringLiteral("planbases/opponents/weak-keeper.opponent.xml")),
+         QStringLiteral("--episodes"), QStringLiteral("200")});
+    QCOMPARE(r.code, 0);
+    const QStringList lines = QString::fromUtf8(r.out).split(u'\n');
+    const qsizetype head = lines.indexOf(
+        QRegularExpression(QStringLiteral("plan +true probability +chosen +successes")));
+    QVERIFY2(head >= 0, r.out.constData());
+    QStringList table;
+    for (qsizetype i = head; i < lines.size() && !lines[i].isEmpty(); ++i)
+        table << lines[i];
+    QVERIFY2(table.size() >= 3, r.out.constData()); // the planbase has plans of different names
+    QSet<qsizetype> nameWidths;
+    for (const QString &line : table) {
+        QCOMPARE(line.size(), table.first().size());
+        // Each numeric column ends where its header ends.
+        for (const char *header : {"probability", "chosen", "successes"}) {
+            const qsizetype end =
+                table.first().indexOf(QLatin1String(header)) + qsizetype(qstrlen(header));
+            QVERIFY2(line.at(end - 1) != u' ', qPrintable(line));
+            QVERIFY2(end == line.size() || line.at(end) == u' ', qPrintable(line));
+        }
+        nameWidths.insert(line.section(u' ', 0, 0).size());
+    }
+    QVERIFY(nameWidths.size() > 1); // names of different lengths, padded to one column
+}
+
+// A command's usage lines leave out none of the options its list shows.
 void TestCli::usageLinesListEveryOption()
 {
     const QRegularExpression option(QStringLiteral("^  (?:-h, )?(--[a-z-]+)"),
                                     QRegularExpression::MultilineOption);
-    for (const char *cmd :
-         {"validate", "applicable", "assess", "pick", "learn", "bench", "map", "simulate"}) {
+    QList<const char *> commands{"validate", "applicable", "assess", "pick",
+                                 "learn",    "bench",      "map",    "simulate"};
+    if (SC_TEST_SSL)
+        commands << "replay"
+                 << "live";
+    for (const char *cmd : commands) {
         const QString help =
             QString::fromUtf8(coach({QLatin1String(cmd), QStringLiteral("--help")}).out);
-        const QString usage = help.section(u'\n', 0, 0);
+        const QString usage = help.section(QStringLiteral("\n\n"), 0, 0);
         for (auto m = option.globalMatch(help); m.hasNext();) {
             const QString name = m.next().captured(1);
             if (name != QLatin1String("--help"))
@@ -611,6 +650,104 @@ void TestCli::exitStatusRule_data()
     QTest::newRow("bench: no iterations")
         << (QStringList{QStringLiteral("bench"), pb, fig6Situation()} + l({"--iterations", "0"}))
         << 2 << QStringLiteral("\nUsage: coach bench ");
+
+    // Every command: one usage error (exit 2, the usage line) and one
+    // input error (exit 1, FILE:LINE:COLUMN: error: TEXT).
+    const QString broken = writeTemp(QStringLiteral("rule-broken.planbase.xml"),
+                                     "<?xml version=\"1.0\"?>\n<planbase>\n  <plan name=\"A\">\n");
+    const QString inBroken = QStringLiteral("^") + QRegularExpression::escape(broken) +
+                             QStringLiteral(":\\d+:\\d+: error: ");
+    const QString situation = fig6Situation();
+    const QString opponent = source(QStringLiteral("planbases/opponents/weak-keeper.opponent.xml"));
+    const auto usage = [](const char *cmd) {
+        return QStringLiteral("\nUsage: coach %1 ").arg(QLatin1String(cmd));
+    };
+    QTest::newRow("validate: no planbase") << l({"validate"}) << 2 << usage("validate");
+    QTest::newRow("validate: broken planbase") << (l({"validate"}) << broken) << 1 << inBroken;
+    QTest::newRow("applicable: unknown option")
+        << (l({"applicable"}) << pb << situation << QStringLiteral("--bogus")) << 2
+        << usage("applicable");
+    QTest::newRow("applicable: broken planbase")
+        << (l({"applicable"}) << broken << situation) << 1 << inBroken;
+    QTest::newRow("assess: negative factor")
+        << (l({"assess"}) << pb << situation << QStringLiteral("--success-factor")
+                          << QStringLiteral("-1"))
+        << 2 << usage("assess");
+    QTest::newRow("assess: broken planbase")
+        << (l({"assess"}) << broken << situation) << 1 << inBroken;
+    QTest::newRow("pick: bad seed")
+        << (l({"pick"}) << pb << situation << QStringLiteral("--seed") << QStringLiteral("x")) << 2
+        << usage("pick");
+    QTest::newRow("pick: broken planbase") << (l({"pick"}) << broken << situation) << 1 << inBroken;
+    QTest::newRow("learn: bad outcome")
+        << (QStringList{QStringLiteral("learn"), mem, QStringLiteral("--planbase"), pb} +
+            l({"--plan", "A", "--outcome", "won"}))
+        << 2 << usage("learn");
+    QTest::newRow("learn: broken planbase")
+        << (QStringList{QStringLiteral("learn"), mem, QStringLiteral("--planbase"), broken} +
+            l({"--plan", "A", "--outcome", "success"}))
+        << 1 << inBroken;
+    QTest::newRow("map: size below the minimum")
+        << (l({"map"}) << pb << situation << QStringLiteral("--size") << QStringLiteral("10x10")
+                       << QStringLiteral("--output") << png)
+        << 2 << usage("map");
+    QTest::newRow("map: broken planbase") << (l({"map"}) << broken << situation) << 1 << inBroken;
+    QTest::newRow("simulate: no opponent")
+        << (l({"simulate"}) << pb << situation) << 2 << usage("simulate");
+    QTest::newRow("simulate: broken planbase")
+        << (l({"simulate"}) << broken << situation << QStringLiteral("--opponent") << opponent) << 1
+        << inBroken;
+    QTest::newRow("bench: broken planbase")
+        << (l({"bench"}) << broken << situation) << 1 << inBroken;
+    QTest::newRow("render: no output")
+        << (l({"render"}) << pb << QStringLiteral("--plan") << QStringLiteral("A")) << 2
+        << usage("render");
+    QTest::newRow("render: broken planbase")
+        << (l({"render"}) << broken << QStringLiteral("--plan") << QStringLiteral("A")
+                          << QStringLiteral("--output") << png)
+        << 1 << inBroken;
+    if (!SC_TEST_SSL)
+        return;
+    const QString notALog = writeTemp(QStringLiteral("rule-not-a.log"), "not an SSL log\n");
+    const QString inLog =
+        QStringLiteral("^") + QRegularExpression::escape(notALog) + QStringLiteral(":1:1: error: ");
+    QTest::newRow("replay: team green")
+        << (l({"replay"}) << notALog << QStringLiteral("--team") << QStringLiteral("green")
+                          << QStringLiteral("--planbase") << pb)
+        << 2 << usage("replay");
+    QTest::newRow("replay: not a log")
+        << (l({"replay"}) << notALog << QStringLiteral("--team") << QStringLiteral("blue")
+                          << QStringLiteral("--planbase") << pb)
+        << 1 << inLog;
+    QTest::newRow("replay: broken planbase")
+        << (l({"replay"}) << notALog << QStringLiteral("--team") << QStringLiteral("blue")
+                          << QStringLiteral("--planbase") << broken)
+        << 1 << inBroken;
+    QTest::newRow("replay: --send one address")
+        << (l({"replay"}) << notALog << QStringLiteral("--send") << QStringLiteral("127.0.0.1:1"))
+        << 2 << usage("replay");
+    QTest::newRow("replay: --send and --json")
+        << (l({"replay"}) << notALog << QStringLiteral("--send")
+                          << QStringLiteral("127.0.0.1:1,127.0.0.1:2") << QStringLiteral("--json"))
+        << 2 << usage("replay");
+    QTest::newRow("replay: --speed 0")
+        << (l({"replay"}) << notALog << QStringLiteral("--send")
+                          << QStringLiteral("127.0.0.1:1,127.0.0.1:2") << QStringLiteral("--speed")
+                          << QStringLiteral("0"))
+        << 2 << usage("replay");
+    QTest::newRow("replay: --speed without --send")
+        << (l({"replay"}) << notALog << QStringLiteral("--team") << QStringLiteral("blue")
+                          << QStringLiteral("--planbase") << pb << QStringLiteral("--speed")
+                          << QStringLiteral("2"))
+        << 2 << usage("replay");
+    QTest::newRow("replay: --send a file that is no log")
+        << (l({"replay"}) << notALog << QStringLiteral("--send")
+                          << QStringLiteral("127.0.0.1:1,127.0.0.1:2"))
+        << 1 << inLog;
+    QTest::newRow("live: team green")
+        << (l({"live", "--team", "green", "--planbase"}) << pb) << 2 << usage("live");
+    QTest::newRow("live: broken planbase")
+        << (l({"live", "--team", "blue", "--planbase"}) << broken) << 1 << inBroken;
 }
 
 void TestCli::exitStatusRule()

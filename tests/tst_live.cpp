@@ -2,7 +2,7 @@
 // coach live driven by a fake vision and referee sender on 127.0.0.1: the
 // scripted game of sc-loggen, sent at twice its speed, gives the same
 // decision lines as coach replay over the same packets, and the memory
-// learnt is saved.
+// learnt is saved; `coach replay --send` sends a log as that sender does.
 #include "processrun.h"
 #include "scenario.h"
 #include "syntheticgame.h"
@@ -117,6 +117,25 @@ void sendLog(const QString &log, quint16 vision, quint16 referee, double speed)
     sendLogTo(log, {{vision, referee}}, speed);
 }
 
+/// sc-loggen's scripted game, written to DIR/game.log.
+QString scriptedGame(const QTemporaryDir &dir)
+{
+    const QString log = dir.filePath(QStringLiteral("game.log"));
+    QString error;
+    if (!loggen::writeSyntheticGame(log, {}, &error))
+        qFatal("%s", qPrintable(error));
+    return log;
+}
+
+/// `coach replay LOG --team blue --planbase P --json`: what coach live must match.
+ProcessRun replayJson(const QString &log, const QString &planbase = kPlanbase)
+{
+    return runProcess(QStringLiteral(COACH_BINARY),
+                      {QStringLiteral("replay"), log, QStringLiteral("--team"),
+                       QStringLiteral("blue"), QStringLiteral("--planbase"), planbase,
+                       QStringLiteral("--json")});
+}
+
 /// The synthetic game's opponent's memory in @p dir.
 QString syntheticYellowMemory(const QString &dir)
 {
@@ -151,6 +170,8 @@ private slots:
     void usageErrors();
     void scenarioAsTheReplay_data();
     void scenarioAsTheReplay();
+    void replaySendsTheLog();
+    void replaySendIntoLive();
 
 private:
     /// Plays the scripted game (written to @p dir as game.log), sent at
@@ -201,10 +222,7 @@ void TestLive::scenarioAsTheReplay()
     QVERIFY(live.waitForFinished(20000));
     QCOMPARE(live.exitCode(), 0);
     const QByteArray out = live.readAllStandardOutput();
-    const ProcessRun replay =
-        runProcess(QStringLiteral(COACH_BINARY),
-                   {QStringLiteral("replay"), log, QStringLiteral("--team"), QStringLiteral("blue"),
-                    QStringLiteral("--planbase"), offense, QStringLiteral("--json")});
+    const ProcessRun replay = replayJson(log, offense);
     QCOMPARE(replay.code, 0);
     QStringList got = decisions(out);
     QStringList want = decisions(replay.out);
@@ -257,10 +275,7 @@ void TestLive::scriptedGameAsTheReplay()
     const QString log = dir.filePath(QStringLiteral("game.log"));
     const QString memory = dir.filePath(QStringLiteral("live.memory.xml"));
 
-    const ProcessRun replay =
-        runProcess(QStringLiteral(COACH_BINARY),
-                   {QStringLiteral("replay"), log, QStringLiteral("--team"), QStringLiteral("blue"),
-                    QStringLiteral("--planbase"), kPlanbase, QStringLiteral("--json")});
+    const ProcessRun replay = replayJson(log);
     QCOMPARE(replay.code, 0);
     QCOMPARE(decisions(out), decisions(replay.out));
     QCOMPARE(decisions(out).size(), 17);
@@ -353,10 +368,7 @@ void TestLive::decisionsOverTcp()
     QCOMPARE(live.exitCode(), 0);
     QCOMPARE(live.readAllStandardOutput(), QByteArray()); // nothing on stdout
 
-    const ProcessRun replay =
-        runProcess(QStringLiteral(COACH_BINARY),
-                   {QStringLiteral("replay"), log, QStringLiteral("--team"), QStringLiteral("blue"),
-                    QStringLiteral("--planbase"), kPlanbase, QStringLiteral("--json")});
+    const ProcessRun replay = replayJson(log);
     QCOMPARE(decisions(got), decisions(replay.out));
     const QList<QByteArray> lines = got.trimmed().split('\n');
     QCOMPARE(latest, lines.last() + '\n');
@@ -618,6 +630,115 @@ void TestLive::decisionClientsAreCapped()
     QCOMPARE(live.exitCode(), 0);
     const QByteArray err = live.readAllStandardError();
     QVERIFY2(err.contains("decision clients: 2 connected, 2 refused, 0 dropped"), err.constData());
+}
+
+// `coach replay LOG --send V,R --speed 10`: every vision record to V and
+// every referee record to R, in the log's order, ten times as fast as
+// they were received.
+void TestLive::replaySendsTheLog()
+{
+    QTemporaryDir dir;
+    const QString log = scriptedGame(dir);
+    QString error;
+    QList<QByteArray> wantVision, wantReferee;
+    double logSeconds = 0;
+    {
+        ssl::LogReader reader;
+        QVERIFY2(reader.open(log, &error), qPrintable(error));
+        ssl::LogRecord r;
+        std::optional<std::int64_t> first;
+        while (reader.next(r)) {
+            first = first.value_or(r.timestampNs);
+            logSeconds = double(r.timestampNs - *first) * 1e-9;
+            if (r.type == 2 || r.type == 4)
+                wantVision << r.payload;
+            else if (r.type == 3)
+                wantReferee << r.payload;
+        }
+    }
+    QVERIFY(logSeconds > 10);
+    QVERIFY(!wantVision.isEmpty() && !wantReferee.isEmpty());
+
+    QUdpSocket vision, referee;
+    for (QUdpSocket *s : {&vision, &referee}) {
+        QVERIFY(s->bind(QHostAddress::LocalHost, 0));
+        s->setSocketOption(QAbstractSocket::ReceiveBufferSizeSocketOption, 4 << 20);
+    }
+    QProcess sender;
+    sender.start(QStringLiteral(COACH_BINARY),
+                 {QStringLiteral("replay"), log, QStringLiteral("--send"),
+                  local(vision.localPort()) + u',' + local(referee.localPort()),
+                  QStringLiteral("--speed"), QStringLiteral("10")});
+    QVERIFY(sender.waitForStarted());
+    QList<QByteArray> gotVision, gotReferee;
+    QElapsedTimer clock;
+    qint64 firstNs = -1, lastNs = -1;
+    const auto drain = [&](QUdpSocket &s, QList<QByteArray> &into) {
+        while (s.hasPendingDatagrams()) {
+            QByteArray d(int(s.pendingDatagramSize()), Qt::Uninitialized);
+            d.resize(s.readDatagram(d.data(), d.size()));
+            into << d;
+            if (firstNs < 0) {
+                clock.start();
+                firstNs = 0;
+            }
+            lastNs = clock.nsecsElapsed();
+        }
+    };
+    QElapsedTimer limit;
+    limit.start();
+    while (sender.state() != QProcess::NotRunning && limit.elapsed() < 30000) {
+        vision.waitForReadyRead(5);
+        drain(vision, gotVision);
+        drain(referee, gotReferee);
+        sender.waitForFinished(0);
+    }
+    QVERIFY(sender.state() == QProcess::NotRunning || sender.waitForFinished(10000));
+    QThread::msleep(50);
+    drain(vision, gotVision);
+    drain(referee, gotReferee);
+    QCOMPARE(sender.exitCode(), 0);
+    QVERIFY2(sender.readAllStandardOutput().isEmpty(), "--send writes nothing to stdout");
+    const QByteArray said = sender.readAllStandardError();
+    QVERIFY2(
+        said.contains(QStringLiteral("sent %1 vision datagrams").arg(wantVision.size()).toUtf8()),
+        said.constData());
+    QCOMPARE(gotVision.size(), wantVision.size());
+    QCOMPARE(gotReferee.size(), wantReferee.size());
+    QVERIFY(gotVision == wantVision);
+    QVERIFY(gotReferee == wantReferee);
+    // About a tenth of the log's time: a loose bound, the machine may be busy.
+    const double seconds = double(lastNs) * 1e-9;
+    QVERIFY2(seconds > 0.7 * logSeconds / 10 && seconds < logSeconds / 10 + 3,
+             qPrintable(
+                 QStringLiteral("%1 s for a %2 s log at --speed 10").arg(seconds).arg(logSeconds)));
+}
+
+// What a team does with --send: play a log into a running `coach live`,
+// which then decides as `coach replay --json` does over the same log.
+void TestLive::replaySendIntoLive()
+{
+    QTemporaryDir dir;
+    const QString log = scriptedGame(dir);
+    const quint16 vision = freePort();
+    const quint16 referee = freePort();
+    QProcess live;
+    startLive(live, local(vision), local(referee), {});
+    const ProcessRun sent = runProcess(QStringLiteral(COACH_BINARY),
+                                       {QStringLiteral("replay"), log, QStringLiteral("--send"),
+                                        local(vision) + u',' + local(referee),
+                                        QStringLiteral("--speed"), QStringLiteral("2")});
+    QCOMPARE(sent.code, 0);
+    QThread::msleep(300); // the last datagrams through coach live
+    live.terminate();
+    QVERIFY(live.waitForFinished(10000));
+    QCOMPARE(live.exitCode(), 0);
+    const QByteArray out = live.readAllStandardOutput();
+
+    const ProcessRun replay = replayJson(log);
+    QCOMPARE(replay.code, 0);
+    QCOMPARE(decisions(out), decisions(replay.out));
+    QCOMPARE(decisions(out).size(), 17);
 }
 
 QTEST_GUILESS_MAIN(TestLive)

@@ -57,6 +57,7 @@ if(SC_BUILD_SSL)
         decisionoutput.cpp decisionoutput.h
         livecommand.cpp
         livememory.cpp livememory.h
+        logsender.cpp logsender.h
         replaycommand.cpp
         replaytimeline.cpp replaytimeline.h
         signalwatcher.cpp signalwatcher.h

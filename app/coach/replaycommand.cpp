@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "logsender.h"
 #include "replaytimeline.h"
 #include "sslcoachoptions.h"
 #include "sslruns.h"
@@ -6,6 +7,7 @@
 #include "engine/savefile.h"
 #include "engine/situationio.h"
 
+#include <cmath>
 #include <limits>
 
 namespace sc::cli {
@@ -33,6 +35,14 @@ struct ReplayOptions
     QCommandLineOption output{QStringLiteral("output"),
                               QStringLiteral("With --situation-at: the file (default stdout)."),
                               QStringLiteral("FILE")};
+    QCommandLineOption send{
+        QStringLiteral("send"),
+        QStringLiteral("Instead of running the Coach, send the log's vision and referee records "
+                       "as UDP datagrams to these addresses, at the times they were received."),
+        QStringLiteral("VISION_ADDR:PORT,REFEREE_ADDR:PORT")};
+    QCommandLineOption speed{QStringLiteral("speed"),
+                             QStringLiteral("With --send: F times real time (default 1)."),
+                             QStringLiteral("F")};
 };
 
 int writeSituationAt(ssl::Replay &replay, double at, const QString &log, const QString &output,
@@ -45,7 +55,7 @@ int writeSituationAt(ssl::Replay &replay, double at, const QString &log, const Q
         return false;
     });
     if (!found) {
-        io.err << log << ": error: no vision frame at or after " << at << " s\n";
+        io.err << log << ":1:1: error: no vision frame at or after " << at << " s\n";
         return InvalidInput;
     }
     const QByteArray xml = writeSituation(*found);
@@ -61,6 +71,24 @@ int writeSituationAt(ssl::Replay &replay, double at, const QString &log, const Q
     return Done;
 }
 
+/// `coach replay LOG --send ...`: plays the log to the addresses, then says
+/// on stderr what it sent.
+int sendLog(const QString &log, const LogSendOptions &options, Io &io)
+{
+    LogSender sender(options);
+    QString error;
+    if (!sender.send(log, &error)) {
+        io.err << log << ":1:1: error: " << error << '\n';
+        return InvalidInput;
+    }
+    const LogSendCounts &n = sender.counts();
+    io.err << "coach replay: sent " << n.vision << " vision datagrams to "
+           << options.vision.toString() << " and " << n.referee << " referee datagrams to "
+           << options.referee.toString() << " in " << QString::number(n.seconds, 'f', 3) << " s ("
+           << n.skipped << " records skipped, " << n.bad << " bad)\n";
+    return Done;
+}
+
 /// The command line, checked.
 struct ReplayArgs
 {
@@ -71,26 +99,69 @@ struct ReplayArgs
     bool json = false;
     bool everyFrame = false;
     bool tracker = false;
-    bool situationAt = false; ///< write the situation at window.from instead
-    QString output;           ///< of --situation-at; empty: stdout
+    bool situationAt = false;           ///< write the situation at window.from instead
+    QString output;                     ///< of --situation-at; empty: stdout
+    std::optional<LogSendOptions> send; ///< --send: play the log, run no Coach
 };
+
+/// Reads --send and --speed (and the window) into @p a; the other options
+/// do not go with --send. Returns an exit code to return at once, or -1.
+int parseSend(const QCommandLineParser &parser, const ReplayOptions &o, const Command &self, Io &io,
+              ReplayArgs &a)
+{
+    const QStringList allowed{o.send.names().constFirst(), o.speed.names().constFirst(),
+                              o.from.names().constFirst(), o.to.names().constFirst()};
+    for (const QString &name : parser.optionNames())
+        if (!allowed.contains(name))
+            return usageError(self, QStringLiteral("--%1 does not go with --send").arg(name), io);
+    const QStringList to = parser.value(o.send).split(u',');
+    if (to.size() != 2)
+        return usageError(
+            self,
+            QStringLiteral("--send takes VISION_ADDR:PORT,REFEREE_ADDR:PORT, not '%1'")
+                .arg(parser.value(o.send)),
+            io);
+    QString error;
+    const auto vision = ssl::Endpoint::parse(to[0], &error);
+    const auto referee = vision ? ssl::Endpoint::parse(to[1], &error) : vision;
+    if (!referee)
+        return usageError(self, error, io);
+    LogSendOptions send{*vision, *referee};
+    if (parser.isSet(o.speed)) {
+        bool ok = false;
+        send.speed = parser.value(o.speed).toDouble(&ok);
+        if (!ok || !std::isfinite(send.speed) || send.speed <= 0)
+            return usageError(
+                self,
+                QStringLiteral("--speed takes a number F > 0, not '%1'").arg(parser.value(o.speed)),
+                io);
+    }
+    send.from = a.window.from;
+    send.to = a.window.to;
+    a.send = send;
+    return -1;
+}
 
 /// Parses @p args into @p a; returns an exit code to return at once, or -1.
 int parse(const Command &self, const QStringList &args, Io &io, ReplayArgs &a)
 {
     QCommandLineParser parser;
     const ReplayOptions o;
-    for (const auto &option : {o.coach.team, o.coach.planbase, o.coach.memory, o.from, o.to, o.json,
-                               o.situationAt, o.output, o.coach.seed, o.coach.stepTimeout,
-                               o.coach.violationTimeout, o.coach.playOn, o.everyFrame, o.tracker})
+    for (const auto &option :
+         {o.coach.team, o.coach.planbase, o.coach.memory, o.from, o.to, o.json, o.situationAt,
+          o.output, o.coach.seed, o.coach.stepTimeout, o.coach.violationTimeout, o.coach.playOn,
+          o.everyFrame, o.tracker, o.send, o.speed})
         parser.addOption(option);
     o.coach.coaching.addCoachingOptions(parser);
     parser.addPositionalArgument(QStringLiteral("LOG"),
                                  QStringLiteral("An SSL_LOG_FILE (gzip when it ends in gz)."));
     if (const int code = parseArguments(parser, self, args, io, 1, 1); code >= 0)
         return code;
-    if (const int code = readCoachArgs(parser, o.coach, self, io, a.coach); code >= 0)
-        return code;
+    if (!parser.isSet(o.send) && parser.isSet(o.speed))
+        return usageError(self, QStringLiteral("--speed goes with --send only"), io);
+    if (!parser.isSet(o.send))
+        if (const int code = readCoachArgs(parser, o.coach, self, io, a.coach); code >= 0)
+            return code;
     QString error;
     // --situation-at T starts the replay at T, like --from T.
     const std::pair<const QCommandLineOption *, double *> times[] = {
@@ -103,9 +174,11 @@ int parse(const Command &self, const QStringList &args, Io &io, ReplayArgs &a)
             return usageError(self, error, io);
         *into = *s;
     }
+    a.log = parser.positionalArguments().constFirst();
+    if (parser.isSet(o.send))
+        return parseSend(parser, o, self, io, a);
     if (!readLiveOptions(parser, o.coach, a.live, &error))
         return usageError(self, error, io);
-    a.log = parser.positionalArguments().constFirst();
     a.json = parser.isSet(o.json);
     a.everyFrame = parser.isSet(o.everyFrame);
     a.tracker = parser.isSet(o.tracker);
@@ -121,6 +194,8 @@ int runReplay(const Command &self, const QStringList &args, Io &io)
     ReplayArgs a;
     if (const int code = parse(self, args, io, a); code >= 0)
         return code;
+    if (a.send)
+        return sendLog(a.log, *a.send, io);
     const std::unique_ptr<Coach> coach = loadCoach(a.coach, io);
     if (!coach)
         return InvalidInput;

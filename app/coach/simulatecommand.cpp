@@ -8,6 +8,10 @@
 
 #include <QJsonArray>
 
+#include <algorithm>
+#include <array>
+#include <vector>
+
 namespace sc::cli {
 
 namespace {
@@ -84,10 +88,23 @@ void printReport(const SimulationReport &report, const Session &session, const S
            << QString::number(report.oracleRate, 'f', 3) << ")\nwindows:";
     for (double w : report.windows)
         io.out << ' ' << QString::number(w, 'f', 3);
-    io.out << "\n\nplan  true probability  chosen  successes\n";
+    // Each column as wide as its widest cell: names to the left, numbers to the right.
+    std::vector<QStringList> rows{{QStringLiteral("plan"), QStringLiteral("true probability"),
+                                   QStringLiteral("chosen"), QStringLiteral("successes")}};
     for (const auto &p : report.plans)
-        io.out << pb.plans[p.plan].name << "  " << QString::number(p.trueProbability, 'f', 3)
-               << "  " << p.chosen << "  " << p.successes << '\n';
+        rows.push_back({pb.plans[p.plan].name, QString::number(p.trueProbability, 'f', 3),
+                        QString::number(p.chosen), QString::number(p.successes)});
+    std::array<qsizetype, 4> width{};
+    for (const QStringList &row : rows)
+        for (qsizetype c = 0; c < 4; ++c)
+            width[c] = std::max(width[c], row[c].size());
+    io.out << "\n\n";
+    for (const QStringList &row : rows) {
+        io.out << row[0].leftJustified(width[0]);
+        for (qsizetype c = 1; c < 4; ++c)
+            io.out << "  " << row[c].rightJustified(width[c]);
+        io.out << '\n';
+    }
     if (report.switchAt >= 0)
         io.out << "\nopponent switched after " << report.switchAt
                << " episodes; best plan's true rate then "

@@ -32,6 +32,14 @@ Command sslCommand(QString name, QString synopsis, QString summary,
     return c;
 }
 
+/// The options every command that runs the Coach takes (SessionOptions).
+QString coachingSynopsis()
+{
+    return QStringLiteral(
+        "[--success-factor F] [--failure-factor F] [--selection proportional|thompson|greedy-mode] "
+        "[--context] [--discount G] [--detect-change] [--sharpen N] [--samples N] [--adaptive]");
+}
+
 } // namespace
 
 const SslCommands &sslCommands()
@@ -48,20 +56,31 @@ Command replayCommand()
 {
     return sslCommand(
         QStringLiteral("replay"),
-        QStringLiteral("LOG --team blue|yellow --planbase P [--memory M] [--from S] "
-                       "[--to S] [--json] [--situation-at T [--output FILE]]"),
-        QStringLiteral("Run the Coach over a recorded SSL game and write its timeline."),
+        QStringLiteral("LOG --team blue|yellow --planbase P [--memory M] [--from S] [--to S] "
+                       "[--json] [--seed N] [--step-timeout S] [--violation-timeout S] "
+                       "[--every-frame] [--play-on-after-free-kick] [--tracker] "
+                       "[--situation-at T [--output FILE]] ") +
+            coachingSynopsis() +
+            QStringLiteral("\n       coach replay LOG --send VISION_ADDR:PORT,REFEREE_ADDR:PORT "
+                           "[--speed F] [--from S] [--to S]"),
+        QStringLiteral("Run the Coach over a recorded SSL game and write its timeline, or send "
+                       "the game as UDP datagrams."),
         &SslCommands::replay);
 }
 
 Command liveCommand()
 {
-    return sslCommand(QStringLiteral("live"),
-                      QStringLiteral("--team blue|yellow --planbase P [--vision ADDR:PORT] "
-                                     "[--referee ADDR:PORT] [--memory M | --memory-dir DIR] "
-                                     "[--decisions ADDR:PORT|-] [--duration S]"),
-                      QStringLiteral("Run the Coach on a game's vision and referee packets."),
-                      &SslCommands::live);
+    return sslCommand(
+        QStringLiteral("live"),
+        QStringLiteral("--team blue|yellow --planbase P [--vision ADDR:PORT] "
+                       "[--referee ADDR:PORT] [--tracker ADDR:PORT] [--filter] "
+                       "[--memory M | --memory-dir DIR] [--decisions -|[udp:|tcp:]ADDR:PORT] "
+                       "[--max-clients N] [--every-frame] [--duration S] [--seed N] "
+                       "[--step-timeout S] [--violation-timeout S] "
+                       "[--play-on-after-free-kick] ") +
+            coachingSynopsis(),
+        QStringLiteral("Run the Coach on a game's vision and referee packets."),
+        &SslCommands::live);
 }
 
 } // namespace sc::cli
