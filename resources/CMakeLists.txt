@@ -6,6 +6,13 @@
 install(FILES strategist-coach-mime.xml
     DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages RENAME strategist-coach.xml)
 
+# The component ID is reverse DNS under a domain nobody can own:
+# strategist.example.invalid (.invalid is reserved for good, RFC 6761). The
+# project has no domain of its own, and a hosting name (io.github.NAME) or
+# a guessed one would be somebody else's and could collide with a real
+# project; AppStream only notes that it does not know the TLD (an info,
+# cid-maybe-not-rdns). A project that gets a domain changes it here, in the
+# file's name and in tests/package/deb_test.cmake.
 set(SC_METAINFO_URL "")
 if(SC_PACKAGE_HOMEPAGE)
     set(SC_METAINFO_URL "  <url type=\"homepage\">${SC_PACKAGE_HOMEPAGE}</url>\n")
