@@ -44,6 +44,7 @@ add_library(sc_engine STATIC
     planbasevalidator.cpp planbasevalidator.h
     planbasewriter.cpp planbasewriter.h
     planfilter.cpp planfilter.h
+    readresult.h
     regionset.cpp regionset.h
     rng.cpp rng.h
     savefile.cpp savefile.h

@@ -135,7 +135,7 @@ MemoryReadResult readMemoryFile(const QString &path)
         return readMemory(*data, path);
     if (missing) { // nothing learnt yet
         result.diagnostics.clear();
-        result.memory = CoachMemory{};
+        result.value = CoachMemory{};
     }
     return result;
 }

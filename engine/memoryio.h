@@ -1,22 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "engine/diagnostic.h"
 #include "engine/memory.h"
+#include "engine/readresult.h"
 
 #include <QByteArray>
 #include <QString>
 
-#include <optional>
-
 namespace sc {
 
 /// A coach memory, or (with any error) none and the diagnostics that say why.
-struct MemoryReadResult
-{
-    std::optional<CoachMemory> memory;
-    Diagnostics diagnostics;
-};
+using MemoryReadResult = ReadResult<CoachMemory>;
 
 /// Reads a `*.memory.xml` file (contract section 4). A file that does not
 /// exist is an empty memory, not an error; one that exists but cannot be

@@ -61,7 +61,7 @@ bool updateMemoryFile(const QString &path, const std::function<void(CoachMemory 
         return false;
     }
     MemoryReadResult read = readMemoryFile(path);
-    if (!read.memory) {
+    if (!read.value) {
         if (error) {
             QStringList lines;
             for (const Diagnostic &d : read.diagnostics)
@@ -70,8 +70,8 @@ bool updateMemoryFile(const QString &path, const std::function<void(CoachMemory 
         }
         return false;
     }
-    apply(*read.memory);
-    return writeFileAtomically(path, writeMemory(*read.memory), error);
+    apply(*read.value);
+    return writeFileAtomically(path, writeMemory(*read.value), error);
 }
 
 } // namespace sc

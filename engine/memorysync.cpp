@@ -61,7 +61,7 @@ MemorySync::MemorySync(QString path, MemoryLockOptions lock) : mPath(std::move(p
 MemoryReadResult MemorySync::load()
 {
     MemoryReadResult read = readMemoryFile(mPath);
-    mBase = read.memory.value_or(CoachMemory{});
+    mBase = read.value.value_or(CoachMemory{});
     return read;
 }
 

@@ -2,7 +2,7 @@
 #pragma once
 
 #include "engine/action.h"
-#include "engine/diagnostic.h"
+#include "engine/readresult.h"
 #include "engine/regionset.h"
 
 #include <QByteArray>
@@ -43,11 +43,7 @@ struct OpponentProfile
 };
 
 /// A profile, or (with any error) none and the diagnostics that say why.
-struct OpponentReadResult
-{
-    std::optional<OpponentProfile> profile;
-    Diagnostics diagnostics;
-};
+using OpponentReadResult = ReadResult<OpponentProfile>;
 
 /// Reads a `*.opponent.xml` file; diagnostics name @p path.
 OpponentReadResult readOpponentFile(const QString &path);

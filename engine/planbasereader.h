@@ -1,25 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "engine/diagnostic.h"
 #include "engine/planbase.h"
+#include "engine/readresult.h"
 
 #include <QByteArray>
 #include <QString>
 
-#include <optional>
-
 namespace sc {
 
-/// A planbase, or why there is none: with any error, `planbase` is empty
-/// (nothing is half loaded) and `diagnostics` says, one line per problem,
-/// what is wrong where. Sorted by position; at most 100 plus a last
-/// "too many errors" line.
-struct PlanbaseReadResult
-{
-    std::optional<Planbase> planbase;
-    Diagnostics diagnostics;
-};
+/// A planbase, or why there is none (ReadResult). The diagnostics are
+/// sorted by position; at most 100 plus a last "too many errors" line.
+using PlanbaseReadResult = ReadResult<Planbase>;
 
 /// Readers and writers of every document are reentrant: any number of
 /// threads may read and write different documents at once.

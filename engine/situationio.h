@@ -1,22 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "engine/diagnostic.h"
+#include "engine/readresult.h"
 #include "engine/situation.h"
 
 #include <QByteArray>
 #include <QString>
 
-#include <optional>
-
 namespace sc {
 
 /// A situation, or (with any error) none and the diagnostics that say why.
-struct SituationReadResult
-{
-    std::optional<Situation> situation;
-    Diagnostics diagnostics;
-};
+using SituationReadResult = ReadResult<Situation>;
 
 /// Reads a `*.situation.xml` file (contract section 3); diagnostics name
 /// @p path. Reentrant, as every reader and writer of the engine is.

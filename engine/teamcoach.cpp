@@ -28,10 +28,10 @@ std::unique_ptr<TeamCoach> TeamCoach::open(const QString &planbasePath, const QS
             if (d.severity == Diagnostic::Severity::Error)
                 errors->append(d.toString());
     }
-    if (!planbase.planbase || !memory.memory)
+    if (!planbase.value || !memory.value)
         return nullptr;
     return std::unique_ptr<TeamCoach>(
-        new TeamCoach(std::move(*planbase.planbase), std::move(*memory.memory), memoryPath, seed));
+        new TeamCoach(std::move(*planbase.value), std::move(*memory.value), memoryPath, seed));
 }
 
 Decision TeamCoach::decide(const Situation &situation)

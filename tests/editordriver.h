@@ -151,9 +151,9 @@ private:
 inline Planbase readExpected(const QString &fileName)
 {
     PlanbaseReadResult result = readPlanbaseFile(fileName);
-    if (!result.planbase)
+    if (!result.value)
         return {};
-    return *result.planbase;
+    return *result.value;
 }
 
 /// The Strategist's window for one test function, for a suite's init():

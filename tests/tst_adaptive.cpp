@@ -573,12 +573,11 @@ void TestAdaptive::memoryFormat1RoundTrips()
                           "  </expert>\n"
                           "</coachmemory>\n";
     const MemoryReadResult read = readMemory(v1, QStringLiteral("v1.memory.xml"));
-    QVERIFY(read.memory);
-    QCOMPARE(read.memory->record(QStringLiteral("pass"), QStringLiteral("pass")),
-             (Record{3, 1e15}));
-    QVERIFY(!hasContextRecords(*read.memory)); // a plan name may hold '@'
-    QCOMPARE(memoryFormat(*read.memory), 1);
-    QCOMPARE(writeMemory(*read.memory), v1);
+    QVERIFY(read.value);
+    QCOMPARE(read.value->record(QStringLiteral("pass"), QStringLiteral("pass")), (Record{3, 1e15}));
+    QVERIFY(!hasContextRecords(*read.value)); // a plan name may hold '@'
+    QCOMPARE(memoryFormat(*read.value), 1);
+    QCOMPARE(writeMemory(*read.value), v1);
 }
 
 void TestAdaptive::memoryFormat2RoundTrips()
@@ -591,10 +590,10 @@ void TestAdaptive::memoryFormat2RoundTrips()
     QVERIFY(written.contains("<coachmemory format=\"2\">"));
     QVERIFY(written.contains("key=\"pass@34&gt;38\""));
     const MemoryReadResult read = readMemory(written, QStringLiteral("v2.memory.xml"));
-    QVERIFY2(read.memory,
+    QVERIFY2(read.value,
              read.diagnostics.empty() ? "" : qPrintable(read.diagnostics[0].toString()));
-    QCOMPARE(*read.memory, m);
-    QCOMPARE(writeMemory(*read.memory), written);
+    QCOMPARE(*read.value, m);
+    QCOMPARE(writeMemory(*read.value), written);
 }
 
 void TestAdaptive::switchingOpponent()
@@ -737,12 +736,12 @@ void TestAdaptive::opponentRuleFrom()
                            "  <rule kind=\"pass\" success=\"0.9\"/>\n"
                            "</opponent>\n";
     const OpponentReadResult read = readOpponent(xml, QStringLiteral("p.opponent.xml"));
-    QVERIFY(read.profile);
-    const OpponentProfile &p = *read.profile;
+    QVERIFY(read.value);
+    const OpponentProfile &p = *read.value;
     QCOMPARE(p.successFor(ActionKind::Pass, 38, 35), 0.1);
     QCOMPARE(p.successFor(ActionKind::Pass, 38, 45), 0.9);
     QCOMPARE(p.successFor(ActionKind::Pass, 38), 0.9); // from unknown: the rule does not apply
-    QCOMPARE(readOpponent(writeOpponent(p), QStringLiteral("again")).profile, read.profile);
+    QCOMPARE(readOpponent(writeOpponent(p), QStringLiteral("again")).value, read.value);
     QVERIFY(writeOpponent(p).contains("from=\"35\""));
     // In Fig. 5 both plans pass to B in 38: A from 45, B from 35.
     Coach coach(paperFig5());
@@ -752,7 +751,7 @@ void TestAdaptive::opponentRuleFrom()
     const OpponentReadResult bad =
         readOpponent("<opponent><rule kind=\"pass\" from=\"0-3\" success=\"1\"/></opponent>",
                      QStringLiteral("bad.opponent.xml"));
-    QVERIFY(!bad.profile);
+    QVERIFY(!bad.value);
     QCOMPARE(bad.diagnostics.size(), std::size_t(1));
     QVERIFY2(
         bad.diagnostics[0].toString().startsWith(QStringLiteral("bad.opponent.xml:1:11: error:")),

@@ -69,16 +69,16 @@ void TestCoachMap::equalsAssessOneSituationAtATime()
     QFETCH(QString, situation);
     const auto pb = readPlanbaseFile(planbase);
     const auto st = readSituationFile(situation);
-    QVERIFY(pb.planbase && st.situation);
-    Coach coach(*pb.planbase);
+    QVERIFY(pb.value && st.value);
+    Coach coach(*pb.value);
     // Some memory, so that the probabilities are not all equal.
     for (int p = 0; p < int(coach.planbase().plans.size()); p += 3)
         coach.learn(p, p % 2 ? Outcome::success() : Outcome::failed(1, 1));
 
     QString error;
-    const std::optional<CoachMap> map = computeCoachMap(coach, *st.situation, &error);
+    const std::optional<CoachMap> map = computeCoachMap(coach, *st.value, &error);
     QVERIFY2(map, qPrintable(error));
-    const Situation &s = *st.situation;
+    const Situation &s = *st.value;
     QCOMPARE(map->ballCarrierId, s.own[std::size_t(s.ballCarrierIndex())].id);
     const Field f = s.field.value_or(coach.planbase().effectiveField());
     int withPlans = 0;

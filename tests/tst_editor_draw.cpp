@@ -69,12 +69,12 @@ void TestEditorDraw::drawPaperPlansAndSave()
     QVERIFY(mWindow->fileController()->saveAs(document, fileName));
     QVERIFY(!document->isModified());
     PlanbaseReadResult read = readPlanbaseFile(fileName);
-    QVERIFY2(read.planbase,
+    QVERIFY2(read.value,
              read.diagnostics.empty() ? "" : qPrintable(read.diagnostics.front().toString()));
-    if (!(*read.planbase == mExpected))
-        QCOMPARE(QString::fromUtf8(writePlanbase(*read.planbase)),
+    if (!(*read.value == mExpected))
+        QCOMPARE(QString::fromUtf8(writePlanbase(*read.value)),
                  QString::fromUtf8(writePlanbase(mExpected)));
-    QVERIFY(*read.planbase == mExpected);
+    QVERIFY(*read.value == mExpected);
     // What the editor writes is the writer's canonical XML, byte for byte.
     QFile file(fileName);
     QVERIFY(file.open(QIODevice::ReadOnly));

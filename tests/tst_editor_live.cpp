@@ -53,9 +53,9 @@ std::vector<ReplayedFrame> replayOf(const QString &log, ssl::TeamColor ours,
                                     const QString &planbase = kPlanbase)
 {
     PlanbaseReadResult read = readPlanbaseFile(planbase);
-    if (!read.planbase)
+    if (!read.value)
         qFatal("cannot read %s", qPrintable(kPlanbase));
-    Coach coach(std::move(*read.planbase));
+    Coach coach(std::move(*read.value));
     ssl::Replay replay(coach, ours);
     QString error;
     if (!replay.open(log, &error))
@@ -329,8 +329,8 @@ void TestEditorLive::timelineKeepsKeyframesNotFrames()
     ssl::LogTimeline timeline(ssl::TeamColor::Blue);
     QString error;
     PlanbaseReadResult read = readPlanbaseFile(kPlanbase);
-    QVERIFY(read.planbase);
-    Coach coach(std::move(*read.planbase));
+    QVERIFY(read.value);
+    Coach coach(std::move(*read.value));
     QVERIFY(timeline.open(mLog, &error, &coach));
     // The decisions kept are the changes only, far fewer than the frames.
     QVERIFY(timeline.decisionChanges() > 10);

@@ -265,18 +265,17 @@ void TestEditorPanels::closeAsksAboutUnsavedChanges()
     // Save writes where the file came from: here a copy, to keep the example intact.
     const QString copy = mDir->filePath(QStringLiteral("copy.planbase.xml"));
     QVERIFY(files->saveAs(document, copy));
-    QCOMPARE(
-        std::get<DribbleAction>(readPlanbaseFile(copy).planbase->plans[0].steps[0].actions[0]).to,
-        47);
+    QCOMPARE(std::get<DribbleAction>(readPlanbaseFile(copy).value->plans[0].steps[0].actions[0]).to,
+             47);
     d.trigger(QStringLiteral("mirrorPlanAction"));
     answer = QMessageBox::Save;
     d.trigger(QStringLiteral("closeAction"));
     QCOMPARE(asked, 2);
     QCOMPARE(mWindow->documentManager()->documentCount(), 0);
     PlanbaseReadResult saved = readPlanbaseFile(copy);
-    QVERIFY(saved.planbase);
+    QVERIFY(saved.value);
     // Mirrored back by the second mirror, and saved so on close.
-    QCOMPARE(std::get<DribbleAction>(saved.planbase->plans[0].steps[0].actions[0]).to, 37);
+    QCOMPARE(std::get<DribbleAction>(saved.value->plans[0].steps[0].actions[0]).to, 37);
     QCOMPARE(files->recentFiles().front(), QFileInfo(copy).absoluteFilePath());
 }
 

@@ -178,7 +178,7 @@ void TestEditorRecovery::unfinishedWorkIsRecoveredAndReopens()
         QCOMPARE(d.document()->planCount(), 1);
         edited = d.document()->toXml();
         // The Coach could not load it: the strict reader refuses it.
-        QVERIFY(!readPlanbase(edited, QStringLiteral("x")).planbase);
+        QVERIFY(!readPlanbase(edited, QStringLiteral("x")).value);
         QVERIFY(window.fileController()->saveAs(d.document(), saved));
         d.trigger(QStringLiteral("addPlanAction")); // and more, unsaved
         edited = d.document()->toXml();

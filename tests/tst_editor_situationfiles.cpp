@@ -29,8 +29,8 @@ void TestEditorSituationFiles::saveLoadRoundTrip()
     QCOMPARE(mWindow->openFiles({kBylineCutback}), 1);
     QCOMPARE(mWindow->mode(), EditorMode::Situation);
     const SituationReadResult original = readSituationFile(kBylineCutback);
-    QVERIFY(original.situation);
-    QCOMPARE(document()->situation(), *original.situation);
+    QVERIFY(original.value);
+    QCOMPARE(document()->situation(), *original.value);
     QCOMPARE(document()->displayName(), QStringLiteral("byline-cutback"));
     QVERIFY(mWindow->windowTitle().startsWith(QStringLiteral("byline-cutback")));
 
@@ -56,7 +56,7 @@ void TestEditorSituationFiles::saveLoadRoundTrip()
     QVERIFY(document()->situation() != saved);
     d.trigger(QStringLiteral("openSituationAction"));
     QCOMPARE(document()->situation(), saved);
-    QCOMPARE(readSituationFile(copy).situation, std::optional<Situation>(saved));
+    QCOMPARE(readSituationFile(copy).value, std::optional<Situation>(saved));
     // Robot 7 was placed by region and keeps it; the dragged opponent has x/y now.
     QCOMPARE(document()->robot(Team::Own, 7)->givenRegion, 46);
     QCOMPARE(document()->robot(Team::Opponent, 5)->givenRegion, 0);
@@ -159,15 +159,15 @@ void TestEditorSituationFiles::unsavedChangesArePrompted()
     QCOMPARE(asked, 3);
     QCOMPARE(document()->situation(), SituationDocument::kickOff());
     const SituationReadResult kept = readSituationFile(target);
-    QVERIFY(kept.situation);
-    QCOMPARE(kept.situation->own.size(), size_t(5));
+    QVERIFY(kept.value);
+    QCOMPARE(kept.value->own.size(), size_t(5));
     // Discard drops the changes.
     QTest::mouseMove(canvas(), robotPoint(Team::Own, 1));
     QTest::keyClick(canvas(), Qt::Key_Delete);
     answer = QMessageBox::Discard;
     QVERIFY(actions->open(target));
     QCOMPARE(asked, 4);
-    QCOMPARE(document()->situation(), *kept.situation);
+    QCOMPARE(document()->situation(), *kept.value);
 }
 
 QTEST_MAIN(TestEditorSituationFiles)

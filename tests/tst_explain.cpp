@@ -493,14 +493,14 @@ void TestExplain::bundledSetPlays()
     const auto setPlays = readPlanbaseFile(planbases + QStringLiteral("ssl-setplays.planbase.xml"));
     const auto offense = readPlanbaseFile(planbases + QStringLiteral("ssl-offense.planbase.xml"));
     const auto read = readSituationFile(path);
-    QVERIFY(setPlays.planbase && offense.planbase && read.situation);
-    QVERIFY(read.situation->gameState != GameState::Running);
-    const Coach coach(*setPlays.planbase);
-    const auto applicable = coach.applicable(coach.prepare(*read.situation));
+    QVERIFY(setPlays.value && offense.value && read.value);
+    QVERIFY(read.value->gameState != GameState::Running);
+    const Coach coach(*setPlays.value);
+    const auto applicable = coach.applicable(coach.prepare(*read.value));
     QCOMPARE(applicable.size(), std::size_t(1));
-    QVERIFY(coach.possiblyApplicable(coach.prepare(*read.situation)).size() == 1);
+    QVERIFY(coach.possiblyApplicable(coach.prepare(*read.value)).size() == 1);
 
-    const World running = coach.prepare(inState(*read.situation, GameState::Running));
+    const World running = coach.prepare(inState(*read.value, GameState::Running));
     QVERIFY(coach.applicable(running).empty());
     const auto why = explainNotApplicable(coach, running, {});
     QVERIFY(std::any_of(why.begin(), why.end(), [&](const PlanExplanation &e) {
@@ -508,8 +508,8 @@ void TestExplain::bundledSetPlays()
                e.variants[0].condition == 0;
     }));
 
-    const Coach open(*offense.planbase);
-    const World world = open.prepare(*read.situation);
+    const Coach open(*offense.value);
+    const World world = open.prepare(*read.value);
     QVERIFY(open.possiblyApplicable(world).empty());
     for (const PlanExplanation &e : explainNotApplicable(open, world, {}))
         for (const VariantExplanation &v : e.variants)

@@ -410,10 +410,10 @@ void TestFaults::killAtRandomMoments()
         killed += !finished;
         const auto read = sc::readMemoryFile(memory);
         QVERIFY2(
-            read.memory,
+            read.value,
             qPrintable(read.diagnostics.empty() ? QString() : read.diagnostics.front().toString()));
         const qint64 successes =
-            read.memory->record(QStringLiteral("standard"), QStringLiteral("A")).success;
+            read.value->record(QStringLiteral("standard"), QStringLiteral("A")).success;
         // Committed or not, but never torn and never lost once reported.
         QVERIFY(successes == counted || (successes == counted + 1));
         if (finished)

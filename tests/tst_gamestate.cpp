@@ -41,7 +41,7 @@ QString planbaseDir()
 Planbase setPlays()
 {
     auto read = readPlanbaseFile(planbaseDir() + QStringLiteral("ssl-setplays.planbase.xml"));
-    return read.planbase.value_or(Planbase{});
+    return read.value.value_or(Planbase{});
 }
 
 Situation freeKick()
@@ -49,7 +49,7 @@ Situation freeKick()
     auto read = readSituationFile(planbaseDir() +
                                   QStringLiteral("situations/setplays/free-kick-edge-of-box."
                                                  "situation.xml"));
-    return read.situation.value_or(Situation{});
+    return read.value.value_or(Situation{});
 }
 
 int planIndex(const Coach &coach, const char *name)
@@ -198,18 +198,18 @@ void TestGameState::preparingAKickoffIsNoStepTimeout()
     const int kickoffPlan = planIndex(coach, "kickoff-left-switch");
     auto read = readSituationFile(planbaseDir() +
                                   QStringLiteral("situations/setplays/kickoff.situation.xml"));
-    QVERIFY(read.situation && kickoffPlan >= 0);
+    QVERIFY(read.value && kickoffPlan >= 0);
     LiveCoachOptions options;
     options.play.stepTimeout = 10;
     LiveCoach live(coach, TeamColor::Blue, options);
-    QCOMPARE(live.update(0, *read.situation, referee(kPrepareKickoffBlue, 1)).plan, kickoffPlan);
-    QCOMPARE(live.update(25, *read.situation, referee(kPrepareKickoffBlue, 1)).plan, kickoffPlan);
-    const Decision &started = live.update(26, *read.situation, referee(kNormalStart, 2));
+    QCOMPARE(live.update(0, *read.value, referee(kPrepareKickoffBlue, 1)).plan, kickoffPlan);
+    QCOMPARE(live.update(25, *read.value, referee(kPrepareKickoffBlue, 1)).plan, kickoffPlan);
+    const Decision &started = live.update(26, *read.value, referee(kNormalStart, 2));
     QCOMPARE(started.plan, kickoffPlan);
     QCOMPARE(started.gameState, std::optional(GameState::Running));
-    QCOMPARE(live.update(35, *read.situation, referee(kNormalStart, 2)).plan, kickoffPlan);
+    QCOMPARE(live.update(35, *read.value, referee(kNormalStart, 2)).plan, kickoffPlan);
     // Nothing happens after the kick-off may be taken: the step times out.
-    const Decision &late = live.update(36.5, *read.situation, referee(kNormalStart, 2));
+    const Decision &late = live.update(36.5, *read.value, referee(kNormalStart, 2));
     QCOMPARE(late.plan, -1);
     // Nothing moved: the timeout is learned from nothing.
     QVERIFY(late.ended && late.ended->cause == PlayCause::Timeout);
@@ -300,18 +300,18 @@ void TestGameState::liveCoachChoosesByTheSelectionRule()
     auto pb = readPlanbaseFile(planbaseDir() + QStringLiteral("paper-fig6.planbase.xml"));
     auto s =
         readSituationFile(planbaseDir() + QStringLiteral("situations/paper-fig6.situation.xml"));
-    QVERIFY(pb.planbase && s.situation);
+    QVERIFY(pb.value && s.value);
     auto picks = [&](SelectionRule rule) {
         std::set<QString> picked;
         for (std::uint64_t seed = 0; seed < 20; ++seed) {
-            Coach coach(*pb.planbase);
+            Coach coach(*pb.value);
             CoachOptions options;
             options.selection = rule;
             coach.setOptions(options);
             LiveCoachOptions liveOptions;
             liveOptions.seed = seed;
             LiveCoach live(coach, TeamColor::Blue, liveOptions);
-            const Decision &d = live.update(0, *s.situation, referee(kForceStart, 1));
+            const Decision &d = live.update(0, *s.value, referee(kForceStart, 1));
             if (d.plan >= 0)
                 picked.insert(coach.planbase().plans[std::size_t(d.plan)].name);
         }

@@ -49,7 +49,7 @@ void expectDiagnostics(const QByteArray &data, const QStringList &expected)
     timer.start();
     const PlanbaseReadResult read = readPlanbase(data, QStringLiteral("hostile.xml"));
     QVERIFY2(timer.elapsed() < 3000, "a hostile file must be refused within seconds");
-    QVERIFY(!read.planbase);
+    QVERIFY(!read.value);
     QStringList actual;
     for (const Diagnostic &d : read.diagnostics)
         actual << QStringLiteral("%1:%2: %3")
@@ -132,7 +132,7 @@ void TestHostile::tooLargeFile()
     QVERIFY(file.resize(XmlSource::kMaxSize + 1)); // sparse: no disk, no memory
     file.close();
     const PlanbaseReadResult read = readPlanbaseFile(path);
-    QVERIFY(!read.planbase);
+    QVERIFY(!read.value);
     QCOMPARE(read.diagnostics.size(), size_t(1));
     QCOMPARE(read.diagnostics[0].toString(),
              path + QStringLiteral(":1:1: error: the file is 32.0 MiB (33554433 bytes), more "
@@ -193,14 +193,14 @@ void TestHostile::utf16WithByteOrderMark()
     text.replace(QStringLiteral("encoding=\"UTF-8\""), QStringLiteral("encoding=\"UTF-16\""));
     const QByteArray utf16 = encoder.encode(text);
     const PlanbaseReadResult read = readPlanbase(utf16, QStringLiteral("utf16.xml"));
-    QVERIFY2(read.planbase, qPrintable(diagnosticsText(read.diagnostics)));
+    QVERIFY2(read.value, qPrintable(diagnosticsText(read.diagnostics)));
     const PlanbaseReadResult utf8 = readPlanbase(kValid, QStringLiteral("utf8.xml"));
-    QVERIFY(utf8.planbase && *read.planbase == *utf8.planbase);
-    QCOMPARE(read.planbase->description, QStringLiteral("Flanke über den Flügel"));
+    QVERIFY(utf8.value && *read.value == *utf8.value);
+    QCOMPARE(read.value->description, QStringLiteral("Flanke über den Flügel"));
 
     text.replace(QStringLiteral("to=\"B\""), QStringLiteral("to=\"Ü\""));
     const PlanbaseReadResult bad = readPlanbase(encoder.encode(text), QStringLiteral("utf16.xml"));
-    QVERIFY(!bad.planbase);
+    QVERIFY(!bad.value);
     QCOMPARE(diagnosticsText(bad.diagnostics),
              QStringLiteral("utf16.xml:11:9: error: plan 'wing', step 1: pass to role 'Ü', which "
                             "no variant or earlier step binds"));
@@ -289,8 +289,8 @@ void TestHostile::hugeText()
     QElapsedTimer timer;
     timer.start();
     const PlanbaseReadResult read = readPlanbase(data, QStringLiteral("big-text.xml"));
-    QVERIFY2(read.planbase, qPrintable(diagnosticsText(read.diagnostics)));
-    QCOMPARE(read.planbase->description.size(), 20 * 1024 * 1024 + 16);
+    QVERIFY2(read.value, qPrintable(diagnosticsText(read.diagnostics)));
+    QCOMPARE(read.value->description.size(), 20 * 1024 * 1024 + 16);
     QVERIFY(timer.elapsed() < 5000);
 }
 
@@ -312,8 +312,8 @@ void TestHostile::charactersAcrossPieces()
                                 "description, field, plan)"));
         const QByteArray fixed = QByteArray(data).replace("<bogus/>", "");
         const PlanbaseReadResult good = readPlanbase(fixed, QStringLiteral("p.xml"));
-        QVERIFY2(good.planbase, qPrintable(diagnosticsText(good.diagnostics)));
-        QCOMPARE(good.planbase->description,
+        QVERIFY2(good.value, qPrintable(diagnosticsText(good.diagnostics)));
+        QCOMPARE(good.value->description,
                  QString(fill, u'x') + QString::fromUtf8(character) + QStringLiteral("\u00e9"));
     }
 }
@@ -325,7 +325,7 @@ void TestHostile::thousandsOfErrors()
         data += "  <bogus/>\n";
     data += "</planbase>\n";
     const PlanbaseReadResult read = readPlanbase(data, QStringLiteral("many.xml"));
-    QVERIFY(!read.planbase);
+    QVERIFY(!read.value);
     QCOMPARE(read.diagnostics.size(), size_t(101));
     QCOMPARE(read.diagnostics[0].toString(),
              QStringLiteral("many.xml:2:3: error: unknown element <bogus> in <planbase> (allowed: "
@@ -345,7 +345,7 @@ void TestHostile::thousandsOfErrors()
         pb.plans.push_back(plan);
     }
     const PlanbaseReadResult semantic = readPlanbase(writePlanbase(pb), QStringLiteral("s.xml"));
-    QVERIFY(!semantic.planbase);
+    QVERIFY(!semantic.value);
     QCOMPARE(semantic.diagnostics.size(), size_t(101));
     QCOMPARE(semantic.diagnostics[0].message,
              QStringLiteral("plan 'p0' has no step (a plan needs at least one)"));
@@ -386,7 +386,7 @@ void TestHostile::absurdNumbers()
     QFETCH(QByteArray, document);
     QFETCH(QString, expected);
     const SituationReadResult read = readSituation(document, QStringLiteral("s.xml"));
-    QVERIFY(!read.situation);
+    QVERIFY(!read.value);
     QStringList actual;
     for (const Diagnostic &d : read.diagnostics)
         actual << QStringLiteral("%1:%2: %3")
@@ -397,11 +397,11 @@ void TestHostile::absurdNumbers()
         readSituation("<situation><field length=\"100\" width=\"100000\"/>"
                       "<own><robot id=\"1\" x=\"-1e6\" y=\"1e6\"/></own></situation>",
                       QStringLiteral("edge.xml"));
-    QVERIFY(edge.situation);
+    QVERIFY(edge.value);
     // The planbase's field goes through the same reader.
     QByteArray planbase = kValid;
     planbase.replace("<description>", "<field length=\"1e-300\" width=\"6000\"/><description>");
-    QVERIFY(!readPlanbase(planbase, QStringLiteral("p.xml")).planbase);
+    QVERIFY(!readPlanbase(planbase, QStringLiteral("p.xml")).value);
 }
 
 // The region computation clamps in floating point: positions and fields the

@@ -126,7 +126,7 @@ QString syntheticYellowMemory(const QString &dir)
 Record wingCross(const QString &memory)
 {
     return readMemoryFile(memory)
-        .memory.value_or(CoachMemory{})
+        .value.value_or(CoachMemory{})
         .record(QStringLiteral("standard"), QStringLiteral("wing-cross"));
 }
 
@@ -275,8 +275,8 @@ void TestLive::scriptedGameAsTheReplay()
     // The success (the goal), saved as it happened; the plan the STOP ended
     // taught nothing.
     const MemoryReadResult saved = readMemoryFile(memory);
-    QVERIFY(saved.memory);
-    QCOMPARE(saved.memory->record(QStringLiteral("standard"), QStringLiteral("wing-cross")),
+    QVERIFY(saved.value);
+    QCOMPARE(saved.value->record(QStringLiteral("standard"), QStringLiteral("wing-cross")),
              (Record{1, 0}));
     QVERIFY(
         out.contains(R"("ended": {"plan": "wing-cross", "outcome": "success", "cause": "goal", )"
@@ -315,9 +315,9 @@ void TestLive::oneMemoryPerOpponent()
     err += live.readAllStandardError();
     QVERIFY2(err.contains("playing Synthetic Yellow"), err.constData());
     const MemoryReadResult saved = readMemoryFile(known);
-    QVERIFY(saved.memory);
+    QVERIFY(saved.value);
     // The old failure, then this game's success.
-    QCOMPARE(saved.memory->record(QStringLiteral("standard"), QStringLiteral("wing-cross")),
+    QCOMPARE(saved.value->record(QStringLiteral("standard"), QStringLiteral("wing-cross")),
              (Record{1, 1}));
 }
 
@@ -431,12 +431,12 @@ void TestLive::contextRecordsAreLearntAndSaved()
     QCOMPARE(decisions(out), decisions(replay.out));
 
     const MemoryReadResult saved = readMemoryFile(memory);
-    QVERIFY(saved.memory);
-    QCOMPARE(saved.memory->record(QStringLiteral("standard"), QStringLiteral("wing-cross")),
+    QVERIFY(saved.value);
+    QCOMPARE(saved.value->record(QStringLiteral("standard"), QStringLiteral("wing-cross")),
              (Record{1, 0}));
-    QCOMPARE(saved.memory->record(QStringLiteral("pass"), QStringLiteral("pass")), (Record{1, 0}));
+    QCOMPARE(saved.value->record(QStringLiteral("pass"), QStringLiteral("pass")), (Record{1, 0}));
     double contexts = 0;
-    const auto passes = saved.memory->tables().value(QStringLiteral("pass"));
+    const auto passes = saved.value->tables().value(QStringLiteral("pass"));
     for (auto r = passes.cbegin(); r != passes.cend(); ++r)
         if (r.key().startsWith(QStringLiteral("pass@")))
             contexts += r.value().success + r.value().failure;

@@ -57,10 +57,10 @@ Played play(const QString &scenario, bool noise, std::uint64_t seed = 1)
     if (!loggen::writeScenario(scenario, log, options, &error))
         qFatal("%s", qPrintable(error));
     PlanbaseReadResult read = readPlanbaseFile(kOffense);
-    if (!read.planbase)
+    if (!read.value)
         qFatal("cannot read the offense planbase");
-    p.planbase = *read.planbase;
-    Coach coach(std::move(*read.planbase));
+    p.planbase = *read.value;
+    Coach coach(std::move(*read.value));
     ssl::Replay replay(coach, ssl::TeamColor::Blue);
     if (!replay.open(log, &error))
         qFatal("%s", qPrintable(error));
@@ -213,8 +213,8 @@ void TestLiveOutcomes::passAimsAtTheReceiverAsItIs()
     QString error;
     QVERIFY(loggen::writeScenario(QStringLiteral("scripted-goal"), log, {}, &error));
     PlanbaseReadResult read = readPlanbaseFile(kOffense);
-    QVERIFY(read.planbase);
-    Coach coach(std::move(*read.planbase));
+    QVERIFY(read.value);
+    Coach coach(std::move(*read.value));
     ssl::Replay replay(coach, ssl::TeamColor::Blue);
     QVERIFY(replay.open(log, &error));
     const int runner = loggen::passScript().runner;

@@ -113,7 +113,7 @@ Coach offense()
 {
     PlanbaseReadResult read =
         readPlanbaseFile(QStringLiteral(SC_SOURCE_DIR "/planbases/ssl-offense.planbase.xml"));
-    return Coach(std::move(*read.planbase));
+    return Coach(std::move(*read.value));
 }
 
 int planIndex(const Coach &coach, const QString &name)

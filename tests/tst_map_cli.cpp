@@ -87,7 +87,7 @@ void TestMapCli::agreesWithAssess()
     const QJsonArray regions = o.value(QStringLiteral("regions")).toArray();
     QCOMPARE(regions.size(), 80);
 
-    Situation s = *readSituationFile(counterAttack()).situation;
+    Situation s = *readSituationFile(counterAttack()).value;
     const int carrier = s.ballCarrierIndex();
     for (int region : {1, 26, 35, 45, 58, 59, 80}) {
         const QJsonObject cell = regions[region - 1].toObject();
@@ -174,10 +174,9 @@ void TestMapCli::drawsTheMap()
     const QImage image = QImage(file).convertToFormat(QImage::Format_RGB32);
     QCOMPARE(image.size(), size);
 
-    const Planbase pb = *readPlanbaseFile(planbase()).planbase;
+    const Planbase pb = *readPlanbaseFile(planbase()).value;
     const Coach c(pb);
-    const CoachMap map =
-        *computeCoachMap(c, *readSituationFile(counterAttack()).situation, nullptr);
+    const CoachMap map = *computeCoachMap(c, *readSituationFile(counterAttack()).value, nullptr);
     const ViewTransform view = fitSceneView(buildCoachMapScene(pb, map), QSizeF(size));
     // A point inside the cell, away from its number, its label and the grid.
     auto colourIn = [&](int region) {

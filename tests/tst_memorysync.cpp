@@ -24,7 +24,7 @@ namespace {
 
 CoachMemory memoryIn(const QString &path)
 {
-    return readMemoryFile(path).memory.value_or(CoachMemory{});
+    return readMemoryFile(path).value.value_or(CoachMemory{});
 }
 
 /// One outcome into @p memory: a success of @p key in the standard table.
@@ -122,7 +122,7 @@ void TestMemorySync::twoWritersInterleavedKeepAll()
 {
     const QString path = mDir.filePath(QStringLiteral("two.memory.xml"));
     MemorySync a(path), b(path);
-    CoachMemory ma = *a.load().memory, mb = *b.load().memory;
+    CoachMemory ma = *a.load().value, mb = *b.load().value;
     for (int i = 0; i < 30; ++i) {
         learnOne(ma, QStringLiteral("A"));
         learnOne(mb, QStringLiteral("A"));
@@ -142,7 +142,7 @@ void TestMemorySync::learnDuringAWritersLifeIsKept()
 {
     const QString path = mDir.filePath(QStringLiteral("learn.memory.xml"));
     MemorySync live(path);
-    CoachMemory mine = *live.load().memory;
+    CoachMemory mine = *live.load().value;
     learnOne(mine, QStringLiteral("A"));
     QString error;
     QVERIFY(live.save(mine, &error));
@@ -163,7 +163,7 @@ void TestMemorySync::writerThreadsKeepAll()
     const QString path = mDir.filePath(QStringLiteral("threads.memory.xml"));
     const auto writer = [&path](const QString &key) {
         MemorySync sync(path);
-        CoachMemory mine = sync.load().memory.value_or(CoachMemory{});
+        CoachMemory mine = sync.load().value.value_or(CoachMemory{});
         for (int i = 0; i < 40; ++i) {
             learnOne(mine, key);
             learnOne(mine, QStringLiteral("shared"));
@@ -194,7 +194,7 @@ void TestMemorySync::writerCoalescesAndRefreshes()
         last = r;
     });
     MemorySync sync(path);
-    CoachMemory mine = *sync.load().memory;
+    CoachMemory mine = *sync.load().value;
     // Hold the lock so that the saves wait and pile up.
     QString error;
     std::atomic<bool> release = false;

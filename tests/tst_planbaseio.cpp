@@ -141,10 +141,10 @@ void checkRoundTrip(const Planbase &model)
 {
     const QByteArray written = writePlanbase(model);
     const PlanbaseReadResult read = readPlanbase(written, QStringLiteral("written"));
-    QVERIFY2(read.planbase,
+    QVERIFY2(read.value,
              qPrintable(diagnosticsText(read.diagnostics) + u'\n' + QString::fromUtf8(written)));
-    QVERIFY2(*read.planbase == model, written.constData());
-    QCOMPARE(writePlanbase(*read.planbase), written);
+    QVERIFY2(*read.value == model, written.constData());
+    QCOMPARE(writePlanbase(*read.value), written);
 }
 
 QStringList filesIn(const QString &dir, const QString &pattern)
@@ -308,7 +308,7 @@ void TestPlanbaseIo::defaultFieldIsLeftOut()
     QVERIFY(!writeSituation(s).contains("<field"));
     const SituationReadResult read = readSituation(
         "<situation><field length=\"9000\" width=\"6000\"/></situation>", QStringLiteral("s"));
-    QVERIFY(read.situation && !read.situation->field);
+    QVERIFY(read.value && !read.value->field);
 }
 
 void TestPlanbaseIo::readsTheContractExample()
@@ -348,9 +348,9 @@ void TestPlanbaseIo::readsTheContractExample()
 </planbase>
 )";
     const PlanbaseReadResult read = readPlanbase(text, QStringLiteral("contract.planbase.xml"));
-    QVERIFY2(read.planbase, qPrintable(diagnosticsText(read.diagnostics)));
+    QVERIFY2(read.value, qPrintable(diagnosticsText(read.diagnostics)));
     QVERIFY(read.diagnostics.empty());
-    QVERIFY(*read.planbase == contractExample());
+    QVERIFY(*read.value == contractExample());
 }
 
 void TestPlanbaseIo::bundledPlanbases_data()
@@ -364,9 +364,9 @@ void TestPlanbaseIo::bundledPlanbases()
     if (path.isEmpty())
         QSKIP("no planbase is bundled yet");
     const PlanbaseReadResult read = readPlanbaseFile(path);
-    QVERIFY2(read.planbase, qPrintable(diagnosticsText(read.diagnostics)));
-    QVERIFY2(!read.planbase->plans.empty(), "a bundled planbase should have plans");
-    checkRoundTrip(*read.planbase);
+    QVERIFY2(read.value, qPrintable(diagnosticsText(read.diagnostics)));
+    QVERIFY2(!read.value->plans.empty(), "a bundled planbase should have plans");
+    checkRoundTrip(*read.value);
 }
 
 void TestPlanbaseIo::bundledSituations_data()
@@ -383,12 +383,12 @@ void TestPlanbaseIo::bundledSituations()
     if (path.isEmpty())
         QSKIP("no situation is bundled yet");
     const SituationReadResult read = readSituationFile(path);
-    QVERIFY2(read.situation, qPrintable(diagnosticsText(read.diagnostics)));
-    const QByteArray written = writeSituation(*read.situation);
+    QVERIFY2(read.value, qPrintable(diagnosticsText(read.diagnostics)));
+    const QByteArray written = writeSituation(*read.value);
     const SituationReadResult again = readSituation(written, QStringLiteral("written"));
-    QVERIFY2(again.situation, qPrintable(diagnosticsText(again.diagnostics)));
-    QVERIFY(*again.situation == *read.situation);
-    QCOMPARE(writeSituation(*again.situation), written);
+    QVERIFY2(again.value, qPrintable(diagnosticsText(again.diagnostics)));
+    QVERIFY(*again.value == *read.value);
+    QCOMPARE(writeSituation(*again.value), written);
 }
 
 void TestPlanbaseIo::bundledOpponents_data()
@@ -402,12 +402,12 @@ void TestPlanbaseIo::bundledOpponents()
     if (path.isEmpty())
         QSKIP("no opponent is bundled yet");
     const OpponentReadResult read = readOpponentFile(path);
-    QVERIFY2(read.profile, qPrintable(diagnosticsText(read.diagnostics)));
-    const QByteArray written = writeOpponent(*read.profile);
+    QVERIFY2(read.value, qPrintable(diagnosticsText(read.diagnostics)));
+    const QByteArray written = writeOpponent(*read.value);
     const OpponentReadResult again = readOpponent(written, QStringLiteral("written"));
-    QVERIFY2(again.profile, qPrintable(diagnosticsText(again.diagnostics)));
-    QVERIFY(*again.profile == *read.profile);
-    QCOMPARE(writeOpponent(*again.profile), written);
+    QVERIFY2(again.value, qPrintable(diagnosticsText(again.diagnostics)));
+    QVERIFY(*again.value == *read.value);
+    QCOMPARE(writeOpponent(*again.value), written);
 }
 
 void TestPlanbaseIo::situationRoundTrip()
@@ -428,13 +428,13 @@ void TestPlanbaseIo::situationRoundTrip()
     QVERIFY(written.contains(R"(<robot id="0" x="-4300.5" y="0"/>)"));
     QVERIFY(written.contains(R"(<ballcarrier id="3"/>)"));
     const SituationReadResult read = readSituation(written, QStringLiteral("written"));
-    QVERIFY2(read.situation, qPrintable(diagnosticsText(read.diagnostics)));
-    QVERIFY2(*read.situation == s, written.constData());
-    QCOMPARE(writeSituation(*read.situation), written);
+    QVERIFY2(read.value, qPrintable(diagnosticsText(read.diagnostics)));
+    QVERIFY2(*read.value == s, written.constData());
+    QCOMPARE(writeSituation(*read.value), written);
 
     const SituationReadResult empty =
         readSituation(writeSituation(Situation{}), QStringLiteral("e"));
-    QVERIFY(empty.situation && *empty.situation == Situation{});
+    QVERIFY(empty.value && *empty.value == Situation{});
 }
 
 void TestPlanbaseIo::situationGameState()
@@ -448,13 +448,13 @@ void TestPlanbaseIo::situationGameState()
     const QByteArray written = writeSituation(s);
     QVERIFY2(written.contains(R"(<situation gamestate="direct-free-ours">)"), written.constData());
     const SituationReadResult read = readSituation(written, QStringLiteral("written"));
-    QVERIFY2(read.situation, qPrintable(diagnosticsText(read.diagnostics)));
-    QCOMPARE(read.situation->gameState, GameState::DirectFreeOurs);
-    QVERIFY(*read.situation == s);
+    QVERIFY2(read.value, qPrintable(diagnosticsText(read.diagnostics)));
+    QCOMPARE(read.value->gameState, GameState::DirectFreeOurs);
+    QVERIFY(*read.value == s);
     for (int i = 0; i < kGameStateCount; ++i) {
         s.gameState = GameState(i);
         const SituationReadResult again = readSituation(writeSituation(s), QStringLiteral("w"));
-        QVERIFY(again.situation && again.situation->gameState == GameState(i));
+        QVERIFY(again.value && again.value->gameState == GameState(i));
         QCOMPARE(parseGameState(gameStateName(GameState(i))), std::optional(GameState(i)));
     }
 }
@@ -467,12 +467,12 @@ void TestPlanbaseIo::gameStateListIsWrittenInOrder()
         <ballcarrier role="A" regions="45"/></variant>
         <step><actions><goalshot role="A"/></actions></step></plan></planbase>)";
     const PlanbaseReadResult read = readPlanbase(in, QStringLiteral("in"));
-    QVERIFY2(read.planbase, qPrintable(diagnosticsText(read.diagnostics)));
-    const auto &g = std::get<GameStateCondition>(read.planbase->plans[0].variants[0].conditions[0]);
+    QVERIFY2(read.value, qPrintable(diagnosticsText(read.diagnostics)));
+    const auto &g = std::get<GameStateCondition>(read.value->plans[0].variants[0].conditions[0]);
     QVERIFY(g.states.contains(GameState::KickoffOurs) &&
             g.states.contains(GameState::PenaltyOurs) &&
             g.states.contains(GameState::DirectFreeOurs) && !g.states.contains(GameState::Running));
-    QVERIFY(writePlanbase(*read.planbase)
+    QVERIFY(writePlanbase(*read.value)
                 .contains(R"(<gamestate is="kickoff-ours direct-free-ours penalty-ours"/>)"));
 }
 
@@ -486,11 +486,11 @@ void TestPlanbaseIo::situationRobotsByRegionUseItsField()
 </situation>
 )";
     const SituationReadResult read = readSituation(text, QStringLiteral("s"));
-    QVERIFY2(read.situation, qPrintable(diagnosticsText(read.diagnostics)));
-    QCOMPARE(read.situation->own.size(), size_t(1));
-    QCOMPARE(read.situation->own[0].position.x(), -4500.0);
-    QCOMPARE(read.situation->own[0].position.y(), 3500.0);
-    QCOMPARE(read.situation->own[0].givenRegion, 1);
+    QVERIFY2(read.value, qPrintable(diagnosticsText(read.diagnostics)));
+    QCOMPARE(read.value->own.size(), size_t(1));
+    QCOMPARE(read.value->own[0].position.x(), -4500.0);
+    QCOMPARE(read.value->own[0].position.y(), 3500.0);
+    QCOMPARE(read.value->own[0].givenRegion, 1);
 }
 
 void TestPlanbaseIo::memoryRoundTrip()
@@ -507,12 +507,12 @@ void TestPlanbaseIo::memoryRoundTrip()
     QVERIFY(written.indexOf("\"dribble\"") < written.indexOf("\"pass\""));
     QVERIFY(written.indexOf("\"pass\"") < written.indexOf("\"standard\""));
     const MemoryReadResult read = readMemory(written, QStringLiteral("m"));
-    QVERIFY2(read.memory, qPrintable(diagnosticsText(read.diagnostics)));
-    QVERIFY(*read.memory == memory);
-    QCOMPARE(writeMemory(*read.memory), written);
+    QVERIFY2(read.value, qPrintable(diagnosticsText(read.diagnostics)));
+    QVERIFY(*read.value == memory);
+    QCOMPARE(writeMemory(*read.value), written);
 
     const MemoryReadResult empty = readMemory(writeMemory(CoachMemory{}), QStringLiteral("m"));
-    QVERIFY(empty.memory && empty.memory->isEmpty());
+    QVERIFY(empty.value && empty.value->isEmpty());
 }
 
 void TestPlanbaseIo::missingMemoryIsEmpty()
@@ -520,8 +520,8 @@ void TestPlanbaseIo::missingMemoryIsEmpty()
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
     const MemoryReadResult read = readMemoryFile(dir.filePath(QStringLiteral("never.memory.xml")));
-    QVERIFY(read.memory);
-    QVERIFY(read.memory->isEmpty());
+    QVERIFY(read.value);
+    QVERIFY(read.value->isEmpty());
     QVERIFY(read.diagnostics.empty());
 }
 
@@ -573,7 +573,7 @@ void TestPlanbaseIo::corruptMemoryIsAnError()
     file.write(content);
     file.close();
     const MemoryReadResult read = readMemoryFile(path);
-    QVERIFY(!read.memory);
+    QVERIFY(!read.value);
     QCOMPARE(read.diagnostics.size(), size_t(1));
     QCOMPARE(read.diagnostics[0].file, path);
     QCOMPARE(read.diagnostics[0].message, message);
@@ -588,21 +588,21 @@ void TestPlanbaseIo::countsSaturateAtTheBound()
         "<coachmemory format=\"1\"><expert name=\"standard\"><record key=\"p\" "
         "success=\"1000000000000000\" failure=\"999999999999999\"/></expert></coachmemory>";
     MemoryReadResult read = readMemory(atBound, QStringLiteral("m"));
-    QVERIFY(read.memory);
-    QCOMPARE(read.memory->record(QStringLiteral("standard"), QStringLiteral("p")).success,
+    QVERIFY(read.value);
+    QCOMPARE(read.value->record(QStringLiteral("standard"), QStringLiteral("p")).success,
              Record::kMaxCount);
     const Plan plan{QStringLiteral("p"), {}, {}, {Step{{}, {GoalshotAction{QStringLiteral("A")}}}}};
     const auto experts = makeStandardExperts();
     for (int i = 0; i < 3; ++i) {
-        learnOutcome(experts, plan, Outcome{Outcome::Kind::Success}, *read.memory);
-        learnOutcome(experts, plan, Outcome{Outcome::Kind::Aborted, 1}, *read.memory);
+        learnOutcome(experts, plan, Outcome{Outcome::Kind::Success}, *read.value);
+        learnOutcome(experts, plan, Outcome{Outcome::Kind::Aborted, 1}, *read.value);
     }
-    const Record r = read.memory->record(QStringLiteral("standard"), QStringLiteral("p"));
+    const Record r = read.value->record(QStringLiteral("standard"), QStringLiteral("p"));
     QCOMPARE(r.success, Record::kMaxCount);
     QCOMPARE(r.failure, Record::kMaxCount); // 10^15 - 1, then stopped at the bound
-    const MemoryReadResult again = readMemory(writeMemory(*read.memory), QStringLiteral("m"));
-    QVERIFY(again.memory);
-    QCOMPARE(*again.memory, *read.memory);
+    const MemoryReadResult again = readMemory(writeMemory(*read.value), QStringLiteral("m"));
+    QVERIFY(again.value);
+    QCOMPARE(*again.value, *read.value);
 }
 
 void TestPlanbaseIo::opponentRoundTrip()
@@ -617,9 +617,9 @@ void TestPlanbaseIo::opponentRoundTrip()
     QVERIFY(written.contains(R"(<rule kind="pass" regions="58-60 68-70" success="0.6"/>)"));
     QVERIFY(written.contains(R"(<rule kind="goalshot" regions="10" success="0"/>)"));
     const OpponentReadResult read = readOpponent(written, QStringLiteral("o"));
-    QVERIFY2(read.profile, qPrintable(diagnosticsText(read.diagnostics)));
-    QVERIFY(*read.profile == profile);
-    QCOMPARE(writeOpponent(*read.profile), written);
+    QVERIFY2(read.value, qPrintable(diagnosticsText(read.diagnostics)));
+    QVERIFY(*read.value == profile);
+    QCOMPARE(writeOpponent(*read.value), written);
 }
 
 void TestPlanbaseIo::opponentSuccessFor()
@@ -631,8 +631,8 @@ void TestPlanbaseIo::opponentSuccessFor()
   <rule kind="goalshot" success="0.5"/>
 </opponent>)";
     const OpponentReadResult read = readOpponent(text, QStringLiteral("o"));
-    QVERIFY2(read.profile, qPrintable(diagnosticsText(read.diagnostics)));
-    const OpponentProfile &p = *read.profile;
+    QVERIFY2(read.value, qPrintable(diagnosticsText(read.diagnostics)));
+    const OpponentProfile &p = *read.value;
     QCOMPARE(p.successFor(ActionKind::Pass, 59), 0.6);
     QCOMPARE(p.successFor(ActionKind::Pass, 70), 0.6);
     QCOMPARE(p.successFor(ActionKind::Pass, 61), 0.3);
@@ -662,8 +662,8 @@ void TestPlanbaseIo::bigPlanbase()
     const PlanbaseReadResult read = readPlanbase(written, QStringLiteral("big"));
     qInfo("read %lld bytes, %d plans in %lld ms", qint64(written.size()), int(pb.plans.size()),
           timer.elapsed());
-    QVERIFY2(read.planbase, qPrintable(diagnosticsText(read.diagnostics)));
-    QVERIFY(*read.planbase == pb);
+    QVERIFY2(read.value, qPrintable(diagnosticsText(read.diagnostics)));
+    QVERIFY(*read.value == pb);
 
     std::get<PassAction>(pb.plans.back().steps[1].actions[0]).to = QStringLiteral("Z");
     const QByteArray broken = writePlanbase(pb);
@@ -673,7 +673,7 @@ void TestPlanbaseIo::bigPlanbase()
                           QString::fromUtf8(broken.first(broken.lastIndexOf('\n', at) + 1)).size() +
                           1;
     const PlanbaseReadResult bad = readPlanbase(broken, QStringLiteral("big"));
-    QVERIFY(!bad.planbase);
+    QVERIFY(!bad.value);
     QCOMPARE(bad.diagnostics.size(), size_t(1));
     QCOMPARE(bad.diagnostics[0].line, line);
     QCOMPARE(bad.diagnostics[0].column, column);
@@ -687,7 +687,7 @@ void TestPlanbaseIo::saveReplacesAtomically()
     QVERIFY2(writeFileAtomically(path, writePlanbase(contractExample()), &error),
              qPrintable(error));
     const PlanbaseReadResult read = readPlanbaseFile(path);
-    QVERIFY(read.planbase && *read.planbase == contractExample());
+    QVERIFY(read.value && *read.value == contractExample());
     QVERIFY(writeFileAtomically(path, "second", &error));
     QCOMPARE(readAll(path), QByteArray("second"));
 
@@ -744,10 +744,9 @@ void TestPlanbaseIo::mirroredPlan()
     QCOMPARE(mirroredRegion(0), 0); // not a region: left alone
     const PlanbaseReadResult read =
         readPlanbaseFile(QStringLiteral(SC_SOURCE_DIR "/planbases/ssl-offense.planbase.xml"));
-    QVERIFY(read.planbase);
+    QVERIFY(read.value);
     const Plan &left =
-        read.planbase
-            ->plans[std::size_t(read.planbase->indexOfPlan(QStringLiteral("left-wing-cross")))];
+        read.value->plans[std::size_t(read.value->indexOfPlan(QStringLiteral("left-wing-cross")))];
     const Plan right = sc::mirroredPlan(left);
     QCOMPARE(right.name, left.name); // names are planname.h's business
     QCOMPARE(*conditionRegions(right.variants[0].conditions[0]),
@@ -756,7 +755,7 @@ void TestPlanbaseIo::mirroredPlan()
     QCOMPARE(dribble.to, mirroredRegion(std::get<DribbleAction>(left.steps[0].actions[0]).to));
     // Twice is the plan itself, and the mirror of a valid plan is valid.
     QCOMPARE(sc::mirroredPlan(right), left);
-    Planbase both = *read.planbase;
+    Planbase both = *read.value;
     both.plans.push_back(right);
     both.plans.back().name = sc::mirroredPlanName(left.name) + QStringLiteral(" 2");
     QVERIFY(validatePlanbase(both).empty());

@@ -365,14 +365,14 @@ void TestPlanRun::bundledPlansDoNotEndOnAStillWorld()
     // for a second: none ends (7 of them aborted on their first frame).
     const QString dir = QStringLiteral(SC_SOURCE_DIR "/planbases/");
     PlanbaseReadResult read = readPlanbaseFile(dir + QStringLiteral("ssl-offense.planbase.xml"));
-    QVERIFY(read.planbase);
-    Coach coach(std::move(*read.planbase));
+    QVERIFY(read.value);
+    Coach coach(std::move(*read.value));
     int played = 0;
     for (const QString &file :
          QDir(dir + QStringLiteral("situations")).entryList({QStringLiteral("*.situation.xml")})) {
         const auto situation = readSituationFile(dir + QStringLiteral("situations/") + file);
-        QVERIFY(situation.situation);
-        const Situation &s = *situation.situation;
+        QVERIFY(situation.value);
+        const Situation &s = *situation.value;
         const World w = coach.prepare(s);
         for (const ApplicablePlan &a : coach.applicable(w)) {
             PlanRun run(coach, a, 0, s, w, {});

@@ -369,16 +369,16 @@ void TestProperties::documentsRoundTripByteForByte()
     for (const Trial &t : trials(4)) {
         const QByteArray pb = writePlanbase(t.planbase);
         const PlanbaseReadResult readPb = readPlanbase(pb, QStringLiteral("random.planbase.xml"));
-        QVERIFY2(readPb.planbase,
+        QVERIFY2(readPb.value,
                  qPrintable(readPb.diagnostics.empty() ? QString()
                                                        : readPb.diagnostics.front().toString()));
-        QCOMPARE(*readPb.planbase, t.planbase);
-        QCOMPARE(writePlanbase(*readPb.planbase), pb);
+        QCOMPARE(*readPb.value, t.planbase);
+        QCOMPARE(writePlanbase(*readPb.value), pb);
 
         const QByteArray s = writeSituation(t.situation);
         const SituationReadResult readS = readSituation(s, QStringLiteral("random.situation.xml"));
-        QVERIFY(readS.situation);
-        QCOMPARE(writeSituation(*readS.situation), s);
+        QVERIFY(readS.value);
+        QCOMPARE(writeSituation(*readS.value), s);
 
         Coach coach(t.planbase);
         for (int i = pick(rng, 0, 30); i > 0; --i)
@@ -386,9 +386,9 @@ void TestProperties::documentsRoundTripByteForByte()
                         pick(rng, 0, 1) ? Outcome::success() : Outcome::aborted(1));
         const QByteArray m = writeMemory(coach.memory());
         const MemoryReadResult readM = readMemory(m, QStringLiteral("random.memory.xml"));
-        QVERIFY(readM.memory);
-        QCOMPARE(*readM.memory, coach.memory());
-        QCOMPARE(writeMemory(*readM.memory), m);
+        QVERIFY(readM.value);
+        QCOMPARE(*readM.value, coach.memory());
+        QCOMPARE(writeMemory(*readM.value), m);
     }
 }
 

@@ -465,14 +465,13 @@ void TestRender::bundledPlaybookIsSmall()
     // Issue 8: 47 plans in at most 3 MB, every board sharp at any zoom.
     const PlanbaseReadResult read =
         readPlanbaseFile(QStringLiteral(SC_SOURCE_DIR "/planbases/ssl-offense.planbase.xml"));
-    QVERIFY(read.planbase);
-    QCOMPARE(read.planbase->plans.size(), std::size_t(47));
+    QVERIFY(read.value);
+    QCOMPARE(read.value->plans.size(), std::size_t(47));
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("ssl-offense.pdf"));
     QString error;
     int pages = 0;
-    QVERIFY2(writePlaybookPdf(*read.planbase, path, &error, Theme::Print, &pages),
-             qPrintable(error));
+    QVERIFY2(writePlaybookPdf(*read.value, path, &error, Theme::Print, &pages), qPrintable(error));
     QCOMPARE(pages, 48);
     const qint64 size = QFileInfo(path).size();
     QVERIFY2(size > 100'000 && size <= 3'000'000, qPrintable(QString::number(size)));

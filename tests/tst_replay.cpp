@@ -229,8 +229,8 @@ void TestReplay::sidesSwappedAndCamerasAndGzipChangeNothing()
 void TestReplay::theCoachLearns()
 {
     PlanbaseReadResult read = readPlanbaseFile(kPlanbase);
-    QVERIFY(read.planbase);
-    Coach coach(std::move(*read.planbase));
+    QVERIFY(read.value);
+    Coach coach(std::move(*read.value));
     ssl::Replay replay(coach, ssl::TeamColor::Blue);
     QString error;
     QVERIFY(replay.open(mLog, &error));
@@ -255,8 +255,8 @@ void TestReplay::theCoachLearnsContextRecords()
     // With context records the Executor counts into them too; the
     // kind-wide records stay what the paper's Coach learns.
     PlanbaseReadResult read = readPlanbaseFile(kPlanbase);
-    QVERIFY(read.planbase);
-    Coach coach(std::move(*read.planbase));
+    QVERIFY(read.value);
+    Coach coach(std::move(*read.value));
     CoachOptions options;
     options.context = true;
     coach.setOptions(options);
@@ -420,14 +420,14 @@ void TestReplay::situationAt()
                                        QStringLiteral("4"), QStringLiteral("--output"), out});
     QCOMPARE(run.code, 0);
     const SituationReadResult s = readSituationFile(out);
-    QVERIFY(s.situation);
+    QVERIFY(s.value);
     // At 4 s robot 5 has carried the ball to region 7, in planbase coordinates
     // (the log has blue's goal on +x, so the world was turned).
-    const int carrier = s.situation->ballCarrierIndex();
+    const int carrier = s.value->ballCarrierIndex();
     QVERIFY(carrier >= 0);
-    QCOMPARE(s.situation->own[carrier].id, 5);
-    QCOMPARE(Field().regionAt(s.situation->own[carrier].position), 7);
-    QCOMPARE(s.situation->opponents.size(), std::size_t(6));
+    QCOMPARE(s.value->own[carrier].id, 5);
+    QCOMPARE(Field().regionAt(s.value->own[carrier].position), 7);
+    QCOMPARE(s.value->opponents.size(), std::size_t(6));
     const ProcessRun late =
         runProcess(QStringLiteral(COACH_BINARY),
                    {QStringLiteral("replay"), mLog, QStringLiteral("--team"),

@@ -281,7 +281,7 @@ void TestSessionOptions::openAppliesMemoryAndOptions()
     const auto session = p->options.open(p->parser, io, checks);
     QVERIFY(session);
     QCOMPARE(session->coach->options().selection, SelectionRule::GreedyMode);
-    QCOMPARE(session->coach->memory().tables(), readMemoryFile(memory).memory->tables());
+    QCOMPARE(session->coach->memory().tables(), readMemoryFile(memory).value->tables());
     QVERIFY(!session->coach->memory().tables().isEmpty());
     QCOMPARE(session->world.ballCarrier >= 0, true);
 }

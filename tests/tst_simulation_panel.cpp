@@ -60,7 +60,7 @@ const QString kWeakKeeper =
 
 OpponentProfile weakKeeper()
 {
-    return *readOpponentFile(kWeakKeeper).profile;
+    return *readOpponentFile(kWeakKeeper).value;
 }
 } // namespace
 
@@ -352,8 +352,8 @@ void TestSimulationPanel::memoryPerOpponentSaveLoadReset()
     // The file coach live --memory-dir keeps for that name.
     QCOMPARE(QFileInfo(file).fileName(), memoryFileNameForTeam(QStringLiteral("Tigers Mannheim")));
     const MemoryReadResult saved = readMemoryFile(file);
-    QVERIFY(saved.memory);
-    QCOMPARE(*saved.memory, session()->memory());
+    QVERIFY(saved.value);
+    QCOMPARE(*saved.value, session()->memory());
     QCOMPARE(memory->table()->rowCount(), 2); // pass/pass and standard/B
     // Another opponent has a memory of its own.
     QVERIFY(memory->selectOpponent(QStringLiteral("ER-Force")));
@@ -366,7 +366,7 @@ void TestSimulationPanel::memoryPerOpponentSaveLoadReset()
     QVERIFY(session()->memory().isEmpty());
     QCOMPARE(memory->table()->rowCount(), 0);
     // The file keeps what was saved until the next save.
-    QCOMPARE(*readMemoryFile(file).memory, *saved.memory);
+    QCOMPARE(*readMemoryFile(file).value, *saved.value);
 }
 
 void TestSimulationPanel::saveKeepsWhatCoachLearnCounted()
@@ -389,7 +389,7 @@ void TestSimulationPanel::saveKeepsWhatCoachLearnCounted()
     session()->learn(planIndex(QStringLiteral("B")), Outcome::failed(1, 1));
     QTest::mouseClick(memory->findChild<QPushButton *>(QStringLiteral("saveMemoryButton")),
                       Qt::LeftButton);
-    const CoachMemory saved = *readMemoryFile(file).memory;
+    const CoachMemory saved = *readMemoryFile(file).value;
     QCOMPARE(saved.record(QStringLiteral("standard"), QStringLiteral("A")), (Record{3, 0}));
     QCOMPARE(saved.record(QStringLiteral("standard"), QStringLiteral("B")), (Record{0, 2}));
     // The Coach now knows what coach learn counted too.

@@ -80,15 +80,15 @@ void TestSoak::flatMemoryOverMillionsOfCycles()
     QVERIFY(cycles >= 1000);
     const QString dir = QStringLiteral(SC_SOURCE_DIR "/planbases/");
     const auto read = readPlanbaseFile(dir + QStringLiteral("ssl-offense.planbase.xml"));
-    QVERIFY(read.planbase);
+    QVERIFY(read.value);
     std::vector<Situation> situations;
     for (const QFileInfo &fi : QDir(dir + QStringLiteral("situations"))
                                    .entryInfoList({QStringLiteral("*.situation.xml")})) {
         const auto s = readSituationFile(fi.filePath());
-        QVERIFY(s.situation);
-        situations.push_back(*s.situation);
+        QVERIFY(s.value);
+        situations.push_back(*s.value);
     }
-    Coach coach(*read.planbase);
+    Coach coach(*read.value);
 
     Rng rng(2026);
     std::vector<ApplicablePlan> applicable;
@@ -110,7 +110,7 @@ void TestSoak::flatMemoryOverMillionsOfCycles()
         picked += k >= 0;
         if (k >= 0 && learnt * 10 <= i) { // one learn update per ten cycles
             const int plan = assessed[std::size_t(k)].applicable.plan;
-            coach.learn(plan, randomOutcome(rng, read.planbase->plans[std::size_t(plan)]));
+            coach.learn(plan, randomOutcome(rng, read.value->plans[std::size_t(plan)]));
             ++learnt;
         }
         if (i + 1 == warmUp)

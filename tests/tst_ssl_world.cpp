@@ -563,8 +563,8 @@ void TestSslWorld::trackerThroughALiveSession()
 {
     PlanbaseReadResult read =
         readPlanbaseFile(QStringLiteral(SC_TEST_DATA_DIR "/ssl/replay.planbase.xml"));
-    QVERIFY(read.planbase);
-    Coach coach(std::move(*read.planbase));
+    QVERIFY(read.value);
+    Coach coach(std::move(*read.value));
     LiveSession session(coach, TeamColor::Blue);
     const Endpoint vision{QHostAddress::LocalHost, freePort()};
     const Endpoint referee{QHostAddress::LocalHost, freePort()};
@@ -624,8 +624,8 @@ void TestSslWorld::replayTakesTrackerRecordsWhenAsked()
     }
     PlanbaseReadResult read =
         readPlanbaseFile(QStringLiteral(SC_TEST_DATA_DIR "/ssl/replay.planbase.xml"));
-    QVERIFY(read.planbase);
-    Coach coach(std::move(*read.planbase));
+    QVERIFY(read.value);
+    Coach coach(std::move(*read.value));
     for (bool tracker : {false, true}) {
         Replay replay(coach, TeamColor::Blue);
         replay.useTracker(tracker);

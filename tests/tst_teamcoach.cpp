@@ -23,12 +23,12 @@ const char *const kFig6 = "planbases/paper-fig6.planbase.xml";
 
 Situation fig6Situation()
 {
-    return *readSituationFile(source("planbases/situations/paper-fig6.situation.xml")).situation;
+    return *readSituationFile(source("planbases/situations/paper-fig6.situation.xml")).value;
 }
 
 CoachMemory memoryIn(const QString &path)
 {
-    return *readMemoryFile(path).memory;
+    return *readMemoryFile(path).value;
 }
 
 } // namespace

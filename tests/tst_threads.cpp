@@ -105,16 +105,16 @@ bool load(Fixture &fx)
 {
     const QString dir = QStringLiteral(SC_SOURCE_DIR "/planbases/");
     const auto read = readPlanbaseFile(dir + QStringLiteral("ssl-offense.planbase.xml"));
-    if (!CHECK(read.planbase))
+    if (!CHECK(read.value))
         return false;
-    fx.planbase = read.planbase;
+    fx.planbase = read.value;
     for (const QFileInfo &fi : QDir(dir + QStringLiteral("situations"))
                                    .entryInfoList({QStringLiteral("*.situation.xml")})) {
         const auto s = readSituationFile(fi.filePath());
         QFile f(fi.filePath());
-        if (!CHECK(s.situation) || !CHECK(f.open(QIODevice::ReadOnly)))
+        if (!CHECK(s.value) || !CHECK(f.open(QIODevice::ReadOnly)))
             return false;
-        fx.situations.push_back(*s.situation);
+        fx.situations.push_back(*s.value);
         fx.files.push_back(f.readAll());
     }
     return CHECK(fx.situations.size() >= 8);
@@ -165,15 +165,14 @@ void readersAndWritersAreReentrant(const Fixture &fx)
         threads.emplace_back([&] {
             for (int round = 0; round < 20; ++round) {
                 const auto pb = readPlanbase(planbaseText, QStringLiteral("p.planbase.xml"));
-                if (!pb.planbase || writePlanbase(*pb.planbase) != planbaseText)
+                if (!pb.value || writePlanbase(*pb.value) != planbaseText)
                     ++failures;
                 const auto m = readMemory(memoryText, QStringLiteral("m.memory.xml"));
-                if (!m.memory || writeMemory(*m.memory) != memoryText)
+                if (!m.value || writeMemory(*m.value) != memoryText)
                     ++failures;
                 for (const QByteArray &file : fx.files) {
                     const auto s = readSituation(file, QStringLiteral("s.situation.xml"));
-                    if (!s.situation ||
-                        readSituation(writeSituation(*s.situation), {}).situation != s.situation)
+                    if (!s.value || readSituation(writeSituation(*s.value), {}).value != s.value)
                         ++failures;
                 }
             }

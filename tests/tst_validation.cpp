@@ -33,18 +33,18 @@ std::pair<Diagnostics, bool> readAny(const QByteArray &data, const QString &file
 {
     if (fileName.endsWith(u".situation.xml")) {
         auto r = readSituation(data, fileName);
-        return {r.diagnostics, r.situation.has_value()};
+        return {r.diagnostics, r.value.has_value()};
     }
     if (fileName.endsWith(u".memory.xml")) {
         auto r = readMemory(data, fileName);
-        return {r.diagnostics, r.memory.has_value()};
+        return {r.diagnostics, r.value.has_value()};
     }
     if (fileName.endsWith(u".opponent.xml")) {
         auto r = readOpponent(data, fileName);
-        return {r.diagnostics, r.profile.has_value()};
+        return {r.diagnostics, r.value.has_value()};
     }
     auto r = readPlanbase(data, fileName);
-    return {r.diagnostics, r.planbase.has_value()};
+    return {r.diagnostics, r.value.has_value()};
 }
 
 QStringList expectations(const QString &path, const QByteArray &data)
@@ -141,9 +141,9 @@ void TestValidation::reportedRulesStillRead()
     QVERIFY(f.open(QIODevice::ReadOnly));
     const QByteArray data = f.readAll();
     const PlanbaseReadResult strict = readPlanbase(data, file);
-    QVERIFY(!strict.planbase);
+    QVERIFY(!strict.value);
     const PlanbaseReadResult lenient = readPlanbase(data, file, PlanbaseRules::Report);
-    QCOMPARE(lenient.planbase.has_value(), readable);
+    QCOMPARE(lenient.value.has_value(), readable);
     if (!readable) {
         QCOMPARE(lenient.diagnostics, strict.diagnostics);
         return;

@@ -27,26 +27,26 @@ std::optional<Planbase> loadPlanbase(const QString &path, Io &io)
 {
     PlanbaseReadResult result = readPlanbaseFile(path);
     printDiagnostics(result.diagnostics, io);
-    return std::move(result.planbase);
+    return std::move(result.value);
 }
 
 std::optional<Situation> loadSituation(const QString &path, Io &io)
 {
     SituationReadResult result = readSituationFile(path);
     printDiagnostics(result.diagnostics, io);
-    if (result.situation && World::tooManyOwnRobots(*result.situation)) {
+    if (result.value && World::tooManyOwnRobots(*result.value)) {
         io.err << path << ":1:1: error: the Coach handles at most " << World::kMaxOwnRobots
-               << " own robots; this situation has " << result.situation->own.size() << '\n';
+               << " own robots; this situation has " << result.value->own.size() << '\n';
         return std::nullopt;
     }
-    return std::move(result.situation);
+    return std::move(result.value);
 }
 
 std::optional<CoachMemory> loadMemory(const QString &path, Io &io)
 {
     MemoryReadResult result = readMemoryFile(path);
     printDiagnostics(result.diagnostics, io);
-    return std::move(result.memory);
+    return std::move(result.value);
 }
 
 std::optional<double> parseFactor(const QString &text, const QString &option, QString *error)

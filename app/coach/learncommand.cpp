@@ -138,7 +138,7 @@ std::optional<Plan> loadPlan(const LearnArgs &a, Io &io)
 bool refusesContextRecords(const QString &memoryPath, Io &io)
 {
     const MemoryReadResult current = readMemoryFile(memoryPath);
-    if (!current.memory || !hasContextRecords(*current.memory))
+    if (!current.value || !hasContextRecords(*current.value))
         return false;
     io.err << "coach learn: " << memoryPath
            << ": error: the memory holds context records (format 2), which coach learn "

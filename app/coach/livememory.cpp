@@ -62,7 +62,7 @@ void LiveMemory::follow(const QString &name)
     const MemoryReadResult read = mSync.load();
     for (const Diagnostic &d : read.diagnostics)
         mErr << d.toString() << '\n';
-    mCoach.setMemory(read.memory.value_or(CoachMemory{}));
+    mCoach.setMemory(read.value.value_or(CoachMemory{}));
     mErr << "coach live: playing " << (name.isEmpty() ? QStringLiteral("an unnamed team") : name)
          << ", memory " << mSync.path() << '\n';
     mErr.flush();

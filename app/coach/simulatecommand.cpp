@@ -227,13 +227,13 @@ std::optional<std::vector<OpponentProfile>> loadProfiles(const QCommandLineParse
     for (const OpponentReadResult &p : read) {
         for (const Diagnostic &d : p.diagnostics)
             io.err << d.toString() << '\n';
-        ok = ok && p.profile;
+        ok = ok && p.value;
     }
     if (!ok)
         return std::nullopt;
     std::vector<OpponentProfile> profiles;
     for (OpponentReadResult &p : read)
-        profiles.push_back(std::move(*p.profile));
+        profiles.push_back(std::move(*p.value));
     return profiles;
 }
 

@@ -17,14 +17,14 @@ QJsonObject validate(const QString &path, bool json, Io &io)
     for (const Diagnostic &d : result.diagnostics)
         io.err << d.toString() << '\n';
     QJsonObject summary{{QStringLiteral("file"), path},
-                        {QStringLiteral("valid"), bool(result.planbase)}};
-    if (!result.planbase) {
+                        {QStringLiteral("valid"), bool(result.value)}};
+    if (!result.value) {
         summary.insert(QStringLiteral("errors"), qint64(result.diagnostics.size()));
         if (!json)
             io.out << path << ": invalid, " << result.diagnostics.size() << " error(s)\n";
         return summary;
     }
-    const Planbase &pb = *result.planbase;
+    const Planbase &pb = *result.value;
     int variants = 0;
     int steps = 0;
     int actions = 0;

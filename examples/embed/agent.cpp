@@ -22,13 +22,13 @@ int main(int argc, char *argv[])
     const sc::SituationReadResult read = sc::readSituationFile(QString::fromLocal8Bit(argv[2]));
     for (const sc::Diagnostic &d : read.diagnostics)
         errors << d.toString();
-    if (!coach || !read.situation) {
+    if (!coach || !read.value) {
         for (const QString &e : errors)
             std::fprintf(stderr, "%s\n", qPrintable(e));
         return 1;
     }
     const int rounds = argc > 4 ? std::atoi(argv[4]) : 6;
-    sc::Situation world = *read.situation;
+    sc::Situation world = *read.value;
     for (int round = 1; round <= rounds; ++round) {
         for (sc::Robot &r : world.opponents) // the opponents drift a little
             r.position.x() += 10.0;

@@ -154,27 +154,27 @@ int main(int argc, char **argv)
         return 2;
     }
     const PlanbaseReadResult pb = readPlanbaseFile(parser.positionalArguments().first());
-    if (!pb.planbase) {
+    if (!pb.value) {
         err << "cannot read the planbase\n";
         return 1;
     }
     std::vector<Situation> situations;
     for (const QString &f : parser.value(situationsOpt).split(u',')) {
         SituationReadResult s = readSituationFile(f);
-        if (!s.situation) {
+        if (!s.value) {
             err << f << ": cannot read\n";
             return 1;
         }
-        situations.push_back(*s.situation);
+        situations.push_back(*s.value);
     }
     std::vector<OpponentProfile> opponents;
     for (const QString &f : parser.value(opponentsOpt).split(u',')) {
         OpponentReadResult o = readOpponentFile(f);
-        if (!o.profile) {
+        if (!o.value) {
             err << f << ": cannot read\n";
             return 1;
         }
-        opponents.push_back(*o.profile);
+        opponents.push_back(*o.value);
     }
     const int seeds = parser.value(seedsOpt).toInt();
     const int episodes = std::max(100, parser.value(episodesOpt).toInt());
@@ -187,7 +187,7 @@ int main(int argc, char **argv)
         std::vector<std::vector<double>> curves;
         for (const Policy &p : ps)
             curves.push_back(
-                meanCurve(*pb.planbase, situations, opponents, p, seeds, episodes, panel == 1));
+                meanCurve(*pb.value, situations, opponents, p, seeds, episodes, panel == 1));
         drawPanel(g, QRectF(700 * panel, 0, 700, 560),
                   panel == 0 ? QStringLiteral("fixed opponents")
                              : QStringLiteral("opponent switches at episode %1").arg(episodes / 2),

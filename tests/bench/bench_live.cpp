@@ -61,9 +61,9 @@ int main(int argc, char *argv[])
     }
     const int minutes = args.size() > 3 && args[2] == u"--minutes" ? args[3].toInt() : 30;
     PlanbaseReadResult read = readPlanbaseFile(args[1]);
-    if (!read.planbase)
+    if (!read.value)
         return 1;
-    Coach coach(std::move(*read.planbase));
+    Coach coach(std::move(*read.value));
     ssl::WorldModel world(ssl::TeamColor::Blue);
     world.vision().setFiltering(args.contains(u"--filter")); // the Kalman filter's cost
     ssl::LiveCoach live(coach, ssl::TeamColor::Blue);

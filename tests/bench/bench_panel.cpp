@@ -53,22 +53,22 @@ int main(int argc, char **argv)
     auto planbase = readPlanbaseFile(args[1]);
     auto situation = readSituationFile(args[2]);
     auto opponent = readOpponentFile(args[3]);
-    if (!planbase.planbase || !situation.situation || !opponent.profile) {
+    if (!planbase.value || !situation.value || !opponent.value) {
         std::fprintf(stderr, "cannot read the inputs\n");
         return 1;
     }
     const int episodes = args.size() > 4 ? args[4].toInt() : 100000;
 
     CoachSession session;
-    session.setPlanbase(*planbase.planbase);
-    session.setProfile(opponent.profile);
+    session.setPlanbase(*planbase.value);
+    session.setProfile(opponent.value);
     CoachPanel panel(&session, nullptr);
     panel.resize(520, 760);
     panel.show();
     app.processEvents();
 
     // 1. Refresh after one robot moves: the carrier walks 1,000 small steps.
-    Situation s = *situation.situation;
+    Situation s = *situation.value;
     const int carrier = s.ballCarrierIndex();
     if (carrier < 0) {
         std::fprintf(stderr, "the situation has no ball carrier\n");
@@ -96,7 +96,7 @@ int main(int argc, char **argv)
                 median(wholeUs) / 1000, percentile(wholeUs, 0.99) / 1000);
 
     // 2. Event-loop stalls while a learning-curve run works in its thread.
-    session.setSituation(*situation.situation);
+    session.setSituation(*situation.value);
     LearningPanel *learning = panel.learning();
     learning->episodesBox()->setValue(episodes);
     QElapsedTimer clock;

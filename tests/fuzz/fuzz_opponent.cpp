@@ -11,15 +11,15 @@ using namespace sc;
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     const OpponentReadResult read = readOpponent(fuzz::bytes(data, size), QStringLiteral("f"));
-    fuzz::require(read.profile.has_value() != hasErrors(read.diagnostics),
+    fuzz::require(read.value.has_value() != hasErrors(read.diagnostics),
                   "a profile or an error, never both or neither");
-    if (!read.profile)
+    if (!read.value)
         return 0;
-    const QByteArray written = writeOpponent(*read.profile);
+    const QByteArray written = writeOpponent(*read.value);
     const OpponentReadResult again = readOpponent(written, QStringLiteral("f2"));
-    fuzz::require(again.profile && *again.profile == *read.profile, "write, re-read: equal");
+    fuzz::require(again.value && *again.value == *read.value, "write, re-read: equal");
     Coach coach(fuzz::fixedPlanbase());
-    Simulator simulator(coach, fuzz::fixedSituation(), *read.profile);
+    Simulator simulator(coach, fuzz::fixedSituation(), *read.value);
     const SimulationReport report = simulator.run(SimulationPolicy::Coach, 5, 1);
     fuzz::require(report.successes <= report.episodes, "successes within episodes");
     return 0;

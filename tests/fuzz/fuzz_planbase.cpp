@@ -9,16 +9,16 @@ using namespace sc;
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     const PlanbaseReadResult read = readPlanbase(fuzz::bytes(data, size), QStringLiteral("f"));
-    fuzz::require(read.planbase.has_value() != hasErrors(read.diagnostics),
+    fuzz::require(read.value.has_value() != hasErrors(read.diagnostics),
                   "a planbase or an error, never both or neither");
-    if (!read.planbase)
+    if (!read.value)
         return 0;
-    fuzz::require(validatePlanbase(*read.planbase).empty(), "a loaded planbase is valid");
-    const QByteArray written = writePlanbase(*read.planbase);
+    fuzz::require(validatePlanbase(*read.value).empty(), "a loaded planbase is valid");
+    const QByteArray written = writePlanbase(*read.value);
     const PlanbaseReadResult again = readPlanbase(written, QStringLiteral("f2"));
-    fuzz::require(again.planbase && *again.planbase == *read.planbase, "write, re-read: equal");
-    fuzz::require(writePlanbase(*again.planbase) == written, "write, read, write: same bytes");
-    const Coach coach(*read.planbase);
+    fuzz::require(again.value && *again.value == *read.value, "write, re-read: equal");
+    fuzz::require(writePlanbase(*again.value) == written, "write, read, write: same bytes");
+    const Coach coach(*read.value);
     fuzz::oneCycle(coach, fuzz::fixedSituation());
     return 0;
 }

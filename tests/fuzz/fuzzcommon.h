@@ -51,8 +51,8 @@ inline const Planbase &fixedPlanbase()
   </plan>
 </planbase>)";
         PlanbaseReadResult r = readPlanbase(xml, QStringLiteral("fixed"));
-        require(r.planbase.has_value(), "the fixed planbase loads");
-        return *r.planbase;
+        require(r.value.has_value(), "the fixed planbase loads");
+        return *r.value;
     }();
     return planbase;
 }
@@ -66,8 +66,8 @@ inline const Situation &fixedSituation()
   <opponent><robot id="0" x="4300" y="0"/><robot id="1" x="2000" y="500"/></opponent>
 </situation>)";
         SituationReadResult r = readSituation(xml, QStringLiteral("fixed"));
-        require(r.situation.has_value(), "the fixed situation loads");
-        return *r.situation;
+        require(r.value.has_value(), "the fixed situation loads");
+        return *r.value;
     }();
     return situation;
 }

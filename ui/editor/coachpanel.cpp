@@ -130,7 +130,7 @@ void CoachPanel::setProfileDirectory(const QString &directory)
 bool CoachPanel::selectProfile(const QString &fileName, QString *error)
 {
     OpponentReadResult r = readOpponentFile(fileName);
-    if (!r.profile) {
+    if (!r.value) {
         QStringList lines;
         for (const Diagnostic &d : r.diagnostics)
             lines << d.toString();
@@ -142,11 +142,11 @@ bool CoachPanel::selectProfile(const QString &fileName, QString *error)
     if (index < 0) {
         index = mProfile->count() - 1;
         mProfile->insertItem(
-            index, r.profile->name.isEmpty() ? QFileInfo(fileName).baseName() : r.profile->name,
+            index, r.value->name.isEmpty() ? QFileInfo(fileName).baseName() : r.value->name,
             QFileInfo(fileName).absoluteFilePath());
     }
     mProfile->setCurrentIndex(index);
-    mSession->setProfile(std::move(r.profile));
+    mSession->setProfile(std::move(r.value));
     return true;
 }
 

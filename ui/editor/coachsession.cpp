@@ -74,7 +74,7 @@ bool CoachSession::loadMemory(const QString &fileName, QString *error)
 {
     MemorySync sync(fileName);
     MemoryReadResult r = sync.load();
-    if (!r.memory) {
+    if (!r.value) {
         if (error) {
             QStringList lines;
             for (const Diagnostic &d : r.diagnostics)
@@ -84,7 +84,7 @@ bool CoachSession::loadMemory(const QString &fileName, QString *error)
         return false;
     }
     mMemorySync = std::move(sync);
-    setMemory(std::move(*r.memory));
+    setMemory(std::move(*r.value));
     mMemoryModified = false;
     return true;
 }

@@ -27,9 +27,9 @@ std::unique_ptr<PlanbaseDocument> PlanbaseDocument::load(const QString &fileName
     PlanbaseReadResult result = readPlanbaseFile(fileName, PlanbaseRules::Report);
     if (diagnostics)
         *diagnostics = result.diagnostics;
-    if (!result.planbase)
+    if (!result.value)
         return nullptr;
-    return std::make_unique<PlanbaseDocument>(std::move(*result.planbase), fileName);
+    return std::make_unique<PlanbaseDocument>(std::move(*result.value), fileName);
 }
 
 void PlanbaseDocument::setFileName(const QString &fileName)

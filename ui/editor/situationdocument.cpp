@@ -27,9 +27,9 @@ std::unique_ptr<SituationDocument> SituationDocument::load(const QString &fileNa
     SituationReadResult result = readSituationFile(fileName);
     if (diagnostics)
         *diagnostics = result.diagnostics;
-    if (!result.situation)
+    if (!result.value)
         return nullptr;
-    return std::make_unique<SituationDocument>(std::move(*result.situation), fileName);
+    return std::make_unique<SituationDocument>(std::move(*result.value), fileName);
 }
 
 Situation SituationDocument::kickOff(const Field &field)
