@@ -52,15 +52,11 @@ Simulator::Against Simulator::against(const OpponentProfile &opponent) const
     Against out;
     for (const auto &spans : mSpans) {
         std::vector<Play> plays;
-        double p = 1; // as planSuccessProbability() multiplies, in order of play
-        for (const PlanTimeline::ActionSpan &span : spans) {
-            const double success =
-                opponent.successFor(span.kind, span.targetRegion, span.fromRegion);
-            plays.push_back({span.step, span.action + 1, span.kind, success});
-            p *= success;
-        }
+        for (const PlanTimeline::ActionSpan &span : spans)
+            plays.push_back({span.step, span.action + 1, span.kind,
+                             opponent.successFor(span.kind, span.targetRegion, span.fromRegion)});
         out.plays.push_back(std::move(plays));
-        out.trueProbability.push_back(p);
+        out.trueProbability.push_back(planSuccessProbability(spans, opponent));
     }
     return out;
 }
@@ -78,12 +74,18 @@ void Simulator::setSwitch(OpponentProfile profile, int atEpisode)
     mSwitchAt = atEpisode;
 }
 
-double planSuccessProbability(const PlanTimeline &timeline, const OpponentProfile &opponent)
+double planSuccessProbability(const std::vector<PlanTimeline::ActionSpan> &actions,
+                              const OpponentProfile &opponent)
 {
     double p = 1;
-    for (const PlanTimeline::ActionSpan &span : timeline.actions())
+    for (const PlanTimeline::ActionSpan &span : actions)
         p *= opponent.successFor(span.kind, span.targetRegion, span.fromRegion);
     return p;
+}
+
+double planSuccessProbability(const PlanTimeline &timeline, const OpponentProfile &opponent)
+{
+    return planSuccessProbability(timeline.actions(), opponent);
 }
 
 std::vector<double> SimulationReport::curve(int parts) const
@@ -91,14 +93,8 @@ std::vector<double> SimulationReport::curve(int parts) const
     const qint64 n = qint64(outcomes.size());
     parts = int(std::min<qint64>(parts, n));
     std::vector<double> rates;
-    for (int w = 0; w < parts; ++w) {
-        const qint64 begin = n * w / parts;
-        const qint64 end = n * (w + 1) / parts;
-        int successes = 0;
-        for (qint64 e = begin; e < end; ++e)
-            successes += outcomes[std::size_t(e)];
-        rates.push_back(end > begin ? double(successes) / double(end - begin) : 0);
-    }
+    for (int w = 0; w < parts; ++w)
+        rates.push_back(rateOver(int(n * w / parts), int(n * (w + 1) / parts)));
     return rates;
 }
 
@@ -162,6 +158,24 @@ int drawByWeight(const std::vector<double> &weights, Rng &rng)
     return int(weights.size()) - 1;
 }
 
+/// SimulationReport::windows: the success rates over five equal parts of
+/// the @p asked episodes, episode e in part e * 5 / asked (so part w begins
+/// at the first e with e * 5 >= w * asked), each rated over those of its
+/// episodes that were played (0 when none was). The parts are those of the
+/// episodes asked for, not of those played as curve()'s are: a cancelled
+/// run leaves its last windows empty.
+std::vector<double> windowRates(const SimulationReport &report, int asked)
+{
+    constexpr int kWindows = 5;
+    const auto begin = [asked](int w) {
+        return int((qint64(w) * asked + kWindows - 1) / kWindows);
+    };
+    std::vector<double> rates;
+    for (int w = 0; w < kWindows; ++w)
+        rates.push_back(report.rateOver(begin(w), begin(w + 1)));
+    return rates;
+}
+
 void updateWeight(std::vector<double> &weights, int chosen, bool success)
 {
     constexpr double kEta = 0.3;
@@ -213,10 +227,9 @@ SimulationReport Simulator::run(SimulationPolicy policy, int episodes, std::uint
         report.switchAt = mSwitchAt;
         report.oracleRateAfter = mAfter->best();
     }
-    constexpr int kWindows = 5;
     if (n == 0 || episodes <= 0) {
         report.episodes = std::max(episodes, 0);
-        report.windows.assign(kWindows, 0);
+        report.windows = windowRates(report, 0);
         return report;
     }
 
@@ -249,18 +262,7 @@ SimulationReport Simulator::run(SimulationPolicy policy, int episodes, std::uint
                 (switched ? *mAfter : mBefore).trueProbability[std::size_t(chosen)]);
     }
     report.episodes = int(report.outcomes.size());
-    // The five windows of contract §7 are over the episodes asked for.
-    std::vector<int> windowSuccesses(kWindows, 0), windowEpisodes(kWindows, 0);
-    for (int e = 0; e < report.episodes; ++e) {
-        const int w = int(qint64(e) * kWindows / episodes);
-        ++windowEpisodes[std::size_t(w)];
-        windowSuccesses[std::size_t(w)] += report.outcomes[std::size_t(e)];
-    }
-    for (int w = 0; w < kWindows; ++w)
-        report.windows.push_back(windowEpisodes[std::size_t(w)]
-                                     ? double(windowSuccesses[std::size_t(w)]) /
-                                           windowEpisodes[std::size_t(w)]
-                                     : 0);
+    report.windows = windowRates(report, episodes);
     if (progress && !report.cancelled)
         progress(report.episodes);
     return report;

@@ -90,6 +90,10 @@ struct SimulationReport
 /// (contract §7): the product over the actions, in the order the timeline
 /// plays them, of the opponent's success for the action's target region.
 double planSuccessProbability(const PlanTimeline &timeline, const OpponentProfile &opponent);
+/// The same over a timeline's actions (PlanTimeline::actions()): what the
+/// Simulator plays, so that its true probabilities are this one's.
+double planSuccessProbability(const std::vector<PlanTimeline::ActionSpan> &actions,
+                              const OpponentProfile &opponent);
 
 /// Reports progress during Simulator::run; returns false to stop the run.
 /// Called from the thread that runs the simulation.

@@ -20,6 +20,7 @@ private slots:
     void noApplicablePlan();
     void progressAndCancel();
     void outcomesAndCurve();
+    void windowsOfTheEpisodesAsked();
     void planProbabilityFromTheTimeline();
 };
 
@@ -221,6 +222,43 @@ void TestSimulator::outcomesAndCurve()
     for (std::size_t i = 0; i < curve.size(); ++i)
         QCOMPARE(curve[i], r.windows[i]);
     QCOMPARE(r.curve(1000).size(), std::size_t(400)); // never more parts than episodes
+}
+
+namespace {
+
+/// The five windows as they were first defined: episode e of @p asked in
+/// window e * 5 / asked, rated over the episodes of it played.
+std::vector<double> bucketWindows(const SimulationReport &r, int asked)
+{
+    std::vector<int> successes(5, 0), played(5, 0);
+    for (int e = 0; e < int(r.outcomes.size()); ++e) {
+        const std::size_t w = std::size_t(qint64(e) * 5 / asked);
+        ++played[w];
+        successes[w] += r.outcomes[std::size_t(e)];
+    }
+    std::vector<double> rates;
+    for (std::size_t w = 0; w < 5; ++w)
+        rates.push_back(played[w] ? double(successes[w]) / played[w] : 0);
+    return rates;
+}
+
+} // namespace
+
+void TestSimulator::windowsOfTheEpisodesAsked()
+{
+    Coach coach(paperFig5());
+    Simulator sim(coach, fig5Situation(), profile());
+    // Episode counts that five does not divide, fewer episodes than windows.
+    for (int episodes : {1, 3, 7, 13, 401}) {
+        const SimulationReport r = sim.run(SimulationPolicy::Uniform, episodes, 5);
+        QCOMPARE(r.windows, bucketWindows(r, episodes));
+    }
+    // A cancelled run: the windows are still parts of the episodes asked for.
+    const SimulationReport part = sim.run(
+        SimulationPolicy::Uniform, 1003, 5, [](int done) { return done < 500; }, 250);
+    QVERIFY(part.cancelled);
+    QCOMPARE(part.windows, bucketWindows(part, 1003));
+    QCOMPARE(part.windows[3], 0.0);
 }
 
 void TestSimulator::planProbabilityFromTheTimeline()
