@@ -21,6 +21,7 @@ add_library(sc_ssl STATIC
     visionmerger.cpp visionmerger.h
     worldmodel.cpp worldmodel.h
     livecoach.cpp livecoach.h
+    fieldturn.h
     frame.h
     framepump.cpp framepump.h
     replay.cpp replay.h

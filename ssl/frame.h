@@ -2,6 +2,7 @@
 #pragma once
 
 #include "engine/situation.h"
+#include "ssl/fieldturn.h"
 #include "ssl/livecoach.h"
 #include "ssl/refereestate.h"
 
@@ -20,9 +21,9 @@ struct Frame
     /// Coach played in (running while play is stopped).
     Situation situation;
     std::optional<RefereeState> referee;
-    /// Whether the world was turned by 180° (our goal on +x): vision
-    /// coordinates are the planbase's times -1 then.
-    bool turned = false;
+    /// How the world was turned from vision coordinates into the
+    /// situation's (by 180° while our goal is on +x).
+    FieldTurn turn;
     /// Every camera and the field are known (WorldModel::isComplete()).
     bool complete = true;
     /// The Coach's decision on this frame; empty when no Coach runs.

@@ -59,7 +59,7 @@ FramePump::Fed FramePump::newFrame(double t, bool decide)
     mFrame.t = t;
     mFrame.situation = mWorld.situation();
     mFrame.referee = mWorld.referee();
-    mFrame.turned = mWorld.isTurned();
+    mFrame.turn = mWorld.turn();
     mFrame.complete = mWorld.isComplete();
     if (mLive && decide) {
         mFrame.decision = mLive->update(t, mFrame.situation, mFrame.referee, mFrame.complete);

@@ -170,7 +170,7 @@ bool LogTimeline::readNextFrame(QString *error)
                 double(record.timestampNs - mFirstNs) * 1e-9,
                 world.situation(),
                 world.referee(),
-                world.isTurned(),
+                world.turn(),
                 world.isComplete(),
                 decisionAt(mCursor->nextFrame)};
         f.situation.gameState = f.decision.gameState.value_or(GameState::Running);

@@ -10,11 +10,11 @@ namespace sc::ssl {
 
 namespace {
 
-void toRobots(const std::vector<SeenRobot> &seen, double sign, std::vector<Robot> &out)
+void toRobots(const std::vector<SeenRobot> &seen, FieldTurn turn, std::vector<Robot> &out)
 {
     out.clear();
     for (const SeenRobot &s : seen)
-        out.push_back({s.id, s.position * sign, 0});
+        out.push_back({s.id, turn.toPlanbase(s.position), 0});
     // By id, so that a robot keeps its index from frame to frame while the
     // same robots are seen (the Executor binds roles to indices).
     std::sort(out.begin(), out.end(), [](const Robot &a, const Robot &b) { return a.id < b.id; });
@@ -166,15 +166,15 @@ QStringList WorldModel::takeWarnings()
 void WorldModel::buildSituation(const std::vector<SeenRobot> &yellow,
                                 const std::vector<SeenRobot> &blue, const std::optional<Vec2> &ball)
 {
-    const double sign = isTurned() ? -1.0 : 1.0;
+    const FieldTurn turn = this->turn();
     mSituation.field = field();
     if (ball)
-        mSituation.ball = *ball * sign;
+        mSituation.ball = turn.toPlanbase(*ball);
     else
         mSituation.ball.reset();
     const bool ourBlue = mOurs == TeamColor::Blue;
-    toRobots(ourBlue ? blue : yellow, sign, mSituation.own);
-    toRobots(ourBlue ? yellow : blue, sign, mSituation.opponents);
+    toRobots(ourBlue ? blue : yellow, turn, mSituation.own);
+    toRobots(ourBlue ? yellow : blue, turn, mSituation.opponents);
     mSituation.ballCarrierId.reset();
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "engine/situation.h"
+#include "ssl/fieldturn.h"
 #include "ssl/refereestate.h"
 #include "ssl/visionmerger.h"
 
@@ -12,12 +13,15 @@
 
 namespace sc::ssl {
 
-/// The world as the Coach sees it during a game: the merged vision frames
-/// (or the tracker's frames) and the latest referee message, turned into
-/// engine situations in planbase coordinates (we attack +x).
+/// The game as vision and the referee show it, made into the engine's
+/// Situation: the merged vision frames (or the tracker's frames) and the
+/// latest referee message, one Situation per frame in planbase coordinates
+/// (we attack +x). It makes no engine World: the Coach prepares that from
+/// the Situation (Coach::prepare), as for any other situation.
 ///
 /// When our goal is on +x (from `blue_team_on_positive_half` and our
-/// colour) every position is turned by 180° about the centre. The field is
+/// colour) every position is turned by 180° about the centre (turn(),
+/// FieldTurn). The field is
 /// the one the geometry packets give (regions are relative to it), else
 /// the one setField() gave; before either the situation names no field
 /// and the planbase's applies. The ball carrier is left to the engine's
@@ -75,7 +79,8 @@ public:
     const Situation &situation() const { return mSituation; }
     const VisionMerger &vision() const { return mVision; }
     VisionMerger &vision() { return mVision; }
-    bool isTurned() const { return mReferee && mReferee->ownGoalOnPositiveX(mOurs); }
+    /// Vision to planbase coordinates: turned while our goal is on +x.
+    FieldTurn turn() const { return {mReferee && mReferee->ownGoalOnPositiveX(mOurs)}; }
 
 private:
     void buildSituation(const std::vector<SeenRobot> &yellow, const std::vector<SeenRobot> &blue,

@@ -80,6 +80,7 @@ private slots:
     void badPackets();
     void turnedWhenOurGoalIsOnPositiveX_data();
     void turnedWhenOurGoalIsOnPositiveX();
+    void fieldTurnBothWays();
     void robotsSortedById();
     void impossibleDetectionsAreDroppedAlone();
     void farAheadCaptureDoesNotBlind();
@@ -296,6 +297,26 @@ void TestSslWorld::turnedWhenOurGoalIsOnPositiveX()
     QCOMPARE(*s.ball, sign * Vec2(1100, 500));
     // The 200 mm rule: blue robot 1 holds the ball (100 mm away).
     QCOMPARE(s.ballCarrierIndex() >= 0, blue);
+}
+
+void TestSslWorld::fieldTurnBothWays()
+{
+    const Vec2 p(1000, -500);
+    const FieldTurn same;
+    QCOMPARE(same.toPlanbase(p), p);
+    QCOMPARE(same.toVision(p), p);
+    const FieldTurn turned{true};
+    QCOMPARE(turned.toPlanbase(p), Vec2(-1000, 500)); // 180 degrees about the centre
+    QCOMPARE(turned.toVision(p), Vec2(-1000, 500));
+    QCOMPARE(turned.toVision(turned.toPlanbase(p)), p);
+    QCOMPARE(turned.toPlanbase(turned.toVision(p)), p);
+    // The world model's turn is the one its situations are made with.
+    WorldModel w{TeamColor::Blue};
+    QCOMPARE(w.turn(), same); // no referee message yet
+    w.feedReferee(loggen::refereePacket(3, 1, 0, 0, true, 1));
+    QCOMPARE(w.turn(), turned);
+    w.feedVision(camera(0, 1, {{1, p}}));
+    QCOMPARE(w.turn().toVision(w.situation().own.at(0).position), p);
 }
 
 void TestSslWorld::robotsSortedById()

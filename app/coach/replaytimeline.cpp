@@ -51,13 +51,14 @@ QString ReplayTimeline::details(const ssl::Frame &frame) const
     for (auto it = d.binding.cbegin(); it != d.binding.cend(); ++it)
         binding.append(QStringLiteral("%1: %2").arg(jsonString(it.key())).arg(it.value()));
     QStringList actions;
-    const double sign = frame.turned ? -1 : 1;
     for (const ssl::PlannedAction &a : d.actions) {
         QString target = QStringLiteral("null");
-        if (a.target)
-            target = QStringLiteral("[%1, %2]")
-                         .arg(QString::number(a.target->x() * sign, 'f', 0),
-                              QString::number(a.target->y() * sign, 'f', 0));
+        if (a.target) {
+            const Vec2 vision = frame.turn.toVision(*a.target);
+            target =
+                QStringLiteral("[%1, %2]")
+                    .arg(QString::number(vision.x(), 'f', 0), QString::number(vision.y(), 'f', 0));
+        }
         actions.append(QStringLiteral("{\"action\": %1, \"role\": %2, \"robot\": %3, "
                                       "\"target\": %4}")
                            .arg(jsonString(actionKindName(a.kind)), jsonString(a.role))

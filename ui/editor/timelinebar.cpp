@@ -139,9 +139,10 @@ void TimelineBar::frameChanged()
                           .arg(r.team(theirs).score)
                           .arg(colour(theirs)));
     mReferee->setToolTip(tr("The referee command in force and the score, ours first%1")
-                             .arg(frame->turned ? tr("; the world is turned by 180\u00b0 (our goal "
-                                                     "is on +x in the vision coordinates)")
-                                                : QString()));
+                             .arg(frame->turn.turned
+                                      ? tr("; the world is turned by 180\u00b0 (our goal "
+                                           "is on +x in the vision coordinates)")
+                                      : QString()));
 }
 
 } // namespace sc
