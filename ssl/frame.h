@@ -27,7 +27,7 @@ struct Frame
     /// Every camera and the field are known (WorldModel::isComplete()).
     bool complete = true;
     /// The Coach's decision on this frame; empty when no Coach runs.
-    Decision decision;
+    LiveDecision decision;
 };
 
 } // namespace sc::ssl

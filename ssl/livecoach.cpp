@@ -90,8 +90,8 @@ bool LiveCoach::bindingIntact() const
     return true;
 }
 
-const Decision &LiveCoach::update(double t, const Situation &situation,
-                                  const std::optional<RefereeState> &referee, bool complete)
+const LiveDecision &LiveCoach::update(double t, const Situation &situation,
+                                      const std::optional<RefereeState> &referee, bool complete)
 {
     mDecision.ended.reset();
     mNow = t;

@@ -26,8 +26,10 @@ struct PlannedAction
     std::optional<Vec2> target; ///< where it goes, planbase coordinates (mm)
 };
 
-/// What the Coach decided for one frame.
-struct Decision
+/// What the live Coach decided for one frame of a game: the plan under way,
+/// its step and actions, and how a plan ended. (An embedding team's
+/// TeamCoach answers with sc::Decision, one pick in one situation.)
+struct LiveDecision
 {
     /// The Coach runs: the ball is in play, or a set piece is prepared or
     /// taken (gameState is set then).
@@ -54,7 +56,7 @@ struct Decision
     /// Whether a timeline line is due: the command, the ball carrier, the
     /// applicable set, the plan, the step or the order to shoot differ, or
     /// a plan ended.
-    bool differsFrom(const Decision &o) const
+    bool differsFrom(const LiveDecision &o) const
     {
         return command != o.command || ballCarrier != o.ballCarrier || applicable != o.applicable ||
                plan != o.plan || step != o.step || shoot != o.shoot || ended.has_value();
@@ -110,10 +112,10 @@ public:
 
     /// @p t in seconds (any origin, increasing). @p complete: every camera
     /// and the field are known (WorldModel); until then the Coach waits.
-    const Decision &update(double t, const Situation &situation,
-                           const std::optional<RefereeState> &referee, bool complete = true);
+    const LiveDecision &update(double t, const Situation &situation,
+                               const std::optional<RefereeState> &referee, bool complete = true);
 
-    const Decision &decision() const { return mDecision; }
+    const LiveDecision &decision() const { return mDecision; }
     const std::vector<PlanCounts> &counts() const { return mCounts; }
     const Coach &coach() const { return mCoach; }
     const World &world() const { return mWorld; }
@@ -143,7 +145,7 @@ private:
     double mTokens = LiveCoachOptions::kOutcomeBurst;
     std::optional<double> mTokensAt;
     double mNow = 0;
-    Decision mDecision;
+    LiveDecision mDecision;
     std::vector<PlanCounts> mCounts;
 };
 

@@ -56,7 +56,7 @@ bool LogTimeline::open(const QString &path, QString *error, Coach *coach,
         if (in != FramePump::Fed::Frame)
             continue;
         mTimes.push_back(t);
-        const Decision &d = pump.frame().decision;
+        const LiveDecision &d = pump.frame().decision;
         if (coach && (mDecisions.empty() || d.differsFrom(mDecisions.back().second)))
             mDecisions.emplace_back(frames, d);
         const auto &referee = pump.world().referee();
@@ -100,14 +100,14 @@ int LogTimeline::previousEvent(int frame) const
     return -1;
 }
 
-Decision LogTimeline::decisionAt(int index) const
+LiveDecision LogTimeline::decisionAt(int index) const
 {
     const auto after =
         std::upper_bound(mDecisions.begin(), mDecisions.end(), index,
-                         [](int i, const std::pair<int, Decision> &d) { return i < d.first; });
+                         [](int i, const std::pair<int, LiveDecision> &d) { return i < d.first; });
     if (after == mDecisions.begin())
         return {};
-    Decision decision = std::prev(after)->second;
+    LiveDecision decision = std::prev(after)->second;
     // How a plan ended belongs to its frame alone.
     if (std::prev(after)->first != index)
         decision.ended.reset();

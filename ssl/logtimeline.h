@@ -37,7 +37,7 @@ struct RefereeEvent
 /// The kCacheFrames frames read last are kept, so that stepping back is
 /// cheap. With a Coach, the index pass runs the log through the FramePump
 /// as `coach replay` does and keeps each decision that differs from the one
-/// before (Decision::differsFrom): a frame carries the Coach's decision of
+/// before (LiveDecision::differsFrom): a frame carries the Coach's decision of
 /// its time. Memory is that of the times, the keyframes, the decisions and
 /// the cache, never the file's.
 class LogTimeline
@@ -72,7 +72,7 @@ public:
     /// longer be read (@p error says why). Valid until the next call.
     const Frame *frame(int index, QString *error = nullptr);
     /// The Coach's decision on frame @p index (empty without a Coach).
-    Decision decisionAt(int index) const;
+    LiveDecision decisionAt(int index) const;
     /// Frames whose decision differs from the frame before (the lines
     /// `coach replay --json` writes).
     int decisionChanges() const { return int(mDecisions.size()); }
@@ -104,7 +104,7 @@ private:
     std::int64_t mFirstNs = 0;
     std::vector<double> mTimes;
     std::vector<RefereeEvent> mEvents;
-    std::vector<std::pair<int, Decision>> mDecisions; ///< (first frame, decision), by frame
+    std::vector<std::pair<int, LiveDecision>> mDecisions; ///< (first frame, decision), by frame
     std::vector<Point> mKeyframes;
     std::int64_t mBad = 0;
     QStringList mProblems;

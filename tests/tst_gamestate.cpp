@@ -171,7 +171,7 @@ void TestGameState::liveCoachPicksASetPlay()
     QVERIFY(s.ball);
     {
         LiveCoach live(coach, TeamColor::Blue);
-        const Decision &d = live.update(0, s, referee(kDirectFreeBlue, 1));
+        const LiveDecision &d = live.update(0, s, referee(kDirectFreeBlue, 1));
         QVERIFY(d.running);
         QCOMPARE(d.gameState, std::optional(GameState::DirectFreeOurs));
         QCOMPARE(d.applicable, std::vector<int>{freeKickPlan});
@@ -204,12 +204,12 @@ void TestGameState::preparingAKickoffIsNoStepTimeout()
     LiveCoach live(coach, TeamColor::Blue, options);
     QCOMPARE(live.update(0, *read.value, referee(kPrepareKickoffBlue, 1)).plan, kickoffPlan);
     QCOMPARE(live.update(25, *read.value, referee(kPrepareKickoffBlue, 1)).plan, kickoffPlan);
-    const Decision &started = live.update(26, *read.value, referee(kNormalStart, 2));
+    const LiveDecision &started = live.update(26, *read.value, referee(kNormalStart, 2));
     QCOMPARE(started.plan, kickoffPlan);
     QCOMPARE(started.gameState, std::optional(GameState::Running));
     QCOMPARE(live.update(35, *read.value, referee(kNormalStart, 2)).plan, kickoffPlan);
     // Nothing happens after the kick-off may be taken: the step times out.
-    const Decision &late = live.update(36.5, *read.value, referee(kNormalStart, 2));
+    const LiveDecision &late = live.update(36.5, *read.value, referee(kNormalStart, 2));
     QCOMPARE(late.plan, -1);
     // Nothing moved: the timeout is learned from nothing.
     QVERIFY(late.ended && late.ended->cause == PlayCause::Timeout);
@@ -311,7 +311,7 @@ void TestGameState::liveCoachChoosesByTheSelectionRule()
             LiveCoachOptions liveOptions;
             liveOptions.seed = seed;
             LiveCoach live(coach, TeamColor::Blue, liveOptions);
-            const Decision &d = live.update(0, *s.value, referee(kForceStart, 1));
+            const LiveDecision &d = live.update(0, *s.value, referee(kForceStart, 1));
             if (d.plan >= 0)
                 picked.insert(coach.planbase().plans[std::size_t(d.plan)].name);
         }

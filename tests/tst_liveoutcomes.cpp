@@ -22,7 +22,7 @@ const QString kOffense = QStringLiteral(SC_SOURCE_DIR "/planbases/ssl-offense.pl
 /// One replay of a scenario: every decision and every end.
 struct Played
 {
-    std::vector<ssl::Decision> lines; ///< the decisions a timeline line is written for
+    std::vector<ssl::LiveDecision> lines; ///< the decisions a timeline line is written for
     std::vector<PlayEnd> ends;
     std::vector<ssl::PlanCounts> counts;
     CoachMemory memory;
@@ -66,7 +66,7 @@ Played play(const QString &scenario, bool noise, std::uint64_t seed = 1)
         qFatal("%s", qPrintable(error));
     int lastPlan = -1;
     replay.run({}, [&](const ssl::Frame &f) {
-        const ssl::Decision &d = f.decision;
+        const ssl::LiveDecision &d = f.decision;
         if (p.lines.empty() || d.differsFrom(p.lines.back()))
             p.lines.push_back(d);
         if (d.ended)
@@ -141,7 +141,7 @@ void TestLiveOutcomes::frozenWorldTeachesNothing()
         QCOMPARE(e.cause, PlayCause::Timeout);
         QCOMPARE(e.notLearned, PlayEnd::NotLearned::NothingMoved);
     }
-    for (const ssl::Decision &d : p.lines)
+    for (const ssl::LiveDecision &d : p.lines)
         QVERIFY(!d.shoot);
 }
 
@@ -222,7 +222,7 @@ void TestLiveOutcomes::passAimsAtTheReceiverAsItIs()
     int missed = 0;
     std::set<std::pair<long, long>> targets;
     replay.run({}, [&](const ssl::Frame &f) {
-        const ssl::Decision &d = f.decision;
+        const ssl::LiveDecision &d = f.decision;
         for (const ssl::PlannedAction &a : d.actions) {
             if (a.kind != ActionKind::Pass || !a.target)
                 continue;

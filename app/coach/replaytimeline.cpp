@@ -44,7 +44,7 @@ QString ReplayTimeline::planName(int plan) const
 
 QString ReplayTimeline::details(const ssl::Frame &frame) const
 {
-    const ssl::Decision &d = frame.decision;
+    const ssl::LiveDecision &d = frame.decision;
     if (!mDetails || d.plan < 0)
         return {};
     QStringList binding;
@@ -70,7 +70,7 @@ QString ReplayTimeline::details(const ssl::Frame &frame) const
         .arg(binding.join(u", "), actions.join(u", "));
 }
 
-QString ReplayTimeline::ended(const ssl::Decision &d) const
+QString ReplayTimeline::ended(const ssl::LiveDecision &d) const
 {
     if (!d.ended)
         return {};
@@ -101,7 +101,7 @@ QString ReplayTimeline::ended(const ssl::Decision &d) const
 
 void ReplayTimeline::frame(const ssl::Frame &frame)
 {
-    const ssl::Decision &d = frame.decision;
+    const ssl::LiveDecision &d = frame.decision;
     if (!mEveryFrame && mLast && !d.differsFrom(*mLast))
         return;
     mLast = d;

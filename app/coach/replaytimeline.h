@@ -36,7 +36,7 @@ private:
     QString planName(int plan) const;
     QString details(const ssl::Frame &frame) const;
     /// How the plan ended on this frame, if it did: a JSON member or text.
-    QString ended(const ssl::Decision &d) const;
+    QString ended(const ssl::LiveDecision &d) const;
     QString causes(const ssl::PlanCounts &n) const;
 
     const Planbase &mPlanbase;
@@ -44,7 +44,7 @@ private:
     bool mDetails = false;
     bool mEveryFrame = false;
     Io &mIo;
-    std::optional<ssl::Decision> mLast;
+    std::optional<ssl::LiveDecision> mLast;
 };
 
 /// --every-frame, as `coach replay` and `coach live` take it.

@@ -34,7 +34,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         else if (record.type == int(ssl::LogMessageType::Tracker2020))
             in = world.feedTracker(record.payload);
         if (in == ssl::WorldModel::Input::NewFrame) {
-            const ssl::Decision &d = live.update(double(good), world.situation(), world.referee());
+            const ssl::LiveDecision &d =
+                live.update(double(good), world.situation(), world.referee());
             fuzz::require(d.plan < 0 || d.step >= 1, "a running plan has a step");
         }
     }

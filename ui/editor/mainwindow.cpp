@@ -414,7 +414,7 @@ void MainWindow::showLiveFrameInPanel()
         return;
     }
     // The panel shows what the live Coach decided on this frame.
-    const ssl::Decision &d = frame->decision;
+    const ssl::LiveDecision &d = frame->decision;
     CoachSession::LiveState live{{}, d.plan, d.step};
     if (d.waiting)
         live.idle = tr("waiting for every camera and the field");
