@@ -23,7 +23,7 @@ const QString kOffense = QStringLiteral(SC_SOURCE_DIR "/planbases/ssl-offense.pl
 /// One replay of a scenario: every decision and every end.
 struct Played
 {
-    std::vector<ssl::Decision> lines; ///< the decisions a timeline line is written for
+    std::vector<ssl::LiveDecision> lines; ///< the decisions a timeline line is written for
     std::vector<PlayEnd> ends;
     std::vector<ssl::PlanCounts> counts;
     CoachMemory memory;
@@ -58,16 +58,16 @@ Played play(const QString &scenario, bool noise, std::uint64_t seed = 1)
     if (!loggen::writeScenario(scenario, log, options, &error))
         qFatal("%s", qPrintable(error));
     PlanbaseReadResult read = readPlanbaseFile(kOffense);
-    if (!read.planbase)
+    if (!read.value)
         qFatal("cannot read the offense planbase");
-    p.planbase = *read.planbase;
-    Coach coach(std::move(*read.planbase));
+    p.planbase = *read.value;
+    Coach coach(std::move(*read.value));
     ssl::Replay replay(coach, ssl::TeamColor::Blue);
     if (!replay.open(log, &error))
         qFatal("%s", qPrintable(error));
     int lastPlan = -1;
     replay.run({}, [&](const ssl::Frame &f) {
-        const ssl::Decision &d = f.decision;
+        const ssl::LiveDecision &d = f.decision;
         if (p.lines.empty() || d.differsFrom(p.lines.back()))
             p.lines.push_back(d);
         if (d.ended)
@@ -144,7 +144,7 @@ void TestLiveOutcomes::frozenWorldTeachesNothing()
         QCOMPARE(e.cause, PlayCause::Timeout);
         QCOMPARE(e.notLearned, PlayEnd::NotLearned::NothingMoved);
     }
-    for (const ssl::Decision &d : p.lines)
+    for (const ssl::LiveDecision &d : p.lines)
         QVERIFY(!d.shoot);
 }
 
@@ -216,8 +216,8 @@ void TestLiveOutcomes::passAimsAtTheReceiverAsItIs()
     QString error;
     QVERIFY(loggen::writeScenario(QStringLiteral("scripted-goal"), log, {}, &error));
     PlanbaseReadResult read = readPlanbaseFile(kOffense);
-    QVERIFY(read.planbase);
-    Coach coach(std::move(*read.planbase));
+    QVERIFY(read.value);
+    Coach coach(std::move(*read.value));
     ssl::Replay replay(coach, ssl::TeamColor::Blue);
     QVERIFY(replay.open(log, &error));
     const int runner = loggen::passScript().runner;
@@ -225,7 +225,7 @@ void TestLiveOutcomes::passAimsAtTheReceiverAsItIs()
     int missed = 0;
     std::set<std::pair<long, long>> targets;
     replay.run({}, [&](const ssl::Frame &f) {
-        const ssl::Decision &d = f.decision;
+        const ssl::LiveDecision &d = f.decision;
         for (const ssl::PlannedAction &a : d.actions) {
             if (a.kind != ActionKind::Pass || !a.target)
                 continue;
@@ -255,14 +255,14 @@ void TestLiveOutcomes::startupWaitsForACompleteWorld()
     QString error;
     QVERIFY(loggen::writeScenario(QStringLiteral("startup"), log, {}, &error));
     PlanbaseReadResult read = readPlanbaseFile(kOffense);
-    QVERIFY(read.planbase);
-    Coach coach(std::move(*read.planbase));
+    QVERIFY(read.value);
+    Coach coach(std::move(*read.value));
     ssl::Replay replay(coach, ssl::TeamColor::Blue);
     QVERIFY(replay.open(log, &error));
     std::optional<double> firstApplicable, firstPick, complete;
     QString picked;
     replay.run({}, [&](const ssl::Frame &f) {
-        const ssl::Decision &d = f.decision;
+        const ssl::LiveDecision &d = f.decision;
         if (!complete && !d.waiting)
             complete = f.t;
         if (!firstApplicable && !d.applicable.empty())
@@ -286,22 +286,22 @@ void TestLiveOutcomes::actionsFollowTheGeometry()
     // dribble's target is region 39's centre on the new field.
     auto situation =
         readSituationFile(QStringLiteral(SC_TEST_DATA_DIR "/ssl/frozen-chance.situation.xml"));
-    QVERIFY(situation.situation);
+    QVERIFY(situation.value);
     PlanbaseReadResult read = readPlanbaseFile(kOffense);
-    QVERIFY(read.planbase);
-    Coach coach(std::move(*read.planbase));
+    QVERIFY(read.value);
+    Coach coach(std::move(*read.value));
     ssl::LiveCoach live(coach, ssl::TeamColor::Blue);
     ssl::RefereeState forceStart;
     forceStart.command = 3;
-    Situation s = *situation.situation;
+    Situation s = *situation.value;
     s.field = Field{};
-    const ssl::Decision &first = live.update(0, s, forceStart);
+    const ssl::LiveDecision &first = live.update(0, s, forceStart);
     QCOMPARE(coach.planbase().plans[std::size_t(first.plan)].name,
              QStringLiteral("dribble-and-shoot-left-centre"));
     QCOMPARE(first.actions.size(), std::size_t(1));
     QCOMPARE(*first.actions[0].target, Field{}.regionCenter(39));
     s.field = loggen::divisionA();
-    const ssl::Decision &after = live.update(0.1, s, forceStart);
+    const ssl::LiveDecision &after = live.update(0.1, s, forceStart);
     QCOMPARE(after.plan, first.plan);
     QCOMPARE(*after.actions[0].target, loggen::divisionA().regionCenter(39));
 }
