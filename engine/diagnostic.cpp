@@ -7,7 +7,8 @@ namespace sc {
 
 QString Diagnostic::toString() const
 {
-    const QString kind = severity == Severity::Error ? QStringLiteral("error") : QStringLiteral("warning");
+    const QString kind =
+        severity == Severity::Error ? QStringLiteral("error") : QStringLiteral("warning");
     // One multi-argument arg(): a file name holding "%2" must not be expanded.
     return QStringLiteral("%1:%2:%3: %4: %5")
         .arg(file, QString::number(line), QString::number(column), kind, message);

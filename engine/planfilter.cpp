@@ -48,7 +48,8 @@ bool hasActionOfKind(const Plan &plan, ActionKind kind)
 bool textContains(const Plan &plan, QStringView word)
 {
     const auto has = [&](const QString &text) { return text.contains(word, Qt::CaseInsensitive); };
-    return has(plan.name) || has(plan.description) || std::any_of(plan.tags.begin(), plan.tags.end(), has);
+    return has(plan.name) || has(plan.description) ||
+           std::any_of(plan.tags.begin(), plan.tags.end(), has);
 }
 
 bool wordMatches(const Plan &plan, QStringView word)
@@ -84,8 +85,8 @@ bool planMatchesFilter(const Plan &plan, QStringView query)
     const QStringList words = query.toString().split(space, Qt::SkipEmptyParts);
     for (qsizetype i = 0; i < words.size(); ++i) {
         // "region 19" is one word: the plans that touch region 19.
-        if (words[i].compare(u"region", Qt::CaseInsensitive) == 0 && i + 1 < words.size()
-            && regionOf(words[i + 1])) {
+        if (words[i].compare(u"region", Qt::CaseInsensitive) == 0 && i + 1 < words.size() &&
+            regionOf(words[i + 1])) {
             ++i;
         }
         if (!wordMatches(plan, words[i]))

@@ -22,10 +22,10 @@ enum class PlayCause
     Lost,        ///< the ball carrier lost the ball otherwise (to a teammate the plan did not want)
     Violated,    ///< the next step's conditions stayed violated after its actions had time
     Timeout,     ///< a step outlasted the step timeout while the play moved
-             // Not learned.
-    Stopped,   ///< the referee stopped play
-    Unchanged, ///< the plan ended in the frame it started, or nothing moved while it ran
-    Vanished,  ///< a robot bound to a role is no longer seen
+                 // Not learned.
+    Stopped,     ///< the referee stopped play
+    Unchanged,   ///< the plan ended in the frame it started, or nothing moved while it ran
+    Vanished,    ///< a robot bound to a role is no longer seen
     RateLimit, ///< more outcomes than can happen in a game (LiveCoachOptions::maxOutcomesPerMinute)
 };
 

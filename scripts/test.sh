@@ -8,7 +8,8 @@ source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 
 sc_install_dependencies
 build="$SC_ROOT/build/test"
-sc_configure "$build" -DBUILD_TESTING=ON
+# Warnings are errors for everything built here (GCC 12).
+sc_configure "$build" -DBUILD_TESTING=ON -DCMAKE_COMPILE_WARNING_AS_ERROR=ON
 cmake --build "$build"
 export QT_QPA_PLATFORM=offscreen
 ctest --test-dir "$build" --output-on-failure -j "$(nproc)" "$@"

@@ -174,8 +174,7 @@ void TestEditorDraw::passNeedsTheBallCarrierAndARole()
     QVERIFY2(status->text().contains(QStringLiteral("A pass ends on a teammate")),
              qPrintable(status->text()));
     QTest::mouseMove(d.canvas(), d.regionPoint(70));
-    QVERIFY2(status->text().contains(QStringLiteral("ball carrier A")),
-             qPrintable(status->text()));
+    QVERIFY2(status->text().contains(QStringLiteral("ball carrier A")), qPrintable(status->text()));
     d.drag({d.rolePoint(QStringLiteral("A")), d.rolePoint(QStringLiteral("C"))});
     QCOMPARE(stack->count(), before + 1);
     QCOMPARE(d.document()->plan(0).steps[0].actions.front(),

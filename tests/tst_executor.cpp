@@ -189,8 +189,8 @@ void TestExecutor::noOpportunityBeforeASetPieceIsTaken()
     Situation s = at(39, 28, 1);
     const GoalOpportunityRule rule;
     QVERIFY(rule.holds(Coach(paperFig5()).prepare(s)));
-    for (GameState state : {GameState::DirectFreeOurs, GameState::KickoffOurs,
-                            GameState::PenaltyOurs}) {
+    for (GameState state :
+         {GameState::DirectFreeOurs, GameState::KickoffOurs, GameState::PenaltyOurs}) {
         s.gameState = state;
         QVERIFY(!rule.holds(Coach(paperFig5()).prepare(s)));
     }

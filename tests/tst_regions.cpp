@@ -115,8 +115,10 @@ void TestRegions::canonicalText()
 
 void TestRegions::diagnosticText()
 {
-    const Diagnostic d{QStringLiteral("odd %2 name.xml"), 3, 14, QStringLiteral("region 81 is outside 1-80")};
-    QCOMPARE(d.toString(), QStringLiteral("odd %2 name.xml:3:14: error: region 81 is outside 1-80"));
+    const Diagnostic d{QStringLiteral("odd %2 name.xml"), 3, 14,
+                       QStringLiteral("region 81 is outside 1-80")};
+    QCOMPARE(d.toString(),
+             QStringLiteral("odd %2 name.xml:3:14: error: region 81 is outside 1-80"));
 }
 
 QTEST_GUILESS_MAIN(TestRegions)

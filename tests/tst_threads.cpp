@@ -18,8 +18,8 @@
 #include "engine/plantimeline.h"
 #include "engine/situationio.h"
 
-#include <QDir>
 #include <QCoreApplication>
+#include <QDir>
 #include <QFile>
 
 #include <cstdio>
@@ -47,8 +47,9 @@ bool check(bool ok, const char *what, int line, const QString &detail = {})
     return ok;
 }
 #define CHECK(cond) check(bool(cond), #cond, __LINE__)
-#define CHECK_EQUAL(a, b) check((a) == (b), #a " == " #b, __LINE__, \
-                                QStringLiteral("got: %1\n  expected: %2").arg(a).arg(b))
+#define CHECK_EQUAL(a, b)                                                                          \
+    check((a) == (b), #a " == " #b, __LINE__,                                                      \
+          QStringLiteral("got: %1\n  expected: %2").arg(a).arg(b))
 
 struct Fixture
 {

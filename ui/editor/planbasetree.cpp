@@ -11,12 +11,12 @@
 
 #include <QApplication>
 #include <QDropEvent>
-#include <QPainter>
-#include <QStyledItemDelegate>
 #include <QGuiApplication>
 #include <QHeaderView>
 #include <QLineEdit>
+#include <QPainter>
 #include <QPointer>
+#include <QStyledItemDelegate>
 #include <QUndoStack>
 
 #include <algorithm>
@@ -153,8 +153,8 @@ void PlanbaseTree::dropPlan(QDropEvent *event)
         int to = onPlan ? target->data(0, PlanRole).toInt() : destination->planCount();
         if (onPlan && dropIndicatorPosition() == BelowItem)
             ++to;
-        const bool copy = (event->modifiers() | QGuiApplication::keyboardModifiers()) &
-                          Qt::ControlModifier;
+        const bool copy =
+            (event->modifiers() | QGuiApplication::keyboardModifiers()) & Qt::ControlModifier;
         QMetaObject::invokeMethod(
             this,
             [this, document = QPointer(document), destination = QPointer(destination), from, to,
@@ -189,16 +189,15 @@ void PlanbaseTree::transferPlan(PlanbaseDocument *source, int from, PlanbaseDocu
     // Names are unique in a planbase: a clash gets "name 2".
     plan.name = planedit::uniquePlanName(destination->planbase(), plan.name);
     to = std::clamp(to, 0, destination->planCount());
-    const QString text = copy ? tr("Copy plan \u201c%1\u201d from \u201c%2\u201d")
-                                    .arg(name, source->displayName())
-                              : tr("Move plan \u201c%1\u201d from \u201c%2\u201d")
-                                    .arg(name, source->displayName());
+    const QString text =
+        copy ? tr("Copy plan \u201c%1\u201d from \u201c%2\u201d").arg(name, source->displayName())
+             : tr("Move plan \u201c%1\u201d from \u201c%2\u201d").arg(name, source->displayName());
     // One undo step in each document the drop changes.
     destination->undoStack()->push(new AddPlan(destination, to, plan, text));
     if (!copy) {
         auto *remove = new RemovePlan(source, from);
-        remove->setText(tr("Move plan \u201c%1\u201d to \u201c%2\u201d")
-                            .arg(name, destination->displayName()));
+        remove->setText(
+            tr("Move plan \u201c%1\u201d to \u201c%2\u201d").arg(name, destination->displayName()));
         source->undoStack()->push(remove);
     }
     mManager->setCurrent(destination, ElementPath::ofPlan(to));

@@ -49,8 +49,8 @@ void paintTitle(ShapeBatch &batch, const FieldScene &scene, const SceneLayout &l
 
 /// @p text in lines of at most @p maxWidth, broken at spaces and at the
 /// text's own line breaks; at most @p maxLines, the last elided if more.
-QStringList wrappedLines(const ShapeBatch &batch, const QString &text, double maxWidth,
-                         double size, int maxLines)
+QStringList wrappedLines(const ShapeBatch &batch, const QString &text, double maxWidth, double size,
+                         int maxLines)
 {
     QStringList lines;
     const QStringList paragraphs = text.trimmed().split(u'\n');
