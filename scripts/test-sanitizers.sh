@@ -14,8 +14,9 @@ SC_PACKAGES+=(clang-14 libclang-rt-14-dev)
 sc_install_dependencies
 build="$SC_ROOT/build/sanitizers"
 supp="$SC_ROOT/tests/sanitizers"
+# Warnings are errors here too (clang 14, Debug).
 CXX=clang++-14 CC=clang-14 sc_configure "$build" -DCMAKE_BUILD_TYPE=Debug -DBUILD_TESTING=ON \
-    -DSC_SANITIZE="address,undefined,float-divide-by-zero,integer" \
+    -DCMAKE_COMPILE_WARNING_AS_ERROR=ON -DSC_SANITIZE="address,undefined,float-divide-by-zero,integer" \
     -DSC_SANITIZE_RECOVER="integer"
 cmake --build "$build" --target sc-tests
 export QT_QPA_PLATFORM=offscreen
