@@ -282,12 +282,8 @@ void TestEditorLive::panelFollowsTheReplayFrameByFrame()
     const QString log = mLogs.filePath(QStringLiteral("%1-%2.log").arg(scenario).arg(noisy));
     loggen::ScenarioOptions options;
     options.seconds = seconds;
-    if (noisy) {
-        options.noise.jitter = 20;
-        options.noise.drop = 0.05;
-        options.noise.ballMissing = 0.03;
-        options.noise.disagree = 10;
-    }
+    if (noisy)
+        options.noise = loggen::VisionNoise::realistic();
     QString error;
     QVERIFY2(loggen::writeScenario(scenario, log, options, &error), qPrintable(error));
     const std::vector<ReplayedFrame> replayed = replayOf(log, ssl::TeamColor::Blue, offense);

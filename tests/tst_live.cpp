@@ -221,12 +221,8 @@ void TestLive::scenarioAsTheReplay()
     const QString log = dir.filePath(QStringLiteral("game.log"));
     loggen::ScenarioOptions options;
     options.seconds = seconds;
-    if (noisy) {
-        options.noise.jitter = 20;
-        options.noise.drop = 0.05;
-        options.noise.ballMissing = 0.03;
-        options.noise.disagree = 10;
-    }
+    if (noisy)
+        options.noise = loggen::VisionNoise::realistic();
     QString error;
     QVERIFY2(loggen::writeScenario(scenario, log, options, &error), qPrintable(error));
     const QString offense = QStringLiteral(SC_SOURCE_DIR "/planbases/ssl-offense.planbase.xml");

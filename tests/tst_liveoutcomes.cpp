@@ -33,18 +33,6 @@ struct Played
     Planbase planbase;
 };
 
-loggen::VisionNoise noisy()
-{
-    // The noise a real vision system has: jitter, lost robots, a ball that
-    // flickers, two cameras that disagree where they overlap.
-    loggen::VisionNoise n;
-    n.jitter = 20;
-    n.drop = 0.05;
-    n.ballMissing = 0.03;
-    n.disagree = 10;
-    return n;
-}
-
 Played play(const QString &scenario, bool noise, std::uint64_t seed = 1)
 {
     Played p;
@@ -53,7 +41,7 @@ Played play(const QString &scenario, bool noise, std::uint64_t seed = 1)
     loggen::ScenarioOptions options;
     options.seed = seed;
     if (noise)
-        options.noise = noisy();
+        options.noise = loggen::VisionNoise::realistic();
     QString error;
     if (!loggen::writeScenario(scenario, log, options, &error))
         qFatal("%s", qPrintable(error));

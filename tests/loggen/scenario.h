@@ -21,6 +21,11 @@ struct VisionNoise
     /// disagree/2 apart from its place in opposite directions along x. 0: no
     /// overlap, each point is seen by exactly one camera.
     double disagree = 0;
+
+    /// What a real vision system adds, as the live Coach's tests use it:
+    /// 20 mm of jitter, 5 % of detections dropped, the ball missing in 3 %
+    /// of frames, two cameras 10 mm apart where they overlap.
+    static VisionNoise realistic() { return {20, 0.05, 0.03, 10}; }
 };
 
 struct ScenarioOptions
