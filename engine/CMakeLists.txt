@@ -1,69 +1,69 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The Coach engine and the planbase model: Qt6::Core and Eigen only.
 add_library(sc_engine STATIC
-    action.cpp action.h
-    actioncontext.cpp actioncontext.h
-    beta22.cpp beta22.h
-    betasampling.cpp betasampling.h
-    binding.h
-    alldifferent.cpp alldifferent.h
-    cliquebound.cpp cliquebound.h
-    coach.cpp coach.h
-    coachmap.cpp coachmap.h
-    changedetector.cpp changedetector.h
-    coachoptions.cpp coachoptions.h
-    compiledplan.cpp compiledplan.h
-    consistency.cpp consistency.h
-    condition.cpp condition.h
-    diagnostic.cpp diagnostic.h
-    executor.cpp executor.h
-    ballwatcher.cpp ballwatcher.h
-    planrun.cpp planrun.h
-    selectioncycle.cpp selectioncycle.h
-    playevent.cpp playevent.h
-    explanation.cpp explanation.h
-    expert.cpp expert.h
-    field.cpp field.h
-    fieldio.cpp fieldio.h
-    gamestate.cpp gamestate.h
-    memory.cpp memory.h
-    memoryio.cpp memoryio.h
-    memoryfilename.cpp memoryfilename.h
-    memorystore.cpp memorystore.h
-    memorysync.cpp memorysync.h
-    memorywriter.cpp memorywriter.h
-    messagetext.cpp messagetext.h
-    opponentprofile.cpp opponentprofile.h
-    outcome.cpp outcome.h
-    passlinecache.cpp passlinecache.h
-    planbase.cpp planbase.h
-    planmirror.cpp planmirror.h
-    planname.cpp planname.h
-    plantimeline.cpp plantimeline.h
-    planbasereader.cpp planbasereader.h
-    planbasevalidator.cpp planbasevalidator.h
-    planbasewriter.cpp planbasewriter.h
-    planfilter.cpp planfilter.h
-    readresult.h
-    regionset.cpp regionset.h
-    rng.cpp rng.h
-    savefile.cpp savefile.h
-    simulator.cpp simulator.h
-    situation.cpp situation.h
-    situationio.cpp situationio.h
-    teamcoach.cpp teamcoach.h
+    model/action.cpp model/action.h
+    selection/actioncontext.cpp selection/actioncontext.h
+    selection/beta22.cpp selection/beta22.h
+    selection/betasampling.cpp selection/betasampling.h
+    model/binding.h
+    applicability/alldifferent.cpp applicability/alldifferent.h
+    applicability/cliquebound.cpp applicability/cliquebound.h
+    selection/coach.cpp selection/coach.h
+    selection/coachmap.cpp selection/coachmap.h
+    selection/changedetector.cpp selection/changedetector.h
+    selection/coachoptions.cpp selection/coachoptions.h
+    applicability/compiledplan.cpp applicability/compiledplan.h
+    applicability/consistency.cpp applicability/consistency.h
+    model/condition.cpp model/condition.h
+    io/diagnostic.cpp io/diagnostic.h
+    execution/executor.cpp execution/executor.h
+    execution/ballwatcher.cpp execution/ballwatcher.h
+    execution/planrun.cpp execution/planrun.h
+    selection/selectioncycle.cpp selection/selectioncycle.h
+    execution/playevent.cpp execution/playevent.h
+    applicability/explanation.cpp applicability/explanation.h
+    selection/expert.cpp selection/expert.h
+    model/field.cpp model/field.h
+    io/fieldio.cpp io/fieldio.h
+    model/gamestate.cpp model/gamestate.h
+    selection/memory.cpp selection/memory.h
+    io/memoryio.cpp io/memoryio.h
+    io/memoryfilename.cpp io/memoryfilename.h
+    io/memorystore.cpp io/memorystore.h
+    io/memorysync.cpp io/memorysync.h
+    io/memorywriter.cpp io/memorywriter.h
+    io/messagetext.cpp io/messagetext.h
+    model/opponentprofile.cpp model/opponentprofile.h
+    model/outcome.cpp model/outcome.h
+    applicability/passlinecache.cpp applicability/passlinecache.h
+    model/planbase.cpp model/planbase.h
+    model/planmirror.cpp model/planmirror.h
+    model/planname.cpp model/planname.h
+    execution/plantimeline.cpp execution/plantimeline.h
+    io/planbasereader.cpp io/planbasereader.h
+    io/planbasevalidator.cpp io/planbasevalidator.h
+    io/planbasewriter.cpp io/planbasewriter.h
+    model/planfilter.cpp model/planfilter.h
+    io/readresult.h
+    model/regionset.cpp model/regionset.h
+    selection/rng.cpp selection/rng.h
+    io/savefile.cpp io/savefile.h
+    execution/simulator.cpp execution/simulator.h
+    model/situation.cpp model/situation.h
+    io/situationio.cpp io/situationio.h
+    selection/teamcoach.cpp selection/teamcoach.h
     version.cpp version.h
-    thompsonsampler.cpp thompsonsampler.h
-    world.cpp world.h
-    wrapping.h
-    xmldocumentreader.cpp xmldocumentreader.h
-    xmldocumentwriter.cpp xmldocumentwriter.h
-    xmlsource.cpp xmlsource.h
+    selection/thompsonsampler.cpp selection/thompsonsampler.h
+    applicability/world.cpp applicability/world.h
+    model/wrapping.h
+    io/xmldocumentreader.cpp io/xmldocumentreader.h
+    io/xmldocumentwriter.cpp io/xmldocumentwriter.h
+    io/xmlsource.cpp io/xmlsource.h
 )
 add_library(sc::engine ALIAS sc_engine)
 sc_precompile(sc_engine <QVarLengthArray> <QXmlStreamReader> <QXmlStreamWriter>)
 # Installed as StrategistCoach::engine (docs/embedding.md): headers under
-# include/strategist-coach/engine/, included as "engine/coach.h" here and there.
+# include/strategist-coach/engine/, included as "engine/selection/coach.h" here and there.
 set_target_properties(sc_engine PROPERTIES
     EXPORT_NAME engine
     OUTPUT_NAME strategist-coach-engine)
@@ -98,8 +98,12 @@ set(sc_engine_headers ${sc_engine_sources})
 list(FILTER sc_engine_headers INCLUDE REGEX "\\.h$")
 install(TARGETS sc_engine EXPORT StrategistCoachTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT Development)
-install(FILES ${sc_engine_headers}
-    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/strategist-coach/engine COMPONENT Development)
+# Each room's headers in a folder of the same name: "engine/selection/teamcoach.h".
+foreach(header IN LISTS sc_engine_headers)
+    get_filename_component(room ${header} DIRECTORY)
+    install(FILES ${header} COMPONENT Development
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/strategist-coach/engine/${room})
+endforeach()
 install(EXPORT StrategistCoachTargets NAMESPACE StrategistCoach::
     DESTINATION ${SC_CMAKE_PACKAGE_DIR} COMPONENT Development)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/StrategistCoachConfig.cmake.in

@@ -266,7 +266,7 @@ record() {
     run simulate-missing-all simulate $scratch/missing.planbase.xml $figs \
         --opponent $inv/bad-rule.opponent.xml --memory $inv/bad-record.memory.xml
     run simulate-one simulate $fig --opponent $tight
-    # What tst_simulation_panel compares the Strategist's panel with.
+    # What tst_editor_coachpanel compares the Strategist's panel with.
     run simulate-panel simulate $fig $figs --opponent $keeper --episodes 400 --seed 9 \
         --policy coach --json
     run simulate-panel-adaptive simulate $fig $figs --opponent $keeper --episodes 300 --seed 5 \

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The ThreadSanitizer leg: the engine and the test that uses its const
-# parts from several threads at once (tests/tst_threads.cpp), built with
+# parts from several threads at once (tests/engine/tst_threads.cpp), built with
 # clang 14 and -fsanitize=thread. A data race fails the run.
 #   scripts/test-tsan.sh
 set -euo pipefail

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "engine/field.h"
-#include "engine/gamestate.h"
+#include "engine/model/field.h"
+#include "engine/model/gamestate.h"
 #include "ssl/refereestate.h"
 
 #include <cstdint>

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "engine/coach.h"
-#include "engine/planrun.h"
-#include "engine/plantimeline.h"
-#include "engine/rng.h"
-#include "engine/selectioncycle.h"
+#include "engine/execution/planrun.h"
+#include "engine/execution/plantimeline.h"
+#include "engine/selection/coach.h"
+#include "engine/selection/rng.h"
+#include "engine/selection/selectioncycle.h"
 #include "ssl/gamestatetracker.h"
 #include "ssl/refereestate.h"
 

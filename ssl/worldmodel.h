@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "engine/situation.h"
+#include "engine/model/situation.h"
 #include "ssl/fieldturn.h"
 #include "ssl/refereestate.h"
 #include "ssl/visionmerger.h"

@@ -45,6 +45,9 @@ endfunction()
 
 function(sc_test_target_setup target libs)
     target_link_libraries(${target} PRIVATE Qt6::Test sc::warnings ${libs})
+    # The tests live in rooms (engine/, cli/, ssl/, render/, editor/); what
+    # they share (testplans.h, editordriver.h, ...) stays here.
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${target} PRIVATE
         SC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         SC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -63,25 +66,25 @@ function(sc_add_test name)
     add_dependencies(sc-tests ${name})
 endfunction()
 
-sc_add_test(tst_regions SOURCES tst_regions.cpp LIBS sc::engine)
-sc_add_test(tst_consistency SOURCES tst_consistency.cpp testplans.h LIBS sc::engine)
-sc_add_test(tst_coach SOURCES tst_coach.cpp testplans.h LIBS sc::engine)
+sc_add_test(tst_regions SOURCES engine/tst_regions.cpp LIBS sc::engine)
+sc_add_test(tst_consistency SOURCES engine/tst_consistency.cpp testplans.h LIBS sc::engine)
+sc_add_test(tst_coach SOURCES engine/tst_coach.cpp testplans.h LIBS sc::engine)
 # Properties on random planbases, situations and outcomes against a brute force.
-sc_add_test(tst_properties SOURCES tst_properties.cpp testplans.h LIBS sc::engine)
+sc_add_test(tst_properties SOURCES engine/tst_properties.cpp testplans.h LIBS sc::engine)
 # The engine's const parts from several threads (also the TSan leg).
-sc_add_test(tst_threads SOURCES tst_threads.cpp LIBS sc::engine)
+sc_add_test(tst_threads SOURCES engine/tst_threads.cpp LIBS sc::engine)
 # 10 million cycles and 1 million learn updates with flat memory.
-sc_add_test(tst_soak SOURCES tst_soak.cpp LIBS sc::engine)
+sc_add_test(tst_soak SOURCES engine/tst_soak.cpp LIBS sc::engine)
 set_tests_properties(tst_soak PROPERTIES LABELS soak)
-sc_add_test(tst_explain SOURCES tst_explain.cpp testplans.h LIBS sc::engine)
-sc_add_test(tst_teamcoach SOURCES tst_teamcoach.cpp LIBS sc::engine)
-sc_add_test(tst_memorysync SOURCES tst_memorysync.cpp LIBS sc::engine)
-sc_add_test(tst_coachmap SOURCES tst_coachmap.cpp testplans.h LIBS sc::engine)
-sc_add_test(tst_executor SOURCES tst_executor.cpp testplans.h LIBS sc::engine)
-sc_add_test(tst_planrun SOURCES tst_planrun.cpp testplans.h LIBS sc::engine)
-sc_add_test(tst_simulator SOURCES tst_simulator.cpp testplans.h LIBS sc::engine)
-sc_add_test(tst_adaptive SOURCES tst_adaptive.cpp testplans.h LIBS sc::engine)
-sc_add_test(tst_plantimeline SOURCES tst_plantimeline.cpp tst_render_fixtures.h LIBS sc::engine)
+sc_add_test(tst_explain SOURCES engine/tst_explain.cpp testplans.h LIBS sc::engine)
+sc_add_test(tst_teamcoach SOURCES engine/tst_teamcoach.cpp LIBS sc::engine)
+sc_add_test(tst_memorysync SOURCES engine/tst_memorysync.cpp LIBS sc::engine)
+sc_add_test(tst_coachmap SOURCES engine/tst_coachmap.cpp testplans.h LIBS sc::engine)
+sc_add_test(tst_executor SOURCES engine/tst_executor.cpp testplans.h LIBS sc::engine)
+sc_add_test(tst_planrun SOURCES engine/tst_planrun.cpp testplans.h LIBS sc::engine)
+sc_add_test(tst_simulator SOURCES engine/tst_simulator.cpp testplans.h LIBS sc::engine)
+sc_add_test(tst_adaptive SOURCES engine/tst_adaptive.cpp testplans.h LIBS sc::engine)
+sc_add_test(tst_plantimeline SOURCES engine/tst_plantimeline.cpp tst_render_fixtures.h LIBS sc::engine)
 
 # Synthetic planbases for benchmarks (scripts/bench.sh) and tests.
 qt_add_executable(sc-planbasegen bench/planbasegen.cpp)
@@ -95,9 +98,9 @@ if(SC_BUILD_GUI)
 endif()
 
 # The options the commands on PLANBASE SITUATION share, in-process.
-sc_add_test(tst_sessionoptions SOURCES tst_sessionoptions.cpp LIBS sc_coach_cli)
+sc_add_test(tst_sessionoptions SOURCES cli/tst_sessionoptions.cpp LIBS sc_coach_cli)
 target_include_directories(tst_sessionoptions PRIVATE ${PROJECT_SOURCE_DIR}/app/coach)
-sc_add_test(tst_cli SOURCES tst_cli.cpp)
+sc_add_test(tst_cli SOURCES cli/tst_cli.cpp)
 target_compile_definitions(tst_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>"
     PLANBASEGEN_BINARY="$<TARGET_FILE:sc-planbasegen>" SC_PROJECT_VERSION="${PROJECT_VERSION}"
     SC_TEST_SSL=$<BOOL:${SC_BUILD_SSL}>)
@@ -105,64 +108,64 @@ add_dependencies(tst_cli coach sc-planbasegen)
 if(SC_BUILD_GUI AND SC_BUILD_SSL)
     # A lean coach: no OpenGL, OSMesa, LLVM or Qt Gui unless it draws, no
     # protobuf or Qt Network unless it speaks SSL.
-    sc_add_test(tst_lean SOURCES tst_lean.cpp)
+    sc_add_test(tst_lean SOURCES cli/tst_lean.cpp)
     target_compile_definitions(tst_lean PRIVATE COACH_BINARY="$<TARGET_FILE:coach>"
         COACH_RENDER_BINARY="$<TARGET_FILE:coach-render>"
         COACH_SSL_BINARY="$<TARGET_FILE:coach-ssl>")
     add_dependencies(tst_lean coach coach-render coach-ssl)
 endif()
-sc_add_test(tst_adaptive_cli SOURCES tst_adaptive_cli.cpp processrun.h)
+sc_add_test(tst_adaptive_cli SOURCES cli/tst_adaptive_cli.cpp processrun.h)
 target_compile_definitions(tst_adaptive_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
 add_dependencies(tst_adaptive_cli coach)
 
 # The engine's documents: readers, writers, validator, hostile input.
-sc_add_test(tst_planbaseio SOURCES tst_planbaseio.cpp LIBS sc::engine)
-sc_add_test(tst_validation SOURCES tst_validation.cpp LIBS sc::engine)
-sc_add_test(tst_planfilter SOURCES tst_planfilter.cpp LIBS sc::engine)
-sc_add_test(tst_hostile SOURCES tst_hostile.cpp LIBS sc::engine)
+sc_add_test(tst_planbaseio SOURCES engine/tst_planbaseio.cpp LIBS sc::engine)
+sc_add_test(tst_validation SOURCES engine/tst_validation.cpp LIBS sc::engine)
+sc_add_test(tst_planfilter SOURCES engine/tst_planfilter.cpp LIBS sc::engine)
+sc_add_test(tst_hostile SOURCES engine/tst_hostile.cpp LIBS sc::engine)
 # The Strategist, driven through its real widgets.
 if(SC_BUILD_GUI AND TARGET sc::editor)
-    sc_add_test(tst_editor_browser SOURCES tst_editor_browser.cpp LIBS sc::editor)
-    sc_add_test(tst_editor_draw SOURCES tst_editor_draw.cpp editordriver.h LIBS sc::editor)
+    sc_add_test(tst_editor_browser SOURCES editor/tst_editor_browser.cpp LIBS sc::editor)
+    sc_add_test(tst_editor_draw SOURCES editor/tst_editor_draw.cpp editordriver.h LIBS sc::editor)
     # The same drawing on a HiDPI screen: tools work in logical pixels.
     add_test(NAME tst_editor_draw_hidpi COMMAND tst_editor_draw)
     set_tests_properties(tst_editor_draw_hidpi PROPERTIES
         ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_SCALE_FACTOR=2" TIMEOUT 300)
     sc_test_home(tst_editor_draw_hidpi)
-    sc_add_test(tst_editor_setplays SOURCES tst_editor_setplays.cpp editordriver.h situationfixture.h
+    sc_add_test(tst_editor_setplays SOURCES editor/tst_editor_setplays.cpp editordriver.h situationfixture.h
         LIBS sc::editor)
-    sc_add_test(tst_editor_panels SOURCES tst_editor_panels.cpp editordriver.h LIBS sc::editor)
-    sc_add_test(tst_editor_usability SOURCES tst_editor_usability.cpp editordriver.h
+    sc_add_test(tst_editor_panels SOURCES editor/tst_editor_panels.cpp editordriver.h LIBS sc::editor)
+    sc_add_test(tst_editor_usability SOURCES editor/tst_editor_usability.cpp editordriver.h
                 LIBS sc::editor)
-    sc_add_test(tst_editor_history SOURCES tst_editor_history.cpp editordriver.h LIBS sc::editor)
+    sc_add_test(tst_editor_history SOURCES editor/tst_editor_history.cpp editordriver.h LIBS sc::editor)
     # The document's typed change signal, command by command, redo and undo.
-    sc_add_test(tst_editor_changes SOURCES tst_editor_changes.cpp LIBS sc::editor)
-    sc_add_test(tst_editor_play SOURCES tst_editor_play.cpp editordriver.h LIBS sc::editor)
-    sc_add_test(tst_editor_organise SOURCES tst_editor_organise.cpp editordriver.h
+    sc_add_test(tst_editor_changes SOURCES editor/tst_editor_changes.cpp LIBS sc::editor)
+    sc_add_test(tst_editor_play SOURCES editor/tst_editor_play.cpp editordriver.h LIBS sc::editor)
+    sc_add_test(tst_editor_organise SOURCES editor/tst_editor_organise.cpp editordriver.h
                 LIBS sc::editor)
-    sc_add_test(tst_editor_snapshot SOURCES tst_editor_snapshot.cpp editordriver.h LIBS sc::editor)
-    sc_add_test(tst_editor_recovery SOURCES tst_editor_recovery.cpp editordriver.h LIBS sc::editor)
+    sc_add_test(tst_editor_snapshot SOURCES editor/tst_editor_snapshot.cpp editordriver.h LIBS sc::editor)
+    sc_add_test(tst_editor_recovery SOURCES editor/tst_editor_recovery.cpp editordriver.h LIBS sc::editor)
     # The tools describe themselves: actions, keys, tooltips and the palette.
-    sc_add_test(tst_editor_tools SOURCES tst_editor_tools.cpp editordriver.h LIBS sc::editor)
+    sc_add_test(tst_editor_tools SOURCES editor/tst_editor_tools.cpp editordriver.h LIBS sc::editor)
     # Mirror as a new plan; board image and playbook exports through their dialogs.
-    sc_add_test(tst_editor_export SOURCES tst_editor_export.cpp editordriver.h LIBS sc::editor)
-    sc_add_test(tst_editor_situation SOURCES tst_editor_situation.cpp situationfixture.h
+    sc_add_test(tst_editor_export SOURCES editor/tst_editor_export.cpp editordriver.h LIBS sc::editor)
+    sc_add_test(tst_editor_situation SOURCES editor/tst_editor_situation.cpp situationfixture.h
         editordriver.h LIBS sc::editor)
-    sc_add_test(tst_editor_situationfiles SOURCES tst_editor_situationfiles.cpp
+    sc_add_test(tst_editor_situationfiles SOURCES editor/tst_editor_situationfiles.cpp
         situationfixture.h editordriver.h LIBS sc::editor)
     # One document base: both kinds save, mark clean and fail alike.
-    sc_add_test(tst_editor_documents SOURCES tst_editor_documents.cpp situationfixture.h
+    sc_add_test(tst_editor_documents SOURCES editor/tst_editor_documents.cpp situationfixture.h
         editordriver.h LIBS sc::editor)
     # The About box: version, commit and formats.
-    sc_add_test(tst_editor_about SOURCES tst_editor_about.cpp LIBS sc::editor)
+    sc_add_test(tst_editor_about SOURCES editor/tst_editor_about.cpp LIBS sc::editor)
     target_compile_definitions(tst_editor_about PRIVATE SC_PROJECT_VERSION="${PROJECT_VERSION}")
     # The Coach panel: the Coach on a situation, through the real window.
-    sc_add_test(tst_simulation_panel SOURCES tst_simulation_panel.cpp editordriver.h
+    sc_add_test(tst_editor_coachpanel SOURCES editor/tst_editor_coachpanel.cpp editordriver.h
         LIBS sc::editor)
-    target_compile_definitions(tst_simulation_panel PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
-    add_dependencies(tst_simulation_panel coach)
+    target_compile_definitions(tst_editor_coachpanel PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
+    add_dependencies(tst_editor_coachpanel coach)
     # Live mode: a synthetic log (sc_loggen, below) opened and scrubbed, a game over UDP.
-    sc_add_test(tst_editor_live SOURCES tst_editor_live.cpp editordriver.h
+    sc_add_test(tst_editor_live SOURCES editor/tst_editor_live.cpp editordriver.h
         LIBS "sc::editor;sc_loggen")
     # The panel's figures for docs/performance.md; run by hand, never by ctest.
     qt_add_executable(bench_panel bench/bench_panel.cpp)
@@ -173,14 +176,14 @@ if(SC_BUILD_GUI AND TARGET sc::editor)
     set_tests_properties(tst_editor_browser tst_editor_draw tst_editor_draw_hidpi
         tst_editor_panels tst_editor_usability tst_editor_history tst_editor_play tst_editor_snapshot
         tst_editor_recovery tst_editor_situation tst_editor_situationfiles tst_editor_documents
-        tst_editor_about tst_simulation_panel tst_editor_live tst_editor_export tst_editor_organise
+        tst_editor_about tst_editor_coachpanel tst_editor_live tst_editor_export tst_editor_organise
         tst_editor_setplays tst_editor_tools tst_editor_changes
         PROPERTIES LABELS widgets)
 endif()
 if(SC_BUILD_GUI)
     # The field renderer through OSMesa: parts, promises and snapshot goldens.
-    sc_add_test(tst_render SOURCES tst_render.cpp tst_render_fixtures.h LIBS sc::render)
-    sc_add_test(tst_render_snapshot SOURCES tst_render_snapshot.cpp tst_render_fixtures.h
+    sc_add_test(tst_render SOURCES render/tst_render.cpp tst_render_fixtures.h LIBS sc::render)
+    sc_add_test(tst_render_snapshot SOURCES render/tst_render_snapshot.cpp tst_render_fixtures.h
         LIBS sc::render)
     # Regenerates tests/snapshots/*.png from the current renderer; see tests/snapshots/README.md.
     add_custom_target(update-render-snapshots
@@ -190,18 +193,18 @@ if(SC_BUILD_GUI)
         COMMENT "Regenerating the render snapshot goldens in tests/snapshots"
         VERBATIM)
     # coach render end to end, with no display.
-    sc_add_test(tst_render_cli SOURCES tst_render_cli.cpp LIBS Qt6::Gui)
+    sc_add_test(tst_render_cli SOURCES cli/tst_render_cli.cpp LIBS Qt6::Gui)
     target_compile_definitions(tst_render_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
     add_dependencies(tst_render_cli coach)
     # coach map end to end: JSON against coach assess, errors, the picture.
-    sc_add_test(tst_map_cli SOURCES tst_map_cli.cpp LIBS sc::render)
+    sc_add_test(tst_map_cli SOURCES cli/tst_map_cli.cpp LIBS sc::render)
     target_compile_definitions(tst_map_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
     add_dependencies(tst_map_cli coach)
 endif()
 # The field canvas through its real widget: OSMesa under the offscreen
 # platform, and QOpenGLWidget on an X server where xvfb-run is found.
 if(SC_BUILD_GUI)
-    sc_add_test(tst_render_canvas SOURCES tst_render_canvas.cpp tst_render_fixtures.h
+    sc_add_test(tst_render_canvas SOURCES render/tst_render_canvas.cpp tst_render_fixtures.h
         LIBS sc::canvas)
     find_program(SC_XVFB_RUN xvfb-run)
     if(SC_XVFB_RUN)
@@ -222,7 +225,7 @@ endif()
 enable_language(C)
 add_library(sc_failwrite MODULE faultinject/failwrite.c)
 target_link_libraries(sc_failwrite PRIVATE ${CMAKE_DL_LIBS})
-sc_add_test(tst_faults SOURCES tst_faults.cpp LIBS sc::engine)
+sc_add_test(tst_faults SOURCES cli/tst_faults.cpp LIBS sc::engine)
 target_compile_definitions(tst_faults PRIVATE
     COACH_BINARY="$<TARGET_FILE:coach>"
     PLANBASEGEN_BINARY="$<TARGET_FILE:sc-planbasegen>"
@@ -233,7 +236,7 @@ set_tests_properties(tst_faults PROPERTIES TIMEOUT 900)
 if(SC_BUILD_SSL)
     # The SSL connection: our .proto files against hand-computed bytes, the log
     # reader on synthetic and broken logs, the world model and the replay.
-    sc_add_test(tst_ssl_wire SOURCES tst_ssl_wire.cpp LIBS sc::ssl)
+    sc_add_test(tst_ssl_wire SOURCES ssl/tst_ssl_wire.cpp LIBS sc::ssl)
     # Synthetic SSL logs (a scripted game) for the replay tests and benchmarks.
     add_library(sc_loggen STATIC loggen/syntheticgame.cpp loggen/syntheticgame.h
         loggen/scenario.cpp loggen/scenario.h loggen/scenariowriter.cpp loggen/scenariowriter.h
@@ -243,15 +246,15 @@ if(SC_BUILD_SSL)
     qt_add_executable(sc-loggen loggen/main.cpp)
     set_target_properties(sc-loggen PROPERTIES MACOSX_BUNDLE OFF)
     target_link_libraries(sc-loggen PRIVATE sc_loggen sc::warnings)
-    sc_add_test(tst_ssl_log SOURCES tst_ssl_log.cpp LIBS sc::ssl)
-    sc_add_test(tst_ssl_world SOURCES tst_ssl_world.cpp LIBS sc_loggen)
-    sc_add_test(tst_loggen SOURCES tst_loggen.cpp LIBS sc_loggen)
-    sc_add_test(tst_liveoutcomes SOURCES tst_liveoutcomes.cpp LIBS sc_loggen)
-    sc_add_test(tst_gamestate SOURCES tst_gamestate.cpp LIBS sc_loggen)
-    sc_add_test(tst_replay SOURCES tst_replay.cpp processrun.h LIBS sc_loggen)
+    sc_add_test(tst_ssl_log SOURCES ssl/tst_ssl_log.cpp LIBS sc::ssl)
+    sc_add_test(tst_ssl_world SOURCES ssl/tst_ssl_world.cpp LIBS sc_loggen)
+    sc_add_test(tst_loggen SOURCES ssl/tst_loggen.cpp LIBS sc_loggen)
+    sc_add_test(tst_liveoutcomes SOURCES ssl/tst_liveoutcomes.cpp LIBS sc_loggen)
+    sc_add_test(tst_gamestate SOURCES ssl/tst_gamestate.cpp LIBS sc_loggen)
+    sc_add_test(tst_replay SOURCES ssl/tst_replay.cpp processrun.h LIBS sc_loggen)
     target_compile_definitions(tst_replay PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
     add_dependencies(tst_replay coach)
-    sc_add_test(tst_live SOURCES tst_live.cpp processrun.h LIBS sc_loggen)
+    sc_add_test(tst_live SOURCES ssl/tst_live.cpp processrun.h LIBS sc_loggen)
     target_compile_definitions(tst_live PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
     add_dependencies(tst_live coach)
     # The live Coach's cost per datagram for docs/performance.md; run by hand, never by ctest.

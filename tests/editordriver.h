@@ -4,15 +4,15 @@
 // Drives the real Strategist window the way a coach does: tool buttons,
 // clicks and drags on the canvas, typing into the inspector.
 
-#include "engine/planbasereader.h"
+#include "engine/io/planbasereader.h"
 #include "ui/canvas/fieldcanvas.h"
-#include "ui/editor/abstracttool.h"
-#include "ui/editor/boardcontroller.h"
-#include "ui/editor/documentmanager.h"
-#include "ui/editor/mainwindow.h"
-#include "ui/editor/planactions.h"
-#include "ui/editor/planbasedocument.h"
-#include "ui/editor/toolmanager.h"
+#include "ui/editor/documents/documentmanager.h"
+#include "ui/editor/documents/planbasedocument.h"
+#include "ui/editor/plan/boardcontroller.h"
+#include "ui/editor/plan/planactions.h"
+#include "ui/editor/shell/mainwindow.h"
+#include "ui/editor/tools/abstracttool.h"
+#include "ui/editor/tools/toolmanager.h"
 
 #include <QAction>
 #include <QLineEdit>

@@ -6,8 +6,8 @@
 
 #include "editordriver.h"
 
-#include "ui/editor/situationcontroller.h"
-#include "ui/editor/situationdocument.h"
+#include "ui/editor/documents/situationdocument.h"
+#include "ui/editor/situation/situationcontroller.h"
 
 #include <QSettings>
 #include <QStandardPaths>

@@ -3,8 +3,8 @@
 
 // Small builders so that engine tests state plans and situations in a line each.
 
-#include "engine/planbase.h"
-#include "engine/situation.h"
+#include "engine/model/planbase.h"
+#include "engine/model/situation.h"
 
 namespace sc::test {
 

@@ -4,9 +4,9 @@
 // Plans and situations for the render tests and bench_render, built in code
 // so that the goldens do not change when the example planbases do.
 
-#include "engine/binding.h"
-#include "engine/planbase.h"
-#include "engine/situation.h"
+#include "engine/model/binding.h"
+#include "engine/model/planbase.h"
+#include "engine/model/situation.h"
 
 namespace sc::renderfixtures {
 

@@ -9,19 +9,19 @@ add_library(sc_coach_cli STATIC
     coachmain.cpp coachmain.h
     command.cpp command.h
     commands.cpp commands.h
-    drawing.cpp drawing.h
-    imageoutput.cpp imageoutput.h
+    render/drawing.cpp render/drawing.h
+    render/imageoutput.cpp render/imageoutput.h
     inputs.cpp inputs.h
     session.cpp session.h
     sessionoptions.cpp sessionoptions.h
-    sslcommands.cpp sslcommands.h
+    live/sslcommands.cpp live/sslcommands.h
     applicablecommand.cpp
     assesscommand.cpp
     benchcommand.cpp
     learncommand.cpp
     mapcommand.cpp
     pickcommand.cpp
-    rendercommand.cpp
+    render/rendercommand.cpp
     simulatecommand.cpp
     validatecommand.cpp
 )
@@ -43,7 +43,7 @@ target_link_libraries(coach PRIVATE sc_coach_cli sc::warnings)
 # The helpers are optional (SC_BUILD_GUI, SC_BUILD_SSL): without one, the
 # commands it runs say that it is missing.
 if(SC_BUILD_GUI)
-    qt_add_executable(coach-render rendermain.cpp renderdrawing.cpp renderdrawing.h)
+    qt_add_executable(coach-render render/rendermain.cpp render/renderdrawing.cpp render/renderdrawing.h)
     set_target_properties(coach-render PROPERTIES MACOSX_BUNDLE OFF)
     target_link_libraries(coach-render PRIVATE sc_coach_cli sc::render sc::warnings)
     # `coach render` and `coach map --output` need it: building coach builds it.
@@ -53,16 +53,16 @@ endif()
 
 # replay and live: SSL logs, vision and referee (protobuf, zlib, Qt Network).
 if(SC_BUILD_SSL)
-    qt_add_executable(coach-ssl sslmain.cpp
-        decisionoutput.cpp decisionoutput.h
-        livecommand.cpp
-        livememory.cpp livememory.h
-        logsender.cpp logsender.h
-        replaycommand.cpp
-        replaytimeline.cpp replaytimeline.h
-        signalwatcher.cpp signalwatcher.h
-        sslcoachoptions.cpp sslcoachoptions.h
-        sslruns.h)
+    qt_add_executable(coach-ssl live/sslmain.cpp
+        live/decisionoutput.cpp live/decisionoutput.h
+        live/livecommand.cpp
+        live/livememory.cpp live/livememory.h
+        live/logsender.cpp live/logsender.h
+        live/replaycommand.cpp
+        live/replaytimeline.cpp live/replaytimeline.h
+        live/signalwatcher.cpp live/signalwatcher.h
+        live/sslcoachoptions.cpp live/sslcoachoptions.h
+        live/sslruns.h)
     set_target_properties(coach-ssl PROPERTIES MACOSX_BUNDLE OFF)
     target_link_libraries(coach-ssl PRIVATE sc_coach_cli sc::ssl sc::warnings)
     # `coach replay` and `coach live` need it.

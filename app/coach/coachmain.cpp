@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "coachmain.h"
+#include "app/coach/coachmain.h"
 
-#include "command.h"
+#include "app/coach/command.h"
 
-#include "engine/memory.h"
-#include "engine/planbase.h"
+#include "engine/model/planbase.h"
+#include "engine/selection/memory.h"
 #include "engine/version.h"
 
 #include <QCoreApplication>

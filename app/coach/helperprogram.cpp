@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "helperprogram.h"
+#include "app/coach/helperprogram.h"
 
-#include "command.h"
+#include "app/coach/command.h"
 
 #include <QCoreApplication>
 #include <QDir>

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "inputs.h"
+#include "app/coach/inputs.h"
 
-#include "engine/memoryio.h"
-#include "engine/planbasereader.h"
-#include "engine/situationio.h"
-#include "engine/world.h"
-#include "engine/xmldocumentwriter.h"
+#include "engine/applicability/world.h"
+#include "engine/io/memoryio.h"
+#include "engine/io/planbasereader.h"
+#include "engine/io/situationio.h"
+#include "engine/io/xmldocumentwriter.h"
 
 #include <QJsonDocument>
 

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "command.h"
+#include "app/coach/command.h"
 
-#include "engine/binding.h"
-#include "engine/memory.h"
-#include "engine/planbase.h"
-#include "engine/situation.h"
+#include "engine/model/binding.h"
+#include "engine/model/planbase.h"
+#include "engine/model/situation.h"
+#include "engine/selection/memory.h"
 
 #include <QJsonObject>
 

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "commands.h"
-#include "inputs.h"
+#include "app/coach/commands.h"
+#include "app/coach/inputs.h"
 
-#include "engine/actioncontext.h"
-#include "engine/expert.h"
-#include "engine/memoryio.h"
-#include "engine/memorystore.h"
+#include "engine/io/memoryio.h"
+#include "engine/io/memorystore.h"
+#include "engine/selection/actioncontext.h"
+#include "engine/selection/expert.h"
 
 #include <QJsonArray>
 

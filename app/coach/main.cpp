@@ -2,9 +2,9 @@
 // coach: the Coach engine on the command line (docs/cli.md), with Qt Core
 // and the engine only. Command lines that draw run in coach-render, the
 // SSL ones (replay, live) in coach-ssl: Command::program says which.
-#include "coachmain.h"
-#include "command.h"
-#include "helperprogram.h"
+#include "app/coach/coachmain.h"
+#include "app/coach/command.h"
+#include "app/coach/helperprogram.h"
 
 #include <QCoreApplication>
 

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "commands.h"
-#include "drawing.h"
-#include "imageoutput.h"
-#include "inputs.h"
-#include "sessionoptions.h"
+#include "app/coach/commands.h"
+#include "app/coach/inputs.h"
+#include "app/coach/render/drawing.h"
+#include "app/coach/render/imageoutput.h"
+#include "app/coach/sessionoptions.h"
 
-#include "engine/coachmap.h"
+#include "engine/selection/coachmap.h"
 
 #include <QFileInfo>
 #include <QJsonArray>

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "commands.h"
-#include "inputs.h"
-#include "sessionoptions.h"
+#include "app/coach/commands.h"
+#include "app/coach/inputs.h"
+#include "app/coach/sessionoptions.h"
 
-#include "engine/selectioncycle.h"
+#include "engine/selection/selectioncycle.h"
 
 #include <QRandomGenerator>
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "session.h"
-#include "inputs.h"
+#include "app/coach/session.h"
+#include "app/coach/inputs.h"
 
 #include <QElapsedTimer>
 

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "command.h"
+#include "app/coach/command.h"
 
-#include "engine/coach.h"
+#include "engine/selection/coach.h"
 
 #include <QJsonObject>
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "sessionoptions.h"
+#include "app/coach/sessionoptions.h"
 
-#include "inputs.h"
+#include "app/coach/inputs.h"
 
 namespace sc::cli {
 

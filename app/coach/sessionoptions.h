@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "command.h"
-#include "session.h"
+#include "app/coach/command.h"
+#include "app/coach/session.h"
 
 #include <QCommandLineOption>
 

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "commands.h"
-#include "inputs.h"
-#include "sessionoptions.h"
+#include "app/coach/commands.h"
+#include "app/coach/inputs.h"
+#include "app/coach/sessionoptions.h"
 
-#include "engine/opponentprofile.h"
-#include "engine/simulator.h"
+#include "engine/execution/simulator.h"
+#include "engine/model/opponentprofile.h"
 
 #include <QJsonArray>
 

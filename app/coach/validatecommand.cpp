@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "commands.h"
-#include "inputs.h"
+#include "app/coach/commands.h"
+#include "app/coach/inputs.h"
 
-#include "engine/planbasereader.h"
+#include "engine/io/planbasereader.h"
 
 #include <QJsonArray>
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The Strategist: draw offensive plays on the 8x10 board.
 #include "engine/version.h"
-#include "ui/editor/livecontroller.h"
-#include "ui/editor/mainwindow.h"
+#include "ui/editor/live/livecontroller.h"
+#include "ui/editor/shell/mainwindow.h"
 
 #include <QApplication>
 #include <QCommandLineParser>

@@ -4,8 +4,8 @@
 // Each round the world model (here: a situation file, nudged) asks the
 // Coach for a plan, plays it (here: every third one fails at step 1), and
 // tells the Coach how it went; the memory is saved at the end.
-#include "engine/situationio.h"
-#include "engine/teamcoach.h"
+#include "engine/io/situationio.h"
+#include "engine/selection/teamcoach.h"
 
 #include <cstdio>
 #include <cstdlib>

@@ -7,10 +7,10 @@
 //
 //   sc-adaptationplot PLANBASE --situations S1,S2,.. --opponents DIR --seeds N
 //                     --episodes N --output FILE.png
-#include "engine/opponentprofile.h"
-#include "engine/planbasereader.h"
-#include "engine/simulator.h"
-#include "engine/situationio.h"
+#include "engine/execution/simulator.h"
+#include "engine/io/planbasereader.h"
+#include "engine/io/situationio.h"
+#include "engine/model/opponentprofile.h"
 
 #include <QCommandLineParser>
 #include <QDir>

@@ -7,7 +7,7 @@
 //   bench_live PLANBASE [--minutes N] [--filter]
 #include "syntheticgame.h"
 
-#include "engine/planbasereader.h"
+#include "engine/io/planbasereader.h"
 #include "ssl/livecoach.h"
 #include "ssl/worldmodel.h"
 

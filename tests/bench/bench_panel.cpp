@@ -6,13 +6,13 @@
 //    and the whole refresh including the widgets, painted.
 // 2. A learning-curve run of EPISODES (default 100,000) episodes per policy
 //    in the worker thread: the longest the event loop went without turning.
-#include "engine/opponentprofile.h"
-#include "engine/planbasereader.h"
-#include "engine/situationio.h"
-#include "ui/editor/coachpanel.h"
-#include "ui/editor/coachsession.h"
-#include "ui/editor/learningpanel.h"
-#include "ui/editor/learningrun.h"
+#include "engine/io/planbasereader.h"
+#include "engine/io/situationio.h"
+#include "engine/model/opponentprofile.h"
+#include "ui/editor/coach/coachpanel.h"
+#include "ui/editor/coach/coachsession.h"
+#include "ui/editor/coach/learningpanel.h"
+#include "ui/editor/coach/learningrun.h"
 
 #include <QApplication>
 #include <QElapsedTimer>

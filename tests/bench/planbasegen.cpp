@@ -11,10 +11,10 @@
 // 2x2 or 1x3 block of the middle third or opponent half, one to three team
 // mates ahead of it, a free pass line to the first receiver, sometimes a
 // head count in the box, and a dribble/pass chain that ends in a goalshot.
-#include "engine/planbasewriter.h"
-#include "engine/rng.h"
-#include "engine/savefile.h"
-#include "engine/situationio.h"
+#include "engine/io/planbasewriter.h"
+#include "engine/io/savefile.h"
+#include "engine/io/situationio.h"
+#include "engine/selection/rng.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>

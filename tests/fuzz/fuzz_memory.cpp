@@ -3,7 +3,7 @@
 // learning never decreases a count nor leaves the memory unreadable.
 #include "fuzzcommon.h"
 
-#include "engine/memoryio.h"
+#include "engine/io/memoryio.h"
 
 using namespace sc;
 

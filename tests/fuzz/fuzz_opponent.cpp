@@ -3,8 +3,8 @@
 // episodes with it.
 #include "fuzzcommon.h"
 
-#include "engine/opponentprofile.h"
-#include "engine/simulator.h"
+#include "engine/execution/simulator.h"
+#include "engine/model/opponentprofile.h"
 
 using namespace sc;
 

@@ -2,7 +2,7 @@
 // Planbase reader: read, write back, re-read (equal), validate, one cycle.
 #include "fuzzcommon.h"
 
-#include "engine/planbasewriter.h"
+#include "engine/io/planbasewriter.h"
 
 using namespace sc;
 

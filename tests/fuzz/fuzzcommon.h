@@ -4,10 +4,10 @@
 // aborts (so libFuzzer keeps the input) when a property does not hold.
 #pragma once
 
-#include "engine/coach.h"
-#include "engine/planbasereader.h"
-#include "engine/planbasevalidator.h"
-#include "engine/situationio.h"
+#include "engine/io/planbasereader.h"
+#include "engine/io/planbasevalidator.h"
+#include "engine/io/situationio.h"
+#include "engine/selection/coach.h"
 
 #include <QByteArray>
 #include <QString>

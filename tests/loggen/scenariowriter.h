@@ -4,7 +4,7 @@
 #include "scenario.h"
 #include "syntheticgame.h"
 
-#include "engine/rng.h"
+#include "engine/selection/rng.h"
 
 #include <functional>
 #include <optional>

@@ -19,7 +19,7 @@ set(prefix ${WORK_DIR}/prefix)
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} --component Development)
 foreach(f ${LIBDIR}/cmake/StrategistCoach/StrategistCoachConfig.cmake
           ${LIBDIR}/cmake/StrategistCoach/StrategistCoachConfigVersion.cmake
-          include/strategist-coach/engine/teamcoach.h)
+          include/strategist-coach/engine/selection/teamcoach.h)
     if(NOT EXISTS ${prefix}/${f})
         file(GLOB_RECURSE installed RELATIVE ${prefix} ${prefix}/*)
         message(FATAL_ERROR "not installed: ${f}\ninstalled: ${installed}")

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "engine/field.h"
+#include "engine/model/field.h"
 #include "ui/canvas/canvasinputhandler.h"
 #include "ui/render/fieldscene.h"
 #include "ui/render/viewtransform.h"

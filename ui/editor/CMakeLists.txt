@@ -6,73 +6,73 @@ if(NOT TARGET sc::canvas)
     return()
 endif()
 add_library(sc_editor STATIC
-    aboutbox.cpp aboutbox.h
-    abstracttool.cpp abstracttool.h
-    boardimagedialog.cpp boardimagedialog.h
-    boardimagewriter.cpp boardimagewriter.h
-    boardcontroller.cpp boardcontroller.h
-    certaintychart.cpp certaintychart.h
-    clickelementtool.cpp clickelementtool.h
-    coachcontroller.cpp coachcontroller.h
-    coachmaptab.cpp coachmaptab.h
-    coachpanel.cpp coachpanel.h
-    coachsession.cpp coachsession.h
-    commandid.h
-    deletetool.cpp deletetool.h
-    document.cpp document.h
-    documentfollower.h
-    documentmanager.cpp documentmanager.h
-    dragelementtool.cpp dragelementtool.h
-    editormode.h
-    elementlist.cpp elementlist.h
-    elementpathdata.h
-    elementtext.cpp elementtext.h
-    executionpanel.cpp executionpanel.h
-    exportactions.cpp exportactions.h
-    filecontroller.cpp filecontroller.h
-    formfocus.cpp formfocus.h
-    gamestatetool.cpp gamestatetool.h
-    inspector.cpp inspector.h
-    learningchart.cpp learningchart.h
-    learningpanel.cpp learningpanel.h
-    learningrun.cpp learningrun.h
-    liveactions.cpp liveactions.h
-    livecontroller.cpp livecontroller.h
-    mainwindow.cpp mainwindow.h
-    memorypanel.cpp memorypanel.h
-    multilineedit.cpp multilineedit.h
-    painttool.cpp painttool.h
-    palette.cpp palette.h
-    placeroletool.cpp placeroletool.h
-    planactions.cpp planactions.h
-    planbasecommand.h
-    planbasecommands.cpp planbasecommands.h
-    planbasedocument.cpp planbasedocument.h
-    planbasetree.cpp planbasetree.h
-    plancommands.cpp plancommands.h
-    planedit.cpp planedit.h
-    planplayer.cpp planplayer.h
-    planestimateview.cpp planestimateview.h
-    planstatustree.cpp planstatustree.h
-    problemspanel.cpp problemspanel.h
-    recoverymanager.cpp recoverymanager.h
-    roleelementkind.cpp roleelementkind.h
-    roleelementtool.cpp roleelementtool.h
-    selectionoptionsrow.cpp selectionoptionsrow.h
-    selecttool.cpp selecttool.h
-    situationactions.cpp situationactions.h
-    situationcommand.h
-    situationcommands.cpp situationcommands.h
-    situationcontroller.cpp situationcontroller.h
-    situationdocument.cpp situationdocument.h
-    situationpalette.cpp situationpalette.h
-    situationtool.cpp situationtool.h
-    stepstrip.cpp stepstrip.h
-    symbolicon.cpp symbolicon.h
-    thumbnailrenderer.cpp thumbnailrenderer.h
-    timelinebar.cpp timelinebar.h
-    toolmanager.cpp toolmanager.h
-    zonetool.cpp zonetool.h
+    shell/aboutbox.cpp shell/aboutbox.h
+    tools/abstracttool.cpp tools/abstracttool.h
+    shell/boardimagedialog.cpp shell/boardimagedialog.h
+    shell/boardimagewriter.cpp shell/boardimagewriter.h
+    plan/boardcontroller.cpp plan/boardcontroller.h
+    coach/certaintychart.cpp coach/certaintychart.h
+    tools/clickelementtool.cpp tools/clickelementtool.h
+    coach/coachcontroller.cpp coach/coachcontroller.h
+    coach/coachmaptab.cpp coach/coachmaptab.h
+    coach/coachpanel.cpp coach/coachpanel.h
+    coach/coachsession.cpp coach/coachsession.h
+    documents/commandid.h
+    tools/deletetool.cpp tools/deletetool.h
+    documents/document.cpp documents/document.h
+    documents/documentfollower.h
+    documents/documentmanager.cpp documents/documentmanager.h
+    tools/dragelementtool.cpp tools/dragelementtool.h
+    shell/editormode.h
+    plan/elementlist.cpp plan/elementlist.h
+    plan/elementpathdata.h
+    plan/elementtext.cpp plan/elementtext.h
+    coach/executionpanel.cpp coach/executionpanel.h
+    shell/exportactions.cpp shell/exportactions.h
+    documents/filecontroller.cpp documents/filecontroller.h
+    shell/formfocus.cpp shell/formfocus.h
+    tools/gamestatetool.cpp tools/gamestatetool.h
+    plan/inspector.cpp plan/inspector.h
+    coach/learningchart.cpp coach/learningchart.h
+    coach/learningpanel.cpp coach/learningpanel.h
+    coach/learningrun.cpp coach/learningrun.h
+    live/liveactions.cpp live/liveactions.h
+    live/livecontroller.cpp live/livecontroller.h
+    shell/mainwindow.cpp shell/mainwindow.h
+    coach/memorypanel.cpp coach/memorypanel.h
+    shell/multilineedit.cpp shell/multilineedit.h
+    tools/painttool.cpp tools/painttool.h
+    plan/palette.cpp plan/palette.h
+    tools/placeroletool.cpp tools/placeroletool.h
+    plan/planactions.cpp plan/planactions.h
+    documents/planbasecommand.h
+    documents/planbasecommands.cpp documents/planbasecommands.h
+    documents/planbasedocument.cpp documents/planbasedocument.h
+    plan/planbasetree.cpp plan/planbasetree.h
+    documents/plancommands.cpp documents/plancommands.h
+    plan/planedit.cpp plan/planedit.h
+    plan/planplayer.cpp plan/planplayer.h
+    coach/planestimateview.cpp coach/planestimateview.h
+    coach/planstatustree.cpp coach/planstatustree.h
+    shell/problemspanel.cpp shell/problemspanel.h
+    documents/recoverymanager.cpp documents/recoverymanager.h
+    tools/roleelementkind.cpp tools/roleelementkind.h
+    tools/roleelementtool.cpp tools/roleelementtool.h
+    coach/selectionoptionsrow.cpp coach/selectionoptionsrow.h
+    tools/selecttool.cpp tools/selecttool.h
+    situation/situationactions.cpp situation/situationactions.h
+    documents/situationcommand.h
+    documents/situationcommands.cpp documents/situationcommands.h
+    situation/situationcontroller.cpp situation/situationcontroller.h
+    documents/situationdocument.cpp documents/situationdocument.h
+    situation/situationpalette.cpp situation/situationpalette.h
+    tools/situationtool.cpp tools/situationtool.h
+    plan/stepstrip.cpp plan/stepstrip.h
+    shell/symbolicon.cpp shell/symbolicon.h
+    plan/thumbnailrenderer.cpp plan/thumbnailrenderer.h
+    live/timelinebar.cpp live/timelinebar.h
+    tools/toolmanager.cpp tools/toolmanager.h
+    tools/zonetool.cpp tools/zonetool.h
 )
 add_library(sc::editor ALIAS sc_editor)
 sc_precompile(sc_editor <QAction> <QComboBox> <QCoreApplication> <QDir> <QFileDialog>

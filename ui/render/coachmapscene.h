@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "engine/coachmap.h"
-#include "engine/planbase.h"
+#include "engine/model/planbase.h"
+#include "engine/selection/coachmap.h"
 #include "ui/render/fieldscene.h"
 
 namespace sc {

@@ -3,8 +3,8 @@
 
 #include "ui/render/theme.h"
 
-#include "engine/field.h"
-#include "engine/regionset.h"
+#include "engine/model/field.h"
+#include "engine/model/regionset.h"
 
 #include <QColor>
 #include <QString>

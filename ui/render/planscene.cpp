@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/render/planscene.h"
 
-#include "engine/plantimeline.h"
+#include "engine/execution/plantimeline.h"
 #include "ui/render/planwording.h"
 #include "ui/render/renderstyle.h"
 

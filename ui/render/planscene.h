@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "engine/binding.h"
-#include "engine/planbase.h"
-#include "engine/situation.h"
+#include "engine/model/binding.h"
+#include "engine/model/planbase.h"
+#include "engine/model/situation.h"
 #include "ui/render/fieldscene.h"
 
 #include <QColor>

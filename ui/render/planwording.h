@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "engine/action.h"
-#include "engine/condition.h"
+#include "engine/model/action.h"
+#include "engine/model/condition.h"
 
 #include <QString>
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/render/playbookwriter.h"
 
-#include "engine/savefile.h"
+#include "engine/io/savefile.h"
 #include "ui/render/bundledfont.h"
 #include "ui/render/planscene.h"
 #include "ui/render/planwording.h"

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "engine/planbase.h"
+#include "engine/model/planbase.h"
 #include "ui/render/theme.h"
 
 #include <QRectF>

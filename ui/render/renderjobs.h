@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "engine/binding.h"
-#include "engine/coachmap.h"
-#include "engine/planbase.h"
-#include "engine/situation.h"
+#include "engine/model/binding.h"
+#include "engine/model/planbase.h"
+#include "engine/model/situation.h"
+#include "engine/selection/coachmap.h"
 #include "ui/render/theme.h"
 
 #include <QImage>

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "engine/field.h"
-#include "engine/situation.h"
+#include "engine/model/field.h"
+#include "engine/model/situation.h"
 #include "ui/render/fieldscene.h"
 
 #include <QString>
