@@ -8,6 +8,13 @@
 #
 #   scripts/cli-golden.sh BINDIR OUT     # runs BINDIR/coach, writes OUT/
 #   scripts/cli-golden.sh OLD NEW        # the same for two builds, then diff
+#   scripts/cli-golden.sh --check GOLDEN BINDIR   # against a stored golden file
+#   scripts/cli-golden.sh --update GOLDEN BINDIR  # rewrites the golden file
+#
+# The stored golden, tests/cli/golden.txt, is what ctest's tst_cli_golden
+# checks: every case's exit status, stdout and stderr, one line per line
+# ("|" first), so that a change to what a user sees shows in review as a
+# diff of that file. Update it with --update when the change is meant.
 #
 # BINDIR holds coach, coach-render and coach-ssl, and sc-loggen beside them
 # or in ../../tests (as build/test/app/coach does). Run it from the repository root:
@@ -15,14 +22,20 @@
 # not depend on where the checkout is. Timings (bench) are masked.
 set -euo pipefail
 
+mode=record
+if [[ ${1:-} == --check || ${1:-} == --update ]]; then
+    mode=${1#--}
+    shift
+fi
 if [[ $# -ne 2 ]]; then
     echo "usage: $0 BINDIR OUT  |  $0 OLD_BINDIR NEW_BINDIR  (compares)" >&2
+    echo "       $0 --check|--update GOLDEN BINDIR" >&2
     exit 2
 fi
 
 # A directory of this run's own: two runs at once never share one. The
-# scratch directory's name is written as SCRATCH in what is recorded, so
-# that runs at other times compare.
+# scratch and data directories' names are written as SCRATCH and DATA in
+# what is recorded, so that runs at other times compare.
 work=$(mktemp -d "${TMPDIR:-/tmp}/sc-cli-golden.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 scratch=$work/scratch
@@ -54,7 +67,7 @@ record() {
         if [[ $mask != cat ]]; then
             $mask <"$base.out" >"$base.out.masked" && mv "$base.out.masked" "$base.out"
         fi
-        sed -i "s|$scratch|SCRATCH|g" "$base.out" "$base.err"
+        sed -i "s|$scratch|SCRATCH|g; s|$data|DATA|g" "$base.out" "$base.err"
     }
     # Timings and the peak resident size vary from run to run.
     masktimes() { sed -E 's/[0-9]+\.[0-9]+(e[-+]?[0-9]+)?/T/g'; }
@@ -340,7 +353,40 @@ record() {
         find . -name '*.pdf' | sort) >"$out/files.md5"
 }
 
-if [[ -x $1/coach && -x $2/coach ]]; then
+# serialise DIR: the cases of one record as one text file. Pictures are
+# named, not hashed: their pixels are the render snapshot tests' business
+# (with their tolerance), not the command line's.
+serialise() {
+    local dir=$1 f
+    for f in $(cd "$dir" && ls | sort); do
+        echo "=== $f"
+        if [[ $f == files.md5 ]]; then
+            sed -E 's/^[0-9a-f]{32}  (.*\.png)$/picture  \1/; s/^/|/' "$dir/$f"
+        else
+            sed 's/^/|/' "$dir/$f"
+        fi
+        if [[ -s $dir/$f && $(tail -c 1 "$dir/$f" | od -An -c | tr -d ' ') != '\n' ]]; then
+            echo '\ no newline at end of file'
+        fi
+    done
+}
+
+if [[ $mode != record ]]; then
+    golden=$1
+    record "$2" "$work/now"
+    serialise "$work/now" >"$work/now.txt"
+    if [[ $mode == update ]]; then
+        cp "$work/now.txt" "$golden"
+        echo "cli-golden: $(grep -c '^=== .*\.rc$' "$golden") cases written to $golden"
+    elif diff -u "$golden" "$work/now.txt" >"$work/diff.txt"; then
+        echo "cli-golden: $(grep -c '^=== .*\.rc$' "$golden") cases as in $golden"
+    else
+        head -n 400 "$work/diff.txt"
+        echo "cli-golden: the command line's output changed (above, first 400 lines)." >&2
+        echo "If the change is meant: scripts/cli-golden.sh --update $golden $2" >&2
+        exit 1
+    fi
+elif [[ -x $1/coach && -x $2/coach ]]; then
     record "$1" "$work/old"
     record "$2" "$work/new"
     if diff -r "$work/old" "$work/new"; then

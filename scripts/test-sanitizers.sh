@@ -29,9 +29,11 @@ export SC_SOAK_CYCLES="${SC_SOAK_CYCLES:-100000}"
 # The package tests install and package the build; a sanitized build is no
 # package (its static engine needs the sanitizer runtime), so they run in
 # the Release leg only.
+# The CLI goldens (label golden) are the Release build's outputs; here the
+# command line is tst_cli's.
 # As many at a time as there are cores: every test has a home of its own
 # (sc_test_home in tests/CMakeLists.txt), so none shares files or settings.
-ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -LE 'package|widgets' "$@"
+ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -LE 'package|widgets|golden' "$@"
 # The Strategist's widget tests with ASan and UBSan but no leak detection:
 # LeakSanitizer cannot unwind through Debian's Qt (built without frame
 # pointers), and what it reports there are Qt's own objects (text

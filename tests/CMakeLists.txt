@@ -273,6 +273,21 @@ add_test(NAME tst_git_commit COMMAND ${CMAKE_COMMAND}
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/git_commit
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package/gitcommit_test.cmake)
 
+# What a user sees of the command line, case by case (scripts/cli-golden.sh,
+# 300-odd cases of every command), against tests/cli/golden.txt: a change to
+# any output shows as a failing test and, once meant, as a diff of that file
+# (--update). The goldens are the Release build's; the sanitizer leg's CLI
+# coverage is tst_cli's (label "golden" excluded there).
+if(SC_BUILD_GUI AND SC_BUILD_SSL)
+    add_test(NAME tst_cli_golden
+        COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/cli-golden.sh --check
+            ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden.txt $<TARGET_FILE_DIR:coach>
+        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(tst_cli_golden PROPERTIES LABELS golden TIMEOUT 300)
+    sc_test_home(tst_cli_golden)
+    add_dependencies(sc-tests coach coach-render coach-ssl sc-loggen)
+endif()
+
 # A clone is complete: the paths and `coach` commands README.md and docs/
 # name exist, and no file cites a document outside the tree.
 add_test(NAME tst_docs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_check.sh

@@ -2,6 +2,7 @@
 #include "engine/io/memoryfilename.h"
 
 #include <QCryptographicHash>
+#include <QList>
 
 namespace sc {
 

@@ -4,6 +4,7 @@
 #include "engine/io/diagnostic.h"
 #include "ssl/livesession.h"
 
+#include <QKeySequence>
 #include <QObject>
 
 #include <functional>
