@@ -202,7 +202,7 @@ private:
             return QStringLiteral("no own robot holds the ball");
         if (!c.regions.contains(mWorld.ballCarrierRegion()))
             return QStringLiteral("the ball carrier is not in ") + regionsPhrase(c.regions);
-        const QString shared = sameRobotText(k, c.roleA);
+        QString shared = sameRobotText(k, c.roleA);
         if (!shared.isEmpty())
             return shared;
         return QStringLiteral("the ball carrier, robot %1, cannot be role %2 and meet %3")
@@ -218,7 +218,7 @@ private:
         const QString where = regionsPhrase(c.regions);
         if (!anyone)
             return QStringLiteral("no robot for role %1 in %2").arg(role(c.roleA), where);
-        const QString shared = sameRobotText(k, c.roleA);
+        QString shared = sameRobotText(k, c.roleA);
         if (!shared.isEmpty())
             return shared;
         return QStringLiteral("no robot for role %1 in %2 also meets %3")

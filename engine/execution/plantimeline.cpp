@@ -40,6 +40,61 @@ Vec2 lerp(const Vec2 &a, const Vec2 &b, double f)
     return a + (b - a) * f;
 }
 
+/// Where @p role stands before step 1: on its bound robot when the
+/// situation has one, else in the regions of the first assignment
+/// condition that names it (@p assignments: the variant's, then the
+/// steps'; the first @p variantConditions are the variant's).
+PlanTimeline::RoleState initialRole(const QString &role,
+                                    const std::vector<const Condition *> &assignments,
+                                    std::size_t variantConditions, const Field &field,
+                                    const Situation *situation, const Binding *binding)
+{
+    PlanTimeline::RoleState rs;
+    rs.role = role;
+    if (situation && binding && binding->contains(role)) {
+        rs.robotId = binding->value(role);
+        const int index = situation->indexOfOwn(rs.robotId);
+        if (index >= 0) {
+            const Robot &robot = situation->own[std::size_t(index)];
+            rs.position = robot.position;
+            rs.region = Situation::regionOf(robot, field);
+        }
+    }
+    for (std::size_t i = 0; i < assignments.size(); ++i) {
+        const RegionSet *regions = assignmentRegions(*assignments[i], role);
+        if (!regions)
+            continue;
+        rs.regions = *regions;
+        rs.inPlay = i < variantConditions; // bound on entry, not by a later step
+        if (!rs.position) {
+            rs.position = PlanTimeline::boundingCellCenter(field, *regions);
+            rs.region = PlanTimeline::nearestRegion(field, *regions, *rs.position);
+        }
+        break;
+    }
+    if (rs.regions.isEmpty() && rs.region)
+        rs.regions = RegionSet::single(rs.region);
+    return rs;
+}
+
+/// The ball carrier's role before step 1: the role bound to the robot that
+/// holds the ball in the situation, else the variant's.
+QString initialBallCarrier(const Variant *variant, const Situation *situation,
+                           const Binding *binding)
+{
+    QString carrierRole = variant ? ballCarrierRole(variant->conditions) : QString();
+    if (situation && binding) {
+        const int carrier = situation->ballCarrierIndex();
+        if (carrier >= 0) {
+            const int id = situation->own[std::size_t(carrier)].id;
+            for (auto it = binding->cbegin(); it != binding->cend(); ++it)
+                if (it.value() == id)
+                    carrierRole = it.key();
+        }
+    }
+    return carrierRole;
+}
+
 } // namespace
 
 std::vector<QString> PlanTimeline::rolesOf(const Plan &plan)
@@ -113,46 +168,10 @@ PlanTimeline::PlanTimeline(const Plan &plan, const Field &field, int variantInde
 
     const std::size_t variantConditions = variant ? variant->conditions.size() : 0;
     State initial;
-    for (const QString &role : mRoles) {
-        RoleState rs;
-        rs.role = role;
-        if (situation && binding && binding->contains(role)) {
-            rs.robotId = binding->value(role);
-            const int index = situation->indexOfOwn(rs.robotId);
-            if (index >= 0) {
-                const Robot &robot = situation->own[std::size_t(index)];
-                rs.position = robot.position;
-                rs.region = Situation::regionOf(robot, field);
-            }
-        }
-        for (std::size_t i = 0; i < assignments.size(); ++i) {
-            const RegionSet *regions = assignmentRegions(*assignments[i], role);
-            if (!regions)
-                continue;
-            rs.regions = *regions;
-            rs.inPlay = i < variantConditions; // bound on entry, not by a later step
-            if (!rs.position) {
-                rs.position = boundingCellCenter(field, *regions);
-                rs.region = nearestRegion(field, *regions, *rs.position);
-            }
-            break;
-        }
-        if (rs.regions.isEmpty() && rs.region)
-            rs.regions = RegionSet::single(rs.region);
-        initial.roles.push_back(rs);
-    }
-
-    if (variant)
-        initial.ballCarrier = ballCarrierRole(variant->conditions);
-    if (situation && binding) {
-        const int carrier = situation->ballCarrierIndex();
-        if (carrier >= 0) {
-            const int id = situation->own[std::size_t(carrier)].id;
-            for (auto it = binding->cbegin(); it != binding->cend(); ++it)
-                if (it.value() == id)
-                    initial.ballCarrier = it.key();
-        }
-    }
+    for (const QString &role : mRoles)
+        initial.roles.push_back(
+            initialRole(role, assignments, variantConditions, field, situation, binding));
+    initial.ballCarrier = initialBallCarrier(variant, situation, binding);
     if (situation && situation->ball)
         initial.ball = situation->ball;
     else if (RoleState *holder = roleState(initial, initial.ballCarrier);
@@ -289,8 +308,9 @@ PlanTimeline::State PlanTimeline::at(double t) const
     const double f = u - local;
 
     // The board after the step's earlier actions, then the one under way blended in.
-    const State &from = local == 0 ? before(step) : mAfterAction[std::size_t(first + local - 1)];
-    const ActionSpan &a = mActions[std::size_t(first + local)];
+    const State &from =
+        local == 0 ? before(step) : mAfterAction[std::size_t(first) + std::size_t(local) - 1];
+    const ActionSpan &a = mActions[std::size_t(first) + std::size_t(local)];
     State mid = from;
     if (!a.from || !a.to)
         return mid;

@@ -17,7 +17,7 @@ namespace {
 
 // The parser gets UTF-8 in pieces: it then never holds the whole document
 // decoded at once, which saves time (page faults) and memory.
-constexpr qsizetype kChunkSize = 64 * 1024;
+constexpr qsizetype kChunkSize = qsizetype(64) * 1024;
 
 QString joined(std::initializer_list<QStringView> names)
 {
@@ -59,7 +59,7 @@ std::optional<QByteArray> XmlDocumentReader::readFile(const QString &path, Diagn
         return fail(QStringLiteral("cannot read the file: %1").arg(file.errorString()));
     if (data.size() > XmlSource::kMaxSize)
         return fail(QStringLiteral("the file is larger than the limit of %1 MiB")
-                        .arg(XmlSource::kMaxSize / (1024 * 1024)));
+                        .arg(XmlSource::kMaxSize / (qsizetype(1024) * 1024)));
     return data;
 }
 

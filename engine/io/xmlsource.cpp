@@ -164,7 +164,7 @@ QString XmlSource::tooLargeMessage(qint64 bytes)
 {
     return QStringLiteral("the file is %1 MiB (%2 bytes), more than the limit of %3 MiB")
         .arg(QString::number(double(bytes) / (1024 * 1024), 'f', 1), QString::number(bytes),
-             QString::number(kMaxSize / (1024 * 1024)));
+             QString::number(kMaxSize / (qsizetype(1024) * 1024)));
 }
 
 void XmlSource::checkBytes()
@@ -178,14 +178,23 @@ void XmlSource::checkBytes()
         mProblem = QStringLiteral("the file is empty");
         return;
     }
-    const auto *b = reinterpret_cast<const uchar *>(mData.constData());
     std::optional<QStringConverter::Encoding> utf16;
+    if (!readByteOrderMark(utf16))
+        return;
+    if (utf16 ? checkUtf16(*utf16) : checkUtf8())
+        checkProlog();
+}
+
+bool XmlSource::readByteOrderMark(std::optional<QStringConverter::Encoding> &utf16)
+{
+    const qsizetype n = mData.size();
+    const auto *b = reinterpret_cast<const uchar *>(mData.constData());
     if (n >= 3 && b[0] == 0xEF && b[1] == 0xBB && b[2] == 0xBF) {
         mStart = 3;
     } else if (n >= 4 && ((b[0] == 0 && b[1] == 0 && b[2] == 0xFE && b[3] == 0xFF) ||
                           (b[0] == 0xFF && b[1] == 0xFE && b[2] == 0 && b[3] == 0))) {
         mProblem = QStringLiteral("UTF-32 files are not supported; save the file as UTF-8");
-        return;
+        return false;
     } else if (n >= 2 && ((b[0] == 0xFE && b[1] == 0xFF) || (b[0] == 0xFF && b[1] == 0xFE))) {
         utf16 = b[0] == 0xFE ? QStringConverter::Utf16BE : QStringConverter::Utf16LE;
         mStart = 2;
@@ -194,44 +203,50 @@ void XmlSource::checkBytes()
     } else if (n >= 2 && b[0] == 0 && b[1] == '<') {
         utf16 = QStringConverter::Utf16BE;
     }
+    return true;
+}
 
-    if (utf16) {
-        mIsUtf8 = false;
-        const QByteArrayView body = utf8();
-        QStringDecoder decoder(*utf16);
-        mText = decoder.decode(body.first(body.size() & ~qsizetype(1)));
-        if (body.size() % 2 != 0) {
-            fail(mText.size(), QStringLiteral("the file ends in the middle of a UTF-16 character"));
-            return;
+bool XmlSource::checkUtf16(QStringConverter::Encoding encoding)
+{
+    mIsUtf8 = false;
+    const QByteArrayView body = utf8();
+    QStringDecoder decoder(encoding);
+    mText = decoder.decode(body.first(body.size() & ~qsizetype(1)));
+    if (body.size() % 2 != 0) {
+        fail(mText.size(), QStringLiteral("the file ends in the middle of a UTF-16 character"));
+        return false;
+    }
+    if (const Finding f = scanUtf16(mText); f.index >= 0) {
+        fail(f.index, f.message);
+        return false;
+    }
+    return true;
+}
+
+bool XmlSource::checkUtf8()
+{
+    const auto [encoding, at] = declaredEncoding(utf8());
+    if (!encoding.isEmpty()) {
+        const QByteArray name = encoding.toByteArray();
+        const auto known = QStringConverter::encodingForName(name.constData());
+        const QString shown = quoted(QString::fromLatin1(name));
+        if (known && *known >= QStringConverter::Utf16 && *known <= QStringConverter::Utf32BE) {
+            fail(mStart + at, QStringLiteral("the file declares encoding %1 but is not UTF-16 "
+                                             "or UTF-32 encoded (it has no byte order mark)")
+                                  .arg(shown));
+            return false;
         }
-        if (const Finding f = scanUtf16(mText); f.index >= 0) {
-            fail(f.index, f.message);
-            return;
-        }
-    } else {
-        const auto [encoding, at] = declaredEncoding(utf8());
-        if (!encoding.isEmpty()) {
-            const QByteArray name = encoding.toByteArray();
-            const auto known = QStringConverter::encodingForName(name.constData());
-            const QString shown = quoted(QString::fromLatin1(name));
-            if (known && *known >= QStringConverter::Utf16 && *known <= QStringConverter::Utf32BE) {
-                fail(mStart + at, QStringLiteral("the file declares encoding %1 but is not UTF-16 "
-                                                 "or UTF-32 encoded (it has no byte order mark)")
-                                      .arg(shown));
-                return;
-            }
-            if (!known || *known != QStringConverter::Utf8) {
-                fail(mStart + at,
-                     QStringLiteral("unsupported encoding %1; save the file as UTF-8").arg(shown));
-                return;
-            }
-        }
-        if (const Finding f = scanUtf8(utf8()); f.index >= 0) {
-            fail(mStart + f.index, f.message);
-            return;
+        if (!known || *known != QStringConverter::Utf8) {
+            fail(mStart + at,
+                 QStringLiteral("unsupported encoding %1; save the file as UTF-8").arg(shown));
+            return false;
         }
     }
-    checkProlog();
+    if (const Finding f = scanUtf8(utf8()); f.index >= 0) {
+        fail(mStart + f.index, f.message);
+        return false;
+    }
+    return true;
 }
 
 void XmlSource::checkProlog()

@@ -3,8 +3,10 @@
 
 #include <QByteArray>
 #include <QString>
+#include <QStringConverter>
 
 #include <compare>
+#include <optional>
 
 namespace sc {
 
@@ -61,6 +63,11 @@ private:
     };
 
     void checkBytes();
+    /// The byte order mark (or a UTF-16 "<"): sets mStart and, for UTF-16,
+    /// @p utf16; false with mProblem set for UTF-32.
+    bool readByteOrderMark(std::optional<QStringConverter::Encoding> &utf16);
+    bool checkUtf16(QStringConverter::Encoding encoding); ///< false: mProblem set
+    bool checkUtf8();                                     ///< false: mProblem set
     void checkProlog();
     void fail(qsizetype index, const QString &message);
     SourcePosition positionOfIndex(qsizetype index);

@@ -54,7 +54,7 @@ QString TeamCoach::report(const Decision &decision, const Outcome &outcome)
 {
     if (decision.plan < 0 || decision.plan >= int(planbase().plans.size()))
         return QStringLiteral("no plan was decided");
-    const QString problem = outcome.problemWith(planbase().plans[std::size_t(decision.plan)]);
+    QString problem = outcome.problemWith(planbase().plans[std::size_t(decision.plan)]);
     if (!problem.isEmpty())
         return problem;
     // As every caller learns: with the plan's context records when the
