@@ -12,6 +12,7 @@
 #include <QListWidget>
 
 #include <QDropEvent>
+#include <QFile>
 #include <QImage>
 #include <QLabel>
 #include <QMessageBox>
@@ -41,6 +42,8 @@ private slots:
     void aNoteBeingTypedIsAskedAboutOnClose();
     void planDraggedOntoAnotherPlanbaseMoves();
     void ctrlDragCopiesUnderAUniqueName();
+    void undoingAMoveRestoresBothPlanbases_data();
+    void undoingAMoveRestoresBothPlanbases();
 
 private:
     void openOffense()
@@ -55,6 +58,9 @@ private:
     int notePixels() const;
     /// Drops the current plan of the tree on @p target, as a drag ends.
     void dropOn(QTreeWidgetItem *target, Qt::KeyboardModifiers modifiers);
+    /// Opens a copy of a bundled planbase from the test's folder, so that
+    /// saving it writes there.
+    PlanbaseDocument *openCopy(const QString &fileName);
     std::unique_ptr<QTemporaryDir> mDir;
     std::unique_ptr<MainWindow> mWindow;
 };
@@ -363,10 +369,75 @@ void TestEditorOrganise::planDraggedOntoAnotherPlanbaseMoves()
     // One undo step in each planbase.
     QCOMPARE(paper->undoStack()->count(), 1);
     QCOMPARE(setplays->undoStack()->count(), 1);
+    // A move is one user action: one undo puts the plan back in both.
     paper->undoStack()->undo();
-    setplays->undoStack()->undo();
     QCOMPARE(paper->plan(0), moved);
     QCOMPARE(setplays->planCount(), setplayPlans);
+}
+
+PlanbaseDocument *TestEditorOrganise::openCopy(const QString &fileName)
+{
+    const QString copy = mDir->filePath(fileName);
+    if (!QFile::exists(copy))
+        QFile::copy(QStringLiteral(SC_SOURCE_DIR "/planbases/") + fileName, copy);
+    QFile(copy).setPermissions(QFile::ReadOwner | QFile::WriteOwner);
+    if (mWindow->openFiles({copy}) != 1)
+        return nullptr;
+    QCoreApplication::processEvents();
+    DocumentManager *manager = mWindow->documentManager();
+    return manager->document(manager->documentCount() - 1);
+}
+
+void TestEditorOrganise::undoingAMoveRestoresBothPlanbases_data()
+{
+    QTest::addColumn<bool>("focusOnSource");
+    QTest::newRow("focus on the destination") << false;
+    QTest::newRow("focus on the source") << true;
+}
+
+// Issue 26: Ctrl+Z after a move between planbases took the plan out of the
+// destination and never gave it back to the source; saving both lost it.
+void TestEditorOrganise::undoingAMoveRestoresBothPlanbases()
+{
+    QFETCH(bool, focusOnSource);
+    PlanbaseDocument *paper = openCopy(QStringLiteral("paper-fig6.planbase.xml"));
+    PlanbaseDocument *setplays = openCopy(QStringLiteral("ssl-setplays.planbase.xml"));
+    QVERIFY(paper && setplays && paper != setplays);
+    DocumentManager *manager = mWindow->documentManager();
+    const Plan moved = paper->plan(0);
+    const Planbase paperBefore = paper->planbase();
+    const Planbase setplaysBefore = setplays->planbase();
+    manager->setCurrent(paper, ElementPath::ofPlan(0));
+    QCoreApplication::processEvents();
+    dropOn(mWindow->planbaseTree()->topLevelItem(manager->indexOf(setplays)), {});
+    QCOMPARE(setplays->plan(setplays->planCount() - 1), moved);
+    EditorDriver d(mWindow.get());
+    manager->setCurrent(focusOnSource ? paper : setplays, ElementPath::ofPlan(0));
+    QCoreApplication::processEvents();
+    d.trigger(QStringLiteral("undoAction")); // Ctrl+Z, once
+    QCoreApplication::processEvents();
+    QCOMPARE(paper->planbase(), paperBefore);
+    QCOMPARE(setplays->planbase(), setplaysBefore);
+    QVERIFY(!paper->isModified());
+    QVERIFY(!setplays->isModified());
+    // Redo moves it again, in both.
+    d.trigger(QStringLiteral("redoAction"));
+    QCoreApplication::processEvents();
+    QCOMPARE(paper->planCount(), int(paperBefore.plans.size()) - 1);
+    QCOMPARE(setplays->plan(setplays->planCount() - 1), moved);
+    // Undo once more, save both, reopen: each file as it was.
+    d.trigger(QStringLiteral("undoAction"));
+    QCoreApplication::processEvents();
+    QString error;
+    QVERIFY2(paper->save(paper->fileName(), &error), qPrintable(error));
+    QVERIFY2(setplays->save(setplays->fileName(), &error), qPrintable(error));
+    const PlanbaseReadResult paperRead = readPlanbaseFile(paper->fileName(), PlanbaseRules::Report);
+    const PlanbaseReadResult setplaysRead =
+        readPlanbaseFile(setplays->fileName(), PlanbaseRules::Report);
+    QVERIFY(paperRead.value && setplaysRead.value);
+    QCOMPARE(paperRead.value->plans.size(), paperBefore.plans.size());
+    QCOMPARE(paperRead.value->plans.front(), moved);
+    QCOMPARE(setplaysRead.value->plans.size(), setplaysBefore.plans.size());
 }
 
 void TestEditorOrganise::ctrlDragCopiesUnderAUniqueName()

@@ -36,6 +36,7 @@ add_library(sc_editor STATIC
     coach/learningchart.cpp coach/learningchart.h
     coach/learningpanel.cpp coach/learningpanel.h
     coach/learningrun.cpp coach/learningrun.h
+    documents/linkedcommand.cpp documents/linkedcommand.h
     live/liveactions.cpp live/liveactions.h
     live/livecontroller.cpp live/livecontroller.h
     shell/mainwindow.cpp shell/mainwindow.h

@@ -4,6 +4,7 @@
 #include "ui/editor/documents/documentmanager.h"
 #include "ui/editor/documents/planbasedocument.h"
 
+#include "ui/editor/documents/linkedcommand.h"
 #include "ui/editor/documents/planbasecommands.h"
 
 #include "engine/model/planfilter.h"
@@ -192,13 +193,19 @@ void PlanbaseTree::transferPlan(PlanbaseDocument *source, int from, PlanbaseDocu
     const QString text =
         copy ? tr("Copy plan \u201c%1\u201d from \u201c%2\u201d").arg(name, source->displayName())
              : tr("Move plan \u201c%1\u201d from \u201c%2\u201d").arg(name, source->displayName());
-    // One undo step in each document the drop changes.
-    destination->undoStack()->push(new AddPlan(destination, to, plan, text));
-    if (!copy) {
-        auto *remove = new RemovePlan(source, from);
+    auto add = std::make_unique<AddPlan>(destination, to, plan, text);
+    if (copy) {
+        destination->undoStack()->push(add.release());
+    } else {
+        // A move is one action: a step in each document's history, linked,
+        // so that one undo in either puts the plan back where it was.
+        auto remove = std::make_unique<RemovePlan>(source, from);
         remove->setText(
             tr("Move plan \u201c%1\u201d to \u201c%2\u201d").arg(name, destination->displayName()));
-        source->undoStack()->push(remove);
+        const auto [in, out] = LinkedCommand::link(std::move(add), destination->undoStack(),
+                                                   std::move(remove), source->undoStack());
+        destination->undoStack()->push(in);
+        source->undoStack()->push(out);
     }
     mManager->setCurrent(destination, ElementPath::ofPlan(to));
 }
