@@ -37,6 +37,7 @@
 #include <QJsonObject>
 #include <QLabel>
 #include <QLayout>
+#include <QMessageBox>
 #include <QProcess>
 #include <QProgressBar>
 #include <QPushButton>
@@ -84,6 +85,8 @@ private slots:
     void runEpisodesLearnsLikeSimulate();
     void memoryPerOpponentSaveLoadReset();
     void saveKeepsWhatCoachLearnCounted();
+    void memoryFollowsTheOpponentAndIsSavedAsItLearns();
+    void quittingWithAnUnsavedMemoryAsks();
     void certaintyOfARecord();
     void coachMapOnTheField();
     void learningCurvesCancelAndMatchSimulate();
@@ -394,6 +397,72 @@ void TestCoachPanel::saveKeepsWhatCoachLearnCounted()
     QCOMPARE(saved.record(QStringLiteral("standard"), QStringLiteral("B")), (Record{0, 2}));
     // The Coach now knows what coach learn counted too.
     QCOMPARE(session()->memory(), saved);
+}
+
+// Issue 26: what the Coach learnt was thrown away on quit. Choosing a
+// profile loads that opponent's memory, each outcome learnt is in its file
+// at once, and another opponent has a file of its own.
+void TestCoachPanel::memoryFollowsTheOpponentAndIsSavedAsItLearns()
+{
+    MemoryPanel *memory = panel()->memoryPanel();
+    auto *profiles = panel()->profileBox();
+    const int weak = profiles->findData(QFileInfo(kWeakKeeper).absoluteFilePath());
+    QVERIFY(weak >= 0);
+    profiles->setCurrentIndex(weak);
+    emit profiles->activated(weak); // as a click on the item
+    QCOMPARE(memory->opponentBox()->currentText(), QStringLiteral("weak-keeper"));
+    const QString file = memory->fileFor(QStringLiteral("weak-keeper"));
+    auto *fileLine = memory->findChild<QLabel *>(QStringLiteral("memoryFileLabel"));
+    QVERIFY2(fileLine->text().contains(file), qPrintable(fileLine->text()));
+    clickPlanRow(QStringLiteral("B"));
+    clickButton(QStringLiteral("successButton"));
+    QVERIFY(QFileInfo::exists(file));
+    QCOMPARE(readMemoryFile(file).value->record(QStringLiteral("standard"), QStringLiteral("B")),
+             (Record{1, 0}));
+    QVERIFY(!session()->isMemoryModified());
+    QVERIFY2(fileLine->text().contains(file), qPrintable(fileLine->text()));
+    // Another opponent: its own file, its own (empty) memory.
+    const QString other =
+        QStringLiteral(SC_SOURCE_DIR "/planbases/opponents/high-press.opponent.xml");
+    QVERIFY(panel()->selectProfile(other));
+    QCOMPARE(memory->opponentBox()->currentText(), QStringLiteral("high-press"));
+    QVERIFY(session()->memory().isEmpty());
+    clickPlanRow(QStringLiteral("A"));
+    clickButton(QStringLiteral("failedButton"));
+    const QString otherFile = memory->fileFor(QStringLiteral("high-press"));
+    QVERIFY(otherFile != file);
+    QCOMPARE(
+        readMemoryFile(otherFile).value->record(QStringLiteral("standard"), QStringLiteral("A")),
+        (Record{0, 1}));
+    // The first file kept its own counts.
+    QCOMPARE(readMemoryFile(file).value->record(QStringLiteral("standard"), QStringLiteral("A")),
+             (Record{}));
+    // Back to the first opponent: what it learnt is there.
+    QVERIFY(panel()->selectProfile(kWeakKeeper));
+    QCOMPARE(session()->memory().record(QStringLiteral("standard"), QStringLiteral("B")),
+             (Record{1, 0}));
+}
+
+// Learnt with no opponent to name a file: Ctrl+Q asks, and Save writes it.
+void TestCoachPanel::quittingWithAnUnsavedMemoryAsks()
+{
+    MemoryPanel *memory = panel()->memoryPanel();
+    clickPlanRow(QStringLiteral("B"));
+    clickButton(QStringLiteral("successButton"));
+    QVERIFY(session()->isMemoryModified());
+    int asked = 0;
+    memory->setUnsavedPrompt([&](const QString &) {
+        ++asked;
+        return asked == 1 ? QMessageBox::Cancel : QMessageBox::Save;
+    });
+    QVERIFY(!mWindow->close()); // cancelled: the window stays
+    QCOMPARE(asked, 1);
+    QVERIFY(mWindow->isVisible());
+    QVERIFY(mWindow->close());
+    QCOMPARE(asked, 2);
+    const MemoryReadResult saved = readMemoryFile(memory->fileFor(QStringLiteral("default")));
+    QVERIFY(saved.value);
+    QCOMPARE(saved.value->record(QStringLiteral("standard"), QStringLiteral("B")), (Record{1, 0}));
 }
 
 void TestCoachPanel::certaintyOfARecord()

@@ -77,6 +77,11 @@ CoachPanel::CoachPanel(CoachSession *session, SituationController *situations, Q
         mPlaybackTime.reset();
         updateOverlay();
     });
+    // The memory follows the opponent: one file per profile chosen.
+    connect(session, &CoachSession::profileChanged, this, [this] {
+        if (mSession->profile()) // the profile's name, else its file's
+            mMemory->followOpponent(mProfile->currentText());
+    });
     connect(session, &CoachSession::reportChanged, this, [this] {
         updateHeader();
         updateOverlay();

@@ -147,6 +147,7 @@ SimulationReport CoachSession::runEpisodes(int episodes, std::uint64_t seed)
     mMemoryModified = true;
     emit memoryChanged();
     refresh();
+    emit learned();
     return report;
 }
 
@@ -166,6 +167,7 @@ void CoachSession::learn(int plan, const Outcome &outcome)
     mMemoryModified = true;
     emit memoryChanged();
     refresh();
+    emit learned();
 }
 
 void CoachSession::setSituation(const Situation &situation, std::optional<LiveState> live)

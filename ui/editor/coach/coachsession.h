@@ -144,6 +144,9 @@ public:
 signals:
     void reportChanged();
     void memoryChanged();
+    /// After learn() or runEpisodes() counted outcomes into the memory (not
+    /// after a load or a reset): what the Memory tab saves.
+    void learned();
     void profileChanged();
 
 private:

@@ -7,15 +7,18 @@
 #include "ui/editor/coach/coachsession.h"
 
 #include <QComboBox>
+#include <QFileDialog>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QSettings>
 #include <QSplitter>
 #include <QStandardPaths>
 #include <QTableWidget>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 namespace sc {
@@ -33,11 +36,16 @@ enum Column
     ColumnCount
 };
 
+const QString kDirectoryKey = QStringLiteral("coach/memoryDirectory");
+
 QString defaultDirectory()
 {
     const QString fromEnv = qEnvironmentVariable("SC_MEMORY_DIR");
     if (!fromEnv.isEmpty())
         return fromEnv;
+    const QString chosen = QSettings().value(kDirectoryKey).toString();
+    if (!chosen.isEmpty())
+        return chosen;
     return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
            QStringLiteral("/memories");
 }
@@ -69,6 +77,18 @@ MemoryPanel::MemoryPanel(CoachSession *session, QWidget *parent)
     connect(mOpponent, &QComboBox::textActivated, this,
             [this](const QString &name) { selectOpponent(name); });
     row->addWidget(mOpponent, 1);
+    // Beside the name, not among the buttons: four buttons widen the dock.
+    auto *folder = new QToolButton;
+    folder->setObjectName(QStringLiteral("memoryFolderButton"));
+    folder->setText(tr("Folder\u2026"));
+    folder->setToolTip(tr("The folder of the memories, one file per opponent (remembered)"));
+    connect(folder, &QToolButton::clicked, this, [this] {
+        const QString dir =
+            QFileDialog::getExistingDirectory(this, tr("Folder of the memories"), mDirectory);
+        if (!dir.isEmpty())
+            chooseDirectory(dir);
+    });
+    row->addWidget(folder);
     layout->addLayout(row);
     auto *buttons = new QHBoxLayout;
     buttons->addStretch(1);
@@ -119,6 +139,7 @@ MemoryPanel::MemoryPanel(CoachSession *session, QWidget *parent)
     layout->addWidget(split, 1);
 
     connect(mSession, &CoachSession::memoryChanged, this, &MemoryPanel::refreshTable);
+    connect(mSession, &CoachSession::learned, this, &MemoryPanel::autosave);
     refreshOpponents();
     refreshTable();
 }
@@ -127,6 +148,15 @@ void MemoryPanel::setDirectory(const QString &directory)
 {
     mDirectory = directory;
     refreshOpponents();
+}
+
+void MemoryPanel::chooseDirectory(const QString &directory)
+{
+    QSettings().setValue(kDirectoryKey, directory);
+    setDirectory(directory);
+    if (!mSession->opponentName().isEmpty())
+        setFileText(tr("Memories now in %1: %2 is saved there on its next outcome")
+                        .arg(directory, mSession->opponentName()));
 }
 
 QString MemoryPanel::fileFor(const QString &name) const
@@ -189,6 +219,53 @@ bool MemoryPanel::save(QString *error)
     setFileText(tr("Memory of %1 saved: %2").arg(name, file));
     refreshOpponents();
     return true;
+}
+
+bool MemoryPanel::followOpponent(const QString &name)
+{
+    const QString team = name.trimmed();
+    if (team.isEmpty() || team == mSession->opponentName())
+        return true;
+    if (!maybeSave())
+        return false;
+    return selectOpponent(team);
+}
+
+void MemoryPanel::autosave()
+{
+    if (mSession->opponentName().isEmpty())
+        return; // no file to name yet: asked about on quit
+    QString error;
+    if (!save(&error))
+        setFileText(tr("Not saved (asked again on quit): %1").arg(error));
+}
+
+bool MemoryPanel::maybeSave()
+{
+    if (!mSession->isMemoryModified())
+        return true;
+    const QString name = mOpponent->currentText().trimmed();
+    const QMessageBox::StandardButton answer = askUnsaved(name);
+    if (answer == QMessageBox::Discard)
+        return true;
+    if (answer != QMessageBox::Save)
+        return false;
+    QString error;
+    if (save(&error))
+        return true;
+    QMessageBox::warning(this, tr("Save memory"), error);
+    return false;
+}
+
+QMessageBox::StandardButton MemoryPanel::askUnsaved(const QString &opponent)
+{
+    if (mPrompt)
+        return mPrompt(opponent);
+    const QString file = fileFor(opponent.isEmpty() ? QStringLiteral("default") : opponent);
+    return QMessageBox::question(
+        this, tr("Coach memory"),
+        tr("The Coach learnt outcomes that are not saved. Save them to %1?").arg(file),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
 }
 
 void MemoryPanel::reset()

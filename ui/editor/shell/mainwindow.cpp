@@ -7,6 +7,7 @@
 #include "ui/canvas/fieldcanvas.h"
 #include "ui/editor/coach/coachcontroller.h"
 #include "ui/editor/coach/coachpanel.h"
+#include "ui/editor/coach/memorypanel.h"
 #include "ui/editor/documents/documentmanager.h"
 #include "ui/editor/documents/filecontroller.h"
 #include "ui/editor/documents/planbasedocument.h"
@@ -481,7 +482,10 @@ void MainWindow::closeEvent(QCloseEvent *event)
     QSettings settings;
     settings.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());
     settings.setValue(QStringLiteral("mainWindow/state"), saveState());
-    if (!mSituationActions->maybeDiscard() || !mFiles->closeAll()) {
+    // The Coach's memory first: the documents' prompts close them as they go.
+    CoachPanel *coach = coachPanel();
+    if ((coach && !coach->memoryPanel()->maybeSave()) || !mSituationActions->maybeDiscard() ||
+        !mFiles->closeAll()) {
         event->ignore();
         return;
     }
