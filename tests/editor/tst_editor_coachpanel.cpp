@@ -31,6 +31,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QHeaderView>
 #include <QJsonDocument>
@@ -41,6 +42,7 @@
 #include <QProcess>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -98,6 +100,8 @@ private slots:
     void exhaustedBudgetIsShown();
     void staleStepPathShowsThePlan();
     void panelAndMapSnapshots();
+    void narrowDockShowsTheEssentialsWithoutScrolling();
+    void wideDockShowsTheDetailColumns();
 
 private:
     CoachPanel *panel() const { return mWindow->coachPanel(); }
@@ -110,6 +114,8 @@ private:
     void clickPlanRow(const QString &name);
     void clickButton(const QString &objectName);
     QString probabilityShown(const QString &plan) const;
+    /// Raises the Coach dock at @p width pixels wide.
+    void showCoachDock(int width);
     int planIndex(const QString &name) const { return session()->planbase().indexOfPlan(name); }
 
     std::unique_ptr<QTemporaryDir> mDir;
@@ -794,6 +800,86 @@ void TestCoachPanel::panelAndMapSnapshots()
     QVERIFY(!frame.isNull());
     compareWithGolden(frame.scaled(900, 620, Qt::IgnoreAspectRatio, Qt::SmoothTransformation),
                       QStringLiteral("coach-map"));
+}
+
+void TestCoachPanel::showCoachDock(int width)
+{
+    auto *dock = mWindow->findChild<QDockWidget *>(QStringLiteral("coachDock"));
+    QVERIFY(dock);
+    dock->raise();
+    mWindow->resizeDocks({dock}, {width}, Qt::Horizontal);
+    QCoreApplication::processEvents();
+    QTRY_VERIFY(std::abs(dock->width() - width) <= 2);
+}
+
+// Issue 26: in the dock's default width only Plan, Probability and Var.
+// showed; the score and the reasons needed horizontal scrolling, and the
+// list shrank after a Pick.
+void TestCoachPanel::narrowDockShowsTheEssentialsWithoutScrolling()
+{
+    mWindow->resize(1280, 720);
+    showCoachDock(330);
+    const QHeaderView *header = tree()->header();
+    const int right = tree()->viewport()->width();
+    for (int c : {PlanStatusTree::PlanColumn, PlanStatusTree::ProbabilityColumn,
+                  PlanStatusTree::ScoreColumn, PlanStatusTree::ReasonColumn}) {
+        QVERIFY(!tree()->isColumnHidden(c));
+        const int x = header->sectionViewportPosition(c);
+        QVERIFY2(x >= 0 && x + header->sectionSize(c) <= right,
+                 qPrintable(QStringLiteral("column %1 at %2+%3, viewport %4")
+                                .arg(c)
+                                .arg(x)
+                                .arg(header->sectionSize(c))
+                                .arg(right)));
+        QVERIFY2(header->sectionSize(c) >= 40, qPrintable(QString::number(c)));
+    }
+    QVERIFY(!tree()->horizontalScrollBar()->isVisible());
+    QVERIFY(!tree()->detailColumnsShown());
+    // The details of an applicable plan are under the list: binding, experts.
+    clickPlanRow(QStringLiteral("A"));
+    const QString details = panel()->detailsLabel()->text();
+    QVERIFY2(
+        details.contains(
+            tree()->planItem(planIndex(QStringLiteral("A")))->text(PlanStatusTree::BindingColumn)),
+        qPrintable(details));
+    QVERIFY2(details.contains(QStringLiteral("pass")), qPrintable(details));
+    // Pick: the list keeps its height.
+    const int height = tree()->height();
+    clickButton(QStringLiteral("pickButton"));
+    QCoreApplication::processEvents();
+    QCOMPARE(tree()->height(), height);
+    QVERIFY(height >= tree()->fontMetrics().height() * 8);
+    // A plan that does not apply says its first reason on its row, all in its tooltip.
+    // The striker (robot 3) dragged to region 19: out of B's regions.
+    const QPoint from = robotPoint(3);
+    const QPoint to = regionPoint(19);
+    QTest::mouseMove(canvas(), from);
+    QTest::mousePress(canvas(), Qt::LeftButton, {}, from);
+    QTest::mouseMove(canvas(), (from + to) / 2);
+    QTest::mouseMove(canvas(), to);
+    QTest::mouseRelease(canvas(), Qt::LeftButton, {}, to);
+    QCoreApplication::processEvents();
+    QTreeWidgetItem *notConsistent = tree()->groupItem(CoachSession::Group::NotConsistent);
+    QVERIFY(notConsistent->childCount() > 0);
+    QTreeWidgetItem *row = notConsistent->child(0);
+    const CoachSession::PlanRow &why =
+        session()->report().rows[std::size_t(row->data(0, PlanStatusTree::kPlanRole).toInt())];
+    QVERIFY(!why.why.variants.empty());
+    QCOMPARE(row->text(PlanStatusTree::ReasonColumn), why.why.variants.front().text);
+    QVERIFY(row->toolTip(PlanStatusTree::ReasonColumn).contains(why.why.variants.front().text));
+}
+
+void TestCoachPanel::wideDockShowsTheDetailColumns()
+{
+    mWindow->resize(1920, 1050);
+    showCoachDock(900);
+    QVERIFY(tree()->detailColumnsShown());
+    const QHeaderView *header = tree()->header();
+    const int last = PlanStatusTree::StandardColumn;
+    QVERIFY(header->sectionViewportPosition(last) + header->sectionSize(last) <=
+            tree()->viewport()->width());
+    showCoachDock(330);
+    QVERIFY(!tree()->detailColumnsShown());
 }
 
 QTEST_MAIN(TestCoachPanel)

@@ -16,6 +16,7 @@
 #include <QFormLayout>
 #include <QLabel>
 #include <QMessageBox>
+#include <QScrollArea>
 #include <QSplitter>
 #include <QTabWidget>
 #include <QVBoxLayout>
@@ -33,12 +34,17 @@ CoachPanel::CoachPanel(CoachSession *session, SituationController *situations, Q
     mTabs->setObjectName(QStringLiteral("coachTabs"));
 
     auto *plans = new QSplitter(Qt::Vertical);
+    plans->setObjectName(QStringLiteral("coachPlansSplitter"));
+    plans->setChildrenCollapsible(false);
     mTree = new PlanStatusTree(session);
+    mTree->setMinimumHeight(mTree->fontMetrics().height() * 8);
     mExecution = new ExecutionPanel(session);
     plans->addWidget(mTree);
-    plans->addWidget(mExecution);
+    plans->addWidget(buildDetailsArea());
     plans->setStretchFactor(0, 3);
-    plans->setStretchFactor(1, 1);
+    plans->setStretchFactor(1, 2);
+    // The list first: two thirds of the height to start with (sizes scale).
+    plans->setSizes({660, 340});
     // The note explains the Probability column, so it sits above it: in the
     // header it made every tab two lines shorter, and the Learning tab's
     // chart lost its legend.
@@ -65,6 +71,7 @@ CoachPanel::CoachPanel(CoachSession *session, SituationController *situations, Q
 
     connect(mTree, &PlanStatusTree::currentPlanChanged, this, [this](int plan) {
         mExecution->setPlan(plan);
+        updateDetails();
         mPlaybackTime.reset();
         updateOverlay();
     });
@@ -84,9 +91,45 @@ CoachPanel::CoachPanel(CoachSession *session, SituationController *situations, Q
     });
     connect(session, &CoachSession::reportChanged, this, [this] {
         updateHeader();
+        updateDetails();
         updateOverlay();
     });
     updateHeader();
+}
+
+QWidget *CoachPanel::buildDetailsArea()
+{
+    // Under the list, scrolled on its own: what the execution shows (a pick,
+    // a step, an outcome) never takes height from the list.
+    auto *content = new QWidget;
+    auto *layout = new QVBoxLayout(content);
+    layout->setContentsMargins(0, 0, 0, 0);
+    mDetails = new QLabel;
+    mDetails->setObjectName(QStringLiteral("planDetails"));
+    mDetails->setWordWrap(true);
+    mDetails->setContentsMargins(6, 2, 6, 2);
+    mDetails->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    mDetails->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    layout->addWidget(mDetails);
+    layout->addWidget(mExecution);
+    layout->addStretch(1);
+    auto *scroll = new QScrollArea;
+    scroll->setObjectName(QStringLiteral("coachDetailsArea"));
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scroll->setWidget(content);
+    // Its scroll bar must not widen the dock (and so move the board).
+    scroll->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Expanding);
+    return scroll;
+}
+
+void CoachPanel::updateDetails()
+{
+    const QString text = mTree->detailsText(mTree->currentPlan());
+    mDetails->setText(text.isEmpty() ? tr("Select a plan to see its binding, experts and "
+                                          "reasons.")
+                                     : text);
 }
 
 QWidget *CoachPanel::buildHeader()

@@ -46,6 +46,8 @@ public:
     SelectionOptionsRow *selectionOptions() const { return mSelection; }
     /// How the probabilities shown were made when not by the paper's rule.
     QLabel *selectionNote() const { return mSelectionNote; }
+    /// Everything about the selected plan (PlanStatusTree::detailsText()).
+    QLabel *detailsLabel() const { return mDetails; }
 
     /// Lists the `*.opponent.xml` profiles of @p directory in the profile box.
     void setProfileDirectory(const QString &directory);
@@ -54,6 +56,9 @@ public:
 
 private:
     QWidget *buildHeader();
+    /// The selected plan's details above the execution, scrolled apart from the list.
+    QWidget *buildDetailsArea();
+    void updateDetails();
     void updateHeader();
     void updateOverlay();
     void profileActivated(int index);
@@ -69,6 +74,7 @@ private:
     LearningPanel *mLearning = nullptr;
     QComboBox *mProfile = nullptr;
     QLabel *mCarrier = nullptr;
+    QLabel *mDetails = nullptr;
     QLabel *mTiming = nullptr;
     QLabel *mUnderWay = nullptr; ///< Live mode: the live Coach's plan under way
     QFormLayout *mForm = nullptr;

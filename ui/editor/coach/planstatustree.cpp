@@ -5,6 +5,7 @@
 
 #include <QHeaderView>
 #include <QPainter>
+#include <QResizeEvent>
 #include <QStyledItemDelegate>
 
 #include <algorithm>
@@ -97,23 +98,26 @@ PlanStatusTree::PlanStatusTree(CoachSession *session, QWidget *parent)
     setObjectName(QStringLiteral("planStatusTree"));
     setColumnCount(ColumnCount);
     // Short headers keep the numbers in view in a side panel; the tooltips say it all.
-    setHeaderLabels({tr("Plan"), tr("Probability"), tr("Var."), tr("Binding"), tr("Dribble"),
-                     tr("Pass"), tr("Shot"), tr("Std."), tr("Score")});
-    const QStringList tips = {tr("The plan"),
-                              tr("The chance the Coach picks this plan: score / sum of scores"),
-                              tr("The first consistent variant"),
-                              tr("Which robot plays which role"),
-                              tr("Dribble expert: product of the dribble records' Beta 2-2 modes"),
-                              tr("Pass expert: product of the pass records' Beta 2-2 modes"),
-                              tr("Goalshot expert: product of the goalshot records' modes"),
-                              tr("Standard expert: the plan's own record"),
-                              tr("The product of the four experts")};
+    setHeaderLabels({tr("Plan"), tr("Prob."), tr("Score"), tr("Why not"), tr("Var."), tr("Binding"),
+                     tr("Dribble"), tr("Pass"), tr("Shot"), tr("Std.")});
+    const QStringList tips = {
+        tr("The plan; its tooltip and the line under the list say everything about it"),
+        tr("The chance the Coach picks this plan: score / sum of scores"),
+        tr("The product of the four experts"),
+        tr("The first reason the plan does not apply (every variant's in its tooltip)"),
+        tr("The first consistent variant"),
+        tr("Which robot plays which role"),
+        tr("Dribble expert: product of the dribble records' Beta 2-2 modes"),
+        tr("Pass expert: product of the pass records' Beta 2-2 modes"),
+        tr("Goalshot expert: product of the goalshot records' modes"),
+        tr("Standard expert: the plan's own record")};
     for (int c = 0; c < ColumnCount; ++c)
         headerItem()->setToolTip(c, tips[c]);
     setRootIsDecorated(true);
     setUniformRowHeights(true);
     setAlternatingRowColors(true);
     setItemDelegateForColumn(ProbabilityColumn, new ProbabilityBarDelegate(this));
+    setTextElideMode(Qt::ElideRight);
     header()->setSectionsClickable(true);
     header()->setSortIndicatorShown(true);
     header()->setSortIndicator(-1, Qt::DescendingOrder);
@@ -121,14 +125,54 @@ PlanStatusTree::PlanStatusTree(CoachSession *session, QWidget *parent)
     header()->setMinimumSectionSize(30);
     for (int c = PlanColumn; c < ColumnCount; ++c)
         header()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
+    // The name (fitColumns()) and the reason share what the numbers leave:
+    // the tree never scrolls sideways, a long text is cut and whole in its
+    // tooltip.
+    header()->setSectionResizeMode(PlanColumn, QHeaderView::Interactive);
+    header()->setSectionResizeMode(ReasonColumn, QHeaderView::Stretch);
     header()->setSectionResizeMode(ProbabilityColumn, QHeaderView::Fixed);
-    header()->resizeSection(ProbabilityColumn, 90);
+    // The bar behind its number: wide enough for "0.000" and a short bar.
+    header()->resizeSection(ProbabilityColumn,
+                            fontMetrics().horizontalAdvance(QStringLiteral("0.000")) + 28);
+    setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     setIndentation(14);
     connect(header(), &QHeaderView::sectionClicked, this, &PlanStatusTree::sortBy);
     connect(this, &QTreeWidget::currentItemChanged, this,
             [this] { emit currentPlanChanged(currentPlan()); });
     connect(session, &CoachSession::reportChanged, this, &PlanStatusTree::refreshRows);
     rebuild();
+}
+
+bool PlanStatusTree::detailColumnsShown() const
+{
+    return !isColumnHidden(VariantColumn);
+}
+
+void PlanStatusTree::resizeEvent(QResizeEvent *event)
+{
+    QTreeWidget::resizeEvent(event);
+    fitColumns();
+}
+
+void PlanStatusTree::fitColumns()
+{
+    // Room the essentials need: a name and a reason of 12 characters each.
+    const int text = fontMetrics().horizontalAdvance(QLatin1Char('m')) * 12;
+    int needed = 2 * text + indentation() * 2 + header()->sectionSize(ProbabilityColumn) +
+                 std::max(sizeHintForColumn(ScoreColumn), header()->sectionSizeHint(ScoreColumn));
+    for (int c = VariantColumn; c < ColumnCount; ++c)
+        needed += std::max(sizeHintForColumn(c), header()->sectionSizeHint(c));
+    const bool show = viewport()->width() >= needed;
+    if (show != detailColumnsShown())
+        for (int c = VariantColumn; c < ColumnCount; ++c)
+            setColumnHidden(c, !show);
+    // The name as wide as the longest, up to 40% of the width: the reason
+    // gets the rest, and is whole in the tooltip and the details.
+    int name = text;
+    for (const Plan &plan : mSession->planbase().plans)
+        name = std::max(name, fontMetrics().horizontalAdvance(plan.name));
+    name += 2 * indentation() + 12;
+    header()->resizeSection(PlanColumn, std::min(name, viewport()->width() * 40 / 100));
 }
 
 int PlanStatusTree::currentPlan() const
@@ -218,6 +262,7 @@ void PlanStatusTree::refreshRows()
             group->sortChildren(mSortColumn, mSortOrder);
     if (current >= 0 && currentPlan() != current)
         selectPlan(current);
+    fitColumns();
 }
 
 void PlanStatusTree::fillApplicable(QTreeWidgetItem *item, const CoachSession::PlanRow &row)
@@ -229,7 +274,7 @@ void PlanStatusTree::fillApplicable(QTreeWidgetItem *item, const CoachSession::P
     item->setText(VariantColumn, QString::number(a.applicable.variant + 1));
     item->setData(VariantColumn, kSortRole, a.applicable.variant + 1);
     item->setText(BindingColumn, bindingText(row.binding));
-    item->setToolTip(PlanColumn, QString());
+    item->setText(ReasonColumn, QString());
     for (std::size_t e = 0; e < a.experts.size() && e < 4; ++e) {
         const int column = DribbleColumn + int(e);
         setNumber(item, column, a.experts[e]);
@@ -249,13 +294,18 @@ void PlanStatusTree::fillApplicable(QTreeWidgetItem *item, const CoachSession::P
                                                  : lines.join(QLatin1Char('\n')));
     }
     setNumber(item, ScoreColumn, a.score, 4);
-    item->setToolTip(ScoreColumn, QString::number(a.score, 'g', 6));
     setNumber(item, ProbabilityColumn, a.probability);
+    const QString details = detailsText(row.plan);
+    for (int c :
+         {PlanColumn, ProbabilityColumn, ScoreColumn, ReasonColumn, VariantColumn, BindingColumn})
+        item->setToolTip(c, details);
 }
 
 void PlanStatusTree::fillNotApplicable(QTreeWidgetItem *item, const CoachSession::PlanRow &row)
 {
-    for (int c = VariantColumn; c < ColumnCount; ++c) {
+    for (int c = ScoreColumn; c < ColumnCount; ++c) {
+        if (c == ReasonColumn)
+            continue;
         item->setText(c, QString());
         item->setData(c, kSortRole, QVariant());
         item->setToolTip(c, QString());
@@ -269,7 +319,13 @@ void PlanStatusTree::fillNotApplicable(QTreeWidgetItem *item, const CoachSession
                      .arg(mSession->checkOptions().nodeBudget);
     for (const VariantExplanation &v : variants)
         lines << tr("variant %1: %2").arg(v.variant + 1).arg(v.text);
-    item->setToolTip(PlanColumn, lines.join(QLatin1Char('\n')));
+    // The first reason on the row itself, all of them in its tooltip.
+    const QString first = row.budgetExhausted ? tr("search gave up (node budget)")
+                          : variants.empty()  ? QString()
+                                              : variants.front().text;
+    item->setText(ReasonColumn, first);
+    for (int c : {PlanColumn, ProbabilityColumn, ScoreColumn, ReasonColumn})
+        item->setToolTip(c, lines.join(QLatin1Char('\n')));
     while (item->childCount() > int(lines.size()))
         delete item->takeChild(item->childCount() - 1);
     for (int i = 0; i < int(lines.size()); ++i) {
@@ -283,6 +339,42 @@ void PlanStatusTree::fillNotApplicable(QTreeWidgetItem *item, const CoachSession
     }
     item->setData(ScoreColumn, kSortRole, 0.0);
     item->setData(ProbabilityColumn, kSortRole, 0.0);
+}
+
+QString PlanStatusTree::detailsText(int plan) const
+{
+    const CoachSession::Report &report = mSession->report();
+    if (plan < 0 || plan >= int(report.rows.size()))
+        return {};
+    const CoachSession::PlanRow &row = report.rows[std::size_t(plan)];
+    const QString &name = mSession->planbase().plans[std::size_t(plan)].name;
+    if (row.group != CoachSession::Group::Applicable) {
+        QStringList lines{tr("%1 does not apply:").arg(name)};
+        const QTreeWidgetItem *item = planItem(plan);
+        for (int i = 0; item && i < item->childCount(); ++i)
+            lines << item->child(i)->text(0);
+        return lines.join(QLatin1Char('\n'));
+    }
+    const PlanAssessment &a = report.assessed[std::size_t(row.assessment)];
+    QStringList lines{tr("%1, variant %2: %3")
+                          .arg(name)
+                          .arg(a.applicable.variant + 1)
+                          .arg(bindingText(row.binding))};
+    const Coach *coach = mSession->coach();
+    const QTreeWidgetItem *item = planItem(plan);
+    for (std::size_t e = 0; e < a.experts.size() && e < coach->experts().size(); ++e) {
+        // Its value and its records, as the expert's own column shows them.
+        const int column = DribbleColumn + int(e);
+        const QString records = item && column < ColumnCount ? item->toolTip(column) : QString();
+        lines << tr("%1 %2 \u2014 %3")
+                     .arg(coach->experts()[e]->name())
+                     .arg(a.experts[e], 0, 'f', 3)
+                     .arg(QString(records).replace(QLatin1Char('\n'), QStringLiteral("; ")));
+    }
+    lines << tr("score %1 \u00b7 probability %2")
+                 .arg(a.score, 0, 'g', 6)
+                 .arg(a.probability, 0, 'f', 3);
+    return lines.join(QLatin1Char('\n'));
 }
 
 void PlanStatusTree::sortBy(int column)

@@ -10,11 +10,16 @@
 namespace sc {
 
 /// Every plan of the planbase as the Coach sees the situation, in three
-/// collapsible groups: applicable (variant, binding, each expert's value,
-/// score and selection probability as a bar), possibly applicable but not
-/// consistent, and not possibly applicable (each with why, per variant).
+/// collapsible groups: applicable, possibly applicable but not consistent,
+/// and not possibly applicable (each with why, per variant).
 /// Rows are updated in place, so the tree follows a robot being dragged.
 /// Clicking a header sorts the plans within each group.
+///
+/// Made for the side dock: a row shows what a coach reads first (name,
+/// selection probability as a bar, score, the first reason it does not
+/// apply) without horizontal scrolling; the details (variant, binding, each
+/// expert) are in the row's tooltip and in detailsText(), and show as
+/// columns of their own only when the tree is wide enough for all of them.
 class PlanStatusTree : public QTreeWidget
 {
     Q_OBJECT
@@ -23,13 +28,14 @@ public:
     {
         PlanColumn,
         ProbabilityColumn, ///< first after the name: what a coach looks for
-        VariantColumn,
+        ScoreColumn,
+        ReasonColumn,  ///< the first reason a plan does not apply; empty when it does
+        VariantColumn, ///< this one and those after it: details, shown when wide
         BindingColumn,
         DribbleColumn,
         PassColumn,
         GoalshotColumn,
         StandardColumn,
-        ScoreColumn,
         ColumnCount
     };
     /// Item data role holding the plan index (plan rows) or -1.
@@ -44,12 +50,24 @@ public:
     void selectPlan(int plan);
     QTreeWidgetItem *groupItem(CoachSession::Group group) const;
     QTreeWidgetItem *planItem(int plan) const;
+    /// Whether the detail columns (variant to standard expert) are shown:
+    /// only when the tree is wide enough for every column.
+    bool detailColumnsShown() const;
+    /// What the row of @p plan says in full, one fact a line: its variant,
+    /// binding, each expert with its records, score and probability, or
+    /// every reason it does not apply. Empty for no such plan.
+    QString detailsText(int plan) const;
 
 signals:
     void currentPlanChanged(int plan);
 
+protected:
+    void resizeEvent(QResizeEvent *event) override;
+
 private:
     void rebuild();
+    /// Shows the detail columns when they fit beside the essential ones.
+    void fitColumns();
     void refreshRows();
     void fillApplicable(QTreeWidgetItem *item, const CoachSession::PlanRow &row);
     void fillNotApplicable(QTreeWidgetItem *item, const CoachSession::PlanRow &row);

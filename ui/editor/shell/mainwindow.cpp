@@ -43,6 +43,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScreen>
 #include <QSettings>
 #include <QSignalBlocker>
 #include <QStackedWidget>
@@ -270,7 +271,12 @@ void MainWindow::connectTitle()
 
 void MainWindow::restoreWindowState()
 {
-    resize(1400, 900);
+    // The first start fits the screen: on 1280x720 a 1400x900 window hid
+    // the Coach dock's right half off the screen.
+    QSize size(1400, 900);
+    if (const QScreen *shown = screen())
+        size = size.boundedTo(shown->availableGeometry().size());
+    resize(size);
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray());
     restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray());
