@@ -8,6 +8,7 @@
 #include "ui/editor/tools/clickelementtool.h"
 #include "ui/editor/tools/dragelementtool.h"
 #include "ui/editor/tools/roleelementkind.h"
+#include "ui/editor/tools/selecttool.h"
 
 #include <QListWidget>
 #include <QSet>
@@ -64,6 +65,7 @@ private slots:
     void anAddedToolBringsItsOwnTexts();
     void everyEngineActionKindHasATool();
     void roleElementToolsClickOrDragByTheirTarget();
+    void escLeavesEveryTool();
 
 private:
     ToolManager *tools() const { return mWindow->tools(); }
@@ -210,6 +212,22 @@ void TestEditorTools::roleElementToolsClickOrDragByTheirTarget()
     QCOMPARE(seen, 6);
     QVERIFY(qobject_cast<ClickElementTool *>(tools()->tool(QStringLiteral("goalshotTool"))));
     QVERIFY(qobject_cast<DragElementTool *>(tools()->tool(QStringLiteral("passLineFreeTool"))));
+}
+
+// Issue 26: Esc left the tool the coach was done with, but the Set play
+// tool stayed active. Every tool, chosen from the toolbar, leaves on Esc.
+void TestEditorTools::escLeavesEveryTool()
+{
+    openBundledPlanbase(*mWindow, QStringLiteral("paper-fig6.planbase.xml"));
+    EditorDriver d(mWindow.get());
+    for (const AbstractTool *tool : tools()->tools()) {
+        d.useTool(tool->objectName());
+        QCOMPARE(tools()->activeTool(), tool);
+        d.canvas()->setFocus();
+        QTest::keyClick(d.canvas(), Qt::Key_Escape);
+        QVERIFY2(tools()->activeTool() == tools()->selectTool(), qPrintable(tool->objectName()));
+        QVERIFY(tools()->actionFor(tools()->selectTool())->isChecked());
+    }
 }
 
 QTEST_MAIN(TestEditorTools)

@@ -4,6 +4,7 @@
 #include "ui/editor/plan/boardcontroller.h"
 #include "ui/editor/shell/symbolicon.h"
 
+#include <QGuiApplication>
 #include <QKeyEvent>
 
 namespace sc {
@@ -53,8 +54,13 @@ void AbstractTool::dropAt(const CanvasMouseEvent &event)
 bool AbstractTool::keyPressed(QKeyEvent *event)
 {
     if (event->key() == Qt::Key_Escape) {
+        // The first Esc of a drag takes the drag back; one with no button
+        // held leaves the tool.
+        const bool dragging = QGuiApplication::mouseButtons() != Qt::NoButton;
         cancel();
         mBoard->refresh();
+        if (!dragging)
+            emit leaveRequested();
         return true;
     }
     return false;

@@ -69,6 +69,9 @@ public:
 
 signals:
     void statusTextChanged(const QString &text);
+    /// Esc with no drag under way: the coach is done with this tool, and
+    /// the ToolManager goes back to Select (every tool alike).
+    void leaveRequested();
 
 protected:
     /// Says in the status bar what a click would do now. Called while the

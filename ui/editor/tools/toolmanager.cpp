@@ -59,6 +59,7 @@ void ToolManager::add(AbstractTool *tool)
     action->setStatusTip(tool->help());
     mGroup->addAction(action);
     connect(action, &QAction::triggered, this, [this, tool] { activate(tool); });
+    connect(tool, &AbstractTool::leaveRequested, this, [this] { activate(mSelect); });
     mTools.push_back(tool);
     mActions.push_back(action);
 }
