@@ -25,6 +25,7 @@ private slots:
     void deletingARoleInALaterStepClearsItsMarker();
     void redoAllShowsThePlanAgain();
     void redoAllShowsTheNewPlanBesideOthers();
+    void ctrlYRedoes();
 
 private:
     void openPaper();
@@ -243,6 +244,34 @@ void TestEditorHistory::redoAllShowsTheNewPlanBesideOthers()
     QCoreApplication::processEvents();
     QCOMPARE(mWindow->documentManager()->currentPath().plan, added);
     QVERIFY(mWindow->board()->plan()->variants[0].conditions.empty());
+}
+
+// Issue 26: Ctrl+Y, the redo key of most editors, did nothing (only
+// Ctrl+Shift+Z redid).
+void TestEditorHistory::ctrlYRedoes()
+{
+    openPaper();
+    EditorDriver d(mWindow.get());
+    mWindow->documentManager()->setCurrentPath(ElementPath::ofPlan(1));
+    d.trigger(QStringLiteral("addPlanAction"));
+    QCoreApplication::processEvents();
+    QCOMPARE(d.document()->planCount(), 3);
+    d.canvas()->setFocus();
+    QTest::keyClick(d.canvas(), Qt::Key_Z, Qt::ControlModifier);
+    QCoreApplication::processEvents();
+    QCOMPARE(d.document()->planCount(), 2);
+    QTest::keyClick(d.canvas(), Qt::Key_Y, Qt::ControlModifier);
+    QCoreApplication::processEvents();
+    QCOMPARE(d.document()->planCount(), 3);
+    QTest::keyClick(d.canvas(), Qt::Key_Z, Qt::ControlModifier);
+    QTest::keyClick(d.canvas(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    QCoreApplication::processEvents();
+    QCOMPARE(d.document()->planCount(), 3); // Ctrl+Shift+Z still redoes
+    // Both keys, whatever the platform's own redo key is.
+    const QList<QKeySequence> keys =
+        mWindow->findChild<QAction *>(QStringLiteral("redoAction"))->shortcuts();
+    QVERIFY(keys.contains(QKeySequence(Qt::CTRL | Qt::Key_Y)));
+    QVERIFY(keys.contains(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)));
 }
 
 QTEST_MAIN(TestEditorHistory)
