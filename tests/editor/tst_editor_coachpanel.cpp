@@ -89,6 +89,7 @@ private slots:
     void saveKeepsWhatCoachLearnCounted();
     void memoryFollowsTheOpponentAndIsSavedAsItLearns();
     void quittingWithAnUnsavedMemoryAsks();
+    void tabsSayTheChosenOpponent();
     void certaintyOfARecord();
     void coachMapOnTheField();
     void learningCurvesCancelAndMatchSimulate();
@@ -469,6 +470,27 @@ void TestCoachPanel::quittingWithAnUnsavedMemoryAsks()
     const MemoryReadResult saved = readMemoryFile(memory->fileFor(QStringLiteral("default")));
     QVERIFY(saved.value);
     QCOMPARE(saved.value->record(QStringLiteral("standard"), QStringLiteral("B")), (Record{1, 0}));
+}
+
+// Issue 26: with a profile chosen the Learning tab still said "Choose an
+// opponent profile", and the Memory tab's opponent stayed empty.
+void TestCoachPanel::tabsSayTheChosenOpponent()
+{
+    QLabel *status = panel()->learning()->statusLabel();
+    QVERIFY(status->text().startsWith(QStringLiteral("Choose an opponent profile")));
+    auto *profiles = panel()->profileBox();
+    const int weak = profiles->findData(QFileInfo(kWeakKeeper).absoluteFilePath());
+    QVERIFY(weak >= 0);
+    profiles->setCurrentIndex(weak);
+    emit profiles->activated(weak);
+    QVERIFY2(!status->text().contains(QStringLiteral("Choose an opponent")),
+             qPrintable(status->text()));
+    QVERIFY2(status->text().contains(QStringLiteral("weak-keeper")), qPrintable(status->text()));
+    QCOMPARE(panel()->memoryPanel()->opponentBox()->currentText(), QStringLiteral("weak-keeper"));
+    // None again: the Learning tab asks for one.
+    profiles->setCurrentIndex(0);
+    emit profiles->activated(0);
+    QVERIFY(status->text().startsWith(QStringLiteral("Choose an opponent profile")));
 }
 
 void TestCoachPanel::certaintyOfARecord()

@@ -14,6 +14,7 @@
 #include "ui/editor/coach/coachcontroller.h"
 #include "ui/editor/coach/coachpanel.h"
 #include "ui/editor/coach/coachsession.h"
+#include "ui/editor/coach/memorypanel.h"
 #include "ui/editor/coach/planstatustree.h"
 #include "ui/editor/documents/situationdocument.h"
 #include "ui/editor/live/liveactions.h"
@@ -113,6 +114,7 @@ private slots:
     void copyAsSituationMakesAnUnsavedSituation();
     void badFileGoesToTheProblems();
     void connectFollowsTheNewestFrame();
+    void memoryFollowsTheOpponentTeam();
 
 private:
     LiveController *live() const { return mWindow->liveController(); }
@@ -410,6 +412,22 @@ void TestEditorLive::teamColourSwapsTheSides()
     QCOMPARE(live()->frame()->t, t);
     checkFrame(300, yellow);
     QCOMPARE(live()->frame()->situation.own.size(), mBlue[300].situation.opponents.size());
+}
+
+// Issue 26: in Live mode the Coach's memory is the opponent team's, by
+// the name the referee gives it.
+void TestEditorLive::memoryFollowsTheOpponentTeam()
+{
+    MemoryPanel *memory = mWindow->coachPanel()->memoryPanel();
+    memory->setDirectory(mDir->filePath(QStringLiteral("memories")));
+    openLog(mLog);
+    live()->seek(300);
+    QVERIFY(live()->frame() && live()->frame()->referee);
+    QCOMPARE(memory->opponentBox()->currentText(), QStringLiteral("Synthetic Yellow"));
+    QComboBox *team = bar()->teamBox();
+    team->setCurrentIndex(team->findData(int(ssl::TeamColor::Yellow)));
+    emit team->activated(team->currentIndex());
+    QCOMPARE(memory->opponentBox()->currentText(), QStringLiteral("Synthetic Blue"));
 }
 
 void TestEditorLive::copyAsSituationMakesAnUnsavedSituation()

@@ -66,13 +66,28 @@ LearningPanel::LearningPanel(CoachSession *session, QWidget *parent)
     row->addWidget(mCancel);
     row->addWidget(mProgress, 1);
     layout->addLayout(row);
-    mStatus = new QLabel(tr("Choose an opponent profile, then Run."));
+    mStatus = new QLabel;
     mStatus->setObjectName(QStringLiteral("learningStatus"));
     mStatus->setWordWrap(true);
     mStatus->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     layout->addWidget(mStatus);
     mChart = new LearningChart;
     layout->addWidget(mChart, 1);
+    connect(mSession, &CoachSession::profileChanged, this, &LearningPanel::showReadiness);
+    showReadiness();
+}
+
+void LearningPanel::showReadiness()
+{
+    if (isRunning())
+        return; // its progress is what the status says now
+    if (!mSession->profile())
+        mStatus->setText(tr("Choose an opponent profile, then Run."));
+    else
+        mStatus->setText(tr("Run plays the policies against %1.")
+                             .arg(mSession->profile()->name.isEmpty()
+                                      ? tr("the chosen opponent profile")
+                                      : mSession->profile()->name));
 }
 
 LearningPanel::~LearningPanel()

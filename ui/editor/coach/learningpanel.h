@@ -46,6 +46,9 @@ signals:
 
 private:
     void finished();
+    /// Before a run, the status says what is missing or whom it plays:
+    /// "Choose an opponent profile" only while none is chosen.
+    void showReadiness();
 
     CoachSession *mSession;
     QPointer<LearningRun> mRun;

@@ -420,6 +420,7 @@ void MainWindow::showLiveFrameInPanel()
         mCoach->setShownSituation(Situation{});
         return;
     }
+    followLiveOpponent(*frame);
     // The panel shows what the live Coach decided on this frame.
     const ssl::LiveDecision &d = frame->decision;
     CoachSession::LiveState live{{}, d.plan, d.step};
@@ -430,6 +431,19 @@ void MainWindow::showLiveFrameInPanel()
                                     .arg(ssl::RefereeState::commandName(*d.command))
                               : tr("no referee command yet: the Coach idles");
     mCoach->setShownSituation(frame->situation, live);
+}
+
+void MainWindow::followLiveOpponent(const ssl::Frame &frame)
+{
+    if (!frame.referee)
+        return;
+    const ssl::TeamColor theirs =
+        mLive->team() == ssl::TeamColor::Blue ? ssl::TeamColor::Yellow : ssl::TeamColor::Blue;
+    const QString name = frame.referee->team(theirs).name.trimmed();
+    if (name.isEmpty() || name == mLiveOpponent)
+        return;
+    mLiveOpponent = name;
+    coachPanel()->memoryPanel()->followOpponent(name);
 }
 
 void MainWindow::showLoadFailure(const QString &fileName, const Diagnostics &diagnostics)

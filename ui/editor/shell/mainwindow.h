@@ -15,6 +15,10 @@ class QLabel;
 class QMenu;
 class QStackedWidget;
 
+namespace sc::ssl {
+struct Frame;
+}
+
 namespace sc {
 
 class BoardController;
@@ -135,6 +139,8 @@ private:
     void connectSituation();
     void connectLive();
     void showLiveFrameInPanel();
+    /// The memory follows the opponent team the frame's referee names.
+    void followLiveOpponent(const ssl::Frame &frame);
     void updateRecentMenu();
     void updateTitle();
     void showLoadFailure(const QString &fileName, const sc::Diagnostics &diagnostics);
@@ -163,6 +169,9 @@ private:
     QDockWidget *mTimelineDock = nullptr;
     CoachController *mCoach = nullptr;
     QDockWidget *mCoachDock = nullptr;
+    /// Live mode: the opponent team the referee named last; the Coach's
+    /// memory follows it once per change (asked at most once).
+    QString mLiveOpponent;
     QDockWidget *mInspectorDock = nullptr;
     QStackedWidget *mPalettes;
     EditorMode mMode = EditorMode::Plan;
