@@ -198,8 +198,10 @@ bool MemoryPanel::selectOpponent(const QString &name, QString *error)
     }
     mSession->setOpponentName(name);
     mOpponent->setCurrentText(name);
-    setFileText(QFileInfo::exists(file) ? tr("Memory of %1: %2").arg(name, file)
-                                        : tr("New memory for %1 (saved as %2)").arg(name, file));
+    // Each outcome learnt is saved at once (autosave()): say where.
+    setFileText(QFileInfo::exists(file)
+                    ? tr("Memory of %1, saved after each outcome: %2").arg(name, file)
+                    : tr("New memory for %1, saved after each outcome as %2").arg(name, file));
     return true;
 }
 
