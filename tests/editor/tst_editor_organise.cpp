@@ -6,6 +6,7 @@
 
 #include "engine/model/planfilter.h"
 #include "ui/editor/documents/filecontroller.h"
+#include "ui/editor/documents/planbasecommands.h"
 #include "ui/editor/plan/planbasetree.h"
 #include "ui/editor/plan/stepstrip.h"
 
@@ -44,6 +45,7 @@ private slots:
     void ctrlDragCopiesUnderAUniqueName();
     void undoingAMoveRestoresBothPlanbases_data();
     void undoingAMoveRestoresBothPlanbases();
+    void undoingAMoveAfterLaterEditsUndoesThemFirst();
 
 private:
     void openOffense()
@@ -461,6 +463,38 @@ void TestEditorOrganise::ctrlDragCopiesUnderAUniqueName()
     Plan again = copied;
     again.name = copied.name + QStringLiteral(" 2"); // the name was taken by then
     QCOMPARE(setplays->plan(0), again);
+}
+
+// The destination was edited after the move: undoing the move from the
+// source undoes that edit first (as one shared history would), and redo
+// brings back the move alone.
+void TestEditorOrganise::undoingAMoveAfterLaterEditsUndoesThemFirst()
+{
+    PlanbaseDocument *paper = openCopy(QStringLiteral("paper-fig6.planbase.xml"));
+    PlanbaseDocument *setplays = openCopy(QStringLiteral("ssl-setplays.planbase.xml"));
+    QVERIFY(paper && setplays);
+    DocumentManager *manager = mWindow->documentManager();
+    const Plan moved = paper->plan(0);
+    const Planbase paperBefore = paper->planbase();
+    const Planbase setplaysBefore = setplays->planbase();
+    manager->setCurrent(paper, ElementPath::ofPlan(0));
+    QCoreApplication::processEvents();
+    dropOn(mWindow->planbaseTree()->topLevelItem(manager->indexOf(setplays)), {});
+    const int at = setplays->planCount() - 1;
+    setplays->undoStack()->push(new RenamePlan(setplays, at, QStringLiteral("renamed")));
+    QCOMPARE(setplays->plan(at).name, QStringLiteral("renamed"));
+    manager->setCurrent(paper, ElementPath::ofPlan(0));
+    QCoreApplication::processEvents();
+    EditorDriver d(mWindow.get());
+    d.trigger(QStringLiteral("undoAction"));
+    QCoreApplication::processEvents();
+    QCOMPARE(paper->planbase(), paperBefore);
+    QCOMPARE(setplays->planbase(), setplaysBefore);
+    d.trigger(QStringLiteral("redoAction"));
+    QCoreApplication::processEvents();
+    QCOMPARE(setplays->plan(at), moved); // moved again, not renamed
+    QCOMPARE(paper->planCount(), int(paperBefore.plans.size()) - 1);
+    QVERIFY(setplays->undoStack()->canRedo()); // the rename, to redo there
 }
 
 QTEST_MAIN(TestEditorOrganise)
