@@ -31,15 +31,18 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QHeaderView>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
 #include <QLayout>
+#include <QMessageBox>
 #include <QProcess>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -84,6 +87,9 @@ private slots:
     void runEpisodesLearnsLikeSimulate();
     void memoryPerOpponentSaveLoadReset();
     void saveKeepsWhatCoachLearnCounted();
+    void memoryFollowsTheOpponentAndIsSavedAsItLearns();
+    void quittingWithAnUnsavedMemoryAsks();
+    void tabsSayTheChosenOpponent();
     void certaintyOfARecord();
     void coachMapOnTheField();
     void learningCurvesCancelAndMatchSimulate();
@@ -95,6 +101,8 @@ private slots:
     void exhaustedBudgetIsShown();
     void staleStepPathShowsThePlan();
     void panelAndMapSnapshots();
+    void narrowDockShowsTheEssentialsWithoutScrolling();
+    void wideDockShowsTheDetailColumns();
 
 private:
     CoachPanel *panel() const { return mWindow->coachPanel(); }
@@ -107,6 +115,8 @@ private:
     void clickPlanRow(const QString &name);
     void clickButton(const QString &objectName);
     QString probabilityShown(const QString &plan) const;
+    /// Raises the Coach dock at @p width pixels wide.
+    void showCoachDock(int width);
     int planIndex(const QString &name) const { return session()->planbase().indexOfPlan(name); }
 
     std::unique_ptr<QTemporaryDir> mDir;
@@ -394,6 +404,93 @@ void TestCoachPanel::saveKeepsWhatCoachLearnCounted()
     QCOMPARE(saved.record(QStringLiteral("standard"), QStringLiteral("B")), (Record{0, 2}));
     // The Coach now knows what coach learn counted too.
     QCOMPARE(session()->memory(), saved);
+}
+
+// Issue 26: what the Coach learnt was thrown away on quit. Choosing a
+// profile loads that opponent's memory, each outcome learnt is in its file
+// at once, and another opponent has a file of its own.
+void TestCoachPanel::memoryFollowsTheOpponentAndIsSavedAsItLearns()
+{
+    MemoryPanel *memory = panel()->memoryPanel();
+    auto *profiles = panel()->profileBox();
+    const int weak = profiles->findData(QFileInfo(kWeakKeeper).absoluteFilePath());
+    QVERIFY(weak >= 0);
+    profiles->setCurrentIndex(weak);
+    emit profiles->activated(weak); // as a click on the item
+    QCOMPARE(memory->opponentBox()->currentText(), QStringLiteral("weak-keeper"));
+    const QString file = memory->fileFor(QStringLiteral("weak-keeper"));
+    auto *fileLine = memory->findChild<QLabel *>(QStringLiteral("memoryFileLabel"));
+    QVERIFY2(fileLine->text().contains(file), qPrintable(fileLine->text()));
+    clickPlanRow(QStringLiteral("B"));
+    clickButton(QStringLiteral("successButton"));
+    QVERIFY(QFileInfo::exists(file));
+    QCOMPARE(readMemoryFile(file).value->record(QStringLiteral("standard"), QStringLiteral("B")),
+             (Record{1, 0}));
+    QVERIFY(!session()->isMemoryModified());
+    QVERIFY2(fileLine->text().contains(file), qPrintable(fileLine->text()));
+    // Another opponent: its own file, its own (empty) memory.
+    const QString other =
+        QStringLiteral(SC_SOURCE_DIR "/planbases/opponents/high-press.opponent.xml");
+    QVERIFY(panel()->selectProfile(other));
+    QCOMPARE(memory->opponentBox()->currentText(), QStringLiteral("high-press"));
+    QVERIFY(session()->memory().isEmpty());
+    clickPlanRow(QStringLiteral("A"));
+    clickButton(QStringLiteral("failedButton"));
+    const QString otherFile = memory->fileFor(QStringLiteral("high-press"));
+    QVERIFY(otherFile != file);
+    QCOMPARE(
+        readMemoryFile(otherFile).value->record(QStringLiteral("standard"), QStringLiteral("A")),
+        (Record{0, 1}));
+    // The first file kept its own counts.
+    QCOMPARE(readMemoryFile(file).value->record(QStringLiteral("standard"), QStringLiteral("A")),
+             (Record{}));
+    // Back to the first opponent: what it learnt is there.
+    QVERIFY(panel()->selectProfile(kWeakKeeper));
+    QCOMPARE(session()->memory().record(QStringLiteral("standard"), QStringLiteral("B")),
+             (Record{1, 0}));
+}
+
+// Learnt with no opponent to name a file: Ctrl+Q asks, and Save writes it.
+void TestCoachPanel::quittingWithAnUnsavedMemoryAsks()
+{
+    MemoryPanel *memory = panel()->memoryPanel();
+    clickPlanRow(QStringLiteral("B"));
+    clickButton(QStringLiteral("successButton"));
+    QVERIFY(session()->isMemoryModified());
+    int asked = 0;
+    memory->setUnsavedPrompt([&](const QString &) {
+        ++asked;
+        return asked == 1 ? QMessageBox::Cancel : QMessageBox::Save;
+    });
+    QVERIFY(!mWindow->close()); // cancelled: the window stays
+    QCOMPARE(asked, 1);
+    QVERIFY(mWindow->isVisible());
+    QVERIFY(mWindow->close());
+    QCOMPARE(asked, 2);
+    const MemoryReadResult saved = readMemoryFile(memory->fileFor(QStringLiteral("default")));
+    QVERIFY(saved.value);
+    QCOMPARE(saved.value->record(QStringLiteral("standard"), QStringLiteral("B")), (Record{1, 0}));
+}
+
+// Issue 26: with a profile chosen the Learning tab still said "Choose an
+// opponent profile", and the Memory tab's opponent stayed empty.
+void TestCoachPanel::tabsSayTheChosenOpponent()
+{
+    QLabel *status = panel()->learning()->statusLabel();
+    QVERIFY(status->text().startsWith(QStringLiteral("Choose an opponent profile")));
+    auto *profiles = panel()->profileBox();
+    const int weak = profiles->findData(QFileInfo(kWeakKeeper).absoluteFilePath());
+    QVERIFY(weak >= 0);
+    profiles->setCurrentIndex(weak);
+    emit profiles->activated(weak);
+    QVERIFY2(!status->text().contains(QStringLiteral("Choose an opponent")),
+             qPrintable(status->text()));
+    QVERIFY2(status->text().contains(QStringLiteral("weak-keeper")), qPrintable(status->text()));
+    QCOMPARE(panel()->memoryPanel()->opponentBox()->currentText(), QStringLiteral("weak-keeper"));
+    // None again: the Learning tab asks for one.
+    profiles->setCurrentIndex(0);
+    emit profiles->activated(0);
+    QVERIFY(status->text().startsWith(QStringLiteral("Choose an opponent profile")));
 }
 
 void TestCoachPanel::certaintyOfARecord()
@@ -725,6 +822,86 @@ void TestCoachPanel::panelAndMapSnapshots()
     QVERIFY(!frame.isNull());
     compareWithGolden(frame.scaled(900, 620, Qt::IgnoreAspectRatio, Qt::SmoothTransformation),
                       QStringLiteral("coach-map"));
+}
+
+void TestCoachPanel::showCoachDock(int width)
+{
+    auto *dock = mWindow->findChild<QDockWidget *>(QStringLiteral("coachDock"));
+    QVERIFY(dock);
+    dock->raise();
+    mWindow->resizeDocks({dock}, {width}, Qt::Horizontal);
+    QCoreApplication::processEvents();
+    QTRY_VERIFY(std::abs(dock->width() - width) <= 2);
+}
+
+// Issue 26: in the dock's default width only Plan, Probability and Var.
+// showed; the score and the reasons needed horizontal scrolling, and the
+// list shrank after a Pick.
+void TestCoachPanel::narrowDockShowsTheEssentialsWithoutScrolling()
+{
+    mWindow->resize(1280, 720);
+    showCoachDock(330);
+    const QHeaderView *header = tree()->header();
+    const int right = tree()->viewport()->width();
+    for (int c : {PlanStatusTree::PlanColumn, PlanStatusTree::ProbabilityColumn,
+                  PlanStatusTree::ScoreColumn, PlanStatusTree::ReasonColumn}) {
+        QVERIFY(!tree()->isColumnHidden(c));
+        const int x = header->sectionViewportPosition(c);
+        QVERIFY2(x >= 0 && x + header->sectionSize(c) <= right,
+                 qPrintable(QStringLiteral("column %1 at %2+%3, viewport %4")
+                                .arg(c)
+                                .arg(x)
+                                .arg(header->sectionSize(c))
+                                .arg(right)));
+        QVERIFY2(header->sectionSize(c) >= 40, qPrintable(QString::number(c)));
+    }
+    QVERIFY(!tree()->horizontalScrollBar()->isVisible());
+    QVERIFY(!tree()->detailColumnsShown());
+    // The details of an applicable plan are under the list: binding, experts.
+    clickPlanRow(QStringLiteral("A"));
+    const QString details = panel()->detailsLabel()->text();
+    QVERIFY2(
+        details.contains(
+            tree()->planItem(planIndex(QStringLiteral("A")))->text(PlanStatusTree::BindingColumn)),
+        qPrintable(details));
+    QVERIFY2(details.contains(QStringLiteral("pass")), qPrintable(details));
+    // Pick: the list keeps its height.
+    const int height = tree()->height();
+    clickButton(QStringLiteral("pickButton"));
+    QCoreApplication::processEvents();
+    QCOMPARE(tree()->height(), height);
+    QVERIFY(height >= tree()->fontMetrics().height() * 8);
+    // A plan that does not apply says its first reason on its row, all in its tooltip.
+    // The striker (robot 3) dragged to region 19: out of B's regions.
+    const QPoint from = robotPoint(3);
+    const QPoint to = regionPoint(19);
+    QTest::mouseMove(canvas(), from);
+    QTest::mousePress(canvas(), Qt::LeftButton, {}, from);
+    QTest::mouseMove(canvas(), (from + to) / 2);
+    QTest::mouseMove(canvas(), to);
+    QTest::mouseRelease(canvas(), Qt::LeftButton, {}, to);
+    QCoreApplication::processEvents();
+    QTreeWidgetItem *notConsistent = tree()->groupItem(CoachSession::Group::NotConsistent);
+    QVERIFY(notConsistent->childCount() > 0);
+    QTreeWidgetItem *row = notConsistent->child(0);
+    const CoachSession::PlanRow &why =
+        session()->report().rows[std::size_t(row->data(0, PlanStatusTree::kPlanRole).toInt())];
+    QVERIFY(!why.why.variants.empty());
+    QCOMPARE(row->text(PlanStatusTree::ReasonColumn), why.why.variants.front().text);
+    QVERIFY(row->toolTip(PlanStatusTree::ReasonColumn).contains(why.why.variants.front().text));
+}
+
+void TestCoachPanel::wideDockShowsTheDetailColumns()
+{
+    mWindow->resize(1920, 1050);
+    showCoachDock(900);
+    QVERIFY(tree()->detailColumnsShown());
+    const QHeaderView *header = tree()->header();
+    const int last = PlanStatusTree::StandardColumn;
+    QVERIFY(header->sectionViewportPosition(last) + header->sectionSize(last) <=
+            tree()->viewport()->width());
+    showCoachDock(330);
+    QVERIFY(!tree()->detailColumnsShown());
 }
 
 QTEST_MAIN(TestCoachPanel)

@@ -7,6 +7,7 @@
 #include "ui/canvas/fieldcanvas.h"
 #include "ui/editor/coach/coachcontroller.h"
 #include "ui/editor/coach/coachpanel.h"
+#include "ui/editor/coach/memorypanel.h"
 #include "ui/editor/documents/documentmanager.h"
 #include "ui/editor/documents/filecontroller.h"
 #include "ui/editor/documents/planbasedocument.h"
@@ -42,6 +43,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScreen>
 #include <QSettings>
 #include <QSignalBlocker>
 #include <QStackedWidget>
@@ -269,7 +271,12 @@ void MainWindow::connectTitle()
 
 void MainWindow::restoreWindowState()
 {
-    resize(1400, 900);
+    // The first start fits the screen: on 1280x720 a 1400x900 window hid
+    // the Coach dock's right half off the screen.
+    QSize size(1400, 900);
+    if (const QScreen *shown = screen())
+        size = size.boundedTo(shown->availableGeometry().size());
+    resize(size);
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray());
     restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray());
@@ -413,6 +420,7 @@ void MainWindow::showLiveFrameInPanel()
         mCoach->setShownSituation(Situation{});
         return;
     }
+    followLiveOpponent(*frame);
     // The panel shows what the live Coach decided on this frame.
     const ssl::LiveDecision &d = frame->decision;
     CoachSession::LiveState live{{}, d.plan, d.step};
@@ -423,6 +431,19 @@ void MainWindow::showLiveFrameInPanel()
                                     .arg(ssl::RefereeState::commandName(*d.command))
                               : tr("no referee command yet: the Coach idles");
     mCoach->setShownSituation(frame->situation, live);
+}
+
+void MainWindow::followLiveOpponent(const ssl::Frame &frame)
+{
+    if (!frame.referee)
+        return;
+    const ssl::TeamColor theirs =
+        mLive->team() == ssl::TeamColor::Blue ? ssl::TeamColor::Yellow : ssl::TeamColor::Blue;
+    const QString name = frame.referee->team(theirs).name.trimmed();
+    if (name.isEmpty() || name == mLiveOpponent)
+        return;
+    mLiveOpponent = name;
+    coachPanel()->memoryPanel()->followOpponent(name);
 }
 
 void MainWindow::showLoadFailure(const QString &fileName, const Diagnostics &diagnostics)
@@ -481,7 +502,10 @@ void MainWindow::closeEvent(QCloseEvent *event)
     QSettings settings;
     settings.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());
     settings.setValue(QStringLiteral("mainWindow/state"), saveState());
-    if (!mSituationActions->maybeDiscard() || !mFiles->closeAll()) {
+    // The Coach's memory first: the documents' prompts close them as they go.
+    CoachPanel *coach = coachPanel();
+    if ((coach && !coach->memoryPanel()->maybeSave()) || !mSituationActions->maybeDiscard() ||
+        !mFiles->closeAll()) {
         event->ignore();
         return;
     }
@@ -582,7 +606,12 @@ void MainWindow::createEditMenu()
     undo->setShortcut(QKeySequence::Undo);
     undo->setObjectName(QStringLiteral("undoAction"));
     QAction *redo = mManager->undoGroup()->createRedoAction(this, tr("&Redo"));
-    redo->setShortcut(QKeySequence::Redo);
+    // The platform's redo key (Ctrl+Shift+Z here) and Ctrl+Y, which most
+    // editors take for redo too.
+    QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
+    if (!redoKeys.contains(QKeySequence(Qt::CTRL | Qt::Key_Y)))
+        redoKeys << QKeySequence(Qt::CTRL | Qt::Key_Y);
+    redo->setShortcuts(redoKeys);
     redo->setObjectName(QStringLiteral("redoAction"));
     edit->addActions({undo, redo});
 }
