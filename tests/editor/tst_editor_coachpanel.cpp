@@ -406,7 +406,7 @@ void TestCoachPanel::saveKeepsWhatCoachLearnCounted()
     QCOMPARE(session()->memory(), saved);
 }
 
-// Issue 26: what the Coach learnt was thrown away on quit. Choosing a
+// What the Coach learnt was thrown away on quit. Choosing a
 // profile loads that opponent's memory, each outcome learnt is in its file
 // at once, and another opponent has a file of its own.
 void TestCoachPanel::memoryFollowsTheOpponentAndIsSavedAsItLearns()
@@ -472,7 +472,7 @@ void TestCoachPanel::quittingWithAnUnsavedMemoryAsks()
     QCOMPARE(saved.value->record(QStringLiteral("standard"), QStringLiteral("B")), (Record{1, 0}));
 }
 
-// Issue 26: with a profile chosen the Learning tab still said "Choose an
+// With a profile chosen the Learning tab still said "Choose an
 // opponent profile", and the Memory tab's opponent stayed empty.
 void TestCoachPanel::tabsSayTheChosenOpponent()
 {
@@ -834,7 +834,7 @@ void TestCoachPanel::showCoachDock(int width)
     QTRY_VERIFY(std::abs(dock->width() - width) <= 2);
 }
 
-// Issue 26: in the dock's default width only Plan, Probability and Var.
+// In the dock's default width only Plan, Probability and Var.
 // showed; the score and the reasons needed horizontal scrolling, and the
 // list shrank after a Pick.
 void TestCoachPanel::narrowDockShowsTheEssentialsWithoutScrolling()

@@ -246,7 +246,7 @@ void TestEditorHistory::redoAllShowsTheNewPlanBesideOthers()
     QVERIFY(mWindow->board()->plan()->variants[0].conditions.empty());
 }
 
-// Issue 26: Ctrl+Y, the redo key of most editors, did nothing (only
+// Ctrl+Y, the redo key of most editors, did nothing (only
 // Ctrl+Shift+Z redid).
 void TestEditorHistory::ctrlYRedoes()
 {

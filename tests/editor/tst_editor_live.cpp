@@ -414,7 +414,7 @@ void TestEditorLive::teamColourSwapsTheSides()
     QCOMPARE(live()->frame()->situation.own.size(), mBlue[300].situation.opponents.size());
 }
 
-// Issue 26: in Live mode the Coach's memory is the opponent team's, by
+// In Live mode the Coach's memory is the opponent team's, by
 // the name the referee gives it.
 void TestEditorLive::memoryFollowsTheOpponentTeam()
 {

@@ -397,7 +397,7 @@ void TestEditorOrganise::undoingAMoveRestoresBothPlanbases_data()
     QTest::newRow("focus on the source") << true;
 }
 
-// Issue 26: Ctrl+Z after a move between planbases took the plan out of the
+// Ctrl+Z after a move between planbases took the plan out of the
 // destination and never gave it back to the source; saving both lost it.
 void TestEditorOrganise::undoingAMoveRestoresBothPlanbases()
 {

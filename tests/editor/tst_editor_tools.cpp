@@ -214,7 +214,7 @@ void TestEditorTools::roleElementToolsClickOrDragByTheirTarget()
     QVERIFY(qobject_cast<DragElementTool *>(tools()->tool(QStringLiteral("passLineFreeTool"))));
 }
 
-// Issue 26: Esc left the tool the coach was done with, but the Set play
+// Esc left the tool the coach was done with, but the Set play
 // tool stayed active. Every tool, chosen from the toolbar, leaves on Esc.
 void TestEditorTools::escLeavesEveryTool()
 {
