@@ -52,7 +52,7 @@ QString planNames(const Coach &coach, const std::vector<int> &plans)
 double percentile(const std::vector<double> &sorted, double p)
 {
     const std::size_t i =
-        std::min(sorted.size() - 1, std::size_t(p * double(sorted.size() - 1) + 0.5));
+        std::min(sorted.size() - 1, std::size_t(std::lround(p * double(sorted.size() - 1))));
     return sorted[i];
 }
 

@@ -24,7 +24,7 @@ QByteArray environmentName(const QString &program)
 
 QString helperPath(const QString &program)
 {
-    const QString given = qEnvironmentVariable(environmentName(program).constData());
+    QString given = qEnvironmentVariable(environmentName(program).constData());
     if (!given.isEmpty())
         return given;
     const QDir here(QCoreApplication::applicationDirPath());

@@ -103,7 +103,7 @@ QString readArgs(const QCommandLineParser &parser, const LearnOptions &o, LearnA
             parseCount(parser.value(o.lockTimeout), QStringLiteral("lock-timeout"), 0, &error);
         if (!seconds)
             return error;
-        a.lock.timeoutMs = int(std::min<qint64>(*seconds, 24 * 3600) * 1000);
+        a.lock.timeoutMs = int(std::min<qint64>(*seconds, qint64(24) * 3600) * 1000);
     }
     a.memory = parser.positionalArguments().constFirst();
     a.planbase = parser.value(o.planbase);

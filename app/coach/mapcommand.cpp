@@ -59,7 +59,7 @@ void printMap(const Coach &coach, const CoachMap &map, Io &io)
                       .rightJustified(6)
                << "  ";
         for (int col = 0; col < kColumns; ++col) {
-            const CoachMapCell &cell = map.cells[std::size_t(row * kColumns + col)];
+            const CoachMapCell &cell = map.cells[std::size_t(row) * kColumns + std::size_t(col)];
             QString text = QStringLiteral("-");
             if (cell.top >= 0) {
                 ++regionsOfPlan[cell.top];

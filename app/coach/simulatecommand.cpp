@@ -249,6 +249,7 @@ std::optional<std::vector<OpponentProfile>> loadProfiles(const QCommandLineParse
     if (!ok)
         return std::nullopt;
     std::vector<OpponentProfile> profiles;
+    profiles.reserve(read.size());
     for (OpponentReadResult &p : read)
         profiles.push_back(std::move(*p.value));
     return profiles;

@@ -52,6 +52,8 @@ Metrics Metrics::of(const Field &field, const ViewTransform &view)
     return m;
 }
 
+// Over 60 lines before .clang-tidy set the limit; split it when it next changes.
+// NOLINTNEXTLINE(readability-function-size)
 void paintBoard(ShapeBatch &batch, const FieldScene &scene, const ViewTransform &view)
 {
     const Field &f = scene.field;

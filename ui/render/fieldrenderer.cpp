@@ -176,8 +176,11 @@ void FieldRenderer::Private::pointAttributes(GLuint count, GLsizei stride, int f
     // first instance instead.
     const auto base = std::uintptr_t(first) * std::uintptr_t(stride);
     for (GLuint i = 0; i < count; ++i)
-        gl.VertexAttribPointer(i, 4, GL_FLOAT, GL_FALSE, stride,
-                               reinterpret_cast<const void *>(base + i * 4 * sizeof(float)));
+        // GL takes a buffer offset as a pointer.
+        // NOLINTNEXTLINE(performance-no-int-to-ptr)
+        gl.VertexAttribPointer(
+            i, 4, GL_FLOAT, GL_FALSE, stride,
+            reinterpret_cast<const void *>(base + std::uintptr_t(i) * 4 * sizeof(float)));
 }
 
 void FieldRenderer::Private::draw(const ShapeBatch &batch, const GpuBatch &gpu, int w, int h)

@@ -5,6 +5,8 @@ namespace sc {
 
 bool GlFunctions::load(const GlProcResolver &resolve, const char **missing)
 {
+// A type cannot stand in parentheses: reinterpret_cast<type>.
+// NOLINTBEGIN(bugprone-macro-parentheses)
 #define SC_GL_LOAD(type, name)                                                                     \
     name = reinterpret_cast<type>(resolve("gl" #name));                                            \
     if (!name) {                                                                                   \
@@ -14,6 +16,7 @@ bool GlFunctions::load(const GlProcResolver &resolve, const char **missing)
     }
     SC_GL_FUNCTIONS(SC_GL_LOAD)
 #undef SC_GL_LOAD
+    // NOLINTEND(bugprone-macro-parentheses)
     return true;
 }
 

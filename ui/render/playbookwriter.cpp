@@ -211,7 +211,7 @@ void PlaybookWriter::paintPanels(QPainter &painter, const QRectF &area, int plan
     for (int i = 0; i < count; ++i) {
         const Panel &panel = boards[std::size_t(i)];
         const QRectF target(area.left() + (i % columns) * (w + gap),
-                            area.top() + (i / columns) * (h + gap), w, h);
+                            area.top() + double(i / columns) * (h + gap), w, h);
         // Laid out as on a screen kPanelScale times the printed size, so
         // that labels keep their proportions; drawn as vectors.
         const QSizeF logical(w / dpi * 96 * kPanelScale, h / dpi * 96 * kPanelScale);

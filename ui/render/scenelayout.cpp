@@ -40,6 +40,8 @@ QString SceneLayout::heatLabel(double value)
     return QString::number(value, 'f', decimals);
 }
 
+// Over 60 lines before .clang-tidy set the limit; split it when it next changes.
+// NOLINTNEXTLINE(readability-function-size)
 SceneLayout SceneLayout::compute(const FieldScene &scene, const QSizeF &viewport,
                                  double devicePixelRatio)
 {

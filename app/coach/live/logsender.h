@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <utility>
 
 namespace sc::cli {
 
@@ -41,7 +42,7 @@ struct LogSendCounts
 class LogSender
 {
 public:
-    explicit LogSender(LogSendOptions options) : mOptions(options) {}
+    explicit LogSender(LogSendOptions options) : mOptions(std::move(options)) {}
 
     /// Sends @p log; false, with @p error (a sentence for `LOG:1:1: error: `),
     /// when it cannot be opened or a datagram cannot be sent.

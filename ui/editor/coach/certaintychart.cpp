@@ -24,6 +24,8 @@ CertaintyChart::CertaintyChart(QWidget *parent) : QChartView(parent)
     setChart(chart);
 }
 
+// Over 60 lines before .clang-tidy set the limit; split it when it next changes.
+// NOLINTNEXTLINE(readability-function-size)
 void CertaintyChart::showRecord(const QString &key, const Record &record, Factors factors)
 {
     QChart *chart = this->chart();

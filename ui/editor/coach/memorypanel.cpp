@@ -40,10 +40,10 @@ const QString kDirectoryKey = QStringLiteral("coach/memoryDirectory");
 
 QString defaultDirectory()
 {
-    const QString fromEnv = qEnvironmentVariable("SC_MEMORY_DIR");
+    QString fromEnv = qEnvironmentVariable("SC_MEMORY_DIR");
     if (!fromEnv.isEmpty())
         return fromEnv;
-    const QString chosen = QSettings().value(kDirectoryKey).toString();
+    QString chosen = QSettings().value(kDirectoryKey).toString();
     if (!chosen.isEmpty())
         return chosen;
     return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
@@ -61,6 +61,8 @@ QTableWidgetItem *cell(const QString &text, bool number = false)
 
 } // namespace
 
+// Over 60 lines before .clang-tidy set the limit; split it when it next changes.
+// NOLINTNEXTLINE(readability-function-size)
 MemoryPanel::MemoryPanel(CoachSession *session, QWidget *parent)
     : QWidget(parent), mSession(session), mDirectory(defaultDirectory())
 {
@@ -164,7 +166,7 @@ QString MemoryPanel::fileFor(const QString &name) const
     const QString team = name.trimmed();
     // The opponent list shows file names; one with '~' is a changed name's
     // file (no name maps to itself with a '~'), so it means that file.
-    const QString listed = QDir(mDirectory).filePath(team + QStringLiteral(".memory.xml"));
+    QString listed = QDir(mDirectory).filePath(team + QStringLiteral(".memory.xml"));
     if (team.contains(u'~') && QFileInfo::exists(listed))
         return listed;
     return QDir(mDirectory).filePath(memoryFileNameForTeam(team));

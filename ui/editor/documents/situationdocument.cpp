@@ -6,6 +6,7 @@
 #include <QFileInfo>
 
 #include <algorithm>
+#include <utility>
 
 namespace sc {
 
@@ -139,7 +140,7 @@ std::pair<Robot, int> SituationDocument::removeRobot(EditKey, Team team, int id)
 
 void SituationDocument::setBall(EditKey, std::optional<Vec2> ball)
 {
-    mSituation.ball = ball;
+    mSituation.ball = std::move(ball);
     notifyChanged();
 }
 

@@ -25,13 +25,15 @@
 #include <QVBoxLayout>
 
 #include <memory>
+#include <utility>
 
 namespace sc {
 
 namespace {
 
 // A plain-text editor that reports each change; used for descriptions.
-QPlainTextEdit *descriptionEditor(const QString &text, std::function<void(const QString &)> apply)
+QPlainTextEdit *descriptionEditor(const QString &text,
+                                  const std::function<void(const QString &)> &apply)
 {
     auto *edit = new QPlainTextEdit(text);
     edit->setTabChangesFocus(true);
@@ -350,7 +352,8 @@ QString Inspector::applyNote(const QString &text, int planIndex, int stepIndex)
     return {};
 }
 
-QWidget *Inspector::roleEditor(const QString &role, std::function<void(const QString &)> apply)
+QWidget *Inspector::roleEditor(const QString &role,
+                               const std::function<void(const QString &)> &apply)
 {
     auto *combo = new QComboBox;
     combo->setEditable(true);
@@ -375,7 +378,7 @@ QWidget *Inspector::roleEditor(const QString &role, std::function<void(const QSt
 }
 
 QWidget *Inspector::regionsEditor(const RegionSet &regions,
-                                  std::function<void(const RegionSet &)> apply)
+                                  const std::function<void(const RegionSet &)> &apply)
 {
     auto *edit = new QLineEdit(regions.toString());
     edit->setObjectName(QStringLiteral("regionsEdit"));
@@ -403,7 +406,7 @@ QWidget *Inspector::regionEditor(int region, std::function<void(int)> apply)
     spin->setRange(1, kRegionCount);
     spin->setValue(std::max(1, region));
     spin->setToolTip(tr("Target region 1\u201380"));
-    connect(spin, &QSpinBox::valueChanged, this, apply);
+    connect(spin, &QSpinBox::valueChanged, this, std::move(apply));
     return spin;
 }
 

@@ -76,8 +76,9 @@ private:
     /// A new merge key, one per field: typing into it is one undo step.
     static int fieldMergeKey();
     void updateEstimate();
-    QWidget *roleEditor(const QString &role, std::function<void(const QString &)> apply);
-    QWidget *regionsEditor(const RegionSet &regions, std::function<void(const RegionSet &)> apply);
+    QWidget *roleEditor(const QString &role, const std::function<void(const QString &)> &apply);
+    QWidget *regionsEditor(const RegionSet &regions,
+                           const std::function<void(const RegionSet &)> &apply);
     QWidget *regionEditor(int region, std::function<void(int)> apply);
     void pushCondition(const Condition &condition, int mergeKey);
     void pushAction(const Action &action, int mergeKey);

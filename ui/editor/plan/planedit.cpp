@@ -153,7 +153,7 @@ QString uniquePlanName(const Planbase &planbase, const QString &base)
     if (planbase.indexOfPlan(base) < 0)
         return base;
     for (int n = 2;; ++n) {
-        const QString name = QStringLiteral("%1 %2").arg(base).arg(n);
+        QString name = QStringLiteral("%1 %2").arg(base).arg(n);
         if (planbase.indexOfPlan(name) < 0)
             return name;
     }

@@ -130,7 +130,7 @@ void PlanPlayer::tick()
         stop();
         return;
     }
-    double t = mStartedAt + mClock.nsecsElapsed() / 1e9 / kSecondsPerStep;
+    double t = mStartedAt + double(mClock.nsecsElapsed()) / 1e9 / kSecondsPerStep;
     if (t >= steps) {
         if (mLoop) {
             t = std::fmod(t, double(steps));

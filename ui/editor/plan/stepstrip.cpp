@@ -23,6 +23,8 @@ namespace {
 const QSize kThumbnail(150, 100);
 } // namespace
 
+// Over 60 lines before .clang-tidy set the limit; split it when it next changes.
+// NOLINTNEXTLINE(readability-function-size)
 StepStrip::StepStrip(DocumentManager *manager, QWidget *parent)
     : QWidget(parent), mManager(manager), mList(new QListWidget), mAdd(new QToolButton),
       mRemove(new QToolButton), mPlay(new QToolButton), mNext(new QToolButton),

@@ -42,7 +42,7 @@ QString PlaceRoleTool::roleToPlace() const
         return mRole;
     if (mKind == Kind::BallCarrier) {
         // The ball carrier of the page, else whoever holds the ball by then.
-        const QString holder = board()->ballHolder();
+        QString holder = board()->ballHolder();
         if (!holder.isEmpty())
             return holder;
     }

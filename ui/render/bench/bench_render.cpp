@@ -38,7 +38,9 @@ double processCpuMs()
 {
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
-    const auto ms = [](const timeval &t) { return t.tv_sec * 1e3 + t.tv_usec / 1e3; };
+    const auto ms = [](const timeval &t) {
+        return double(t.tv_sec) * 1e3 + double(t.tv_usec) / 1e3;
+    };
     return ms(usage.ru_utime) + ms(usage.ru_stime);
 }
 
@@ -61,6 +63,8 @@ Result summarize(std::vector<double> times, double cpuTotal)
 
 } // namespace
 
+// Over 60 lines before .clang-tidy set the limit; split it when it next changes.
+// NOLINTNEXTLINE(readability-function-size)
 int main(int argc, char **argv)
 {
     const auto app = ensureGuiApplication(argc, argv);
