@@ -33,6 +33,8 @@ endif()
 # (docs/embedding.md): no Qt Gui, Widgets, OpenGL, OSMesa, protobuf or Qt Test.
 option(SC_BUILD_GUI "Build what draws: the Strategist, the field renderer, coach-render" ON)
 option(SC_BUILD_SSL "Build the SSL connection: coach-ssl (replay, live), needs protobuf" ON)
+# Plans played in physics (`coach play`, coach-sim): needs ODE (libode-dev).
+option(SC_BUILD_SIM "Build the physics simulator: coach-sim (play, simulate --physics), needs ODE" ON)
 option(SC_BUILD_TESTS "Build the tests (with CTest's BUILD_TESTING)" ON)
 # libFuzzer targets for the readers (tests/fuzz, scripts/fuzz.sh): clang, with
 # address and undefined-behaviour sanitizers on everything built.
@@ -102,6 +104,9 @@ set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME Runtime)
 add_subdirectory(engine)
 if(SC_BUILD_SSL)
     add_subdirectory(ssl)
+endif()
+if(SC_BUILD_SIM)
+    add_subdirectory(sim)
 endif()
 if(SC_BUILD_GUI)
     add_subdirectory(ui)

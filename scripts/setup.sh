@@ -11,6 +11,7 @@ SC_PACKAGES=(
     libeigen3-dev libosmesa6-dev libgl-dev
     dpkg-dev file time shared-mime-info
     protobuf-compiler libprotobuf-dev zlib1g-dev
+    libode-dev
     jq
 )
 

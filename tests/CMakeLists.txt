@@ -314,3 +314,8 @@ if(SC_BUILD_GUI AND SC_BUILD_SSL AND SC_DPKG_SHLIBDEPS)
     set_tests_properties(tst_deb_package PROPERTIES LABELS package TIMEOUT 300
         RESOURCE_LOCK install-from-build-tree)
 endif()
+
+# Plans played in physics (sim/, docs/simulation.md).
+if(SC_BUILD_SIM)
+    sc_add_test(tst_sim_physics SOURCES sim/tst_sim_physics.cpp LIBS sc::sim)
+endif()
