@@ -100,6 +100,8 @@ include(GNUInstallDirs)
 set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME Runtime)
 
 add_subdirectory(engine)
+# The simulated defenders; under sim/ once the simulator's own CMake file is there.
+add_subdirectory(sim/defence)
 if(SC_BUILD_SSL)
     add_subdirectory(ssl)
 endif()

@@ -314,3 +314,6 @@ if(SC_BUILD_GUI AND SC_BUILD_SSL AND SC_DPKG_SHLIBDEPS)
     set_tests_properties(tst_deb_package PROPERTIES LABELS package TIMEOUT 300
         RESOURCE_LOCK install-from-build-tree)
 endif()
+
+# The simulated defenders, pure geometry: positions integrated from their commands.
+sc_add_test(tst_defence SOURCES sim/tst_defence.cpp sim/defencescene.h LIBS sc::sim_defence)

@@ -18,6 +18,24 @@ double OpponentProfile::successFor(ActionKind kind, int targetRegion, int fromRe
     return kDefaultSuccess;
 }
 
+QString roleName(OpponentProfile::Role role)
+{
+    using Role = OpponentProfile::Role;
+    switch (role) {
+    case Role::Keeper:
+        return QStringLiteral("keeper");
+    case Role::Mark:
+        return QStringLiteral("mark");
+    case Role::Zone:
+        return QStringLiteral("zone");
+    case Role::Press:
+        return QStringLiteral("press");
+    case Role::Stand:
+        break;
+    }
+    return QStringLiteral("stand");
+}
+
 namespace {
 
 using Presence = XmlDocumentReader::Presence;
