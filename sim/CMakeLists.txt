@@ -3,6 +3,8 @@
 # that turn plan actions into robot commands, the defending opponents and
 # the episode runner that judges each episode with the engine's PlanRun.
 # Never a dependency of the engine or of `coach` itself: coach-sim links it.
+add_subdirectory(defence)
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 

@@ -318,4 +318,6 @@ endif()
 # Plans played in physics (sim/, docs/simulation.md).
 if(SC_BUILD_SIM)
     sc_add_test(tst_sim_physics SOURCES sim/tst_sim_physics.cpp LIBS sc::sim)
+    # The simulated defenders, pure geometry: positions integrated from their commands.
+    sc_add_test(tst_defence SOURCES sim/tst_defence.cpp sim/defencescene.h LIBS sc::sim_defence)
 endif()
