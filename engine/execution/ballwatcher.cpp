@@ -80,6 +80,13 @@ void BallWatcher::reset(double t, const Situation &situation, const Field &field
     mHolder = holderOf(situation);
     mLastOwn = mHolder.team == Holder::Team::Own ? mHolder.id : -1;
     mOut = situation.ball && exitOf(*situation.ball, field) != Exit::None;
+    mOpponentTouched = false;
+}
+
+void BallWatcher::touched(const Holder &by)
+{
+    if (by.team == Holder::Team::Opponent && mHolder.team != Holder::Team::Own)
+        mOpponentTouched = true;
 }
 
 BallWatcher::Change BallWatcher::update(double t, const Situation &situation, const Field &field)
@@ -98,6 +105,8 @@ BallWatcher::Change BallWatcher::update(double t, const Situation &situation, co
     const Holder now = mOut ? Holder{} : controlledHolder(seen);
     mHistory.push_back(seen);
     change.holderChanged = now != mHolder;
+    change.opponentTouched = mOpponentTouched && now.team != Holder::Team::Own;
+    mOpponentTouched = false;
     mHolder = now;
     if (now.team == Holder::Team::Own)
         mLastOwn = now.id;

@@ -57,12 +57,20 @@ public:
     {
         bool holderChanged = false;
         Exit exit = Exit::None; ///< set on the frame the ball left the field
+        /// An opponent touched the ball since the last frame while no own
+        /// robot held it (touched()): a ball it deflected is not ours any more.
+        bool opponentTouched = false;
     };
 
     /// Starts watching from @p situation at @p t (s; no change is reported
     /// for it; the ball's holder there is the nearest robot).
     void reset(double t, const Situation &situation, const Field &field);
     Change update(double t, const Situation &situation, const Field &field);
+    /// Robot @p by touched the ball since the last frame. Vision cannot see
+    /// a touch that does not stop the ball (a shot the keeper deflects); a
+    /// world that knows its contacts (the physics simulator) says so here,
+    /// and the next update() reports it.
+    void touched(const Holder &by);
 
     const Holder &holder() const { return mHolder; }
     /// The own robot that held the ball last (-1: none since reset()).
@@ -87,6 +95,7 @@ private:
     Holder mHolder;
     int mLastOwn = -1;
     bool mOut = false;
+    bool mOpponentTouched = false; ///< touched() since the last update()
 };
 
 } // namespace sc

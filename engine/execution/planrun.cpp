@@ -161,6 +161,8 @@ std::optional<PlayEnd> PlanRun::update(double t, const Situation &situation, con
         return goalScored();
     if (change.exit != BallWatcher::Exit::None)
         return finish(failure(), shotUnderWay() ? PlayCause::Missed : PlayCause::Out);
+    if (change.opponentTouched)
+        return finish(failure(), shotUnderWay() ? PlayCause::Saved : PlayCause::Intercepted);
     if (change.holderChanged) {
         const BallWatcher::Holder &now = mBall.holder();
         if (now.team == BallWatcher::Holder::Team::Opponent)

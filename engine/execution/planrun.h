@@ -64,8 +64,9 @@ struct PlayEnd
 /// is seen to happen ends it (BallWatcher):
 ///
 /// - the ball into the opponents' goal: success (goal);
-/// - an opponent takes the ball: the step's ball action failed
-///   (intercepted; saved during a shot);
+/// - an opponent takes the ball, or touches it while no own robot holds it
+///   (touched(), from a world that knows its contacts): the step's ball
+///   action failed (intercepted; saved during a shot);
 /// - an own robot the plan did not pass to takes it: failed (lost);
 /// - the ball leaves the field: failed (out; missed during a shot);
 /// - the last step's pass received, or its moves and dribbles given their
@@ -89,6 +90,11 @@ public:
 
     /// One frame (@p t in s, increasing); the end when the plan ended on it.
     std::optional<PlayEnd> update(double t, const Situation &situation, const World &world);
+    /// Robot @p by touched the ball since the last frame, as a world that
+    /// knows its contacts says (BallWatcher::touched): an opponent's touch
+    /// of a ball no own robot holds ends the plan on the next update() as
+    /// if it had taken the ball (intercepted; saved during a shot).
+    void touched(const BallWatcher::Holder &by) { mBall.touched(by); }
     /// Ends the plan from outside, learning nothing (Stopped, Vanished).
     PlayEnd stop(PlayCause cause);
     /// The referee gave us a goal while the plan ran: success (goal).

@@ -118,6 +118,7 @@ class TestPlanRun : public QObject
 private slots:
     void passReceivedThenGoal();
     void passIntercepted();
+    void passDeflectedByATouch();
     void shotSavedAndMissed();
     void ballOutAndLostToATeammate();
     void ballFlyingPastARobotIsNobodys();
@@ -172,6 +173,33 @@ void TestPlanRun::passIntercepted()
     QCOMPARE(end->cause, PlayCause::Intercepted);
     QCOMPARE(end->outcome, Outcome::failed(1, 1));
     QVERIFY(end->learned());
+}
+
+void TestPlanRun::passDeflectedByATouch()
+{
+    // The ball flies past a defender, which vision takes for nobody's; a
+    // world that saw the defender's contact reports it, and the pass is lost.
+    Coach coach(passAndShoot());
+    for (const bool reported : {false, true}) {
+        Scene start;
+        const Vec2 midway = (start.a + start.b) / 2;
+        start.opponents.push_back(midway + Vec2(0, 1150)); // off the pass line at the pick
+        Run r(coach, 1, start);
+        const auto end = r.until(
+            1.5,
+            [&](double t, Scene &s) {
+                s.opponents.back() = midway + Vec2(0, 130); // steps in, the ball brushes it
+                s.ball = rolled(start.a + Vec2(100, 0), start.b - Vec2(300, 0), 4000, 0.2, t);
+                if (reported && (*s.ball - midway).norm() < 50)
+                    r.run->touched({BallWatcher::Holder::Team::Opponent, 0});
+            },
+            start);
+        QCOMPARE(end.has_value(), reported);
+        if (reported) {
+            QCOMPARE(end->cause, PlayCause::Intercepted);
+            QCOMPARE(end->outcome, Outcome::failed(1, 1));
+        }
+    }
 }
 
 void TestPlanRun::shotSavedAndMissed()
