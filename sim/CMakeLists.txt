@@ -13,7 +13,10 @@ add_library(sc_sim STATIC
     physics/physicsoptions.h
     physics/ballmodel.cpp physics/ballmodel.h
     physics/physicsworld.cpp physics/physicsworld.h
+    skills/motion.cpp skills/motion.h
+    skills/planskills.cpp skills/planskills.h
+    episode/episode.cpp episode/episode.h
 )
 add_library(sc::sim ALIAS sc_sim)
-target_link_libraries(sc_sim PUBLIC sc::engine PRIVATE PkgConfig::ODE sc::warnings)
+target_link_libraries(sc_sim PUBLIC sc::engine sc::sim_defence PRIVATE PkgConfig::ODE sc::warnings)
 sc_precompile(sc_sim)

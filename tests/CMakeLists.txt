@@ -318,6 +318,7 @@ endif()
 # Plans played in physics (sim/, docs/simulation.md).
 if(SC_BUILD_SIM)
     sc_add_test(tst_sim_physics SOURCES sim/tst_sim_physics.cpp LIBS sc::sim)
+    sc_add_test(tst_sim_episode SOURCES sim/tst_sim_episode.cpp testplans.h LIBS sc::sim)
     # The simulated defenders, pure geometry: positions integrated from their commands.
     sc_add_test(tst_defence SOURCES sim/tst_defence.cpp sim/defencescene.h LIBS sc::sim_defence)
 endif()

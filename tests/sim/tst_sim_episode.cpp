@@ -1,0 +1,188 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Episodes in physics judged by the engine's PlanRun: an open pass is
+// received, one through a defender is intercepted, a shot at an empty goal
+// scores, a keeper saves a weak central shot; the recorded frames keep the
+// physics' limits; the same seed plays the same episode.
+#include "sim/defence/defence.h"
+#include "sim/episode/episode.h"
+#include "sim/physics/physicsworld.h"
+#include "testplans.h"
+
+#include <QTest>
+
+using namespace sc;
+using namespace sc::sim;
+using namespace sc::test;
+
+namespace {
+
+const Field kField;
+
+/// Plans for the scenes: 0 a pass A -> B in our half (32 to 35: no goal
+/// opportunity on the way), 1 a shot by A, 2 the paper's pass then shot,
+/// 3 a dribble and a move.
+Planbase scenePlans()
+{
+    const Variant back{{ballcarrier("A", "32"), player("B", "35")}};
+    Plan pass{QStringLiteral("pass"), {}, {back}, {}};
+    const Variant passing{{ballcarrier("A", "35"), player("B", "38")}};
+    pass.steps.push_back({{}, {sc::test::pass("A", "B")}});
+    Plan shot{QStringLiteral("shot"), {}, {Variant{{ballcarrier("A", "38")}}}, {}};
+    shot.steps.push_back({{}, {goalshot("A")}});
+    Plan passShot{QStringLiteral("pass-shot"), {}, {passing}, {}};
+    passShot.steps.push_back({{}, {sc::test::pass("A", "B")}});
+    passShot.steps.push_back({{ballcarrier("B", "38")}, {goalshot("B")}});
+    Plan run{QStringLiteral("run"), {}, {passing}, {}};
+    run.steps.push_back({{}, {dribble("A", 36), move("B", 28)}});
+    return {QStringLiteral("scenes"), {}, std::nullopt, {pass, shot, passShot, run}};
+}
+
+/// Own robot 1 in @p carrierRegion with the ball in front of it, robot 2
+/// three regions ahead (in 28 when the carrier is in 38).
+Situation scene(int carrierRegion, std::vector<Vec2> opponents = {})
+{
+    Situation s;
+    s.field = kField;
+    const Vec2 a = kField.regionCenter(carrierRegion);
+    const int other = carrierRegion == 38 ? 28 : carrierRegion + 3;
+    s.own = {{1, a, 0}, {2, kField.regionCenter(other), 0}};
+    s.ball = a + Vec2(100, 0);
+    for (int i = 0; i < int(opponents.size()); ++i)
+        s.opponents.push_back({10 + i, opponents[std::size_t(i)], 0});
+    return s;
+}
+
+/// Plays plan @p plan of scenePlans() in @p situation; @p sink sees the frames.
+EpisodeResult playPlan(int plan, const Situation &situation, std::uint64_t seed,
+                       const FrameSink &sink = {})
+{
+    Coach coach(scenePlans());
+    const World world = coach.prepare(situation);
+    for (const ApplicablePlan &a : coach.applicable(world))
+        if (a.plan == plan)
+            return Episode(coach, situation, nullptr, EpisodeOptions{}).play(a, seed, sink);
+    qFatal("plan %d is not applicable", plan);
+}
+
+QString describe(const EpisodeResult &r)
+{
+    return QStringLiteral("%1 at step %2 after %3 s")
+        .arg(playCauseName(r.end.cause))
+        .arg(r.step)
+        .arg(r.seconds);
+}
+
+} // namespace
+
+class TestSimEpisode : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void openPassIsReceived()
+    {
+        int received = 0;
+        for (std::uint64_t seed = 0; seed < 10; ++seed) {
+            const EpisodeResult r = playPlan(0, scene(32), seed);
+            received += r.end.cause == PlayCause::Completed;
+            if (r.end.cause != PlayCause::Completed)
+                qWarning("seed %d: %s", int(seed), qPrintable(describe(r)));
+        }
+        QVERIFY2(received >= 9, qPrintable(QString::number(received)));
+    }
+
+    void passThroughADefenderIsIntercepted()
+    {
+        const Vec2 midway = (kField.regionCenter(32) + kField.regionCenter(35)) / 2;
+        for (std::uint64_t seed = 0; seed < 3; ++seed) {
+            const EpisodeResult r = playPlan(0, scene(32, {midway}), seed);
+            QVERIFY2(r.end.cause == PlayCause::Intercepted, qPrintable(describe(r)));
+            QCOMPARE(r.end.outcome, Outcome::failed(1, 1));
+            QVERIFY(r.end.learned());
+        }
+    }
+
+    void shotAtAnEmptyGoalScores()
+    {
+        for (std::uint64_t seed = 0; seed < 3; ++seed) {
+            const EpisodeResult r = playPlan(1, scene(38), seed);
+            QVERIFY2(r.end.cause == PlayCause::Goal, qPrintable(describe(r)));
+            QCOMPARE(r.end.outcome, Outcome::success());
+        }
+    }
+
+    void passThenShotScores()
+    {
+        const EpisodeResult r = playPlan(2, scene(35), 1);
+        QVERIFY2(r.end.cause == PlayCause::Goal, qPrintable(describe(r)));
+        QCOMPARE(r.step, 2);
+    }
+
+    void movesAndDribblesComplete()
+    {
+        const EpisodeResult r = playPlan(3, scene(35), 0);
+        QVERIFY2(r.end.cause == PlayCause::Completed, qPrintable(describe(r)));
+    }
+
+    void framesKeepThePhysicsLimits()
+    {
+        std::vector<WorldView> frames;
+        const EpisodeResult r = playPlan(2, scene(35, {{0, 1500}, {-1500, -1000}}), 3,
+                                         [&](const WorldView &v) { frames.push_back(v); });
+        QVERIFY(frames.size() > 60);
+        QVERIFY2(r.end.cause == PlayCause::Goal, qPrintable(describe(r)));
+        for (const WorldView &v : frames) {
+            QVERIFY(v.ballVelocity.norm() <= 6500 + 1e-6);
+            std::vector<BodyState> all = v.ours;
+            all.insert(all.end(), v.theirs.begin(), v.theirs.end());
+            for (std::size_t i = 0; i < all.size(); ++i) {
+                QVERIFY(all[i].velocity.norm() <= 3000 + 1e-6);
+                for (std::size_t j = i + 1; j < all.size(); ++j)
+                    QVERIFY2((all[i].position - all[j].position).norm() >= 180,
+                             qPrintable(QStringLiteral("robots %1 and %2 overlap at %3 s")
+                                            .arg(all[i].id)
+                                            .arg(all[j].id)
+                                            .arg(v.time)));
+            }
+        }
+    }
+
+    void sameSeedSameEpisode()
+    {
+        std::vector<WorldView> a, b, c;
+        const Situation s = scene(35, {{500, 1200}});
+        playPlan(2, s, 7, [&](const WorldView &v) { a.push_back(v); });
+        playPlan(2, s, 7, [&](const WorldView &v) { b.push_back(v); });
+        playPlan(2, s, 8, [&](const WorldView &v) { c.push_back(v); });
+        QCOMPARE(a.size(), b.size());
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            QCOMPARE(a[i].ball.x(), b[i].ball.x());
+            QCOMPARE(a[i].ball.y(), b[i].ball.y());
+            QCOMPARE(a[i].ours[1].position.x(), b[i].ours[1].position.x());
+        }
+        QVERIFY(a.size() != c.size() || a.back().ball != c.back().ball);
+    }
+
+    void keeperSavesAWeakCentralShot()
+    {
+        // The default defence: the robot in its penalty area keeps goal.
+        PhysicsWorld world(kField, PhysicsOptions{}, 0);
+        world.addRobot(PhysicsWorld::Team::Theirs, 5, {4300, 300}, M_PI);
+        world.setBall({2500, 0}, {2500, 0});
+        Defence defence(kField, nullptr, world.view());
+        bool saved = false;
+        for (int frame = 0; frame < 180 && !saved; ++frame) {
+            const std::vector<RobotCommand> c = defence.commands(world.view());
+            world.setCommand(PhysicsWorld::Team::Theirs, 0, c.front());
+            for (int s = 0; s < 3; ++s)
+                world.step();
+            for (const PhysicsWorld::Touch &t : world.takeTouches())
+                saved = saved || (t.team == PhysicsWorld::Team::Theirs && t.id == 5);
+        }
+        QVERIFY(saved);
+        QVERIFY(world.view().ball.x() < kField.length / 2);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestSimEpisode)
+#include "tst_sim_episode.moc"
