@@ -246,10 +246,12 @@ SimulationReport Simulator::run(SimulationPolicy policy, int episodes, std::uint
         const bool switched = mAfter && e >= mSwitchAt;
         const bool committed =
             policy == SimulationPolicy::Commit && e >= episodes - kCommitEpisodes;
-        const int chosen = choose(policy, rng, weights, switched, committed);
-        const Outcome outcome = play(chosen, rng, switched);
+        const int chosen = mOnly >= 0 ? mOnly : choose(policy, rng, weights, switched, committed);
+        const PlayedOutcome played =
+            mSource ? mSource(chosen, rng) : PlayedOutcome{play(chosen, rng, switched)};
+        const Outcome &outcome = played.outcome;
         const bool success = outcome.isSuccess();
-        if (isCoachPolicy(policy))
+        if (isCoachPolicy(policy) && played.learned)
             SelectionCycle::learn(mCoach, applicable[std::size_t(chosen)], outcome);
         if (policy == SimulationPolicy::Weights)
             updateWeight(weights, chosen, success);

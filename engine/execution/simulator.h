@@ -95,6 +95,19 @@ double planSuccessProbability(const PlanTimeline &timeline, const OpponentProfil
 double planSuccessProbability(const std::vector<PlanTimeline::ActionSpan> &actions,
                               const OpponentProfile &opponent);
 
+/// An episode's outcome from elsewhere than the opponent's rules.
+struct PlayedOutcome
+{
+    Outcome outcome;
+    bool learned = true; ///< false: the Coach learns nothing from it (nothing moved)
+};
+/// Plays one episode of applicable plan @p applicable (an index into
+/// Simulator::applicable()) with randomness from @p rng: the seam through
+/// which `coach play` and `coach simulate --physics` play the episodes in
+/// physics while the policies, the learning and the report stay the
+/// Simulator's own.
+using OutcomeSource = std::function<PlayedOutcome(int applicable, Rng &rng)>;
+
 /// Reports progress during Simulator::run; returns false to stop the run.
 /// Called from the thread that runs the simulation.
 using SimulationProgress = std::function<bool(int episodesDone)>;
@@ -120,6 +133,12 @@ public:
     /// From episode @p atEpisode (0-based) on, the opponent is @p profile:
     /// an opponent that changes (`coach simulate --switch-to P --switch-at N`).
     void setSwitch(OpponentProfile profile, int atEpisode);
+    /// Where run() takes each episode's outcome from; empty (the default):
+    /// play(), the opponent's rules.
+    void setOutcomeSource(OutcomeSource source) { mSource = std::move(source); }
+    /// Every episode plays applicable plan @p i whatever the policy
+    /// (`coach play --plan`); the coach policy still learns. -1: the policy chooses.
+    void setOnlyPlan(int i) { mOnly = i; }
     /// Whether run() fills SimulationReport::chosenProbabilities.
     void setRecordChosen(bool record) { mRecordChosen = record; }
 
@@ -158,6 +177,8 @@ private:
     std::optional<Against> mAfter; ///< the switched-to opponent
     int mSwitchAt = -1;
     bool mRecordChosen = false;
+    OutcomeSource mSource;
+    int mOnly = -1;
 };
 
 } // namespace sc

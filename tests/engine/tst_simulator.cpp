@@ -18,6 +18,7 @@ private slots:
     void commitIsTheCoachToldTheHorizon();
     void seededRunsRepeat();
     void noApplicablePlan();
+    void outcomesFromASource();
     void progressAndCancel();
     void outcomesAndCurve();
     void windowsOfTheEpisodesAsked();
@@ -179,6 +180,32 @@ void TestSimulator::noApplicablePlan()
     const SimulationReport r = sim.run(SimulationPolicy::Coach, 10, 1);
     QVERIFY(r.plans.empty());
     QCOMPARE(r.successes, 0);
+}
+
+void TestSimulator::outcomesFromASource()
+{
+    // The physics' seam: the source plays, the policy and the learning stay.
+    Coach coach(paperFig5());
+    Simulator sim(coach, fig5Situation(), profile());
+    std::vector<int> played;
+    int calls = 0;
+    sim.setOutcomeSource([&](int i, Rng &) {
+        played.push_back(i);
+        // Every other episode is one the Coach learns nothing from.
+        return PlayedOutcome{Outcome::failed(1, 1), ++calls % 2 == 0};
+    });
+    sim.setOnlyPlan(1);
+    const SimulationReport r = sim.run(SimulationPolicy::Coach, 10, 2);
+    QCOMPARE(r.successes, 0);
+    QCOMPARE(played, std::vector<int>(10, 1));
+    QCOMPARE(r.plans[1].chosen, 10);
+    // Five failures learned, not ten: the same as learning five by hand.
+    Coach byHand(paperFig5());
+    const auto applicable = byHand.applicable(byHand.prepare(fig5Situation()));
+    for (int k = 0; k < 5; ++k)
+        byHand.learn(applicable[1], Outcome::failed(1, 1));
+    QCOMPARE(coach.memory().tables(), byHand.memory().tables());
+    QVERIFY(!coach.memory().tables().isEmpty());
 }
 
 void TestSimulator::progressAndCancel()
