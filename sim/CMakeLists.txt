@@ -16,7 +16,16 @@ add_library(sc_sim STATIC
     skills/motion.cpp skills/motion.h
     skills/planskills.cpp skills/planskills.h
     episode/episode.cpp episode/episode.h
+    episode/episodesource.cpp episode/episodesource.h
 )
 add_library(sc::sim ALIAS sc_sim)
 target_link_libraries(sc_sim PUBLIC sc::engine sc::sim_defence PRIVATE PkgConfig::ODE sc::warnings)
 sc_precompile(sc_sim)
+
+# The recorder writes SSL logs (`coach play --record`): protobuf, so a
+# library of its own that only coach-sim links.
+if(SC_BUILD_SSL)
+    add_library(sc_sim_record STATIC episode/recorder.cpp episode/recorder.h)
+    add_library(sc::sim_record ALIAS sc_sim_record)
+    target_link_libraries(sc_sim_record PUBLIC sc::sim PRIVATE sc::ssl sc::warnings)
+endif()

@@ -14,6 +14,7 @@ add_library(sc_coach_cli STATIC
     inputs.cpp inputs.h
     session.cpp session.h
     sessionoptions.cpp sessionoptions.h
+    simcommands.cpp simcommands.h
     live/sslcommands.cpp live/sslcommands.h
     applicablecommand.cpp
     assesscommand.cpp
@@ -68,6 +69,20 @@ if(SC_BUILD_SSL)
     # `coach replay` and `coach live` need it.
     add_dependencies(coach coach-ssl)
     install(TARGETS coach-ssl RUNTIME DESTINATION ${SC_COACH_LIBEXEC_DIR})
+endif()
+
+# play and simulate --physics: the physics simulator (ODE) and, for
+# --record, the SSL log writer (protobuf).
+if(SC_BUILD_SIM AND SC_BUILD_SSL)
+    qt_add_executable(coach-sim sim/simmain.cpp
+        sim/playargs.cpp sim/playargs.h
+        sim/playcommand.cpp sim/playcommand.h
+        sim/playoutput.cpp sim/playoutput.h)
+    set_target_properties(coach-sim PROPERTIES MACOSX_BUNDLE OFF)
+    target_link_libraries(coach-sim PRIVATE sc_coach_cli sc::sim sc::sim_record sc::warnings)
+    # `coach play` and `coach simulate --physics` need it.
+    add_dependencies(coach coach-sim)
+    install(TARGETS coach-sim RUNTIME DESTINATION ${SC_COACH_LIBEXEC_DIR})
 endif()
 
 install(TARGETS coach RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

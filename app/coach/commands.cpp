@@ -7,8 +7,8 @@ const std::vector<Command> &commands()
 {
     static const std::vector<Command> all{
         validateCommand(), applicableCommand(), assessCommand(),   pickCommand(),
-        learnCommand(),    benchCommand(),      simulateCommand(), renderCommand(),
-        mapCommand(),      replayCommand(),     liveCommand(),
+        learnCommand(),    benchCommand(),      simulateCommand(), playCommand(),
+        renderCommand(),   mapCommand(),        replayCommand(),   liveCommand(),
     };
     return all;
 }

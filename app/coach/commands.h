@@ -12,6 +12,7 @@ Command pickCommand();
 Command learnCommand();
 Command benchCommand();
 Command simulateCommand();
+Command playCommand();
 Command renderCommand();
 Command mapCommand();
 Command replayCommand();

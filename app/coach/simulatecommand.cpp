@@ -2,6 +2,7 @@
 #include "app/coach/commands.h"
 #include "app/coach/inputs.h"
 #include "app/coach/sessionoptions.h"
+#include "app/coach/simcommands.h"
 
 #include "engine/execution/simulator.h"
 #include "engine/model/opponentprofile.h"
@@ -26,6 +27,7 @@ struct SimulateArgs
     qint64 switchAt = -1;
     bool stats = false;
     bool json = false;
+    bool physics = false; ///< outcomes from physics (coach-sim), not the rules
 };
 
 /// How fast the policy learns (--stats): the adaptation benchmark's numbers.
@@ -62,9 +64,11 @@ QJsonObject reportJson(const SimulationReport &report, const Session &session,
                        {QStringLiteral("policy"), policyName(report.policy)},
                        {QStringLiteral("successes"), report.successes},
                        {QStringLiteral("success_rate"), report.successRate()},
-                       {QStringLiteral("oracle_rate"), report.oracleRate},
                        {QStringLiteral("windows"), windows},
                        {QStringLiteral("plans"), plans}};
+    // Physics has no true rates to be best of.
+    if (!args.physics)
+        result.insert(QStringLiteral("oracle_rate"), report.oracleRate);
     if (isCoachPolicy(report.policy))
         session.addSelectionJson(result);
     if (report.switchAt >= 0) {
@@ -84,8 +88,12 @@ void printReport(const SimulationReport &report, const Session &session, const S
     const Planbase &pb = session.coach->planbase();
     io.out << report.episodes << " episodes, policy " << policyName(report.policy) << ": "
            << report.successes << " successes, rate "
-           << QString::number(report.successRate(), 'f', 3) << " (best plan's true rate "
-           << QString::number(report.oracleRate, 'f', 3) << ")\nwindows:";
+           << QString::number(report.successRate(), 'f', 3);
+    if (args.physics)
+        io.out << " (played in physics)";
+    else
+        io.out << " (best plan's true rate " << QString::number(report.oracleRate, 'f', 3) << ')';
+    io.out << "\nwindows:";
     for (double w : report.windows)
         io.out << ' ' << QString::number(w, 'f', 3);
     // Each column as wide as its widest cell: names to the left, numbers to the right.
@@ -157,6 +165,10 @@ struct SimulateOptions
         QStringLiteral("Episodes played against --opponent before --switch-to takes over "
                        "(default: half of --episodes)."),
         QStringLiteral("N")};
+    QCommandLineOption physics{
+        QStringLiteral("physics"),
+        QStringLiteral("Play each episode in the physics simulator as `coach play` does, instead "
+                       "of drawing outcomes from the opponent's rules (its <defence> plays).")};
     QCommandLineOption runs{
         QStringLiteral("runs"),
         QStringLiteral("Independent runs with seeds S, S+1, ..., each from the starting memory "
@@ -165,8 +177,8 @@ struct SimulateOptions
 
     void addTo(QCommandLineParser &parser, SessionOptions &session) const
     {
-        for (const auto &o :
-             {opponent, session.json, switchTo, stats, episodes, seed, policy, switchAt, runs})
+        for (const auto &o : {opponent, session.json, switchTo, stats, episodes, seed, policy,
+                              switchAt, runs, physics})
             parser.addOption(o);
         session.addMemoryOptions(parser, SessionOptions::Coaching::Adaptive);
     }
@@ -227,6 +239,11 @@ QString readArgs(const QCommandLineParser &parser, const SimulateOptions &o,
     }
     args.stats = parser.isSet(o.stats);
     args.json = session.isJson(parser);
+    args.physics = parser.isSet(o.physics);
+    if (args.physics && (parser.isSet(o.switchTo) || args.stats))
+        return QStringLiteral("--physics takes neither --switch-to nor --stats");
+    if (args.physics && args.policy == SimulationPolicy::Oracle)
+        return QStringLiteral("--physics has no oracle: the true rates are the rules'");
     if (parser.isSet(o.switchTo) && args.switchAt < 0)
         args.switchAt = args.episodes / 2;
     return {};
@@ -301,7 +318,16 @@ int run(const Command &self, const QStringList &args, Io &io)
     auto profiles = loadProfiles(parser, o, io);
     if (!session || !profiles)
         return InvalidInput;
+    if (a.physics && !simCommands().physics) {
+        io.err << "coach " << self.name << ": this program has no physics; --physics runs in "
+               << kSimProgram << '\n';
+        return InvalidInput;
+    }
+    const OpponentProfile opponent = profiles->front();
     Simulator simulator(*session->coach, session->situation, std::move(profiles->front()));
+    if (a.physics)
+        simulator.setOutcomeSource(
+            simCommands().physics(*session->coach, session->situation, opponent, simulator));
     if (profiles->size() > 1)
         simulator.setSwitch(std::move(profiles->back()), int(a.switchAt));
     simulator.setRecordChosen(a.stats);
@@ -313,15 +339,22 @@ int run(const Command &self, const QStringList &args, Io &io)
 
 Command simulateCommand()
 {
-    return makeCommand(
+    Command c = makeCommand(
         QStringLiteral("simulate"),
-        QStringLiteral("PLANBASE SITUATION --opponent PROFILE [--episodes N] [--seed S] "
-                       "[--policy coach|uniform|weights|oracle|commit] [--memory M] "
-                       "[--success-factor F] [--failure-factor F] "
-                       "[--selection proportional|thompson|greedy-mode] [--context] "
-                       "[--discount G] [--detect-change] [--sharpen N] [--samples N] [--adaptive] "
-                       "[--switch-to PROFILE [--switch-at N]] [--runs K] [--stats] [--json]"),
+        QStringLiteral(
+            "PLANBASE SITUATION --opponent PROFILE [--episodes N] [--seed S] "
+            "[--policy coach|uniform|weights|oracle|commit] [--memory M] "
+            "[--success-factor F] [--failure-factor F] "
+            "[--selection proportional|thompson|greedy-mode] [--context] "
+            "[--discount G] [--detect-change] [--sharpen N] [--samples N] [--adaptive] "
+            "[--switch-to PROFILE [--switch-at N]] [--runs K] [--stats] [--physics] [--json]"),
         QStringLiteral("Play executions against a simulated opponent, learning as it goes."), run);
+    // In physics the episodes are coach-sim's to play.
+    c.program = [](const QStringList &args) {
+        return args.contains(QStringLiteral("--physics")) ? QString::fromLatin1(kSimProgram)
+                                                          : QString();
+    };
+    return c;
 }
 
 } // namespace sc::cli
