@@ -319,6 +319,13 @@ endif()
 if(SC_BUILD_SIM)
     sc_add_test(tst_sim_physics SOURCES sim/tst_sim_physics.cpp LIBS sc::sim)
     sc_add_test(tst_sim_episode SOURCES sim/tst_sim_episode.cpp testplans.h LIBS sc::sim)
+    if(SC_BUILD_SSL)
+        # coach play and simulate --physics through `coach` (coach-sim).
+        sc_add_test(tst_sim_play SOURCES sim/tst_sim_play.cpp sim/causescenes.h processrun.h
+            LIBS sc::engine)
+        target_compile_definitions(tst_sim_play PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
+        add_dependencies(tst_sim_play coach coach-sim)
+    endif()
     # The simulated defenders, pure geometry: positions integrated from their commands.
     sc_add_test(tst_defence SOURCES sim/tst_defence.cpp sim/defencescene.h LIBS sc::sim_defence)
 endif()

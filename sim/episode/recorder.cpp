@@ -56,18 +56,25 @@ bool Recorder::open(const QString &path, const Field &field, QString *error)
         return false;
     }
     writeGeometry(mLastNs);
-    writeReferee(mLastNs, ssl::referee::Referee::STOP);
     return true;
 }
 
 void Recorder::startEpisode()
 {
-    mEpisodeStartNs = mLastNs + kSecondNs / 60;
-    writeReferee(mEpisodeStartNs, ssl::referee::Referee::FORCE_START);
+    mStarting = true;
 }
 
 void Recorder::frame(const WorldView &view)
 {
+    if (mStarting) {
+        // Before the first episode, half a second of STOP with its first
+        // frame: a reader's world is complete before play starts.
+        if (mFrame == 0)
+            holdFrames(view);
+        mEpisodeStartNs = mLastNs + kSecondNs / 60 - std::llround(view.time * 1e9);
+        writeReferee(mEpisodeStartNs, ssl::referee::Referee::FORCE_START);
+        mStarting = false;
+    }
     const std::int64_t ns = mEpisodeStartNs + std::llround(view.time * 1e9);
     if (mLastGeometryNs < 0 || ns - mLastGeometryNs >= kGeometryEveryNs)
         writeGeometry(ns);
@@ -77,7 +84,7 @@ void Recorder::frame(const WorldView &view)
     mLastView = view;
 }
 
-void Recorder::endEpisode()
+void Recorder::holdFrames(const WorldView &view)
 {
     const std::int64_t from = mLastNs + kSecondNs / 60;
     writeReferee(from, ssl::referee::Referee::STOP);
@@ -85,8 +92,13 @@ void Recorder::endEpisode()
         const std::int64_t ns = from + i * (kStopNs / kStopFrames);
         if (ns - mLastRefereeNs >= kRefereeEveryNs)
             writeReferee(ns, mCommand);
-        writeVision(ns, mLastView);
+        writeVision(ns, view);
     }
+}
+
+void Recorder::endEpisode()
+{
+    holdFrames(mLastView);
 }
 
 bool Recorder::close(QString *error)

@@ -33,7 +33,7 @@ public:
 
     /// Creates @p path (gzip when it ends in "gz"); false, with @p error set, when it cannot.
     bool open(const QString &path, const Field &field, QString *error);
-    /// An episode starts: FORCE_START.
+    /// An episode starts: FORCE_START with its first frame.
     void startEpisode();
     /// One vision frame of the episode under way (view.time from its start).
     void frame(const WorldView &view);
@@ -43,6 +43,8 @@ public:
     bool close(QString *error);
 
 private:
+    /// STOP, and @p view for half a second.
+    void holdFrames(const WorldView &view);
     void writeVision(std::int64_t ns, const WorldView &view);
     void writeGeometry(std::int64_t ns);
     void writeReferee(std::int64_t ns, int command);
@@ -57,6 +59,7 @@ private:
     std::uint32_t mFrame = 0;
     std::uint32_t mCommandCounter = 0;
     int mCommand = -1;
+    bool mStarting = false; ///< startEpisode() called, its first frame not yet seen
     WorldView mLastView;
 };
 

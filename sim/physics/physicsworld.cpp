@@ -273,11 +273,19 @@ void PhysicsWorld::step()
         driveRobot(*robot);
     if (mHeldBy >= 0)
         driveHeldBall();
+    // A fast ball would sink deeper than its radius into a robot in one
+    // step, and ODE would push it out on the far side: the step is split so
+    // that the ball moves at most half its radius between collisions.
+    const dReal *v = dBodyGetLinearVel(mOde->ball);
+    const double travel = std::hypot(v[0], v[1]) / kM * mOptions.step;
+    const int parts = std::clamp(int(std::ceil(travel / (mOptions.ballRadius / 2))), 1, 16);
     Contacts contacts{this};
-    dSpaceCollide2(mOde->ballGeom, reinterpret_cast<dGeomID>(mOde->space), &contacts,
-                   &Contacts::near);
-    dWorldQuickStep(mOde->world, mOptions.step);
-    dJointGroupEmpty(mOde->contacts);
+    for (int i = 0; i < parts; ++i) {
+        dSpaceCollide2(mOde->ballGeom, reinterpret_cast<dGeomID>(mOde->space), &contacts,
+                       &Contacts::near);
+        dWorldQuickStep(mOde->world, mOptions.step / parts);
+        dJointGroupEmpty(mOde->contacts);
+    }
     for (auto &robot : mRobots)
         robot->heading = std::remainder(robot->heading + robot->angularVelocity * mOptions.step,
                                         2 * std::numbers::pi);

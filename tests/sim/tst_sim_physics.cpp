@@ -160,6 +160,26 @@ private slots:
         QCOMPARE(world.takeTouches(), (std::vector<PhysicsWorld::Touch>{{Team::Theirs, 4}}));
     }
 
+    void wallOfRobotsStopsAShot()
+    {
+        // Robots 20 mm apart: no gap a ball at full speed gets through.
+        PhysicsWorld world(Field{}, PhysicsOptions{}, 0);
+        for (double y = -500; y <= 500; y += 200)
+            world.addRobot(Team::Theirs, int(y / 100 + 10), {3300, y}, 0);
+        for (double y : {0.0, 100.0, 186.0, -250.0}) {
+            world.setBall({2300, 0}, Eigen::Vector2d(1000, y).normalized() * 6500);
+            // It may go round the wall's end, never through it.
+            double before = 2300;
+            bool through = false;
+            run(world, 1.0, [&](const WorldView &v) {
+                through =
+                    through || (before < 3300 && v.ball.x() >= 3300 && std::abs(v.ball.y()) < 590);
+                before = v.ball.x();
+            });
+            QVERIFY2(!through, qPrintable(QString::number(y)));
+        }
+    }
+
     void kickSpeedReachesTheReceiver()
     {
         const BallModel model{PhysicsOptions{}};
