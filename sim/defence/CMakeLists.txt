@@ -7,9 +7,12 @@ add_library(sc_sim_defence STATIC
     controller.cpp controller.h
     defence.cpp defence.h
     keeper.cpp keeper.h
+    marker.cpp marker.h
+    presser.cpp presser.h
     stand.h
     steering.cpp steering.h
     viewhistory.cpp viewhistory.h
+    zone.cpp zone.h
     ${PROJECT_SOURCE_DIR}/sim/robotcommand.h
 )
 add_library(sc::sim_defence ALIAS sc_sim_defence)

@@ -3,8 +3,11 @@
 
 #include "sim/defence/assignment.h"
 #include "sim/defence/keeper.h"
+#include "sim/defence/marker.h"
+#include "sim/defence/presser.h"
 #include "sim/defence/stand.h"
 #include "sim/defence/steering.h"
+#include "sim/defence/zone.h"
 
 #include <algorithm>
 #include <cmath>
@@ -27,9 +30,11 @@ std::unique_ptr<Controller> makeController(const Field &field, const Behaviour &
     case Role::Keeper:
         return std::make_unique<Keeper>(field, limits, distanceOf(behaviour));
     case Role::Mark:
+        return std::make_unique<Marker>(field, limits, behaviour.target, distanceOf(behaviour));
     case Role::Zone:
+        return std::make_unique<Zone>(field, limits, behaviour.regions.value_or(RegionSet()));
     case Role::Press:
-        // Their controllers come in the next commits; until then they stand.
+        return std::make_unique<Presser>(field, limits, distanceOf(behaviour));
     case Role::Stand:
         break;
     }

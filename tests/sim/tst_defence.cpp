@@ -58,6 +58,12 @@ private slots:
     void standDoesNotMove();
     void speedLimitRespected();
     void reactionDelaysTheResponse();
+    void markerEndsGoalSideOfItsAttacker();
+    void markRulePicksTheUnmarkedNearestGoal();
+    void zoneStepsIntoAPassLineThroughIt();
+    void zoneIgnoresAPassLineOutsideIt();
+    void presserClosesAndStopsShort();
+    void defendersKeepApart();
 };
 
 void TestDefence::defaultKeeperIsNearestInsidePenaltyArea()
@@ -194,6 +200,125 @@ void TestDefence::reactionDelaysTheResponse()
              qPrintable(QString::number(s.theirs(1).position.y())));
     s.run(defence, 0.25);
     QVERIFY(s.theirs(1).position.y() < settled - 10);
+}
+
+void TestDefence::markerEndsGoalSideOfItsAttacker()
+{
+    DefenceScene s;
+    s.view.theirs = {DefenceScene::body(2, 0, -1500)};
+    s.view.ours = {DefenceScene::body(7, 2000, 1000), DefenceScene::body(8, 1000, -1400)};
+    s.view.ours[0].velocity = {0, -800};
+    OpponentProfile::Behaviour mark = make(Role::Mark);
+    mark.target = 7;
+    const OpponentProfile profile = oneRobot(2, mark);
+    Defence defence(s.field, &profile, s.view);
+    s.run(defence, 2); // the attacker runs across
+    s.ours(7).velocity = {0, 0};
+    s.run(defence, 2);
+    const Eigen::Vector2d a = s.ours(7).position;
+    const Eigen::Vector2d m = s.theirs(2).position;
+    QVERIFY2(std::abs((m - a).norm() - 300) < 15, qPrintable(QString::number((m - a).norm())));
+    QVERIFY(offLine(m, a, s.field.opponentGoal()) < 15);
+    QVERIFY(m.x() > a.x()); // goal side
+}
+
+void TestDefence::markRulePicksTheUnmarkedNearestGoal()
+{
+    DefenceScene s;
+    s.view.theirs = {DefenceScene::body(1, 2500, -500), DefenceScene::body(2, 500, 1500),
+                     DefenceScene::body(3, 0, 0)};
+    s.view.ours = {DefenceScene::body(7, 3000, 500), DefenceScene::body(8, 1000, -1000),
+                   DefenceScene::body(9, -2000, 0)};
+    OpponentProfile profile;
+    profile.defence = OpponentProfile::Defence{{}, {{make(Role::Mark), 2}}, std::nullopt};
+    Defence defence(s.field, &profile, s.view);
+    // 7 is nearest the goal and 1 nearest to it; then 8, and 3 nearest to it.
+    QCOMPARE(defence.behaviourOf(1).role, Role::Mark);
+    QCOMPARE(defence.behaviourOf(1).target, std::optional<int>(7));
+    QCOMPARE(defence.behaviourOf(3).role, Role::Mark);
+    QCOMPARE(defence.behaviourOf(3).target, std::optional<int>(8));
+    QCOMPARE(defence.behaviourOf(2).role, Role::Stand);
+    s.run(defence, 3);
+    QVERIFY(s.theirs(3).position.x() > s.ours(8).position.x());
+    QVERIFY(std::abs((s.theirs(3).position - s.ours(8).position).norm() - 300) < 15);
+}
+
+/// Regions 37 and 47: x 900..1800, y -750..750; home (1350, 0).
+static OpponentProfile zoneProfile()
+{
+    OpponentProfile::Behaviour zone = make(Role::Zone);
+    zone.regions = RegionSet::parse(u"37 47");
+    return oneRobot(1, zone);
+}
+
+void TestDefence::zoneStepsIntoAPassLineThroughIt()
+{
+    DefenceScene s;
+    s.view.theirs = {DefenceScene::body(1, 1350, 0)};
+    s.view.ball = {1700, 2500};
+    const OpponentProfile profile = zoneProfile();
+    Defence defence(s.field, &profile, s.view);
+    s.run(defence, 1);
+    QVERIFY((s.theirs(1).position - Eigen::Vector2d(1350, 0)).norm() < 6);
+    s.view.ballVelocity = {0, -3000}; // a pass down x = 1700, through the zone
+    while (s.view.ball.y() > 0)
+        s.run(defence, DefenceScene::kPeriod);
+    QVERIFY2(std::abs(s.theirs(1).position.x() - 1700) < 50,
+             qPrintable(QString::number(s.theirs(1).position.x())));
+}
+
+void TestDefence::zoneIgnoresAPassLineOutsideIt()
+{
+    DefenceScene s;
+    s.view.theirs = {DefenceScene::body(1, 1350, 0)};
+    s.view.ball = {2500, 2500};
+    const OpponentProfile profile = zoneProfile();
+    Defence defence(s.field, &profile, s.view);
+    s.view.ballVelocity = {0, -3000}; // down x = 2500, the next column
+    s.run(defence, 1.5);
+    QVERIFY((s.theirs(1).position - Eigen::Vector2d(1350, 0)).norm() < 6);
+}
+
+void TestDefence::presserClosesAndStopsShort()
+{
+    DefenceScene s;
+    s.view.theirs = {DefenceScene::body(1, 2500, 1500)};
+    s.view.ours = {DefenceScene::body(7, 0, 0), DefenceScene::body(8, 1500, 1500)};
+    s.view.ball = {90, 0};
+    const OpponentProfile profile = oneRobot(1, make(Role::Press));
+    Defence defence(s.field, &profile, s.view);
+    double closest = 1e9;
+    for (int i = 0; i < 180; ++i) {
+        s.run(defence, DefenceScene::kPeriod);
+        closest = std::min(closest, (s.theirs(1).position - s.ours(7).position).norm());
+    }
+    const double d = (s.theirs(1).position - s.ours(7).position).norm();
+    QVERIFY2(std::abs(d - 380) < 15, qPrintable(QString::number(d)));
+    QVERIFY(closest > 360); // it never ran into the carrier
+    QVERIFY(s.maxSpeed[1] <= 3000 + 1e-9);
+    QVERIFY(s.maxSpeed[1] > 2900);
+}
+
+void TestDefence::defendersKeepApart()
+{
+    DefenceScene s;
+    // Three pressers from nearly the same spot at one carrier, and a marker
+    // whose place is where a presser wants to be.
+    s.view.theirs = {DefenceScene::body(1, 1500, 100), DefenceScene::body(2, 1500, -100),
+                     DefenceScene::body(3, 1700, 0), DefenceScene::body(4, -1000, 0)};
+    s.view.ours = {DefenceScene::body(7, 0, 0), DefenceScene::body(8, -400, 0)};
+    s.view.ball = {90, 0};
+    OpponentProfile profile;
+    OpponentProfile::Behaviour mark = make(Role::Mark, std::nullopt, std::nullopt, 250);
+    mark.target = 8;
+    profile.defence = OpponentProfile::Defence{{{4, mark}}, {{make(Role::Press), 3}}, std::nullopt};
+    Defence defence(s.field, &profile, s.view);
+    QCOMPARE(defence.behaviourOf(3).role, Role::Press);
+    s.run(defence, 4);
+    QVERIFY2(s.minDefenderDistance >= 180, qPrintable(QString::number(s.minDefenderDistance)));
+    // They did close in: each within 600 mm of the carrier.
+    for (int id : {1, 2, 3})
+        QVERIFY((s.theirs(id).position - s.ours(7).position).norm() < 600);
 }
 
 QTEST_GUILESS_MAIN(TestDefence)
