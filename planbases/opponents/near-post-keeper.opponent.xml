@@ -8,6 +8,8 @@
   learn it; context-aware records (the option context) can. Best against it: plans
   that shoot from column 8, e.g. left-underlap (left-wing-attack),
   long-ball-over-the-top (counter-attack), long-range-shot (edge-of-box).
+  In the simulator: a keeper who hugs his line (60 mm off it) and reacts
+  late, one marker, the rest standing.
 -->
 <opponent name="near-post-keeper">
   <rule kind="goalshot" regions="28 38 48 58" success="0.85"/>
@@ -16,4 +18,8 @@
   <rule kind="pass" regions="29 39 49 59" success="0.9"/>
   <rule kind="pass" success="0.6"/>
   <rule kind="dribble" success="0.7"/>
+  <defence>
+    <assign behaviour="keeper" distance="60" speed="1800" reaction="0.3"/>
+    <assign behaviour="mark"/>
+  </defence>
 </opponent>

@@ -8,6 +8,8 @@
   (left-wing-attack), right-wing-cut-inside-shot (right-wing-attack),
   counter-attack-central (central-buildup), counter-attack-left/right
   (counter-attack), long-range-shot (edge-of-box, crowded-box).
+  In the simulator: a keeper and four markers close (250 mm) on the
+  attackers nearest the goal; nobody presses the carrier.
 -->
 <opponent name="tight-marking">
   <rule kind="pass" regions="38 39 48 49" success="0.35"/>
@@ -17,4 +19,8 @@
   <rule kind="dribble" success="0.8"/>
   <rule kind="goalshot" regions="29 39 49 59" success="0.55"/>
   <rule kind="goalshot" success="0.45"/>
+  <defence>
+    <assign behaviour="keeper"/>
+    <assign count="4" behaviour="mark" distance="250" speed="2500" reaction="0.2"/>
+  </defence>
 </opponent>

@@ -7,6 +7,8 @@
   left-underlap (left-wing-attack), central-buildup-through-pivot
   (central-buildup), long-ball-over-the-top (counter-attack), long-range-shot
   (edge-of-box, crowded-box).
+  In the simulator: a slow keeper with a long reaction; a presser and two
+  markers that win their duels.
 -->
 <opponent name="weak-keeper">
   <rule kind="goalshot" regions="28 38 48 58" success="0.8"/>
@@ -14,4 +16,9 @@
   <rule kind="goalshot" success="0.7"/>
   <rule kind="dribble" success="0.4"/>
   <rule kind="pass" success="0.65"/>
+  <defence>
+    <assign behaviour="keeper" speed="1200" reaction="0.45"/>
+    <assign behaviour="press" speed="2800" reaction="0.15"/>
+    <assign count="2" behaviour="mark" speed="2800" reaction="0.15"/>
+  </defence>
 </opponent>

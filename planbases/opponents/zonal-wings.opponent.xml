@@ -7,6 +7,8 @@
   shots are good only from the centre of the box (39 49). Success depends
   on the region for every kind of action: what context-aware records
   (the option context) are for.
+  In the simulator: a keeper and three zones in the middle in front of the
+  box, so that the wings stay open as the rules say.
 -->
 <opponent name="zonal-wings">
   <rule kind="pass" regions="1-20 61-80" success="0.9"/>
@@ -15,4 +17,10 @@
   <rule kind="dribble" success="0.8"/>
   <rule kind="goalshot" regions="39 49" success="0.75"/>
   <rule kind="goalshot" success="0.4"/>
+  <defence>
+    <assign behaviour="keeper"/>
+    <assign behaviour="zone" regions="27-29 37-39"/>
+    <assign behaviour="zone" regions="47-49 57-59"/>
+    <assign behaviour="zone" regions="35-36 45-46"/>
+  </defence>
 </opponent>

@@ -199,6 +199,8 @@ private slots:
     void corruptMemoryIsAnError();
     void countsSaturateAtTheBound();
     void opponentRoundTrip();
+    void opponentDefence();
+    void opponentWithoutDefenceWritesNone();
     void opponentSuccessFor();
     void bigPlanbase();
     void saveReplacesAtomically();
@@ -408,6 +410,10 @@ void TestPlanbaseIo::bundledOpponents()
     QVERIFY2(again.value, qPrintable(diagnosticsText(again.diagnostics)));
     QVERIFY(*again.value == *read.value);
     QCOMPARE(writeOpponent(*again.value), written);
+    // Each bundled opponent plays a defence in the simulator, with a keeper.
+    QVERIFY(read.value->defence);
+    QVERIFY(!read.value->defence->rules.empty());
+    QCOMPARE(read.value->defence->rules.front().behaviour.role, OpponentProfile::Role::Keeper);
 }
 
 void TestPlanbaseIo::situationRoundTrip()
@@ -620,6 +626,76 @@ void TestPlanbaseIo::opponentRoundTrip()
     QVERIFY2(read.value, qPrintable(diagnosticsText(read.diagnostics)));
     QVERIFY(*read.value == profile);
     QCOMPARE(writeOpponent(*read.value), written);
+}
+
+void TestPlanbaseIo::opponentDefence()
+{
+    // Every element and attribute, out of canonical order and with a count of 1 spelt out.
+    const QByteArray text = R"(<opponent name="d">
+  <defence>
+    <others behaviour="press" reaction="0.1"/>
+    <assign behaviour="zone" regions="27-29 37" speed="1800" count="1"/>
+    <robot id="3" behaviour="mark" target="5" distance="250" speed="2500" reaction="0.2"/>
+    <assign count="2" behaviour="mark"/>
+    <robot id="0" behaviour="keeper" distance="60"/>
+    <robot id="15" behaviour="stand"/>
+  </defence>
+  <rule kind="pass" success="0.3"/>
+</opponent>)";
+    const OpponentReadResult read = readOpponent(text, QStringLiteral("o"));
+    QVERIFY2(read.value, qPrintable(diagnosticsText(read.diagnostics)));
+    using Role = OpponentProfile::Role;
+    QCOMPARE(read.value->rules.size(), std::size_t(1));
+    QVERIFY(read.value->defence);
+    const OpponentProfile::Defence &d = *read.value->defence;
+    QCOMPARE(d.robots.size(), std::size_t(3));
+    QCOMPARE(d.robots[0].id, 3);
+    QCOMPARE(d.robots[0].behaviour.role, Role::Mark);
+    QCOMPARE(d.robots[0].behaviour.target, std::optional<int>(5));
+    QCOMPARE(d.robots[0].behaviour.distance, std::optional<double>(250));
+    QCOMPARE(d.robots[0].behaviour.speed, std::optional<double>(2500));
+    QCOMPARE(d.robots[0].behaviour.reaction, std::optional<double>(0.2));
+    QCOMPARE(d.robots[1].behaviour.role, Role::Keeper);
+    QCOMPARE(d.robots[1].behaviour.distance, std::optional<double>(60));
+    QCOMPARE(d.robots[2].id, 15);
+    QCOMPARE(d.robots[2].behaviour.role, Role::Stand);
+    QCOMPARE(d.rules.size(), std::size_t(2));
+    QCOMPARE(d.rules[0].behaviour.role, Role::Zone);
+    QCOMPARE(d.rules[0].behaviour.regions, regions(u"27-29 37"));
+    QCOMPARE(d.rules[0].count, 1);
+    QCOMPARE(d.rules[1].count, 2);
+    QCOMPARE(d.rules[1].behaviour.target, std::nullopt);
+    QVERIFY(d.others);
+    QCOMPARE(d.others->role, Role::Press);
+    QCOMPARE(d.others->reaction, std::optional<double>(0.1));
+
+    const QByteArray written = writeOpponent(*read.value);
+    QVERIFY(written.contains(R"(<robot id="3" behaviour="mark" target="5" distance="250" )"
+                             R"(speed="2500" reaction="0.2"/>)"));
+    QVERIFY(written.contains(R"(<assign behaviour="zone" regions="27-29 37" speed="1800"/>)"));
+    QVERIFY(written.contains(R"(<assign count="2" behaviour="mark"/>)"));
+    QVERIFY(written.indexOf("<rule") < written.indexOf("<defence>"));
+    QVERIFY(written.indexOf("<assign") > written.lastIndexOf("<robot"));
+    QVERIFY(written.indexOf("<others") > written.lastIndexOf("<assign"));
+    const OpponentReadResult again = readOpponent(written, QStringLiteral("again"));
+    QVERIFY2(again.value, qPrintable(diagnosticsText(again.diagnostics)));
+    QCOMPARE(*again.value, *read.value);
+    QCOMPARE(writeOpponent(*again.value), written);
+
+    // An empty <defence/> (everyone stands) is kept apart from none.
+    const OpponentReadResult empty =
+        readOpponent("<opponent><defence/></opponent>", QStringLiteral("e"));
+    QVERIFY(empty.value && empty.value->defence);
+    QVERIFY(writeOpponent(*empty.value).contains("<defence/>"));
+}
+
+void TestPlanbaseIo::opponentWithoutDefenceWritesNone()
+{
+    const QByteArray text = R"(<opponent name="old"><rule kind="pass" success="0.3"/></opponent>)";
+    const OpponentReadResult read = readOpponent(text, QStringLiteral("o"));
+    QVERIFY(read.value);
+    QVERIFY(!read.value->defence);
+    QVERIFY(!writeOpponent(*read.value).contains("defence"));
 }
 
 void TestPlanbaseIo::opponentSuccessFor()
