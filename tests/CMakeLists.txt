@@ -103,7 +103,7 @@ target_include_directories(tst_sessionoptions PRIVATE ${PROJECT_SOURCE_DIR}/app/
 sc_add_test(tst_cli SOURCES cli/tst_cli.cpp)
 target_compile_definitions(tst_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>"
     PLANBASEGEN_BINARY="$<TARGET_FILE:sc-planbasegen>" SC_PROJECT_VERSION="${PROJECT_VERSION}"
-    SC_TEST_SSL=$<BOOL:${SC_BUILD_SSL}>)
+    SC_TEST_SSL=$<BOOL:${SC_BUILD_SSL}> SC_TEST_SIM=$<TARGET_EXISTS:coach-sim>)
 add_dependencies(tst_cli coach sc-planbasegen)
 if(SC_BUILD_GUI AND SC_BUILD_SSL)
     # A lean coach: no OpenGL, OSMesa, LLVM or Qt Gui unless it draws, no
@@ -113,6 +113,10 @@ if(SC_BUILD_GUI AND SC_BUILD_SSL)
         COACH_RENDER_BINARY="$<TARGET_FILE:coach-render>"
         COACH_SSL_BINARY="$<TARGET_FILE:coach-ssl>")
     add_dependencies(tst_lean coach coach-render coach-ssl)
+    if(TARGET coach-sim)
+        target_compile_definitions(tst_lean PRIVATE COACH_SIM_BINARY="$<TARGET_FILE:coach-sim>")
+        add_dependencies(tst_lean coach-sim)
+    endif()
 endif()
 sc_add_test(tst_adaptive_cli SOURCES cli/tst_adaptive_cli.cpp processrun.h)
 target_compile_definitions(tst_adaptive_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")

@@ -593,6 +593,8 @@ void TestCli::usageLinesListEveryOption()
     if (SC_TEST_SSL)
         commands << "replay"
                  << "live";
+    if (SC_TEST_SIM)
+        commands << "play";
     for (const char *cmd : commands) {
         const QString help =
             QString::fromUtf8(coach({QLatin1String(cmd), QStringLiteral("--help")}).out);

@@ -2,7 +2,8 @@
 // A lean `coach`: the commands that neither draw nor speak SSL never link
 // nor load OpenGL, OSMesa, LLVM, Qt Gui, protobuf or Qt Network (docs/performance.md, "Starting
 // `coach`"); the ones that draw run in coach-render, replay and live in coach-ssl, with their
-// arguments, output and exit code unchanged.
+// arguments, output and exit code unchanged; play and simulate --physics
+// run in coach-sim, the only program that loads the physics (ODE).
 #include "processrun.h"
 
 #include <QRegularExpression>
@@ -16,6 +17,9 @@ namespace {
 /// A library that only drawing needs, as ldd or /proc/PID/maps name it.
 const QRegularExpression kDrawingLibrary(
     QStringLiteral("lib(GL|OSMesa|LLVM|EGL|GLX|OpenGL|gallium|Qt6Gui)[^/\\s]*\\.so"));
+
+/// The physics library, that only coach-sim needs.
+const QRegularExpression kPhysicsLibrary(QStringLiteral("libode[^/\\s]*\\.so"));
 
 /// A library that only replay and live need.
 const QRegularExpression kSslLibrary(QStringLiteral("lib(protobuf|Qt6Network)[^/\\s]*\\.so"));
@@ -45,6 +49,11 @@ QString sslLibraries(const QString &text)
     return libraries(kSslLibrary, text);
 }
 
+QString physicsLibraries(const QString &text)
+{
+    return libraries(kPhysicsLibrary, text);
+}
+
 QString lddOf(const char *program)
 {
     const ProcessRun ldd = runProcess(QStringLiteral("ldd"), {QString::fromLocal8Bit(program)});
@@ -65,6 +74,7 @@ private slots:
     void drawingRunsInCoachRender();
     void sslRunsInCoachSsl_data();
     void sslRunsInCoachSsl();
+    void physicsRunsInCoachSim();
     void passesEverythingThrough_data();
     void passesEverythingThrough();
     void staysInCoach();
@@ -102,6 +112,13 @@ void TestLean::linkedLibraries()
                  sslLibraries(ssl).contains(u"libQt6Network"),
              qPrintable(ssl));
     QVERIFY2(drawingLibraries(ssl).isEmpty(), qPrintable(drawingLibraries(ssl)));
+    QVERIFY2(physicsLibraries(coach + render + ssl).isEmpty(),
+             qPrintable(physicsLibraries(coach + render + ssl)));
+#ifdef COACH_SIM_BINARY
+    const QString sim = lddOf(COACH_SIM_BINARY);
+    QVERIFY2(physicsLibraries(sim).contains(u"libode"), qPrintable(sim));
+    QVERIFY2(drawingLibraries(sim).isEmpty(), qPrintable(drawingLibraries(sim)));
+#endif
 }
 
 ProcessRun TestLean::coachWithMaps(const QStringList &args, QString *maps) const
@@ -229,6 +246,26 @@ void TestLean::sslRunsInCoachSsl()
     QVERIFY2(drawingLibraries(maps).isEmpty(), qPrintable(drawingLibraries(maps)));
 }
 
+// play through `coach`: ODE in the map, in coach-sim's, and not the renderer.
+void TestLean::physicsRunsInCoachSim()
+{
+#ifdef COACH_SIM_BINARY
+    QString maps;
+    const ProcessRun run =
+        coachWithMaps({QStringLiteral("play"), source("planbases/paper-fig6.planbase.xml"),
+                       source("planbases/situations/paper-fig6.situation.xml"),
+                       QStringLiteral("--episodes"), QStringLiteral("1"), QStringLiteral("--json")},
+                      &maps);
+    QVERIFY2(run.code == 0, run.err.constData());
+    QVERIFY2(run.out.startsWith("{\"episode\": 1, "), run.out.constData());
+    QVERIFY2(maps.contains(u"/coach-sim\n"), qPrintable(maps));
+    QVERIFY2(physicsLibraries(maps).contains(u"libode"), qPrintable(maps));
+    QVERIFY2(drawingLibraries(maps).isEmpty(), qPrintable(drawingLibraries(maps)));
+#else
+    QSKIP("built without the physics simulator (SC_BUILD_SIM)");
+#endif
+}
+
 void TestLean::passesEverythingThrough_data()
 {
     QTest::addColumn<QString>("variable");
@@ -243,6 +280,15 @@ void TestLean::passesEverythingThrough_data()
                                            QStringLiteral("--json")};
     QTest::newRow("live") << QStringLiteral("SC_COACH_SSL")
                           << QStringList{QStringLiteral("live"), QStringLiteral("--help")};
+#ifdef COACH_SIM_BINARY
+    QTest::newRow("play") << QStringLiteral("SC_COACH_SIM")
+                          << QStringList{QStringLiteral("play"), QStringLiteral("a b.xml"),
+                                         QStringLiteral("é"), QStringLiteral("--json")};
+    QTest::newRow("simulate --physics")
+        << QStringLiteral("SC_COACH_SIM")
+        << QStringList{QStringLiteral("simulate"), QStringLiteral("p.xml"), QStringLiteral("s.xml"),
+                       QStringLiteral("--physics")};
+#endif
 }
 
 // The variable names a stand-in that reports what it got.
@@ -277,7 +323,12 @@ void TestLean::staysInCoach()
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert(QStringLiteral("SC_COACH_RENDER"), fake);
     env.insert(QStringLiteral("SC_COACH_SSL"), fake);
+    env.insert(QStringLiteral("SC_COACH_SIM"), fake);
     const QStringList lines[] = {
+        {QStringLiteral("simulate"), source("planbases/paper-fig6.planbase.xml"),
+         source("planbases/situations/paper-fig6.situation.xml"), QStringLiteral("--opponent"),
+         source("planbases/opponents/weak-keeper.opponent.xml"), QStringLiteral("--episodes"),
+         QStringLiteral("10")},
         {QStringLiteral("map"), source("planbases/ssl-offense.planbase.xml"),
          source("planbases/situations/left-wing-attack.situation.xml"), QStringLiteral("--json")},
         {QStringLiteral("--help")},
@@ -289,7 +340,9 @@ void TestLean::staysInCoach()
     }
     const ProcessRun help =
         runProcess(QStringLiteral(COACH_BINARY), {QStringLiteral("--help")}, env);
-    QVERIFY2(help.out.contains("  replay ") && help.out.contains("  live "), help.out.constData());
+    QVERIFY2(help.out.contains("  replay ") && help.out.contains("  live ") &&
+                 help.out.contains("  play "),
+             help.out.constData());
 }
 
 void TestLean::missingHelper_data()
