@@ -9,7 +9,7 @@
 #   scripts/cli-golden.sh BINDIR OUT     # runs BINDIR/coach, writes OUT/
 #   scripts/cli-golden.sh OLD NEW        # the same for two builds, then diff
 #
-# BINDIR holds coach, coach-render and coach-ssl, and sc-loggen beside them
+# BINDIR holds coach, coach-render, coach-ssl (and coach-sim), and sc-loggen beside them
 # or in ../../tests (as build/test/app/coach does). Run it from the repository root:
 # the cases name the bundled files by relative path, so the diagnostics do
 # not depend on where the checkout is. Timings (bench) are masked.
@@ -34,6 +34,7 @@ record() {
     rm -rf "$out" "$scratch"
     mkdir -p "$out" "$scratch" "$data"
     export SC_COACH_RENDER="$bin/coach-render" SC_COACH_SSL="$bin/coach-ssl"
+    [[ -x $bin/coach-sim ]] && export SC_COACH_SIM="$bin/coach-sim"
     export QT_QPA_PLATFORM=offscreen
     # The logs are made once, by whichever build comes first: both replay the same.
     local loggen=$bin/sc-loggen
@@ -333,6 +334,28 @@ record() {
     run live-missing-pb live --team blue --planbase $scratch/missing.planbase.xml --duration 1
     run live-run live --team blue --planbase $rp --vision 127.0.0.1:41906 \
         --referee 127.0.0.1:41903 --duration 0.3
+
+    # play and simulate --physics (in coach-sim): the wall time masked
+    maskwall() { sed -E 's/("wall_seconds": |game time in )[0-9.]+/\1T/'; }
+    run help-play play --help
+    run badopt-play play --no-such-option
+    mask=maskwall
+    run play play $fig $figs --episodes 3
+    run play-json play $fig $figs --episodes 4 --seed 7 --json
+    run play-plan play $off $wing --plan left-wing-cross --episodes 2 --opponent $tight --json
+    run play-learn play $fig $figs --episodes 3 --memory $scratch/played.memory.xml --learn \
+        --adaptive --json
+    run play-record play $fig $figs --episodes 2 --record $scratch/played.log --step-timeout 5
+    mask=cat
+    run play-not-applicable play $off $wing --plan central-buildup-through-pivot
+    run play-unknown-plan play $fig $figs --plan Z
+    run play-none-applicable play $fig $box
+    run play-bad-policy play $fig $figs --policy oracle
+    run play-learn-no-memory play $fig $figs --learn
+    run play-bad-timeout play $fig $figs --step-timeout 0
+    run simulate-physics simulate $fig $figs --opponent $keeper --episodes 5 --physics --json
+    run simulate-physics-text simulate $fig $figs --opponent $keeper --episodes 5 --physics
+    run simulate-physics-stats simulate $fig $figs --opponent $keeper --physics --stats
 
     # What the runs wrote: memories, situations, pictures.
     # A PDF holds its creation time: only that it was written counts.

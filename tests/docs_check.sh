@@ -22,7 +22,7 @@ problem() { # FILE LINE COLUMN TEXT
 # The top-level folders a path in the docs can name. build/ is generated,
 # not checked; a path with an upper-case segment (`tests/data/fuzz/TARGET/`)
 # has a placeholder there: the folder before it must exist.
-roots='app|cmake|debian|docs|engine|examples|planbases|resources|scripts|ssl|tests|ui|\.ci'
+roots='app|cmake|debian|docs|engine|examples|planbases|resources|scripts|sim|ssl|tests|ui|\.ci'
 path_re="(^|[^A-Za-z0-9_./-])(($roots)/[A-Za-z0-9_./*+-]*)"
 
 exists() { # PATH: a file or folder, or a glob that matches one
