@@ -330,6 +330,10 @@ if(SC_BUILD_SIM)
         target_compile_definitions(tst_sim_play PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
         add_dependencies(tst_sim_play coach coach-sim)
     endif()
+    # The simulator's cost for docs/performance.md; run by hand, never by ctest.
+    qt_add_executable(bench_sim bench/bench_sim.cpp)
+    set_target_properties(bench_sim PROPERTIES MACOSX_BUNDLE OFF)
+    target_link_libraries(bench_sim PRIVATE sc::sim sc::warnings)
     # The simulated defenders, pure geometry: positions integrated from their commands.
     sc_add_test(tst_defence SOURCES sim/tst_defence.cpp sim/defencescene.h LIBS sc::sim_defence)
 endif()

@@ -220,6 +220,10 @@ Eigen::Vector2d PhysicsWorld::dribblerPoint(const Body &robot) const
 
 bool PhysicsWorld::atDribbler(const Body &robot, const Eigen::Vector2d &ball, double slack) const
 {
+    // Far from the robot, it is far from its dribbler: no trigonometry.
+    const double reach = mOptions.dribblerDistance + mOptions.ballRadius + slack;
+    if ((ball - robot.position()).squaredNorm() > reach * reach)
+        return false;
     return (ball - dribblerPoint(robot)).norm() <= slack;
 }
 
@@ -276,9 +280,7 @@ void PhysicsWorld::step()
     // A fast ball would sink deeper than its radius into a robot in one
     // step, and ODE would push it out on the far side: the step is split so
     // that the ball moves at most half its radius between collisions.
-    const dReal *v = dBodyGetLinearVel(mOde->ball);
-    const double travel = std::hypot(v[0], v[1]) / kM * mOptions.step;
-    const int parts = std::clamp(int(std::ceil(travel / (mOptions.ballRadius / 2))), 1, 16);
+    const int parts = substeps();
     Contacts contacts{this};
     for (int i = 0; i < parts; ++i) {
         dSpaceCollide2(mOde->ballGeom, reinterpret_cast<dGeomID>(mOde->space), &contacts,
@@ -286,9 +288,11 @@ void PhysicsWorld::step()
         dWorldQuickStep(mOde->world, mOptions.step / parts);
         dJointGroupEmpty(mOde->contacts);
     }
-    for (auto &robot : mRobots)
-        robot->heading = std::remainder(robot->heading + robot->angularVelocity * mOptions.step,
-                                        2 * std::numbers::pi);
+    for (auto &robot : mRobots) {
+        robot->heading += robot->angularVelocity * mOptions.step;
+        if (std::abs(robot->heading) > std::numbers::pi)
+            robot->heading = std::remainder(robot->heading, 2 * std::numbers::pi);
+    }
     mTime += mOptions.step;
     if (contacts.touched) // a bounce: the ball slides again
         mRollingFrom =
@@ -297,6 +301,27 @@ void PhysicsWorld::step()
                 .norm() /
             kM;
     afterStep();
+}
+
+int PhysicsWorld::substeps() const
+{
+    const dReal *p = dBodyGetPosition(mOde->ball);
+    const dReal *v = dBodyGetLinearVel(mOde->ball);
+    const double travel = std::hypot(v[0], v[1]) / kM * mOptions.step;
+    const int parts = std::clamp(int(std::ceil(travel / (mOptions.ballRadius / 2))), 1, 16);
+    if (parts == 1)
+        return 1;
+    // Only near something it could hit: a robot, or the lines where the
+    // goals and walls begin.
+    const Eigen::Vector2d ball(p[0] / kM, p[1] / kM);
+    const double reach = travel + mOptions.ballRadius + mOptions.robotRadius + 50;
+    for (const auto &robot : mRobots)
+        if ((robot->position() - ball).squaredNorm() < reach * reach)
+            return parts;
+    const double clear = travel + mOptions.ballRadius + mOptions.wallThickness + 50;
+    const bool inside = std::abs(ball.x()) < mField.length / 2 - clear &&
+                        std::abs(ball.y()) < mField.width / 2 + mOptions.boundaryWidth - clear;
+    return inside ? 1 : parts;
 }
 
 void PhysicsWorld::afterStep()

@@ -68,7 +68,8 @@ private:
     void addBox(const Eigen::Vector2d &centre, const Eigen::Vector2d &size, bool net = false);
     void driveRobot(Body &robot);
     void driveHeldBall();
-    void collide();
+    /// Collisions per step: more while a fast ball is near what it may hit.
+    int substeps() const;
     void afterStep();
     void applyFriction();
     void catchOrKick();
