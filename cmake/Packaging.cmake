@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # `cpack` (run in the build directory) makes the Debian packages:
-#   strategist-coach      coach, coach-render, coach-ssl, the Strategist, the
+#   strategist-coach      coach, coach-render, coach-ssl, coach-sim, the Strategist, the
 #                         planbases, desktop entry, icon, MIME types, metainfo,
 #                         man pages
 #   strategist-coach-dev  the engine for a team's own software (docs/embedding.md)
