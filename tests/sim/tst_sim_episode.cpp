@@ -3,10 +3,13 @@
 // received, one through a defender is intercepted, a shot at an empty goal
 // scores, a keeper saves a weak central shot; the recorded frames keep the
 // physics' limits; the same seed plays the same episode.
+#include "engine/model/opponentprofile.h"
 #include "sim/defence/defence.h"
 #include "sim/episode/episode.h"
 #include "sim/physics/physicsworld.h"
 #include "testplans.h"
+
+#include <QDir>
 
 #include <QTest>
 
@@ -52,16 +55,60 @@ Situation scene(int carrierRegion, std::vector<Vec2> opponents = {})
     return s;
 }
 
-/// Plays plan @p plan of scenePlans() in @p situation; @p sink sees the frames.
+/// Plays plan @p plan of scenePlans() in @p situation against @p opponent's
+/// defence (nullptr: the default one); @p sink sees the frames.
 EpisodeResult playPlan(int plan, const Situation &situation, std::uint64_t seed,
-                       const FrameSink &sink = {})
+                       const FrameSink &sink = {}, const OpponentProfile *opponent = nullptr)
 {
     Coach coach(scenePlans());
     const World world = coach.prepare(situation);
     for (const ApplicablePlan &a : coach.applicable(world))
         if (a.plan == plan)
-            return Episode(coach, situation, nullptr, EpisodeOptions{}).play(a, seed, sink);
+            return Episode(coach, situation, opponent, EpisodeOptions{}).play(a, seed, sink);
     qFatal("plan %d is not applicable", plan);
+}
+
+/// Every frame within the physics' limits, no two robots overlapping; the
+/// first violation, or empty.
+QString limitsBroken(const std::vector<WorldView> &frames)
+{
+    for (const WorldView &v : frames) {
+        if (v.ballVelocity.norm() > 6500 + 1e-6)
+            return QStringLiteral("ball at %1 mm/s at %2 s").arg(v.ballVelocity.norm()).arg(v.time);
+        std::vector<BodyState> all = v.ours;
+        all.insert(all.end(), v.theirs.begin(), v.theirs.end());
+        for (std::size_t i = 0; i < all.size(); ++i) {
+            if (all[i].velocity.norm() > 3000 + 1e-6)
+                return QStringLiteral("robot %1 too fast at %2 s").arg(all[i].id).arg(v.time);
+            for (std::size_t j = i + 1; j < all.size(); ++j)
+                if ((all[i].position - all[j].position).norm() < 180)
+                    return QStringLiteral("robots %1 and %2 overlap by %3 mm at %4 s")
+                        .arg(all[i].id)
+                        .arg(all[j].id)
+                        .arg(180 - (all[i].position - all[j].position).norm())
+                        .arg(v.time);
+        }
+    }
+    return {};
+}
+
+/// A frame where one of our robots drives into a robot it overlaps; empty if none.
+QString oursDriveInto(const std::vector<WorldView> &frames)
+{
+    for (const WorldView &v : frames)
+        for (const BodyState &a : v.ours)
+            for (const auto *team : {&v.ours, &v.theirs})
+                for (const BodyState &b : *team) {
+                    const Eigen::Vector2d gap = b.position - a.position;
+                    if (&a == &b || gap.norm() >= 180)
+                        continue;
+                    if (a.velocity.dot(gap.normalized()) > 100)
+                        return QStringLiteral("robot %1 drives into %2 at %3 s")
+                            .arg(a.id)
+                            .arg(b.id)
+                            .arg(v.time);
+                }
+    return {};
 }
 
 QString describe(const EpisodeResult &r)
@@ -131,18 +178,31 @@ private slots:
                                          [&](const WorldView &v) { frames.push_back(v); });
         QVERIFY(frames.size() > 60);
         QVERIFY2(r.end.cause == PlayCause::Goal, qPrintable(describe(r)));
-        for (const WorldView &v : frames) {
-            QVERIFY(v.ballVelocity.norm() <= 6500 + 1e-6);
-            std::vector<BodyState> all = v.ours;
-            all.insert(all.end(), v.theirs.begin(), v.theirs.end());
-            for (std::size_t i = 0; i < all.size(); ++i) {
-                QVERIFY(all[i].velocity.norm() <= 3000 + 1e-6);
-                for (std::size_t j = i + 1; j < all.size(); ++j)
-                    QVERIFY2((all[i].position - all[j].position).norm() >= 180,
-                             qPrintable(QStringLiteral("robots %1 and %2 overlap at %3 s")
-                                            .arg(all[i].id)
-                                            .arg(all[j].id)
-                                            .arg(v.time)));
+        const QString broken = limitsBroken(frames);
+        QVERIFY2(broken.isEmpty(), qPrintable(broken));
+    }
+
+    void framesKeepTheLimitsAgainstEveryProfile()
+    {
+        // The bundled opponents mark, press and keep goal around our robots:
+        // the limits hold, and ours never drive into anyone. (A marker or a
+        // presser may still run into one of ours: keeping clear of robots is
+        // each side's own controllers' task, and theirs is sim/defence's.)
+        const QDir dir(QStringLiteral(SC_SOURCE_DIR "/planbases/opponents"));
+        const QStringList files = dir.entryList({QStringLiteral("*.opponent.xml")});
+        QVERIFY(files.size() >= 3);
+        const Situation s = scene(35, {{1200, 200}, {2600, -400}, {700, -900}, {4300, 0}});
+        for (const QString &file : files) {
+            const OpponentReadResult read = readOpponentFile(dir.filePath(file));
+            QVERIFY2(read.value, qPrintable(file));
+            for (std::uint64_t seed = 0; seed < 3; ++seed) {
+                std::vector<WorldView> frames;
+                playPlan(
+                    2, s, seed, [&](const WorldView &v) { frames.push_back(v); }, &*read.value);
+                QString broken = limitsBroken(frames);
+                if (broken.contains(QStringLiteral("overlap")))
+                    broken = oursDriveInto(frames);
+                QVERIFY2(broken.isEmpty(), qPrintable(file + QStringLiteral(": ") + broken));
             }
         }
     }
