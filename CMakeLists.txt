@@ -29,8 +29,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 # What to build besides the engine and `coach` (Qt Core and Eigen only). All
-# three off builds the engine alone, for a team's software
-# (docs/embedding.md): no Qt Gui, Widgets, OpenGL, OSMesa, protobuf or Qt Test.
+# four off builds the engine alone, for a team's software
+# (docs/embedding.md): no Qt Gui, Widgets, OpenGL, OSMesa, protobuf, ODE or Qt Test.
 option(SC_BUILD_GUI "Build what draws: the Strategist, the field renderer, coach-render" ON)
 option(SC_BUILD_SSL "Build the SSL connection: coach-ssl (replay, live), needs protobuf" ON)
 # Plans played in physics (`coach play`, coach-sim): needs ODE (libode-dev).
