@@ -34,6 +34,13 @@ PlanSkills::~PlanSkills() = default;
 
 void PlanSkills::enterStep(int step, const Binding &binding, const Situation &situation)
 {
+    // A step may start before the moves of the one before have arrived
+    // (its conditions hold on the way): those robots still go where the
+    // plan sends them and hold there.
+    for (const Task &t : mTasks)
+        if (!t.done && t.span.to &&
+            (t.span.kind == ActionKind::Move || t.span.kind == ActionKind::Dribble))
+            setPlace(t.actor, *t.span.to);
     mStep = step;
     mTasks.clear();
     const PlanTimeline timeline(mPlan, mField, mVariant, &situation, &binding);
@@ -61,6 +68,13 @@ std::vector<RobotCommand> PlanSkills::commands(const WorldView &view, int step,
     for (const BodyState &self : view.ours)
         out.push_back(commandFor(self, view, shooting));
     return out;
+}
+
+void PlanSkills::setPlace(int id, const Eigen::Vector2d &place)
+{
+    for (auto &[robot, p] : mPlaces)
+        if (robot == id)
+            p = place;
 }
 
 PlanSkills::Task *PlanSkills::taskOf(int id)
@@ -101,9 +115,7 @@ RobotCommand PlanSkills::play(Task &task, const BodyState &self, const WorldView
         const Eigen::Vector2d target = task.span.to.value_or(self.position);
         if ((target - self.position).norm() < kArrived) {
             task.done = true;
-            for (auto &[id, place] : mPlaces)
-                if (id == self.id)
-                    place = target;
+            setPlace(self.id, target);
         }
         return goTo(self, target, mOptions.maxSpeed, view, false);
     }
@@ -154,7 +166,7 @@ RobotCommand PlanSkills::fetch(const BodyState &self, const WorldView &view) con
     return c;
 }
 
-RobotCommand PlanSkills::dribbleTo(Task &task, const BodyState &self, const WorldView &view) const
+RobotCommand PlanSkills::dribbleTo(Task &task, const BodyState &self, const WorldView &view)
 {
     if (!mMotion.hasBall(self, view.ball))
         return fetch(self, view);
@@ -164,6 +176,7 @@ RobotCommand PlanSkills::dribbleTo(Task &task, const BodyState &self, const Worl
     c.dribble = true;
     if (way.norm() < kArrived) {
         task.done = true;
+        setPlace(self.id, target);
         return c;
     }
     const double heading = angleOf(way);

@@ -54,10 +54,12 @@ private:
     void enterStep(int step, const Binding &binding, const Situation &situation);
     RobotCommand commandFor(const BodyState &self, const WorldView &view, bool shooting);
     Task *taskOf(int id);
+    /// Where robot @p id holds once it has nothing (more) to do.
+    void setPlace(int id, const Eigen::Vector2d &place);
     RobotCommand play(Task &task, const BodyState &self, const WorldView &view);
     RobotCommand goTo(const BodyState &self, const Eigen::Vector2d &target, double speed,
                       const WorldView &view, bool dribble) const;
-    RobotCommand dribbleTo(Task &task, const BodyState &self, const WorldView &view) const;
+    RobotCommand dribbleTo(Task &task, const BodyState &self, const WorldView &view);
     RobotCommand fetch(const BodyState &self, const WorldView &view) const;
     RobotCommand pass(Task &task, const BodyState &self, const WorldView &view);
     RobotCommand receive(const BodyState &self, const WorldView &view) const;

@@ -3,6 +3,8 @@
 // received, one through a defender is intercepted, a shot at an empty goal
 // scores, a keeper saves a weak central shot; the recorded frames keep the
 // physics' limits; the same seed plays the same episode.
+#include "engine/io/planbasereader.h"
+#include "engine/io/situationio.h"
 #include "engine/model/opponentprofile.h"
 #include "sim/defence/defence.h"
 #include "sim/episode/episode.h"
@@ -23,7 +25,7 @@ const Field kField;
 
 /// Plans for the scenes: 0 a pass A -> B in our half (32 to 35: no goal
 /// opportunity on the way), 1 a shot by A, 2 the paper's pass then shot,
-/// 3 a dribble and a move.
+/// 3 a dribble and a move, 4 a run and a pass that starts on the way.
 Planbase scenePlans()
 {
     const Variant back{{ballcarrier("A", "32"), player("B", "35")}};
@@ -37,7 +39,11 @@ Planbase scenePlans()
     passShot.steps.push_back({{ballcarrier("B", "38")}, {goalshot("B")}});
     Plan run{QStringLiteral("run"), {}, {passing}, {}};
     run.steps.push_back({{}, {dribble("A", 36), move("B", 28)}});
-    return {QStringLiteral("scenes"), {}, std::nullopt, {pass, shot, passShot, run}};
+    // 4: B runs two regions on; the pass comes once B is half-way.
+    Plan runPass{QStringLiteral("run-pass"), {}, {back}, {}};
+    runPass.steps.push_back({{}, {move("B", 37)}});
+    runPass.steps.push_back({{player("B", "36 37")}, {sc::test::pass("A", "B")}});
+    return {QStringLiteral("scenes"), {}, std::nullopt, {pass, shot, passShot, run, runPass}};
 }
 
 /// Own robot 1 in @p carrierRegion with the ball in front of it, robot 2
@@ -163,6 +169,31 @@ private slots:
         const EpisodeResult r = playPlan(2, scene(35), 1);
         QVERIFY2(r.end.cause == PlayCause::Goal, qPrintable(describe(r)));
         QCOMPARE(r.step, 2);
+    }
+
+    void aMoveGoesOnIntoTheNextStep()
+    {
+        // The bundled underlap: step 2 starts while B is still running to
+        // 28; B goes on there (not back to where it stood) and takes the pass.
+        auto pb =
+            readPlanbaseFile(QStringLiteral(SC_SOURCE_DIR "/planbases/ssl-offense.planbase.xml"));
+        auto s = readSituationFile(
+            QStringLiteral(SC_SOURCE_DIR "/planbases/situations/left-wing-attack.situation.xml"));
+        QVERIFY(pb.value && s.value);
+        Coach coach(std::move(*pb.value));
+        int played = 0;
+        for (const ApplicablePlan &a : coach.applicable(coach.prepare(*s.value))) {
+            if (coach.planbase().plans[a.plan].name != u"left-underlap")
+                continue;
+            for (std::uint64_t seed = 0; seed < 6; ++seed) {
+                const EpisodeResult r =
+                    Episode(coach, *s.value, nullptr, EpisodeOptions{}).play(a, seed);
+                QVERIFY2(r.end.cause == PlayCause::Goal, qPrintable(describe(r)));
+                QCOMPARE(r.step, 3);
+                ++played;
+            }
+        }
+        QCOMPARE(played, 6);
     }
 
     void movesAndDribblesComplete()
