@@ -162,6 +162,9 @@ RobotCommand PlanSkills::fetch(const BodyState &self, const WorldView &view) con
     const Eigen::Vector2d spot =
         view.ball - towards.normalized() * (mOptions.dribblerDistance + mOptions.ballRadius);
     RobotCommand c = goTo(self, spot, 1500, view, true);
+    // A rolling ball is chased: its own velocity on top of the approach,
+    // which alone would brake as if the ball stood still.
+    c.velocity += view.ballVelocity;
     c.dribble = true;
     return c;
 }
