@@ -103,7 +103,7 @@ target_include_directories(tst_sessionoptions PRIVATE ${PROJECT_SOURCE_DIR}/app/
 sc_add_test(tst_cli SOURCES cli/tst_cli.cpp)
 target_compile_definitions(tst_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>"
     PLANBASEGEN_BINARY="$<TARGET_FILE:sc-planbasegen>" SC_PROJECT_VERSION="${PROJECT_VERSION}"
-    SC_TEST_SSL=$<BOOL:${SC_BUILD_SSL}>)
+    SC_TEST_SSL=$<BOOL:${SC_BUILD_SSL}> SC_TEST_SIM=$<TARGET_EXISTS:coach-sim>)
 add_dependencies(tst_cli coach sc-planbasegen)
 if(SC_BUILD_GUI AND SC_BUILD_SSL)
     # A lean coach: no OpenGL, OSMesa, LLVM or Qt Gui unless it draws, no
@@ -113,6 +113,10 @@ if(SC_BUILD_GUI AND SC_BUILD_SSL)
         COACH_RENDER_BINARY="$<TARGET_FILE:coach-render>"
         COACH_SSL_BINARY="$<TARGET_FILE:coach-ssl>")
     add_dependencies(tst_lean coach coach-render coach-ssl)
+    if(TARGET coach-sim)
+        target_compile_definitions(tst_lean PRIVATE COACH_SIM_BINARY="$<TARGET_FILE:coach-sim>")
+        add_dependencies(tst_lean coach-sim)
+    endif()
 endif()
 sc_add_test(tst_adaptive_cli SOURCES cli/tst_adaptive_cli.cpp processrun.h)
 target_compile_definitions(tst_adaptive_cli PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
@@ -328,4 +332,23 @@ if(SC_BUILD_GUI AND SC_BUILD_SSL AND SC_DPKG_SHLIBDEPS)
         -P ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.cmake)
     set_tests_properties(tst_deb_package PROPERTIES LABELS package TIMEOUT 300
         RESOURCE_LOCK install-from-build-tree)
+endif()
+
+# Plans played in physics (sim/, docs/simulation.md).
+if(SC_BUILD_SIM)
+    sc_add_test(tst_sim_physics SOURCES sim/tst_sim_physics.cpp LIBS sc::sim)
+    sc_add_test(tst_sim_episode SOURCES sim/tst_sim_episode.cpp testplans.h LIBS sc::sim)
+    if(SC_BUILD_SSL)
+        # coach play and simulate --physics through `coach` (coach-sim).
+        sc_add_test(tst_sim_play SOURCES sim/tst_sim_play.cpp sim/causescenes.h processrun.h
+            LIBS sc::engine)
+        target_compile_definitions(tst_sim_play PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
+        add_dependencies(tst_sim_play coach coach-sim)
+    endif()
+    # The simulator's cost for docs/performance.md; run by hand, never by ctest.
+    qt_add_executable(bench_sim bench/bench_sim.cpp)
+    set_target_properties(bench_sim PROPERTIES MACOSX_BUNDLE OFF)
+    target_link_libraries(bench_sim PRIVATE sc::sim sc::warnings)
+    # The simulated defenders, pure geometry: positions integrated from their commands.
+    sc_add_test(tst_defence SOURCES sim/tst_defence.cpp sim/defencescene.h LIBS sc::sim_defence)
 endif()
