@@ -17,6 +17,7 @@ add_library(sc_sim STATIC
     skills/planskills.cpp skills/planskills.h
     episode/episode.cpp episode/episode.h
     episode/episodesource.cpp episode/episodesource.h
+    episode/episodetally.cpp episode/episodetally.h
 )
 add_library(sc::sim ALIAS sc_sim)
 target_link_libraries(sc_sim PUBLIC sc::engine sc::sim_defence PRIVATE PkgConfig::ODE sc::warnings)

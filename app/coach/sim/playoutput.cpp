@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/coach/sim/playoutput.h"
 
+#include "sim/episode/episodetally.h"
+
 #include <QJsonArray>
 #include <QJsonDocument>
 
@@ -39,26 +41,6 @@ QString outcomeName(const Outcome &o)
     return o.isSuccess() ? QStringLiteral("success") : QStringLiteral("failed");
 }
 
-/// Per plan (planbase index): picked, succeeded and the causes counted.
-struct PlanTally
-{
-    int picked = 0;
-    int succeeded = 0;
-    std::map<QString, int> causes;
-};
-
-std::map<int, PlanTally> tally(const std::vector<sim::PlayedEpisode> &played)
-{
-    std::map<int, PlanTally> out;
-    for (const sim::PlayedEpisode &p : played) {
-        PlanTally &t = out[p.plan];
-        ++t.picked;
-        t.succeeded += p.result.end.outcome.isSuccess();
-        ++t.causes[playCauseName(p.result.end.cause)];
-    }
-    return out;
-}
-
 } // namespace
 
 void PlayOutput::episode(int number, const sim::PlayedEpisode &played) const
@@ -94,7 +76,7 @@ void PlayOutput::summary(const std::vector<sim::PlayedEpisode> &played, double w
         game += p.result.seconds;
     game = milliseconds(game);
     wallSeconds = milliseconds(wallSeconds);
-    const std::map<int, PlanTally> plans = tally(played); // planbase order
+    const std::map<int, sim::PlanTally> plans = sim::tallyEpisodes(played); // planbase order
     if (mJson) {
         std::vector<std::pair<QString, QString>> members;
         for (const auto &[plan, t] : plans) {
