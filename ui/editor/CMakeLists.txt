@@ -82,3 +82,13 @@ sc_precompile(sc_editor <QAction> <QComboBox> <QCoreApplication> <QDir> <QFileDi
 target_link_libraries(sc_editor
     PUBLIC sc::engine sc::ssl sc::render sc::canvas Qt6::Widgets Qt6::Charts
     PRIVATE sc::warnings Qt6::Svg)
+# The Coach panel's Physics tab plays plans in the simulator and records
+# them for Live mode: only in a build with the simulator and its recorder.
+if(TARGET sc::sim_record)
+    target_sources(sc_editor PRIVATE
+        coach/physicspanel.cpp coach/physicspanel.h
+        coach/physicsplayer.cpp coach/physicsplayer.h
+        coach/physicsrun.cpp coach/physicsrun.h)
+    target_link_libraries(sc_editor PUBLIC sc::sim sc::sim_record)
+    target_compile_definitions(sc_editor PUBLIC SC_HAVE_PHYSICS=1)
+endif()

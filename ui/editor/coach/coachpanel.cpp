@@ -8,6 +8,9 @@
 #include "ui/editor/coach/memorypanel.h"
 #include "ui/editor/coach/planstatustree.h"
 #include "ui/editor/coach/selectionoptionsrow.h"
+#if SC_HAVE_PHYSICS
+#include "ui/editor/coach/physicspanel.h"
+#endif
 #include "ui/editor/situation/situationcontroller.h"
 
 #include <QComboBox>
@@ -61,6 +64,10 @@ CoachPanel::CoachPanel(CoachSession *session, SituationController *situations, Q
     mTabs->addTab(mMap, tr("Map"));
     mLearning = new LearningPanel(session);
     mTabs->addTab(mLearning, tr("Learning"));
+#if SC_HAVE_PHYSICS
+    mPhysics = new PhysicsPanel(session, situations, mTree);
+    mTabs->addTab(mPhysics, tr("Physics"));
+#endif
     layout->addWidget(mTabs, 1);
 
     connect(mTree, &PlanStatusTree::currentPlanChanged, this, [this](int plan) {

@@ -19,6 +19,7 @@ class CoachSession;
 class ExecutionPanel;
 class LearningPanel;
 class MemoryPanel;
+class PhysicsPanel;
 class PlanStatusTree;
 class SelectionOptionsRow;
 class SituationController;
@@ -39,6 +40,8 @@ public:
     ExecutionPanel *execution() const { return mExecution; }
     MemoryPanel *memoryPanel() const { return mMemory; }
     LearningPanel *learning() const { return mLearning; }
+    /// The Physics tab; null in a build without the simulator.
+    PhysicsPanel *physics() const { return mPhysics; }
     QTabWidget *tabs() const { return mTabs; }
     QLabel *ballCarrierLabel() const { return mCarrier; }
     QComboBox *profileBox() const { return mProfile; }
@@ -67,6 +70,7 @@ private:
     ExecutionPanel *mExecution = nullptr;
     MemoryPanel *mMemory = nullptr;
     LearningPanel *mLearning = nullptr;
+    PhysicsPanel *mPhysics = nullptr;
     QComboBox *mProfile = nullptr;
     QLabel *mCarrier = nullptr;
     QLabel *mTiming = nullptr;

@@ -7,6 +7,9 @@
 #include "ui/canvas/fieldcanvas.h"
 #include "ui/editor/coach/coachcontroller.h"
 #include "ui/editor/coach/coachpanel.h"
+#if SC_HAVE_PHYSICS
+#include "ui/editor/coach/physicspanel.h"
+#endif
 #include "ui/editor/documents/documentmanager.h"
 #include "ui/editor/documents/filecontroller.h"
 #include "ui/editor/documents/planbasedocument.h"
@@ -198,6 +201,10 @@ void MainWindow::createInspectorAndCoachDocks()
     mCoachDock = addPanel(tr("Coach"), QStringLiteral("coachDock"), mCoach->panel(),
                           Qt::RightDockWidgetArea);
     tabifyDockWidget(mInspectorDock, mCoachDock);
+#if SC_HAVE_PHYSICS
+    connect(mCoach->panel()->physics(), &PhysicsPanel::openInLive, mLiveActions,
+            &LiveActions::openLog);
+#endif
     mInspectorDock->raise();
 }
 
