@@ -164,6 +164,12 @@ if(SC_BUILD_GUI AND TARGET sc::editor)
         LIBS sc::editor)
     target_compile_definitions(tst_editor_coachpanel PRIVATE COACH_BINARY="$<TARGET_FILE:coach>")
     add_dependencies(tst_editor_coachpanel coach)
+    # The Coach panel's Physics tab: plans played in the simulator, Run N, Live mode.
+    if(TARGET sc::sim_record)
+        sc_add_test(tst_editor_physics SOURCES editor/tst_editor_physics.cpp situationfixture.h
+            editordriver.h LIBS sc::editor)
+        set_tests_properties(tst_editor_physics PROPERTIES LABELS widgets)
+    endif()
     # Live mode: a synthetic log (sc_loggen, below) opened and scrubbed, a game over UDP.
     sc_add_test(tst_editor_live SOURCES editor/tst_editor_live.cpp editordriver.h
         LIBS "sc::editor;sc_loggen")
