@@ -22,7 +22,9 @@ Eigen::Vector2d direction(double heading)
     return {std::cos(heading), std::sin(heading)};
 }
 
-/// ODE's global state, made once for every world of the process.
+/// ODE's global state, made once for every world of the process, and its
+/// per-thread data (collision caches) once in every thread that builds a
+/// world: the Strategist plays episodes in its GUI thread and in workers.
 void initOde()
 {
     static const bool done = [] {
@@ -30,6 +32,8 @@ void initOde()
         return true;
     }();
     (void)done;
+    thread_local const bool threadDone = dAllocateODEDataForThread(dAllocateMaskAll) != 0;
+    (void)threadDone;
 }
 
 } // namespace
