@@ -275,7 +275,7 @@ void PhysicsPanel::updatePlayState()
 {
     const bool active = mPlayer && mPlayer->isActive();
     mPause->setEnabled(active);
-    mPause->setText(active && mPlayer->isPlaying() ? tr("Pause") : tr("Resume"));
+    mPause->setText(!active || mPlayer->isPlaying() ? tr("Pause") : tr("Resume"));
     mStep->setEnabled(active);
     mStop->setEnabled(active);
     mTime->setText(

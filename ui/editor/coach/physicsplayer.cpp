@@ -171,10 +171,10 @@ void PhysicsPlayer::addTrails(FieldScene &scene, int index) const
             continue;
         next = v.time + kTrailEvery;
         for (const sim::BodyState &b : v.ours)
-            addDot(scene, b.position, 18, style::kOwnTeam);
+            addDot(scene, b.position, 30, style::kOwnTeam);
         for (const sim::BodyState &b : v.theirs)
-            addDot(scene, b.position, 18, style::kOpponent);
-        addDot(scene, v.ball, 12, style::kBall);
+            addDot(scene, b.position, 30, style::kOpponent);
+        addDot(scene, v.ball, 22, style::kBall);
     }
 }
 
