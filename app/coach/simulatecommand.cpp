@@ -330,7 +330,7 @@ int run(const Command &self, const QStringList &args, Io &io)
         simulator.setOutcomeSource(
             simCommands().physics(*session->coach, session->situation, opponent, simulator));
     if (profiles->size() > 1)
-        simulator.setSwitch(std::move(profiles->back()), int(a.switchAt));
+        simulator.setSwitch(profiles->back(), int(a.switchAt));
     simulator.setRecordChosen(a.stats);
     playRuns(simulator, *session, a, io);
     return Done;

@@ -52,6 +52,7 @@ Simulator::Against Simulator::against(const OpponentProfile &opponent) const
     Against out;
     for (const auto &spans : mSpans) {
         std::vector<Play> plays;
+        plays.reserve(spans.size());
         for (const PlanTimeline::ActionSpan &span : spans)
             plays.push_back({span.step, span.action + 1, span.kind,
                              opponent.successFor(span.kind, span.targetRegion, span.fromRegion)});
@@ -68,7 +69,7 @@ double Simulator::Against::best() const
                : *std::max_element(trueProbability.begin(), trueProbability.end());
 }
 
-void Simulator::setSwitch(OpponentProfile profile, int atEpisode)
+void Simulator::setSwitch(const OpponentProfile &profile, int atEpisode)
 {
     mAfter = against(profile);
     mSwitchAt = atEpisode;
@@ -93,6 +94,7 @@ std::vector<double> SimulationReport::curve(int parts) const
     const qint64 n = qint64(outcomes.size());
     parts = int(std::min<qint64>(parts, n));
     std::vector<double> rates;
+    rates.reserve(std::size_t(parts));
     for (int w = 0; w < parts; ++w)
         rates.push_back(rateOver(int(n * w / parts), int(n * (w + 1) / parts)));
     return rates;
@@ -171,6 +173,7 @@ std::vector<double> windowRates(const SimulationReport &report, int asked)
         return int((qint64(w) * asked + kWindows - 1) / kWindows);
     };
     std::vector<double> rates;
+    rates.reserve(kWindows);
     for (int w = 0; w < kWindows; ++w)
         rates.push_back(report.rateOver(begin(w), begin(w + 1)));
     return rates;

@@ -132,7 +132,7 @@ public:
     Outcome play(int i, Rng &rng, bool switched = false) const;
     /// From episode @p atEpisode (0-based) on, the opponent is @p profile:
     /// an opponent that changes (`coach simulate --switch-to P --switch-at N`).
-    void setSwitch(OpponentProfile profile, int atEpisode);
+    void setSwitch(const OpponentProfile &profile, int atEpisode);
     /// Where run() takes each episode's outcome from; empty (the default):
     /// play(), the opponent's rules.
     void setOutcomeSource(OutcomeSource source) { mSource = std::move(source); }

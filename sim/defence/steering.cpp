@@ -2,6 +2,7 @@
 #include "sim/defence/steering.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace sc::sim {
 
@@ -50,14 +51,14 @@ Eigen::Vector2d separate(Eigen::Vector2d velocity, const Eigen::Vector2d &self,
     for (const Eigen::Vector2d &o : others) {
         const Eigen::Vector2d towards = o - self;
         const double distance = towards.norm();
-        if (distance >= kSlowdownRange || distance < 1e-6)
+        if (distance < 1e-6)
             continue;
         const Eigen::Vector2d n = towards / distance;
-        const double weight =
-            std::clamp((kSlowdownRange - distance) / (kSlowdownRange - kClearance), 0.0, 1.0);
+        const double room = std::max(0.0, distance - kClearance - kControlLag);
+        const double allowed = std::sqrt(2 * kBraking * room);
         const double approach = velocity.dot(n);
-        if (approach > 0)
-            velocity -= n * approach * weight;
+        if (approach > allowed)
+            velocity -= n * (approach - allowed);
         if (distance < kClearance)
             velocity -= n * speed * (kClearance - distance) / kClearance;
     }

@@ -107,7 +107,7 @@ EpisodeResult Episode::play(const ApplicablePlan &selected, std::uint64_t seed,
     const double frame = 1 / mOptions.frameRate;
     for (long k = 0;; ++k) {
         // The frame at the first step on or after k / frameRate.
-        while (world.time() + 1e-9 < k * frame)
+        while (world.time() + 1e-9 < double(k) * frame)
             world.step();
         view = world.view();
         if (sink)

@@ -296,7 +296,8 @@ void TestDefence::presserClosesAndStopsShort()
     QVERIFY2(std::abs(d - 380) < 15, qPrintable(QString::number(d)));
     QVERIFY(closest > 360); // it never ran into the carrier
     QVERIFY(s.maxSpeed[1] <= 3000 + 1e-9);
-    QVERIFY(s.maxSpeed[1] > 2900);
+    // Fast, but braking for robot 8 beside its way (sim/defence/steering.h).
+    QVERIFY2(s.maxSpeed[1] > 2000, qPrintable(QString::number(s.maxSpeed[1])));
 }
 
 void TestDefence::defendersKeepApart()

@@ -36,12 +36,31 @@ CoachPanel::CoachPanel(CoachSession *session, SituationController *situations, Q
     mTabs = new QTabWidget;
     mTabs->setObjectName(QStringLiteral("coachTabs"));
 
+    mTabs->addTab(buildPlansPage(), tr("Plans"));
+    mMemory = new MemoryPanel(session);
+    mTabs->addTab(mMemory, tr("Memory"));
+    mMap = new CoachMapTab(session, situations);
+    mTabs->addTab(mMap, tr("Map"));
+    mLearning = new LearningPanel(session);
+    mTabs->addTab(mLearning, tr("Learning"));
+#if SC_HAVE_PHYSICS
+    mPhysics = new PhysicsPanel(session, situations, mTree);
+    mTabs->addTab(mPhysics, tr("Physics"));
+#endif
+    layout->addWidget(mTabs, 1);
+
+    connectViews();
+    updateHeader();
+}
+
+QWidget *CoachPanel::buildPlansPage()
+{
     auto *plans = new QSplitter(Qt::Vertical);
     plans->setObjectName(QStringLiteral("coachPlansSplitter"));
     plans->setChildrenCollapsible(false);
-    mTree = new PlanStatusTree(session);
+    mTree = new PlanStatusTree(mSession);
     mTree->setMinimumHeight(mTree->fontMetrics().height() * 8);
-    mExecution = new ExecutionPanel(session);
+    mExecution = new ExecutionPanel(mSession);
     plans->addWidget(mTree);
     plans->addWidget(buildDetailsArea());
     plans->setStretchFactor(0, 3);
@@ -63,19 +82,13 @@ CoachPanel::CoachPanel(CoachSession *session, SituationController *situations, Q
     mSelectionNote->hide(); // the paper's probabilities need no note
     plansLayout->addWidget(mSelectionNote);
     plansLayout->addWidget(plans, 1);
-    mTabs->addTab(plansPage, tr("Plans"));
-    mMemory = new MemoryPanel(session);
-    mTabs->addTab(mMemory, tr("Memory"));
-    mMap = new CoachMapTab(session, situations);
-    mTabs->addTab(mMap, tr("Map"));
-    mLearning = new LearningPanel(session);
-    mTabs->addTab(mLearning, tr("Learning"));
-#if SC_HAVE_PHYSICS
-    mPhysics = new PhysicsPanel(session, situations, mTree);
-    mTabs->addTab(mPhysics, tr("Physics"));
-#endif
-    layout->addWidget(mTabs, 1);
+    return plansPage;
+}
 
+/// The list, the execution controls and the session keep each other and
+/// the board's overlay up to date.
+void CoachPanel::connectViews()
+{
     connect(mTree, &PlanStatusTree::currentPlanChanged, this, [this](int plan) {
         mExecution->setPlan(plan);
         updateDetails();
@@ -92,16 +105,15 @@ CoachPanel::CoachPanel(CoachSession *session, SituationController *situations, Q
         updateOverlay();
     });
     // The memory follows the opponent: one file per profile chosen.
-    connect(session, &CoachSession::profileChanged, this, [this] {
+    connect(mSession, &CoachSession::profileChanged, this, [this] {
         if (mSession->profile()) // the profile's name, else its file's
             mMemory->followOpponent(mProfile->currentText());
     });
-    connect(session, &CoachSession::reportChanged, this, [this] {
+    connect(mSession, &CoachSession::reportChanged, this, [this] {
         updateHeader();
         updateDetails();
         updateOverlay();
     });
-    updateHeader();
 }
 
 QWidget *CoachPanel::buildDetailsArea()

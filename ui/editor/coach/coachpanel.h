@@ -60,6 +60,8 @@ public:
 private:
     QWidget *buildHeader();
     /// The selected plan's details above the execution, scrolled apart from the list.
+    QWidget *buildPlansPage();
+    void connectViews();
     QWidget *buildDetailsArea();
     void updateDetails();
     void updateHeader();

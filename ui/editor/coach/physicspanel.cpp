@@ -180,7 +180,7 @@ QWidget *PhysicsPanel::buildRunRow()
     mEpisodes->setSuffix(tr(" per plan"));
     mSeed = new QSpinBox;
     mSeed->setObjectName(QStringLiteral("physicsSeedBox"));
-    mSeed->setRange(0, std::numeric_limits<int>::max());
+    mSeed->setRange(0, 999999); // six digits: the row fits a 330 px dock
     mSeed->setValue(1);
     mSeed->setPrefix(tr("seed "));
     mRunButton = new QPushButton(tr("Run N"));
@@ -195,11 +195,12 @@ QWidget *PhysicsPanel::buildRunRow()
     mProgress->setObjectName(QStringLiteral("physicsProgress"));
     mProgress->setRange(0, 1000);
     mProgress->setValue(0);
+    // Two columns, so that the panel fits the Coach dock's 330 px.
     grid->addWidget(mRunButton, 0, 0);
     grid->addWidget(mEpisodes, 0, 1);
-    grid->addWidget(mSeed, 0, 2);
     grid->addWidget(mCancel, 1, 0);
-    grid->addWidget(mProgress, 1, 1, 1, 2);
+    grid->addWidget(mSeed, 1, 1);
+    grid->addWidget(mProgress, 2, 0, 1, 2);
     grid->setColumnStretch(1, 1);
     grid->setColumnStretch(2, 1);
     return box;

@@ -131,7 +131,7 @@ void PhysicsPlayer::tick()
 {
     const double t = mStartedAt + mSpeed * double(mClock.nsecsElapsed()) * 1e-9;
     int i = std::max(mIndex, 0);
-    while (i + 1 < frameCount() && mFrames[std::size_t(i + 1)].time <= t)
+    while (i + 1 < frameCount() && mFrames[std::size_t(i) + 1].time <= t)
         ++i;
     show(i);
     if (i + 1 >= frameCount())
