@@ -4,8 +4,8 @@
 #include "engine/io/planbasereader.h"
 #include "engine/io/situationio.h"
 #include "engine/selection/coachmap.h"
-#include "ui/render/coachmapscene.h"
-#include "ui/render/scenelayout.h"
+#include "ui/render/scene/coachmapscene.h"
+#include "ui/render/scene/scenelayout.h"
 
 #include "processrun.h"
 #include <QImage>

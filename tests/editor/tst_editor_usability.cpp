@@ -9,7 +9,7 @@
 #include "ui/editor/plan/palette.h"
 #include "ui/editor/plan/stepstrip.h"
 #include "ui/editor/shell/problemspanel.h"
-#include "ui/render/scenelayout.h"
+#include "ui/render/scene/scenelayout.h"
 
 #include <QAbstractSpinBox>
 #include <QApplication>

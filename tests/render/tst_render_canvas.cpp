@@ -7,9 +7,9 @@
 // once more on an X server with SC_CANVAS_EXPECT_GL=1.
 #include "tests/tst_render_fixtures.h"
 #include "ui/canvas/fieldcanvas.h"
-#include "ui/render/offscreenrenderer.h"
-#include "ui/render/planscene.h"
-#include "ui/render/scenelayout.h"
+#include "ui/render/gl/offscreenrenderer.h"
+#include "ui/render/scene/planscene.h"
+#include "ui/render/scene/scenelayout.h"
 
 #include <QGuiApplication>
 #include <QKeyEvent>

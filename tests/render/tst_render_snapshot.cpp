@@ -13,9 +13,9 @@
 // (runs this test with SC_UPDATE_SNAPSHOTS=1), then look at the new PNGs
 // before committing them.
 #include "tests/tst_render_fixtures.h"
-#include "ui/render/offscreenrenderer.h"
-#include "ui/render/planscene.h"
-#include "ui/render/renderstyle.h"
+#include "ui/render/gl/offscreenrenderer.h"
+#include "ui/render/scene/planscene.h"
+#include "ui/render/scene/renderstyle.h"
 
 #include <QCoreApplication>
 #include <QDir>

@@ -2,8 +2,8 @@
 #include "ui/canvas/fieldcanvas.h"
 
 #include "ui/canvas/glcanvasview.h"
-#include "ui/render/offscreenrenderer.h"
-#include "ui/render/scenelayout.h"
+#include "ui/render/gl/offscreenrenderer.h"
+#include "ui/render/scene/scenelayout.h"
 
 #include <QKeyEvent>
 #include <QMouseEvent>

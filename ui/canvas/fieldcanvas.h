@@ -3,8 +3,8 @@
 
 #include "engine/model/field.h"
 #include "ui/canvas/canvasinputhandler.h"
-#include "ui/render/fieldscene.h"
-#include "ui/render/viewtransform.h"
+#include "ui/render/scene/fieldscene.h"
+#include "ui/render/scene/viewtransform.h"
 
 #include <QImage>
 #include <QWidget>

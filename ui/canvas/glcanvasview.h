@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "ui/render/fieldrenderer.h"
+#include "ui/render/gl/fieldrenderer.h"
 
 #include <QOpenGLWidget>
 

@@ -16,31 +16,31 @@ if(NOT TARGET PkgConfig::OSMesa)
 endif()
 
 add_library(sc_render STATIC
-    arrowpainter.cpp arrowpainter.h
-    boardpainter.cpp boardpainter.h
-    coachmapscene.cpp coachmapscene.h
-    bundledfont.cpp bundledfont.h
-    fieldrenderer.cpp fieldrenderer.h
-    fieldscene.h
-    glfunctions.cpp glfunctions.h
-    glprogram.cpp glprogram.h
-    glyphatlas.cpp glyphatlas.h
-    guiapplication.cpp guiapplication.h
-    offscreenrenderer.cpp offscreenrenderer.h
-    overlaypainter.cpp overlaypainter.h
-    planscene.cpp planscene.h
-    planwording.cpp planwording.h
+    paint/arrowpainter.cpp paint/arrowpainter.h
+    paint/boardpainter.cpp paint/boardpainter.h
+    scene/coachmapscene.cpp scene/coachmapscene.h
+    gl/bundledfont.cpp gl/bundledfont.h
+    gl/fieldrenderer.cpp gl/fieldrenderer.h
+    scene/fieldscene.h
+    gl/glfunctions.cpp gl/glfunctions.h
+    gl/glprogram.cpp gl/glprogram.h
+    gl/glyphatlas.cpp gl/glyphatlas.h
+    gl/guiapplication.cpp gl/guiapplication.h
+    gl/offscreenrenderer.cpp gl/offscreenrenderer.h
+    paint/overlaypainter.cpp paint/overlaypainter.h
+    scene/planscene.cpp scene/planscene.h
+    scene/planwording.cpp scene/planwording.h
     playbookwriter.cpp playbookwriter.h
     renderjobs.cpp renderjobs.h
-    renderstyle.cpp renderstyle.h
-    scenelayout.cpp scenelayout.h
-    scenepainter.cpp scenepainter.h
-    shaders.cpp shaders.h
-    shapebatch.cpp shapebatch.h
-    situationscene.cpp situationscene.h
-    theme.cpp theme.h
-    vectorpainter.cpp vectorpainter.h
-    viewtransform.cpp viewtransform.h
+    scene/renderstyle.cpp scene/renderstyle.h
+    scene/scenelayout.cpp scene/scenelayout.h
+    paint/scenepainter.cpp paint/scenepainter.h
+    gl/shaders.cpp gl/shaders.h
+    gl/shapebatch.cpp gl/shapebatch.h
+    scene/situationscene.cpp scene/situationscene.h
+    scene/theme.cpp scene/theme.h
+    paint/vectorpainter.cpp paint/vectorpainter.h
+    scene/viewtransform.cpp scene/viewtransform.h
 )
 add_library(sc::render ALIAS sc_render)
 sc_precompile(sc_render <QColor> <QImage> <QPainter> <QPointF> <QRectF> <QSizeF>)

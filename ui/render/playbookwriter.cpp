@@ -2,11 +2,11 @@
 #include "ui/render/playbookwriter.h"
 
 #include "engine/io/savefile.h"
-#include "ui/render/bundledfont.h"
-#include "ui/render/planscene.h"
-#include "ui/render/planwording.h"
+#include "ui/render/gl/bundledfont.h"
+#include "ui/render/paint/vectorpainter.h"
 #include "ui/render/renderjobs.h"
-#include "ui/render/vectorpainter.h"
+#include "ui/render/scene/planscene.h"
+#include "ui/render/scene/planwording.h"
 
 #include <QBuffer>
 #include <QPageLayout>

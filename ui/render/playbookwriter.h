@@ -2,7 +2,7 @@
 #pragma once
 
 #include "engine/model/planbase.h"
-#include "ui/render/theme.h"
+#include "ui/render/scene/theme.h"
 
 #include <QRectF>
 #include <QString>

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/render/renderjobs.h"
 
-#include "ui/render/coachmapscene.h"
-#include "ui/render/offscreenrenderer.h"
-#include "ui/render/planscene.h"
+#include "ui/render/gl/offscreenrenderer.h"
+#include "ui/render/scene/coachmapscene.h"
+#include "ui/render/scene/planscene.h"
 
 #include <memory>
 

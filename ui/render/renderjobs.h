@@ -5,7 +5,7 @@
 #include "engine/model/planbase.h"
 #include "engine/model/situation.h"
 #include "engine/selection/coachmap.h"
-#include "ui/render/theme.h"
+#include "ui/render/scene/theme.h"
 
 #include <QImage>
 #include <QSize>

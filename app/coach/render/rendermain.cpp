@@ -4,7 +4,7 @@
 #include "app/coach/coachmain.h"
 #include "app/coach/render/renderdrawing.h"
 
-#include "ui/render/guiapplication.h"
+#include "ui/render/gl/guiapplication.h"
 
 int main(int argc, char *argv[])
 {

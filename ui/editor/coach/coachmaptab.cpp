@@ -3,7 +3,7 @@
 
 #include "ui/editor/coach/coachsession.h"
 #include "ui/editor/situation/situationcontroller.h"
-#include "ui/render/coachmapscene.h"
+#include "ui/render/scene/coachmapscene.h"
 
 #include <QCheckBox>
 #include <QElapsedTimer>

@@ -2,7 +2,7 @@
 #include "ui/editor/coach/executionpanel.h"
 
 #include "ui/editor/coach/coachsession.h"
-#include "ui/render/planwording.h"
+#include "ui/render/scene/planwording.h"
 
 #include <QGridLayout>
 #include <QHBoxLayout>

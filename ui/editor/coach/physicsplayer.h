@@ -3,7 +3,7 @@
 
 #include "engine/model/situation.h"
 #include "sim/robotcommand.h"
-#include "ui/render/fieldscene.h"
+#include "ui/render/scene/fieldscene.h"
 
 #include <QElapsedTimer>
 #include <QObject>

@@ -4,7 +4,7 @@
 #include "engine/model/planbase.h"
 #include "ssl/livesession.h"
 #include "ssl/logtimeline.h"
-#include "ui/render/fieldscene.h"
+#include "ui/render/scene/fieldscene.h"
 
 #include <QElapsedTimer>
 #include <QObject>

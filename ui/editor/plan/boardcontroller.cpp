@@ -6,7 +6,7 @@
 #include "ui/editor/documents/planbasedocument.h"
 #include "ui/editor/documents/plancommands.h"
 #include "ui/editor/tools/abstracttool.h"
-#include "ui/render/planscene.h"
+#include "ui/render/scene/planscene.h"
 
 #include <algorithm>
 

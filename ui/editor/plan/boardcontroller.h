@@ -5,7 +5,7 @@
 #include "ui/editor/documents/documentfollower.h"
 #include "ui/editor/documents/planbasedocument.h"
 #include "ui/editor/plan/planedit.h"
-#include "ui/render/fieldscene.h"
+#include "ui/render/scene/fieldscene.h"
 
 #include <QObject>
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/editor/plan/elementtext.h"
 
-#include "ui/render/planwording.h"
+#include "ui/render/scene/planwording.h"
 
 #include <QCoreApplication>
 

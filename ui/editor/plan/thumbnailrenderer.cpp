@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/editor/plan/thumbnailrenderer.h"
 
-#include "ui/render/offscreenrenderer.h"
-#include "ui/render/planscene.h"
+#include "ui/render/gl/offscreenrenderer.h"
+#include "ui/render/scene/planscene.h"
 
 #include <QGuiApplication>
 

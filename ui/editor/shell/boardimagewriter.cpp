@@ -2,8 +2,8 @@
 #include "ui/editor/shell/boardimagewriter.h"
 
 #include "engine/io/savefile.h"
-#include "ui/render/offscreenrenderer.h"
-#include "ui/render/vectorpainter.h"
+#include "ui/render/gl/offscreenrenderer.h"
+#include "ui/render/paint/vectorpainter.h"
 
 #include <QBuffer>
 #include <QFileInfo>

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "ui/render/fieldscene.h"
-#include "ui/render/viewtransform.h"
+#include "ui/render/scene/fieldscene.h"
+#include "ui/render/scene/viewtransform.h"
 
 #include <QSize>
 #include <QString>

@@ -5,8 +5,8 @@
 #include "ui/editor/documents/documentmanager.h"
 #include "ui/editor/documents/planbasedocument.h"
 #include "ui/editor/tools/situationtool.h"
-#include "ui/render/planscene.h"
-#include "ui/render/situationscene.h"
+#include "ui/render/scene/planscene.h"
+#include "ui/render/scene/situationscene.h"
 
 #include <QUndoGroup>
 #include <QUndoStack>

@@ -4,7 +4,7 @@
 #include "engine/model/binding.h"
 #include "engine/model/situation.h"
 #include "ui/editor/documents/situationdocument.h"
-#include "ui/render/fieldscene.h"
+#include "ui/render/scene/fieldscene.h"
 
 #include <QObject>
 #include <QPointer>

@@ -2,7 +2,7 @@
 #pragma once
 
 #include "ui/canvas/canvasinputhandler.h"
-#include "ui/render/fieldscene.h"
+#include "ui/render/scene/fieldscene.h"
 
 #include <QCursor>
 #include <QIcon>

@@ -3,7 +3,7 @@
 
 #include "engine/model/action.h"
 #include "engine/model/condition.h"
-#include "ui/render/fieldscene.h"
+#include "ui/render/scene/fieldscene.h"
 
 #include <QString>
 #include <QStringView>

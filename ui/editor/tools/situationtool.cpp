@@ -4,8 +4,8 @@
 #include "ui/canvas/fieldcanvas.h"
 #include "ui/editor/documents/situationcommands.h"
 #include "ui/editor/situation/situationcontroller.h"
-#include "ui/render/renderstyle.h"
-#include "ui/render/situationscene.h"
+#include "ui/render/scene/renderstyle.h"
+#include "ui/render/scene/situationscene.h"
 
 #include <QKeyEvent>
 

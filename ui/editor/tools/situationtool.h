@@ -3,7 +3,7 @@
 
 #include "ui/canvas/canvasinputhandler.h"
 #include "ui/editor/documents/situationdocument.h"
-#include "ui/render/fieldscene.h"
+#include "ui/render/scene/fieldscene.h"
 
 #include <QObject>
 #include <QPoint>

@@ -14,11 +14,11 @@
 // each configuration is saved as a PNG in DIR to look at; with --playbook, the fixtures' playbook
 // is written (and timed) too.
 #include "tests/tst_render_fixtures.h"
-#include "ui/render/guiapplication.h"
-#include "ui/render/offscreenrenderer.h"
-#include "ui/render/planscene.h"
+#include "ui/render/gl/guiapplication.h"
+#include "ui/render/gl/offscreenrenderer.h"
 #include "ui/render/renderjobs.h"
-#include "ui/render/scenelayout.h"
+#include "ui/render/scene/planscene.h"
+#include "ui/render/scene/scenelayout.h"
 
 #include <QDir>
 #include <QElapsedTimer>
