@@ -210,8 +210,9 @@ void PlaybookWriter::paintPanels(QPainter &painter, const QRectF &area, int plan
     const bool variants = plan.variants.size() > 1;
     for (int i = 0; i < count; ++i) {
         const Panel &panel = boards[std::size_t(i)];
-        const QRectF target(area.left() + (i % columns) * (w + gap),
-                            area.top() + double(i / columns) * (h + gap), w, h);
+        const int row = i / columns;
+        const int column = i % columns;
+        const QRectF target(area.left() + column * (w + gap), area.top() + row * (h + gap), w, h);
         // Laid out as on a screen kPanelScale times the printed size, so
         // that labels keep their proportions; drawn as vectors.
         const QSizeF logical(w / dpi * 96 * kPanelScale, h / dpi * 96 * kPanelScale);

@@ -175,12 +175,13 @@ void FieldRenderer::Private::pointAttributes(GLuint count, GLsizei stride, int f
     // GL 3.3 has no base instance: each run points the attributes at its
     // first instance instead.
     const auto base = std::uintptr_t(first) * std::uintptr_t(stride);
-    for (GLuint i = 0; i < count; ++i)
+    for (GLuint i = 0; i < count; ++i) {
+        const std::uintptr_t offset = base + std::uintptr_t(i) * 4 * sizeof(float);
         // GL takes a buffer offset as a pointer.
-        // NOLINTNEXTLINE(performance-no-int-to-ptr)
-        gl.VertexAttribPointer(
-            i, 4, GL_FLOAT, GL_FALSE, stride,
-            reinterpret_cast<const void *>(base + std::uintptr_t(i) * 4 * sizeof(float)));
+        const auto *pointer =
+            reinterpret_cast<const void *>(offset); // NOLINT(performance-no-int-to-ptr)
+        gl.VertexAttribPointer(i, 4, GL_FLOAT, GL_FALSE, stride, pointer);
+    }
 }
 
 void FieldRenderer::Private::draw(const ShapeBatch &batch, const GpuBatch &gpu, int w, int h)
