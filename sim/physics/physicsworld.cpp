@@ -32,7 +32,10 @@ void initOde()
         return true;
     }();
     (void)done;
-    thread_local const bool threadDone = dAllocateODEDataForThread(dAllocateMaskAll) != 0;
+    // The flags by name: dAllocateMaskAll is ~0 in a signed enum, which
+    // becomes the unsigned parameter only by a wrapping conversion.
+    thread_local const bool threadDone =
+        dAllocateODEDataForThread(dAllocateFlagBasicData | dAllocateFlagCollisionData) != 0;
     (void)threadDone;
 }
 
