@@ -86,6 +86,28 @@ std::optional<std::uint64_t> parseSeed(const QString &text, QString *error)
     return seed;
 }
 
+QString readEpisodesAndSeed(const QCommandLineParser &parser,
+                            const QCommandLineOption &episodesOption,
+                            const QCommandLineOption &seedOption, qint64 maxEpisodes,
+                            qint64 &episodes, std::uint64_t &seed)
+{
+    QString error;
+    if (parser.isSet(episodesOption)) {
+        const auto n =
+            parseCount(parser.value(episodesOption), QStringLiteral("episodes"), 1, &error);
+        if (!n || *n > maxEpisodes)
+            return n ? QStringLiteral("--episodes takes at most %1").arg(maxEpisodes) : error;
+        episodes = *n;
+    }
+    if (parser.isSet(seedOption)) {
+        const auto given = parseSeed(parser.value(seedOption), &error);
+        if (!given)
+            return error;
+        seed = *given;
+    }
+    return {};
+}
+
 QJsonObject bindingJson(const Binding &binding)
 {
     QJsonObject o;

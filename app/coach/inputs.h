@@ -8,6 +8,7 @@
 #include "engine/model/situation.h"
 #include "engine/selection/memory.h"
 
+#include <QCommandLineParser>
 #include <QJsonObject>
 
 #include <optional>
@@ -32,6 +33,13 @@ std::optional<qint64> parseCount(const QString &text, const QString &option, qin
 
 /// A seed: any whole number from 0 to 2^64-1.
 std::optional<std::uint64_t> parseSeed(const QString &text, QString *error);
+
+/// Reads `--episodes N` (1 to @p maxEpisodes) and `--seed S` into
+/// @p episodes and @p seed when they are given; an error message, or empty.
+QString readEpisodesAndSeed(const QCommandLineParser &parser,
+                            const QCommandLineOption &episodesOption,
+                            const QCommandLineOption &seedOption, qint64 maxEpisodes,
+                            qint64 &episodes, std::uint64_t &seed);
 
 QJsonObject bindingJson(const Binding &binding);
 /// "A=3 B=5"

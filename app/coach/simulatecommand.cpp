@@ -187,19 +187,10 @@ struct SimulateOptions
 /// Reads --episodes, --seed, --policy and --runs; an error message, or empty.
 QString readNumbers(const QCommandLineParser &parser, const SimulateOptions &o, SimulateArgs &args)
 {
-    QString error;
-    if (parser.isSet(o.episodes)) {
-        const auto n = parseCount(parser.value(o.episodes), QStringLiteral("episodes"), 1, &error);
-        if (!n || *n > 100'000'000)
-            return n ? QStringLiteral("--episodes takes at most 100000000") : error;
-        args.episodes = *n;
-    }
-    if (parser.isSet(o.seed)) {
-        const auto given = parseSeed(parser.value(o.seed), &error);
-        if (!given)
-            return error;
-        args.seed = *given;
-    }
+    QString error =
+        readEpisodesAndSeed(parser, o.episodes, o.seed, 100'000'000, args.episodes, args.seed);
+    if (!error.isEmpty())
+        return error;
     if (parser.isSet(o.policy)) {
         const auto p = parsePolicy(parser.value(o.policy));
         if (!p)

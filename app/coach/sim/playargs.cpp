@@ -20,19 +20,10 @@ namespace {
 
 QString readNumbers(const QCommandLineParser &parser, const PlayOptionSet &o, PlayArgs &args)
 {
-    QString error;
-    if (parser.isSet(o.episodes)) {
-        const auto n = parseCount(parser.value(o.episodes), QStringLiteral("episodes"), 1, &error);
-        if (!n || *n > 10'000'000)
-            return n ? QStringLiteral("--episodes takes at most 10000000") : error;
-        args.episodes = *n;
-    }
-    if (parser.isSet(o.seed)) {
-        const auto given = parseSeed(parser.value(o.seed), &error);
-        if (!given)
-            return error;
-        args.seed = *given;
-    }
+    QString error =
+        readEpisodesAndSeed(parser, o.episodes, o.seed, 10'000'000, args.episodes, args.seed);
+    if (!error.isEmpty())
+        return error;
     if (parser.isSet(o.stepTimeout)) {
         bool ok = false;
         const double v = parser.value(o.stepTimeout).toDouble(&ok);
